@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.22)
+project(apibrm VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "API-BRM-epsilon: approximate policy iteration with epsilon-insensitive Bellman residual minimisation")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(APIBRM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(APIBRM_BUILD_BENCH "Build the benchmarks in bench/ (needs Google Benchmark and libsvm)" OFF)
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+# Warnings for our own targets only (never leaks into consumers of the installed package).
+add_library(apibrm_warnings INTERFACE)
+target_compile_options(apibrm_warnings INTERFACE
+  $<BUILD_INTERFACE:$<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>>)
+
+add_subdirectory(core)
+add_subdirectory(theory_checks)
+add_subdirectory(experiments)
+
+if(APIBRM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(APIBRM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# Installable, exported CMake package: find_package(apibrm) gives apibrm::core and apibrm::theory.
+include(CMakePackageConfigHelpers)
+install(TARGETS apibrm_core apibrm_theory apibrm_warnings EXPORT apibrmTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/apibrm)
+install(TARGETS apibrm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY core theory_checks DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/apibrm
+        FILES_MATCHING PATTERN "*.h")
+install(EXPORT apibrmTargets NAMESPACE apibrm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/apibrm)
+configure_package_config_file(cmake/apibrmConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/apibrmConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/apibrm)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/apibrmConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/apibrmConfig.cmake ${PROJECT_BINARY_DIR}/apibrmConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/apibrm)

@@ -1,0 +1,17 @@
+// Domains by registry name (DESIGN.md §5): configs and the CLI pick a domain with a string.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/domains/params.h"
+#include "core/mdp/domain.h"
+
+namespace apibrm {
+
+// Throws ConfigError for an unknown name or parameter.
+std::unique_ptr<Domain> make_domain(const std::string& name, const DomainParams& params = {});
+std::vector<std::string> domain_names();
+
+}  // namespace apibrm

@@ -1,0 +1,57 @@
+#include "core/kernels/kernel_matrix.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace apibrm {
+
+Matrix KernelMatrix::to_dense() const {
+  const Index n = size();
+  Matrix k(n, n);
+  for (Index i = 0; i < n; ++i) compute_row(i, k.col(i).data());  // symmetric: column i = row i
+  return k;
+}
+
+DenseKernelMatrix::DenseKernelMatrix(Matrix k) : k_(std::move(k)) {
+  if (k_.rows() != k_.cols()) throw std::invalid_argument("DenseKernelMatrix: matrix must be square");
+}
+
+void DenseKernelMatrix::compute_row(Index i, double* out) const {
+  std::copy_n(stored_row(i), k_.rows(), out);
+}
+
+KernelRowCache::KernelRowCache(const KernelMatrix& kernel, std::size_t bytes)
+    : kernel_(kernel),
+      capacity_(std::max<std::size_t>(2, bytes / (sizeof(double) * std::max<std::size_t>(1, static_cast<std::size_t>(kernel.size()))))),
+      slot_of_row_(static_cast<std::size_t>(kernel.size()), -1) {
+  capacity_ = std::min<std::size_t>(capacity_, static_cast<std::size_t>(std::max<Index>(2, kernel.size())));
+}
+
+const double* KernelRowCache::row(Index i) {
+  const auto ii = static_cast<std::size_t>(i);
+  if (slot_of_row_[ii] >= 0) {
+    const auto slot = static_cast<std::size_t>(slot_of_row_[ii]);
+    lru_.splice(lru_.begin(), lru_, where_[slot]);
+    ++hits_;
+    return slots_[slot].data();
+  }
+  ++misses_;
+  std::size_t slot;
+  if (slots_.size() < capacity_) {
+    slot = slots_.size();
+    slots_.emplace_back(static_cast<std::size_t>(kernel_.size()));
+    row_of_slot_.push_back(i);
+    lru_.push_front(slot);
+    where_.push_back(lru_.begin());
+  } else {
+    slot = lru_.back();  // least recently used; never one of the last two requested (capacity >= 2)
+    slot_of_row_[static_cast<std::size_t>(row_of_slot_[slot])] = -1;
+    row_of_slot_[slot] = i;
+    lru_.splice(lru_.begin(), lru_, where_[slot]);
+  }
+  slot_of_row_[ii] = static_cast<long>(slot);
+  kernel_.compute_row(i, slots_[slot].data());
+  return slots_[slot].data();
+}
+
+}  // namespace apibrm

@@ -1,0 +1,49 @@
+// The generative-model interface every benchmark implements (thesis §5.4: "the simulation is
+// implemented using a generative model"). A domain samples initial states and next states; finite
+// domains also expose their exact model as a TabularMdp for exact policy evaluation.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/mdp/tabular_mdp.h"
+#include "core/types.h"
+
+namespace apibrm {
+
+struct StepResult {
+  double reward = 0.0;
+  State next_state;
+  bool terminal = false;
+};
+
+class Domain {
+ public:
+  virtual ~Domain() = default;
+
+  virtual std::string name() const = 0;
+  virtual int state_dim() const = 0;
+  virtual int num_actions() const = 0;
+  virtual double discount() const = 0;
+  // Names of the raw state variables, in order (CSV headers).
+  virtual std::vector<std::string> state_names() const = 0;
+  // Short names of the actions, in index order ("0", "1", ... unless overridden).
+  virtual std::vector<std::string> action_names() const;
+  // A draw from the configured initial-state distribution.
+  virtual State initial_state(Rng& rng) const = 0;
+  // One step of the generative model from (s, a).
+  virtual StepResult step(const State& s, Action a, Rng& rng) const = 0;
+  // φ(s): the state part of the kernel input z = (φ(s), ψ(a)); the raw state unless overridden.
+  virtual Vector features(const State& s) const { return s; }
+  // Dimension of φ(s).
+  virtual int feature_dim() const { return state_dim(); }
+  // The exact model, for finite domains; std::nullopt for continuous ones.
+  virtual std::optional<TabularMdp> tabular() const { return std::nullopt; }
+  // For finite domains: the raw state of tabular index i (inverse of tabular_index).
+  virtual State state_of_index(Index i) const;
+  virtual Index tabular_index(const State& s) const;
+};
+
+}  // namespace apibrm

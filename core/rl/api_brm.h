@@ -1,0 +1,56 @@
+// Offline API-BRMε, thesis Algorithm 1 (Method-1, §5.4) over a fixed dataset D_n:
+//   Q̂_0 ≡ 0;  for k = 1..K:  π_k = π̂(·, Q̂_{k−1}) (greedy, ties to the lowest action);
+//             build the Bellman kernel of D_n under the next-state policy π_k (greedy, or
+//             ε-greedy averaged as an option); solve the dual (3.52) with SMO;
+//             Q̂_k from β by eq. (3.72).
+// Options default to the thesis' chain-walk values (§5.5): K = 4, σ = 1, C = 1, ε = 0.01.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/kernels/state_action_rbf.h"
+#include "core/mdp/transition.h"
+#include "core/rl/bellman_samples.h"
+#include "core/rl/q_function.h"
+#include "core/svr/smo.h"
+
+namespace apibrm {
+
+enum class NextStatePolicy { greedy, epsilon_greedy };
+NextStatePolicy parse_next_state_policy(const std::string& name);  // "greedy" | "epsilon_greedy"
+
+struct ApiBrmOptions {
+  int iterations = 4;           // K policy iterations
+  double C = 1.0;               // λ = 1/(2nC) (§3.5)
+  double epsilon = 0.01;        // width of the ε-insensitive tube
+  bool use_bias = true;
+  Formulation formulation = Formulation::merged_sa;
+  NextStatePolicy next_state_policy = NextStatePolicy::greedy;
+  double next_state_epsilon = 0.1;  // for epsilon_greedy
+  svr::SmoOptions smo;
+  void validate() const;  // throws ConfigError naming the field
+};
+
+struct PolicyIterationRecord {
+  int iteration = 0;                       // k = 1..K
+  Index transitions = 0;                   // n
+  Index samples = 0;                       // SVR samples after merging
+  Index points = 0;                        // unique state-action points of the expansion
+  svr::Info svr;                           // solver status, |S|, |E|, |R|, objective, KKT violation
+  double build_seconds = 0.0;              // Bellman samples + kernel
+  std::shared_ptr<const KernelQFunction> q;  // Q̂_k
+};
+
+struct ApiBrmResult {
+  std::shared_ptr<const KernelQFunction> q;  // the last Q̂_K
+  std::vector<PolicyIterationRecord> iterations;
+};
+
+ApiBrmResult offline_api_brm(const Dataset& data, const StateActionMap& map, const StateActionRbf& kernel,
+                             double gamma, const ApiBrmOptions& options,
+                             const std::function<void(const PolicyIterationRecord&)>& on_iteration = {});
+
+}  // namespace apibrm

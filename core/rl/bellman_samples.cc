@@ -1,0 +1,99 @@
+#include "core/rl/bellman_samples.h"
+
+#include <cstring>
+#include <unordered_map>
+
+#include "core/error.h"
+
+namespace apibrm {
+
+Formulation parse_formulation(const std::string& name) {
+  if (name == "per_transition") return Formulation::per_transition;
+  if (name == "merged_sa") return Formulation::merged_sa;
+  throw ConfigError("api.formulation = \"" + name + "\": must be \"merged_sa\" or \"per_transition\"");
+}
+
+std::string to_string(Formulation f) { return f == Formulation::merged_sa ? "merged_sa" : "per_transition"; }
+
+svr::Problem BellmanSamples::problem(double C, double epsilon, bool use_bias) const {
+  require(C > 0.0, "svr.C", C, "> 0");
+  svr::Problem p;
+  p.target = target;
+  p.bias_coef = bias_coef;
+  p.box.resize(target.size());
+  for (Index t = 0; t < target.size(); ++t) p.box(t) = C * static_cast<double>(count[static_cast<size_t>(t)]);
+  p.epsilon = epsilon;
+  p.use_bias = use_bias;
+  return p;
+}
+
+namespace {
+void append_bytes(std::string& key, const Vector& v) {
+  key.append(reinterpret_cast<const char*>(v.data()), sizeof(double) * static_cast<size_t>(v.size()));
+}
+
+void check_finite(const Transition& tr, size_t i) {
+  if (!tr.state.allFinite() || !tr.next_state.allFinite() || !std::isfinite(tr.reward))
+    throw InputError("transition " + std::to_string(i) + ": state, next state and reward must be finite (NaN or inf found)");
+}
+}  // namespace
+
+BellmanSamples build_bellman_samples(const Dataset& data, const StateActionMap& map, const Policy& next_policy,
+                                     double gamma, Formulation formulation) {
+  if (data.empty()) throw ConfigError("api: empty data set: at least one transition is needed");
+  require(gamma >= 0.0 && gamma < 1.0, "domain.gamma", gamma, "in [0, 1)");
+  // Group transitions: by the whole transition (per_transition) or by (s, a) (merged_sa).
+  std::unordered_map<std::string, size_t> group_of;
+  std::vector<std::vector<size_t>> groups;
+  for (size_t i = 0; i < data.size(); ++i) {
+    const Transition& tr = data[i];
+    check_finite(tr, i);
+    std::string key;
+    append_bytes(key, tr.state);
+    key.append(reinterpret_cast<const char*>(&tr.action), sizeof tr.action);
+    if (formulation == Formulation::per_transition) {
+      key.append(reinterpret_cast<const char*>(&tr.reward), sizeof tr.reward);
+      append_bytes(key, tr.next_state);
+      key.push_back(tr.terminal ? 'T' : 'N');
+    }
+    auto [it, inserted] = group_of.try_emplace(std::move(key), groups.size());
+    if (inserted) groups.emplace_back();
+    groups[it->second].push_back(i);
+  }
+
+  BellmanExpansionBuilder builder(map.dim());
+  BellmanSamples out;
+  out.target.resize(static_cast<Index>(groups.size()));
+  out.count.reserve(groups.size());
+  // The next-state policy is evaluated once per distinct next state.
+  std::unordered_map<std::string, Vector> pi_cache;
+  for (size_t g = 0; g < groups.size(); ++g) {
+    const auto& members = groups[g];
+    const Transition& first = data[members.front()];
+    const double w = 1.0 / static_cast<double>(members.size());
+    std::vector<std::pair<Index, double>> terms;
+    terms.emplace_back(builder.point(map(first.state, first.action)), 1.0);
+    double reward_sum = 0.0;
+    for (size_t i : members) {
+      const Transition& tr = data[i];
+      reward_sum += tr.reward;
+      if (tr.terminal) continue;  // Q(terminal, ·) = 0: no bootstrap term
+      std::string skey;
+      append_bytes(skey, tr.next_state);
+      auto it = pi_cache.find(skey);
+      if (it == pi_cache.end()) it = pi_cache.emplace(std::move(skey), next_policy.distribution(tr.next_state)).first;
+      const Vector& pi = it->second;
+      for (int a = 0; a < map.num_actions(); ++a)
+        if (pi(a) > 0.0) terms.emplace_back(builder.point(map(tr.next_state, a)), -gamma * pi(a) * w);
+    }
+    // per_transition groups hold identical transitions: the average is the transition itself.
+    out.target(static_cast<Index>(g)) = reward_sum * w;
+    out.count.push_back(static_cast<Index>(members.size()));
+    builder.add_sample(terms);
+  }
+  out.expansion = std::move(builder).build();
+  out.bias_coef = out.expansion.bias_coefficients();
+  return out;
+}
+
+}  // namespace apibrm

@@ -1,0 +1,62 @@
+// Action-value functions.
+//   QFunction        — the contract: Q(s, a) for every action of a state.
+//   ZeroQFunction    — Q_0 ≡ 0, "initialize Q_0 arbitrarily" in Algorithm 1.
+//   KernelQFunction  — API-BRMε's Q̂ (thesis eqs. 3.69-3.72):
+//       Q̂(s,a) = Σ_t β_t κ̂(s,a; z_t, s'_t) + b = Σ_u α_u κ(z(s,a), z_u) + b,
+//     with the expansion α over the unique state-action points z_u of the Bellman features
+//     (the (1+|A|)n vectors of eq. 3.70, 2n for a greedy next-state policy, fewer after merging).
+#pragma once
+
+#include <memory>
+
+#include "core/kernels/state_action_rbf.h"
+#include "core/mdp/domain.h"
+
+namespace apibrm {
+
+// z(s, a) = (φ(s), ψ(a)) for a domain.
+class StateActionMap {
+ public:
+  StateActionMap(const Domain& domain, ActionEncoding encoding = ActionEncoding::index);
+  Vector operator()(const State& s, Action a) const { return encoder_.encode(domain_->features(s), a); }
+  int dim() const { return encoder_.dim(); }
+  int num_actions() const { return encoder_.num_actions(); }
+  const Domain& domain() const { return *domain_; }
+
+ private:
+  const Domain* domain_;
+  StateActionEncoder encoder_;
+};
+
+class QFunction {
+ public:
+  virtual ~QFunction() = default;
+  virtual Vector values(const State& s) const = 0;  // Q(s, ·), one entry per action
+};
+
+class ZeroQFunction final : public QFunction {
+ public:
+  explicit ZeroQFunction(int num_actions) : num_actions_(num_actions) {}
+  Vector values(const State&) const override { return Vector::Zero(num_actions_); }
+
+ private:
+  int num_actions_;
+};
+
+class KernelQFunction final : public QFunction {
+ public:
+  KernelQFunction(StateActionMap map, StateActionRbf kernel, Matrix points, Vector alpha, double bias);
+  Vector values(const State& s) const override;
+  double value(const State& s, Action a) const;
+  double bias() const { return bias_; }
+  Index num_points() const { return points_.rows(); }
+
+ private:
+  StateActionMap map_;
+  StateActionRbf kernel_;
+  Matrix points_;
+  Vector alpha_;
+  double bias_;
+};
+
+}  // namespace apibrm

@@ -1,0 +1,15 @@
+// Data collection with a behaviour policy through the generative model (thesis §3.2, §5.4
+// Method-1: "data are generated offline using a random behavior policy").
+// Each episode starts from the domain's initial-state distribution and runs `steps` transitions
+// or until a terminal transition.
+#pragma once
+
+#include "core/mdp/domain.h"
+#include "core/mdp/transition.h"
+#include "core/rl/policy.h"
+
+namespace apibrm {
+
+Dataset collect_episodes(const Domain& domain, const Policy& behaviour, int episodes, int steps, Rng& rng);
+
+}  // namespace apibrm

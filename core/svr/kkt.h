@@ -1,0 +1,30 @@
+// An independent check of a solution of the dual (3.52) against the KKT conditions (3.56)-(3.64).
+// It recomputes f = K̃β from the kernel and returns, in units of b (residual divided by c_t):
+//   the largest violation of (3.64) with the given b, the largest violation with the best b for β
+//   (the max-violating-pair gap, LIBSVM's stopping quantity), and the constraint violations.
+#pragma once
+
+#include <vector>
+
+#include "core/kernels/kernel_matrix.h"
+#include "core/svr/problem.h"
+#include "core/svr/solution.h"
+
+namespace apibrm::svr {
+
+struct KktReport {
+  double max_violation = 0.0;  // with the given b
+  double dual_gap = 0.0;       // m(β) − M(β) ≥ 0 is the violation for the best b (0 when optimal)
+  double equality = 0.0;       // |Σ c_t β_t| (0 without bias)
+  double box = 0.0;            // max_t (|β_t| − C_t)_+
+  double objective = 0.0;
+};
+
+// Margin function h_t = (K̃β)_t + c_t b − r_t (thesis eq. 3.62).
+Vector margin(const KernelMatrix& k, const Problem& p, const Eigen::Ref<const Vector>& beta, double b);
+double objective(const KernelMatrix& k, const Problem& p, const Eigen::Ref<const Vector>& beta);
+// Classification into E / S / R with a relative tolerance on the bounds.
+std::vector<SvSet> classify(const Problem& p, const Eigen::Ref<const Vector>& beta, double rel_tol = 1e-12);
+KktReport check_kkt(const KernelMatrix& k, const Problem& p, const Eigen::Ref<const Vector>& beta, double b);
+
+}  // namespace apibrm::svr

@@ -1,0 +1,302 @@
+#include "core/svr/smo.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "core/error.h"
+#include "core/svr/kkt.h"
+
+namespace apibrm::svr {
+
+void SmoOptions::validate() const {
+  require(tolerance > 0.0 && std::isfinite(tolerance), "svr.tolerance", tolerance, "> 0");
+  require(max_iterations >= 0, "svr.max_iterations", static_cast<double>(max_iterations), ">= 0");
+}
+
+namespace {
+
+constexpr double kTau = 1e-12;  // LIBSVM's TAU: floor of the curvature along the working pair
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The solver state. Variable (t, +) is α_t with y = +1, (t, −) is α*_t with y = −1.
+// In the rescaled variables x̄ = c_t x the constraint is Σ y x̄ = 0 and the "value of b" that a
+// variable proposes is v = −y ∇f / c_t:  v_t^+ = (r_t − f_t − ε)/c_t,  v_t^- = (r_t − f_t + ε)/c_t.
+class Smo {
+ public:
+  Smo(const KernelMatrix& k, const Problem& p, const SmoOptions& o)
+      : k_(k), p_(p), o_(o), n_(p.size()),
+        alpha_(Vector::Zero(n_)), alpha_star_(Vector::Zero(n_)), f_(Vector::Zero(n_)),
+        cinv_(p.bias_coef.cwiseInverse()), diag_(n_) {
+    for (Index t = 0; t < n_; ++t) diag_(t) = k_.diagonal(t);
+    if (!k_.stored_row(0)) cache_ = std::make_unique<KernelRowCache>(k_, o_.cache_bytes);
+    active_.resize(static_cast<size_t>(n_));
+    for (Index t = 0; t < n_; ++t) active_[static_cast<size_t>(t)] = t;
+    max_iter_ = o_.max_iterations > 0 ? o_.max_iterations : std::max<long>(10000000L, 200L * static_cast<long>(n_));
+  }
+
+  Solution run() {
+    const auto start = std::chrono::steady_clock::now();
+    Solution sol;
+    sol.info.status = p_.use_bias ? run_paired() : run_single();
+    sol.beta = alpha_ - alpha_star_;
+    sol.bias = p_.use_bias ? compute_bias() : 0.0;
+    sol.sets = classify(p_, sol.beta);
+    sol.info.iterations = iter_;
+    sol.info.objective = 0.5 * sol.beta.dot(f_) + p_.epsilon * (alpha_ + alpha_star_).sum() - p_.target.dot(sol.beta);
+    const KktReport kkt = kkt_from_f(sol.bias);
+    sol.info.kkt_violation = kkt.max_violation;
+    sol.info.dual_gap = kkt.dual_gap;
+    if (!std::isfinite(sol.info.objective) || !sol.beta.allFinite()) sol.info.status = Status::numerical_failure;
+    for (SvSet s : sol.sets) {
+      if (s == SvSet::margin) ++sol.info.n_margin;
+      else if (s == SvSet::error) ++sol.info.n_error;
+      else ++sol.info.n_remaining;
+    }
+    sol.info.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return sol;
+  }
+
+ private:
+  double va(Index t) const { return (p_.target(t) - f_(t) - p_.epsilon) * cinv_(t); }
+  double vs(Index t) const { return (p_.target(t) - f_(t) + p_.epsilon) * cinv_(t); }
+  bool up_a(Index t) const { return alpha_(t) < p_.box(t); }
+  bool low_a(Index t) const { return alpha_(t) > 0.0; }
+  bool up_s(Index t) const { return alpha_star_(t) > 0.0; }
+  bool low_s(Index t) const { return alpha_star_(t) < p_.box(t); }
+
+  const double* row(Index t) {
+    if (const double* r = k_.stored_row(t)) return r;
+    return cache_->row(t);
+  }
+
+  // f[active] += d * K(t, active).
+  void axpy_row(Index t, double d) {
+    const double* r = row(t);
+    if (static_cast<Index>(active_.size()) == n_) {
+      f_ += d * Eigen::Map<const Vector>(r, n_);
+    } else {
+      for (Index q : active_) f_(q) += d * r[q];
+    }
+  }
+
+  // Max over I_up of v (and its variable), min over I_low of v, over the active samples.
+  struct Extremes { double m = -kInf, M = kInf; Index i = -1; bool i_is_a = true; };
+  Extremes extremes() const {
+    Extremes e;
+    for (Index t : active_) {
+      const double a = va(t), s = vs(t);
+      if (up_a(t) && a > e.m) { e.m = a; e.i = t; e.i_is_a = true; }
+      if (up_s(t) && s > e.m) { e.m = s; e.i = t; e.i_is_a = false; }
+      if (low_a(t)) e.M = std::min(e.M, a);
+      if (low_s(t)) e.M = std::min(e.M, s);
+    }
+    return e;
+  }
+
+  Status run_paired() {
+    long counter = std::min<long>(static_cast<long>(n_), 1000) + 1;
+    bool unshrunk = false;
+    for (iter_ = 0; iter_ < max_iter_; ++iter_) {
+      if (--counter == 0) {
+        counter = std::min<long>(static_cast<long>(n_), 1000);
+        if (o_.shrinking) shrink(unshrunk);
+      }
+      Extremes e = extremes();
+      if (e.i < 0 || e.m - e.M < o_.tolerance) {
+        // Optimal on the active set: reconstruct f on the whole set and look again.
+        if (static_cast<Index>(active_.size()) < n_) {
+          unshrink();
+          e = extremes();
+          counter = 1;
+        }
+        if (e.i < 0 || e.m - e.M < o_.tolerance) return Status::converged;
+      }
+      const Index i = e.i;
+      const double* ki = row(i);
+      // Second-order choice of j among I_low with v_j < m: maximise (m − v_j)² / a_ij.
+      Index j = -1;
+      bool j_is_a = true;
+      double best = kInf, a_best = 0.0;
+      const double ci = cinv_(i), qii = diag_(i) * ci * ci;
+      for (Index t : active_) {
+        const double ct = cinv_(t);
+        const double a_it_raw = qii + diag_(t) * ct * ct - 2.0 * ki[t] * ci * ct;
+        const double a_it = (t == i) ? kTau : (a_it_raw > 0.0 ? a_it_raw : kTau);
+        if (low_a(t)) {
+          const double b = e.m - va(t);
+          if (b > 0.0 && -(b * b) / a_it < best) { best = -(b * b) / a_it; j = t; j_is_a = true; a_best = a_it; }
+        }
+        if (low_s(t)) {
+          const double b = e.m - vs(t);
+          if (b > 0.0 && -(b * b) / a_it < best) { best = -(b * b) / a_it; j = t; j_is_a = false; a_best = a_it; }
+        }
+      }
+      if (j < 0) return Status::converged;
+      step(i, e.i_is_a, e.m, j, j_is_a, a_best);
+    }
+    return Status::max_iter;
+  }
+
+  // Move x̄_i += y_i λ, x̄_j −= y_j λ with λ = (v_i − v_j)/a, clipped to the box.
+  void step(Index i, bool i_is_a, double v_i, Index j, bool j_is_a, double a) {
+    const double ci = p_.bias_coef(i), cj = p_.bias_coef(j);
+    const double v_j = j_is_a ? va(j) : vs(j);
+    double lambda = (v_i - v_j) / a;
+    // Room (scaled) for each variable in its direction of motion.
+    const double room_i = i_is_a ? ci * (p_.box(i) - alpha_(i)) : ci * alpha_star_(i);
+    const double room_j = j_is_a ? cj * alpha_(j) : cj * (p_.box(j) - alpha_star_(j));
+    bool clip_i = false, clip_j = false;
+    if (lambda >= room_i) { lambda = room_i; clip_i = true; }
+    if (lambda >= room_j) { lambda = room_j; clip_j = true; clip_i = clip_i && room_i == room_j; }
+    if (lambda <= 0.0) return;
+    // Original units: Δβ_i = +λ/c_i, Δβ_j = −λ/c_j.
+    if (i_is_a) alpha_(i) = clip_i ? p_.box(i) : alpha_(i) + lambda / ci;
+    else alpha_star_(i) = clip_i ? 0.0 : std::max(0.0, alpha_star_(i) - lambda / ci);
+    if (j_is_a) alpha_(j) = clip_j ? 0.0 : std::max(0.0, alpha_(j) - lambda / cj);
+    else alpha_star_(j) = clip_j ? p_.box(j) : alpha_star_(j) + lambda / cj;
+    if (i == j) return;  // α_t and α*_t moved together: β_t and f unchanged
+    axpy_row(i, lambda / ci);
+    axpy_row(j, -lambda / cj);
+  }
+
+  // No equality constraint: pick the single most violating variable and minimise exactly along it.
+  Status run_single() {
+    for (iter_ = 0; iter_ < max_iter_; ++iter_) {
+      double worst = 0.0;
+      Index k = -1;
+      bool k_is_a = true;
+      for (Index t = 0; t < n_; ++t) {
+        // Scaled gradients at b = 0: α_t: −va, α*_t: vs.
+        const double ga = -va(t), gs = vs(t);
+        const double viol_a = up_a(t) && ga < 0 ? -ga : (low_a(t) && ga > 0 ? ga : 0.0);
+        const double viol_s = low_s(t) && gs < 0 ? -gs : (up_s(t) && gs > 0 ? gs : 0.0);
+        if (viol_a > worst) { worst = viol_a; k = t; k_is_a = true; }
+        if (viol_s > worst) { worst = viol_s; k = t; k_is_a = false; }
+      }
+      if (k < 0 || worst < o_.tolerance) return Status::converged;
+      const double kkk = std::max(diag_(k), kTau);
+      const double grad = k_is_a ? (f_(k) + p_.epsilon - p_.target(k)) : (-f_(k) + p_.epsilon + p_.target(k));
+      double& x = k_is_a ? alpha_(k) : alpha_star_(k);
+      const double next = std::clamp(x - grad / kkk, 0.0, p_.box(k));
+      const double delta = next - x;
+      x = next;
+      axpy_row(k, k_is_a ? delta : -delta);
+    }
+    return Status::max_iter;
+  }
+
+  void shrink(bool& unshrunk) {
+    Extremes e = extremes();
+    if (!unshrunk && e.m - e.M <= 10.0 * o_.tolerance) {
+      unshrunk = true;
+      unshrink();
+      e = extremes();
+    }
+    // A variable only in I_up is shrunk when v < M; one only in I_low when v > m; free ones never.
+    auto shrinkable = [&](bool up, bool low, double v) {
+      if (up && low) return false;
+      return up ? v < e.M : v > e.m;
+    };
+    std::vector<Index> keep;
+    keep.reserve(active_.size());
+    for (Index t : active_) {
+      const bool sa = shrinkable(up_a(t), low_a(t), va(t));
+      const bool ss = shrinkable(up_s(t), low_s(t), vs(t));
+      if (!(sa && ss)) keep.push_back(t);
+    }
+    if (keep.size() != active_.size()) {
+      active_.swap(keep);
+      std::vector<char> on(static_cast<size_t>(n_), 0);
+      for (Index t : active_) on[static_cast<size_t>(t)] = 1;
+      inactive_.clear();
+      for (Index t = 0; t < n_; ++t)
+        if (!on[static_cast<size_t>(t)]) inactive_.push_back(t);
+    }
+  }
+
+  // Recompute f on the inactive samples from the support vectors, then activate everything.
+  void unshrink() {
+    if (static_cast<Index>(active_.size()) == n_) return;
+    for (Index t : inactive_) f_(t) = 0.0;
+    for (Index q = 0; q < n_; ++q) {
+      const double b = alpha_(q) - alpha_star_(q);
+      if (b == 0.0) continue;
+      const double* r = row(q);
+      for (Index t : inactive_) f_(t) += b * r[t];
+    }
+    inactive_.clear();
+    active_.resize(static_cast<size_t>(n_));
+    for (Index t = 0; t < n_; ++t) active_[static_cast<size_t>(t)] = t;
+  }
+
+  // LIBSVM's calculate_rho in the rescaled variables: the mean v over free variables, else the
+  // midpoint of the interval of b allowed by the bounded ones.
+  double compute_bias() const {
+    double sum = 0.0, lo = -kInf, hi = kInf;
+    long free = 0;
+    for (Index t = 0; t < n_; ++t) {
+      const double C = p_.box(t);
+      const double a = va(t), s = vs(t);
+      // α_t: at 0 → b ≥ a; at C → b ≤ a; free → b = a.
+      if (alpha_(t) <= 0.0) lo = std::max(lo, a);
+      else if (alpha_(t) >= C) hi = std::min(hi, a);
+      else { sum += a; ++free; }
+      // α*_t: at 0 → b ≤ s; at C → b ≥ s; free → b = s.
+      if (alpha_star_(t) <= 0.0) hi = std::min(hi, s);
+      else if (alpha_star_(t) >= C) lo = std::max(lo, s);
+      else { sum += s; ++free; }
+    }
+    if (free > 0) return sum / static_cast<double>(free);
+    if (std::isfinite(lo) && std::isfinite(hi)) return 0.5 * (lo + hi);
+    return std::isfinite(lo) ? lo : (std::isfinite(hi) ? hi : 0.0);
+  }
+
+  KktReport kkt_from_f(double b) const {
+    // Same quantities as check_kkt, from the maintained f (all samples are active at exit).
+    KktReport rep;
+    double m = -kInf, M = kInf;
+    const double bb = p_.use_bias ? b : 0.0;
+    for (Index t = 0; t < n_; ++t) {
+      const double C = p_.box(t), a = va(t), s = vs(t);
+      auto viol = [&](double x, double g) {
+        if (x <= 0.0) return std::max(0.0, -g);
+        if (x >= C) return std::max(0.0, g);
+        return std::abs(g);
+      };
+      rep.max_violation = std::max({rep.max_violation, viol(alpha_(t), bb - a), viol(alpha_star_(t), s - bb)});
+      if (up_a(t)) m = std::max(m, a);
+      if (up_s(t)) m = std::max(m, s);
+      if (low_a(t)) M = std::min(M, a);
+      if (low_s(t)) M = std::min(M, s);
+    }
+    rep.dual_gap = p_.use_bias ? std::max(0.0, m - M) : rep.max_violation;
+    return rep;
+  }
+
+  const KernelMatrix& k_;
+  const Problem& p_;
+  const SmoOptions& o_;
+  Index n_;
+  Vector alpha_, alpha_star_, f_, cinv_, diag_;
+  std::unique_ptr<KernelRowCache> cache_;
+  std::vector<Index> active_, inactive_;
+  long iter_ = 0, max_iter_ = 0;
+};
+
+}  // namespace
+
+Solution solve_smo(const KernelMatrix& kernel, const Problem& problem, const SmoOptions& options) {
+  problem.validate();
+  options.validate();
+  if (kernel.size() != problem.size())
+    throw ConfigError("svr: kernel matrix is " + std::to_string(kernel.size()) + " x " +
+                      std::to_string(kernel.size()) + " but there are " + std::to_string(problem.size()) + " samples");
+  Smo smo(kernel, problem, options);
+  return smo.run();
+}
+
+}  // namespace apibrm::svr

@@ -1,0 +1,39 @@
+// What every SVR solver returns (DESIGN.md §3: Result{solution..., Info}).
+// The KKT sets of thesis eq. (3.64): E error support vectors (|β_t| = C_t), S margin support
+// vectors (0 < |β_t| < C_t), R remaining samples (β_t = 0).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+
+namespace apibrm::svr {
+
+enum class Status { converged, max_iter, numerical_failure };
+std::string to_string(Status s);
+
+enum class SvSet : std::uint8_t { remaining, margin, error };
+
+struct Info {
+  Status status = Status::converged;
+  long iterations = 0;
+  double objective = 0.0;       // ½βᵀKβ + εΣ|β| − rᵀβ
+  double dual_gap = 0.0;        // max violating pair m(β) − M(β), in units of b (LIBSVM's stopping quantity)
+  double kkt_violation = 0.0;   // largest violation of (3.64) with the returned b, divided by c_t
+  double solve_seconds = 0.0;
+  Index n_margin = 0;           // |S|
+  Index n_error = 0;            // |E|
+  Index n_remaining = 0;        // |R|
+  Index n_support() const { return n_margin + n_error; }
+};
+
+struct Solution {
+  Vector beta;
+  double bias = 0.0;
+  std::vector<SvSet> sets;
+  Info info;
+};
+
+}  // namespace apibrm::svr

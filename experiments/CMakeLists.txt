@@ -1,0 +1,13 @@
+add_library(apibrm_experiments STATIC
+  config.cc
+  run_folder.cc
+  offline_experiment.cc
+  svr_command.cc)
+add_library(apibrm::experiments ALIAS apibrm_experiments)
+target_link_libraries(apibrm_experiments
+  PUBLIC apibrm::core apibrm::theory nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
+  PRIVATE apibrm_warnings)
+target_compile_definitions(apibrm_experiments PRIVATE APIBRM_VERSION="${PROJECT_VERSION}")
+
+add_executable(apibrm main.cc)
+target_link_libraries(apibrm PRIVATE apibrm::experiments apibrm_warnings)

@@ -1,0 +1,210 @@
+#include "experiments/offline_experiment.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "core/domains/chain_walk/chain_walk.h"
+#include "core/domains/registry.h"
+#include "core/error.h"
+#include "core/rl/api_brm.h"
+#include "core/rl/sampling.h"
+#include "experiments/run_folder.h"
+#include "theory_checks/bellman_residual.h"
+
+#ifndef APIBRM_VERSION
+#define APIBRM_VERSION "unknown"
+#endif
+
+namespace apibrm::experiments {
+
+namespace {
+
+std::string fmt(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  return buf;
+}
+
+// Validated options from the config; ConfigError names the key.
+ApiBrmOptions api_options(const Config& c, bool finite) {
+  ApiBrmOptions o;
+  o.iterations = static_cast<int>(c.integer("api.iterations"));
+  o.C = c.number("svr.C");
+  o.epsilon = c.number("svr.epsilon");
+  o.use_bias = c.boolean("svr.bias");
+  const std::string form = c.string("api.formulation");
+  o.formulation = form == "auto" ? (finite ? Formulation::merged_sa : Formulation::per_transition)
+                                 : parse_formulation(form);
+  o.next_state_policy = parse_next_state_policy(c.string("api.next_state_policy"));
+  o.next_state_epsilon = c.number("api.next_state_epsilon");
+  o.smo.tolerance = c.number("svr.tolerance");
+  o.smo.shrinking = c.boolean("svr.shrinking");
+  const double mb = c.number("svr.cache_mb");
+  require(mb >= 1.0 && mb <= 1.0e6, "svr.cache_mb", mb, "in [1, 1e6]");
+  o.smo.cache_bytes = static_cast<std::size_t>(mb * 1024.0 * 1024.0);
+  o.smo.max_iterations = c.integer("svr.max_iterations");
+  o.validate();
+  return o;
+}
+
+std::string policy_string(const DeterministicPolicy& pi, const std::vector<std::string>& names) {
+  std::string s;
+  for (Action a : pi) s += names[static_cast<size_t>(a)];
+  return s;
+}
+
+// Q̂ on every (s, a) of a finite domain.
+Matrix tabulate(const QFunction& q, const Domain& domain, Index num_states) {
+  Matrix out(num_states, domain.num_actions());
+  for (Index i = 0; i < num_states; ++i) out.row(i) = q.values(domain.state_of_index(i)).transpose();
+  return out;
+}
+
+}  // namespace
+
+RunOutput run_offline_experiment(const Config& config) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  // ---- validate everything before any work
+  const std::string method = config.string("experiment.method");
+  if (method != "offline")
+    throw ConfigError("experiment.method = \"" + method + "\": must be \"offline\" (Method-1)");
+  const long seed = config.integer("experiment.seed");
+  require(seed >= 0, "experiment.seed", static_cast<double>(seed), ">= 0");
+  std::unique_ptr<Domain> domain = make_domain(config.string("domain.name"), config.domain_params());
+  const long episodes = config.integer("sampling.episodes"), steps = config.integer("sampling.steps");
+  require(episodes >= 1 && episodes <= 10000000, "sampling.episodes", static_cast<double>(episodes), "in [1, 1e7]");
+  require(steps >= 1 && steps <= 10000000, "sampling.steps", static_cast<double>(steps), "in [1, 1e7]");
+  if (config.string("sampling.behaviour") != "uniform")
+    throw ConfigError("sampling.behaviour = \"" + config.string("sampling.behaviour") + "\": must be \"uniform\"");
+  const std::optional<TabularMdp> mdp = domain->tabular();
+  const ApiBrmOptions options = api_options(config, mdp.has_value());
+  const StateActionMap map(*domain, parse_action_encoding(config.string("kernel.action_encoding")));
+  const std::vector<double>& weights = config.list("kernel.weights");
+  const StateActionRbf kernel = weights.empty()
+                                    ? StateActionRbf::isotropic(map.dim(), config.number("kernel.sigma"))
+                                    : StateActionRbf(Eigen::Map<const Vector>(weights.data(), static_cast<Index>(weights.size())));
+  if (kernel.dim() != map.dim())
+    throw ConfigError("kernel.weights: has " + std::to_string(kernel.dim()) + " entries but z = (phi(s), psi(a)) has " +
+                      std::to_string(map.dim()) + " components");
+  const double gamma = domain->discount();
+
+  // ---- data (Method-1: uniform random behaviour policy)
+  Rng rng(static_cast<std::uint64_t>(seed));
+  const UniformPolicy behaviour(domain->num_actions());
+  const Dataset data = collect_episodes(*domain, behaviour, static_cast<int>(episodes), static_cast<int>(steps), rng);
+  const auto t_data = std::chrono::steady_clock::now();
+
+  // ---- learning
+  const ApiBrmResult result = offline_api_brm(data, map, kernel, gamma, options);
+  const auto t_learn = std::chrono::steady_clock::now();
+
+  RunOutput out;
+  const auto names = domain->action_names();
+  std::ostringstream iter_csv, summary;
+  iter_csv << "iteration,policy_evaluated,transitions,samples,points,n_support,n_margin,n_error,objective,"
+              "kkt_violation,dual_gap,solver_iterations,status,bellman_residual_sup,loss_greedy\n";
+  nlohmann::json results;
+  summary << "apibrm run: " << config.string("experiment.name") << " — " << domain->name();
+  if (auto* cw = dynamic_cast<const ChainWalk*>(domain.get())) summary << " (" << cw->options().variant << ", " << cw->options().states << " states)";
+  summary << ", offline API-BRMε (Method-1), seed " << seed << "\n";
+  summary << "  data: " << data.size() << " transitions (" << episodes << " episodes x " << steps
+          << " random actions) -> " << result.iterations.front().samples << " SVR samples (" << to_string(options.formulation) << ")\n";
+  summary << "  kernel: RBF, sigma " << config.number("kernel.sigma") << "; C = " << options.C << ", epsilon = "
+          << options.epsilon << ", gamma = " << gamma << ", " << options.iterations << " policy iterations\n";
+
+  if (mdp) {
+    const Index ns = mdp->num_states();
+    const Matrix q_star = mdp->policy_iteration().q;  // exact (Howard), not value iteration
+    const DeterministicPolicy pi_star = TabularMdp::greedy(q_star, 1e-9);
+    const Vector v_star = q_star.rowwise().maxCoeff();
+    summary << "  iter  policy evaluated      |S|  |E|  |R|   objective      KKT viol.   Bellman res. (sup)\n";
+    DeterministicPolicy evaluated(static_cast<size_t>(ns), 0);  // π_1 = greedy(Q_0 ≡ 0) = action 0
+    for (const PolicyIterationRecord& rec : result.iterations) {
+      const Matrix qk = tabulate(*rec.q, *domain, ns);
+      const auto res = theory::bellman_residual(*mdp, qk, TabularMdp::to_stochastic(evaluated, mdp->num_actions()));
+      const DeterministicPolicy greedy_k = TabularMdp::greedy(qk);
+      const Vector v_k = TabularMdp::state_values(mdp->evaluate(greedy_k), TabularMdp::to_stochastic(greedy_k, mdp->num_actions()));
+      const double loss_k = (v_star - v_k).maxCoeff();
+      const std::string pol = policy_string(evaluated, names);
+      iter_csv << rec.iteration << "," << pol << "," << rec.transitions << "," << rec.samples << "," << rec.points << ","
+               << rec.svr.n_support() << "," << rec.svr.n_margin << "," << rec.svr.n_error << "," << fmt(rec.svr.objective)
+               << "," << fmt(rec.svr.kkt_violation) << "," << fmt(rec.svr.dual_gap) << "," << rec.svr.iterations << ","
+               << svr::to_string(rec.svr.status) << "," << fmt(res.sup) << "," << fmt(loss_k) << "\n";
+      char line[200];
+      std::snprintf(line, sizeof line, "  %3d   %-20s %4ld %4ld %4ld  %12.6g  %10.3g  %10.4g\n", rec.iteration,
+                    pol.substr(0, 20).c_str(), static_cast<long>(rec.svr.n_margin), static_cast<long>(rec.svr.n_error),
+                    static_cast<long>(rec.svr.n_remaining), rec.svr.objective, rec.svr.kkt_violation, res.sup);
+      summary << line;
+      evaluated = greedy_k;
+    }
+    // Final: π̂ = greedy(Q̂_K), its exact Q^π̂, the optimal Q*.
+    const Matrix q_hat = tabulate(*result.q, *domain, ns);
+    const DeterministicPolicy pi_hat = TabularMdp::greedy(q_hat);
+    const Matrix q_pi_hat = mdp->evaluate(pi_hat);
+    const Vector v_pi_hat = TabularMdp::state_values(q_pi_hat, TabularMdp::to_stochastic(pi_hat, mdp->num_actions()));
+    const double loss = (v_star - v_pi_hat).maxCoeff();
+    Index arg_s = 0, arg_a = 0;
+    const double max_err = (q_hat - q_pi_hat).cwiseAbs().maxCoeff(&arg_s, &arg_a);
+    std::ostringstream qcsv;
+    qcsv << "state,action,q_learned,q_exact_learned_policy,q_exact_optimal,greedy_learned,greedy_optimal\n";
+    for (Index s = 0; s < ns; ++s)
+      for (int a = 0; a < mdp->num_actions(); ++a)
+        qcsv << fmt(domain->state_of_index(s)(0)) << "," << a << "," << fmt(q_hat(s, a)) << "," << fmt(q_pi_hat(s, a)) << ","
+             << fmt(q_star(s, a)) << "," << pi_hat[static_cast<size_t>(s)] << "," << pi_star[static_cast<size_t>(s)] << "\n";
+    out.files["q_values.csv"] = qcsv.str();
+    const std::string learned = policy_string(pi_hat, names), optimal = policy_string(pi_star, names);
+    results["learned_policy"] = learned;
+    results["optimal_policy"] = optimal;
+    results["loss"] = loss;
+    results["max_abs_q_error"] = max_err;
+    results["max_abs_q_error_at"] = {{"state", domain->state_of_index(arg_s)(0)}, {"action", arg_a}};
+    summary << "  learned policy  " << learned << "\n  optimal policy  " << optimal
+            << (learned == optimal ? "   (identical)" : "   (differs)") << "\n";
+    summary << "  loss  max_s V*(s) - V^pi(s) = " << fmt(loss) << "\n";
+    summary << "  max |Q^ - Q^pi^| = " << fmt(max_err) << " (state " << fmt(domain->state_of_index(arg_s)(0)) << ", action "
+            << names[static_cast<size_t>(arg_a)] << "); Q^pi^ ranges over [" << fmt(q_pi_hat.minCoeff()) << ", "
+            << fmt(q_pi_hat.maxCoeff()) << "]\n";
+  }
+  const PolicyIterationRecord& last = result.iterations.back();
+  summary << "  support vectors (last iteration): " << last.svr.n_support() << " of " << last.samples << " samples (|S| = "
+          << last.svr.n_margin << " margin, |E| = " << last.svr.n_error << " error)\n";
+  results["n_support_last"] = last.svr.n_support();
+  results["samples_last"] = last.samples;
+  results["transitions"] = data.size();
+  results["formulation"] = to_string(options.formulation);
+  out.files["iterations.csv"] = iter_csv.str();
+
+  const auto wall1 = std::chrono::steady_clock::now();
+  const double wall = std::chrono::duration<double>(wall1 - wall0).count();
+  summary << "  wall time " << fmt(std::round(wall * 1e4) / 1e4) << " s\n";
+
+  nlohmann::json manifest;
+  manifest["apibrm_version"] = APIBRM_VERSION;
+  manifest["command"] = "run";
+  manifest["config"] = config.to_json();
+  manifest["seed"] = seed;
+  manifest["compiler"] = std::string(__VERSION__);
+  manifest["results"] = results;
+  nlohmann::json iters = nlohmann::json::array();
+  double solve_total = 0.0, build_total = 0.0;
+  for (const auto& rec : result.iterations) {
+    solve_total += rec.svr.solve_seconds;
+    build_total += rec.build_seconds;
+  }
+  manifest["timings"] = {{"wall_s", wall},
+                         {"sampling_s", std::chrono::duration<double>(t_data - wall0).count()},
+                         {"learning_s", std::chrono::duration<double>(t_learn - t_data).count()},
+                         {"kernel_build_s", build_total},
+                         {"svr_solve_s", solve_total}};
+  manifest["peak_memory_kb"] = peak_memory_kb();
+  manifest["files"] = nlohmann::json::array();
+  for (const auto& [name, content] : out.files) manifest["files"].push_back(name);
+  out.files["manifest.json"] = manifest.dump(2) + "\n";
+  out.results = results;
+  out.summary = summary.str();
+  return out;
+}
+
+}  // namespace apibrm::experiments
