@@ -1,2 +1,28 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+# LIBSVM (Debian libsvm-dev) is the peer the batch solver is checked against.
+find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)
+find_library(LIBSVM_LIBRARY svm REQUIRED)
+add_library(apibrm_libsvm_peer STATIC support/libsvm_peer.cc)
+target_include_directories(apibrm_libsvm_peer PUBLIC ${LIBSVM_INCLUDE_DIR})
+target_link_libraries(apibrm_libsvm_peer PUBLIC apibrm::core ${LIBSVM_LIBRARY} PRIVATE apibrm_warnings)
+
+function(apibrm_test name source label)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE apibrm::experiments apibrm_libsvm_peer GTest::gtest_main apibrm_warnings)
+  target_compile_definitions(${name} PRIVATE APIBRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+apibrm_test(tabular_mdp_test core/mdp/tabular_mdp_test.cc unit)
+apibrm_test(chain_walk_test core/domains/chain_walk_test.cc unit)
+apibrm_test(bellman_kernel_test core/kernels/bellman_kernel_test.cc unit)
+apibrm_test(smo_test core/svr/smo_test.cc unit)
+apibrm_test(libsvm_agreement_test core/svr/libsvm_agreement_test.cc integration)
+apibrm_test(libsvm_format_test core/svr/libsvm_format_test.cc unit)
+apibrm_test(api_brm_test core/rl/api_brm_test.cc integration)
+apibrm_test(config_test experiments/config_test.cc unit)
+
+add_test(NAME cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/cli_test.sh $<TARGET_FILE:apibrm> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_test PROPERTIES LABELS integration)

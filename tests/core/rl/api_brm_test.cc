@@ -1,0 +1,119 @@
+// Offline API-BRMε (Algorithm 1) and its pieces: Bellman samples (merging, targets, bias
+// coefficients, terminal transitions), the Q̂ reconstruction of eq. (3.72), and the learned
+// chain-walk policy against the exact optimum.
+#include <gtest/gtest.h>
+
+#include "core/domains/chain_walk/chain_walk.h"
+#include "core/error.h"
+#include "core/kernels/bellman_kernel.h"
+#include "core/rl/api_brm.h"
+#include "core/rl/bellman_samples.h"
+#include "core/rl/sampling.h"
+#include "core/svr/smo.h"
+
+namespace apibrm {
+namespace {
+
+State st(double s) { return State::Constant(1, s); }
+
+TEST(BellmanSamples, MergingRules) {
+  const ChainWalk cw;
+  const StateActionMap map(cw);
+  const UniformPolicy uniform(2);
+  Dataset d = {{st(3), 1, 1.0, st(4), false}, {st(3), 1, 1.0, st(4), false}, {st(3), 1, 1.0, st(2), false},
+               {st(5), 0, 1.0, st(4), true}};
+  const BellmanSamples per = build_bellman_samples(d, map, uniform, 0.9, Formulation::per_transition);
+  ASSERT_EQ(per.target.size(), 3);  // the two identical transitions merge
+  EXPECT_EQ(per.count, (std::vector<Index>{2, 1, 1}));
+  EXPECT_NEAR(per.bias_coef(0), 0.1, 1e-15);
+  EXPECT_NEAR(per.bias_coef(2), 1.0, 1e-15);  // terminal: c_t = 1
+  const svr::Problem p = per.problem(2.0, 0.01, true);
+  EXPECT_EQ(p.box(0), 4.0);  // multiplicity · C
+  const BellmanSamples merged = build_bellman_samples(d, map, uniform, 0.9, Formulation::merged_sa);
+  ASSERT_EQ(merged.target.size(), 2);  // (3,R) and (5,L)
+  EXPECT_EQ(merged.count, (std::vector<Index>{3, 1}));
+  EXPECT_NEAR(merged.target(0), 1.0, 1e-15);
+  // Ψ̄ for (3,R): Φ(3,R) − 0.9·[(2/3)·½(Φ(4,L)+Φ(4,R)) + (1/3)·½(Φ(2,L)+Φ(2,R))]
+  double neg = 0.0;
+  for (Index k = merged.expansion.offsets[0]; k < merged.expansion.offsets[1]; ++k)
+    if (merged.expansion.coef[static_cast<size_t>(k)] < 0) neg += merged.expansion.coef[static_cast<size_t>(k)];
+  EXPECT_NEAR(neg, -0.9, 1e-15);
+  EXPECT_EQ(merged.expansion.offsets[1] - merged.expansion.offsets[0], 5);
+}
+
+TEST(BellmanSamples, BadDataIsRejected) {
+  const ChainWalk cw;
+  const StateActionMap map(cw);
+  const UniformPolicy uniform(2);
+  EXPECT_THROW(build_bellman_samples({}, map, uniform, 0.9, Formulation::merged_sa), ConfigError);
+  Dataset nan = {{st(std::nan("")), 0, 0.0, st(1), false}};
+  EXPECT_THROW(build_bellman_samples(nan, map, uniform, 0.9, Formulation::merged_sa), InputError);
+  Dataset ok = {{st(2), 0, 0.0, st(1), false}};
+  EXPECT_THROW(build_bellman_samples(ok, map, uniform, 1.0, Formulation::merged_sa), ConfigError);
+}
+
+TEST(ApiBrm, QReconstructionIsBetaTimesHatKernelPlusBias) {
+  const ChainWalk cw;
+  const StateActionMap map(cw);
+  Rng rng(3);
+  const Dataset d = collect_episodes(cw, UniformPolicy(2), 10, 20, rng);
+  const GreedyPolicy greedy(std::make_shared<ZeroQFunction>(2), 2);
+  BellmanSamples bs = build_bellman_samples(d, map, greedy, 0.9, Formulation::per_transition);
+  const svr::Problem p = bs.problem(1.0, 0.01, true);
+  const StateActionRbf rbf = StateActionRbf::isotropic(map.dim(), 1.0);
+  const BellmanKernel k(rbf, std::move(bs.expansion));
+  const svr::Solution sol = svr::solve_smo(k, p);
+  const KernelQFunction q(map, rbf, k.expansion().points, k.expansion().point_weights(sol.beta), sol.bias);
+  for (int s = 1; s <= 8; ++s)
+    for (int a = 0; a < 2; ++a)
+      EXPECT_NEAR(q.value(st(s), a), sol.beta.dot(k.hat(map(st(s), a))) + sol.bias, 1e-12);  // eq. (3.69)
+}
+
+std::string learn(unsigned seed, Formulation f, double* loss = nullptr) {
+  const ChainWalk cw;
+  const StateActionMap map(cw);
+  Rng rng(seed);
+  const Dataset d = collect_episodes(cw, UniformPolicy(2), 50, 20, rng);
+  ApiBrmOptions o;
+  o.formulation = f;
+  const ApiBrmResult r = offline_api_brm(d, map, StateActionRbf::isotropic(map.dim(), 1.0), 0.9, o);
+  EXPECT_EQ(r.iterations.size(), 4u);
+  const TabularMdp mdp = *cw.tabular();
+  Matrix qh(8, 2);
+  for (int s = 0; s < 8; ++s) qh.row(s) = r.q->values(st(s + 1)).transpose();
+  const DeterministicPolicy pi = TabularMdp::greedy(qh);
+  if (loss) {
+    const Vector vstar = mdp.policy_iteration().q.rowwise().maxCoeff();
+    const Vector vpi = TabularMdp::state_values(mdp.evaluate(pi), TabularMdp::to_stochastic(pi, 2));
+    *loss = (vstar - vpi).maxCoeff();
+  }
+  std::string out;
+  for (Action a : pi) out += a ? 'R' : 'L';
+  return out;
+}
+
+TEST(ApiBrm, ChainWalkThesisSetUpFindsTheOptimalPolicy) {
+  int optimal = 0;
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    double loss = 0.0;
+    const std::string pi = learn(seed, Formulation::merged_sa, &loss);
+    optimal += pi == "RRRRLLLL";
+    EXPECT_LE(loss, 0.05) << "seed " << seed << " policy " << pi;
+  }
+  EXPECT_GE(optimal, 4);
+}
+
+TEST(ApiBrm, OptionsAreValidated) {
+  ApiBrmOptions o;
+  o.C = 0.0;
+  EXPECT_THROW(o.validate(), ConfigError);
+  o = ApiBrmOptions();
+  o.epsilon = -1;
+  EXPECT_THROW(o.validate(), ConfigError);
+  o = ApiBrmOptions();
+  o.iterations = 0;
+  EXPECT_THROW(o.validate(), ConfigError);
+}
+
+}  // namespace
+}  // namespace apibrm

@@ -1,0 +1,160 @@
+// Invariant tests of the batch SMO on the API-BRMε dual (3.52) with per-sample bias coefficients
+// c_t and box bounds C_t: the KKT conditions (3.64) hold, the equality and box constraints hold,
+// and the solution does not depend on shrinking, on caching rows or on how samples are ordered.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/error.h"
+#include "core/kernels/feature_kernel.h"
+#include "core/svr/kkt.h"
+#include "core/svr/smo.h"
+
+namespace apibrm {
+namespace {
+
+struct Random {
+  Matrix x;
+  svr::Problem problem;
+};
+
+Random make(int n, unsigned seed, bool per_sample, bool bias = true) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Random r;
+  r.x.resize(n, 2);
+  Vector y(n);
+  for (int i = 0; i < n; ++i) {
+    r.x(i, 0) = normal(rng);
+    r.x(i, 1) = normal(rng);
+    y(i) = std::cos(r.x(i, 0)) - r.x(i, 1) + 0.2 * normal(rng);
+  }
+  r.problem = svr::Problem::uniform(y, 2.0, 0.05, bias);
+  if (per_sample) {
+    for (int i = 0; i < n; ++i) {
+      r.problem.bias_coef(i) = u(rng) < 0.2 ? 1.0 : 0.1;   // terminal (1) or not (1 − γ, γ = 0.9)
+      r.problem.box(i) = 2.0 * (1 + static_cast<int>(u(rng) * 4));  // merged duplicates: multiplicity·C
+    }
+  }
+  return r;
+}
+
+class SmoKkt : public ::testing::TestWithParam<std::tuple<int, bool, bool, bool>> {};
+
+TEST_P(SmoKkt, KktConditionsHold) {
+  const auto [n, per_sample, shrinking, bias] = GetParam();
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const Random r = make(n, seed, per_sample, bias);
+    const DenseKernelMatrix k(FeatureKernelMatrix(r.x, FeatureKernelMatrix::Type::rbf, 0.7).to_dense());
+    svr::SmoOptions opt;
+    opt.tolerance = 1e-8;
+    opt.shrinking = shrinking;
+    const svr::Solution sol = svr::solve_smo(k, r.problem, opt);
+    ASSERT_EQ(sol.info.status, svr::Status::converged);
+    const svr::KktReport rep = svr::check_kkt(k, r.problem, sol.beta, sol.bias);
+    EXPECT_LT(rep.dual_gap, 1e-8 * 1.0001);
+    EXPECT_LT(rep.max_violation, 1e-8 * 1.0001) << "with the returned b";
+    EXPECT_LT(rep.equality, 1e-10);
+    EXPECT_LE(rep.box, 0.0);
+    EXPECT_NEAR(rep.objective, sol.info.objective, 1e-9 * std::abs(rep.objective));
+    // The sets of (3.64) are a partition consistent with β.
+    EXPECT_EQ(sol.info.n_margin + sol.info.n_error + sol.info.n_remaining, n);
+    // Margin support vectors sit on the tube: |h_t| = ε (scaled tolerance).
+    const Vector h = svr::margin(k, r.problem, sol.beta, sol.bias);
+    for (int t = 0; t < n; ++t) {
+      const svr::SvSet set = sol.sets[static_cast<size_t>(t)];
+      if (set == svr::SvSet::margin) {
+        EXPECT_NEAR(std::abs(h(t)), r.problem.epsilon, 1e-7 * r.problem.bias_coef(t) + 1e-12);
+      } else if (set == svr::SvSet::remaining) {
+        EXPECT_LE(std::abs(h(t)), r.problem.epsilon + 1e-7);
+      } else {
+        EXPECT_GE(std::abs(h(t)), r.problem.epsilon - 1e-7);
+      }
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Grid, SmoKkt,
+                         ::testing::Combine(::testing::Values(1, 2, 30, 300), ::testing::Bool(), ::testing::Bool(),
+                                            ::testing::Bool()));
+
+TEST(Smo, ShrinkingCachingAndOrderDoNotChangeTheSolution) {
+  const Random r = make(400, 11, true);
+  const FeatureKernelMatrix rows(r.x, FeatureKernelMatrix::Type::rbf, 0.7);
+  const DenseKernelMatrix dense(rows.to_dense());
+  svr::SmoOptions a, b;
+  a.tolerance = b.tolerance = 1e-9;
+  b.shrinking = false;
+  b.cache_bytes = 8 * 400 * 3;  // 3 rows: constant eviction
+  const svr::Solution s1 = svr::solve_smo(dense, r.problem, a);
+  const svr::Solution s2 = svr::solve_smo(rows, r.problem, b);
+  EXPECT_NEAR(s1.info.objective, s2.info.objective, 1e-9 * std::abs(s1.info.objective));
+  const Vector f1 = dense.matrix() * s1.beta, f2 = dense.matrix() * s2.beta;
+  EXPECT_LT((f1 - f2).cwiseAbs().maxCoeff(), 1e-6);
+  // Reversed sample order gives the same objective.
+  const Index n = r.problem.size();
+  Eigen::PermutationMatrix<Eigen::Dynamic> rev(n);
+  for (Index i = 0; i < n; ++i) rev.indices()(i) = static_cast<int>(n - 1 - i);
+  svr::Problem pr = r.problem;
+  pr.target = rev * r.problem.target;
+  pr.bias_coef = rev * r.problem.bias_coef;
+  pr.box = rev * r.problem.box;
+  const DenseKernelMatrix dr(rev * dense.matrix() * rev.transpose());
+  const svr::Solution s3 = svr::solve_smo(dr, pr, a);
+  EXPECT_NEAR(s1.info.objective, s3.info.objective, 1e-9 * std::abs(s1.info.objective));
+}
+
+TEST(Smo, PlantedInterpolationWithTinyTube) {
+  // Large C, ε = 0, bias off: the SVR interpolates, β solves Kβ = y.
+  const Random r = make(40, 5, false, false);
+  const Matrix k = FeatureKernelMatrix(r.x, FeatureKernelMatrix::Type::rbf, 3.0).to_dense();
+  const Vector beta_true = Vector::LinSpaced(40, -1.0, 1.0);
+  svr::Problem p = svr::Problem::uniform(k * beta_true, 1e6, 0.0, false);
+  svr::SmoOptions opt;
+  opt.tolerance = 1e-10;
+  const svr::Solution sol = svr::solve_smo(DenseKernelMatrix(k), p, opt);
+  ASSERT_EQ(sol.info.status, svr::Status::converged);
+  EXPECT_LT((sol.beta - beta_true).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+TEST(Smo, EpsilonWiderThanTargetsGivesZero) {
+  const Random r = make(50, 9, true);
+  svr::Problem p = r.problem;
+  p.epsilon = 1.0 + p.target.cwiseAbs().maxCoeff();
+  const svr::Solution sol = svr::solve_smo(DenseKernelMatrix(FeatureKernelMatrix(r.x, FeatureKernelMatrix::Type::rbf, 1.0).to_dense()), p);
+  EXPECT_EQ(sol.beta.cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(sol.info.n_remaining, 50);
+}
+
+TEST(Smo, MaxIterationIsAStatusNotAnException) {
+  const Random r = make(200, 3, false);
+  svr::SmoOptions opt;
+  opt.tolerance = 1e-12;
+  opt.max_iterations = 5;
+  const svr::Solution sol = svr::solve_smo(DenseKernelMatrix(FeatureKernelMatrix(r.x, FeatureKernelMatrix::Type::rbf, 1.0).to_dense()), r.problem, opt);
+  EXPECT_EQ(sol.info.status, svr::Status::max_iter);
+  EXPECT_EQ(sol.info.iterations, 5);
+}
+
+TEST(Smo, BadProblemsAreConfigErrors) {
+  Random r = make(10, 1, false);
+  const DenseKernelMatrix k(Matrix::Identity(10, 10));
+  svr::Problem p = r.problem;
+  p.box(3) = 0.0;
+  EXPECT_THROW(svr::solve_smo(k, p), ConfigError);
+  p = r.problem;
+  p.epsilon = -0.1;
+  EXPECT_THROW(svr::solve_smo(k, p), ConfigError);
+  p = r.problem;
+  p.target(2) = std::nan("");
+  EXPECT_THROW(svr::solve_smo(k, p), ConfigError);
+  EXPECT_THROW(svr::Problem::uniform(Vector::Zero(3), -1.0, 0.1), ConfigError);
+  EXPECT_THROW(svr::solve_smo(DenseKernelMatrix(Matrix::Identity(3, 3)), r.problem), ConfigError);  // size mismatch
+  svr::Problem empty = svr::Problem::uniform(Vector(), 1.0, 0.1);
+  EXPECT_THROW(svr::solve_smo(DenseKernelMatrix(Matrix(0, 0)), empty), ConfigError);
+}
+
+}  // namespace
+}  // namespace apibrm

@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# End-to-end checks of the apibrm command line: the default experiment, reproducibility
+# (same seed → identical files), bad input (exit 2, one line on stderr naming the key or line,
+# nothing written), and `apibrm svr` producing a model that svm-predict reads.
+# usage: cli_test.sh APIBRM_BINARY SOURCE_DIR
+set -u
+bin=$1
+src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+fail=0
+check() { if eval "$2"; then echo "ok   $1"; else echo "FAIL $1"; fail=1; fi; }
+
+# --- the default experiment
+"$bin" run --out default > out.txt 2> err.txt; rc=$?
+check "default run exits 0" '[ $rc -eq 0 ]'
+check "default run writes its files" '[ -s default/manifest.json ] && [ -s default/q_values.csv ] && [ -s default/iterations.csv ]'
+check "q_values.csv header" '[ "$(head -1 default/q_values.csv)" = "state,action,q_learned,q_exact_learned_policy,q_exact_optimal,greedy_learned,greedy_optimal" ]'
+check "q_values.csv has 16 rows" '[ $(($(wc -l < default/q_values.csv) - 1)) -eq 16 ]'
+check "summary names the learned policy" 'grep -q "learned policy" out.txt'
+check "shipped config runs" '"$bin" run "$src/experiments/configs/chain_walk_8.toml" --out shipped > /dev/null'
+check "--set per_transition runs" '"$bin" run --set api.formulation=per_transition --out per > /dev/null'
+
+# --- reproducibility: same seed → identical files (manifest: all but timings and peak memory)
+"$bin" run --seed 7 --out a > /dev/null && "$bin" run --seed 7 --out b > /dev/null
+check "same seed: identical q_values.csv" 'cmp -s a/q_values.csv b/q_values.csv'
+check "same seed: identical iterations.csv" 'cmp -s a/iterations.csv b/iterations.csv'
+strip() { /usr/bin/python3 -c 'import json,sys; m=json.load(open(sys.argv[1])); m.pop("timings"); m.pop("peak_memory_kb"); print(json.dumps(m, sort_keys=True))' "$1"; }
+check "same seed: identical manifest (but timings)" '[ "$(strip a/manifest.json)" = "$(strip b/manifest.json)" ]'
+check "manifest records the seed" 'grep -q "\"seed\": 7" a/manifest.json'
+"$bin" run --seed 8 --out c > /dev/null
+check "another seed: other data" '! cmp -s a/iterations.csv c/iterations.csv'
+
+# --- bad input: exit 2, one line naming the key, nothing left behind
+bad() {  # name, expected text, args...
+  local name=$1 text=$2; shift 2
+  rm -rf badrun; "$bin" "$@" > /dev/null 2> err.txt; local rc=$?
+  check "$name: exit 2" '[ $rc -eq 2 ]'
+  check "$name: one line naming '$text'" '[ $(wc -l < err.txt) -eq 1 ] && grep -qF -- "$text" err.txt'
+  check "$name: no run folder" '[ ! -e badrun ] && [ -z "$(ls -A | grep tmp-)" ]'
+}
+bad "unknown key" "svr.CC" run --set svr.CC=1 --out badrun
+bad "wrong type" "svr.C: must be a number" run --set svr.C=abc --out badrun
+bad "C <= 0" "svr.C" run --set svr.C=0 --out badrun
+bad "epsilon < 0" "svr.epsilon" run --set svr.epsilon=-0.5 --out badrun
+bad "gamma = 1" "domain.gamma" run --set domain.gamma=1 --out badrun
+bad "gamma < 0" "domain.gamma" run --set domain.gamma=-0.1 --out badrun
+bad "unknown domain parameter" "domain.colour" run --set domain.colour=3 --out badrun
+bad "missing config" "nonexistent.toml" run nonexistent.toml --out badrun
+printf '[svr]\nC = 1\n[api]\niterations = = 4\n' > broken.toml
+bad "TOML syntax" "broken.toml:4" run broken.toml --out badrun
+printf '[svr]\nC = 1\nepsilonn = 0.1\n' > typo.toml
+bad "unknown key in file" "svr.epsilonn" run typo.toml --out badrun
+bad "unknown option" "--colour" run --colour --out badrun
+"$bin" run --out default > /dev/null 2> err.txt; rc=$?
+check "existing --out: exit 2, kept" '[ $rc -eq 2 ] && grep -q "already exists" err.txt && [ -s default/q_values.csv ]'
+
+# --- apibrm svr
+printf '1.5 1:0.1 2:0.2\n0.5 1:0.4 2:0.1\n-0.3 1:0.9 2:0.7\n2.0 1:0.3 2:0.8\n' > train.txt
+"$bin" svr train.txt -s 3 -t 2 -c 10 -p 0.01 -g 0.5 --model train.model > svr.txt 2> err.txt; rc=$?
+check "svr exits 0" '[ $rc -eq 0 ]'
+check "svr prints LIBSVM summary" 'grep -q "^obj = " svr.txt && grep -q "rho = " svr.txt && grep -q "^nSV = " svr.txt && grep -q "kkt_violation" svr.txt'
+check "svr writes a model" 'grep -q "^svm_type epsilon_svr" train.model && grep -q "^kernel_type rbf" train.model'
+if command -v svm-predict > /dev/null; then
+  check "svm-predict reads our model" 'svm-predict train.txt train.model pred.txt > /dev/null && [ $(wc -l < pred.txt) -eq 4 ]'
+fi
+printf '1 1:0.5\n2 1:oops\n' > badsvr.txt
+bad "svr malformed line" "badsvr.txt:2" svr badsvr.txt --model badrun
+check "svr malformed: no model" '[ ! -e badsvr.txt.model ]'
+bad "svr missing file" "missing.txt" svr missing.txt
+bad "svr C <= 0" "-c" svr train.txt -c 0 --model badrun
+bad "svr bad kernel" "-t 1" svr train.txt -t 1 --model badrun
+
+if [ $fail -ne 0 ]; then echo "cli_test: FAILED"; exit 1; fi
+echo "cli_test: all checks passed"
