@@ -15,6 +15,15 @@ namespace apibrm::experiments {
 namespace fs = std::filesystem;
 
 namespace {
+// ".<name>.tmp-<pid>" beside the target (built by appending: GCC 12 misreports operator+ chains).
+fs::path hidden_temp(const fs::path& parent, const fs::path& name) {
+  std::string s(".");
+  s.append(name.filename().string());
+  s.append(".tmp-");
+  s.append(std::to_string(::getpid()));
+  return parent / s;
+}
+
 void write_and_sync(const fs::path& path, const std::string& content) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) throw InputError(path.string() + ": cannot create file");
@@ -34,8 +43,8 @@ void write_and_sync(const fs::path& path, const std::string& content) {
 
 void write_file_atomic(const fs::path& path, const std::string& content) {
   const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
-  if (!fs::is_directory(parent)) throw InputError(path.string() + ": folder " + parent.string() + " does not exist");
-  const fs::path temp = parent / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()));
+  if (!fs::is_directory(parent)) throw InputError(std::string(path.string()).append(": folder does not exist"));
+  const fs::path temp = hidden_temp(parent, path);
   try {
     write_and_sync(temp, content);
     fs::rename(temp, path);
@@ -48,12 +57,12 @@ void write_file_atomic(const fs::path& path, const std::string& content) {
 
 RunFolder::RunFolder(fs::path target, bool overwrite) : target_(std::move(target)), overwrite_(overwrite) {
   if (fs::exists(target_) && !overwrite_)
-    throw InputError("--out " + target_.string() + ": already exists (choose another folder or pass --overwrite)");
+    throw InputError(std::string("--out ").append(target_.string()).append(": already exists (choose another folder or pass --overwrite)"));
   const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
   std::error_code ec;
   fs::create_directories(parent, ec);
   if (ec) throw InputError("--out " + target_.string() + ": cannot create " + parent.string() + ": " + ec.message());
-  temp_ = parent / ("." + target_.filename().string() + ".tmp-" + std::to_string(::getpid()));
+  temp_ = hidden_temp(parent, target_);
   fs::remove_all(temp_, ec);
   fs::create_directory(temp_, ec);
   if (ec) throw InputError("--out " + target_.string() + ": cannot create " + temp_.string() + ": " + ec.message());
@@ -80,7 +89,7 @@ fs::path RunFolder::first_free(const fs::path& base) {
   if (!fs::exists(base)) return base;
   for (int k = 2;; ++k) {
     fs::path p = base;
-    p += "-" + std::to_string(k);
+    p += std::string("-").append(std::to_string(k));
     if (!fs::exists(p)) return p;
   }
 }

@@ -1,5 +1,6 @@
 #include "core/svr/libsvm_format.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -88,8 +89,11 @@ Matrix precomputed_kernel(const LibsvmData& data, const std::string& path) {
       k(i, j) = row[static_cast<size_t>(j + 1)].second;
     }
   }
-  if (!k.isApprox(k.transpose(), 1e-12))
-    throw InputError(path + ": precomputed kernel matrix is not symmetric");
+  for (Index i = 0; i < n; ++i)
+    for (Index j = 0; j < i; ++j)
+      if (std::abs(k(i, j) - k(j, i)) > 1e-12 * std::max({1.0, std::abs(k(i, j)), std::abs(k(j, i))}))
+        throw InputError(path + ": precomputed kernel matrix is not symmetric (entries " + std::to_string(i + 1) + "," +
+                         std::to_string(j + 1) + ")");
   return k;
 }
 
