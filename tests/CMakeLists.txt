@@ -26,3 +26,10 @@ apibrm_test(config_test experiments/config_test.cc unit)
 
 add_test(NAME cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/cli_test.sh $<TARGET_FILE:apibrm> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_test PROPERTIES LABELS integration)
+
+# Smoke version of the seed study (docs/RESULTS.md §1): 3 seeds, both formulations.
+add_test(NAME chain_walk_seeds_smoke
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/experiments/scripts/chain_walk_seeds.py --bin $<TARGET_FILE:apibrm> --seeds 1-3
+          --out ${CMAKE_CURRENT_BINARY_DIR}/chain_walk_seeds_smoke)
+set_tests_properties(chain_walk_seeds_smoke PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "\\| merged_sa \\| [0-9]+/3 \\| 3/3 \\|")

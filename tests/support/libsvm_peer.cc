@@ -21,16 +21,16 @@ double parse_after(const std::string& log, const std::string& key) {
 }
 }  // namespace
 
-LibsvmResult run_libsvm(const Matrix& x, const Vector& y, int kernel_type, double gamma, double C, double p,
-                        double eps, bool shrinking, double cache_mb) {
+static_assert(sizeof(svm_node_copy) == sizeof(svm_node), "svm_node layout");
+
+LibsvmPeer::LibsvmPeer(const Matrix& x, const Vector& y, int kernel_type)
+    : kernel_type_(kernel_type), targets_(y.data(), y.data() + y.size()) {
   const int n = static_cast<int>(y.size());
   const int d = static_cast<int>(x.cols());
-  // Rows of svm_node: dense (RBF: 1..d) or precomputed (0:serial, 1..n: K).
-  std::vector<std::vector<svm_node>> rows(static_cast<size_t>(n));
-  std::vector<svm_node*> ptrs(static_cast<size_t>(n));
-  std::vector<double> targets(y.data(), y.data() + n);
+  rows_.resize(static_cast<size_t>(n));
+  ptrs_.resize(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) {
-    auto& r = rows[static_cast<size_t>(i)];
+    auto& r = rows_[static_cast<size_t>(i)];
     if (kernel_type == PRECOMPUTED) {
       r.push_back({0, static_cast<double>(i + 1)});
       for (int j = 0; j < n; ++j) r.push_back({j + 1, x(i, j)});
@@ -38,15 +38,19 @@ LibsvmResult run_libsvm(const Matrix& x, const Vector& y, int kernel_type, doubl
       for (int j = 0; j < d; ++j) r.push_back({j + 1, x(i, j)});
     }
     r.push_back({-1, 0.0});
-    ptrs[static_cast<size_t>(i)] = r.data();
+    ptrs_[static_cast<size_t>(i)] = r.data();
   }
+}
+
+LibsvmResult LibsvmPeer::train(double gamma, double C, double p, double eps, bool shrinking, double cache_mb) {
+  const int n = static_cast<int>(targets_.size());
   svm_problem prob{};
   prob.l = n;
-  prob.y = targets.data();
-  prob.x = ptrs.data();
+  prob.y = targets_.data();
+  prob.x = reinterpret_cast<svm_node**>(ptrs_.data());
   svm_parameter param{};
   param.svm_type = EPSILON_SVR;
-  param.kernel_type = kernel_type;
+  param.kernel_type = kernel_type_;
   param.gamma = gamma;
   param.C = C;
   param.p = p;
@@ -69,6 +73,12 @@ LibsvmResult run_libsvm(const Matrix& x, const Vector& y, int kernel_type, doubl
   out.objective = parse_after(g_log, "obj = ");
   svm_free_and_destroy_model(&model);
   return out;
+}
+
+LibsvmResult run_libsvm(const Matrix& x, const Vector& y, int kernel_type, double gamma, double C, double p,
+                        double eps, bool shrinking, double cache_mb) {
+  LibsvmPeer peer(x, y, kernel_type);
+  return peer.train(gamma, C, p, eps, shrinking, cache_mb);
 }
 
 }  // namespace apibrm::testing
