@@ -103,6 +103,38 @@ TEST(ApiBrm, ChainWalkThesisSetUpFindsTheOptimalPolicy) {
   EXPECT_GE(optimal, 4);
 }
 
+TEST(Policies, EpsilonGreedyDistributionAndSampling) {
+  // Q(s, ·) = (0, 1): greedy picks action 1; ε-greedy puts 1 − ε + ε/2 on it.
+  struct Fixed final : QFunction {
+    Vector values(const State&) const override { return Vector::LinSpaced(2, 0.0, 1.0); }
+  };
+  const auto q = std::make_shared<Fixed>();
+  const EpsilonGreedyPolicy pi(q, 2, 0.2);
+  const Vector p = pi.distribution(st(1));
+  EXPECT_NEAR(p(0), 0.1, 1e-15);
+  EXPECT_NEAR(p(1), 0.9, 1e-15);
+  Rng rng(1);
+  int ones = 0;
+  for (int k = 0; k < 100000; ++k) ones += pi.sample(st(1), rng);
+  EXPECT_NEAR(ones / 100000.0, 0.9, 5 * std::sqrt(0.09 / 100000));
+  EXPECT_EQ(GreedyPolicy(q, 2).action(st(1)), 1);
+  EXPECT_THROW(EpsilonGreedyPolicy(q, 2, 1.5), ConfigError);
+}
+
+TEST(ApiBrm, EpsilonGreedyNextStatePolicyAveragesOverActions) {
+  const ChainWalk cw;
+  const StateActionMap map(cw);
+  Rng rng(2);
+  const Dataset d = collect_episodes(cw, UniformPolicy(2), 50, 20, rng);
+  ApiBrmOptions o;
+  o.next_state_policy = NextStatePolicy::epsilon_greedy;
+  o.next_state_epsilon = 0.1;
+  const ApiBrmResult r = offline_api_brm(d, map, StateActionRbf::isotropic(map.dim(), 1.0), 0.9, o);
+  // Both next-state actions enter every Bellman feature: all 16 (s, a) points are in the expansion.
+  EXPECT_EQ(r.iterations.back().points, 16);
+  for (const auto& rec : r.iterations) EXPECT_EQ(rec.svr.status, svr::Status::converged);
+}
+
 TEST(ApiBrm, OptionsAreValidated) {
   ApiBrmOptions o;
   o.C = 0.0;
