@@ -9,10 +9,12 @@ add_library(apibrm_core
   kernels/kernel_matrix.cc
   kernels/bellman_kernel.cc
   kernels/feature_kernel.cc
+  kernels/sample_stores.cc
   svr/problem.cc
   svr/kkt.cc
   svr/smo.cc
   svr/libsvm_format.cc
+  svr/incremental.cc
   rl/q_function.cc
   rl/policy.cc
   rl/sampling.cc

@@ -21,6 +21,7 @@ apibrm_test(bellman_kernel_test core/kernels/bellman_kernel_test.cc unit)
 apibrm_test(smo_test core/svr/smo_test.cc unit)
 apibrm_test(libsvm_agreement_test core/svr/libsvm_agreement_test.cc integration)
 apibrm_test(libsvm_format_test core/svr/libsvm_format_test.cc unit)
+apibrm_test(incremental_test core/svr/incremental_test.cc unit)
 apibrm_test(api_brm_test core/rl/api_brm_test.cc integration)
 apibrm_test(config_test experiments/config_test.cc unit)
 

@@ -1,0 +1,61 @@
+// Growing sets of samples with stable ids, serving kernel columns to the incremental SVR.
+//   BellmanSampleStore — Bellman samples: each is an expansion Ψ̂ = Σ_k coef_k Φ(z_k) over
+//                        deduplicated state-action points (as BellmanExpansion), so
+//                        K̃(a, b) = Σ_k Σ_l coef_ak coef_bl κ(z_ak, z_bl)  (eq. 3.40).
+//   PointSampleStore   — plain feature vectors with the RBF kernel exp(−γ‖x − x'‖²) (LIBSVM's -t 2),
+//                        for plain ε-SVR and the comparison with LIBSVM.
+#pragma once
+
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "core/kernels/state_action_rbf.h"
+#include "core/svr/sample_kernel.h"
+
+namespace apibrm {
+
+class BellmanSampleStore final : public svr::SampleKernel {
+ public:
+  explicit BellmanSampleStore(StateActionRbf base) : base_(std::move(base)) {}
+  // terms: (z, coefficient); returns the new sample's id.
+  svr::SampleId insert(const std::vector<std::pair<Vector, double>>& terms);
+  void erase(svr::SampleId id);
+  double bias_coefficient(svr::SampleId id) const;  // c = Σ_k coef_k
+  void column(svr::SampleId c, const std::vector<svr::SampleId>& ids, double* out) const override;
+  double entry(svr::SampleId a, svr::SampleId b) const override;
+  // Q̂(z) = Σ_t β_t κ̂(z; t) + b for the samples ids with multipliers beta (eq. 3.69).
+  double q_value(const Vector& z, const std::vector<svr::SampleId>& ids, const Vector& beta, double b) const;
+  // α over points (eq. 3.70) for fast repeated evaluation: Q̂(z) = Σ_u α_u κ(z, z_u) + b.
+  Vector point_weights(const std::vector<svr::SampleId>& ids, const Vector& beta) const;
+  const Matrix& points() const { return points_; }
+  Index num_points() const { return num_points_; }
+  const StateActionRbf& base() const { return base_; }
+  std::size_t size() const { return terms_.size(); }
+
+ private:
+  Index point(const Vector& z);
+  StateActionRbf base_;
+  Matrix points_;  // rows 0..num_points_-1 used (capacity grows)
+  Index num_points_ = 0;
+  std::unordered_map<std::string, Index> point_index_;
+  std::unordered_map<svr::SampleId, std::vector<std::pair<Index, double>>> terms_;
+  svr::SampleId next_id_ = 1;
+};
+
+class PointSampleStore final : public svr::SampleKernel {
+ public:
+  explicit PointSampleStore(double gamma) : gamma_(gamma) {}
+  svr::SampleId insert(const Vector& x);
+  void erase(svr::SampleId id) { x_.erase(id); }
+  void column(svr::SampleId c, const std::vector<svr::SampleId>& ids, double* out) const override;
+  double entry(svr::SampleId a, svr::SampleId b) const override;
+
+ private:
+  double gamma_;
+  std::unordered_map<svr::SampleId, Vector> x_;
+  svr::SampleId next_id_ = 1;
+};
+
+}  // namespace apibrm

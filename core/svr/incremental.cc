@@ -1,0 +1,428 @@
+#include "core/svr/incremental.h"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core/error.h"
+
+namespace apibrm::svr {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// |γ_i| below this (relative to the kernel scale) means "this margin does not move".
+constexpr double kFlat = 1e-11;
+}  // namespace
+
+void IncrementalOptions::validate() const {
+  require(epsilon >= 0.0 && std::isfinite(epsilon), "svr.epsilon", epsilon, ">= 0");
+  require(refactor_every >= 1, "svr.refactor_every", static_cast<double>(refactor_every), ">= 1");
+  require(kkt_tolerance > 0.0, "svr.kkt_tolerance", kkt_tolerance, "> 0");
+}
+
+IncrementalSvr::IncrementalSvr(const SampleKernel& kernel, IncrementalOptions options)
+    : kernel_(kernel), o_(options), off_(options.use_bias ? 1 : 0) {
+  o_.validate();
+  R_.resize(0, 0);
+}
+
+void IncrementalSvr::ensure_capacity(Index rows, Index cols) {
+  if (scol_.rows() >= rows && scol_.cols() >= cols) return;
+  const Index nr = std::max<Index>(rows, std::max<Index>(16, scol_.rows() * 2));
+  const Index nc = std::max<Index>(cols, std::max<Index>(8, scol_.cols() * 2));
+  Matrix grown(nr, nc);
+  const Index s = static_cast<Index>(s_pos_.size());
+  grown.topLeftCorner(size(), s) = scol_.topLeftCorner(size(), s);
+  scol_.swap(grown);
+}
+
+void IncrementalSvr::column_of(Index p, Vector& out) const {
+  out.resize(size());
+  kernel_.column(id_[static_cast<size_t>(p)], id_, out.data());
+}
+
+Index IncrementalSvr::append(SampleId id, double target, double bias_coef, double box) {
+  require(std::isfinite(target), "svr target", target, "finite");
+  require(box > 0.0 && std::isfinite(box), "svr.C", box, "> 0 and finite");
+  require(bias_coef > 0.0 && std::isfinite(bias_coef), "svr bias coefficient", bias_coef, "> 0");
+  if (pos_.count(id)) throw ConfigError("incremental svr: sample id " + std::to_string(id) + " is already present");
+  const Index p = size();
+  id_.push_back(id);
+  r_.push_back(target);
+  c_.push_back(bias_coef);
+  C_.push_back(box);
+  beta_.push_back(0.0);
+  h_.push_back(0.0);
+  set_.push_back(kMoving);
+  side_.push_back(0);
+  s_index_.push_back(-1);
+  pos_[id] = p;
+  return p;
+}
+
+void IncrementalSvr::add(SampleId id, double target, double bias_coef, double box) {
+  const Index pc = append(id, target, bias_coef, box);
+  ++operations_;
+  Vector kc;
+  column_of(pc, kc);
+  // New row of the stored S columns.
+  ensure_capacity(size(), static_cast<Index>(s_pos_.size()));
+  for (size_t j = 0; j < s_pos_.size(); ++j) scol_(pc, static_cast<Index>(j)) = kc(s_pos_[j]);
+  // h_c = Σ_j β_j K̃_cj + c_c b − r_c.
+  double f = 0.0;
+  for (Index t = 0; t < pc; ++t) f += beta_[static_cast<size_t>(t)] * kc(t);
+  h_[static_cast<size_t>(pc)] = f + (o_.use_bias ? bias_coef * b_ : 0.0) - target;
+  drive(pc, Mode::add, kc);
+}
+
+void IncrementalSvr::remove(SampleId id) {
+  auto it = pos_.find(id);
+  if (it == pos_.end()) throw ConfigError("incremental svr: no sample with id " + std::to_string(id));
+  const Index pc = it->second;
+  ++operations_;
+  Vector kc;
+  if (set_[static_cast<size_t>(pc)] == kMargin) {
+    const Index j = s_index_[static_cast<size_t>(pc)];
+    kc = scol_.col(j).head(size());
+    s_erase(j);
+  } else if (beta_[static_cast<size_t>(pc)] != 0.0) {
+    column_of(pc, kc);
+  }
+  set_[static_cast<size_t>(pc)] = kMoving;
+  if (beta_[static_cast<size_t>(pc)] != 0.0) drive(pc, Mode::remove, kc);
+  erase_position(pc);
+}
+
+void IncrementalSvr::update_target(SampleId id, double target) {
+  const Index p = pos_.at(id);
+  const double c = c_[static_cast<size_t>(p)], C = C_[static_cast<size_t>(p)];
+  remove(id);
+  add(id, target, c, C);
+}
+
+void IncrementalSvr::update_bound(SampleId id, double box) {
+  const Index p = pos_.at(id);
+  const double r = r_[static_cast<size_t>(p)], c = c_[static_cast<size_t>(p)];
+  remove(id);
+  add(id, r, c, box);
+}
+
+void IncrementalSvr::replace(SampleId old_id, SampleId new_id, double target, double bias_coef, double box) {
+  remove(old_id);
+  add(new_id, target, bias_coef, box);
+}
+
+// Moves β of the sample at position pc: towards KKT (add) or towards 0 (remove).
+void IncrementalSvr::drive(Index pc, Mode mode, const Vector& kc) {
+  const auto P = static_cast<size_t>(pc);
+  const double eps = o_.epsilon;
+  if (mode == Mode::add && std::abs(h_[P]) <= eps) {
+    set_[P] = kRemaining;
+    return;
+  }
+  const double q = mode == Mode::add ? (h_[P] > 0 ? -1.0 : 1.0) : (beta_[P] > 0 ? -1.0 : 1.0);
+  const double scale = std::max(1.0, std::abs(kc(pc)));
+  Vector gamma(size()), bh;
+  for (int guard = 0; guard < 100000 + 20 * static_cast<int>(size()); ++guard) {
+    const Index n = size();
+    const Index s = static_cast<Index>(s_pos_.size());
+    const bool b_only = o_.use_bias && s == 0;
+    if (b_only) {
+      for (Index i = 0; i < n; ++i) gamma(i) = c_[static_cast<size_t>(i)];
+    } else {
+      Vector rhs(off_ + s);
+      if (off_) rhs(0) = c_[P];
+      for (Index j = 0; j < s; ++j) rhs(off_ + j) = kc(s_pos_[static_cast<size_t>(j)]);
+      bh = -(R_ * rhs);
+      gamma.noalias() = kc.head(n) + scol_.topLeftCorner(n, s) * bh.tail(s);
+      if (off_) gamma += bh(0) * Eigen::Map<const Vector>(c_.data(), n);
+      for (Index j = 0; j < s; ++j) gamma(s_pos_[static_cast<size_t>(j)]) = 0.0;
+    }
+    // Smallest step λ > 0 at which something happens.
+    enum Kind { none, c_margin, c_bound, c_zero, s_to_e, s_to_r, to_s } kind = none;
+    double best = kInf;
+    Index who = -1;
+    auto take = [&](double lambda, Kind k, Index w) {
+      lambda = std::max(0.0, lambda);
+      if (lambda < best) { best = lambda; kind = k; who = w; }
+    };
+    if (mode == Mode::add && gamma(pc) > kFlat * scale) take((std::abs(h_[P]) - eps) / gamma(pc), c_margin, pc);
+    if (!b_only) {
+      if (mode == Mode::add) take(C_[P] - q * beta_[P], c_bound, pc);
+      else take(std::abs(beta_[P]), c_zero, pc);
+      for (Index j = 0; j < s; ++j) {
+        const Index p = s_pos_[static_cast<size_t>(j)];
+        const double d = q * bh(off_ + j);
+        const double side = side_[static_cast<size_t>(p)];  // allowed sign of β_p
+        const double bp = beta_[static_cast<size_t>(p)];
+        if (d * side > 0) take((C_[static_cast<size_t>(p)] - side * bp) / std::abs(d), s_to_e, j);
+        else if (d * side < 0) take(side * bp / std::abs(d), s_to_r, j);
+      }
+    }
+    for (Index i = 0; i < n; ++i) {
+      const auto I = static_cast<size_t>(i);
+      if (i == pc || set_[I] == kMargin) continue;
+      const double g = q * gamma(i);
+      if (std::abs(g) <= kFlat * scale) continue;
+      const double hi = h_[I];
+      if (set_[I] == kError) {
+        if (beta_[I] > 0 && g > 0) take((-eps - hi) / g, to_s, i);
+        else if (beta_[I] < 0 && g < 0) take((hi - eps) / -g, to_s, i);
+      } else {
+        take(g > 0 ? (eps - hi) / g : (hi + eps) / -g, to_s, i);
+      }
+    }
+    if (kind == none || !std::isfinite(best)) {
+      status_ = Status::numerical_failure;
+      if (mode == Mode::add) set_[P] = beta_[P] == 0.0 ? kRemaining : kError;
+      return;
+    }
+    // Apply the step.
+    const double step = q * best;
+    if (b_only) {
+      b_ += step;
+    } else {
+      beta_[P] += step;
+      for (Index j = 0; j < s; ++j) beta_[static_cast<size_t>(s_pos_[static_cast<size_t>(j)])] += bh(off_ + j) * step;
+      if (off_) b_ += bh(0) * step;
+    }
+    for (Index i = 0; i < n; ++i) h_[static_cast<size_t>(i)] += gamma(i) * step;
+    // Migrate.
+    switch (kind) {
+      case c_margin:
+        h_[P] = -q * eps;  // β_c moved with sign q, so it sits on the side h = −q ε
+        if (beta_[P] == 0.0) {
+          set_[P] = kRemaining;  // b alone brought it into the tube
+        } else {
+          set_[P] = kMargin;  // possibly the first member of S (b-only step after S emptied)
+          s_insert(pc, kc, q);
+        }
+        return;
+      case c_bound:
+        beta_[P] = q * C_[P];
+        set_[P] = kError;
+        return;
+      case c_zero:
+        beta_[P] = 0.0;
+        return;
+      case s_to_e:
+      case s_to_r: {
+        const auto Pp = static_cast<size_t>(s_pos_[static_cast<size_t>(who)]);
+        if (kind == s_to_e) {
+          beta_[Pp] = side_[Pp] * C_[Pp];
+          set_[Pp] = kError;
+        } else {
+          beta_[Pp] = 0.0;
+          set_[Pp] = kRemaining;
+        }
+        s_erase(who);
+        break;
+      }
+      case to_s: {
+        const auto W = static_cast<size_t>(who);
+        // From E: keeps the sign of β = ±C. From R: a margin rising to +ε takes β ≤ 0, one falling to −ε β ≥ 0.
+        const double side = set_[W] == kError ? (beta_[W] > 0 ? 1.0 : -1.0) : (q * gamma(who) > 0 ? -1.0 : 1.0);
+        h_[W] = -side * eps;
+        Vector kp;
+        column_of(who, kp);
+        set_[W] = kMargin;
+        s_insert(who, kp, side);
+        break;
+      }
+      case none:
+        break;
+    }
+  }
+  status_ = Status::max_iter;
+}
+
+void IncrementalSvr::s_insert(Index p, const Vector& kp, double side) {
+  side_[static_cast<size_t>(p)] = static_cast<signed char>(side);
+  const Index s = static_cast<Index>(s_pos_.size());
+  ensure_capacity(size(), s + 1);
+  scol_.col(s).head(size()) = kp.head(size());
+  // v = [c_p; K̃_Sp], μ = −R v, γ_p = K̃_pp + vᵀμ (3.98); R ← [[R, 0], [0, 0]] + [μ; 1][μ; 1]ᵀ / γ_p (3.97).
+  Vector v(off_ + s);
+  if (off_) v(0) = c_[static_cast<size_t>(p)];
+  for (Index j = 0; j < s; ++j) v(off_ + j) = kp(s_pos_[static_cast<size_t>(j)]);
+  s_pos_.push_back(p);
+  s_index_[static_cast<size_t>(p)] = s;
+  ++changes_since_refactor_;
+  const bool first_with_bias = off_ && s == 0;
+  if (first_with_bias || changes_since_refactor_ >= o_.refactor_every) {
+    refactor();
+    return;
+  }
+  const Vector mu = -(R_ * v);
+  const double gp = kp(p) + v.dot(mu);
+  if (!(gp > 1e-12 * std::max(1.0, kp(p)))) {  // near-singular: rebuild instead of dividing by ~0
+    refactor();
+    return;
+  }
+  const Index m = off_ + s;
+  Matrix next = Matrix::Zero(m + 1, m + 1);
+  next.topLeftCorner(m, m) = R_;
+  Vector u(m + 1);
+  u.head(m) = mu;
+  u(m) = 1.0;
+  next.noalias() += (u * u.transpose()) / gp;
+  R_.swap(next);
+}
+
+void IncrementalSvr::s_erase(Index j) {
+  const Index s = static_cast<Index>(s_pos_.size());
+  const Index last = s - 1;
+  // Move member j to the end (in s_pos_, the stored columns and R), then drop it.
+  if (j != last) {
+    std::swap(s_pos_[static_cast<size_t>(j)], s_pos_[static_cast<size_t>(last)]);
+    s_index_[static_cast<size_t>(s_pos_[static_cast<size_t>(j)])] = j;
+    scol_.col(j).head(size()).swap(scol_.col(last).head(size()));
+    R_.row(off_ + j).swap(R_.row(off_ + last));
+    R_.col(off_ + j).swap(R_.col(off_ + last));
+  }
+  s_index_[static_cast<size_t>(s_pos_[static_cast<size_t>(last)])] = -1;
+  s_pos_.pop_back();
+  ++changes_since_refactor_;
+  const Index m = off_ + last;  // new size of R
+  if (off_ && last == 0) {
+    R_.resize(0, 0);
+    return;
+  }
+  if (changes_since_refactor_ >= o_.refactor_every) {
+    refactor();
+    return;
+  }
+  // (3.96): R ← R_II − R_Ik R_kI / R_kk with k the last row/column.
+  const double rkk = R_(m, m);
+  Matrix next = R_.topLeftCorner(m, m) - R_.col(m).head(m) * R_.row(m).head(m) / rkk;
+  R_.swap(next);
+}
+
+void IncrementalSvr::refactor() {
+  changes_since_refactor_ = 0;
+  const Index s = static_cast<Index>(s_pos_.size());
+  if (off_ && s == 0) {
+    R_.resize(0, 0);
+    return;
+  }
+  Matrix B = Matrix::Zero(off_ + s, off_ + s);
+  for (Index j = 0; j < s; ++j) {
+    if (off_) B(0, 1 + j) = B(1 + j, 0) = c_[static_cast<size_t>(s_pos_[static_cast<size_t>(j)])];
+    for (Index k = 0; k < s; ++k) B(off_ + j, off_ + k) = scol_(s_pos_[static_cast<size_t>(j)], k);
+  }
+  Eigen::FullPivLU<Matrix> lu(B);
+  if (!lu.isInvertible()) status_ = Status::numerical_failure;
+  R_ = lu.inverse();
+}
+
+void IncrementalSvr::erase_position(Index p) {
+  const Index last = size() - 1;
+  pos_.erase(id_[static_cast<size_t>(p)]);
+  if (p != last) {
+    const auto P = static_cast<size_t>(p), L = static_cast<size_t>(last);
+    id_[P] = id_[L];
+    r_[P] = r_[L];
+    c_[P] = c_[L];
+    C_[P] = C_[L];
+    beta_[P] = beta_[L];
+    h_[P] = h_[L];
+    set_[P] = set_[L];
+    side_[P] = side_[L];
+    s_index_[P] = s_index_[L];
+    if (s_index_[P] >= 0) s_pos_[static_cast<size_t>(s_index_[P])] = p;
+    pos_[id_[P]] = p;
+    const Index s = static_cast<Index>(s_pos_.size());
+    if (s > 0) scol_.row(p).head(s) = scol_.row(last).head(s);
+  }
+  id_.pop_back();
+  r_.pop_back();
+  c_.pop_back();
+  C_.pop_back();
+  beta_.pop_back();
+  h_.pop_back();
+  set_.pop_back();
+  side_.pop_back();
+  s_index_.pop_back();
+  if (size() == 0) {
+    b_ = 0.0;
+    R_.resize(0, 0);
+  }
+}
+
+double IncrementalSvr::violation(Index t) const {
+  const auto T = static_cast<size_t>(t);
+  const double h = h_[T], e = o_.epsilon, C = C_[T], bt = beta_[T];
+  double v = 0.0;
+  if (bt == 0.0) v = std::max(0.0, std::abs(h) - e);
+  else if (bt >= C) v = std::max(0.0, h + e);
+  else if (bt <= -C) v = std::max(0.0, e - h);
+  else if (bt > 0) v = std::abs(h + e);
+  else v = std::abs(h - e);
+  return v / c_[T];
+}
+
+Index IncrementalSvr::repair() {
+  const Index n = size();
+  if (n == 0) return 0;
+  // Exact margins: h = Σ_j β_j K̃(:, j) + c b − r over the non-zero β (S columns are stored).
+  Vector f = Vector::Zero(n), col;
+  for (Index j = 0; j < n; ++j) {
+    const double bj = beta_[static_cast<size_t>(j)];
+    if (bj == 0.0) continue;
+    if (set_[static_cast<size_t>(j)] == kMargin) {
+      f += bj * scol_.col(s_index_[static_cast<size_t>(j)]).head(n);
+    } else {
+      column_of(j, col);
+      f += bj * col;
+    }
+  }
+  for (Index t = 0; t < n; ++t)
+    h_[static_cast<size_t>(t)] = f(t) + (o_.use_bias ? c_[static_cast<size_t>(t)] * b_ : 0.0) - r_[static_cast<size_t>(t)];
+  refactor();
+  std::vector<SampleId> drifted;
+  for (Index t = 0; t < n; ++t)
+    if (violation(t) > o_.kkt_tolerance) drifted.push_back(id_[static_cast<size_t>(t)]);
+  for (SampleId id : drifted) {
+    const Index p = pos_.at(id);
+    const double r = r_[static_cast<size_t>(p)], c = c_[static_cast<size_t>(p)], C = C_[static_cast<size_t>(p)];
+    remove(id);
+    add(id, r, c, C);
+  }
+  return static_cast<Index>(drifted.size());
+}
+
+double IncrementalSvr::beta(SampleId id) const { return beta_[static_cast<size_t>(pos_.at(id))]; }
+double IncrementalSvr::margin(SampleId id) const { return h_[static_cast<size_t>(pos_.at(id))]; }
+
+SvSet IncrementalSvr::set(SampleId id) const {
+  switch (set_[static_cast<size_t>(pos_.at(id))]) {
+    case kMargin: return SvSet::margin;
+    case kError: return SvSet::error;
+    default: return SvSet::remaining;
+  }
+}
+
+Vector IncrementalSvr::betas() const { return Eigen::Map<const Vector>(beta_.data(), size()); }
+
+Info IncrementalSvr::info() const {
+  Info inf;
+  inf.status = status_;
+  inf.iterations = operations_;
+  double obj = 0.0;
+  for (Index t = 0; t < size(); ++t) {
+    const auto T = static_cast<size_t>(t);
+    const double f = h_[T] - (o_.use_bias ? c_[T] * b_ : 0.0) + r_[T];  // (K̃β)_t
+    obj += 0.5 * beta_[T] * f + o_.epsilon * std::abs(beta_[T]) - r_[T] * beta_[T];
+    inf.kkt_violation = std::max(inf.kkt_violation, violation(t));
+    if (set_[T] == kMargin) ++inf.n_margin;
+    else if (set_[T] == kError) ++inf.n_error;
+    else ++inf.n_remaining;
+  }
+  inf.objective = obj;
+  inf.dual_gap = inf.kkt_violation;
+  return inf;
+}
+
+}  // namespace apibrm::svr

@@ -1,0 +1,93 @@
+// Exact incremental and decremental solver of the API-BRMε dual (3.52), thesis §3.12 and C.7
+// (Ma, Theiler & Perkins 2003, "accurate online SVR", with the bias coefficients c_t and box bounds
+// C_t of DESIGN.md §4). Every operation moves one multiplier β_c along the exact solution path,
+// keeping every other sample at its KKT conditions (3.64), so that after each operation the
+// solution equals the batch solution of the same sample set.
+//   add(id, r, c, C)     new sample, β_c driven from 0 (cases [1]-[5] of §3.12)
+//   remove(id)           β_c driven to 0, then the sample is dropped (the decremental algorithm)
+//   update_target / update_bound / replace   remove, then add again with the new data
+// On the margin set S the bordered matrix B = [[0, c_Sᵀ], [c_S, K̃_SS]] (without bias: K̃_SS) has
+// its inverse R kept by the rank-one formulas (3.96) (a sample leaves S) and (3.97)-(3.98) (one
+// joins S). Along a step Δβ_c: [Δb; Δβ_S] = β̂ Δβ_c with β̂ = −R [c_c; K̃_Sc] (3.90-3.92), and every
+// margin moves by Δh_i = γ_i Δβ_c with γ_i = K̃_ic + K̃_iS β̂_S + c_i β̂_b (3.94-3.95).
+// With a bias and an empty S, β_c cannot move alone (Σ c_t β_t = 0); then b moves until a sample
+// enters S (the "first support vector" case, eq. C.93).
+// Memory: h, β and the data of every sample; the kernel columns of S (n × |S|); R; never n × n.
+// Safeguards: R is refactorised from K̃_SS every `refactor_every` changes of S, and repair()
+// recomputes every margin exactly and re-adds any sample that drifted out of KKT.
+#pragma once
+
+#include <unordered_map>
+#include <vector>
+
+#include "core/svr/sample_kernel.h"
+#include "core/svr/solution.h"
+
+namespace apibrm::svr {
+
+struct IncrementalOptions {
+  double epsilon = 0.01;
+  bool use_bias = true;
+  long refactor_every = 200;      // M: refactorise R after this many changes of S
+  double kkt_tolerance = 1e-8;    // repair() re-adds samples violating KKT by more (scaled by c_t)
+  void validate() const;
+};
+
+class IncrementalSvr {
+ public:
+  IncrementalSvr(const SampleKernel& kernel, IncrementalOptions options);
+
+  // The sample must be known to the kernel store. Throws ConfigError on bad values or a known id.
+  void add(SampleId id, double target, double bias_coef, double box);
+  void remove(SampleId id);
+  void update_target(SampleId id, double target);
+  void update_bound(SampleId id, double box);
+  // Replace old_id by new_id (already in the kernel store) with new data.
+  void replace(SampleId old_id, SampleId new_id, double target, double bias_coef, double box);
+  // Recompute all margins from the kernel, refactorise R, re-add samples out of KKT; returns how many.
+  Index repair();
+
+  Index size() const { return static_cast<Index>(id_.size()); }
+  bool contains(SampleId id) const { return pos_.count(id) > 0; }
+  const std::vector<SampleId>& ids() const { return id_; }
+  double beta(SampleId id) const;
+  Vector betas() const;  // in the order of ids()
+  double bias() const { return b_; }
+  double margin(SampleId id) const;  // h_t (3.62) as maintained
+  SvSet set(SampleId id) const;
+  Info info() const;  // objective from the maintained margins, |S| |E| |R|, KKT violation, status
+  Status status() const { return status_; }
+  long operations() const { return operations_; }
+
+ private:
+  enum : signed char { kRemaining = 0, kMargin = 1, kError = 2, kMoving = 3 };
+  enum class Mode { add, remove };
+  Index append(SampleId id, double target, double bias_coef, double box);
+  void drive(Index pc, Mode mode, const Vector& kc);
+  void column_of(Index p, Vector& out) const;
+  void s_insert(Index p, const Vector& kp, double side);
+  void s_erase(Index j);
+  void refactor();
+  void erase_position(Index p);
+  double violation(Index t) const;
+  void ensure_capacity(Index rows, Index cols);
+
+  const SampleKernel& kernel_;
+  IncrementalOptions o_;
+  int off_;  // 1 with a bias (row/column 0 of R is b), else 0
+  std::vector<SampleId> id_;
+  std::vector<double> r_, c_, C_, beta_, h_;
+  std::vector<signed char> set_;
+  std::vector<signed char> side_;  // margin SVs: the allowed sign of β (+1: h = −ε, −1: h = +ε)
+  std::unordered_map<SampleId, Index> pos_;
+  std::vector<Index> s_pos_;   // positions of the margin set, in R's order
+  std::vector<Index> s_index_; // per position: index in s_pos_, or −1
+  Matrix scol_;                // scol_(i, j) = K̃(position i, S member j); capacity ≥ n × |S|
+  Matrix R_;
+  double b_ = 0.0;
+  long changes_since_refactor_ = 0;
+  long operations_ = 0;
+  Status status_ = Status::converged;
+};
+
+}  // namespace apibrm::svr
