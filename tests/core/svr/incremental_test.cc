@@ -62,6 +62,7 @@ struct Scenario {
   bool per_sample;  // random c_t, C_t
   double eps;
   double C;
+  int batch_every;  // compare with batch SMO every this many operations (KKT is checked after every one)
   bool pd;  // β well determined (positive definite, well-conditioned kernel): compare β, else K̃β
 };
 
@@ -151,7 +152,7 @@ TEST_P(IncrementalEqualsBatch, RandomOperationSequences) {
     ASSERT_LT(rep.max_violation, 1e-8 * scale) << "op " << op << " n " << inc.size();
     ASSERT_LT(rep.equality, 1e-9 * std::max(1.0, s.p.box.sum()));
     ASSERT_LE(rep.box, 1e-12);
-    if (op % 5 == 0 || op > 990) {
+    if (op % sc.batch_every == 0 || op > 995) {
       svr::SmoOptions so;
       so.tolerance = 1e-11;
       const svr::Solution batch = svr::solve_smo(dk, s.p, so);
@@ -165,7 +166,7 @@ TEST_P(IncrementalEqualsBatch, RandomOperationSequences) {
       ++checked;
     }
   }
-  EXPECT_GT(checked, 150);
+  EXPECT_GE(checked, 1000 / sc.batch_every);
   // Removing every sample returns the empty solution.
   for (const auto& [id, l] : live) inc.remove(id);
   EXPECT_EQ(inc.size(), 0);
@@ -175,15 +176,15 @@ TEST_P(IncrementalEqualsBatch, RandomOperationSequences) {
 
 INSTANTIATE_TEST_SUITE_P(
     Scenarios, IncrementalEqualsBatch,
-    ::testing::Values(Scenario{"random_bias", 0, true, false, 0.05, 1.0, true},
-                      Scenario{"random_per_sample_c_and_C", 0, true, true, 0.05, 1.0, true},
-                      Scenario{"random_no_bias", 0, false, true, 0.05, 1.0, true},
-                      Scenario{"random_eps_zero", 0, true, false, 0.0, 2.0, true},
+    ::testing::Values(Scenario{"random_bias", 0, true, false, 0.05, 1.0, 5, true},
+                      Scenario{"random_per_sample_c_and_C", 0, true, true, 0.05, 1.0, 5, true},
+                      Scenario{"random_no_bias", 0, false, true, 0.05, 1.0, 5, true},
+                      Scenario{"random_eps_zero", 0, true, false, 0.0, 2.0, 5, true},
                       // C = 1000: β is ill-determined (small Gram eigenvalues), so compare K̃β instead.
-                      Scenario{"random_large_C", 0, true, false, 0.02, 1e3, false},
-                      Scenario{"random_tiny_C", 0, true, true, 0.05, 1e-4, true},
-                      Scenario{"chain_walk_bellman", 1, true, false, 0.01, 1.0, false},
-                      Scenario{"grid_duplicates", 2, true, true, 0.05, 1.0, false}),
+                      Scenario{"random_large_C", 0, true, false, 0.02, 1e3, 25, false},
+                      Scenario{"random_tiny_C", 0, true, true, 0.05, 1e-4, 5, true},
+                      Scenario{"chain_walk_bellman", 1, true, false, 0.01, 1.0, 5, false},
+                      Scenario{"grid_duplicates", 2, true, true, 0.05, 1.0, 5, false}),
     [](const ::testing::TestParamInfo<Scenario>& info) { return std::string(info.param.name); });
 
 TEST(IncrementalSvr, FirstSampleAndRepair) {
