@@ -20,6 +20,7 @@ add_library(apibrm_core
   rl/sampling.cc
   rl/bellman_samples.cc
   rl/api_brm.cc
+  rl/online_api_brm.cc
 )
 add_library(apibrm::core ALIAS apibrm_core)
 set_target_properties(apibrm_core PROPERTIES EXPORT_NAME core OUTPUT_NAME apibrm_core)

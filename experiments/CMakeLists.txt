@@ -1,7 +1,9 @@
 add_library(apibrm_experiments STATIC
   config.cc
   run_folder.cc
+  common.cc
   offline_experiment.cc
+  online_experiment.cc
   svr_command.cc)
 add_library(apibrm::experiments ALIAS apibrm_experiments)
 target_link_libraries(apibrm_experiments

@@ -41,6 +41,17 @@ const std::map<std::string, KeySpec>& schema() {
       {"api.formulation", {Type::string, std::string("auto")}},
       {"api.next_state_policy", {Type::string, std::string("greedy")}},
       {"api.next_state_epsilon", {Type::number, 0.1}},
+      {"api.solver", {Type::string, std::string("batch")}},
+      {"svr.refactor_every", {Type::integer, 200.0}},
+      {"online.steps", {Type::integer, 1000.0}},
+      {"online.episode_length", {Type::integer, 20.0}},
+      {"online.policy_period", {Type::integer, 10.0}},
+      {"online.explore_start", {Type::number, 1.0}},
+      {"online.explore_end", {Type::number, 0.1}},
+      {"online.explore_end_step", {Type::integer, 500.0}},
+      {"online.growth_period", {Type::integer, 50.0}},
+      {"online.initial_episodes", {Type::integer, 0.0}},
+      {"online.repair_every", {Type::integer, 0.0}},
   };
   return s;
 }

@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "experiments/config.h"
 #include "experiments/offline_experiment.h"
+#include "experiments/online_experiment.h"
 #include "experiments/run_folder.h"
 #include "experiments/svr_command.h"
 
@@ -49,7 +50,10 @@ int run_command(const std::vector<std::string>& args) {
   for (const auto& s : sets) config.set(s);
   if (!seed.empty()) config.set("experiment.seed=" + seed);
   // Validate and compute everything first: bad input leaves nothing behind.
-  RunOutput output = run_offline_experiment(config);
+  const std::string method = config.string("experiment.method");
+  if (method != "offline" && method != "online" && method != "growth")
+    throw ConfigError("experiment.method = \"" + method + "\": must be \"offline\" (Method-1), \"online\" (Method-2) or \"growth\" (Method-3)");
+  RunOutput output = method == "offline" ? run_offline_experiment(config) : run_online_experiment(config);
   const std::filesystem::path target =
       out.empty() ? RunFolder::first_free(std::filesystem::path("runs") /
                                           (config.string("experiment.name") + "-seed" + std::to_string(config.integer("experiment.seed"))))

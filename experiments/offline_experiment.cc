@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/rl/api_brm.h"
 #include "core/rl/sampling.h"
+#include "experiments/common.h"
 #include "experiments/run_folder.h"
 #include "theory_checks/bellman_residual.h"
 
@@ -20,12 +21,6 @@
 namespace apibrm::experiments {
 
 namespace {
-
-std::string fmt(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.12g", v);
-  return buf;
-}
 
 // Validated options from the config; ConfigError names the key.
 ApiBrmOptions api_options(const Config& c, bool finite) {
@@ -45,21 +40,10 @@ ApiBrmOptions api_options(const Config& c, bool finite) {
   require(mb >= 1.0 && mb <= 1.0e6, "svr.cache_mb", mb, "in [1, 1e6]");
   o.smo.cache_bytes = static_cast<std::size_t>(mb * 1024.0 * 1024.0);
   o.smo.max_iterations = c.integer("svr.max_iterations");
+  o.solver = parse_solver(c.string("api.solver"));
+  o.refactor_every = c.integer("svr.refactor_every");
   o.validate();
   return o;
-}
-
-std::string policy_string(const DeterministicPolicy& pi, const std::vector<std::string>& names) {
-  std::string s;
-  for (Action a : pi) s += names[static_cast<size_t>(a)];
-  return s;
-}
-
-// Q̂ on every (s, a) of a finite domain.
-Matrix tabulate(const QFunction& q, const Domain& domain, Index num_states) {
-  Matrix out(num_states, domain.num_actions());
-  for (Index i = 0; i < num_states; ++i) out.row(i) = q.values(domain.state_of_index(i)).transpose();
-  return out;
 }
 
 }  // namespace
@@ -67,12 +51,9 @@ Matrix tabulate(const QFunction& q, const Domain& domain, Index num_states) {
 RunOutput run_offline_experiment(const Config& config) {
   const auto wall0 = std::chrono::steady_clock::now();
   // ---- validate everything before any work
-  const std::string method = config.string("experiment.method");
-  if (method != "offline")
-    throw ConfigError("experiment.method = \"" + method + "\": must be \"offline\" (Method-1)");
-  const long seed = config.integer("experiment.seed");
-  require(seed >= 0, "experiment.seed", static_cast<double>(seed), ">= 0");
-  std::unique_ptr<Domain> domain = make_domain(config.string("domain.name"), config.domain_params());
+  Setup setup = make_setup(config);
+  const long seed = setup.seed;
+  const std::unique_ptr<Domain>& domain = setup.domain;
   const long episodes = config.integer("sampling.episodes"), steps = config.integer("sampling.steps");
   require(episodes >= 1 && episodes <= 10000000, "sampling.episodes", static_cast<double>(episodes), "in [1, 1e7]");
   require(steps >= 1 && steps <= 10000000, "sampling.steps", static_cast<double>(steps), "in [1, 1e7]");
@@ -80,14 +61,8 @@ RunOutput run_offline_experiment(const Config& config) {
     throw ConfigError("sampling.behaviour = \"" + config.string("sampling.behaviour") + "\": must be \"uniform\"");
   const std::optional<TabularMdp> mdp = domain->tabular();
   const ApiBrmOptions options = api_options(config, mdp.has_value());
-  const StateActionMap map(*domain, parse_action_encoding(config.string("kernel.action_encoding")));
-  const std::vector<double>& weights = config.list("kernel.weights");
-  const StateActionRbf kernel = weights.empty()
-                                    ? StateActionRbf::isotropic(map.dim(), config.number("kernel.sigma"))
-                                    : StateActionRbf(Eigen::Map<const Vector>(weights.data(), static_cast<Index>(weights.size())));
-  if (kernel.dim() != map.dim())
-    throw ConfigError("kernel.weights: has " + std::to_string(kernel.dim()) + " entries but z = (phi(s), psi(a)) has " +
-                      std::to_string(map.dim()) + " components");
+  const StateActionMap& map = *setup.map;
+  const StateActionRbf& kernel = *setup.kernel;
   const double gamma = domain->discount();
 
   // ---- data (Method-1: uniform random behaviour policy)
@@ -104,7 +79,7 @@ RunOutput run_offline_experiment(const Config& config) {
   const auto names = domain->action_names();
   std::ostringstream iter_csv, summary;
   iter_csv << "iteration,policy_evaluated,transitions,samples,points,n_support,n_margin,n_error,objective,"
-              "kkt_violation,dual_gap,solver_iterations,status,bellman_residual_sup,loss_greedy\n";
+              "kkt_violation,dual_gap,solver_iterations,status,bellman_residual_sup,loss_greedy,resolved_samples\n";
   nlohmann::json results;
   summary << "apibrm run: " << config.string("experiment.name") << " — " << domain->name();
   if (auto* cw = dynamic_cast<const ChainWalk*>(domain.get())) summary << " (" << cw->options().variant << ", " << cw->options().states << " states)";
@@ -131,7 +106,8 @@ RunOutput run_offline_experiment(const Config& config) {
       iter_csv << rec.iteration << "," << pol << "," << rec.transitions << "," << rec.samples << "," << rec.points << ","
                << rec.svr.n_support() << "," << rec.svr.n_margin << "," << rec.svr.n_error << "," << fmt(rec.svr.objective)
                << "," << fmt(rec.svr.kkt_violation) << "," << fmt(rec.svr.dual_gap) << "," << rec.svr.iterations << ","
-               << svr::to_string(rec.svr.status) << "," << fmt(res.sup) << "," << fmt(loss_k) << "\n";
+               << svr::to_string(rec.svr.status) << "," << fmt(res.sup) << "," << fmt(loss_k) << ","
+               << (options.solver == PolicyEvaluationSolver::incremental ? rec.replaced : rec.samples) << "\n";
       char line[200];
       std::snprintf(line, sizeof line, "  %3d   %-20s %4ld %4ld %4ld  %12.6g  %10.3g  %10.4g\n", rec.iteration,
                     pol.substr(0, 20).c_str(), static_cast<long>(rec.svr.n_margin), static_cast<long>(rec.svr.n_error),

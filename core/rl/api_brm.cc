@@ -4,6 +4,8 @@
 
 #include "core/error.h"
 #include "core/kernels/bellman_kernel.h"
+#include "core/kernels/sample_stores.h"
+#include "core/svr/incremental.h"
 
 namespace apibrm {
 
@@ -13,7 +15,14 @@ NextStatePolicy parse_next_state_policy(const std::string& name) {
   throw ConfigError("api.next_state_policy = \"" + name + "\": must be \"greedy\" or \"epsilon_greedy\"");
 }
 
+PolicyEvaluationSolver parse_solver(const std::string& name) {
+  if (name == "batch") return PolicyEvaluationSolver::batch;
+  if (name == "incremental") return PolicyEvaluationSolver::incremental;
+  throw ConfigError("api.solver = \"" + name + "\": must be \"batch\" or \"incremental\"");
+}
+
 void ApiBrmOptions::validate() const {
+  require(refactor_every >= 1, "svr.refactor_every", static_cast<double>(refactor_every), ">= 1");
   require(iterations >= 1 && iterations <= 10000, "api.iterations", iterations, "an integer in [1, 10000]");
   require(C > 0.0 && std::isfinite(C), "svr.C", C, "> 0");
   require(epsilon >= 0.0 && std::isfinite(epsilon), "svr.epsilon", epsilon, ">= 0");
@@ -21,6 +30,68 @@ void ApiBrmOptions::validate() const {
           "in [0, 1]");
   smo.validate();
 }
+
+namespace {
+
+// Policy evaluation on the exact incremental solver: sample g of every iteration is the same
+// (s, a) group (build_bellman_samples keeps the data's order), so only groups whose expansion
+// changed are replaced.
+class IncrementalEvaluation {
+ public:
+  IncrementalEvaluation(const StateActionMap& map, const StateActionRbf& kernel, const ApiBrmOptions& o)
+      : map_(map), store_(kernel), svr_(store_, [&] {
+          svr::IncrementalOptions io;
+          io.epsilon = o.epsilon;
+          io.use_bias = o.use_bias;
+          io.refactor_every = o.refactor_every;
+          return io;
+        }()) {}
+
+  PolicyIterationRecord evaluate(const BellmanSamples& s, const ApiBrmOptions& o, int k, Index transitions) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const BellmanExpansion& e = s.expansion;
+    PolicyIterationRecord rec;
+    rec.iteration = k;
+    rec.transitions = transitions;
+    rec.samples = e.size();
+    rec.points = e.num_points();
+    for (Index t = 0; t < e.size(); ++t) {
+      std::vector<std::pair<Vector, double>> terms;
+      for (Index q = e.offsets[static_cast<size_t>(t)]; q < e.offsets[static_cast<size_t>(t) + 1]; ++q)
+        terms.emplace_back(e.points.row(e.point[static_cast<size_t>(q)]).transpose(), e.coef[static_cast<size_t>(q)]);
+      const double C = o.C * static_cast<double>(s.count[static_cast<size_t>(t)]);
+      if (static_cast<size_t>(t) < ids_.size()) {
+        if (terms == terms_[static_cast<size_t>(t)]) continue;  // next-state action unchanged
+        const svr::SampleId id = store_.insert(terms);
+        svr_.replace(ids_[static_cast<size_t>(t)], id, s.target(t), s.bias_coef(t), C);
+        store_.erase(ids_[static_cast<size_t>(t)]);
+        ids_[static_cast<size_t>(t)] = id;
+        terms_[static_cast<size_t>(t)] = std::move(terms);
+      } else {
+        const svr::SampleId id = store_.insert(terms);
+        svr_.add(id, s.target(t), s.bias_coef(t), C);
+        ids_.push_back(id);
+        terms_.push_back(std::move(terms));
+      }
+      ++rec.replaced;
+    }
+    rec.svr = svr_.info();
+    rec.svr.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const Vector alpha = store_.point_weights(svr_.ids(), svr_.betas());
+    rec.q = std::make_shared<KernelQFunction>(map_, store_.base(), store_.points().topRows(store_.num_points()), alpha,
+                                              svr_.bias());
+    return rec;
+  }
+
+ private:
+  const StateActionMap& map_;
+  BellmanSampleStore store_;
+  svr::IncrementalSvr svr_;
+  std::vector<svr::SampleId> ids_;
+  std::vector<std::vector<std::pair<Vector, double>>> terms_;
+};
+
+}  // namespace
 
 ApiBrmResult offline_api_brm(const Dataset& data, const StateActionMap& map, const StateActionRbf& kernel,
                              double gamma, const ApiBrmOptions& options,
@@ -30,6 +101,7 @@ ApiBrmResult offline_api_brm(const Dataset& data, const StateActionMap& map, con
     throw ConfigError("kernel.weights: " + std::to_string(kernel.dim()) + " weights given but z = (phi(s), psi(a)) has " +
                       std::to_string(map.dim()) + " components");
   ApiBrmResult result;
+  IncrementalEvaluation incremental(map, kernel, options);
   std::shared_ptr<const QFunction> previous = std::make_shared<ZeroQFunction>(map.num_actions());
   for (int k = 1; k <= options.iterations; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -39,6 +111,15 @@ ApiBrmResult offline_api_brm(const Dataset& data, const StateActionMap& map, con
     else
       next = std::make_unique<EpsilonGreedyPolicy>(previous, map.num_actions(), options.next_state_epsilon);
     BellmanSamples samples = build_bellman_samples(data, map, *next, gamma, options.formulation);
+    if (options.solver == PolicyEvaluationSolver::incremental) {
+      PolicyIterationRecord rec = incremental.evaluate(samples, options, k, static_cast<Index>(data.size()));
+      rec.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - rec.svr.solve_seconds;
+      previous = rec.q;
+      result.q = rec.q;
+      if (on_iteration) on_iteration(rec);
+      result.iterations.push_back(std::move(rec));
+      continue;
+    }
     const svr::Problem problem = samples.problem(options.C, options.epsilon, options.use_bias);
     BellmanKernel bk(kernel, std::move(samples.expansion));
     // Small problems: store the Gram matrix so that rows are read in place.

@@ -20,6 +20,11 @@
 namespace apibrm {
 
 enum class NextStatePolicy { greedy, epsilon_greedy };
+// batch: every policy iteration re-solves the dual from scratch with SMO.
+// incremental: the exact incremental solver keeps the previous solution and replaces only the
+//              samples whose Bellman feature changed (their next-state action changed).
+enum class PolicyEvaluationSolver { batch, incremental };
+PolicyEvaluationSolver parse_solver(const std::string& name);  // "batch" | "incremental"
 NextStatePolicy parse_next_state_policy(const std::string& name);  // "greedy" | "epsilon_greedy"
 
 struct ApiBrmOptions {
@@ -31,6 +36,8 @@ struct ApiBrmOptions {
   NextStatePolicy next_state_policy = NextStatePolicy::greedy;
   double next_state_epsilon = 0.1;  // for epsilon_greedy
   svr::SmoOptions smo;
+  PolicyEvaluationSolver solver = PolicyEvaluationSolver::batch;
+  long refactor_every = 200;  // incremental solver only
   void validate() const;  // throws ConfigError naming the field
 };
 
@@ -41,6 +48,7 @@ struct PolicyIterationRecord {
   Index points = 0;                        // unique state-action points of the expansion
   svr::Info svr;                           // solver status, |S|, |E|, |R|, objective, KKT violation
   double build_seconds = 0.0;              // Bellman samples + kernel
+  Index replaced = 0;                      // incremental solver: samples re-solved this iteration
   std::shared_ptr<const KernelQFunction> q;  // Q̂_k
 };
 

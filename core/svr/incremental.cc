@@ -13,7 +13,7 @@ namespace apibrm::svr {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // |γ_i| below this (relative to the kernel scale) means "this margin does not move".
-constexpr double kFlat = 1e-11;
+constexpr double kFlat = 1e-9;
 }  // namespace
 
 void IncrementalOptions::validate() const {
@@ -125,6 +125,9 @@ void IncrementalSvr::drive(Index pc, Mode mode, const Vector& kc) {
   const double q = mode == Mode::add ? (h_[P] > 0 ? -1.0 : 1.0) : (beta_[P] > 0 ? -1.0 : 1.0);
   const double scale = std::max(1.0, std::abs(kc(pc)));
   Vector gamma(size()), bh;
+  // Samples found linearly dependent on S during this operation: their margins cannot be held at
+  // the tube independently, so they are not offered to S again (degenerate case).
+  std::vector<char> dependent(static_cast<size_t>(size()), 0);
   for (int guard = 0; guard < 100000 + 20 * static_cast<int>(size()); ++guard) {
     const Index n = size();
     const Index s = static_cast<Index>(s_pos_.size());
@@ -163,7 +166,7 @@ void IncrementalSvr::drive(Index pc, Mode mode, const Vector& kc) {
     }
     for (Index i = 0; i < n; ++i) {
       const auto I = static_cast<size_t>(i);
-      if (i == pc || set_[I] == kMargin) continue;
+      if (i == pc || set_[I] == kMargin || dependent[I]) continue;
       const double g = q * gamma(i);
       if (std::abs(g) <= kFlat * scale) continue;
       const double hi = h_[I];
@@ -197,7 +200,7 @@ void IncrementalSvr::drive(Index pc, Mode mode, const Vector& kc) {
           set_[P] = kRemaining;  // b alone brought it into the tube
         } else {
           set_[P] = kMargin;  // possibly the first member of S (b-only step after S emptied)
-          s_insert(pc, kc, q);
+          if (!s_insert(pc, kc, q)) set_[P] = kError, status_ = Status::numerical_failure;
         }
         return;
       case c_bound:
@@ -224,11 +227,16 @@ void IncrementalSvr::drive(Index pc, Mode mode, const Vector& kc) {
         const auto W = static_cast<size_t>(who);
         // From E: keeps the sign of β = ±C. From R: a margin rising to +ε takes β ≤ 0, one falling to −ε β ≥ 0.
         const double side = set_[W] == kError ? (beta_[W] > 0 ? 1.0 : -1.0) : (q * gamma(who) > 0 ? -1.0 : 1.0);
-        h_[W] = -side * eps;
         Vector kp;
         column_of(who, kp);
+        const signed char before = set_[W];
         set_[W] = kMargin;
-        s_insert(who, kp, side);
+        if (s_insert(who, kp, side)) {
+          h_[W] = -side * eps;
+        } else {
+          set_[W] = before;
+          dependent[W] = 1;
+        }
         break;
       }
       case none:
@@ -238,28 +246,30 @@ void IncrementalSvr::drive(Index pc, Mode mode, const Vector& kc) {
   status_ = Status::max_iter;
 }
 
-void IncrementalSvr::s_insert(Index p, const Vector& kp, double side) {
-  side_[static_cast<size_t>(p)] = static_cast<signed char>(side);
+bool IncrementalSvr::s_insert(Index p, const Vector& kp, double side) {
   const Index s = static_cast<Index>(s_pos_.size());
-  ensure_capacity(size(), s + 1);
-  scol_.col(s).head(size()) = kp.head(size());
-  // v = [c_p; K̃_Sp], μ = −R v, γ_p = K̃_pp + vᵀμ (3.98); R ← [[R, 0], [0, 0]] + [μ; 1][μ; 1]ᵀ / γ_p (3.97).
+  // Schur complement of p with respect to S: ≈ 0 means K̃_pp is spanned by S (and the bias).
   Vector v(off_ + s);
   if (off_) v(0) = c_[static_cast<size_t>(p)];
   for (Index j = 0; j < s; ++j) v(off_ + j) = kp(s_pos_[static_cast<size_t>(j)]);
+  Vector mu;
+  double gp = kp(p);
+  if (!(off_ && s == 0)) {
+    mu = -(R_ * v);
+    gp += v.dot(mu);
+    if (!(gp > kFlat * std::max(1.0, std::abs(kp(p))))) return false;
+  }
+  side_[static_cast<size_t>(p)] = static_cast<signed char>(side);
+  ensure_capacity(size(), s + 1);
+  scol_.col(s).head(size()) = kp.head(size());
+  // v = [c_p; K̃_Sp], μ = −R v, γ_p = K̃_pp + vᵀμ (3.98); R ← [[R, 0], [0, 0]] + [μ; 1][μ; 1]ᵀ / γ_p (3.97).
   s_pos_.push_back(p);
   s_index_[static_cast<size_t>(p)] = s;
   ++changes_since_refactor_;
   const bool first_with_bias = off_ && s == 0;
   if (first_with_bias || changes_since_refactor_ >= o_.refactor_every) {
     refactor();
-    return;
-  }
-  const Vector mu = -(R_ * v);
-  const double gp = kp(p) + v.dot(mu);
-  if (!(gp > 1e-12 * std::max(1.0, kp(p)))) {  // near-singular: rebuild instead of dividing by ~0
-    refactor();
-    return;
+    return true;
   }
   const Index m = off_ + s;
   Matrix next = Matrix::Zero(m + 1, m + 1);
@@ -269,6 +279,7 @@ void IncrementalSvr::s_insert(Index p, const Vector& kp, double side) {
   u(m) = 1.0;
   next.noalias() += (u * u.transpose()) / gp;
   R_.swap(next);
+  return true;
 }
 
 void IncrementalSvr::s_erase(Index j) {

@@ -65,7 +65,7 @@ class IncrementalSvr {
   Index append(SampleId id, double target, double bias_coef, double box);
   void drive(Index pc, Mode mode, const Vector& kc);
   void column_of(Index p, Vector& out) const;
-  void s_insert(Index p, const Vector& kp, double side);
+  bool s_insert(Index p, const Vector& kp, double side);  // false: p is linearly dependent on S
   void s_erase(Index j);
   void refactor();
   void erase_position(Index p);

@@ -1,0 +1,196 @@
+#include "core/rl/online_api_brm.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <unordered_map>
+
+#include "core/error.h"
+#include "core/rl/policy.h"
+
+namespace apibrm {
+
+void OnlineOptions::validate() const {
+  require(steps >= 1, "online.steps", static_cast<double>(steps), ">= 1");
+  require(episode_length >= 1, "online.episode_length", static_cast<double>(episode_length), ">= 1");
+  require(policy_period >= 1, "online.policy_period", static_cast<double>(policy_period), ">= 1");
+  require(explore_start >= 0 && explore_start <= 1, "online.explore_start", explore_start, "in [0, 1]");
+  require(explore_end >= 0 && explore_end <= 1, "online.explore_end", explore_end, "in [0, 1]");
+  require(explore_end_step >= 1, "online.explore_end_step", static_cast<double>(explore_end_step), ">= 1");
+  require(growth_period >= 1, "online.growth_period", static_cast<double>(growth_period), ">= 1");
+  require(initial_episodes >= 0, "online.initial_episodes", static_cast<double>(initial_episodes), ">= 0");
+  require(C > 0 && std::isfinite(C), "svr.C", C, "> 0");
+  require(epsilon >= 0 && std::isfinite(epsilon), "svr.epsilon", epsilon, ">= 0");
+  require(repair_every >= 0, "online.repair_every", static_cast<double>(repair_every), ">= 0");
+}
+
+namespace {
+
+std::string bytes(const Vector& v) {
+  return std::string(reinterpret_cast<const char*>(v.data()), sizeof(double) * static_cast<size_t>(v.size()));
+}
+
+// The learner's sample bookkeeping on top of the store and the incremental solver.
+class OnlineSamples {
+ public:
+  OnlineSamples(const StateActionMap& map, const StateActionRbf& kernel, const OnlineOptions& o)
+      : map_(map), store_(kernel), o_(o), svr_(store_, make_options(o)) {}
+
+  static svr::IncrementalOptions make_options(const OnlineOptions& o) {
+    svr::IncrementalOptions io;
+    io.epsilon = o.epsilon;
+    io.use_bias = o.use_bias;
+    io.refactor_every = o.refactor_every;
+    return io;
+  }
+
+  // Adds a transition whose next-state policy is pi (frozen now).
+  void add(const Transition& tr, const Vector& pi, double gamma) {
+    if (!tr.state.allFinite() || !tr.next_state.allFinite() || !std::isfinite(tr.reward))
+      throw InputError("online API-BRM: a transition has a NaN or infinite state or reward");
+    const Vector z = map_(tr.state, tr.action);
+    std::string key = bytes(z);
+    if (o_.formulation == Formulation::per_transition) {
+      key += bytes(tr.next_state);
+      key.append(reinterpret_cast<const char*>(&tr.reward), sizeof tr.reward);
+      key.push_back(tr.terminal ? 'T' : 'N');
+      key += bytes(pi);
+    }
+    Group& g = groups_[key];
+    g.count += 1;
+    g.reward_sum += tr.reward;
+    if (!tr.terminal)
+      for (int a = 0; a < map_.num_actions(); ++a)
+        if (pi(a) > 0) g.next[bytes(map_(tr.next_state, a))] += gamma * pi(a);
+    if (g.count > 1 && o_.formulation == Formulation::per_transition) {
+      svr_.update_bound(g.id, o_.C * static_cast<double>(g.count));  // an identical transition again
+      return;
+    }
+    // (Re)build the averaged Bellman feature of the group (eq. 3.74).
+    std::vector<std::pair<Vector, double>> terms{{z, 1.0}};
+    const double w = 1.0 / static_cast<double>(g.count);
+    for (const auto& [zb, coef] : g.next) {
+      Vector zn(map_.dim());
+      std::memcpy(zn.data(), zb.data(), zb.size());
+      terms.emplace_back(std::move(zn), -coef * w);
+    }
+    const svr::SampleId id = store_.insert(terms);
+    const double r = g.reward_sum * w, c = store_.bias_coefficient(id), C = o_.C * static_cast<double>(g.count);
+    if (g.count == 1) {
+      svr_.add(id, r, c, C);
+    } else {
+      svr_.replace(g.id, id, r, c, C);
+      store_.erase(g.id);
+    }
+    g.id = id;
+  }
+
+  std::shared_ptr<const KernelQFunction> q() const {
+    const Vector alpha = store_.point_weights(svr_.ids(), svr_.betas());
+    // Keep only the points that carry weight.
+    std::vector<Index> keep;
+    for (Index u = 0; u < alpha.size(); ++u)
+      if (alpha(u) != 0.0) keep.push_back(u);
+    Matrix pts(static_cast<Index>(keep.size()), map_.dim());
+    Vector a(static_cast<Index>(keep.size()));
+    for (size_t k = 0; k < keep.size(); ++k) {
+      pts.row(static_cast<Index>(k)) = store_.points().row(keep[k]);
+      a(static_cast<Index>(k)) = alpha(keep[k]);
+    }
+    return std::make_shared<KernelQFunction>(map_, store_.base(), std::move(pts), std::move(a), svr_.bias());
+  }
+
+  svr::IncrementalSvr& svr() { return svr_; }
+
+ private:
+  struct Group {
+    long count = 0;
+    double reward_sum = 0.0;
+    std::map<std::string, double> next;  // next point → Σ γ π (summed over the group's transitions)
+    svr::SampleId id = 0;
+  };
+  const StateActionMap& map_;
+  BellmanSampleStore store_;
+  const OnlineOptions& o_;
+  svr::IncrementalSvr svr_;
+  std::unordered_map<std::string, Group> groups_;
+};
+
+}  // namespace
+
+OnlineResult online_api_brm(const Domain& domain, const StateActionMap& map, const StateActionRbf& kernel,
+                            const OnlineOptions& options, Rng& rng,
+                            const std::function<void(const OnlineReport&)>& on_report) {
+  options.validate();
+  if (kernel.dim() != map.dim()) throw ConfigError("kernel.weights: wrong number of components for z = (phi(s), psi(a))");
+  const auto t0 = std::chrono::steady_clock::now();
+  const double gamma = domain.discount();
+  const int na = domain.num_actions();
+  OnlineSamples samples(map, kernel, options);
+  OnlineResult result;
+  std::shared_ptr<const QFunction> current = std::make_shared<ZeroQFunction>(na);
+  auto greedy_dist = [&](const State& s) { return GreedyPolicy(current, na).distribution(s); };
+
+  // D₀: random episodes, next-state policy greedy(Q̂₀ ≡ 0).
+  const UniformPolicy uniform(na);
+  long step = 0;
+  for (long e = 0; e < options.initial_episodes; ++e) {
+    State s = domain.initial_state(rng);
+    for (long k = 0; k < options.episode_length; ++k) {
+      const Action a = uniform.sample(s, rng);
+      StepResult r = domain.step(s, a, rng);
+      samples.add({s, a, r.reward, r.next_state, r.terminal}, greedy_dist(r.next_state), gamma);
+      ++step;
+      if (r.terminal) break;
+      s = std::move(r.next_state);
+    }
+  }
+  if (options.initial_episodes > 0) current = samples.q();
+
+  State s = domain.initial_state(rng);
+  long in_episode = 0;
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  for (long k = 0; k < options.steps; ++k) {
+    double explore;
+    if (options.method == OnlineMethod::online) {
+      const double frac = std::min(1.0, static_cast<double>(k) / static_cast<double>(options.explore_end_step));
+      explore = options.explore_start > 0
+                    ? std::max(options.explore_end, options.explore_start * std::pow(options.explore_end / options.explore_start, frac))
+                    : options.explore_end;
+    } else {
+      explore = (k / options.growth_period) % 2 == 0 ? 1.0 : options.explore_end;
+    }
+    const GreedyPolicy greedy(current, na);
+    const Action a = u01(rng) < explore ? uniform.sample(s, rng) : greedy.action(s);
+    StepResult r = domain.step(s, a, rng);
+    samples.add({s, a, r.reward, r.next_state, r.terminal}, greedy.distribution(r.next_state), gamma);
+    ++step;
+    ++in_episode;
+    if (options.repair_every > 0 && step % options.repair_every == 0) samples.svr().repair();
+    if (r.terminal || in_episode >= options.episode_length) {
+      s = domain.initial_state(rng);
+      in_episode = 0;
+      ++result.episodes;
+    } else {
+      s = std::move(r.next_state);
+    }
+    if ((k + 1) % options.policy_period == 0 || k + 1 == options.steps) {
+      auto q = samples.q();
+      current = q;
+      OnlineReport rep;
+      rep.step = step;
+      rep.samples = samples.svr().size();
+      rep.svr = samples.svr().info();
+      rep.exploration = explore;
+      rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      rep.q = q;
+      result.q = q;
+      if (on_report) on_report(rep);
+      result.reports.push_back(std::move(rep));
+    }
+  }
+  return result;
+}
+
+}  // namespace apibrm

@@ -1,0 +1,68 @@
+// Online API-BRMε, thesis Algorithm 3 (Method-2, §5.4) and its online-growth variant (Method-3).
+//   Each transition becomes a Bellman sample whose next-state policy is the greedy policy in force
+//   when it arrives (frozen: "the history of the greedy policies ... is implicitly stored into the
+//   machine", §3.12), and is added to the exact incremental SVR; every K_P steps the greedy policy
+//   is refreshed from the current Q̂.
+//   Method-2: ε-greedy behaviour with ε_k = max(ε∞, ε₀ (ε∞/ε₀)^(k/T)), reaching ε∞ at step T.
+//   Method-3: trials of K_e steps alternate between exploring (uniformly random actions) and
+//             exploiting (ε-greedy with ε∞).
+//   Optional initial data D₀ (random episodes) is inserted first, with Q̂₀ ≡ 0.
+//   Episodes end at a terminal transition or after `episode_length` steps and restart from the
+//   domain's initial-state distribution.
+// Finite domains can merge by (s, a) (§3.11): a new transition of a known (s, a) replaces that
+// sample by the updated average (eq. 3.74) with C_i = n_i·C.
+#pragma once
+
+#include <functional>
+#include <memory>
+
+#include "core/kernels/sample_stores.h"
+#include "core/mdp/domain.h"
+#include "core/rl/bellman_samples.h"
+#include "core/rl/q_function.h"
+#include "core/svr/incremental.h"
+
+namespace apibrm {
+
+enum class OnlineMethod { online, growth };  // Method-2, Method-3
+
+struct OnlineOptions {
+  OnlineMethod method = OnlineMethod::online;
+  long steps = 1000;              // transitions to collect online
+  long episode_length = 20;
+  long policy_period = 10;        // K_P
+  double explore_start = 1.0;     // ε₀
+  double explore_end = 0.1;       // ε∞
+  long explore_end_step = 500;    // T: ε∞ is reached at this step
+  long growth_period = 50;        // K_e (Method-3)
+  long initial_episodes = 0;      // D₀: random episodes of episode_length steps
+  double C = 1.0;
+  double epsilon = 0.01;
+  bool use_bias = true;
+  Formulation formulation = Formulation::merged_sa;
+  long refactor_every = 200;      // R refactorised after this many changes of S
+  long repair_every = 0;          // exact margin recomputation every this many steps (0: never)
+  void validate() const;
+};
+
+struct OnlineReport {
+  long step = 0;                  // transitions so far (D₀ included)
+  Index samples = 0;              // SVR samples
+  svr::Info svr;                  // |S|, |E|, |R|, KKT violation, objective, status
+  double exploration = 0.0;       // current ε of the behaviour policy
+  double wall_s = 0.0;
+  std::shared_ptr<const KernelQFunction> q;  // the greedy policy's Q̂ just refreshed
+};
+
+struct OnlineResult {
+  std::shared_ptr<const KernelQFunction> q;
+  std::vector<OnlineReport> reports;
+  long episodes = 0;
+};
+
+// Reports (observer) after every K_P steps; returns the final Q̂.
+OnlineResult online_api_brm(const Domain& domain, const StateActionMap& map, const StateActionRbf& kernel,
+                            const OnlineOptions& options, Rng& rng,
+                            const std::function<void(const OnlineReport&)>& on_report = {});
+
+}  // namespace apibrm

@@ -1,0 +1,95 @@
+// Online API-BRMε (Algorithm 3, Method-2) and online growth (Method-3) on the thesis' chain walk:
+// the same policy quality as offline API-BRMε (loss ≤ 0.05 on at least 18 of seeds 1-20 with 1000
+// transitions), reports every K_P steps with the KKT conditions holding, and the offline
+// algorithm on the incremental solver equals the batch one.
+#include <gtest/gtest.h>
+
+#include "core/domains/chain_walk/chain_walk.h"
+#include "core/rl/api_brm.h"
+#include "core/rl/online_api_brm.h"
+#include "core/rl/sampling.h"
+
+namespace apibrm {
+namespace {
+
+double loss_of(const QFunction& q, const ChainWalk& cw) {
+  const TabularMdp mdp = *cw.tabular();
+  Matrix qh(8, 2);
+  for (int s = 0; s < 8; ++s) qh.row(s) = q.values(State::Constant(1, s + 1)).transpose();
+  const DeterministicPolicy pi = TabularMdp::greedy(qh);
+  const Vector vstar = mdp.policy_iteration().q.rowwise().maxCoeff();
+  return (vstar - TabularMdp::state_values(mdp.evaluate(pi), TabularMdp::to_stochastic(pi, 2))).maxCoeff();
+}
+
+TEST(OnlineApiBrm, ChainWalkReachesTheOfflineQuality) {
+  const ChainWalk cw;
+  const StateActionMap map(cw);
+  OnlineOptions o;  // 1000 steps, episodes of 20, K_P = 10, ε 1 → 0.1 at step 500, merged by (s, a)
+  int good = 0;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    Rng rng(seed);
+    long reports = 0;
+    const OnlineResult r = online_api_brm(cw, map, StateActionRbf::isotropic(map.dim(), 1.0), o, rng, [&](const OnlineReport& rep) {
+      ++reports;
+      EXPECT_EQ(rep.svr.status, svr::Status::converged);
+      EXPECT_LT(rep.svr.kkt_violation, 1e-8);
+    });
+    EXPECT_EQ(reports, 100);
+    good += loss_of(*r.q, cw) <= 0.05;
+  }
+  EXPECT_GE(good, 18);
+}
+
+TEST(OnlineApiBrm, GrowthAndPerTransitionVariantsRun) {
+  const ChainWalk cw;
+  const StateActionMap map(cw);
+  OnlineOptions o;
+  o.steps = 300;
+  o.method = OnlineMethod::growth;
+  o.initial_episodes = 2;
+  o.formulation = Formulation::per_transition;
+  o.repair_every = 100;
+  Rng rng(4);
+  const OnlineResult r = online_api_brm(cw, map, StateActionRbf::isotropic(map.dim(), 1.0), o, rng);
+  ASSERT_FALSE(r.reports.empty());
+  EXPECT_EQ(r.reports.back().step, 340);  // D₀ = 2 episodes of 20, then 300 online steps
+  EXPECT_EQ(r.reports.back().svr.status, svr::Status::converged);
+  // Identical transitions with the same frozen next action merge: far fewer samples than steps.
+  EXPECT_LT(r.reports.back().samples, 340);
+}
+
+TEST(OfflineApiBrm, IncrementalSolverEqualsBatch) {
+  const ChainWalk cw;
+  const StateActionMap map(cw);
+  Rng rng(5);
+  const Dataset d = collect_episodes(cw, UniformPolicy(2), 50, 20, rng);
+  ApiBrmOptions batch, inc;
+  batch.smo.tolerance = 1e-10;
+  inc.solver = PolicyEvaluationSolver::incremental;
+  for (Formulation f : {Formulation::merged_sa, Formulation::per_transition}) {
+    batch.formulation = inc.formulation = f;
+    const ApiBrmResult a = offline_api_brm(d, map, StateActionRbf::isotropic(map.dim(), 1.0), 0.9, batch);
+    const ApiBrmResult b = offline_api_brm(d, map, StateActionRbf::isotropic(map.dim(), 1.0), 0.9, inc);
+    // Compare while both evaluated the same policy: per-transition Q̂ is nearly flat (ties at 1e-10,
+    // docs/RESULTS.md), and two exact optima may break such ties differently.
+    size_t compared = 0;
+    for (size_t k = 0; k < a.iterations.size(); ++k) {
+      EXPECT_NEAR(a.iterations[k].svr.objective, b.iterations[k].svr.objective, 1e-6 * std::abs(a.iterations[k].svr.objective));
+      ++compared;
+      bool same_policy = true;
+      for (int s = 1; s <= 8; ++s) {
+        const Vector qa = a.iterations[k].q->values(State::Constant(1, s)), qb = b.iterations[k].q->values(State::Constant(1, s));
+        EXPECT_LT((qa - qb).cwiseAbs().maxCoeff(), 1e-4) << to_string(f) << " iteration " << k + 1 << " state " << s;
+        same_policy = same_policy && ((qa(1) > qa(0)) == (qb(1) > qb(0)));
+      }
+      if (!same_policy) break;
+    }
+    if (f == Formulation::merged_sa) {
+      EXPECT_EQ(compared, a.iterations.size());
+    }
+    EXPECT_LE(b.iterations.back().replaced, b.iterations.back().samples);
+  }
+}
+
+}  // namespace
+}  // namespace apibrm
