@@ -374,9 +374,8 @@ double IncrementalSvr::violation(Index t) const {
   return v / c_[T];
 }
 
-Index IncrementalSvr::repair() {
+void IncrementalSvr::recompute_margins() {
   const Index n = size();
-  if (n == 0) return 0;
   // Exact margins: h = Σ_j β_j K̃(:, j) + c b − r over the non-zero β (S columns are stored).
   Vector f = Vector::Zero(n), col;
   for (Index j = 0; j < n; ++j) {
@@ -392,6 +391,12 @@ Index IncrementalSvr::repair() {
   for (Index t = 0; t < n; ++t)
     h_[static_cast<size_t>(t)] = f(t) + (o_.use_bias ? c_[static_cast<size_t>(t)] * b_ : 0.0) - r_[static_cast<size_t>(t)];
   refactor();
+}
+
+Index IncrementalSvr::repair() {
+  const Index n = size();
+  if (n == 0) return 0;
+  recompute_margins();
   std::vector<SampleId> drifted;
   for (Index t = 0; t < n; ++t)
     if (violation(t) > o_.kkt_tolerance) drifted.push_back(id_[static_cast<size_t>(t)]);
@@ -402,6 +407,55 @@ Index IncrementalSvr::repair() {
     add(id, r, c, C);
   }
   return static_cast<Index>(drifted.size());
+}
+
+void IncrementalSvr::load(const std::vector<SampleId>& ids, const Vector& target, const Vector& bias_coef,
+                          const Vector& box, const Vector& beta, double b) {
+  if (size() != 0) throw ConfigError("incremental svr: load() needs an empty solver");
+  const Index n = static_cast<Index>(ids.size());
+  if (target.size() != n || bias_coef.size() != n || box.size() != n || beta.size() != n)
+    throw ConfigError("incremental svr: load() needs one target, c, C and beta per id");
+  for (Index t = 0; t < n; ++t) append(ids[static_cast<size_t>(t)], target(t), bias_coef(t), box(t));
+  b_ = o_.use_bias ? b : 0.0;
+  // Sets from β (bounds within a relative 1e-9), S columns for the margin set.
+  for (Index t = 0; t < n; ++t) {
+    const auto T = static_cast<size_t>(t);
+    double bt = std::clamp(beta(t), -box(t), box(t));
+    if (std::abs(bt) >= box(t) * (1.0 - 1e-9)) bt = bt > 0 ? box(t) : -box(t);
+    beta_[T] = bt;
+    set_[T] = bt == 0.0 ? kRemaining : (std::abs(bt) == box(t) ? kError : kMargin);
+  }
+  ensure_capacity(n, 0);
+  Vector col;
+  for (Index t = 0; t < n; ++t) {
+    const auto T = static_cast<size_t>(t);
+    if (set_[T] != kMargin) continue;
+    column_of(t, col);
+    const Index s = static_cast<Index>(s_pos_.size());
+    ensure_capacity(n, s + 1);
+    scol_.col(s).head(n) = col;
+    s_pos_.push_back(t);
+    s_index_[T] = s;
+    side_[T] = beta_[T] > 0 ? 1 : -1;
+  }
+  // Exact margins and R from K̃_SS; the few samples off KKT are then re-added one by one, which is
+  // exact only if every other sample is at KKT: a loose batch solution is refused.
+  recompute_margins();
+  double worst = 0.0;
+  for (Index t = 0; t < n; ++t) worst = std::max(worst, violation(t));
+  if (worst > 1e-6) {
+    while (size() > 0) erase_position(size() - 1);
+    s_pos_.clear();
+    b_ = 0.0;
+    throw ConfigError("incremental svr: load(): the batch solution violates KKT by " + std::to_string(worst) +
+                      "; solve it to a tolerance of 1e-8 or less");
+  }
+  repair();
+}
+
+std::size_t IncrementalSvr::memory_bytes() const {
+  const std::size_t per_sample = sizeof(SampleId) + 5 * sizeof(double) + 2 + sizeof(Index) + 2 * sizeof(void*);
+  return static_cast<std::size_t>(scol_.size() + R_.size()) * sizeof(double) + id_.capacity() * per_sample;
 }
 
 double IncrementalSvr::beta(SampleId id) const { return beta_[static_cast<size_t>(pos_.at(id))]; }

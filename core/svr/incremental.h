@@ -46,6 +46,13 @@ class IncrementalSvr {
   void replace(SampleId old_id, SampleId new_id, double target, double bias_coef, double box);
   // Recompute all margins from the kernel, refactorise R, re-add samples out of KKT; returns how many.
   Index repair();
+  // Warm start from a batch solution (β, b) of the same samples (e.g. D₀ solved by SMO): sets are
+  // read off β, margins computed exactly, then repair() re-adds whatever violates KKT by more than
+  // kkt_tolerance. The solver must be empty.
+  void load(const std::vector<SampleId>& ids, const Vector& target, const Vector& bias_coef, const Vector& box,
+            const Vector& beta, double b);
+  // Bytes held by the solver's own arrays (S columns with their capacity, R, per-sample data).
+  std::size_t memory_bytes() const;
 
   Index size() const { return static_cast<Index>(id_.size()); }
   bool contains(SampleId id) const { return pos_.count(id) > 0; }
@@ -68,6 +75,7 @@ class IncrementalSvr {
   bool s_insert(Index p, const Vector& kp, double side);  // false: p is linearly dependent on S
   void s_erase(Index j);
   void refactor();
+  void recompute_margins();  // exact h from the kernel, then refactor()
   void erase_position(Index p);
   double violation(Index t) const;
   void ensure_capacity(Index rows, Index cols);

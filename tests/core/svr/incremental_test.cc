@@ -57,7 +57,7 @@ Snapshot snapshot(const svr::SampleKernel& store, const svr::IncrementalSvr& inc
 
 struct Scenario {
   const char* name;
-  int kind;  // 0 random points, 1 chain-walk Bellman samples, 2 grid with duplicates
+  int kind;  // 0 random points, 1 chain-walk Bellman samples, 2 grid with duplicates, 3 near-duplicates
   bool bias;
   bool per_sample;  // random c_t, C_t
   double eps;
@@ -102,6 +102,7 @@ TEST_P(IncrementalEqualsBatch, RandomOperationSequences) {
     }
     Vector x(2);
     if (sc.kind == 2) x << std::floor(u(rng) * 3), std::floor(u(rng) * 3);
+    else if (sc.kind == 3) x << std::floor(u(rng) * 3) + 1e-7 * normal(rng), std::floor(u(rng) * 3) + 1e-7 * normal(rng);
     else x << normal(rng), normal(rng);
     r = std::sin(x(0)) + 0.5 * x(1) + 0.1 * normal(rng);
     c = sc.per_sample ? (u(rng) < 0.3 ? 1.0 : 0.1) : 1.0;
@@ -184,8 +185,52 @@ INSTANTIATE_TEST_SUITE_P(
                       Scenario{"random_large_C", 0, true, false, 0.02, 1e3, 25, false},
                       Scenario{"random_tiny_C", 0, true, true, 0.05, 1e-4, 5, true},
                       Scenario{"chain_walk_bellman", 1, true, false, 0.01, 1.0, 5, false},
-                      Scenario{"grid_duplicates", 2, true, true, 0.05, 1.0, 5, false}),
+                      Scenario{"grid_duplicates", 2, true, true, 0.05, 1.0, 5, false},
+                      Scenario{"grid_near_duplicates", 3, true, false, 0.05, 1.0, 5, false}),
     [](const ::testing::TestParamInfo<Scenario>& info) { return std::string(info.param.name); });
+
+TEST(IncrementalSvr, WarmStartFromBatchThenIncremental) {
+  PointSampleStore points(0.8);
+  Rng rng(3);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<SampleId> ids;
+  const int n = 120;
+  Vector r(n);
+  for (int i = 0; i < n; ++i) {
+    Vector x(2);
+    x << normal(rng), normal(rng);
+    ids.push_back(points.insert(x));
+    r(i) = std::sin(x(0)) + 0.1 * normal(rng);
+  }
+  Matrix k(n, n);
+  for (int i = 0; i < n; ++i) points.column(ids[static_cast<size_t>(i)], ids, k.col(i).data());
+  const svr::Problem p = svr::Problem::uniform(r, 1.0, 0.05);
+  svr::SmoOptions so;
+  so.tolerance = 1e-3;
+  const svr::Solution loose = svr::solve_smo(DenseKernelMatrix(k), p, so);
+  svr::IncrementalOptions o;
+  o.epsilon = 0.05;
+  svr::IncrementalSvr inc(points, o);
+  EXPECT_THROW(inc.load(ids, p.target, p.bias_coef, p.box, loose.beta, loose.bias), ConfigError);  // refused, not mis-repaired
+  EXPECT_EQ(inc.size(), 0);
+  so.tolerance = 1e-9;
+  const svr::Solution batch = svr::solve_smo(DenseKernelMatrix(k), p, so);
+  inc.load(ids, p.target, p.bias_coef, p.box, batch.beta, batch.bias);
+  EXPECT_EQ(inc.size(), n);
+  so.tolerance = 1e-11;
+  const svr::Solution tight = svr::solve_smo(DenseKernelMatrix(k), p, so);
+  const svr::KktReport rep = svr::check_kkt(DenseKernelMatrix(k), p, inc.betas(), inc.bias());
+  EXPECT_LT(rep.max_violation, 1e-8);
+  EXPECT_NEAR(rep.objective, tight.info.objective, 1e-9 * std::abs(tight.info.objective));
+  EXPECT_LT((inc.betas() - tight.beta).cwiseAbs().maxCoeff(), 1e-4);
+  EXPECT_GT(inc.memory_bytes(), 0u);
+  // And it goes on exactly: add a sample.
+  Vector x(2);
+  x << 0.1, -0.2;
+  const SampleId extra = points.insert(x);
+  inc.add(extra, 0.3, 1.0, 1.0);
+  EXPECT_LT(inc.info().kkt_violation, 1e-8);
+}
 
 TEST(IncrementalSvr, FirstSampleAndRepair) {
   PointSampleStore points(1.0);
