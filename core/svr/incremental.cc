@@ -25,13 +25,21 @@ void IncrementalOptions::validate() const {
 IncrementalSvr::IncrementalSvr(const SampleKernel& kernel, IncrementalOptions options)
     : kernel_(kernel), o_(options), off_(options.use_bias ? 1 : 0) {
   o_.validate();
-  R_.resize(0, 0);
+}
+
+void IncrementalSvr::r_reserve(Index m) {
+  if (Rbuf_.rows() >= m) return;
+  const Index cap = std::max<Index>(m, std::max<Index>(16, Rbuf_.rows() * 3 / 2));
+  Matrix grown(cap, cap);
+  grown.topLeftCorner(rn_, rn_) = R();
+  Rbuf_.swap(grown);
 }
 
 void IncrementalSvr::ensure_capacity(Index rows, Index cols) {
   if (scol_.rows() >= rows && scol_.cols() >= cols) return;
-  const Index nr = std::max<Index>(rows, std::max<Index>(16, scol_.rows() * 2));
-  const Index nc = std::max<Index>(cols, std::max<Index>(8, scol_.cols() * 2));
+  // Grow each dimension only when it is too small, geometrically.
+  const Index nr = scol_.rows() >= rows ? scol_.rows() : std::max<Index>(rows, std::max<Index>(16, scol_.rows() * 3 / 2));
+  const Index nc = scol_.cols() >= cols ? scol_.cols() : std::max<Index>(cols, std::max<Index>(8, scol_.cols() * 3 / 2));
   Matrix grown(nr, nc);
   const Index s = static_cast<Index>(s_pos_.size());
   grown.topLeftCorner(size(), s) = scol_.topLeftCorner(size(), s);
@@ -138,7 +146,7 @@ void IncrementalSvr::drive(Index pc, Mode mode, const Vector& kc) {
       Vector rhs(off_ + s);
       if (off_) rhs(0) = c_[P];
       for (Index j = 0; j < s; ++j) rhs(off_ + j) = kc(s_pos_[static_cast<size_t>(j)]);
-      bh = -(R_ * rhs);
+      bh.noalias() = -(R() * rhs);
       gamma.noalias() = kc.head(n) + scol_.topLeftCorner(n, s) * bh.tail(s);
       if (off_) gamma += bh(0) * Eigen::Map<const Vector>(c_.data(), n);
       for (Index j = 0; j < s; ++j) gamma(s_pos_[static_cast<size_t>(j)]) = 0.0;
@@ -182,6 +190,7 @@ void IncrementalSvr::drive(Index pc, Mode mode, const Vector& kc) {
       if (mode == Mode::add) set_[P] = beta_[P] == 0.0 ? kRemaining : kError;
       return;
     }
+    ++steps_;
     // Apply the step.
     const double step = q * best;
     if (b_only) {
@@ -255,7 +264,7 @@ bool IncrementalSvr::s_insert(Index p, const Vector& kp, double side) {
   Vector mu;
   double gp = kp(p);
   if (!(off_ && s == 0)) {
-    mu = -(R_ * v);
+    mu = -(R() * v);
     gp += v.dot(mu);
     if (!(gp > kFlat * std::max(1.0, std::abs(kp(p))))) return false;
   }
@@ -267,18 +276,20 @@ bool IncrementalSvr::s_insert(Index p, const Vector& kp, double side) {
   s_index_[static_cast<size_t>(p)] = s;
   ++changes_since_refactor_;
   const bool first_with_bias = off_ && s == 0;
-  if (first_with_bias || changes_since_refactor_ >= o_.refactor_every) {
+  if (first_with_bias) {
     refactor();
     return true;
   }
   const Index m = off_ + s;
-  Matrix next = Matrix::Zero(m + 1, m + 1);
-  next.topLeftCorner(m, m) = R_;
+  r_reserve(m + 1);
+  Rbuf_.row(m).head(m + 1).setZero();
+  Rbuf_.col(m).head(m + 1).setZero();
+  rn_ = m + 1;
   Vector u(m + 1);
   u.head(m) = mu;
   u(m) = 1.0;
-  next.noalias() += (u * u.transpose()) / gp;
-  R_.swap(next);
+  R().noalias() += (u / gp) * u.transpose();
+  if (changes_since_refactor_ >= o_.refactor_every) check_or_refactor();
   return true;
 }
 
@@ -290,32 +301,63 @@ void IncrementalSvr::s_erase(Index j) {
     std::swap(s_pos_[static_cast<size_t>(j)], s_pos_[static_cast<size_t>(last)]);
     s_index_[static_cast<size_t>(s_pos_[static_cast<size_t>(j)])] = j;
     scol_.col(j).head(size()).swap(scol_.col(last).head(size()));
-    R_.row(off_ + j).swap(R_.row(off_ + last));
-    R_.col(off_ + j).swap(R_.col(off_ + last));
+    R().row(off_ + j).swap(R().row(off_ + last));
+    R().col(off_ + j).swap(R().col(off_ + last));
   }
   s_index_[static_cast<size_t>(s_pos_[static_cast<size_t>(last)])] = -1;
   s_pos_.pop_back();
   ++changes_since_refactor_;
   const Index m = off_ + last;  // new size of R
   if (off_ && last == 0) {
-    R_.resize(0, 0);
-    return;
-  }
-  if (changes_since_refactor_ >= o_.refactor_every) {
-    refactor();
+    rn_ = 0;
     return;
   }
   // (3.96): R ← R_II − R_Ik R_kI / R_kk with k the last row/column.
-  const double rkk = R_(m, m);
-  Matrix next = R_.topLeftCorner(m, m) - R_.col(m).head(m) * R_.row(m).head(m) / rkk;
-  R_.swap(next);
+  const double rkk = Rbuf_(m, m);
+  const Vector col = Rbuf_.col(m).head(m) / rkk, row = Rbuf_.row(m).head(m).transpose();
+  rn_ = m;
+  R().noalias() -= col * row.transpose();
+  if (changes_since_refactor_ >= o_.refactor_every) check_or_refactor();
+}
+
+// Every `refactor_every` changes of S: check ‖B R e_j − e_j‖ on four columns (O(|S|²)); refactorise
+// when it exceeds 1e-9, and in any case every tenth check.
+void IncrementalSvr::check_or_refactor() {
+  ++checks_;
+  const Index s = static_cast<Index>(s_pos_.size());
+  const Index m = off_ + s;
+  if (m == 0 || checks_ % 10 == 0) {
+    refactor();
+    return;
+  }
+  double worst = 0.0;
+  for (Index k = 0; k < 4; ++k) {
+    const Index j = (k * 7919 + checks_) % m;
+    // (B R e_j): B = [[0, c_Sᵀ], [c_S, K̃_SS]].
+    const Vector rj = R().col(j);
+    Vector br(m);
+    for (Index a = 0; a < s; ++a) {
+      double v = off_ ? c_[static_cast<size_t>(s_pos_[static_cast<size_t>(a)])] * rj(0) : 0.0;
+      for (Index b = 0; b < s; ++b) v += scol_(s_pos_[static_cast<size_t>(a)], b) * rj(off_ + b);
+      br(off_ + a) = v;
+    }
+    if (off_) {
+      double v = 0.0;
+      for (Index b = 0; b < s; ++b) v += c_[static_cast<size_t>(s_pos_[static_cast<size_t>(b)])] * rj(1 + b);
+      br(0) = v;
+    }
+    br(j) -= 1.0;
+    worst = std::max(worst, br.cwiseAbs().maxCoeff());
+  }
+  if (worst > 1e-9) refactor();
+  else changes_since_refactor_ = 0;
 }
 
 void IncrementalSvr::refactor() {
   changes_since_refactor_ = 0;
   const Index s = static_cast<Index>(s_pos_.size());
   if (off_ && s == 0) {
-    R_.resize(0, 0);
+    rn_ = 0;
     return;
   }
   Matrix B = Matrix::Zero(off_ + s, off_ + s);
@@ -323,9 +365,11 @@ void IncrementalSvr::refactor() {
     if (off_) B(0, 1 + j) = B(1 + j, 0) = c_[static_cast<size_t>(s_pos_[static_cast<size_t>(j)])];
     for (Index k = 0; k < s; ++k) B(off_ + j, off_ + k) = scol_(s_pos_[static_cast<size_t>(j)], k);
   }
-  Eigen::FullPivLU<Matrix> lu(B);
-  if (!lu.isInvertible()) status_ = Status::numerical_failure;
-  R_ = lu.inverse();
+  Eigen::PartialPivLU<Matrix> lu(B);
+  if (!(lu.rcond() > 1e-15)) status_ = Status::numerical_failure;
+  r_reserve(off_ + s);
+  rn_ = off_ + s;
+  R() = lu.inverse();
 }
 
 void IncrementalSvr::erase_position(Index p) {
@@ -358,7 +402,7 @@ void IncrementalSvr::erase_position(Index p) {
   s_index_.pop_back();
   if (size() == 0) {
     b_ = 0.0;
-    R_.resize(0, 0);
+    rn_ = 0;
   }
 }
 
@@ -455,7 +499,7 @@ void IncrementalSvr::load(const std::vector<SampleId>& ids, const Vector& target
 
 std::size_t IncrementalSvr::memory_bytes() const {
   const std::size_t per_sample = sizeof(SampleId) + 5 * sizeof(double) + 2 + sizeof(Index) + 2 * sizeof(void*);
-  return static_cast<std::size_t>(scol_.size() + R_.size()) * sizeof(double) + id_.capacity() * per_sample;
+  return static_cast<std::size_t>(scol_.size() + Rbuf_.size()) * sizeof(double) + id_.capacity() * per_sample;
 }
 
 double IncrementalSvr::beta(SampleId id) const { return beta_[static_cast<size_t>(pos_.at(id))]; }

@@ -13,7 +13,8 @@
 // With a bias and an empty S, β_c cannot move alone (Σ c_t β_t = 0); then b moves until a sample
 // enters S (the "first support vector" case, eq. C.93).
 // Memory: h, β and the data of every sample; the kernel columns of S (n × |S|); R; never n × n.
-// Safeguards: R is refactorised from K̃_SS every `refactor_every` changes of S, and repair()
+// Safeguards: every `refactor_every` changes of S, R is checked against B on a few columns and
+// refactorised from K̃_SS when the residual exceeds 1e-9 (and every tenth check); repair()
 // recomputes every margin exactly and re-adds any sample that drifted out of KKT.
 #pragma once
 
@@ -28,7 +29,7 @@ namespace apibrm::svr {
 struct IncrementalOptions {
   double epsilon = 0.01;
   bool use_bias = true;
-  long refactor_every = 200;      // M: refactorise R after this many changes of S
+  long refactor_every = 200;      // M: check R against B every M changes of S, refactorise if off
   double kkt_tolerance = 1e-8;    // repair() re-adds samples violating KKT by more (scaled by c_t)
   void validate() const;
 };
@@ -65,6 +66,7 @@ class IncrementalSvr {
   Info info() const;  // objective from the maintained margins, |S| |E| |R|, KKT violation, status
   Status status() const { return status_; }
   long operations() const { return operations_; }
+  long steps() const { return steps_; }  // path segments (migrations) taken so far
 
  private:
   enum : signed char { kRemaining = 0, kMargin = 1, kError = 2, kMoving = 3 };
@@ -75,6 +77,7 @@ class IncrementalSvr {
   bool s_insert(Index p, const Vector& kp, double side);  // false: p is linearly dependent on S
   void s_erase(Index j);
   void refactor();
+  void check_or_refactor();
   void recompute_margins();  // exact h from the kernel, then refactor()
   void erase_position(Index p);
   double violation(Index t) const;
@@ -91,10 +94,16 @@ class IncrementalSvr {
   std::vector<Index> s_pos_;   // positions of the margin set, in R's order
   std::vector<Index> s_index_; // per position: index in s_pos_, or −1
   Matrix scol_;                // scol_(i, j) = K̃(position i, S member j); capacity ≥ n × |S|
-  Matrix R_;
+  Matrix Rbuf_;      // storage of R with spare capacity; R = Rbuf_.topLeftCorner(rn_, rn_)
+  Index rn_ = 0;
+  auto R() { return Rbuf_.topLeftCorner(rn_, rn_); }
+  auto R() const { return Rbuf_.topLeftCorner(rn_, rn_); }
+  void r_reserve(Index m);
   double b_ = 0.0;
   long changes_since_refactor_ = 0;
+  long checks_ = 0;
   long operations_ = 0;
+  long steps_ = 0;
   Status status_ = Status::converged;
 };
 
