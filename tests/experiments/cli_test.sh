@@ -22,6 +22,17 @@ check "summary names the learned policy" 'grep -q "learned policy" out.txt'
 check "shipped config runs" '"$bin" run "$src/experiments/configs/chain_walk_8.toml" --out shipped > /dev/null'
 check "--set per_transition runs" '"$bin" run --set api.formulation=per_transition --out per > /dev/null'
 
+# --- online (Method-2), growth (Method-3), offline on the incremental solver
+check "online config runs" '"$bin" run "$src/experiments/configs/chain_walk_8_online.toml" --out online > /dev/null'
+check "learning_curve.csv header" '[ "$(head -1 online/learning_curve.csv)" = "sim_time_s,samples,score,balancing_steps,n_support,support_fraction,wall_s,step,n_margin,n_error,kkt_violation,exploration,loss" ]'
+check "learning_curve.csv: a row every K_P = 10 steps" '[ $(($(wc -l < online/learning_curve.csv) - 1)) -eq 100 ]'
+check "growth config runs" '"$bin" run "$src/experiments/configs/chain_walk_8_growth.toml" --out growth > /dev/null && [ -s growth/q_values.csv ]'
+check "offline on the incremental solver runs" '"$bin" run --set api.solver=incremental --out offinc > /dev/null && grep -q resolved_samples offinc/iterations.csv'
+"$bin" run "$src/experiments/configs/chain_walk_8_online.toml" --seed 3 --out on3a > /dev/null
+"$bin" run "$src/experiments/configs/chain_walk_8_online.toml" --seed 3 --out on3b > /dev/null
+check "online, same seed: identical q_values.csv" 'cmp -s on3a/q_values.csv on3b/q_values.csv'
+check "online, same seed: identical learning curve but wall_s" '[ "$(cut -d, -f1-6,8- on3a/learning_curve.csv)" = "$(cut -d, -f1-6,8- on3b/learning_curve.csv)" ]'
+
 # --- reproducibility: same seed → identical files (manifest: all but timings and peak memory)
 "$bin" run --seed 7 --out a > /dev/null && "$bin" run --seed 7 --out b > /dev/null
 check "same seed: identical q_values.csv" 'cmp -s a/q_values.csv b/q_values.csv'
@@ -53,6 +64,9 @@ bad "TOML syntax" "broken.toml:4" run broken.toml --out badrun
 printf '[svr]\nC = 1\nepsilonn = 0.1\n' > typo.toml
 bad "unknown key in file" "svr.epsilonn" run typo.toml --out badrun
 bad "unknown option" "--colour" run --colour --out badrun
+bad "unknown method" "experiment.method" run --set experiment.method=sideways --out badrun
+bad "K_P < 1" "online.policy_period" run --set experiment.method=online --set online.policy_period=0 --out badrun
+bad "unknown solver" "api.solver" run --set api.solver=magic --out badrun
 "$bin" run --out default > /dev/null 2> err.txt; rc=$?
 check "existing --out: exit 2, kept" '[ $rc -eq 2 ] && grep -q "already exists" err.txt && [ -s default/q_values.csv ]'
 
