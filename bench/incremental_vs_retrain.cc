@@ -26,7 +26,10 @@ namespace {
 
 using namespace apibrm;
 
-constexpr double kGamma = 0.5, kC = 1.0, kEps = 0.1;
+constexpr double kGamma = 0.5, kC = 1.0;
+// range(1) picks the tube: 0 → ε = 0.1 (dense: |S|/n ≈ 10-40 %), 1 → ε = 0.3 (sparse, the thesis'
+// regime where support vectors stay below 5-10 % of the samples).
+double eps_of(long code) { return code == 0 ? 0.1 : 0.3; }
 
 struct Data {
   Matrix x;
@@ -57,9 +60,9 @@ struct Warm {
   std::unique_ptr<svr::IncrementalSvr> svr;
 };
 
-Warm& warm(int n) {
-  static std::map<int, std::unique_ptr<Warm>> cache;
-  auto& w = cache[n];
+Warm& warm(int n, double kEps) {
+  static std::map<std::pair<int, double>, std::unique_ptr<Warm>> cache;
+  auto& w = cache[{n, kEps}];
   if (w) return *w;
   w = std::make_unique<Warm>();
   w->data = make_data(n, 1);
@@ -81,7 +84,8 @@ Warm& warm(int n) {
 }
 
 void BM_IncrementalAdd(benchmark::State& state) {
-  Warm& w = warm(static_cast<int>(state.range(0)));
+  const double kEps = eps_of(state.range(1));
+  Warm& w = warm(static_cast<int>(state.range(0)), kEps);
   int next = 0;
   const long steps0 = w.svr->steps(), ops0 = w.svr->operations();
   for (auto _ : state) {
@@ -110,7 +114,8 @@ Data plus_one(const Data& d, const Data& extra) {
 }
 
 void BM_BatchRetrain(benchmark::State& state) {
-  Warm& w = warm(static_cast<int>(state.range(0)));
+  const double kEps = eps_of(state.range(1));
+  Warm& w = warm(static_cast<int>(state.range(0)), kEps);
   const Data d = plus_one(w.data, w.extra);
   const FeatureKernelMatrix k(d.x, FeatureKernelMatrix::Type::rbf, kGamma);
   for (auto _ : state) {
@@ -120,7 +125,8 @@ void BM_BatchRetrain(benchmark::State& state) {
 }
 
 void BM_LibsvmRetrain(benchmark::State& state) {
-  Warm& w = warm(static_cast<int>(state.range(0)));
+  const double kEps = eps_of(state.range(1));
+  Warm& w = warm(static_cast<int>(state.range(0)), kEps);
   const Data d = plus_one(w.data, w.extra);
   testing::LibsvmPeer peer(d.x, d.y, 2);
   for (auto _ : state) {
@@ -129,9 +135,9 @@ void BM_LibsvmRetrain(benchmark::State& state) {
   }
 }
 
-BENCHMARK(BM_IncrementalAdd)->Arg(1000)->Arg(5000)->Arg(10000)->Arg(20000)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(1.0);
-BENCHMARK(BM_BatchRetrain)->Arg(1000)->Arg(5000)->Arg(10000)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(1.0);
-BENCHMARK(BM_LibsvmRetrain)->Arg(1000)->Arg(5000)->Arg(10000)->Arg(20000)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_IncrementalAdd)->ArgsProduct({{1000, 5000, 10000, 20000}, {0, 1}})->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_BatchRetrain)->ArgsProduct({{1000, 5000, 10000, 20000}, {0, 1}})->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_LibsvmRetrain)->ArgsProduct({{1000, 5000, 10000, 20000}, {0, 1}})->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
@@ -151,15 +157,16 @@ class RatioReporter : public benchmark::ConsoleReporter {
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
-    std::printf("\n| n | nSV | S | add (ms) | our retrain (ms) | LIBSVM retrain (ms) | add / LIBSVM | add / our retrain | solver MB |\n"
-                "|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("\n| ε | n | nSV | S | add (ms) | our retrain (ms) | LIBSVM retrain (ms) | add / LIBSVM | add / our retrain | solver MB |\n"
+                "|---|---|---|---|---|---|---|---|---|---|\n");
+    for (int e : {0, 1})
     for (int n : {1000, 5000, 10000, 20000}) {
       std::string a("/");
-      a.append(std::to_string(n));
+      a.append(std::to_string(n)).append("/").append(std::to_string(e));
       const std::string add = std::string("BM_IncrementalAdd").append(a);
       const double t_add = times_[add], t_ours = times_[std::string("BM_BatchRetrain").append(a)],
                    t_lib = times_[std::string("BM_LibsvmRetrain").append(a)];
-      std::printf("| %d | %.0f | %.0f | %.3f | %.1f | %.1f | 1/%.0f | 1/%.0f | %.1f |\n", n, nsv_[add], s_[add], t_add, t_ours,
+      std::printf("| %.1f | %d | %.0f | %.0f | %.3f | %.1f | %.1f | 1/%.0f | 1/%.0f | %.1f |\n", eps_of(e), n, nsv_[add], s_[add], t_add, t_ours,
                   t_lib, t_lib / t_add, t_ours / t_add, mb_[add]);
     }
   }

@@ -46,9 +46,43 @@ void IncrementalSvr::ensure_capacity(Index rows, Index cols) {
   scol_.swap(grown);
 }
 
-void IncrementalSvr::column_of(Index p, Vector& out) const {
+void IncrementalSvr::column_of(Index p, Vector& out) {
+  const SampleId id = id_[static_cast<size_t>(p)];
+  if (const Vector* c = cached(id)) {
+    out = *c;
+    return;
+  }
   out.resize(size());
-  kernel_.column(id_[static_cast<size_t>(p)], id_, out.data());
+  kernel_.column(id, id_, out.data());
+  cache_put(id, out);
+}
+
+const Vector* IncrementalSvr::cached(SampleId id) {
+  auto it = cache_index_.find(id);
+  if (it == cache_index_.end()) {
+    ++cache_misses_;
+    return nullptr;
+  }
+  ++cache_hits_;
+  cache_.splice(cache_.begin(), cache_, it->second);
+  return &it->second->second;
+}
+
+void IncrementalSvr::cache_put(SampleId id, Vector col) {
+  if (o_.cache_bytes < sizeof(double) * static_cast<std::size_t>(col.size())) return;
+  auto it = cache_index_.find(id);
+  if (it != cache_index_.end()) {
+    it->second->second = std::move(col);
+    cache_.splice(cache_.begin(), cache_, it->second);
+    return;
+  }
+  cache_.emplace_front(id, std::move(col));
+  cache_index_[id] = cache_.begin();
+  const std::size_t per = sizeof(double) * static_cast<std::size_t>(std::max<Index>(1, size()));
+  while (cache_.size() * per > o_.cache_bytes) {
+    cache_index_.erase(cache_.back().first);
+    cache_.pop_back();
+  }
 }
 
 Index IncrementalSvr::append(SampleId id, double target, double bias_coef, double box) {
@@ -67,6 +101,10 @@ Index IncrementalSvr::append(SampleId id, double target, double bias_coef, doubl
   side_.push_back(0);
   s_index_.push_back(-1);
   pos_[id] = p;
+  for (auto& [cid, col] : cache_) {  // keep cached columns exact: one new entry each
+    col.conservativeResize(p + 1);
+    col(p) = kernel_.entry(id, cid);
+  }
   return p;
 }
 
@@ -191,6 +229,7 @@ void IncrementalSvr::drive(Index pc, Mode mode, const Vector& kc) {
       return;
     }
     ++steps_;
+    if (best == 0.0) ++zero_steps_;
     // Apply the step.
     const double step = q * best;
     if (b_only) {
@@ -304,7 +343,9 @@ void IncrementalSvr::s_erase(Index j) {
     R().row(off_ + j).swap(R().row(off_ + last));
     R().col(off_ + j).swap(R().col(off_ + last));
   }
-  s_index_[static_cast<size_t>(s_pos_[static_cast<size_t>(last)])] = -1;
+  const Index leaving = s_pos_[static_cast<size_t>(last)];
+  cache_put(id_[static_cast<size_t>(leaving)], scol_.col(last).head(size()));
+  s_index_[static_cast<size_t>(leaving)] = -1;
   s_pos_.pop_back();
   ++changes_since_refactor_;
   const Index m = off_ + last;  // new size of R
@@ -374,7 +415,16 @@ void IncrementalSvr::refactor() {
 
 void IncrementalSvr::erase_position(Index p) {
   const Index last = size() - 1;
-  pos_.erase(id_[static_cast<size_t>(p)]);
+  const SampleId gone = id_[static_cast<size_t>(p)];
+  if (auto it = cache_index_.find(gone); it != cache_index_.end()) {
+    cache_.erase(it->second);
+    cache_index_.erase(it);
+  }
+  for (auto& [cid, col] : cache_) {
+    col(p) = col(last);
+    col.conservativeResize(last);
+  }
+  pos_.erase(gone);
   if (p != last) {
     const auto P = static_cast<size_t>(p), L = static_cast<size_t>(last);
     id_[P] = id_[L];
@@ -499,7 +549,9 @@ void IncrementalSvr::load(const std::vector<SampleId>& ids, const Vector& target
 
 std::size_t IncrementalSvr::memory_bytes() const {
   const std::size_t per_sample = sizeof(SampleId) + 5 * sizeof(double) + 2 + sizeof(Index) + 2 * sizeof(void*);
-  return static_cast<std::size_t>(scol_.size() + Rbuf_.size()) * sizeof(double) + id_.capacity() * per_sample;
+  std::size_t cached_bytes = 0;
+  for (const auto& [cid, col] : cache_) cached_bytes += sizeof(double) * static_cast<std::size_t>(col.size());
+  return static_cast<std::size_t>(scol_.size() + Rbuf_.size()) * sizeof(double) + id_.capacity() * per_sample + cached_bytes;
 }
 
 double IncrementalSvr::beta(SampleId id) const { return beta_[static_cast<size_t>(pos_.at(id))]; }

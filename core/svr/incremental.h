@@ -12,12 +12,15 @@
 // margin moves by Δh_i = γ_i Δβ_c with γ_i = K̃_ic + K̃_iS β̂_S + c_i β̂_b (3.94-3.95).
 // With a bias and an empty S, β_c cannot move alone (Σ c_t β_t = 0); then b moves until a sample
 // enters S (the "first support vector" case, eq. C.93).
-// Memory: h, β and the data of every sample; the kernel columns of S (n × |S|); R; never n × n.
+// Memory: h, β and the data of every sample; the kernel columns of S (n × |S|); R; an LRU cache of
+// columns of samples outside S (those that left S, or were computed for a removal), bounded by
+// cache_bytes and kept exact as samples come and go; never the n × n kernel.
 // Safeguards: every `refactor_every` changes of S, R is checked against B on a few columns and
 // refactorised from K̃_SS when the residual exceeds 1e-9 (and every tenth check); repair()
 // recomputes every margin exactly and re-adds any sample that drifted out of KKT.
 #pragma once
 
+#include <list>
 #include <unordered_map>
 #include <vector>
 
@@ -31,6 +34,7 @@ struct IncrementalOptions {
   bool use_bias = true;
   long refactor_every = 200;      // M: check R against B every M changes of S, refactorise if off
   double kkt_tolerance = 1e-8;    // repair() re-adds samples violating KKT by more (scaled by c_t)
+  std::size_t cache_bytes = 100u << 20;  // LRU cache of kernel columns of samples outside S
   void validate() const;
 };
 
@@ -67,13 +71,14 @@ class IncrementalSvr {
   Status status() const { return status_; }
   long operations() const { return operations_; }
   long steps() const { return steps_; }  // path segments (migrations) taken so far
+  long zero_steps() const { return zero_steps_; }  // of which of length 0 (ties, degenerate)
 
  private:
   enum : signed char { kRemaining = 0, kMargin = 1, kError = 2, kMoving = 3 };
   enum class Mode { add, remove };
   Index append(SampleId id, double target, double bias_coef, double box);
   void drive(Index pc, Mode mode, const Vector& kc);
-  void column_of(Index p, Vector& out) const;
+  void column_of(Index p, Vector& out);
   bool s_insert(Index p, const Vector& kp, double side);  // false: p is linearly dependent on S
   void s_erase(Index j);
   void refactor();
@@ -82,6 +87,18 @@ class IncrementalSvr {
   void erase_position(Index p);
   double violation(Index t) const;
   void ensure_capacity(Index rows, Index cols);
+  // LRU column cache (columns over the current positions, kept exact through appends and erases).
+  const Vector* cached(SampleId id);
+  void cache_put(SampleId id, Vector col);
+  std::list<std::pair<SampleId, Vector>> cache_;
+  std::unordered_map<SampleId, std::list<std::pair<SampleId, Vector>>::iterator> cache_index_;
+  std::size_t cache_hits_ = 0, cache_misses_ = 0;
+
+ public:
+  std::size_t cache_hits() const { return cache_hits_; }
+  std::size_t cache_misses() const { return cache_misses_; }
+
+ private:
 
   const SampleKernel& kernel_;
   IncrementalOptions o_;
@@ -104,6 +121,7 @@ class IncrementalSvr {
   long checks_ = 0;
   long operations_ = 0;
   long steps_ = 0;
+  long zero_steps_ = 0;
   Status status_ = Status::converged;
 };
 

@@ -168,6 +168,7 @@ TEST_P(IncrementalEqualsBatch, RandomOperationSequences) {
     }
   }
   EXPECT_GE(checked, 1000 / sc.batch_every);
+  EXPECT_GT(inc.cache_hits(), 0u) << "columns of samples leaving S are reused from the LRU cache";
   // Removing every sample returns the empty solution.
   for (const auto& [id, l] : live) inc.remove(id);
   EXPECT_EQ(inc.size(), 0);
