@@ -7,7 +7,9 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/kernels/kernel_matrix.h"
 #include "core/rl/policy.h"
+#include "core/svr/smo.h"
 
 namespace apibrm {
 
@@ -45,45 +47,55 @@ class OnlineSamples {
     return io;
   }
 
-  // Adds a transition whose next-state policy is pi (frozen now).
+  // Adds a transition whose next-state policy is pi (frozen now), exactly, to the solver.
   void add(const Transition& tr, const Vector& pi, double gamma) {
-    if (!tr.state.allFinite() || !tr.next_state.allFinite() || !std::isfinite(tr.reward))
-      throw InputError("online API-BRM: a transition has a NaN or infinite state or reward");
-    const Vector z = map_(tr.state, tr.action);
-    std::string key = bytes(z);
-    if (o_.formulation == Formulation::per_transition) {
-      key += bytes(tr.next_state);
-      key.append(reinterpret_cast<const char*>(&tr.reward), sizeof tr.reward);
-      key.push_back(tr.terminal ? 'T' : 'N');
-      key += bytes(pi);
-    }
-    Group& g = groups_[key];
-    g.count += 1;
-    g.reward_sum += tr.reward;
-    if (!tr.terminal)
-      for (int a = 0; a < map_.num_actions(); ++a)
-        if (pi(a) > 0) g.next[bytes(map_(tr.next_state, a))] += gamma * pi(a);
+    Group& g = record(tr, pi, gamma);
     if (g.count > 1 && o_.formulation == Formulation::per_transition) {
       svr_.update_bound(g.id, o_.C * static_cast<double>(g.count));  // an identical transition again
       return;
     }
-    // (Re)build the averaged Bellman feature of the group (eq. 3.74).
-    std::vector<std::pair<Vector, double>> terms{{z, 1.0}};
-    const double w = 1.0 / static_cast<double>(g.count);
-    for (const auto& [zb, coef] : g.next) {
-      Vector zn(map_.dim());
-      std::memcpy(zn.data(), zb.data(), zb.size());
-      terms.emplace_back(std::move(zn), -coef * w);
-    }
-    const svr::SampleId id = store_.insert(terms);
-    const double r = g.reward_sum * w, c = store_.bias_coefficient(id), C = o_.C * static_cast<double>(g.count);
+    const Sample smp = build(g);
     if (g.count == 1) {
-      svr_.add(id, r, c, C);
+      svr_.add(smp.id, smp.r, smp.c, smp.C);
     } else {
-      svr_.replace(g.id, id, r, c, C);
+      svr_.replace(g.id, smp.id, smp.r, smp.c, smp.C);
       store_.erase(g.id);
     }
-    g.id = id;
+    g.id = smp.id;
+  }
+
+  // D₀ solved in batch (SMO at tolerance 1e-10 on its Bellman Gram matrix), then loaded as the
+  // incremental solver's warm start. The solver must be empty.
+  void add_batch(const Dataset& d0, const std::vector<Vector>& pis, double gamma) {
+    std::vector<Group*> order;
+    for (size_t i = 0; i < d0.size(); ++i) {
+      Group& g = record(d0[i], pis[i], gamma);
+      if (g.count == 1) order.push_back(&g);
+    }
+    if (order.empty()) return;
+    const Index n = static_cast<Index>(order.size());
+    std::vector<svr::SampleId> ids;
+    Vector r(n), c(n), C(n);
+    for (Index t = 0; t < n; ++t) {
+      const Sample smp = build(*order[static_cast<size_t>(t)]);
+      order[static_cast<size_t>(t)]->id = smp.id;
+      ids.push_back(smp.id);
+      r(t) = smp.r;
+      c(t) = smp.c;
+      C(t) = smp.C;
+    }
+    Matrix k(n, n);
+    for (Index t = 0; t < n; ++t) store_.column(ids[static_cast<size_t>(t)], ids, k.col(t).data());
+    svr::Problem p;
+    p.target = r;
+    p.bias_coef = c;
+    p.box = C;
+    p.epsilon = o_.epsilon;
+    p.use_bias = o_.use_bias;
+    svr::SmoOptions so;
+    so.tolerance = 1e-10;
+    const svr::Solution sol = svr::solve_smo(DenseKernelMatrix(0.5 * (k + k.transpose())), p, so);
+    svr_.load(ids, r, c, C, sol.beta, sol.bias);
   }
 
   std::shared_ptr<const KernelQFunction> q() const {
@@ -105,11 +117,51 @@ class OnlineSamples {
 
  private:
   struct Group {
+    Vector z;
     long count = 0;
     double reward_sum = 0.0;
     std::map<std::string, double> next;  // next point → Σ γ π (summed over the group's transitions)
     svr::SampleId id = 0;
   };
+  struct Sample {
+    svr::SampleId id;
+    double r, c, C;
+  };
+
+  // Book-keeping of a transition in its group (by (s, a) or by the whole transition).
+  Group& record(const Transition& tr, const Vector& pi, double gamma) {
+    if (!tr.state.allFinite() || !tr.next_state.allFinite() || !std::isfinite(tr.reward))
+      throw InputError("online API-BRM: a transition has a NaN or infinite state or reward");
+    const Vector z = map_(tr.state, tr.action);
+    std::string key = bytes(z);
+    if (o_.formulation == Formulation::per_transition) {
+      key += bytes(tr.next_state);
+      key.append(reinterpret_cast<const char*>(&tr.reward), sizeof tr.reward);
+      key.push_back(tr.terminal ? 'T' : 'N');
+      key += bytes(pi);
+    }
+    Group& g = groups_[key];
+    g.z = z;
+    g.count += 1;
+    g.reward_sum += tr.reward;
+    if (!tr.terminal)
+      for (int a = 0; a < map_.num_actions(); ++a)
+        if (pi(a) > 0) g.next[bytes(map_(tr.next_state, a))] += gamma * pi(a);
+    return g;
+  }
+
+  // The group's averaged Bellman feature (eq. 3.74) as a new sample of the store.
+  Sample build(const Group& g) {
+    std::vector<std::pair<Vector, double>> terms{{g.z, 1.0}};
+    const double w = 1.0 / static_cast<double>(g.count);
+    for (const auto& [zb, coef] : g.next) {
+      Vector zn(map_.dim());
+      std::memcpy(zn.data(), zb.data(), zb.size());
+      terms.emplace_back(std::move(zn), -coef * w);
+    }
+    const svr::SampleId id = store_.insert(terms);
+    return {id, g.reward_sum * w, store_.bias_coefficient(id), o_.C * static_cast<double>(g.count)};
+  }
   const StateActionMap& map_;
   BellmanSampleStore store_;
   const OnlineOptions& o_;
@@ -132,20 +184,24 @@ OnlineResult online_api_brm(const Domain& domain, const StateActionMap& map, con
   std::shared_ptr<const QFunction> current = std::make_shared<ZeroQFunction>(na);
   auto greedy_dist = [&](const State& s) { return GreedyPolicy(current, na).distribution(s); };
 
-  // D₀: random episodes, next-state policy greedy(Q̂₀ ≡ 0).
+  // D₀: random episodes, next-state policy greedy(Q̂₀ ≡ 0), solved in batch.
   const UniformPolicy uniform(na);
   long step = 0;
+  Dataset d0;
+  std::vector<Vector> d0_pi;
   for (long e = 0; e < options.initial_episodes; ++e) {
     State s = domain.initial_state(rng);
     for (long k = 0; k < options.episode_length; ++k) {
       const Action a = uniform.sample(s, rng);
       StepResult r = domain.step(s, a, rng);
-      samples.add({s, a, r.reward, r.next_state, r.terminal}, greedy_dist(r.next_state), gamma);
+      d0.push_back({s, a, r.reward, r.next_state, r.terminal});
+      d0_pi.push_back(greedy_dist(r.next_state));
       ++step;
       if (r.terminal) break;
       s = std::move(r.next_state);
     }
   }
+  samples.add_batch(d0, d0_pi, gamma);
   if (options.initial_episodes > 0) current = samples.q();
 
   State s = domain.initial_state(rng);

@@ -6,7 +6,8 @@
 //   Method-2: ε-greedy behaviour with ε_k = max(ε∞, ε₀ (ε∞/ε₀)^(k/T)), reaching ε∞ at step T.
 //   Method-3: trials of K_e steps alternate between exploring (uniformly random actions) and
 //             exploiting (ε-greedy with ε∞).
-//   Optional initial data D₀ (random episodes) is inserted first, with Q̂₀ ≡ 0.
+//   Optional initial data D₀ (random episodes, next-state policy greedy(Q̂₀ ≡ 0)) is solved in batch
+//   (SMO) and loaded as the incremental solver's warm start.
 //   Episodes end at a terminal transition or after `episode_length` steps and restart from the
 //   domain's initial-state distribution.
 // Finite domains can merge by (s, a) (§3.11): a new transition of a known (s, a) replaces that

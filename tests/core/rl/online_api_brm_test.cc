@@ -58,6 +58,23 @@ TEST(OnlineApiBrm, GrowthAndPerTransitionVariantsRun) {
   EXPECT_LT(r.reports.back().samples, 340);
 }
 
+TEST(OnlineApiBrm, InitialDataSolvedInBatchIsAnExactWarmStart) {
+  const ChainWalk cw;
+  const StateActionMap map(cw);
+  for (Formulation f : {Formulation::merged_sa, Formulation::per_transition}) {
+    OnlineOptions o;
+    o.initial_episodes = 10;  // 200 transitions solved by SMO, then loaded
+    o.steps = 10;
+    o.formulation = f;
+    Rng rng(8);
+    const OnlineResult r = online_api_brm(cw, map, StateActionRbf::isotropic(map.dim(), 1.0), o, rng);
+    ASSERT_EQ(r.reports.size(), 1u);
+    EXPECT_EQ(r.reports[0].step, 210);
+    EXPECT_EQ(r.reports[0].svr.status, svr::Status::converged);
+    EXPECT_LT(r.reports[0].svr.kkt_violation, 1e-8) << to_string(f);
+  }
+}
+
 TEST(OfflineApiBrm, IncrementalSolverEqualsBatch) {
   const ChainWalk cw;
   const StateActionMap map(cw);
