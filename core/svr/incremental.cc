@@ -48,8 +48,8 @@ void IncrementalSvr::ensure_capacity(Index rows, Index cols) {
 
 void IncrementalSvr::column_of(Index p, Vector& out) {
   const SampleId id = id_[static_cast<size_t>(p)];
-  if (const Vector* c = cached(id)) {
-    out = *c;
+  if (const std::vector<double>* c = cached(id)) {
+    out = Eigen::Map<const Vector>(c->data(), static_cast<Index>(c->size()));
     return;
   }
   out.resize(size());
@@ -57,7 +57,7 @@ void IncrementalSvr::column_of(Index p, Vector& out) {
   cache_put(id, out);
 }
 
-const Vector* IncrementalSvr::cached(SampleId id) {
+const std::vector<double>* IncrementalSvr::cached(SampleId id) {
   auto it = cache_index_.find(id);
   if (it == cache_index_.end()) {
     ++cache_misses_;
@@ -68,15 +68,16 @@ const Vector* IncrementalSvr::cached(SampleId id) {
   return &it->second->second;
 }
 
-void IncrementalSvr::cache_put(SampleId id, Vector col) {
+void IncrementalSvr::cache_put(SampleId id, const Eigen::Ref<const Vector>& col) {
   if (o_.cache_bytes < sizeof(double) * static_cast<std::size_t>(col.size())) return;
+  std::vector<double> v(col.data(), col.data() + col.size());
   auto it = cache_index_.find(id);
   if (it != cache_index_.end()) {
-    it->second->second = std::move(col);
+    it->second->second = std::move(v);
     cache_.splice(cache_.begin(), cache_, it->second);
     return;
   }
-  cache_.emplace_front(id, std::move(col));
+  cache_.emplace_front(id, std::move(v));
   cache_index_[id] = cache_.begin();
   const std::size_t per = sizeof(double) * static_cast<std::size_t>(std::max<Index>(1, size()));
   while (cache_.size() * per > o_.cache_bytes) {
@@ -101,10 +102,7 @@ Index IncrementalSvr::append(SampleId id, double target, double bias_coef, doubl
   side_.push_back(0);
   s_index_.push_back(-1);
   pos_[id] = p;
-  for (auto& [cid, col] : cache_) {  // keep cached columns exact: one new entry each
-    col.conservativeResize(p + 1);
-    col(p) = kernel_.entry(id, cid);
-  }
+  for (auto& [cid, col] : cache_) col.push_back(kernel_.entry(id, cid));  // keep cached columns exact
   return p;
 }
 
@@ -421,8 +419,8 @@ void IncrementalSvr::erase_position(Index p) {
     cache_index_.erase(it);
   }
   for (auto& [cid, col] : cache_) {
-    col(p) = col(last);
-    col.conservativeResize(last);
+    col[static_cast<size_t>(p)] = col[static_cast<size_t>(last)];
+    col.pop_back();
   }
   pos_.erase(gone);
   if (p != last) {
@@ -550,7 +548,7 @@ void IncrementalSvr::load(const std::vector<SampleId>& ids, const Vector& target
 std::size_t IncrementalSvr::memory_bytes() const {
   const std::size_t per_sample = sizeof(SampleId) + 5 * sizeof(double) + 2 + sizeof(Index) + 2 * sizeof(void*);
   std::size_t cached_bytes = 0;
-  for (const auto& [cid, col] : cache_) cached_bytes += sizeof(double) * static_cast<std::size_t>(col.size());
+  for (const auto& [cid, col] : cache_) cached_bytes += sizeof(double) * col.capacity();
   return static_cast<std::size_t>(scol_.size() + Rbuf_.size()) * sizeof(double) + id_.capacity() * per_sample + cached_bytes;
 }
 

@@ -88,10 +88,11 @@ class IncrementalSvr {
   double violation(Index t) const;
   void ensure_capacity(Index rows, Index cols);
   // LRU column cache (columns over the current positions, kept exact through appends and erases).
-  const Vector* cached(SampleId id);
-  void cache_put(SampleId id, Vector col);
-  std::list<std::pair<SampleId, Vector>> cache_;
-  std::unordered_map<SampleId, std::list<std::pair<SampleId, Vector>>::iterator> cache_index_;
+  // (std::vector: one entry is pushed or popped per add or remove, amortised O(1) without copying.)
+  const std::vector<double>* cached(SampleId id);
+  void cache_put(SampleId id, const Eigen::Ref<const Vector>& col);
+  std::list<std::pair<SampleId, std::vector<double>>> cache_;
+  std::unordered_map<SampleId, std::list<std::pair<SampleId, std::vector<double>>>::iterator> cache_index_;
   std::size_t cache_hits_ = 0, cache_misses_ = 0;
 
  public:
