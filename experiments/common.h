@@ -2,8 +2,11 @@
 // exact evaluation helpers for finite domains, number formatting.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "core/kernels/state_action_rbf.h"
 #include "core/mdp/domain.h"
@@ -11,6 +14,21 @@
 #include "experiments/config.h"
 
 namespace apibrm::experiments {
+
+struct RunOutput {
+  std::map<std::string, std::string> files;  // name → content (CSV tables, manifest.json)
+  std::string summary;                       // the human-readable result summary
+  nlohmann::json results;                    // headline numbers (also inside manifest.json)
+};
+
+// Adds manifest.json (resolved config, seed, version, compiler, results, timings, peak memory,
+// file list) to out, and sets out.results.
+void add_manifest(RunOutput& out, const Config& config, long seed, const nlohmann::json& results,
+                  const nlohmann::json& timings);
+
+// q_values.csv of a finite domain: Q̂, exact Q^π̂ of the learned greedy policy, Q*, both policies.
+std::string q_values_csv(const Domain& domain, const Matrix& q_hat, const Matrix& q_pi_hat, const Matrix& q_star,
+                         const DeterministicPolicy& pi_hat, const DeterministicPolicy& pi_star);
 
 struct Setup {
   std::unique_ptr<Domain> domain;

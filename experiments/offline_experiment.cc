@@ -14,9 +14,6 @@
 #include "experiments/run_folder.h"
 #include "theory_checks/bellman_residual.h"
 
-#ifndef APIBRM_VERSION
-#define APIBRM_VERSION "unknown"
-#endif
 
 namespace apibrm::experiments {
 
@@ -123,13 +120,7 @@ RunOutput run_offline_experiment(const Config& config) {
     const double loss = (v_star - v_pi_hat).maxCoeff();
     Index arg_s = 0, arg_a = 0;
     const double max_err = (q_hat - q_pi_hat).cwiseAbs().maxCoeff(&arg_s, &arg_a);
-    std::ostringstream qcsv;
-    qcsv << "state,action,q_learned,q_exact_learned_policy,q_exact_optimal,greedy_learned,greedy_optimal\n";
-    for (Index s = 0; s < ns; ++s)
-      for (int a = 0; a < mdp->num_actions(); ++a)
-        qcsv << fmt(domain->state_of_index(s)(0)) << "," << a << "," << fmt(q_hat(s, a)) << "," << fmt(q_pi_hat(s, a)) << ","
-             << fmt(q_star(s, a)) << "," << pi_hat[static_cast<size_t>(s)] << "," << pi_star[static_cast<size_t>(s)] << "\n";
-    out.files["q_values.csv"] = qcsv.str();
+    out.files["q_values.csv"] = q_values_csv(*domain, q_hat, q_pi_hat, q_star, pi_hat, pi_star);
     const std::string learned = policy_string(pi_hat, names), optimal = policy_string(pi_star, names);
     results["learned_policy"] = learned;
     results["optimal_policy"] = optimal;
@@ -156,29 +147,17 @@ RunOutput run_offline_experiment(const Config& config) {
   const double wall = std::chrono::duration<double>(wall1 - wall0).count();
   summary << "  wall time " << fmt(std::round(wall * 1e4) / 1e4) << " s\n";
 
-  nlohmann::json manifest;
-  manifest["apibrm_version"] = APIBRM_VERSION;
-  manifest["command"] = "run";
-  manifest["config"] = config.to_json();
-  manifest["seed"] = seed;
-  manifest["compiler"] = std::string(__VERSION__);
-  manifest["results"] = results;
-  nlohmann::json iters = nlohmann::json::array();
   double solve_total = 0.0, build_total = 0.0;
   for (const auto& rec : result.iterations) {
     solve_total += rec.svr.solve_seconds;
     build_total += rec.build_seconds;
   }
-  manifest["timings"] = {{"wall_s", wall},
-                         {"sampling_s", std::chrono::duration<double>(t_data - wall0).count()},
-                         {"learning_s", std::chrono::duration<double>(t_learn - t_data).count()},
-                         {"kernel_build_s", build_total},
-                         {"svr_solve_s", solve_total}};
-  manifest["peak_memory_kb"] = peak_memory_kb();
-  manifest["files"] = nlohmann::json::array();
-  for (const auto& [name, content] : out.files) manifest["files"].push_back(name);
-  out.files["manifest.json"] = manifest.dump(2) + "\n";
-  out.results = results;
+  add_manifest(out, config, seed, results,
+               {{"wall_s", wall},
+                {"sampling_s", std::chrono::duration<double>(t_data - wall0).count()},
+                {"learning_s", std::chrono::duration<double>(t_learn - t_data).count()},
+                {"kernel_build_s", build_total},
+                {"svr_solve_s", solve_total}});
   out.summary = summary.str();
   return out;
 }

@@ -4,20 +4,10 @@
 // Everything is computed before anything is written; the files then appear atomically.
 #pragma once
 
-#include <map>
-#include <string>
-
-#include <nlohmann/json.hpp>
-
+#include "experiments/common.h"
 #include "experiments/config.h"
 
 namespace apibrm::experiments {
-
-struct RunOutput {
-  std::map<std::string, std::string> files;  // name → content (CSV tables, manifest.json)
-  std::string summary;                       // the human-readable result summary
-  nlohmann::json results;                    // headline numbers (also inside manifest.json)
-};
 
 // Validates the config (ConfigError naming the key) and runs the experiment.
 RunOutput run_offline_experiment(const Config& config);

@@ -9,9 +9,6 @@
 #include "experiments/common.h"
 #include "experiments/run_folder.h"
 
-#ifndef APIBRM_VERSION
-#define APIBRM_VERSION "unknown"
-#endif
 
 namespace apibrm::experiments {
 
@@ -98,13 +95,7 @@ RunOutput run_online_experiment(const Config& config) {
     const DeterministicPolicy pi_star = TabularMdp::greedy(q_star, 1e-9);
     const Matrix q_pi_hat = mdp->evaluate(g.policy);
     const double max_err = (q_hat - q_pi_hat).cwiseAbs().maxCoeff();
-    std::ostringstream qcsv;
-    qcsv << "state,action,q_learned,q_exact_learned_policy,q_exact_optimal,greedy_learned,greedy_optimal\n";
-    for (Index s = 0; s < ns; ++s)
-      for (int a = 0; a < mdp->num_actions(); ++a)
-        qcsv << fmt(domain.state_of_index(s)(0)) << "," << a << "," << fmt(q_hat(s, a)) << "," << fmt(q_pi_hat(s, a)) << ","
-             << fmt(q_star(s, a)) << "," << g.policy[static_cast<size_t>(s)] << "," << pi_star[static_cast<size_t>(s)] << "\n";
-    out.files["q_values.csv"] = qcsv.str();
+    out.files["q_values.csv"] = q_values_csv(domain, q_hat, q_pi_hat, q_star, g.policy, pi_star);
     const auto names = domain.action_names();
     results["learned_policy"] = policy_string(g.policy, names);
     results["optimal_policy"] = policy_string(pi_star, names);
@@ -115,19 +106,7 @@ RunOutput run_online_experiment(const Config& config) {
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   summary << "  wall time " << fmt(std::round(wall * 1e4) / 1e4) << " s\n";
-  nlohmann::json manifest;
-  manifest["apibrm_version"] = APIBRM_VERSION;
-  manifest["command"] = "run";
-  manifest["config"] = config.to_json();
-  manifest["seed"] = setup.seed;
-  manifest["compiler"] = std::string(__VERSION__);
-  manifest["results"] = results;
-  manifest["timings"] = {{"wall_s", wall}};
-  manifest["peak_memory_kb"] = peak_memory_kb();
-  manifest["files"] = nlohmann::json::array();
-  for (const auto& [name, content] : out.files) manifest["files"].push_back(name);
-  out.files["manifest.json"] = manifest.dump(2) + "\n";
-  out.results = results;
+  add_manifest(out, config, setup.seed, results, {{"wall_s", wall}});
   out.summary = summary.str();
   return out;
 }
