@@ -5,6 +5,10 @@ add_library(apibrm_core
   domains/params.cc
   domains/registry.cc
   domains/chain_walk/chain_walk.cc
+  domains/ode_integration.cc
+  domains/inverted_pendulum/inverted_pendulum.cc
+  domains/cart_pole/cart_pole.cc
+  domains/car_on_hill/car_on_hill.cc
   kernels/state_action_rbf.cc
   kernels/kernel_matrix.cc
   kernels/bellman_kernel.cc

@@ -4,7 +4,8 @@ add_library(apibrm_experiments STATIC
   common.cc
   offline_experiment.cc
   online_experiment.cc
-  svr_command.cc)
+  svr_command.cc
+  simulate_command.cc)
 add_library(apibrm::experiments ALIAS apibrm_experiments)
 target_link_libraries(apibrm_experiments
   PUBLIC apibrm::core apibrm::theory nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus

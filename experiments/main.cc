@@ -14,6 +14,7 @@
 #include "experiments/offline_experiment.h"
 #include "experiments/online_experiment.h"
 #include "experiments/run_folder.h"
+#include "experiments/simulate_command.h"
 #include "experiments/svr_command.h"
 
 namespace {
@@ -24,6 +25,7 @@ using namespace apibrm::experiments;
 const char* kUsage =
     "usage: apibrm run [CONFIG.toml] [--out DIR] [--seed N] [--set key=value]... [--overwrite]\n"
     "       apibrm svr FILE [-s 3] [-t 0|2|4] [-c C] [-p eps] [-g gamma] [-e tol] [-h 0|1] [-m MB] [--model OUT]\n"
+    "       apibrm simulate DOMAIN --state x,y,... --actions i,j,... [--seed N] [--set param=value]...\n"
     "  run with no CONFIG runs the default experiment: offline API-BRMe on the thesis' 8-state chain walk.\n";
 
 int run_command(const std::vector<std::string>& args) {
@@ -84,7 +86,8 @@ int main(int argc, char** argv) {
     args.erase(args.begin());
     if (cmd == "run") return run_command(args);
     if (cmd == "svr") return svr_command(args);
-    std::cerr << "apibrm: unknown command '" << cmd << "' (known: run, svr; see apibrm --help)\n";
+    if (cmd == "simulate") return simulate_command(args);
+    std::cerr << "apibrm: unknown command '" << cmd << "' (known: run, svr, simulate; see apibrm --help)\n";
     return 2;
   } catch (const ConfigError& e) {
     std::cerr << "apibrm: " << e.what() << "\n";

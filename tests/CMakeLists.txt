@@ -17,6 +17,7 @@ endfunction()
 
 apibrm_test(tabular_mdp_test core/mdp/tabular_mdp_test.cc unit)
 apibrm_test(chain_walk_test core/domains/chain_walk_test.cc unit)
+apibrm_test(continuous_domains_test core/domains/continuous_domains_test.cc unit)
 apibrm_test(bellman_kernel_test core/kernels/bellman_kernel_test.cc unit)
 apibrm_test(smo_test core/svr/smo_test.cc unit)
 apibrm_test(libsvm_agreement_test core/svr/libsvm_agreement_test.cc integration)

@@ -3,7 +3,10 @@
 #include <functional>
 #include <map>
 
+#include "core/domains/car_on_hill/car_on_hill.h"
+#include "core/domains/cart_pole/cart_pole.h"
 #include "core/domains/chain_walk/chain_walk.h"
+#include "core/domains/inverted_pendulum/inverted_pendulum.h"
 #include "core/error.h"
 
 namespace apibrm {
@@ -15,6 +18,15 @@ const std::map<std::string, Factory>& factories() {
   static const std::map<std::string, Factory> table = {
       {"chain_walk", [](const DomainParams& p) -> std::unique_ptr<Domain> {
          return std::make_unique<ChainWalk>(ChainWalk::Options::from_params(p));
+       }},
+      {"inverted_pendulum", [](const DomainParams& p) -> std::unique_ptr<Domain> {
+         return std::make_unique<InvertedPendulum>(InvertedPendulum::Options::from_params(p));
+       }},
+      {"cart_pole", [](const DomainParams& p) -> std::unique_ptr<Domain> {
+         return std::make_unique<CartPole>(CartPole::Options::from_params(p));
+       }},
+      {"car_on_hill", [](const DomainParams& p) -> std::unique_ptr<Domain> {
+         return std::make_unique<CarOnHill>(CarOnHill::Options::from_params(p));
        }},
   };
   return table;

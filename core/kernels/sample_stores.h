@@ -18,7 +18,7 @@ namespace apibrm {
 
 class BellmanSampleStore final : public svr::SampleKernel {
  public:
-  explicit BellmanSampleStore(StateActionRbf base) : base_(std::move(base)) {}
+  explicit BellmanSampleStore(StateActionRbf base) : base_(std::move(base)), points_(0, base_.dim()) {}
   // terms: (z, coefficient); returns the new sample's id.
   svr::SampleId insert(const std::vector<std::pair<Vector, double>>& terms);
   void erase(svr::SampleId id);

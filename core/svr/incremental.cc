@@ -41,8 +41,10 @@ void IncrementalSvr::ensure_capacity(Index rows, Index cols) {
   const Index nr = scol_.rows() >= rows ? scol_.rows() : std::max<Index>(rows, std::max<Index>(16, scol_.rows() * 3 / 2));
   const Index nc = scol_.cols() >= cols ? scol_.cols() : std::max<Index>(cols, std::max<Index>(8, scol_.cols() * 3 / 2));
   Matrix grown(nr, nc);
-  const Index s = static_cast<Index>(s_pos_.size());
-  grown.topLeftCorner(size(), s) = scol_.topLeftCorner(size(), s);
+  // Copy what the old storage holds: a just-appended sample's row is not in it yet.
+  const Index s = std::min<Index>(static_cast<Index>(s_pos_.size()), scol_.cols());
+  const Index r = std::min<Index>(size(), scol_.rows());
+  grown.topLeftCorner(r, s) = scol_.topLeftCorner(r, s);
   scol_.swap(grown);
 }
 

@@ -70,6 +70,25 @@ bad "unknown solver" "api.solver" run --set api.solver=magic --out badrun
 "$bin" run --out default > /dev/null 2> err.txt; rc=$?
 check "existing --out: exit 2, kept" '[ $rc -eq 2 ] && grep -q "already exists" err.txt && [ -s default/q_values.csv ]'
 
+# --- apibrm simulate
+"$bin" simulate cart_pole --state 0.01,0,0,0 --actions 1,0,1,1 --seed 5 > sim1.csv 2> err.txt; rc=$?
+check "simulate exits 0" '[ $rc -eq 0 ]'
+check "simulate header" '[ "$(head -1 sim1.csv)" = "step,theta,theta_dot,x,x_dot,action,reward,terminal" ]'
+check "simulate: one row per step plus the final state" '[ $(wc -l < sim1.csv) -eq 6 ]'
+"$bin" simulate cart_pole --state 0.01,0,0,0 --actions 1,0,1,1 --seed 5 > sim2.csv
+check "simulate: same seed, same trajectory" 'cmp -s sim1.csv sim2.csv'
+"$bin" simulate cart_pole --state 0.01,0,0,0 --actions 1,0,1,1 --seed 6 > sim3.csv
+check "simulate: noise depends on the seed" '! cmp -s sim1.csv sim3.csv'
+"$bin" simulate cart_pole --state 0.01,0,0,0 --actions 1,0,1,1 --seed 6 --set noise=0 > sim4.csv
+"$bin" simulate cart_pole --state 0.01,0,0,0 --actions 1,0,1,1 --seed 7 --set domain.noise=0 > sim5.csv
+check "simulate: noise=0 is deterministic" 'cmp -s sim4.csv sim5.csv'
+check "simulate: car falls off the left (reward -1, terminal)" '"$bin" simulate car_on_hill --state -0.95,-2 --actions 0,0,0 | grep -q ",0,-1,1$"'
+bad "simulate unknown domain" "domain.name" simulate bicycle_mars --state 0 --actions 0
+bad "simulate wrong state size" "--state" simulate inverted_pendulum --state 0.1 --actions 0
+bad "simulate bad action" "--actions" simulate inverted_pendulum --state 0.1,0 --actions 0,7
+bad "simulate unknown parameter" "domain.colour" simulate inverted_pendulum --state 0.1,0 --actions 0 --set colour=1
+bad "simulate NaN state" "--state" simulate inverted_pendulum --state nan,0 --actions 0
+
 # --- apibrm svr
 printf '1.5 1:0.1 2:0.2\n0.5 1:0.4 2:0.1\n-0.3 1:0.9 2:0.7\n2.0 1:0.3 2:0.8\n' > train.txt
 "$bin" svr train.txt -s 3 -t 2 -c 10 -p 0.01 -g 0.5 --model train.model > svr.txt 2> err.txt; rc=$?

@@ -1,0 +1,89 @@
+#include "core/domains/car_on_hill/car_on_hill.h"
+
+#include <cmath>
+
+#include "core/error.h"
+
+namespace apibrm {
+
+CarOnHill::Options CarOnHill::Options::from_params(const DomainParams& p) {
+  reject_unknown(p, {"mass", "g", "force", "noise", "dt", "substep", "integrator", "gamma", "p_max", "v_max", "init_p",
+                     "init_v", "random_initial"},
+                 "car_on_hill");
+  Options o;
+  o.mass = param_number(p, "mass", o.mass);
+  o.g = param_number(p, "g", o.g);
+  o.force = param_number(p, "force", o.force);
+  o.noise = param_number(p, "noise", o.noise);
+  o.dt = param_number(p, "dt", o.dt);
+  o.substep = param_number(p, "substep", o.substep);
+  o.integrator = parse_integrator(param_string(p, "integrator", "euler"));
+  o.gamma = param_number(p, "gamma", o.gamma);
+  o.p_max = param_number(p, "p_max", o.p_max);
+  o.v_max = param_number(p, "v_max", o.v_max);
+  o.init_p = param_number(p, "init_p", o.init_p);
+  o.init_v = param_number(p, "init_v", o.init_v);
+  const double r = param_number(p, "random_initial", 0.0);
+  require(r == 0 || r == 1, "domain.random_initial", r, "0 or 1");
+  o.random_initial = r == 1;
+  o.validate();
+  return o;
+}
+
+void CarOnHill::Options::validate() const {
+  for (auto [name, v] : {std::pair{"mass", mass}, {"g", g}, {"dt", dt}, {"substep", substep}, {"p_max", p_max}, {"v_max", v_max}})
+    require(v > 0 && std::isfinite(v), std::string("domain.") + name, v, "> 0 and finite");
+  require(noise >= 0 && std::isfinite(noise), "domain.noise", noise, ">= 0");
+  require(substep <= dt, "domain.substep", substep, "<= domain.dt");
+  require(gamma >= 0 && gamma < 1, "domain.gamma", gamma, "in [0, 1)");
+}
+
+CarOnHill::CarOnHill(Options o) : o_(o) { o_.validate(); }
+
+double CarOnHill::hill(double p) { return p < 0 ? p * p + p : p / std::sqrt(1 + 5 * p * p); }
+double CarOnHill::hill_d1(double p) { return p < 0 ? 2 * p + 1 : 1.0 / std::pow(1 + 5 * p * p, 1.5); }
+double CarOnHill::hill_d2(double p) { return p < 0 ? 2.0 : -15.0 * p / std::pow(1 + 5 * p * p, 2.5); }
+
+double CarOnHill::acceleration(double p, double v, double u) const {
+  const double h1 = hill_d1(p), h2 = hill_d2(p), den = 1 + h1 * h1;
+  return u / (o_.mass * den) - o_.g * h1 / den - v * v * h1 * h2 / den;
+}
+
+bool CarOnHill::is_terminal(const State& s) const { return std::abs(s(0)) > o_.p_max || std::abs(s(1)) > o_.v_max; }
+
+State CarOnHill::initial_state(Rng& rng) const {
+  State s(2);
+  if (o_.random_initial) {
+    std::uniform_real_distribution<double> up(-o_.p_max, o_.p_max), uv(-o_.v_max, o_.v_max);
+    s(0) = up(rng);
+    s(1) = uv(rng);
+  } else {
+    s << o_.init_p, o_.init_v;
+  }
+  return s;
+}
+
+StepResult CarOnHill::step(const State& s, Action a, Rng& rng) const {
+  if (s.size() != 2 || !s.allFinite()) throw InputError("car_on_hill: the state must be 2 finite numbers (p, p_dot)");
+  if (a < 0 || a > 1) throw InputError("car_on_hill: action " + std::to_string(a) + " is not 0 or 1");
+  StepResult out;
+  if (is_terminal(s)) {
+    out.next_state = s;
+    out.terminal = true;
+    return out;
+  }
+  std::uniform_real_distribution<double> noise(-o_.noise, o_.noise);
+  const double u = o_.force * (a == 1 ? 1.0 : -1.0) + (o_.noise > 0 ? noise(rng) : 0.0);
+  OdeState x{s(0), s(1)};
+  integrate([&](const OdeState& y, OdeState& d) { d[0] = y[1]; d[1] = acceleration(y[0], y[1], u); }, x, o_.dt, o_.substep,
+            o_.integrator, {});
+  out.next_state = State(2);
+  out.next_state << x[0], x[1];
+  const bool fail = x[0] < -o_.p_max || std::abs(x[1]) > o_.v_max;
+  const bool goal = x[0] > o_.p_max && std::abs(x[1]) <= o_.v_max;
+  out.terminal = fail || goal;
+  out.reward = fail ? -1.0 : (goal ? 1.0 : 0.0);
+  return out;
+}
+
+}  // namespace apibrm

@@ -1,0 +1,107 @@
+#include "core/domains/cart_pole/cart_pole.h"
+
+#include <cmath>
+
+#include "core/error.h"
+
+namespace apibrm {
+
+CartPole::Options CartPole::Options::from_params(const DomainParams& p) {
+  reject_unknown(p, {"g", "pole_mass", "cart_mass", "length", "mu_c", "mu_p", "force", "noise", "dt", "substep",
+                     "integrator", "gamma", "max_theta_dot", "max_x_dot", "theta_max", "x_max", "init_range",
+                     "init_theta", "init_theta_dot", "init_x", "init_x_dot"},
+                 "cart_pole");
+  Options o;
+  o.g = param_number(p, "g", o.g);
+  o.pole_mass = param_number(p, "pole_mass", o.pole_mass);
+  o.cart_mass = param_number(p, "cart_mass", o.cart_mass);
+  o.length = param_number(p, "length", o.length);
+  o.mu_c = param_number(p, "mu_c", o.mu_c);
+  o.mu_p = param_number(p, "mu_p", o.mu_p);
+  o.force = param_number(p, "force", o.force);
+  o.noise = param_number(p, "noise", o.noise);
+  o.dt = param_number(p, "dt", o.dt);
+  o.substep = param_number(p, "substep", o.substep);
+  o.integrator = parse_integrator(param_string(p, "integrator", "euler"));
+  o.gamma = param_number(p, "gamma", o.gamma);
+  o.max_theta_dot = param_number(p, "max_theta_dot", o.max_theta_dot);
+  o.max_x_dot = param_number(p, "max_x_dot", o.max_x_dot);
+  o.theta_max = param_number(p, "theta_max", o.theta_max);
+  o.x_max = param_number(p, "x_max", o.x_max);
+  o.init_range = param_number(p, "init_range", o.init_range);
+  const char* keys[] = {"init_theta", "init_theta_dot", "init_x", "init_x_dot"};
+  for (int i = 0; i < 4; ++i)
+    if (p.count(keys[i])) o.fixed_initial = true;
+  if (o.fixed_initial)
+    for (int i = 0; i < 4; ++i) o.init(i) = param_number(p, keys[i], 0.0);
+  o.validate();
+  return o;
+}
+
+void CartPole::Options::validate() const {
+  for (auto [name, v] : {std::pair{"g", g}, {"pole_mass", pole_mass}, {"cart_mass", cart_mass}, {"length", length},
+                         {"dt", dt}, {"substep", substep}, {"max_theta_dot", max_theta_dot}, {"max_x_dot", max_x_dot},
+                         {"theta_max", theta_max}, {"x_max", x_max}})
+    require(v > 0 && std::isfinite(v), std::string("domain.") + name, v, "> 0 and finite");
+  require(mu_c >= 0, "domain.mu_c", mu_c, ">= 0");
+  require(mu_p >= 0, "domain.mu_p", mu_p, ">= 0");
+  require(noise >= 0 && std::isfinite(noise), "domain.noise", noise, ">= 0");
+  require(init_range >= 0, "domain.init_range", init_range, ">= 0");
+  require(substep <= dt, "domain.substep", substep, "<= domain.dt");
+  require(gamma >= 0 && gamma < 1, "domain.gamma", gamma, "in [0, 1)");
+}
+
+CartPole::CartPole(Options o) : o_(std::move(o)) { o_.validate(); }
+
+std::pair<double, double> CartPole::accelerations(double theta, double theta_dot, double x_dot, double force) const {
+  const double mp = o_.pole_mass, mt = o_.pole_mass + o_.cart_mass, l = o_.length;
+  const double sgn = (x_dot > 0) - (x_dot < 0);
+  const double s = std::sin(theta), c = std::cos(theta);
+  const double tmp = (-force - mp * l * theta_dot * theta_dot * s + o_.mu_c * sgn) / mt;
+  const double theta_acc = (o_.g * s + c * tmp - o_.mu_p * theta_dot / (mp * l)) / (l * (4.0 / 3.0 - mp * c * c / mt));
+  const double x_acc = (force + mp * l * (theta_dot * theta_dot * s - theta_acc * c) - o_.mu_c * sgn) / mt;
+  return {theta_acc, x_acc};
+}
+
+bool CartPole::is_terminal(const State& s) const { return std::abs(s(0)) > o_.theta_max || std::abs(s(2)) > o_.x_max; }
+
+State CartPole::initial_state(Rng& rng) const {
+  if (o_.fixed_initial) return o_.init;
+  std::uniform_real_distribution<double> u(-o_.init_range, o_.init_range);
+  State s(4);
+  for (int i = 0; i < 4; ++i) s(i) = u(rng);
+  return s;
+}
+
+StepResult CartPole::step(const State& s, Action a, Rng& rng) const {
+  if (s.size() != 4 || !s.allFinite()) throw InputError("cart_pole: the state must be 4 finite numbers (theta, theta_dot, x, x_dot)");
+  if (a < 0 || a > 1) throw InputError("cart_pole: action " + std::to_string(a) + " is not 0 or 1");
+  StepResult out;
+  if (is_terminal(s)) {
+    out.next_state = s;
+    out.terminal = true;
+    return out;
+  }
+  std::uniform_real_distribution<double> noise(-o_.noise, o_.noise);
+  const double f = o_.force * (a == 1 ? 1.0 : -1.0) + (o_.noise > 0 ? noise(rng) : 0.0);
+  OdeState x{s(0), s(1), s(2), s(3)};
+  integrate(
+      [&](const OdeState& y, OdeState& d) {
+        const auto [ta, xa] = accelerations(y[0], y[1], y[3], f);
+        d[0] = y[1];
+        d[1] = ta;
+        d[2] = y[3];
+        d[3] = xa;
+      },
+      x, o_.dt, o_.substep, o_.integrator,
+      [&](OdeState& y) {
+        y[1] = std::clamp(y[1], -o_.max_theta_dot, o_.max_theta_dot);
+        y[3] = std::clamp(y[3], -o_.max_x_dot, o_.max_x_dot);
+      });
+  out.next_state = Eigen::Map<const Vector>(x.data(), 4);
+  out.terminal = is_terminal(out.next_state);
+  out.reward = out.terminal ? -1.0 : 0.0;
+  return out;
+}
+
+}  // namespace apibrm

@@ -1,0 +1,89 @@
+#include "core/domains/inverted_pendulum/inverted_pendulum.h"
+
+#include <cmath>
+
+#include "core/error.h"
+
+namespace apibrm {
+
+InvertedPendulum::Options InvertedPendulum::Options::from_params(const DomainParams& p) {
+  reject_unknown(p, {"g", "pole_mass", "cart_mass", "length", "noise", "force", "dt", "substep", "integrator", "gamma",
+                     "max_speed", "theta_max", "init_range", "init_theta", "init_theta_dot"},
+                 "inverted_pendulum");
+  Options o;
+  o.g = param_number(p, "g", o.g);
+  o.pole_mass = param_number(p, "pole_mass", o.pole_mass);
+  o.cart_mass = param_number(p, "cart_mass", o.cart_mass);
+  o.length = param_number(p, "length", o.length);
+  o.noise = param_number(p, "noise", o.noise);
+  o.force = param_number(p, "force", o.force);
+  o.dt = param_number(p, "dt", o.dt);
+  o.substep = param_number(p, "substep", o.substep);
+  o.integrator = parse_integrator(param_string(p, "integrator", "euler"));
+  o.gamma = param_number(p, "gamma", o.gamma);
+  o.max_speed = param_number(p, "max_speed", o.max_speed);
+  o.theta_max = param_number(p, "theta_max", o.theta_max);
+  o.init_range = param_number(p, "init_range", o.init_range);
+  if (p.count("init_theta") || p.count("init_theta_dot")) {
+    o.fixed_initial = true;
+    o.init_theta = param_number(p, "init_theta", 0.0);
+    o.init_theta_dot = param_number(p, "init_theta_dot", 0.0);
+  }
+  o.validate();
+  return o;
+}
+
+void InvertedPendulum::Options::validate() const {
+  for (auto [name, v] : {std::pair{"g", g}, {"pole_mass", pole_mass}, {"cart_mass", cart_mass}, {"length", length},
+                         {"dt", dt}, {"substep", substep}, {"max_speed", max_speed}, {"theta_max", theta_max}})
+    require(v > 0 && std::isfinite(v), std::string("domain.") + name, v, "> 0 and finite");
+  require(noise >= 0 && std::isfinite(noise), "domain.noise", noise, ">= 0");
+  require(init_range >= 0, "domain.init_range", init_range, ">= 0");
+  require(substep <= dt, "domain.substep", substep, "<= domain.dt");
+  require(gamma >= 0 && gamma < 1, "domain.gamma", gamma, "in [0, 1)");
+}
+
+InvertedPendulum::InvertedPendulum(Options o) : o_(o) { o_.validate(); }
+
+double InvertedPendulum::angular_acceleration(double theta, double theta_dot, double u) const {
+  const double alpha = 1.0 / (o_.pole_mass + o_.cart_mass), m = o_.pole_mass, l = o_.length;
+  const double num = o_.g * std::sin(theta) - alpha * m * l * theta_dot * theta_dot * std::sin(2 * theta) / 2 -
+                     alpha * std::cos(theta) * u;
+  const double den = 4.0 * l / 3.0 - alpha * m * l * std::cos(theta) * std::cos(theta);
+  return num / den;
+}
+
+State InvertedPendulum::initial_state(Rng& rng) const {
+  State s(2);
+  if (o_.fixed_initial) {
+    s << o_.init_theta, o_.init_theta_dot;
+  } else {
+    std::uniform_real_distribution<double> u(-o_.init_range, o_.init_range);
+    s(0) = u(rng);
+    s(1) = u(rng);
+  }
+  return s;
+}
+
+StepResult InvertedPendulum::step(const State& s, Action a, Rng& rng) const {
+  if (s.size() != 2 || !s.allFinite()) throw InputError("inverted_pendulum: the state must be 2 finite numbers (theta, theta_dot)");
+  if (a < 0 || a > 2) throw InputError("inverted_pendulum: action " + std::to_string(a) + " is not 0, 1 or 2");
+  StepResult out;
+  if (std::abs(s(0)) > o_.theta_max) {  // absorbing terminal state
+    out.next_state = s;
+    out.terminal = true;
+    return out;
+  }
+  std::uniform_real_distribution<double> noise(-o_.noise, o_.noise);
+  const double u = o_.force * (a - 1) + (o_.noise > 0 ? noise(rng) : 0.0);
+  OdeState x{s(0), s(1)};
+  integrate([&](const OdeState& y, OdeState& d) { d[0] = y[1]; d[1] = angular_acceleration(y[0], y[1], u); }, x, o_.dt,
+            o_.substep, o_.integrator, [&](OdeState& y) { y[1] = std::clamp(y[1], -o_.max_speed, o_.max_speed); });
+  out.next_state = State(2);
+  out.next_state << x[0], x[1];
+  out.terminal = std::abs(x[0]) > o_.theta_max;
+  out.reward = out.terminal ? -1.0 : 0.0;
+  return out;
+}
+
+}  // namespace apibrm

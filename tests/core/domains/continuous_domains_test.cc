@@ -1,0 +1,194 @@
+// Inverted pendulum, cart-pole, car on the hill: one step computed by hand from each domain's
+// equations (one Euler sub-step, noise 0), terminal conditions and rewards, saturations, the
+// integrators against each other, and the shared domain check run on every registered domain
+// (random rollouts stay finite, terminal states absorb, same seed same trajectory).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "core/domains/car_on_hill/car_on_hill.h"
+#include "core/domains/cart_pole/cart_pole.h"
+#include "core/domains/inverted_pendulum/inverted_pendulum.h"
+#include "core/domains/registry.h"
+#include "core/error.h"
+
+namespace apibrm {
+namespace {
+
+State vec(std::initializer_list<double> v) {
+  State s(static_cast<Index>(v.size()));
+  Index i = 0;
+  for (double x : v) s(i++) = x;
+  return s;
+}
+
+TEST(InvertedPendulum, OneEulerSubStepByHand) {
+  // dt = substep = 0.001: exactly one Euler step of eq. (5.1) with u = +50 N.
+  const auto d = make_domain("inverted_pendulum", {{"noise", 0.0}, {"dt", 0.001}});
+  Rng rng(1);
+  const double th = 0.3, thd = -0.7, u = 50.0;
+  const double g = 9.8, m = 2.0, M = 8.0, l = 0.5, a = 1.0 / (m + M);
+  const double acc = (g * std::sin(th) - a * m * l * thd * thd * std::sin(2 * th) / 2 - a * std::cos(th) * u) /
+                     (4 * l / 3 - a * m * l * std::cos(th) * std::cos(th));
+  const StepResult r = d->step(vec({th, thd}), 2, rng);
+  EXPECT_NEAR(r.next_state(0), th + 0.001 * thd, 1e-15);
+  EXPECT_NEAR(r.next_state(1), thd + 0.001 * acc, 1e-13);
+  EXPECT_EQ(r.reward, 0.0);
+  EXPECT_FALSE(r.terminal);
+}
+
+TEST(InvertedPendulum, UprightRestIsAnEquilibriumAndFallingIsTerminal) {
+  const auto d = make_domain("inverted_pendulum", {{"noise", 0.0}});
+  Rng rng(1);
+  const StepResult rest = d->step(vec({0.0, 0.0}), 1, rng);
+  EXPECT_EQ(rest.next_state(0), 0.0);
+  EXPECT_EQ(rest.next_state(1), 0.0);
+  const StepResult fall = d->step(vec({1.55, 2.0}), 1, rng);
+  EXPECT_TRUE(fall.terminal);
+  EXPECT_EQ(fall.reward, -1.0);
+  const StepResult again = d->step(fall.next_state, 0, rng);  // absorbing
+  EXPECT_TRUE(again.terminal);
+  EXPECT_EQ(again.reward, 0.0);
+  EXPECT_EQ(again.next_state, fall.next_state);
+  // θ̇ saturates at 4π.
+  const StepResult fast = d->step(vec({0.5, 4 * std::numbers::pi}), 0, rng);
+  EXPECT_LE(std::abs(fast.next_state(1)), 4 * std::numbers::pi);
+}
+
+TEST(CartPole, OneEulerSubStepByHand) {
+  const auto d = make_domain("cart_pole", {{"noise", 0.0}, {"dt", 0.001}, {"mu_c", 0.01}, {"mu_p", 0.002}});
+  Rng rng(1);
+  const double th = 0.05, thd = 0.2, x = 0.3, xd = -0.4, F = -10.0;
+  const double g = 9.8, mp = 0.1, mc = 1.0, l = 0.5, muc = 0.01, mup = 0.002, mt = mp + mc, sgn = -1.0;
+  const double tmp = (-F - mp * l * thd * thd * std::sin(th) + muc * sgn) / mt;
+  const double tha = (g * std::sin(th) + std::cos(th) * tmp - mup * thd / (mp * l)) /
+                     (l * (4.0 / 3.0 - mp * std::cos(th) * std::cos(th) / mt));
+  const double xa = (F + mp * l * (thd * thd * std::sin(th) - tha * std::cos(th)) - muc * sgn) / mt;
+  const StepResult r = d->step(vec({th, thd, x, xd}), 0, rng);
+  EXPECT_NEAR(r.next_state(0), th + 0.001 * thd, 1e-15);
+  EXPECT_NEAR(r.next_state(1), thd + 0.001 * tha, 1e-13);
+  EXPECT_NEAR(r.next_state(2), x + 0.001 * xd, 1e-15);
+  EXPECT_NEAR(r.next_state(3), xd + 0.001 * xa, 1e-13);
+}
+
+TEST(CartPole, MirrorSymmetryAndTerminals) {
+  const auto d = make_domain("cart_pole", {{"noise", 0.0}});
+  Rng rng(1);
+  const StepResult a = d->step(vec({0.04, 0.1, 0.2, 0.3}), 1, rng);
+  const StepResult b = d->step(vec({-0.04, -0.1, -0.2, -0.3}), 0, rng);
+  EXPECT_LT((a.next_state + b.next_state).cwiseAbs().maxCoeff(), 1e-14);
+  const StepResult off_track = d->step(vec({0.0, 0.0, 2.395, 1.0}), 1, rng);
+  EXPECT_TRUE(off_track.terminal);
+  EXPECT_EQ(off_track.reward, -1.0);
+  const StepResult tipped = d->step(vec({0.2, 1.0, 0.0, 0.0}), 1, rng);
+  EXPECT_TRUE(tipped.terminal);
+  // ẋ saturates at 1.
+  EXPECT_LE(std::abs(d->step(vec({0.0, 0.0, 0.0, 1.0}), 1, rng).next_state(3)), 1.0);
+}
+
+TEST(CarOnHill, HillShapeAndOneSubStepByHand) {
+  EXPECT_EQ(CarOnHill::hill(0.0), 0.0);
+  EXPECT_NEAR(CarOnHill::hill_d1(-1e-12), 1.0, 1e-11);  // H' continuous at 0: 1 from both sides
+  EXPECT_EQ(CarOnHill::hill_d1(0.0), 1.0);
+  EXPECT_NEAR(CarOnHill::hill(-0.5), -0.25, 1e-15);
+  EXPECT_NEAR(CarOnHill::hill(0.5), 0.5 / std::sqrt(2.25), 1e-15);
+  const double h = 1e-6;  // derivatives against central differences
+  for (double p : {-0.7, -0.2, 0.3, 0.8}) {
+    EXPECT_NEAR(CarOnHill::hill_d1(p), (CarOnHill::hill(p + h) - CarOnHill::hill(p - h)) / (2 * h), 1e-8);
+    EXPECT_NEAR(CarOnHill::hill_d2(p), (CarOnHill::hill_d1(p + h) - CarOnHill::hill_d1(p - h)) / (2 * h), 1e-6);
+  }
+  const auto d = make_domain("car_on_hill", {{"dt", 0.001}});
+  Rng rng(1);
+  const double p = 0.4, v = 1.2, u = 4.0;
+  const double h1 = 1.0 / std::pow(1 + 5 * p * p, 1.5), h2 = -15 * p / std::pow(1 + 5 * p * p, 2.5);
+  const double acc = u / (1 + h1 * h1) - 9.81 * h1 / (1 + h1 * h1) - v * v * h1 * h2 / (1 + h1 * h1);
+  const StepResult r = d->step(vec({p, v}), 1, rng);
+  EXPECT_NEAR(r.next_state(0), p + 0.001 * v, 1e-15);
+  EXPECT_NEAR(r.next_state(1), v + 0.001 * acc, 1e-13);
+}
+
+TEST(CarOnHill, GoalAndFailureRewards) {
+  const auto d = make_domain("car_on_hill");
+  Rng rng(1);
+  const StepResult top = d->step(vec({0.98, 1.0}), 1, rng);
+  EXPECT_TRUE(top.terminal);
+  EXPECT_EQ(top.reward, 1.0);
+  const StepResult left = d->step(vec({-0.98, -1.0}), 0, rng);
+  EXPECT_TRUE(left.terminal);
+  EXPECT_EQ(left.reward, -1.0);
+  EXPECT_EQ(d->initial_state(rng), vec({-0.5, 0.0}));
+  // Full throttle from the bottom does not reach the top (Ernst et al.: the car must swing back).
+  State s = d->initial_state(rng);
+  bool reached = false;
+  for (int k = 0; k < 100; ++k) {
+    const StepResult st = d->step(s, 1, rng);
+    if (st.terminal) {
+      reached = st.reward > 0;
+      break;
+    }
+    s = st.next_state;
+  }
+  EXPECT_FALSE(reached);
+}
+
+TEST(Integrators, Rk4AndAdaptiveAgreeWithFineEuler) {
+  Rng rng(1);
+  const State s = vec({0.4, -1.0});
+  const auto fine = make_domain("inverted_pendulum", {{"noise", 0.0}, {"substep", 1e-6}});
+  const auto rk4 = make_domain("inverted_pendulum", {{"noise", 0.0}, {"integrator", std::string("rk4")}});
+  const auto ad = make_domain("inverted_pendulum", {{"noise", 0.0}, {"integrator", std::string("adaptive")}});
+  const State a = fine->step(s, 2, rng).next_state, b = rk4->step(s, 2, rng).next_state, c = ad->step(s, 2, rng).next_state;
+  EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-5);
+  EXPECT_LT((b - c).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_THROW(make_domain("inverted_pendulum", {{"integrator", std::string("leapfrog")}}), ConfigError);
+}
+
+TEST(Domains, SharedChecksOnEveryRegisteredDomain) {
+  for (const std::string& name : domain_names()) {
+    SCOPED_TRACE(name);
+    const auto d = make_domain(name);
+    Rng a(11), b(11);
+    std::uniform_int_distribution<int> pick(0, d->num_actions() - 1);
+    State sa = d->initial_state(a), sb = d->initial_state(b);
+    int terminals = 0;
+    for (int k = 0; k < 2000; ++k) {
+      ASSERT_EQ(sa, sb);
+      const int act = pick(a);
+      pick(b);
+      const StepResult ra = d->step(sa, act, a), rb = d->step(sb, act, b);
+      ASSERT_TRUE(ra.next_state.allFinite());
+      ASSERT_TRUE(std::isfinite(ra.reward));
+      ASSERT_EQ(ra.next_state, rb.next_state);
+      if (ra.terminal) {
+        ++terminals;
+        const StepResult stay = d->step(ra.next_state, act, a);  // absorbing
+        d->step(rb.next_state, act, b);
+        ASSERT_TRUE(stay.terminal);
+        ASSERT_EQ(stay.next_state, ra.next_state);
+        ASSERT_EQ(stay.reward, 0.0);
+        sa = d->initial_state(a);
+        sb = d->initial_state(b);
+      } else {
+        sa = ra.next_state;
+        sb = rb.next_state;
+      }
+    }
+    if (name != "chain_walk") {
+      EXPECT_GT(terminals, 0) << "random actions should end some episodes";
+    }
+  }
+}
+
+TEST(Domains, BadParametersAreNamed) {
+  EXPECT_THROW(make_domain("cart_pole", {{"colour", 1.0}}), ConfigError);
+  EXPECT_THROW(make_domain("car_on_hill", {{"substep", 0.5}}), ConfigError);  // > dt
+  EXPECT_THROW(make_domain("inverted_pendulum", {{"gamma", 1.0}}), ConfigError);
+  EXPECT_THROW(make_domain("inverted_pendulum", {{"noise", -1.0}}), ConfigError);
+  Rng rng(1);
+  EXPECT_THROW(make_domain("cart_pole")->step(vec({0.0, 0.0}), 0, rng), InputError);
+  EXPECT_THROW(make_domain("car_on_hill")->step(vec({0.0, std::nan("")}), 0, rng), InputError);
+}
+
+}  // namespace
+}  // namespace apibrm
