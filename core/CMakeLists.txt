@@ -25,6 +25,7 @@ add_library(apibrm_core
   rl/bellman_samples.cc
   rl/api_brm.cc
   rl/online_api_brm.cc
+  rl/evaluation.cc
 )
 add_library(apibrm::core ALIAS apibrm_core)
 set_target_properties(apibrm_core PROPERTIES EXPORT_NAME core OUTPUT_NAME apibrm_core)

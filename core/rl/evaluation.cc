@@ -1,0 +1,74 @@
+#include "core/rl/evaluation.h"
+
+#include <cmath>
+
+#include "core/error.h"
+
+namespace apibrm {
+
+void EvaluationOptions::validate() const {
+  if (initial_states.empty()) throw ConfigError("evaluation: the grid of initial states is empty");
+  require(runs_per_state >= 1, "evaluation.runs", static_cast<double>(runs_per_state), ">= 1");
+  require(max_steps >= 1, "evaluation.max_steps", static_cast<double>(max_steps), ">= 1");
+}
+
+EvaluationResult evaluate_policy(const Domain& domain, const Policy& policy, const EvaluationOptions& options, Rng& rng) {
+  options.validate();
+  EvaluationResult res;
+  const double gamma = domain.discount();
+  double total_return = 0.0, total_steps = 0.0, survived = 0.0, goal = 0.0;
+  for (const State& s0 : options.initial_states) {
+    if (s0.size() != domain.state_dim()) throw ConfigError("evaluation: an initial state has the wrong dimension");
+    for (long run = 0; run < options.runs_per_state; ++run) {
+      State s = s0;
+      double ret = 0.0, discount = 1.0;
+      long t = 0;
+      bool failed = false, reached = false;
+      for (; t < options.max_steps; ++t) {
+        const StepResult r = domain.step(s, policy.sample(s, rng), rng);
+        ret += discount * r.reward;
+        discount *= gamma;
+        if (r.terminal) {
+          failed = r.reward < 0;
+          reached = r.reward > 0;
+          ++t;
+          break;
+        }
+        s = r.next_state;
+      }
+      total_return += ret;
+      total_steps += static_cast<double>(t);
+      survived += (!failed && !reached) ? 1.0 : 0.0;
+      goal += reached ? 1.0 : 0.0;
+      ++res.episodes;
+    }
+  }
+  const double n = static_cast<double>(res.episodes);
+  res.score = total_return / n;
+  res.mean_steps = total_steps / n;
+  res.survived_fraction = survived / n;
+  res.goal_fraction = goal / n;
+  return res;
+}
+
+std::vector<State> state_grid(const std::vector<double>& lo, const std::vector<double>& hi, const std::vector<double>& counts) {
+  if (lo.size() != hi.size() || lo.size() != counts.size() || lo.empty())
+    throw ConfigError("evaluation.grid_low, grid_high and grid_counts must have one entry per state variable");
+  std::vector<State> out{State(static_cast<Index>(lo.size()))};
+  for (size_t d = 0; d < lo.size(); ++d) {
+    require(counts[d] >= 1 && counts[d] == std::floor(counts[d]), "evaluation.grid_counts", counts[d], "integers >= 1");
+    require(hi[d] >= lo[d], "evaluation.grid_high", hi[d], ">= grid_low");
+    std::vector<State> next;
+    const long k = static_cast<long>(counts[d]);
+    for (const State& partial : out)
+      for (long i = 0; i < k; ++i) {
+        State s = partial;
+        s(static_cast<Index>(d)) = k == 1 ? 0.5 * (lo[d] + hi[d]) : lo[d] + (hi[d] - lo[d]) * static_cast<double>(i) / static_cast<double>(k - 1);
+        next.push_back(std::move(s));
+      }
+    out = std::move(next);
+  }
+  return out;
+}
+
+}  // namespace apibrm

@@ -1,0 +1,36 @@
+// Policy evaluation by simulation (thesis §5.4, "score of a policy", after Ernst et al. 2005 [26]):
+//   Score^π = (1/|S₀|) Σ_{s₀ ∈ S₀} R̂^π(s₀),  R̂^π(s₀) = mean over `runs` Monte-Carlo episodes of
+//   Σ_{t < T} γ^t r_t from s₀, each capped at `max_steps` (the episode caps of §5.6-5.9).
+// Also reported: the mean number of steps before a terminal transition or the cap (balancing
+// steps), the fraction of episodes that survived to the cap without a negative terminal reward
+// (balancing tasks), and the fraction that ended with a positive terminal reward (goal reached).
+#pragma once
+
+#include <vector>
+
+#include "core/mdp/domain.h"
+#include "core/rl/policy.h"
+
+namespace apibrm {
+
+struct EvaluationOptions {
+  std::vector<State> initial_states;  // S₀
+  long runs_per_state = 10;
+  long max_steps = 3000;
+  void validate() const;
+};
+
+struct EvaluationResult {
+  double score = 0.0;
+  double mean_steps = 0.0;
+  double survived_fraction = 0.0;
+  double goal_fraction = 0.0;
+  long episodes = 0;
+};
+
+EvaluationResult evaluate_policy(const Domain& domain, const Policy& policy, const EvaluationOptions& options, Rng& rng);
+
+// The Cartesian grid with counts[i] points evenly spaced on [lo[i], hi[i]] (one point: the midpoint).
+std::vector<State> state_grid(const std::vector<double>& lo, const std::vector<double>& hi, const std::vector<double>& counts);
+
+}  // namespace apibrm

@@ -1,0 +1,91 @@
+// Score by simulation (§5.4): exact values on chain walk with noise 0 (deterministic, computable by
+// hand), Monte-Carlo agreement with the exact V^π on the stochastic chain walk, the balancing and
+// goal fractions on the continuous domains, and the state grid (Ernst's 289 states).
+#include <gtest/gtest.h>
+
+#include "core/domains/chain_walk/chain_walk.h"
+#include "core/domains/registry.h"
+#include "core/error.h"
+#include "core/rl/evaluation.h"
+
+namespace apibrm {
+namespace {
+
+// A fixed policy: always action a.
+class Always final : public Policy {
+ public:
+  Always(int n, Action a) : n_(n), a_(a) {}
+  int num_actions() const override { return n_; }
+  Vector distribution(const State&) const override {
+    Vector p = Vector::Zero(n_);
+    p(a_) = 1.0;
+    return p;
+  }
+
+ private:
+  int n_;
+  Action a_;
+};
+
+TEST(Evaluation, DeterministicChainWalkByHand) {
+  const auto d = make_domain("chain_walk", {{"noise", 0.0}});
+  EvaluationOptions o;
+  o.initial_states = {State::Constant(1, 3.0)};
+  o.runs_per_state = 1;
+  o.max_steps = 4;
+  Rng rng(1);
+  // From 3 always R: states 3, 4, 5, 6 → rewards 1, 1, 1, 1 → 1 + 0.9 + 0.81 + 0.729.
+  const EvaluationResult r = evaluate_policy(*d, Always(2, 1), o, rng);
+  EXPECT_NEAR(r.score, 1 + 0.9 + 0.81 + 0.729, 1e-12);
+  EXPECT_EQ(r.mean_steps, 4.0);
+  EXPECT_EQ(r.survived_fraction, 1.0);
+}
+
+TEST(Evaluation, MonteCarloMatchesExactValue) {
+  const ChainWalk cw;
+  const TabularMdp mdp = *cw.tabular();
+  const DeterministicPolicy pi(8, 1);
+  const Vector v = TabularMdp::state_values(mdp.evaluate(pi), TabularMdp::to_stochastic(pi, 2));
+  EvaluationOptions o;
+  o.initial_states = {State::Constant(1, 2.0)};
+  o.runs_per_state = 4000;
+  o.max_steps = 300;  // 0.9^300: truncation negligible
+  Rng rng(2);
+  const EvaluationResult r = evaluate_policy(cw, Always(2, 1), o, rng);
+  EXPECT_NEAR(r.score, v(1), 0.05);
+}
+
+TEST(Evaluation, BalancingAndGoalFractions) {
+  Rng rng(3);
+  EvaluationOptions o;
+  o.runs_per_state = 3;
+  o.max_steps = 300;
+  o.initial_states = {State::Constant(2, 0.0)};
+  // Pushing always right makes the pendulum fall: nothing survives, every return is −γ^(T−1).
+  const EvaluationResult fall = evaluate_policy(*make_domain("inverted_pendulum"), Always(3, 2), o, rng);
+  EXPECT_EQ(fall.survived_fraction, 0.0);
+  EXPECT_LT(fall.score, 0.0);
+  EXPECT_LT(fall.mean_steps, 300.0);
+  // Car on the hill from (0.9, 2): full throttle reaches the goal at once.
+  State top(2);
+  top << 0.9, 2.0;
+  o.initial_states = {top};
+  const EvaluationResult goal = evaluate_policy(*make_domain("car_on_hill"), Always(2, 1), o, rng);
+  EXPECT_EQ(goal.goal_fraction, 1.0);
+  EXPECT_EQ(goal.score, 1.0);
+}
+
+TEST(Evaluation, ErnstGrid) {
+  std::vector<double> lo{-1.0, -3.0}, hi{1.0, 3.0}, n{17, 17};
+  const auto g = state_grid(lo, hi, n);
+  ASSERT_EQ(g.size(), 289u);  // (0.125 i, 0.375 j), i, j ∈ −8..8
+  EXPECT_NEAR(g[1](1), -3.0 + 0.375, 1e-15);
+  EXPECT_NEAR(g[17](0), -1.0 + 0.125, 1e-15);
+  EXPECT_THROW(state_grid({0.0}, {1.0, 2.0}, {3}), ConfigError);
+  EvaluationOptions empty;
+  Rng rng(1);
+  EXPECT_THROW(evaluate_policy(*make_domain("car_on_hill"), Always(2, 0), empty, rng), ConfigError);
+}
+
+}  // namespace
+}  // namespace apibrm
