@@ -52,6 +52,12 @@ const std::map<std::string, KeySpec>& schema() {
       {"online.growth_period", {Type::integer, 50.0}},
       {"online.initial_episodes", {Type::integer, 0.0}},
       {"online.repair_every", {Type::integer, 0.0}},
+      {"evaluation.grid_low", {Type::list, std::vector<double>{}}},
+      {"evaluation.grid_high", {Type::list, std::vector<double>{}}},
+      {"evaluation.grid_counts", {Type::list, std::vector<double>{}}},
+      {"evaluation.runs", {Type::integer, 10.0}},
+      {"evaluation.max_steps", {Type::integer, 3000.0}},
+      {"evaluation.every", {Type::integer, 0.0}},
   };
   return s;
 }

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/rl/evaluation.h"
 #include "core/rl/online_api_brm.h"
 #include "experiments/common.h"
 #include "experiments/run_folder.h"
@@ -48,20 +49,42 @@ RunOutput run_online_experiment(const Config& config) {
   const OnlineOptions options = online_options(config, mdp.has_value());
   Vector v_star;
   if (mdp) v_star = mdp->policy_iteration().q.rowwise().maxCoeff();
+  // Continuous domains: the score by simulation over a grid (§5.4), every evaluation.every steps.
+  EvaluationOptions eval;
+  const long eval_every = config.integer("evaluation.every");
+  require(eval_every >= 0, "evaluation.every", static_cast<double>(eval_every), ">= 0 (0: only at the end)");
+  if (!mdp) {
+    const auto& lo = config.list("evaluation.grid_low");
+    if (lo.empty()) throw ConfigError("evaluation.grid_low: continuous domains need an evaluation grid (grid_low, grid_high, grid_counts)");
+    eval.initial_states = state_grid(lo, config.list("evaluation.grid_high"), config.list("evaluation.grid_counts"));
+    if (static_cast<int>(lo.size()) != domain.state_dim())
+      throw ConfigError("evaluation.grid_low: needs one entry per state variable (" + std::to_string(domain.state_dim()) + ")");
+    eval.runs_per_state = config.integer("evaluation.runs");
+    eval.max_steps = config.integer("evaluation.max_steps");
+    eval.validate();
+  }
+  Rng eval_rng(static_cast<std::uint64_t>(setup.seed) ^ 0x5bd1e995ULL);
+  EvaluationResult last_eval;
 
   std::ostringstream curve;
   curve << "sim_time_s,samples,score,balancing_steps,n_support,support_fraction,wall_s,step,n_margin,n_error,"
            "kkt_violation,exploration,loss\n";
   auto on_report = [&](const OnlineReport& r) {
-    double score = std::nan(""), loss = std::nan("");
+    double score = std::nan(""), loss = std::nan(""), steps = std::nan("");
     if (mdp) {
       const GreedyQuality g = greedy_quality(*r.q, domain, *mdp, v_star);
       score = g.score;
       loss = g.loss;
+    } else if ((eval_every > 0 && r.step % eval_every == 0) || r.step >= options.steps + options.initial_episodes * options.episode_length) {
+      last_eval = evaluate_policy(domain, GreedyPolicy(r.q, domain.num_actions()), eval, eval_rng);
+      score = last_eval.score;
+      steps = last_eval.mean_steps;
     }
     const double frac = r.samples > 0 ? static_cast<double>(r.svr.n_support()) / static_cast<double>(r.samples) : 0.0;
     // Chain walk has no physical time: sim_time_s counts steps. balancing_steps is for balancing tasks.
-    curve << r.step << "," << r.samples << "," << (mdp ? fmt(score) : "") << ",," << r.svr.n_support() << "," << fmt(frac)
+    const double sim_time = mdp ? static_cast<double>(r.step) : static_cast<double>(r.step) * domain.control_step();
+    curve << fmt(sim_time) << "," << r.samples << "," << (std::isnan(score) ? "" : fmt(score)) << ","
+          << (std::isnan(steps) ? "" : fmt(steps)) << "," << r.svr.n_support() << "," << fmt(frac)
           << "," << fmt(r.wall_s) << "," << r.step << "," << r.svr.n_margin << "," << r.svr.n_error << ","
           << fmt(r.svr.kkt_violation) << "," << fmt(r.exploration) << "," << (mdp ? fmt(loss) : "") << "\n";
   };
@@ -87,6 +110,16 @@ RunOutput run_online_experiment(const Config& config) {
   results["kkt_violation_last"] = last.svr.kkt_violation;
   results["solver_status"] = svr::to_string(last.svr.status);
   results["formulation"] = to_string(options.formulation);
+  if (!mdp) {
+    results["score"] = last_eval.score;
+    results["balancing_steps"] = last_eval.mean_steps;
+    results["survived_fraction"] = last_eval.survived_fraction;
+    results["goal_fraction"] = last_eval.goal_fraction;
+    summary << "  evaluation over " << eval.initial_states.size() << " initial states x " << eval.runs_per_state
+            << " runs (cap " << eval.max_steps << " steps): score " << fmt(last_eval.score) << ", mean steps "
+            << fmt(last_eval.mean_steps) << ", survived " << fmt(last_eval.survived_fraction) << ", goal reached "
+            << fmt(last_eval.goal_fraction) << "\n";
+  }
   if (mdp) {
     const Index ns = mdp->num_states();
     const Matrix q_star = mdp->policy_iteration().q;

@@ -27,6 +27,8 @@ class Domain {
   virtual int state_dim() const = 0;
   virtual int num_actions() const = 0;
   virtual double discount() const = 0;
+  // Seconds of simulated time per step (continuous domains); 1 for finite ones.
+  virtual double control_step() const { return 1.0; }
   // Names of the raw state variables, in order (CSV headers).
   virtual std::vector<std::string> state_names() const = 0;
   // Short names of the actions, in index order ("0", "1", ... unless overridden).

@@ -33,6 +33,10 @@ check "offline on the incremental solver runs" '"$bin" run --set api.solver=incr
 check "online, same seed: identical q_values.csv" 'cmp -s on3a/q_values.csv on3b/q_values.csv'
 check "online, same seed: identical learning curve but wall_s" '[ "$(cut -d, -f1-6,8- on3a/learning_curve.csv)" = "$(cut -d, -f1-6,8- on3b/learning_curve.csv)" ]'
 
+check "pendulum smoke (online, continuous) runs" '"$bin" run "$src/experiments/configs/inverted_pendulum_smoke.toml" --out pend > /dev/null'
+check "pendulum smoke: scored at evaluation points" '[ $(cut -d, -f3 pend/learning_curve.csv | grep -c "[0-9]") -eq 3 ]'
+check "pendulum smoke: sim_time_s in seconds (dt = 0.1)" '[ "$(tail -1 pend/learning_curve.csv | cut -d, -f1)" = "30" ]'
+
 # --- reproducibility: same seed → identical files (manifest: all but timings and peak memory)
 "$bin" run --seed 7 --out a > /dev/null && "$bin" run --seed 7 --out b > /dev/null
 check "same seed: identical q_values.csv" 'cmp -s a/q_values.csv b/q_values.csv'
@@ -67,6 +71,7 @@ bad "unknown option" "--colour" run --colour --out badrun
 bad "unknown method" "experiment.method" run --set experiment.method=sideways --out badrun
 bad "K_P < 1" "online.policy_period" run --set experiment.method=online --set online.policy_period=0 --out badrun
 bad "unknown solver" "api.solver" run --set api.solver=magic --out badrun
+bad "continuous domain without a grid" "evaluation.grid_low" run --set experiment.method=online --set domain.name=car_on_hill --out badrun
 "$bin" run --out default > /dev/null 2> err.txt; rc=$?
 check "existing --out: exit 2, kept" '[ $rc -eq 2 ] && grep -q "already exists" err.txt && [ -s default/q_values.csv ]'
 

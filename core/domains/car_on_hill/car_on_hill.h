@@ -33,6 +33,7 @@ class CarOnHill final : public Domain {
   int state_dim() const override { return 2; }
   int num_actions() const override { return 2; }
   double discount() const override { return o_.gamma; }
+  double control_step() const override { return o_.dt; }
   std::vector<std::string> state_names() const override { return {"p", "p_dot"}; }
   std::vector<std::string> action_names() const override { return {"-4", "+4"}; }
   State initial_state(Rng& rng) const override;

@@ -40,6 +40,7 @@ class CartPole final : public Domain {
   int state_dim() const override { return 4; }
   int num_actions() const override { return 2; }
   double discount() const override { return o_.gamma; }
+  double control_step() const override { return o_.dt; }
   std::vector<std::string> state_names() const override { return {"theta", "theta_dot", "x", "x_dot"}; }
   std::vector<std::string> action_names() const override { return {"-10N", "+10N"}; }
   State initial_state(Rng& rng) const override;

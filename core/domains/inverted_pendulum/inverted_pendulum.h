@@ -36,6 +36,7 @@ class InvertedPendulum final : public Domain {
   int state_dim() const override { return 2; }
   int num_actions() const override { return 3; }
   double discount() const override { return o_.gamma; }
+  double control_step() const override { return o_.dt; }
   std::vector<std::string> state_names() const override { return {"theta", "theta_dot"}; }
   std::vector<std::string> action_names() const override { return {"-50N", "0N", "+50N"}; }
   State initial_state(Rng& rng) const override;
