@@ -9,6 +9,7 @@ add_library(apibrm_core
   domains/inverted_pendulum/inverted_pendulum.cc
   domains/cart_pole/cart_pole.cc
   domains/car_on_hill/car_on_hill.cc
+  domains/bicycle/bicycle.cc
   kernels/state_action_rbf.cc
   kernels/kernel_matrix.cc
   kernels/bellman_kernel.cc

@@ -3,6 +3,7 @@
 #include <functional>
 #include <map>
 
+#include "core/domains/bicycle/bicycle.h"
 #include "core/domains/car_on_hill/car_on_hill.h"
 #include "core/domains/cart_pole/cart_pole.h"
 #include "core/domains/chain_walk/chain_walk.h"
@@ -24,6 +25,12 @@ const std::map<std::string, Factory>& factories() {
        }},
       {"cart_pole", [](const DomainParams& p) -> std::unique_ptr<Domain> {
          return std::make_unique<CartPole>(CartPole::Options::from_params(p));
+       }},
+      {"bicycle_balance", [](const DomainParams& p) -> std::unique_ptr<Domain> {
+         return std::make_unique<Bicycle>(Bicycle::Options::from_params(p, false));
+       }},
+      {"bicycle_ride", [](const DomainParams& p) -> std::unique_ptr<Domain> {
+         return std::make_unique<Bicycle>(Bicycle::Options::from_params(p, true));
        }},
       {"car_on_hill", [](const DomainParams& p) -> std::unique_ptr<Domain> {
          return std::make_unique<CarOnHill>(CarOnHill::Options::from_params(p));

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/domains/bicycle/bicycle.h"
 #include "core/domains/car_on_hill/car_on_hill.h"
 #include "core/domains/cart_pole/cart_pole.h"
 #include "core/domains/inverted_pendulum/inverted_pendulum.h"
@@ -130,6 +131,59 @@ TEST(CarOnHill, GoalAndFailureRewards) {
     s = st.next_state;
   }
   EXPECT_FALSE(reached);
+}
+
+TEST(Bicycle, OneEulerSubStepByHand) {
+  // dt = substep = 0.001, noise 0, action 8: T = +2, d = +0.02.
+  const auto d = make_domain("bicycle_balance", {{"noise", 0.0}, {"dt", 0.001}});
+  Rng rng(1);
+  const double w = 0.05, wd = -0.1, th = 0.2, thd = 0.3, psi = 0.1;
+  const double c = 0.66, dcm = 0.30, h = 0.94, l = 1.11, Mc = 15, Md = 1.7, Mp = 60, r = 0.34, v = 10 / 3.6, g = 9.82;
+  const double M = Mc + Mp, Ibc = 13.0 / 3 * Mc * h * h + Mp * (h + dcm) * (h + dcm), Idc = Md * r * r,
+               Idv = 1.5 * Md * r * r, Idl = 0.5 * Md * r * r, sd = v / r;
+  const double phi = w + std::atan(0.02 / h);
+  const double rf = l / std::abs(std::sin(th)), rb = l / std::abs(std::tan(th));
+  const double rcm = std::sqrt((l - c) * (l - c) + l * l / (std::tan(th) * std::tan(th)));
+  const double wacc = (M * h * g * std::sin(phi) - std::cos(phi) * (Idc * sd * thd + v * v * (Md * r * (1 / rf + 1 / rb) + M * h / rcm))) / Ibc;
+  const double tacc = (2.0 - Idv * sd * wd) / Idl;
+  const StepResult s1 = d->step(vec({w, wd, th, thd, psi, 3.0, 4.0}), 8, rng);
+  EXPECT_NEAR(s1.next_state(0), w + 0.001 * wd, 1e-15);
+  EXPECT_NEAR(s1.next_state(1), wd + 0.001 * wacc, 1e-13);
+  EXPECT_NEAR(s1.next_state(2), th + 0.001 * thd, 1e-15);
+  EXPECT_NEAR(s1.next_state(3), thd + 0.001 * tacc, 1e-12);
+  EXPECT_NEAR(s1.next_state(4), psi + 0.001 * v / rb, 1e-15);
+  EXPECT_NEAR(s1.next_state(5), 3.0 + 0.001 * v * std::cos(psi), 1e-15);
+  EXPECT_NEAR(s1.next_state(6), 4.0 + 0.001 * v * std::sin(psi), 1e-15);
+  EXPECT_EQ(Bicycle::torque(0), -2.0);
+  EXPECT_EQ(Bicycle::displacement(0), -0.02);
+  EXPECT_EQ(Bicycle::torque(8), 2.0);
+  EXPECT_EQ(Bicycle::displacement(4), 0.0);
+}
+
+TEST(Bicycle, HandlebarStopFallAndRidingReward) {
+  Rng rng(1);
+  const auto bal = make_domain("bicycle_balance", {{"noise", 0.0}});
+  const double stop = 80.0 * std::numbers::pi / 180.0;
+  const StepResult clipped = bal->step(vec({0.0, 0.0, stop - 1e-4, 5.0, 0.0, 0.0, 0.0}), 8, rng);
+  EXPECT_EQ(clipped.next_state(2), stop);
+  // θ̇ is zeroed at the clip; the remaining Euler sub-steps of the 0.01 s step may restart it.
+  EXPECT_LT(std::abs(clipped.next_state(3)), 0.05);
+  const StepResult fall = bal->step(vec({0.205, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0}), 4, rng);  // π/15 ≈ 0.2094
+  EXPECT_TRUE(fall.terminal);
+  EXPECT_EQ(fall.reward, -1.0);
+  // Features hide the back wheel's position; riding shows ψ_goal instead of ψ.
+  const auto ride = make_domain("bicycle_ride", {{"noise", 0.0}});
+  const State s = vec({0.0, 0.0, 0.1, 0.0, 0.5, 0.0, 0.0});
+  EXPECT_EQ(bal->features(s).size(), 5);
+  EXPECT_NEAR(ride->features(s)(4), 0.5, 1e-15);  // goal straight along +x: ψ_goal = ψ
+  // Steering right (θ < 0) turns ψ down towards the goal's bearing 0: positive shaping reward.
+  const StepResult toward = ride->step(vec({0.0, 0.0, -0.3, 0.0, 0.5, 0.0, 0.0}), 4, rng);
+  EXPECT_GT(toward.reward, 0.0);
+  const StepResult away = ride->step(vec({0.0, 0.0, 0.3, 0.0, 0.5, 0.0, 0.0}), 4, rng);
+  EXPECT_LT(away.reward, 0.0);
+  const StepResult arrive = ride->step(vec({0.0, 0.0, 0.0, 0.0, 0.0, 990.0, 0.0}), 4, rng);
+  EXPECT_TRUE(arrive.terminal);  // within 10 m of (1000, 0)
+  EXPECT_NEAR(Bicycle::wrap(3 * std::numbers::pi), std::numbers::pi, 1e-12);
 }
 
 TEST(Integrators, Rk4AndAdaptiveAgreeWithFineEuler) {

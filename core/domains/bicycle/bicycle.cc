@@ -1,0 +1,154 @@
+#include "core/domains/bicycle/bicycle.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/error.h"
+
+namespace apibrm {
+
+namespace {
+constexpr double kC = 0.66, kDcm = 0.30, kH = 0.94, kL = 1.11, kMc = 15.0, kMd = 1.7, kMp = 60.0, kR = 0.34;
+constexpr double kM = kMc + kMp;
+const double kIbc = 13.0 / 3.0 * kMc * kH * kH + kMp * (kH + kDcm) * (kH + kDcm);
+const double kIdc = kMd * kR * kR, kIdv = 1.5 * kMd * kR * kR, kIdl = 0.5 * kMd * kR * kR;
+const double kThetaMax = 80.0 * std::numbers::pi / 180.0, kOmegaMax = std::numbers::pi / 15.0;
+}  // namespace
+
+Bicycle::Options Bicycle::Options::from_params(const DomainParams& p, bool ride) {
+  reject_unknown(p, {"noise", "dt", "substep", "gamma", "v", "g", "init_range", "goal_x", "goal_y", "goal_radius",
+                     "goal_reward", "c_r"},
+                 ride ? "bicycle_ride" : "bicycle_balance");
+  Options o;
+  o.ride = ride;
+  o.noise = param_number(p, "noise", o.noise);
+  o.dt = param_number(p, "dt", o.dt);
+  o.substep = param_number(p, "substep", o.substep);
+  o.gamma = param_number(p, "gamma", o.gamma);
+  o.v = param_number(p, "v", o.v);
+  o.g = param_number(p, "g", o.g);
+  o.init_range = param_number(p, "init_range", o.init_range);
+  o.goal_x = param_number(p, "goal_x", o.goal_x);
+  o.goal_y = param_number(p, "goal_y", o.goal_y);
+  o.goal_radius = param_number(p, "goal_radius", o.goal_radius);
+  o.goal_reward = param_number(p, "goal_reward", o.goal_reward);
+  o.c_r = param_number(p, "c_r", o.c_r);
+  o.validate();
+  return o;
+}
+
+void Bicycle::Options::validate() const {
+  for (auto [name, val] : {std::pair{"dt", dt}, {"substep", substep}, {"v", v}, {"g", g}, {"goal_radius", goal_radius}})
+    require(val > 0 && std::isfinite(val), std::string("domain.") + name, val, "> 0 and finite");
+  require(noise >= 0 && std::isfinite(noise), "domain.noise", noise, ">= 0");
+  require(init_range >= 0 && init_range < kOmegaMax, "domain.init_range", init_range, "in [0, pi/15)");
+  require(substep <= dt, "domain.substep", substep, "<= domain.dt");
+  require(gamma >= 0 && gamma < 1, "domain.gamma", gamma, "in [0, 1)");
+}
+
+Bicycle::Bicycle(Options o) : o_(o) { o_.validate(); }
+
+std::vector<std::string> Bicycle::action_names() const {
+  std::vector<std::string> n;
+  for (Action a = 0; a < 9; ++a) {
+    std::string name("T");
+    name.append(std::to_string(static_cast<int>(torque(a)))).append("/d").append(std::to_string(a % 3 - 1));
+    n.push_back(std::move(name));
+  }
+  return n;
+}
+
+double Bicycle::wrap(double angle) {
+  const double two_pi = 2 * std::numbers::pi;
+  double w = std::fmod(angle, two_pi);
+  if (w <= -std::numbers::pi) w += two_pi;
+  if (w > std::numbers::pi) w -= two_pi;
+  return w;
+}
+
+double Bicycle::psi_goal(const State& s) const {
+  return wrap(s(4) - std::atan2(o_.goal_y - s(6), o_.goal_x - s(5)));
+}
+
+bool Bicycle::fallen(const State& s) const { return std::abs(s(0)) > kOmegaMax; }
+
+Vector Bicycle::features(const State& s) const {
+  Vector f = s.head(5);
+  if (o_.ride) f(4) = psi_goal(s);
+  return f;
+}
+
+State Bicycle::initial_state(Rng& rng) const {
+  State s = State::Zero(7);
+  if (o_.init_range > 0) {
+    std::uniform_real_distribution<double> u(-o_.init_range, o_.init_range);
+    for (int i = 0; i < 4; ++i) s(i) = u(rng);
+  }
+  return s;
+}
+
+std::pair<double, double> Bicycle::accelerations(const State& s, double T, double dw) const {
+  const double omega = s(0), omega_dot = s(1), theta = s(2), theta_dot = s(3);
+  const double sigma_dot = o_.v / kR;
+  const double phi = omega + std::atan(dw / kH);
+  const double inv_rf = std::abs(std::sin(theta)) / kL, inv_rb = std::abs(std::tan(theta)) / kL;
+  const double inv_rcm = theta != 0.0 ? 1.0 / std::sqrt((kL - kC) * (kL - kC) + 1.0 / (inv_rb * inv_rb)) : 0.0;
+  const double sgn = (theta > 0) - (theta < 0);
+  const double omega_acc = (kM * kH * o_.g * std::sin(phi) -
+                            std::cos(phi) * (kIdc * sigma_dot * theta_dot +
+                                             sgn * o_.v * o_.v * (kMd * kR * (inv_rf + inv_rb) + kM * kH * inv_rcm))) /
+                           kIbc;
+  const double theta_acc = (T - kIdv * sigma_dot * omega_dot) / kIdl;
+  return {omega_acc, theta_acc};
+}
+
+StepResult Bicycle::step(const State& s, Action a, Rng& rng) const {
+  if (s.size() != 7 || !s.allFinite())
+    throw InputError("bicycle: the state must be 7 finite numbers (omega, omega_dot, theta, theta_dot, psi, x_b, y_b)");
+  if (a < 0 || a > 8) throw InputError("bicycle: action " + std::to_string(a) + " is not in 0..8");
+  StepResult out;
+  const double goal_dist = std::hypot(o_.goal_x - s(5), o_.goal_y - s(6));
+  if (fallen(s) || (o_.ride && goal_dist <= o_.goal_radius)) {  // absorbing
+    out.next_state = s;
+    out.terminal = true;
+    return out;
+  }
+  std::uniform_real_distribution<double> noise(-o_.noise, o_.noise);
+  const double T = torque(a), dw = displacement(a) + (o_.noise > 0 ? noise(rng) : 0.0);
+  State x = s;
+  const long n = std::max(1L, std::lround(o_.dt / o_.substep));
+  const double h = o_.dt / static_cast<double>(n);
+  for (long k = 0; k < n; ++k) {
+    const auto [omega_acc, theta_acc] = accelerations(x, T, dw);
+    const double sgn = (x(2) > 0) - (x(2) < 0);
+    const double psi_rate = sgn * o_.v * std::abs(std::tan(x(2))) / kL;
+    const double xb_rate = o_.v * std::cos(x(4)), yb_rate = o_.v * std::sin(x(4));
+    x(0) += h * x(1);
+    x(1) += h * omega_acc;
+    x(2) += h * x(3);
+    x(3) += h * theta_acc;
+    x(4) = wrap(x(4) + h * psi_rate);
+    x(5) += h * xb_rate;
+    x(6) += h * yb_rate;
+    if (std::abs(x(2)) > kThetaMax) {  // handlebar stop: clip, and the handlebar stops turning
+      x(2) = x(2) > 0 ? kThetaMax : -kThetaMax;
+      x(3) = 0.0;
+    }
+  }
+  out.next_state = x;
+  if (fallen(x)) {
+    out.terminal = true;
+    out.reward = -1.0;
+    return out;
+  }
+  if (o_.ride) {
+    out.reward = o_.c_r * (std::abs(psi_goal(s)) - std::abs(psi_goal(x)));
+    if (std::hypot(o_.goal_x - x(5), o_.goal_y - x(6)) <= o_.goal_radius) {
+      out.terminal = true;
+      out.reward += o_.goal_reward;
+    }
+  }
+  return out;
+}
+
+}  // namespace apibrm
