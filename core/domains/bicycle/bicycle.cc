@@ -72,10 +72,12 @@ double Bicycle::psi_goal(const State& s) const {
 
 bool Bicycle::fallen(const State& s) const { return std::abs(s(0)) > kOmegaMax; }
 
-Vector Bicycle::features(const State& s) const {
-  Vector f = s.head(5);
-  if (o_.ride) f(4) = psi_goal(s);
-  return f;
+Vector Bicycle::features(const State& s) const { return s.head(5); }
+
+State Bicycle::acting_state(const State& s) const {
+  State a = s;
+  if (o_.ride) a(4) = psi_goal(s);
+  return a;
 }
 
 State Bicycle::initial_state(Rng& rng) const {
@@ -142,7 +144,7 @@ StepResult Bicycle::step(const State& s, Action a, Rng& rng) const {
     return out;
   }
   if (o_.ride) {
-    out.reward = o_.c_r * (std::abs(psi_goal(s)) - std::abs(psi_goal(x)));
+    out.reward = o_.c_r * (std::abs(wrap(s(4))) - std::abs(wrap(x(4))));  // δ(ψ_t) − δ(ψ_{t+1})
     if (std::hypot(o_.goal_x - x(5), o_.goal_y - x(6)) <= o_.goal_radius) {
       out.terminal = true;
       out.reward += o_.goal_reward;

@@ -1,7 +1,7 @@
 // Bicycle balancing and riding (thesis §5.9, Table 5.3; Randløv & Alstrøm 1998 [71], as used by
 // Ernst, Geurts & Wehenkel 2005 [26]; decisions in DESIGN.md §5 and docs/DEVIATIONS.md).
 //   State (ω, ω̇, θ, θ̇, ψ, x_b, y_b): tilt, its rate, handlebar angle, its rate, heading, and the
-//   back wheel's position (not observed: φ(s) = (ω, ω̇, θ, θ̇, ψ), or ψ_goal instead of ψ when riding).
+//   back wheel's position (not observed: φ(s) = (ω, ω̇, θ, θ̇, ψ)).
 //   Actions a ∈ 0..8: T = 2(⌊a/3⌋ − 1) N m on the handlebar, d = 0.02((a mod 3) − 1) m displacement
 //   of the rider, plus w ~ U(−noise, noise), noise = 0.02 m, drawn once per control step.
 //   φ = ω + atan((d + w)/h)   (rlpy's atan(d + w)/h is a precedence bug)
@@ -13,9 +13,11 @@
 //   M_p = 60, r = 0.34, v = 10/3.6 m/s, g = 9.82.
 //   |θ| is clipped to 80° (θ̇ set to 0 when clipped); dt = 0.01 s with Euler sub-steps of 0.001 s.
 //   Fallen when |ω| > π/15: terminal, reward −1. γ = 0.98.
-//   bicycle_ride: reward c_r (δ(ψ_goal,t) − δ(ψ_goal,t+1)), c_r = 0.1, δ(ψ) = min_k |ψ + 2kπ|,
-//   ψ_goal the angle between the heading and the direction from the back wheel to the goal
-//   (1000, 0); reaching the goal (distance ≤ 10 m) is terminal with reward `goal_reward` (0).
+//   bicycle_ride: reward c_r (δ(ψ_t) − δ(ψ_{t+1})), c_r = 0.1, δ(ψ) = min_k |ψ + 2kπ| (thesis
+//   §5.9: learning makes the bicycle ride along +x); to ride to the goal (1000, 0) the policy is
+//   given ψ_goal instead of ψ when it acts (acting_state), ψ_goal being the angle between the
+//   heading and the line from the back wheel to the goal. Reaching the goal (distance ≤ 10 m) is
+//   terminal with reward `goal_reward` (0).
 // Parameters: noise, dt, substep, gamma, v, g, init_range, goal_x, goal_y, goal_radius,
 //   goal_reward, c_r.
 #pragma once
@@ -53,6 +55,8 @@ class Bicycle final : public Domain {
   static double displacement(Action a) { return 0.02 * (a % 3 - 1); }
   // ψ_goal: heading minus the bearing of the goal from the back wheel, wrapped to (−π, π].
   double psi_goal(const State& s) const;
+  // The state a riding policy acts on: ψ replaced by ψ_goal (thesis §5.9); s itself when balancing.
+  State acting_state(const State& s) const;
   // (ω̈, θ̈) at a state for the torque T and the displacement d + w.
   std::pair<double, double> accelerations(const State& s, double T, double dw) const;
   static double wrap(double angle);  // to (−π, π]

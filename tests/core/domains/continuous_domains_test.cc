@@ -171,17 +171,18 @@ TEST(Bicycle, HandlebarStopFallAndRidingReward) {
   const StepResult fall = bal->step(vec({0.205, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0}), 4, rng);  // π/15 ≈ 0.2094
   EXPECT_TRUE(fall.terminal);
   EXPECT_EQ(fall.reward, -1.0);
-  // Features hide the back wheel's position; riding shows ψ_goal instead of ψ.
-  const auto ride = make_domain("bicycle_ride", {{"noise", 0.0}});
-  const State s = vec({0.0, 0.0, 0.1, 0.0, 0.5, 0.0, 0.0});
+  // Features hide the back wheel's position; a riding policy acts on ψ_goal instead of ψ.
+  const Bicycle ride(Bicycle::Options::from_params({{"noise", 0.0}}, true));
+  const State s = vec({0.0, 0.0, 0.1, 0.0, 0.5, 1000.0, -1000.0});
   EXPECT_EQ(bal->features(s).size(), 5);
-  EXPECT_NEAR(ride->features(s)(4), 0.5, 1e-15);  // goal straight along +x: ψ_goal = ψ
-  // Steering right (θ < 0) turns ψ down towards the goal's bearing 0: positive shaping reward.
-  const StepResult toward = ride->step(vec({0.0, 0.0, -0.3, 0.0, 0.5, 0.0, 0.0}), 4, rng);
+  EXPECT_NEAR(ride.features(s)(4), 0.5, 1e-15);
+  EXPECT_NEAR(ride.acting_state(s)(4), 0.5 - std::numbers::pi / 2, 1e-12);  // goal due north of the wheel
+  // Steering right (θ < 0) turns ψ down towards 0: positive shaping reward δ(ψ_t) − δ(ψ_{t+1}).
+  const StepResult toward = ride.step(vec({0.0, 0.0, -0.3, 0.0, 0.5, 0.0, 0.0}), 4, rng);
   EXPECT_GT(toward.reward, 0.0);
-  const StepResult away = ride->step(vec({0.0, 0.0, 0.3, 0.0, 0.5, 0.0, 0.0}), 4, rng);
+  const StepResult away = ride.step(vec({0.0, 0.0, 0.3, 0.0, 0.5, 0.0, 0.0}), 4, rng);
   EXPECT_LT(away.reward, 0.0);
-  const StepResult arrive = ride->step(vec({0.0, 0.0, 0.0, 0.0, 0.0, 990.0, 0.0}), 4, rng);
+  const StepResult arrive = ride.step(vec({0.0, 0.0, 0.0, 0.0, 0.0, 990.0, 0.0}), 4, rng);
   EXPECT_TRUE(arrive.terminal);  // within 10 m of (1000, 0)
   EXPECT_NEAR(Bicycle::wrap(3 * std::numbers::pi), std::numbers::pi, 1e-12);
 }
