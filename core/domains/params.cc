@@ -31,6 +31,10 @@ std::vector<double> param_list(const DomainParams& p, const std::string& key, co
   return v ? *v : fallback;
 }
 
+void read_numbers(const DomainParams& p, std::initializer_list<std::pair<const char*, double*>> fields) {
+  for (const auto& [key, field] : fields) *field = param_number(p, key, *field);
+}
+
 void reject_unknown(const DomainParams& p, const std::vector<std::string>& known, const std::string& domain) {
   for (const auto& [key, value] : p) {
     if (std::find(known.begin(), known.end(), key) == known.end()) {

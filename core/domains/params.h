@@ -2,6 +2,7 @@
 // Each domain's factory takes the ones it knows and rejects any other with a ConfigError.
 #pragma once
 
+#include <initializer_list>
 #include <map>
 #include <string>
 #include <variant>
@@ -17,6 +18,8 @@ using DomainParams = std::map<std::string, ParamValue>;
 double param_number(const DomainParams& p, const std::string& key, double fallback);
 std::string param_string(const DomainParams& p, const std::string& key, const std::string& fallback);
 std::vector<double> param_list(const DomainParams& p, const std::string& key, const std::vector<double>& fallback);
+// Sets each *field from p[key] where p has the key (a number; ConfigError naming domain.<key> otherwise).
+void read_numbers(const DomainParams& p, std::initializer_list<std::pair<const char*, double*>> fields);
 // Throws ConfigError naming the first key of p that is not in `known`.
 void reject_unknown(const DomainParams& p, const std::vector<std::string>& known, const std::string& domain);
 

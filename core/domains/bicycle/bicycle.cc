@@ -21,18 +21,9 @@ Bicycle::Options Bicycle::Options::from_params(const DomainParams& p, bool ride)
                  ride ? "bicycle_ride" : "bicycle_balance");
   Options o;
   o.ride = ride;
-  o.noise = param_number(p, "noise", o.noise);
-  o.dt = param_number(p, "dt", o.dt);
-  o.substep = param_number(p, "substep", o.substep);
-  o.gamma = param_number(p, "gamma", o.gamma);
-  o.v = param_number(p, "v", o.v);
-  o.g = param_number(p, "g", o.g);
-  o.init_range = param_number(p, "init_range", o.init_range);
-  o.goal_x = param_number(p, "goal_x", o.goal_x);
-  o.goal_y = param_number(p, "goal_y", o.goal_y);
-  o.goal_radius = param_number(p, "goal_radius", o.goal_radius);
-  o.goal_reward = param_number(p, "goal_reward", o.goal_reward);
-  o.c_r = param_number(p, "c_r", o.c_r);
+  read_numbers(p, {{"noise", &o.noise}, {"dt", &o.dt}, {"substep", &o.substep}, {"gamma", &o.gamma}, {"v", &o.v},
+                   {"g", &o.g}, {"init_range", &o.init_range}, {"goal_x", &o.goal_x}, {"goal_y", &o.goal_y},
+                   {"goal_radius", &o.goal_radius}, {"goal_reward", &o.goal_reward}, {"c_r", &o.c_r}});
   o.validate();
   return o;
 }

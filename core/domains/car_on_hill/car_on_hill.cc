@@ -11,18 +11,11 @@ CarOnHill::Options CarOnHill::Options::from_params(const DomainParams& p) {
                      "init_v", "random_initial"},
                  "car_on_hill");
   Options o;
-  o.mass = param_number(p, "mass", o.mass);
-  o.g = param_number(p, "g", o.g);
-  o.force = param_number(p, "force", o.force);
-  o.noise = param_number(p, "noise", o.noise);
-  o.dt = param_number(p, "dt", o.dt);
-  o.substep = param_number(p, "substep", o.substep);
+  read_numbers(p, {{"mass", &o.mass}, {"g", &o.g}, {"force", &o.force}, {"noise", &o.noise}, {"dt", &o.dt},
+                   {"substep", &o.substep}});
   o.integrator = parse_integrator(param_string(p, "integrator", "euler"));
-  o.gamma = param_number(p, "gamma", o.gamma);
-  o.p_max = param_number(p, "p_max", o.p_max);
-  o.v_max = param_number(p, "v_max", o.v_max);
-  o.init_p = param_number(p, "init_p", o.init_p);
-  o.init_v = param_number(p, "init_v", o.init_v);
+  read_numbers(p, {{"gamma", &o.gamma}, {"p_max", &o.p_max}, {"v_max", &o.v_max}, {"init_p", &o.init_p},
+                   {"init_v", &o.init_v}});
   const double r = param_number(p, "random_initial", 0.0);
   require(r == 0 || r == 1, "domain.random_initial", r, "0 or 1");
   o.random_initial = r == 1;

@@ -12,23 +12,12 @@ CartPole::Options CartPole::Options::from_params(const DomainParams& p) {
                      "init_theta", "init_theta_dot", "init_x", "init_x_dot"},
                  "cart_pole");
   Options o;
-  o.g = param_number(p, "g", o.g);
-  o.pole_mass = param_number(p, "pole_mass", o.pole_mass);
-  o.cart_mass = param_number(p, "cart_mass", o.cart_mass);
-  o.length = param_number(p, "length", o.length);
-  o.mu_c = param_number(p, "mu_c", o.mu_c);
-  o.mu_p = param_number(p, "mu_p", o.mu_p);
-  o.force = param_number(p, "force", o.force);
-  o.noise = param_number(p, "noise", o.noise);
-  o.dt = param_number(p, "dt", o.dt);
-  o.substep = param_number(p, "substep", o.substep);
+  read_numbers(p, {{"g", &o.g}, {"pole_mass", &o.pole_mass}, {"cart_mass", &o.cart_mass}, {"length", &o.length},
+                   {"mu_c", &o.mu_c}, {"mu_p", &o.mu_p}, {"force", &o.force}, {"noise", &o.noise}, {"dt", &o.dt},
+                   {"substep", &o.substep}});
   o.integrator = parse_integrator(param_string(p, "integrator", "euler"));
-  o.gamma = param_number(p, "gamma", o.gamma);
-  o.max_theta_dot = param_number(p, "max_theta_dot", o.max_theta_dot);
-  o.max_x_dot = param_number(p, "max_x_dot", o.max_x_dot);
-  o.theta_max = param_number(p, "theta_max", o.theta_max);
-  o.x_max = param_number(p, "x_max", o.x_max);
-  o.init_range = param_number(p, "init_range", o.init_range);
+  read_numbers(p, {{"gamma", &o.gamma}, {"max_theta_dot", &o.max_theta_dot}, {"max_x_dot", &o.max_x_dot},
+                   {"theta_max", &o.theta_max}, {"x_max", &o.x_max}, {"init_range", &o.init_range}});
   const char* keys[] = {"init_theta", "init_theta_dot", "init_x", "init_x_dot"};
   for (int i = 0; i < 4; ++i)
     if (p.count(keys[i])) o.fixed_initial = true;

@@ -11,19 +11,11 @@ InvertedPendulum::Options InvertedPendulum::Options::from_params(const DomainPar
                      "max_speed", "theta_max", "init_range", "init_theta", "init_theta_dot"},
                  "inverted_pendulum");
   Options o;
-  o.g = param_number(p, "g", o.g);
-  o.pole_mass = param_number(p, "pole_mass", o.pole_mass);
-  o.cart_mass = param_number(p, "cart_mass", o.cart_mass);
-  o.length = param_number(p, "length", o.length);
-  o.noise = param_number(p, "noise", o.noise);
-  o.force = param_number(p, "force", o.force);
-  o.dt = param_number(p, "dt", o.dt);
-  o.substep = param_number(p, "substep", o.substep);
+  read_numbers(p, {{"g", &o.g}, {"pole_mass", &o.pole_mass}, {"cart_mass", &o.cart_mass}, {"length", &o.length},
+                   {"noise", &o.noise}, {"force", &o.force}, {"dt", &o.dt}, {"substep", &o.substep}});
   o.integrator = parse_integrator(param_string(p, "integrator", "euler"));
-  o.gamma = param_number(p, "gamma", o.gamma);
-  o.max_speed = param_number(p, "max_speed", o.max_speed);
-  o.theta_max = param_number(p, "theta_max", o.theta_max);
-  o.init_range = param_number(p, "init_range", o.init_range);
+  read_numbers(p, {{"gamma", &o.gamma}, {"max_speed", &o.max_speed}, {"theta_max", &o.theta_max},
+                   {"init_range", &o.init_range}});
   if (p.count("init_theta") || p.count("init_theta_dot")) {
     o.fixed_initial = true;
     o.init_theta = param_number(p, "init_theta", 0.0);
