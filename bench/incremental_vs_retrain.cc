@@ -20,6 +20,7 @@
 #include "core/kernels/sample_stores.h"
 #include "core/svr/incremental.h"
 #include "core/svr/smo.h"
+#include "bench/ratio_reporter.h"
 #include "tests/support/libsvm_peer.h"
 
 namespace {
@@ -139,47 +140,30 @@ BENCHMARK(BM_IncrementalAdd)->ArgsProduct({{1000, 5000, 10000, 20000}, {0, 1}})-
 BENCHMARK(BM_BatchRetrain)->ArgsProduct({{1000, 5000, 10000, 20000}, {0, 1}})->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_LibsvmRetrain)->ArgsProduct({{1000, 5000, 10000, 20000}, {0, 1}})->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& r : runs) {
-      std::string name = r.benchmark_name();
-      name = name.substr(0, name.find("/min_time"));
-      name = name.substr(0, name.find("/manual_time"));
-      times_[name] = r.GetAdjustedRealTime();
-      if (name.rfind("BM_IncrementalAdd", 0) == 0) {
-        s_[name] = r.counters.at("S");
-        nsv_[name] = r.counters.at("nSV");
-        mb_[name] = r.counters.at("solver_MB");
-      }
-    }
-  }
-  void Finalize() override {
-    ConsoleReporter::Finalize();
+// The ratio table: one add against a retrain, ours and LIBSVM.
+class IncrementalRatios final : public bench::RatioReporter {
+  void finish() override {
     std::printf("\n| ε | n | nSV | S | add (ms) | our retrain (ms) | LIBSVM retrain (ms) | add / LIBSVM | add / our retrain | solver MB |\n"
                 "|---|---|---|---|---|---|---|---|---|---|\n");
     for (int e : {0, 1})
-    for (int n : {1000, 5000, 10000, 20000}) {
-      std::string a("/");
-      a.append(std::to_string(n)).append("/").append(std::to_string(e));
-      const std::string add = std::string("BM_IncrementalAdd").append(a);
-      const double t_add = times_[add], t_ours = times_[std::string("BM_BatchRetrain").append(a)],
-                   t_lib = times_[std::string("BM_LibsvmRetrain").append(a)];
-      std::printf("| %.1f | %d | %.0f | %.0f | %.3f | %.1f | %.1f | 1/%.0f | 1/%.0f | %.1f |\n", eps_of(e), n, nsv_[add], s_[add], t_add, t_ours,
-                  t_lib, t_lib / t_add, t_ours / t_add, mb_[add]);
-    }
+      for (int n : {1000, 5000, 10000, 20000}) {
+        std::string a("/");
+        a.append(std::to_string(n)).append("/").append(std::to_string(e));
+        const std::string add = std::string("BM_IncrementalAdd").append(a);
+        const double t_add = time(add), t_ours = time(std::string("BM_BatchRetrain").append(a)),
+                     t_lib = time(std::string("BM_LibsvmRetrain").append(a));
+        std::printf("| %.1f | %d | %.0f | %.0f | %.3f | %.1f | %.1f | 1/%.0f | 1/%.0f | %.1f |\n", eps_of(e), n,
+                    counter(add, "nSV"), counter(add, "S"), t_add, t_ours, t_lib, t_lib / t_add, t_ours / t_add,
+                    counter(add, "solver_MB"));
+      }
   }
-
- private:
-  std::map<std::string, double> times_, s_, nsv_, mb_;
 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
+  IncrementalRatios reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   std::printf("peak RSS of the whole run: %.0f MB\n", peak_rss_mb());

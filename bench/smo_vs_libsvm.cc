@@ -17,6 +17,7 @@
 #include "core/rl/q_function.h"
 #include "core/svr/kkt.h"
 #include "core/svr/smo.h"
+#include "bench/ratio_reporter.h"
 #include "tests/support/libsvm_peer.h"
 
 namespace {
@@ -119,40 +120,26 @@ BENCHMARK(BM_Ours)->ArgsProduct({{0, 1}, {2000, 5000}})->Unit(benchmark::kMillis
 BENCHMARK(BM_Libsvm)->ArgsProduct({{0, 1}, {2000, 5000}})->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_LibsvmBigCache)->ArgsProduct({{0, 1}, {2000, 5000}})->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
-// Console output plus a ratio table ours / LIBSVM at the end.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& r : runs) {
-      std::string name = r.benchmark_name();
-      name = name.substr(0, name.find("/min_time"));
-      times_[name] = r.GetAdjustedRealTime();
-    }
-  }
-  void Finalize() override {
-    ConsoleReporter::Finalize();
+// The ratio table ours / LIBSVM.
+class SmoRatios final : public bench::RatioReporter {
+  void finish() override {
     std::printf("\n| data | n | ours (ms) | LIBSVM -m 100 (ms) | ours / LIBSVM | LIBSVM -m 1024 (ms) | ours / LIBSVM -m 1024 |\n|---|---|---|---|---|---|---|\n");
     for (int which : {0, 1})
       for (int n : {2000, 5000}) {
         std::string args("/");
         args.append(std::to_string(which)).append("/").append(std::to_string(n));
-        const double ours = times_["BM_Ours" + args], theirs = times_["BM_Libsvm" + args];
-        const double big = times_["BM_LibsvmBigCache" + args];
+        const double ours = time("BM_Ours" + args), theirs = time("BM_Libsvm" + args), big = time("BM_LibsvmBigCache" + args);
         std::printf("| %s | %d | %.1f | %.1f | %.2f | %.1f | %.2f |\n", which == 0 ? "chain walk" : "random", n, ours, theirs,
                     ours / theirs, big, ours / big);
       }
   }
-
- private:
-  std::map<std::string, double> times_;
 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
+  SmoRatios reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   return 0;

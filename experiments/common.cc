@@ -28,6 +28,12 @@ Setup make_setup(const Config& config) {
   return s;
 }
 
+Formulation formulation_of(const Config& config, bool finite) {
+  const std::string form = config.string("api.formulation");
+  if (form == "auto") return finite ? Formulation::merged_sa : Formulation::per_transition;
+  return parse_formulation(form);
+}
+
 std::string fmt(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.12g", v);

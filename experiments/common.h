@@ -10,6 +10,7 @@
 
 #include "core/kernels/state_action_rbf.h"
 #include "core/mdp/domain.h"
+#include "core/rl/bellman_samples.h"
 #include "core/rl/q_function.h"
 #include "experiments/config.h"
 
@@ -29,6 +30,9 @@ void add_manifest(RunOutput& out, const Config& config, long seed, const nlohman
 // q_values.csv of a finite domain: Q̂, exact Q^π̂ of the learned greedy policy, Q*, both policies.
 std::string q_values_csv(const Domain& domain, const Matrix& q_hat, const Matrix& q_pi_hat, const Matrix& q_star,
                          const DeterministicPolicy& pi_hat, const DeterministicPolicy& pi_star);
+
+// api.formulation with "auto" resolved: merged_sa (§3.11) on finite domains, per_transition otherwise.
+Formulation formulation_of(const Config& config, bool finite);
 
 struct Setup {
   std::unique_ptr<Domain> domain;

@@ -26,9 +26,7 @@ ApiBrmOptions api_options(const Config& c, bool finite) {
   o.C = c.number("svr.C");
   o.epsilon = c.number("svr.epsilon");
   o.use_bias = c.boolean("svr.bias");
-  const std::string form = c.string("api.formulation");
-  o.formulation = form == "auto" ? (finite ? Formulation::merged_sa : Formulation::per_transition)
-                                 : parse_formulation(form);
+  o.formulation = formulation_of(c, finite);
   o.next_state_policy = parse_next_state_policy(c.string("api.next_state_policy"));
   o.next_state_epsilon = c.number("api.next_state_epsilon");
   o.smo.tolerance = c.number("svr.tolerance");

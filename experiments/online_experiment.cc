@@ -31,8 +31,7 @@ OnlineOptions online_options(const Config& c, bool finite) {
   o.C = c.number("svr.C");
   o.epsilon = c.number("svr.epsilon");
   o.use_bias = c.boolean("svr.bias");
-  const std::string form = c.string("api.formulation");
-  o.formulation = form == "auto" ? (finite ? Formulation::merged_sa : Formulation::per_transition) : parse_formulation(form);
+  o.formulation = formulation_of(c, finite);
   if (c.string("api.next_state_policy") != "greedy")
     throw ConfigError("api.next_state_policy = \"" + c.string("api.next_state_policy") +
                       "\": online runs freeze the greedy next-state policy (\"greedy\")");

@@ -46,6 +46,14 @@ class Domain {
   // For finite domains: the raw state of tabular index i (inverse of tabular_index).
   virtual State state_of_index(Index i) const;
   virtual Index tabular_index(const State& s) const;
+
+ protected:
+  // The checks every step() starts with: throws InputError unless s has state_dim() finite entries
+  // and a is an action index.
+  void check_step_input(const State& s, Action a) const;
 };
+
+// A terminal state absorbs: stepping from it returns it, terminal, with reward 0.
+StepResult absorbing(const State& s);
 
 }  // namespace apibrm

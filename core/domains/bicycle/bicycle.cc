@@ -96,16 +96,10 @@ std::pair<double, double> Bicycle::accelerations(const State& s, double T, doubl
 }
 
 StepResult Bicycle::step(const State& s, Action a, Rng& rng) const {
-  if (s.size() != 7 || !s.allFinite())
-    throw InputError("bicycle: the state must be 7 finite numbers (omega, omega_dot, theta, theta_dot, psi, x_b, y_b)");
-  if (a < 0 || a > 8) throw InputError("bicycle: action " + std::to_string(a) + " is not in 0..8");
-  StepResult out;
+  check_step_input(s, a);
   const double goal_dist = std::hypot(o_.goal_x - s(5), o_.goal_y - s(6));
-  if (fallen(s) || (o_.ride && goal_dist <= o_.goal_radius)) {  // absorbing
-    out.next_state = s;
-    out.terminal = true;
-    return out;
-  }
+  if (fallen(s) || (o_.ride && goal_dist <= o_.goal_radius)) return absorbing(s);
+  StepResult out;
   std::uniform_real_distribution<double> noise(-o_.noise, o_.noise);
   const double T = torque(a), dw = displacement(a) + (o_.noise > 0 ? noise(rng) : 0.0);
   State x = s;

@@ -57,14 +57,9 @@ State CarOnHill::initial_state(Rng& rng) const {
 }
 
 StepResult CarOnHill::step(const State& s, Action a, Rng& rng) const {
-  if (s.size() != 2 || !s.allFinite()) throw InputError("car_on_hill: the state must be 2 finite numbers (p, p_dot)");
-  if (a < 0 || a > 1) throw InputError("car_on_hill: action " + std::to_string(a) + " is not 0 or 1");
+  check_step_input(s, a);
+  if (is_terminal(s)) return absorbing(s);
   StepResult out;
-  if (is_terminal(s)) {
-    out.next_state = s;
-    out.terminal = true;
-    return out;
-  }
   std::uniform_real_distribution<double> noise(-o_.noise, o_.noise);
   const double u = o_.force * (a == 1 ? 1.0 : -1.0) + (o_.noise > 0 ? noise(rng) : 0.0);
   OdeState x{s(0), s(1)};

@@ -63,14 +63,9 @@ State CartPole::initial_state(Rng& rng) const {
 }
 
 StepResult CartPole::step(const State& s, Action a, Rng& rng) const {
-  if (s.size() != 4 || !s.allFinite()) throw InputError("cart_pole: the state must be 4 finite numbers (theta, theta_dot, x, x_dot)");
-  if (a < 0 || a > 1) throw InputError("cart_pole: action " + std::to_string(a) + " is not 0 or 1");
+  check_step_input(s, a);
+  if (is_terminal(s)) return absorbing(s);
   StepResult out;
-  if (is_terminal(s)) {
-    out.next_state = s;
-    out.terminal = true;
-    return out;
-  }
   std::uniform_real_distribution<double> noise(-o_.noise, o_.noise);
   const double f = o_.force * (a == 1 ? 1.0 : -1.0) + (o_.noise > 0 ? noise(rng) : 0.0);
   OdeState x{s(0), s(1), s(2), s(3)};

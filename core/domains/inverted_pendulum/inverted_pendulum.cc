@@ -58,14 +58,9 @@ State InvertedPendulum::initial_state(Rng& rng) const {
 }
 
 StepResult InvertedPendulum::step(const State& s, Action a, Rng& rng) const {
-  if (s.size() != 2 || !s.allFinite()) throw InputError("inverted_pendulum: the state must be 2 finite numbers (theta, theta_dot)");
-  if (a < 0 || a > 2) throw InputError("inverted_pendulum: action " + std::to_string(a) + " is not 0, 1 or 2");
+  check_step_input(s, a);
+  if (std::abs(s(0)) > o_.theta_max) return absorbing(s);
   StepResult out;
-  if (std::abs(s(0)) > o_.theta_max) {  // absorbing terminal state
-    out.next_state = s;
-    out.terminal = true;
-    return out;
-  }
   std::uniform_real_distribution<double> noise(-o_.noise, o_.noise);
   const double u = o_.force * (a - 1) + (o_.noise > 0 ? noise(rng) : 0.0);
   OdeState x{s(0), s(1)};
