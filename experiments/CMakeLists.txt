@@ -4,6 +4,9 @@ add_library(apibrm_experiments STATIC
   common.cc
   offline_experiment.cc
   online_experiment.cc
+  domain_defaults.cc
+  continuous_outputs.cc
+  progress.cc
   svr_command.cc
   simulate_command.cc)
 add_library(apibrm::experiments ALIAS apibrm_experiments)

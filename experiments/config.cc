@@ -55,9 +55,16 @@ const std::map<std::string, KeySpec>& schema() {
       {"evaluation.grid_low", {Type::list, std::vector<double>{}}},
       {"evaluation.grid_high", {Type::list, std::vector<double>{}}},
       {"evaluation.grid_counts", {Type::list, std::vector<double>{}}},
-      {"evaluation.runs", {Type::integer, 10.0}},
-      {"evaluation.max_steps", {Type::integer, 3000.0}},
+      {"evaluation.runs", {Type::integer, 0.0}},
+      {"evaluation.max_steps", {Type::integer, 0.0}},
       {"evaluation.every", {Type::integer, 0.0}},
+      {"output.snapshot_times", {Type::list, std::vector<double>{10, 50, 200}}},
+      {"output.slice_low", {Type::list, std::vector<double>{}}},
+      {"output.slice_high", {Type::list, std::vector<double>{}}},
+      {"output.slice_counts", {Type::list, std::vector<double>{}}},
+      {"output.trajectory_start", {Type::list, std::vector<double>{}}},
+      {"output.trajectory_steps", {Type::integer, 0.0}},
+      {"output.trials", {Type::boolean, true}},
   };
   return s;
 }

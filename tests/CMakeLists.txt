@@ -26,6 +26,7 @@ apibrm_test(incremental_test core/svr/incremental_test.cc unit)
 apibrm_test(api_brm_test core/rl/api_brm_test.cc integration)
 apibrm_test(online_api_brm_test core/rl/online_api_brm_test.cc integration)
 apibrm_test(evaluation_test core/rl/evaluation_test.cc unit)
+apibrm_test(q_function_test core/rl/q_function_test.cc unit)
 apibrm_test(config_test experiments/config_test.cc unit)
 
 add_test(NAME cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/cli_test.sh $<TARGET_FILE:apibrm> ${PROJECT_SOURCE_DIR})

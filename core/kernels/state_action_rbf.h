@@ -20,6 +20,7 @@ class StateActionEncoder {
   StateActionEncoder(int state_feature_dim, int num_actions, ActionEncoding encoding = ActionEncoding::index);
   int dim() const { return state_dim_ + (encoding_ == ActionEncoding::index ? 1 : num_actions_); }
   int num_actions() const { return num_actions_; }
+  int state_dim() const { return state_dim_; }  // dimension of φ(s), the leading part of z
   Vector encode(const Eigen::Ref<const Vector>& phi, Action a) const;
 
  private:

@@ -17,6 +17,7 @@ struct StepResult {
   double reward = 0.0;
   State next_state;
   bool terminal = false;
+  bool goal = false;  // the transition reached the task's goal (car at the top, bicycle at the goal)
 };
 
 class Domain {
@@ -41,6 +42,9 @@ class Domain {
   virtual Vector features(const State& s) const { return s; }
   // Dimension of φ(s).
   virtual int feature_dim() const { return state_dim(); }
+  // The state the policy is given when it selects an action; s itself unless a domain substitutes
+  // variables (the riding bicycle's ψ → ψ_goal, thesis §5.9). Bellman samples use the true state.
+  virtual State acting_state(const State& s) const { return s; }
   // The exact model, for finite domains; std::nullopt for continuous ones.
   virtual std::optional<TabularMdp> tabular() const { return std::nullopt; }
   // For finite domains: the raw state of tabular index i (inverse of tabular_index).

@@ -25,12 +25,12 @@ EvaluationResult evaluate_policy(const Domain& domain, const Policy& policy, con
       long t = 0;
       bool failed = false, reached = false;
       for (; t < options.max_steps; ++t) {
-        const StepResult r = domain.step(s, policy.sample(s, rng), rng);
+        const StepResult r = domain.step(s, policy.sample(domain.acting_state(s), rng), rng);
         ret += discount * r.reward;
         discount *= gamma;
         if (r.terminal) {
-          failed = r.reward < 0;
-          reached = r.reward > 0;
+          reached = r.goal;
+          failed = !r.goal;
           ++t;
           break;
         }

@@ -2,8 +2,9 @@
 //   Score^π = (1/|S₀|) Σ_{s₀ ∈ S₀} R̂^π(s₀),  R̂^π(s₀) = mean over `runs` Monte-Carlo episodes of
 //   Σ_{t < T} γ^t r_t from s₀, each capped at `max_steps` (the episode caps of §5.6-5.9).
 // Also reported: the mean number of steps before a terminal transition or the cap (balancing
-// steps), the fraction of episodes that survived to the cap without a negative terminal reward
-// (balancing tasks), and the fraction that ended with a positive terminal reward (goal reached).
+// steps), the fraction of episodes that survived to the cap without reaching a terminal state
+// (balancing tasks), and the fraction that ended at the goal (StepResult::goal: the car at the top,
+// the bicycle within the goal radius). The policy is given domain.acting_state(s) (§5.9's ψ_goal).
 #pragma once
 
 #include <vector>

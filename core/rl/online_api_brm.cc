@@ -173,7 +173,8 @@ class OnlineSamples {
 
 OnlineResult online_api_brm(const Domain& domain, const StateActionMap& map, const StateActionRbf& kernel,
                             const OnlineOptions& options, Rng& rng,
-                            const std::function<void(const OnlineReport&)>& on_report) {
+                            const std::function<void(const OnlineReport&)>& on_report,
+                            const std::function<void(const OnlineTransition&)>& on_transition) {
   options.validate();
   if (kernel.dim() != map.dim()) throw ConfigError("kernel.weights: wrong number of components for z = (phi(s), psi(a))");
   const auto t0 = std::chrono::steady_clock::now();
@@ -218,11 +219,12 @@ OnlineResult online_api_brm(const Domain& domain, const StateActionMap& map, con
       explore = (k / options.growth_period) % 2 == 0 ? 1.0 : options.explore_end;
     }
     const GreedyPolicy greedy(current, na);
-    const Action a = u01(rng) < explore ? uniform.sample(s, rng) : greedy.action(s);
+    const Action a = u01(rng) < explore ? uniform.sample(s, rng) : greedy.action(domain.acting_state(s));
     StepResult r = domain.step(s, a, rng);
     samples.add({s, a, r.reward, r.next_state, r.terminal}, greedy.distribution(r.next_state), gamma);
     ++step;
     ++in_episode;
+    if (on_transition) on_transition({step, result.episodes, &s, a, r.reward, r.terminal, explore});
     if (options.repair_every > 0 && step % options.repair_every == 0) samples.svr().repair();
     if (r.terminal || in_episode >= options.episode_length) {
       s = domain.initial_state(rng);
@@ -243,6 +245,7 @@ OnlineResult online_api_brm(const Domain& domain, const StateActionMap& map, con
       rep.q = q;
       result.q = q;
       if (on_report) on_report(rep);
+      rep.q.reset();
       result.reports.push_back(std::move(rep));
     }
   }

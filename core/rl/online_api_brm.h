@@ -55,15 +55,28 @@ struct OnlineReport {
   std::shared_ptr<const KernelQFunction> q;  // the greedy policy's Q̂ just refreshed
 };
 
+// One transition of the learning trials (for trials.csv).
+struct OnlineTransition {
+  long step = 0;          // 1-based, D₀ included
+  long episode = 0;       // 0-based learning trial (D₀ episodes are not reported)
+  const State* state = nullptr;
+  Action action = 0;
+  double reward = 0.0;
+  bool terminal = false;
+  double exploration = 0.0;
+};
+
 struct OnlineResult {
   std::shared_ptr<const KernelQFunction> q;
-  std::vector<OnlineReport> reports;
+  std::vector<OnlineReport> reports;  // their q is reset to save memory; result.q is the last
   long episodes = 0;
 };
 
-// Reports (observer) after every K_P steps; returns the final Q̂.
+// Reports (observer) after every K_P steps and, optionally, every online transition; returns the
+// final Q̂. The behaviour policy acts on domain.acting_state(s); Bellman samples use the true state.
 OnlineResult online_api_brm(const Domain& domain, const StateActionMap& map, const StateActionRbf& kernel,
                             const OnlineOptions& options, Rng& rng,
-                            const std::function<void(const OnlineReport&)>& on_report = {});
+                            const std::function<void(const OnlineReport&)>& on_report = {},
+                            const std::function<void(const OnlineTransition&)>& on_transition = {});
 
 }  // namespace apibrm

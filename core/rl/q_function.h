@@ -5,6 +5,8 @@
 //       Q̂(s,a) = Σ_t β_t κ̂(s,a; z_t, s'_t) + b = Σ_u α_u κ(z(s,a), z_u) + b,
 //     with the expansion α over the unique state-action points z_u of the Bellman features
 //     (the (1+|A|)n vectors of eq. 3.70, 2n for a greedy next-state policy, fewer after merging).
+//     values(s) factorises the RBF into its state and action parts, κ(z(s,a), z_u) =
+//     exp(−½‖φ(s) − φ_u‖²_Σ) · exp(−½‖ψ(a) − ψ_u‖²_Σ): one exponential per point for all actions.
 #pragma once
 
 #include <memory>
@@ -21,6 +23,9 @@ class StateActionMap {
   Vector operator()(const State& s, Action a) const { return encoder_.encode(domain_->features(s), a); }
   int dim() const { return encoder_.dim(); }
   int num_actions() const { return encoder_.num_actions(); }
+  int state_dim() const { return encoder_.state_dim(); }  // components of z that come from φ(s)
+  // ψ(a): the components of z that come from the action.
+  Vector action_part(Action a) const { return encoder_.encode(Vector::Zero(state_dim()), a).tail(dim() - state_dim()); }
   const Domain& domain() const { return *domain_; }
 
  private:
@@ -57,6 +62,11 @@ class KernelQFunction final : public QFunction {
   Matrix points_;
   Vector alpha_;
   double bias_;
+  // The factorised form (empty when a point's action part is not some ψ(b)).
+  Matrix state_points_;            // points_' φ parts, one column per point
+  std::vector<int> point_action_;  // b with ψ_u = ψ(b)
+  Matrix action_factor_;           // exp(−½‖ψ(a) − ψ(b)‖²_Σ), |A| × |A|
+  Vector half_w2_state_;           // ½ w_i² over the φ components
 };
 
 }  // namespace apibrm

@@ -71,7 +71,12 @@ bad "unknown option" "--colour" run --colour --out badrun
 bad "unknown method" "experiment.method" run --set experiment.method=sideways --out badrun
 bad "K_P < 1" "online.policy_period" run --set experiment.method=online --set online.policy_period=0 --out badrun
 bad "unknown solver" "api.solver" run --set api.solver=magic --out badrun
-bad "continuous domain without a grid" "evaluation.grid_low" run --set experiment.method=online --set domain.name=car_on_hill --out badrun
+bad "evaluation grid of the wrong dimension" "evaluation.grid_low" run --set experiment.method=online --set domain.name=car_on_hill --set 'evaluation.grid_low=[0]' --set 'evaluation.grid_high=[1]' --set 'evaluation.grid_counts=[2]' --out badrun
+bad "slice of the wrong dimension" "output.slice_low" run --set experiment.method=online --set domain.name=car_on_hill --set 'output.slice_low=[0]' --out badrun
+bad "trajectory start of the wrong dimension" "output.trajectory_start" run --set experiment.method=online --set domain.name=cart_pole --set 'output.trajectory_start=[0,0]' --out badrun
+bad "negative snapshot time" "output.snapshot_times" run --set experiment.method=online --set domain.name=car_on_hill --set 'output.snapshot_times=[-1]' --out badrun
+bad "bicycle random_psi not 0/1" "domain.random_psi" run --set experiment.method=online --set domain.name=bicycle_ride --set domain.random_psi=2 --out badrun
+bad "car init_noise < 0" "domain.init_noise" run --set experiment.method=online --set domain.name=car_on_hill --set domain.init_noise=-1 --out badrun
 "$bin" run --out default > /dev/null 2> err.txt; rc=$?
 check "existing --out: exit 2, kept" '[ $rc -eq 2 ] && grep -q "already exists" err.txt && [ -s default/q_values.csv ]'
 

@@ -16,14 +16,18 @@ const double kThetaMax = 80.0 * std::numbers::pi / 180.0, kOmegaMax = std::numbe
 }  // namespace
 
 Bicycle::Options Bicycle::Options::from_params(const DomainParams& p, bool ride) {
-  reject_unknown(p, {"noise", "dt", "substep", "gamma", "v", "g", "init_range", "goal_x", "goal_y", "goal_radius",
-                     "goal_reward", "c_r"},
+  reject_unknown(p, {"noise", "dt", "substep", "gamma", "v", "g", "init_range", "init_psi", "random_psi", "goal_x", "goal_y",
+                     "goal_radius", "goal_reward", "c_r"},
                  ride ? "bicycle_ride" : "bicycle_balance");
   Options o;
   o.ride = ride;
   read_numbers(p, {{"noise", &o.noise}, {"dt", &o.dt}, {"substep", &o.substep}, {"gamma", &o.gamma}, {"v", &o.v},
                    {"g", &o.g}, {"init_range", &o.init_range}, {"goal_x", &o.goal_x}, {"goal_y", &o.goal_y},
-                   {"goal_radius", &o.goal_radius}, {"goal_reward", &o.goal_reward}, {"c_r", &o.c_r}});
+                   {"goal_radius", &o.goal_radius}, {"goal_reward", &o.goal_reward}, {"c_r", &o.c_r},
+                   {"init_psi", &o.init_psi}});
+  const double r = param_number(p, "random_psi", 0.0);
+  require(r == 0 || r == 1, "domain.random_psi", r, "0 or 1");
+  o.random_psi = r == 1;
   o.validate();
   return o;
 }
@@ -35,6 +39,7 @@ void Bicycle::Options::validate() const {
   require(init_range >= 0 && init_range < kOmegaMax, "domain.init_range", init_range, "in [0, pi/15)");
   require(substep <= dt, "domain.substep", substep, "<= domain.dt");
   require(gamma >= 0 && gamma < 1, "domain.gamma", gamma, "in [0, 1)");
+  require(std::isfinite(init_psi), "domain.init_psi", init_psi, "finite");
 }
 
 Bicycle::Bicycle(Options o) : o_(o) { o_.validate(); }
@@ -76,6 +81,12 @@ State Bicycle::initial_state(Rng& rng) const {
   if (o_.init_range > 0) {
     std::uniform_real_distribution<double> u(-o_.init_range, o_.init_range);
     for (int i = 0; i < 4; ++i) s(i) = u(rng);
+  }
+  if (o_.random_psi) {
+    std::uniform_real_distribution<double> u(-std::numbers::pi, std::numbers::pi);
+    s(4) = u(rng);
+  } else {
+    s(4) = wrap(o_.init_psi);
   }
   return s;
 }
@@ -132,6 +143,7 @@ StepResult Bicycle::step(const State& s, Action a, Rng& rng) const {
     out.reward = o_.c_r * (std::abs(wrap(s(4))) - std::abs(wrap(x(4))));  // δ(ψ_t) − δ(ψ_{t+1})
     if (std::hypot(o_.goal_x - x(5), o_.goal_y - x(6)) <= o_.goal_radius) {
       out.terminal = true;
+      out.goal = true;
       out.reward += o_.goal_reward;
     }
   }

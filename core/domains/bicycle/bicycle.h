@@ -18,7 +18,9 @@
 //   given ψ_goal instead of ψ when it acts (acting_state), ψ_goal being the angle between the
 //   heading and the line from the back wheel to the goal. Reaching the goal (distance ≤ 10 m) is
 //   terminal with reward `goal_reward` (0).
-// Parameters: noise, dt, substep, gamma, v, g, init_range, goal_x, goal_y, goal_radius,
+// Initial state (ω, ω̇, θ, θ̇) ~ U(−init_range, init_range), ψ₀ = init_psi or, with random_psi = 1,
+//   ψ₀ ~ U(−π, π); (x_b, y_b) = (0, 0).
+// Parameters: noise, dt, substep, gamma, v, g, init_range, init_psi, random_psi, goal_x, goal_y, goal_radius,
 //   goal_reward, c_r.
 #pragma once
 
@@ -33,6 +35,8 @@ class Bicycle final : public Domain {
     bool ride = false;
     double noise = 0.02, dt = 0.01, substep = 0.001, gamma = 0.98, v = 10.0 / 3.6, g = 9.82;
     double init_range = 0.0;  // ω, ω̇, θ, θ̇ ~ U(−init_range, init_range); 0: all at rest
+    double init_psi = 0.0;    // ψ₀ when random_psi = 0
+    bool random_psi = false;  // ψ₀ ~ U(−π, π) (thesis §5.9.1: "Ψ0 chosen at random in [−π, π]")
     double goal_x = 1000.0, goal_y = 0.0, goal_radius = 10.0, goal_reward = 0.0, c_r = 0.1;
     static Options from_params(const DomainParams& p, bool ride);
     void validate() const;
@@ -56,7 +60,7 @@ class Bicycle final : public Domain {
   // ψ_goal: heading minus the bearing of the goal from the back wheel, wrapped to (−π, π].
   double psi_goal(const State& s) const;
   // The state a riding policy acts on: ψ replaced by ψ_goal (thesis §5.9); s itself when balancing.
-  State acting_state(const State& s) const;
+  State acting_state(const State& s) const override;
   // (ω̈, θ̈) at a state for the torque T and the displacement d + w.
   std::pair<double, double> accelerations(const State& s, double T, double dw) const;
   static double wrap(double angle);  // to (−π, π]

@@ -8,14 +8,14 @@ namespace apibrm {
 
 CarOnHill::Options CarOnHill::Options::from_params(const DomainParams& p) {
   reject_unknown(p, {"mass", "g", "force", "noise", "dt", "substep", "integrator", "gamma", "p_max", "v_max", "init_p",
-                     "init_v", "random_initial"},
+                     "init_v", "random_initial", "init_noise"},
                  "car_on_hill");
   Options o;
   read_numbers(p, {{"mass", &o.mass}, {"g", &o.g}, {"force", &o.force}, {"noise", &o.noise}, {"dt", &o.dt},
                    {"substep", &o.substep}});
   o.integrator = parse_integrator(param_string(p, "integrator", "euler"));
   read_numbers(p, {{"gamma", &o.gamma}, {"p_max", &o.p_max}, {"v_max", &o.v_max}, {"init_p", &o.init_p},
-                   {"init_v", &o.init_v}});
+                   {"init_v", &o.init_v}, {"init_noise", &o.init_noise}});
   const double r = param_number(p, "random_initial", 0.0);
   require(r == 0 || r == 1, "domain.random_initial", r, "0 or 1");
   o.random_initial = r == 1;
@@ -27,6 +27,7 @@ void CarOnHill::Options::validate() const {
   for (auto [name, v] : {std::pair{"mass", mass}, {"g", g}, {"dt", dt}, {"substep", substep}, {"p_max", p_max}, {"v_max", v_max}})
     require(v > 0 && std::isfinite(v), std::string("domain.") + name, v, "> 0 and finite");
   require(noise >= 0 && std::isfinite(noise), "domain.noise", noise, ">= 0");
+  require(init_noise >= 0 && std::isfinite(init_noise), "domain.init_noise", init_noise, ">= 0");
   require(substep <= dt, "domain.substep", substep, "<= domain.dt");
   require(gamma >= 0 && gamma < 1, "domain.gamma", gamma, "in [0, 1)");
 }
@@ -52,6 +53,11 @@ State CarOnHill::initial_state(Rng& rng) const {
     s(1) = uv(rng);
   } else {
     s << o_.init_p, o_.init_v;
+    if (o_.init_noise > 0) {
+      std::uniform_real_distribution<double> u(-o_.init_noise, o_.init_noise);
+      s(0) += u(rng);
+      s(1) += u(rng);
+    }
   }
   return s;
 }
@@ -70,6 +76,7 @@ StepResult CarOnHill::step(const State& s, Action a, Rng& rng) const {
   const bool fail = x[0] < -o_.p_max || std::abs(x[1]) > o_.v_max;
   const bool goal = x[0] > o_.p_max && std::abs(x[1]) <= o_.v_max;
   out.terminal = fail || goal;
+  out.goal = goal;
   out.reward = fail ? -1.0 : (goal ? 1.0 : 0.0);
   return out;
 }

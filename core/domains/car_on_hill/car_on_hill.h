@@ -8,7 +8,7 @@
 //   Initial state (−0.5, 0) (the car at rest at the bottom), or uniform over [−1,1] × [−3,3]
 //   with random_initial = 1.
 // Parameters: mass, g, force, noise, dt, substep, integrator, gamma, p_max, v_max, init_p, init_v,
-//   random_initial.
+//   random_initial, init_noise.
 #pragma once
 
 #include "core/domains/ode_integration.h"
@@ -23,6 +23,7 @@ class CarOnHill final : public Domain {
     double mass = 1.0, g = 9.81, force = 4.0, noise = 0.0, dt = 0.1, substep = 0.001, gamma = 0.95;
     double p_max = 1.0, v_max = 3.0, init_p = -0.5, init_v = 0.0;
     bool random_initial = false;
+    double init_noise = 0.0;  // (init_p, init_v) + U(−init_noise, init_noise) per component (§5.8, "small perturbations")
     Integrator integrator = Integrator::euler;
     static Options from_params(const DomainParams& p);
     void validate() const;
