@@ -28,6 +28,7 @@ apibrm_test(online_api_brm_test core/rl/online_api_brm_test.cc integration)
 apibrm_test(evaluation_test core/rl/evaluation_test.cc unit)
 apibrm_test(q_function_test core/rl/q_function_test.cc unit)
 apibrm_test(config_test experiments/config_test.cc unit)
+apibrm_test(continuous_outputs_test experiments/continuous_outputs_test.cc unit)
 
 add_test(NAME cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/cli_test.sh $<TARGET_FILE:apibrm> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_test PROPERTIES LABELS integration)
@@ -38,3 +39,16 @@ add_test(NAME chain_walk_seeds_smoke
           --out ${CMAKE_CURRENT_BINARY_DIR}/chain_walk_seeds_smoke)
 set_tests_properties(chain_walk_seeds_smoke PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "\\| merged_sa \\| [0-9]+/3 \\| 3/3 \\|")
+
+# Smoke versions of every §5.6–5.9 config (tests/experiments/smoke_run.sh lists the overrides).
+file(GLOB apibrm_continuous_configs ${PROJECT_SOURCE_DIR}/experiments/configs/*.toml)
+foreach(config ${apibrm_continuous_configs})
+  get_filename_component(name ${config} NAME_WE)
+  if(name MATCHES "^chain_walk")
+    continue()
+  endif()
+  add_test(NAME smoke_${name}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/smoke_run.sh $<TARGET_FILE:apibrm> ${config}
+            ${CMAKE_CURRENT_BINARY_DIR}/smoke/${name})
+  set_tests_properties(smoke_${name} PROPERTIES LABELS smoke)
+endforeach()

@@ -114,10 +114,13 @@ TEST(CarOnHill, GoalAndFailureRewards) {
   Rng rng(1);
   const StepResult top = d->step(vec({0.98, 1.0}), 1, rng);
   EXPECT_TRUE(top.terminal);
+  EXPECT_TRUE(top.goal);
   EXPECT_EQ(top.reward, 1.0);
   const StepResult left = d->step(vec({-0.98, -1.0}), 0, rng);
   EXPECT_TRUE(left.terminal);
+  EXPECT_FALSE(left.goal);
   EXPECT_EQ(left.reward, -1.0);
+  EXPECT_EQ(d->acting_state(vec({0.3, 0.1})), vec({0.3, 0.1}));  // no substitution outside the bicycle
   EXPECT_EQ(d->initial_state(rng), vec({-0.5, 0.0}));
   // Full throttle from the bottom does not reach the top (Ernst et al.: the car must swing back).
   State s = d->initial_state(rng);
@@ -182,8 +185,10 @@ TEST(Bicycle, HandlebarStopFallAndRidingReward) {
   EXPECT_GT(toward.reward, 0.0);
   const StepResult away = ride.step(vec({0.0, 0.0, 0.3, 0.0, 0.5, 0.0, 0.0}), 4, rng);
   EXPECT_LT(away.reward, 0.0);
-  const StepResult arrive = ride.step(vec({0.0, 0.0, 0.0, 0.0, 0.0, 990.0, 0.0}), 4, rng);
-  EXPECT_TRUE(arrive.terminal);  // within 10 m of (1000, 0)
+  const StepResult arrive = ride.step(vec({0.0, 0.0, 0.0, 0.0, 0.0, 989.98, 0.0}), 4, rng);
+  EXPECT_TRUE(arrive.terminal);  // 2.8 cm on, within 10 m of (1000, 0)
+  EXPECT_TRUE(arrive.goal);
+  EXPECT_FALSE(fall.goal);
   EXPECT_NEAR(Bicycle::wrap(3 * std::numbers::pi), std::numbers::pi, 1e-12);
 }
 
@@ -233,6 +238,41 @@ TEST(Domains, SharedChecksOnEveryRegisteredDomain) {
       EXPECT_GT(terminals, 0) << "random actions should end some episodes";
     }
   }
+}
+
+TEST(Domains, InitialStateDistributions) {
+  Rng rng(5);
+  // Bicycle: ψ₀ ~ U(−π, π) with random_psi = 1 (§5.9.1), the fixed init_psi otherwise; at rest.
+  const auto any = make_domain("bicycle_balance", {{"random_psi", 1.0}});
+  double lo = 10, hi = -10;
+  for (int k = 0; k < 2000; ++k) {
+    const State s = any->initial_state(rng);
+    EXPECT_EQ(s.head(4), Vector::Zero(4));
+    EXPECT_EQ(s.tail(2), Vector::Zero(2));
+    lo = std::min(lo, s(4));
+    hi = std::max(hi, s(4));
+  }
+  EXPECT_LT(lo, -3.0);
+  EXPECT_GT(hi, 3.0);
+  EXPECT_GE(lo, -std::numbers::pi);
+  EXPECT_LE(hi, std::numbers::pi);
+  const auto north = make_domain("bicycle_ride", {{"init_psi", std::numbers::pi / 2}, {"init_range", 0.01}});
+  const State n = north->initial_state(rng);
+  EXPECT_EQ(n(4), std::numbers::pi / 2);
+  EXPECT_LE(n.head(4).cwiseAbs().maxCoeff(), 0.01);
+  EXPECT_GT(n.head(4).cwiseAbs().maxCoeff(), 0.0);
+  // Car: small perturbations of (−0.5, 0) with init_noise.
+  const auto car = make_domain("car_on_hill", {{"init_noise", 0.05}});
+  bool moved = false;
+  for (int k = 0; k < 200; ++k) {
+    const State s = car->initial_state(rng);
+    EXPECT_LE(std::abs(s(0) + 0.5), 0.05);
+    EXPECT_LE(std::abs(s(1)), 0.05);
+    moved = moved || s(0) != -0.5;
+  }
+  EXPECT_TRUE(moved);
+  EXPECT_THROW(make_domain("bicycle_ride", {{"random_psi", 0.5}}), ConfigError);
+  EXPECT_THROW(make_domain("car_on_hill", {{"init_noise", -0.1}}), ConfigError);
 }
 
 TEST(Domains, BadParametersAreNamed) {

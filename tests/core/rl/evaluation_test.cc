@@ -75,6 +75,51 @@ TEST(Evaluation, BalancingAndGoalFractions) {
   EXPECT_EQ(goal.score, 1.0);
 }
 
+// A domain whose policy input differs from its state: acting_state negates the state. From x = 1,
+// action 1 ends the episode at a goal, action 0 at a failure.
+class Mirrored final : public Domain {
+ public:
+  std::string name() const override { return "mirrored"; }
+  int state_dim() const override { return 1; }
+  int num_actions() const override { return 2; }
+  double discount() const override { return 0.5; }
+  std::vector<std::string> state_names() const override { return {"x"}; }
+  State initial_state(Rng&) const override { return State::Constant(1, 1.0); }
+  State acting_state(const State& s) const override { return -s; }
+  StepResult step(const State& s, Action a, Rng&) const override {
+    StepResult r;
+    r.next_state = s;
+    r.terminal = true;
+    r.goal = a == 1;
+    r.reward = 0.0;  // the goal is a flag, not a reward sign
+    return r;
+  }
+};
+
+// Action 1 where x < 0, action 0 elsewhere.
+class SignPolicy final : public Policy {
+ public:
+  int num_actions() const override { return 2; }
+  Vector distribution(const State& s) const override {
+    Vector p = Vector::Zero(2);
+    p(s(0) < 0 ? 1 : 0) = 1.0;
+    return p;
+  }
+};
+
+TEST(Evaluation, PolicyActsOnTheActingStateAndGoalIsTheDomainsFlag) {
+  const Mirrored d;
+  EvaluationOptions o;
+  o.initial_states = {State::Constant(1, 1.0)};
+  o.runs_per_state = 2;
+  o.max_steps = 5;
+  Rng rng(1);
+  const EvaluationResult r = evaluate_policy(d, SignPolicy(), o, rng);  // acts on −1: action 1, the goal
+  EXPECT_EQ(r.goal_fraction, 1.0);
+  EXPECT_EQ(r.survived_fraction, 0.0);
+  EXPECT_EQ(r.mean_steps, 1.0);
+}
+
 TEST(Evaluation, ErnstGrid) {
   std::vector<double> lo{-1.0, -3.0}, hi{1.0, 3.0}, n{17, 17};
   const auto g = state_grid(lo, hi, n);

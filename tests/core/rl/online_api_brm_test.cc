@@ -50,9 +50,21 @@ TEST(OnlineApiBrm, GrowthAndPerTransitionVariantsRun) {
   o.formulation = Formulation::per_transition;
   o.repair_every = 100;
   Rng rng(4);
-  const OnlineResult r = online_api_brm(cw, map, StateActionRbf::isotropic(map.dim(), 1.0), o, rng);
+  long seen = 0, last_episode = 0;
+  bool steps_in_order = true;
+  const OnlineResult r = online_api_brm(cw, map, StateActionRbf::isotropic(map.dim(), 1.0), o, rng, {},
+                                        [&](const OnlineTransition& t) {
+                                          ++seen;
+                                          steps_in_order = steps_in_order && t.step == 40 + seen && t.episode >= last_episode;
+                                          last_episode = t.episode;
+                                        });
+  EXPECT_EQ(seen, 300);  // every online transition, D₀'s excluded
+  EXPECT_TRUE(steps_in_order);
+  EXPECT_EQ(last_episode, r.episodes - (300 % 20 == 0 ? 1 : 0));
   ASSERT_FALSE(r.reports.empty());
   EXPECT_EQ(r.reports.back().step, 340);  // D₀ = 2 episodes of 20, then 300 online steps
+  EXPECT_FALSE(r.reports.front().q);      // stored reports drop their Q̂; the result keeps the last
+  EXPECT_TRUE(r.q);
   EXPECT_EQ(r.reports.back().svr.status, svr::Status::converged);
   // Identical transitions with the same frozen next action merge: far fewer samples than steps.
   EXPECT_LT(r.reports.back().samples, 340);
