@@ -1,6 +1,8 @@
 #include "core/rl/q_function.h"
 
 #include <cmath>
+#include <string>
+#include <unordered_map>
 
 namespace apibrm {
 
@@ -15,11 +17,25 @@ KernelQFunction::KernelQFunction(StateActionMap map, StateActionRbf kernel, Matr
   if (points_.cols() != d || kernel_.dim() != d) return;
   std::vector<Vector> psi;
   for (int a = 0; a < na; ++a) psi.push_back(map_.action_part(a));
-  std::vector<int> act(static_cast<size_t>(points_.rows()), -1);
+  std::unordered_map<std::string, Index> distinct;  // φ part (bytes) → column
+  std::vector<std::pair<Index, int>> where(static_cast<size_t>(points_.rows()));
   for (Index u = 0; u < points_.rows(); ++u) {
-    for (int b = 0; b < na && act[static_cast<size_t>(u)] < 0; ++b)
-      if (points_.row(u).tail(d - fd).transpose() == psi[static_cast<size_t>(b)]) act[static_cast<size_t>(u)] = b;
-    if (act[static_cast<size_t>(u)] < 0) return;  // not a state-action point: keep the direct sum
+    int act = -1;
+    for (int b = 0; b < na && act < 0; ++b)
+      if (points_.row(u).tail(d - fd).transpose() == psi[static_cast<size_t>(b)]) act = b;
+    if (act < 0) return;  // not a state-action point: keep the direct sum
+    const Vector phi = points_.row(u).head(fd).transpose();
+    const std::string key(reinterpret_cast<const char*>(phi.data()), sizeof(double) * static_cast<size_t>(fd));
+    const auto [it, fresh] = distinct.emplace(key, static_cast<Index>(distinct.size()));
+    where[static_cast<size_t>(u)] = {it->second, act};
+  }
+  const Index m = static_cast<Index>(distinct.size());
+  state_points_.resize(fd, m);
+  state_weights_ = Matrix::Zero(na, m);
+  for (Index u = 0; u < points_.rows(); ++u) {
+    const auto [col, act] = where[static_cast<size_t>(u)];
+    state_points_.col(col) = points_.row(u).head(fd).transpose();
+    state_weights_(act, col) += alpha_(u);
   }
   const Vector w2 = 0.5 * kernel_.weights().array().square().matrix();
   action_factor_.resize(na, na);
@@ -27,8 +43,7 @@ KernelQFunction::KernelQFunction(StateActionMap map, StateActionRbf kernel, Matr
     for (int b = 0; b < na; ++b)
       action_factor_(a, b) = std::exp(-(w2.tail(d - fd).array() * (psi[static_cast<size_t>(a)] - psi[static_cast<size_t>(b)]).array().square()).sum());
   half_w2_state_ = w2.head(fd);
-  state_points_ = points_.leftCols(fd).transpose();
-  point_action_ = std::move(act);
+  factorised_ = true;
 }
 
 double KernelQFunction::value(const State& s, Action a) const {
@@ -40,12 +55,13 @@ double KernelQFunction::value(const State& s, Action a) const {
 Vector KernelQFunction::values(const State& s) const {
   const int na = map_.num_actions();
   Vector q(na);
-  if (point_action_.size() != static_cast<size_t>(points_.rows())) {
+  if (!factorised_) {
     for (int a = 0; a < na; ++a) q(a) = value(s, a);
     return q;
   }
   const Vector phi = map_.domain().features(s);
   Vector t = Vector::Zero(na);  // t_b = Σ_{u: ψ_u = ψ(b)} α_u exp(−½‖φ(s) − φ_u‖²_Σ)
+  Vector e(state_points_.cols());
   const Index m = state_points_.cols(), fd = state_points_.rows();
   for (Index u = 0; u < m; ++u) {
     const double* p = state_points_.col(u).data();
@@ -54,8 +70,9 @@ Vector KernelQFunction::values(const State& s) const {
       const double diff = phi(i) - p[i];
       dist += half_w2_state_(i) * diff * diff;
     }
-    t(point_action_[static_cast<size_t>(u)]) += alpha_(u) * std::exp(-dist);
+    e(u) = std::exp(-dist);
   }
+  t.noalias() = state_weights_ * e;
   q = action_factor_ * t;
   q.array() += bias_;
   return q;

@@ -6,7 +6,8 @@
 //     with the expansion α over the unique state-action points z_u of the Bellman features
 //     (the (1+|A|)n vectors of eq. 3.70, 2n for a greedy next-state policy, fewer after merging).
 //     values(s) factorises the RBF into its state and action parts, κ(z(s,a), z_u) =
-//     exp(−½‖φ(s) − φ_u‖²_Σ) · exp(−½‖ψ(a) − ψ_u‖²_Σ): one exponential per point for all actions.
+//     exp(−½‖φ(s) − φ_u‖²_Σ) · exp(−½‖ψ(a) − ψ_u‖²_Σ): one exponential per distinct φ_u for all
+//     actions (a trajectory's next state is the following sample's state, so most φ_u repeat).
 #pragma once
 
 #include <memory>
@@ -62,11 +63,12 @@ class KernelQFunction final : public QFunction {
   Matrix points_;
   Vector alpha_;
   double bias_;
-  // The factorised form (empty when a point's action part is not some ψ(b)).
-  Matrix state_points_;            // points_' φ parts, one column per point
-  std::vector<int> point_action_;  // b with ψ_u = ψ(b)
-  Matrix action_factor_;           // exp(−½‖ψ(a) − ψ(b)‖²_Σ), |A| × |A|
-  Vector half_w2_state_;           // ½ w_i² over the φ components
+  // The factorised form (unset when a point's action part is not some ψ(b)).
+  bool factorised_ = false;
+  Matrix state_points_;    // the distinct φ parts of the points, one column each
+  Matrix state_weights_;   // |A| × distinct φ: Σ α_u over the points (φ, ψ(b)) for row b
+  Matrix action_factor_;   // exp(−½‖ψ(a) − ψ(b)‖²_Σ), |A| × |A|
+  Vector half_w2_state_;   // ½ w_i² over the φ components
 };
 
 }  // namespace apibrm

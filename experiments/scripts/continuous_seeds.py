@@ -1,0 +1,104 @@
+#!/usr/bin/python3
+"""Seed study of an online API-BRMe run on a continuous domain (thesis §5.6-5.9 claims).
+
+Runs `apibrm run CONFIG --seed S` for every seed (in parallel with --jobs), reads each run's
+manifest.json, and prints and writes (seeds.csv, summary.md) mean ± 95 % confidence half-width
+(Student t over the seeds) of: the final score, balancing steps, survived and goal fractions over
+the evaluation grid, the support-vector fraction |S ∪ E| / n and margin fraction |S| / n, whether
+the final trajectory reached the goal, wall time and peak memory.
+
+usage: continuous_seeds.py --bin build/release/experiments/apibrm --config CONFIG
+                           [--seeds 1-10] [--jobs 2] [--out DIR] [--set k=v ...]
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+from concurrent.futures import ThreadPoolExecutor
+
+# Two-sided 95 % quantiles t_{0.975, df} of Student's t, df = 1..30 (standard tables).
+T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145,
+        2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048,
+        2.045, 2.042]
+
+FIELDS = [("score", "score"), ("balancing_steps", "balancing steps"), ("survived_fraction", "survived fraction"),
+          ("goal_fraction", "goal fraction"), ("support_fraction_last", "support vectors / samples"),
+          ("margin_fraction_last", "margin vectors (S) / samples"), ("trajectory_goal", "trajectory reached the goal"),
+          ("trajectory_steps", "trajectory steps"), ("samples_last", "samples"), ("wall_s", "wall time (s)"),
+          ("peak_memory_mb", "peak memory (MB)")]
+
+
+def parse_seeds(text):
+    lo, _, hi = text.partition("-")
+    return list(range(int(lo), int(hi or lo) + 1))
+
+
+def mean_ci(values):
+    n = len(values)
+    m = statistics.fmean(values)
+    if n < 2:
+        return m, float("nan")
+    t = T975[n - 2] if n - 1 <= len(T975) else 1.960
+    return m, t * statistics.stdev(values) / math.sqrt(n)
+
+
+def run_one(args, seed):
+    run_dir = os.path.join(args.out, f"seed{seed}")
+    cmd = [args.bin, "run", args.config, "--seed", str(seed), "--out", run_dir, "--overwrite"]
+    for s in args.set:
+        cmd += ["--set", s]
+    env = dict(os.environ, APIBRM_NO_PROGRESS="1")
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=env)
+    with open(os.path.join(run_dir, "manifest.json")) as f:
+        m = json.load(f)
+    row = {"seed": seed}
+    for key, _ in FIELDS:
+        if key == "wall_s":
+            row[key] = m["timings"]["wall_s"]
+        elif key == "peak_memory_mb":
+            row[key] = m["peak_memory_kb"] / 1024.0
+        else:
+            v = m["results"][key]
+            row[key] = float(v) if not isinstance(v, bool) else (1.0 if v else 0.0)
+    return row
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--bin", required=True)
+    ap.add_argument("--config", required=True)
+    ap.add_argument("--seeds", default="1-10")
+    ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--out", default=None)
+    ap.add_argument("--set", action="append", default=[], help="extra --set key=value for every run")
+    args = ap.parse_args()
+    seeds = parse_seeds(args.seeds)
+    args.out = args.out or tempfile.mkdtemp(prefix="continuous_seeds_")
+    os.makedirs(args.out, exist_ok=True)
+    with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        rows = list(pool.map(lambda s: run_one(args, s), seeds))
+    with open(os.path.join(args.out, "seeds.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    name = os.path.basename(args.config).removesuffix(".toml")
+    lines = [f"{name}: {len(seeds)} seeds ({args.seeds}){' with ' + ' '.join(args.set) if args.set else ''}", "",
+             "| quantity | mean ± 95% CI | min | max |", "|---|---|---|---|"]
+    for key, label in FIELDS:
+        vals = [r[key] for r in rows]
+        m, h = mean_ci(vals)
+        lines.append(f"| {label} | {m:.4g} ± {h:.2g} | {min(vals):.4g} | {max(vals):.4g} |")
+    text = "\n".join(lines) + "\n"
+    with open(os.path.join(args.out, "summary.md"), "w") as f:
+        f.write(text)
+    sys.stdout.write(text)
+    print(f"runs in {args.out}")
+
+
+if __name__ == "__main__":
+    main()
