@@ -33,9 +33,9 @@ check "offline on the incremental solver runs" '"$bin" run --set api.solver=incr
 check "online, same seed: identical q_values.csv" 'cmp -s on3a/q_values.csv on3b/q_values.csv'
 check "online, same seed: identical learning curve but wall_s" '[ "$(cut -d, -f1-6,8- on3a/learning_curve.csv)" = "$(cut -d, -f1-6,8- on3b/learning_curve.csv)" ]'
 
-check "pendulum online run (continuous) runs" '"$bin" run "$src/experiments/configs/inverted_pendulum_online.toml" --set online.steps=100 --set evaluation.max_steps=20 --set evaluation.runs=1 --out pend > /dev/null'
-check "pendulum smoke: scored at evaluation points" '[ $(cut -d, -f3 pend/learning_curve.csv | grep -c "[0-9]") -eq 3 ]'
-check "pendulum smoke: sim_time_s in seconds (dt = 0.1)" '[ "$(tail -1 pend/learning_curve.csv | cut -d, -f1)" = "30" ]'
+check "pendulum online run (continuous) runs" '"$bin" run "$src/experiments/configs/inverted_pendulum_online.toml" --set online.steps=300 --set evaluation.every=100 --set evaluation.max_steps=20 --set evaluation.runs=1 --out pend > /dev/null'
+check "pendulum online: scored at evaluation points" '[ $(cut -d, -f3 pend/learning_curve.csv | grep -c "[0-9]") -eq 3 ]'
+check "pendulum online: sim_time_s in seconds (dt = 0.1)" '[ "$(tail -1 pend/learning_curve.csv | cut -d, -f1)" = "30" ]'
 
 # --- reproducibility: same seed → identical files (manifest: all but timings and peak memory)
 "$bin" run --seed 7 --out a > /dev/null && "$bin" run --seed 7 --out b > /dev/null
