@@ -11,7 +11,9 @@ namespace apibrm::experiments {
 ProgressBar::ProgressBar(long total_steps)
     : total_(std::max(1L, total_steps)), start_(std::chrono::steady_clock::now()), last_(start_) {
   const char* off = std::getenv("APIBRM_NO_PROGRESS");
-  enabled_ = isatty(fileno(stderr)) && !(off && std::strcmp(off, "0") != 0 && *off);
+  const char* force = std::getenv("APIBRM_PROGRESS");
+  always_ = force && std::strcmp(force, "always") == 0;
+  enabled_ = always_ || (isatty(fileno(stderr)) && !(off && std::strcmp(off, "0") != 0 && *off));
 }
 
 ProgressBar::~ProgressBar() { finish(); }
@@ -19,7 +21,8 @@ ProgressBar::~ProgressBar() { finish(); }
 void ProgressBar::update(long done, const std::string& text) {
   if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();
-  if (now - start_ < std::chrono::seconds(2) || (drawn_ && now - last_ < std::chrono::milliseconds(250))) return;
+  if (!always_ && (now - start_ < std::chrono::seconds(2) || (drawn_ && now - last_ < std::chrono::milliseconds(250))))
+    return;
   last_ = now;
   const double frac = std::clamp(static_cast<double>(done) / static_cast<double>(total_), 0.0, 1.0);
   constexpr int width = 30;

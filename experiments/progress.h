@@ -1,6 +1,7 @@
 // A one-line progress bar on stderr for long runs: shown only when stderr is a terminal, from two
 // seconds into the run, redrawn at most four times a second, erased when the run ends. Set
-// APIBRM_NO_PROGRESS=1 to silence it.
+// APIBRM_NO_PROGRESS=1 to silence it, APIBRM_PROGRESS=always to draw it at every update on any
+// stderr (tests, logs).
 #pragma once
 
 #include <chrono>
@@ -19,6 +20,7 @@ class ProgressBar {
  private:
   long total_;
   bool enabled_;
+  bool always_ = false;
   bool drawn_ = false;
   std::chrono::steady_clock::time_point start_, last_;
 };

@@ -35,6 +35,10 @@ check "online, same seed: identical learning curve but wall_s" '[ "$(cut -d, -f1
 
 check "pendulum online run (continuous) runs" '"$bin" run "$src/experiments/configs/inverted_pendulum_online.toml" --set online.steps=300 --set evaluation.every=100 --set evaluation.max_steps=20 --set evaluation.runs=1 --out pend > /dev/null'
 check "pendulum online: scored at evaluation points" '[ $(cut -d, -f3 pend/learning_curve.csv | grep -c "[0-9]") -eq 3 ]'
+APIBRM_PROGRESS=always "$bin" run "$src/experiments/configs/car_on_hill_growth.toml" --set online.steps=50 --set evaluation.max_steps=5 --out prog > prog.txt 2> progress.txt
+check "progress bar on request: simulated time, samples, |S|" 'grep -q "\[#*\.*\] *[0-9]*% t [0-9.]*/5 s  samples [0-9]*  |S| [0-9]*" progress.txt'
+check "progress bar: 100 % at the end, erased before the summary" 'grep -q "100%" progress.txt && grep -q "^  result: " prog.txt'
+check "no progress bar when stderr is not a terminal" '[ ! -s err.txt ] || ! grep -q "%" err.txt'
 check "pendulum online: sim_time_s in seconds (dt = 0.1)" '[ "$(tail -1 pend/learning_curve.csv | cut -d, -f1)" = "30" ]'
 
 # --- reproducibility: same seed → identical files (manifest: all but timings and peak memory)
