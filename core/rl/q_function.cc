@@ -30,11 +30,11 @@ KernelQFunction::KernelQFunction(StateActionMap map, StateActionRbf kernel, Matr
     where[static_cast<size_t>(u)] = {it->second, act};
   }
   const Index m = static_cast<Index>(distinct.size());
-  state_points_.resize(fd, m);
+  state_points_.resize(m, fd);
   state_weights_ = Matrix::Zero(na, m);
   for (Index u = 0; u < points_.rows(); ++u) {
     const auto [col, act] = where[static_cast<size_t>(u)];
-    state_points_.col(col) = points_.row(u).head(fd).transpose();
+    state_points_.row(col) = points_.row(u).head(fd);
     state_weights_(act, col) += alpha_(u);
   }
   const Vector w2 = 0.5 * kernel_.weights().array().square().matrix();
@@ -60,19 +60,12 @@ Vector KernelQFunction::values(const State& s) const {
     return q;
   }
   const Vector phi = map_.domain().features(s);
-  Vector t = Vector::Zero(na);  // t_b = Σ_{u: ψ_u = ψ(b)} α_u exp(−½‖φ(s) − φ_u‖²_Σ)
-  Vector e(state_points_.cols());
-  const Index m = state_points_.cols(), fd = state_points_.rows();
-  for (Index u = 0; u < m; ++u) {
-    const double* p = state_points_.col(u).data();
-    double dist = 0.0;
-    for (Index i = 0; i < fd; ++i) {
-      const double diff = phi(i) - p[i];
-      dist += half_w2_state_(i) * diff * diff;
-    }
-    e(u) = std::exp(-dist);
-  }
-  t.noalias() = state_weights_ * e;
+  // Vectorised over the distinct states: d_u = ½‖φ(s) − φ_u‖²_Σ, then t_b = Σ_u W_bu exp(−d_u).
+  Eigen::ArrayXd d = Eigen::ArrayXd::Zero(state_points_.rows());
+  for (Index i = 0; i < state_points_.cols(); ++i)
+    d += half_w2_state_(i) * (state_points_.col(i).array() - phi(i)).square();
+  const Vector e = (-d).exp().matrix();
+  const Vector t = state_weights_ * e;  // t_b = Σ_{u: ψ_u = ψ(b)} α_u exp(−½‖φ(s) − φ_u‖²_Σ)
   q = action_factor_ * t;
   q.array() += bias_;
   return q;

@@ -65,7 +65,7 @@ class KernelQFunction final : public QFunction {
   double bias_;
   // The factorised form (unset when a point's action part is not some ψ(b)).
   bool factorised_ = false;
-  Matrix state_points_;    // the distinct φ parts of the points, one column each
+  Matrix state_points_;    // the distinct φ parts of the points, one row each (columns contiguous)
   Matrix state_weights_;   // |A| × distinct φ: Σ α_u over the points (φ, ψ(b)) for row b
   Matrix action_factor_;   // exp(−½‖ψ(a) − ψ(b)‖²_Σ), |A| × |A|
   Vector half_w2_state_;   // ½ w_i² over the φ components
