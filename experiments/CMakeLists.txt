@@ -8,7 +8,8 @@ add_library(apibrm_experiments STATIC
   continuous_outputs.cc
   progress.cc
   svr_command.cc
-  simulate_command.cc)
+  simulate_command.cc
+  check_command.cc)
 add_library(apibrm::experiments ALIAS apibrm_experiments)
 target_link_libraries(apibrm_experiments
   PUBLIC apibrm::core apibrm::theory nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus

@@ -1,6 +1,7 @@
 // The `apibrm` command line (DESIGN.md §6).
 //   apibrm run [CONFIG] [--out DIR] [--seed N] [--set key=value]... [--overwrite]
 //   apibrm svr FILE [LIBSVM flags] [--model OUT]
+//   apibrm simulate DOMAIN ...; apibrm check NAME ...
 // Exit codes: 0 ok, 2 bad input (one line on stderr naming what is wrong), 1 internal failure.
 #include <cstdio>
 #include <exception>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "experiments/check_command.h"
 #include "experiments/config.h"
 #include "experiments/offline_experiment.h"
 #include "experiments/online_experiment.h"
@@ -26,6 +28,8 @@ const char* kUsage =
     "usage: apibrm run [CONFIG.toml] [--out DIR] [--seed N] [--set key=value]... [--overwrite]\n"
     "       apibrm svr FILE [-s 3] [-t 0|2|4] [-c C] [-p eps] [-g gamma] [-e tol] [-h 0|1] [-m MB] [--model OUT]\n"
     "       apibrm simulate DOMAIN --state x,y,... --actions i,j,... [--seed N] [--set param=value]...\n"
+    "       apibrm check mixing --input PATH.csv [--columns a,b] [--max-lag L] [--memory d] [--bins k] [--bootstrap B] [--seed N] [--out DIR] [--overwrite]\n"
+    "       apibrm check mixing-calibration [--max-n N] [--seed N]\n"
     "  run with no CONFIG runs the default experiment: offline API-BRMe on the thesis' 8-state chain walk.\n";
 
 int run_command(const std::vector<std::string>& args) {
@@ -87,7 +91,8 @@ int main(int argc, char** argv) {
     if (cmd == "run") return run_command(args);
     if (cmd == "svr") return svr_command(args);
     if (cmd == "simulate") return simulate_command(args);
-    std::cerr << "apibrm: unknown command '" << cmd << "' (known: run, svr, simulate; see apibrm --help)\n";
+    if (cmd == "check") return check_command(args);
+    std::cerr << "apibrm: unknown command '" << cmd << "' (known: run, svr, simulate, check; see apibrm --help)\n";
     return 2;
   } catch (const ConfigError& e) {
     std::cerr << "apibrm: " << e.what() << "\n";

@@ -8,7 +8,7 @@ the evaluation grid, the support-vector fraction |S ∪ E| / n and margin fracti
 the final trajectory reached the goal, wall time and peak memory.
 
 usage: continuous_seeds.py --bin build/release/experiments/apibrm --config CONFIG
-                           [--seeds 1-10] [--jobs 2] [--out DIR] [--set k=v ...]
+                           [--seeds 1-10] [--jobs 2] [--out DIR] [--set k=v ...] [--reuse]
 """
 import argparse
 import csv
@@ -49,11 +49,12 @@ def mean_ci(values):
 
 def run_one(args, seed):
     run_dir = os.path.join(args.out, f"seed{seed}")
-    cmd = [args.bin, "run", args.config, "--seed", str(seed), "--out", run_dir, "--overwrite"]
-    for s in args.set:
-        cmd += ["--set", s]
-    env = dict(os.environ, APIBRM_NO_PROGRESS="1")
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=env)
+    if not (args.reuse and os.path.exists(os.path.join(run_dir, "manifest.json"))):
+        cmd = [args.bin, "run", args.config, "--seed", str(seed), "--out", run_dir, "--overwrite"]
+        for s in args.set:
+            cmd += ["--set", s]
+        env = dict(os.environ, APIBRM_NO_PROGRESS="1")
+        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=env)
     with open(os.path.join(run_dir, "manifest.json")) as f:
         m = json.load(f)
     row = {"seed": seed}
@@ -76,6 +77,7 @@ def main():
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--out", default=None)
     ap.add_argument("--set", action="append", default=[], help="extra --set key=value for every run")
+    ap.add_argument("--reuse", action="store_true", help="keep the runs whose manifest.json already exists in --out")
     args = ap.parse_args()
     seeds = parse_seeds(args.seeds)
     args.out = args.out or tempfile.mkdtemp(prefix="continuous_seeds_")

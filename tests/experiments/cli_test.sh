@@ -84,6 +84,25 @@ bad "car init_noise < 0" "domain.init_noise" run --set experiment.method=online 
 "$bin" run --out default > /dev/null 2> err.txt; rc=$?
 check "existing --out: exit 2, kept" '[ $rc -eq 2 ] && grep -q "already exists" err.txt && [ -s default/q_values.csv ]'
 
+# --- apibrm check mixing
+printf 'x,y\n' > ar.csv
+awk 'BEGIN { srand(3); x = 0; for (t = 0; t < 4000; t++) { s = 0; for (k = 0; k < 12; k++) s += rand(); x = 0.6 * x + (s - 6) * 0.8; printf "%.6f,%d\n", x, t % 2 } }' >> ar.csv
+"$bin" check mixing --input ar.csv --columns x --max-lag 4 --bootstrap 20 --out mix1 > mix.txt 2> err.txt; rc=$?
+check "check mixing exits 0" '[ $rc -eq 0 ] && [ ! -s err.txt ]'
+check "check mixing writes mixing.csv, mixing_fit.csv, manifest.json" '[ -s mix1/mixing.csv ] && [ -s mix1/mixing_fit.csv ] && [ -s mix1/manifest.json ]'
+check "mixing.csv header and one row per lag" '[ "$(head -1 mix1/mixing.csv)" = "lag,beta_hat,ci_low,ci_high" ] && [ $(wc -l < mix1/mixing.csv) -eq 5 ]'
+check "check mixing summary has a result line" 'grep -q "^  result: " mix.txt'
+"$bin" check mixing --input ar.csv --columns x --max-lag 4 --bootstrap 20 --out mix2 > /dev/null
+check "check mixing: same seed, same files" 'cmp -s mix1/mixing.csv mix2/mixing.csv && cmp -s mix1/mixing_fit.csv mix2/mixing_fit.csv'
+printf 'x\n0.1\n0.2\nabc\n' > badnum.csv
+bad "check mixing: non-numeric cell" "badnum.csv:4" check mixing --input badnum.csv --out badrun
+bad "check mixing: unknown column" "no column 'z'" check mixing --input ar.csv --columns z --out badrun
+bad "check mixing: no --input" "--input" check mixing --out badrun
+printf 'x\n0.1\n0.2\n0.3\n' > short.csv
+bad "check mixing: path too short" "too few" check mixing --input short.csv --max-lag 3 --out badrun
+bad "check mixing: bad --max-lag" "--max-lag" check mixing --input ar.csv --max-lag 0 --out badrun
+bad "check: unknown check" "check nonsense" check nonsense
+
 # --- apibrm simulate
 "$bin" simulate cart_pole --state 0.01,0,0,0 --actions 1,0,1,1 --seed 5 > sim1.csv 2> err.txt; rc=$?
 check "simulate exits 0" '[ $rc -eq 0 ]'

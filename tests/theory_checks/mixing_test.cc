@@ -1,0 +1,173 @@
+// β-mixing: exact values against closed forms and brute-force integration; the plug-in and
+// histogram estimators against the exact β(a), a = 1..10, at n = 10⁵ (three finite chains within
+// 0.02, two Gaussian AR(1) processes within 0.05, issue "theory_checks" Done-when); the rate fit;
+// bootstrap intervals; bad paths.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "core/error.h"
+#include "theory_checks/mixing.h"
+
+namespace apibrm::theory {
+namespace {
+
+Matrix chain_path(const Matrix& P, long n, std::uint64_t seed) {
+  Rng rng(seed);
+  const Vector pi = stationary_distribution(P);
+  std::discrete_distribution<int> start(pi.data(), pi.data() + pi.size());
+  Matrix path(n, 1);
+  int x = start(rng);
+  std::vector<std::discrete_distribution<int>> rows;
+  for (Index i = 0; i < P.rows(); ++i) {
+    const Vector r = P.row(i).transpose();
+    rows.emplace_back(r.data(), r.data() + r.size());
+  }
+  for (long t = 0; t < n; ++t) {
+    path(t, 0) = x;
+    x = rows[static_cast<size_t>(x)](rng);
+  }
+  return path;
+}
+
+Matrix ar1_path(double phi, long n, std::uint64_t seed) {
+  Rng rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  Matrix path(n, 1);
+  double x = g(rng);
+  const double s = std::sqrt(1 - phi * phi);
+  for (long t = 0; t < n; ++t) {
+    path(t, 0) = x;
+    x = phi * x + s * g(rng);
+  }
+  return path;
+}
+
+TEST(Mixing, TotalVariationOfNormals) {
+  EXPECT_NEAR(tv_normals(0, 1, 0, 1), 0.0, 1e-15);
+  EXPECT_NEAR(tv_normals(0, 1, 1, 1), std::erf(0.5 / std::numbers::sqrt2), 1e-12);  // 2Φ(1/2) − 1
+  // Different variances: against ½∫|f1 − f2| by the trapezoid rule.
+  for (auto [m1, s1, m2, s2] : {std::array<double, 4>{0.3, 0.6, 0.0, 1.0}, {-1.0, 2.0, 0.5, 0.7}}) {
+    double s = 0;
+    const double h = 1e-4;
+    for (double x = -25; x <= 25; x += h) {
+      const double f1 = std::exp(-0.5 * std::pow((x - m1) / s1, 2)) / (s1 * std::sqrt(2 * std::numbers::pi));
+      const double f2 = std::exp(-0.5 * std::pow((x - m2) / s2, 2)) / (s2 * std::sqrt(2 * std::numbers::pi));
+      s += 0.5 * std::abs(f1 - f2) * h;
+    }
+    EXPECT_NEAR(tv_normals(m1, s1, m2, s2), s, 1e-6);
+  }
+}
+
+TEST(Mixing, ExactFiniteChainTwoStateClosedForm) {
+  const double p = 0.2, q = 0.35;
+  Matrix P(2, 2);
+  P << 1 - p, p, q, 1 - q;
+  const Vector b = exact_beta_finite_chain(P, 10);
+  const double pi0 = q / (p + q), pi1 = p / (p + q), lambda = 1 - p - q;
+  for (int a = 1; a <= 10; ++a) EXPECT_NEAR(b(a - 1), 2 * pi0 * pi1 * std::pow(std::abs(lambda), a), 1e-14);
+}
+
+TEST(Mixing, ExactGaussianAr1AgainstTwoDimensionalIntegration) {
+  for (double phi : {0.5, 0.8}) {
+    const double rho = phi;  // lag 1
+    double s = 0;
+    const double h = 0.01;
+    for (double x = -8; x <= 8; x += h)
+      for (double y = -8; y <= 8; y += h) {
+        const double joint = std::exp(-(x * x - 2 * rho * x * y + y * y) / (2 * (1 - rho * rho))) /
+                             (2 * std::numbers::pi * std::sqrt(1 - rho * rho));
+        const double prod = std::exp(-(x * x + y * y) / 2) / (2 * std::numbers::pi);
+        s += 0.5 * std::abs(joint - prod) * h * h;
+      }
+    EXPECT_NEAR(exact_beta_gaussian_ar1(phi, 1), s, 1e-4) << phi;
+  }
+  EXPECT_EQ(exact_beta_gaussian_ar1(0.0, 3), 0.0);
+  EXPECT_GT(exact_beta_gaussian_ar1(0.8, 1), exact_beta_gaussian_ar1(0.8, 2));
+  EXPECT_THROW(exact_beta_gaussian_ar1(1.0, 1), InputError);
+}
+
+TEST(Mixing, PluginEstimatorRecoversThreeFiniteChains) {
+  std::vector<Matrix> chains;
+  Matrix a(2, 2);
+  a << 0.8, 0.2, 0.35, 0.65;
+  Matrix b(3, 3);
+  b << 0.5, 0.4, 0.1, 0.1, 0.6, 0.3, 0.3, 0.2, 0.5;
+  Matrix c(5, 5);  // a lazy ring: slow mixing
+  c.setZero();
+  for (int i = 0; i < 5; ++i) {
+    c(i, i) = 0.6;
+    c(i, (i + 1) % 5) = 0.3;
+    c(i, (i + 4) % 5) = 0.1;
+  }
+  chains = {a, b, c};
+  for (size_t k = 0; k < chains.size(); ++k) {
+    const Vector exact = exact_beta_finite_chain(chains[k], 10);
+    MixingOptions o;
+    o.bootstrap = 0;
+    const MixingEstimate e = estimate_mixing(chain_path(chains[k], 100000, 7 + k), o);
+    EXPECT_TRUE(e.finite);
+    for (int l = 0; l < 10; ++l) EXPECT_NEAR(e.beta(l), exact(l), 0.02) << "chain " << k << " lag " << l + 1;
+  }
+}
+
+TEST(Mixing, HistogramEstimatorRecoversTwoGaussianAr1) {
+  for (double phi : {0.5, 0.8}) {
+    MixingOptions o;
+    o.bootstrap = 0;
+    const MixingEstimate e = estimate_mixing(ar1_path(phi, 100000, 3), o);
+    EXPECT_FALSE(e.finite);
+    EXPECT_EQ(e.bins, 17);  // ⌊(10⁵)^{1/4}⌋
+    for (int l = 0; l < 10; ++l) EXPECT_NEAR(e.beta(l), exact_beta_gaussian_ar1(phi, l + 1), 0.05) << phi << " lag " << l + 1;
+  }
+}
+
+TEST(Mixing, RateFitAndBootstrap) {
+  Vector b(6);
+  for (int a = 1; a <= 6; ++a) b(a - 1) = 0.5 * std::exp(-0.3 * a);
+  const RateFit f = fit_exponential_rate(b, 0.0);
+  EXPECT_NEAR(f.beta0, 0.5, 1e-12);
+  EXPECT_NEAR(f.beta1, 0.3, 1e-12);
+  EXPECT_EQ(f.lags_used, 6);
+  EXPECT_EQ(fit_exponential_rate(b, 1.0).lags_used, 0);  // all under the floor
+  // Two-state chain: the fitted rate is −log|λ|, and the bootstrap interval covers it.
+  Matrix P(2, 2);
+  P << 0.8, 0.2, 0.35, 0.65;
+  MixingOptions o;
+  o.bootstrap = 100;
+  o.max_lag = 6;
+  const MixingEstimate e = estimate_mixing(chain_path(P, 100000, 11), o);
+  const double rate = -std::log(0.45);
+  EXPECT_GT(e.fit.lags_used, 2);
+  EXPECT_NEAR(e.fit.beta1, rate, 0.25);
+  EXPECT_LE(e.beta1_low, e.fit.beta1 + 1e-12);
+  EXPECT_GE(e.beta1_high, e.fit.beta1 - 1e-12);
+  for (int l = 0; l < 6; ++l) {
+    EXPECT_LE(e.ci_low(l), e.ci_high(l));
+    EXPECT_LT(e.ci_high(l) - e.ci_low(l), 0.05);
+  }
+}
+
+TEST(Mixing, VectorPathAndBadInput) {
+  // A vector path whose two columns encode one finite chain gives the scalar chain's estimate.
+  Matrix P(2, 2);
+  P << 0.8, 0.2, 0.35, 0.65;
+  const Matrix x = chain_path(P, 20000, 5);
+  Matrix xy(x.rows(), 2);
+  xy.col(0) = x.col(0);
+  xy.col(1) = 10.0 * x.col(0).array() + 1.0;
+  MixingOptions o;
+  o.bootstrap = 0;
+  const Vector one = estimate_mixing(x, o).beta, two = estimate_mixing(xy, o).beta;
+  for (int l = 0; l < 10; ++l) EXPECT_DOUBLE_EQ(one(l), two(l));
+  EXPECT_THROW(estimate_mixing(Matrix(0, 1), o), InputError);
+  Matrix bad = x;
+  bad(10, 0) = std::nan("");
+  EXPECT_THROW(estimate_mixing(bad, o), InputError);
+  EXPECT_THROW(estimate_mixing(x.topRows(20), o), InputError);  // too short for lag 10
+}
+
+}  // namespace
+}  // namespace apibrm::theory

@@ -1,0 +1,260 @@
+#include "theory_checks/mixing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <random>
+#include <set>
+#include <unordered_map>
+
+#include <Eigen/LU>
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+
+#include "core/error.h"
+
+namespace apibrm::theory {
+
+namespace {
+
+double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::numbers::sqrt2); }
+
+struct Segment {
+  long start, length;
+};
+
+// β̂ at one lag from the memory-d blocks of `ids` (ids[s] = the block starting at s), counting only
+// pairs (first block ending at t, second block starting at t + lag) inside one segment.
+double beta_of_segments(const std::vector<long>& ids, long num_ids, const std::vector<Segment>& segs, int lag, int d) {
+  const bool dense = num_ids <= 2000;
+  std::vector<double> joint_dense;
+  std::unordered_map<std::uint64_t, double> joint_sparse;
+  if (dense) joint_dense.assign(static_cast<size_t>(num_ids * num_ids), 0.0);
+  std::vector<double> pu(static_cast<size_t>(num_ids), 0.0), pv(static_cast<size_t>(num_ids), 0.0);
+  double total = 0.0;
+  for (const Segment& sg : segs) {
+    // first block [t−d+1, t], second [t+lag, t+lag+d−1], both inside [start, start+length).
+    for (long t = sg.start + d - 1; t + lag + d - 1 < sg.start + sg.length; ++t) {
+      const long u = ids[static_cast<size_t>(t - d + 1)], v = ids[static_cast<size_t>(t + lag)];
+      if (dense) joint_dense[static_cast<size_t>(u * num_ids + v)] += 1.0;
+      else joint_sparse[static_cast<std::uint64_t>(u) * static_cast<std::uint64_t>(num_ids) + static_cast<std::uint64_t>(v)] += 1.0;
+      pu[static_cast<size_t>(u)] += 1.0;
+      pv[static_cast<size_t>(v)] += 1.0;
+      total += 1.0;
+    }
+  }
+  if (total == 0) return std::nan("");
+  // Σ_{u,v} |p_uv − p_u q_v| = Σ_{observed (u,v)} (|p_uv − p_u q_v| − p_u q_v) + 1.
+  double s = 1.0;
+  auto cell = [&](long u, long v, double c) {
+    const double p = c / total, prod = pu[static_cast<size_t>(u)] * pv[static_cast<size_t>(v)] / (total * total);
+    s += std::abs(p - prod) - prod;
+  };
+  if (dense) {
+    for (long u = 0; u < num_ids; ++u)
+      for (long v = 0; v < num_ids; ++v)
+        if (const double c = joint_dense[static_cast<size_t>(u * num_ids + v)]; c > 0) cell(u, v, c);
+  } else {
+    for (const auto& [key, c] : joint_sparse)
+      cell(static_cast<long>(key / static_cast<std::uint64_t>(num_ids)), static_cast<long>(key % static_cast<std::uint64_t>(num_ids)), c);
+  }
+  return std::max(0.0, 0.5 * s);
+}
+
+// ids[s] = the id of the block (x_s, ..., x_{s+d−1}); the last d − 1 entries are unused (−1 → 0).
+std::vector<long> block_ids(const std::vector<long>& symbols, int d, long& num_ids) {
+  std::map<std::vector<long>, long> index;
+  std::vector<long> ids(symbols.size(), 0);
+  for (size_t s = 0; s + static_cast<size_t>(d) <= symbols.size(); ++s) {
+    std::vector<long> key(symbols.begin() + static_cast<long>(s), symbols.begin() + static_cast<long>(s) + d);
+    const auto [it, fresh] = index.emplace(std::move(key), static_cast<long>(index.size()));
+    ids[s] = it->second;
+  }
+  num_ids = std::max<long>(1, static_cast<long>(index.size()));
+  return ids;
+}
+
+Vector betas(const std::vector<long>& ids, long num_ids, const std::vector<Segment>& segs, int max_lag, int d) {
+  Vector b(max_lag);
+  for (int a = 1; a <= max_lag; ++a) b(a - 1) = beta_of_segments(ids, num_ids, segs, a, d);
+  return b;
+}
+
+double quantile(std::vector<double> v, double q) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const size_t lo = static_cast<size_t>(std::floor(pos)), hi = std::min(v.size() - 1, lo + 1);
+  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+}  // namespace
+
+Vector stationary_distribution(const Matrix& P) {
+  const Index n = P.rows();
+  if (n == 0 || P.cols() != n) throw InputError("stationary_distribution: P must be square and non-empty");
+  Matrix A = P.transpose() - Matrix::Identity(n, n);
+  A.row(n - 1).setOnes();
+  Vector b = Vector::Zero(n);
+  b(n - 1) = 1.0;
+  return A.fullPivLu().solve(b);
+}
+
+Vector exact_beta_finite_chain(const Matrix& P, int max_lag) {
+  const Vector pi = stationary_distribution(P);
+  Vector beta(max_lag);
+  Matrix Pa = P;
+  for (int a = 1; a <= max_lag; ++a) {
+    double s = 0.0;
+    for (Index x = 0; x < P.rows(); ++x) s += pi(x) * 0.5 * (Pa.row(x).transpose() - pi).cwiseAbs().sum();
+    beta(a - 1) = s;
+    Pa = Pa * P;
+  }
+  return beta;
+}
+
+double tv_normals(double m1, double s1, double m2, double s2) {
+  if (!(s1 > 0 && s2 > 0)) throw InputError("tv_normals: standard deviations must be > 0");
+  if (std::abs(s1 - s2) <= 1e-12 * std::max(s1, s2)) {
+    const double x = 0.5 * (m1 + m2);
+    return std::abs(normal_cdf((x - m1) / s1) - normal_cdf((x - m2) / s2));
+  }
+  // log f1 = log f2 ⇔ A x² + B x + C = 0.
+  const double A = 1 / (2 * s2 * s2) - 1 / (2 * s1 * s1), B = m1 / (s1 * s1) - m2 / (s2 * s2);
+  const double C = m2 * m2 / (2 * s2 * s2) - m1 * m1 / (2 * s1 * s1) + std::log(s2 / s1);
+  const double disc = std::sqrt(std::max(0.0, B * B - 4 * A * C));
+  double x1 = (-B - disc) / (2 * A), x2 = (-B + disc) / (2 * A);
+  if (x1 > x2) std::swap(x1, x2);
+  const double p1 = normal_cdf((x2 - m1) / s1) - normal_cdf((x1 - m1) / s1);
+  const double p2 = normal_cdf((x2 - m2) / s2) - normal_cdf((x1 - m2) / s2);
+  return std::abs(p1 - p2);
+}
+
+double exact_beta_gaussian_ar1(double phi, int lag) {
+  if (!(std::abs(phi) < 1)) throw InputError("exact_beta_gaussian_ar1: |phi| must be < 1");
+  if (lag < 1) throw InputError("exact_beta_gaussian_ar1: lag must be >= 1");
+  const double rho = std::pow(phi, lag);
+  if (rho == 0.0) return 0.0;
+  const double s = std::sqrt(1 - rho * rho);
+  auto f = [&](double x) { return std::exp(-0.5 * x * x) / std::sqrt(2 * std::numbers::pi) * tv_normals(rho * x, s, 0.0, 1.0); };
+  return boost::math::quadrature::gauss_kronrod<double, 61>::integrate(f, -12.0, 12.0, 20, 1e-13);
+}
+
+Vector plugin_beta(const std::vector<long>& symbols, int max_lag, int memory) {
+  if (memory < 1) throw InputError("plugin_beta: memory must be >= 1");
+  long k = 0;
+  const std::vector<long> ids = block_ids(symbols, memory, k);
+  return betas(ids, k, {{0, static_cast<long>(symbols.size())}}, max_lag, memory);
+}
+
+RateFit fit_exponential_rate(const Vector& beta, double floor) {
+  std::vector<double> a, y;
+  for (Index i = 0; i < beta.size(); ++i)
+    if (beta(i) > 2 * floor && beta(i) > 0) {
+      a.push_back(static_cast<double>(i + 1));
+      y.push_back(std::log(beta(i)));
+    }
+  RateFit f;
+  f.lags_used = static_cast<int>(a.size());
+  if (a.empty()) return f;
+  if (a.size() == 1) {  // one point: through β̄₀ = 1
+    f.beta0 = 1.0;
+    f.beta1 = -y[0] / a[0];
+    return f;
+  }
+  const double n = static_cast<double>(a.size());
+  double sa = 0, sy = 0, saa = 0, say = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    sa += a[i];
+    sy += y[i];
+    saa += a[i] * a[i];
+    say += a[i] * y[i];
+  }
+  const double slope = (n * say - sa * sy) / (n * saa - sa * sa);
+  f.beta1 = -slope;
+  f.beta0 = std::exp((sy - slope * sa) / n);
+  return f;
+}
+
+MixingEstimate estimate_mixing(const Matrix& path, const MixingOptions& o) {
+  const long n = static_cast<long>(path.rows());
+  const int D = static_cast<int>(path.cols());
+  if (n == 0 || D == 0) throw InputError("mixing: the path is empty");
+  if (!path.allFinite()) throw InputError("mixing: the path has a NaN or infinite value");
+  require(o.max_lag >= 1, "--max-lag", o.max_lag, ">= 1");
+  require(o.memory >= 1, "--memory", o.memory, ">= 1");
+  require(o.bins >= 0, "--bins", o.bins, ">= 0 (0: the rule)");
+  require(o.bootstrap >= 0, "--bootstrap", o.bootstrap, ">= 0");
+  require(o.level > 0 && o.level < 1, "level", o.level, "in (0, 1)");
+  if (n < 4L * (o.max_lag + o.memory))
+    throw InputError("mixing: the path has " + std::to_string(n) + " steps, too few for lag " + std::to_string(o.max_lag));
+  MixingEstimate est;
+  // Symbols: the path's own values when every column is finite-valued, else equal-frequency bins.
+  bool finite = true;
+  for (int c = 0; c < D && finite; ++c) {
+    std::set<double> values(path.col(c).data(), path.col(c).data() + n);
+    finite = static_cast<int>(values.size()) <= o.finite_max_values;
+  }
+  est.finite = finite && o.bins == 0;
+  std::vector<long> symbols(static_cast<size_t>(n), 0);
+  if (est.finite) {
+    std::map<std::vector<double>, long> index;
+    for (long t = 0; t < n; ++t) {
+      std::vector<double> row;
+      for (int c = 0; c < D; ++c) row.push_back(path(t, c));
+      symbols[static_cast<size_t>(t)] = index.emplace(std::move(row), static_cast<long>(index.size())).first->second;
+    }
+  } else {
+    const int k = o.bins > 0 ? o.bins
+                             : std::max(2, static_cast<int>(std::floor(std::pow(static_cast<double>(n), 1.0 / (2.0 * o.memory * D + 2.0)))));
+    est.bins = k;
+    long radix = 1;
+    for (int c = 0; c < D; ++c) {
+      std::vector<double> sorted(path.col(c).data(), path.col(c).data() + n);
+      std::sort(sorted.begin(), sorted.end());
+      std::vector<double> edges;  // k − 1 inner edges at the quantiles j/k
+      for (int j = 1; j < k; ++j) edges.push_back(sorted[static_cast<size_t>(static_cast<double>(j) * static_cast<double>(n) / k)]);
+      for (long t = 0; t < n; ++t) {
+        const long bin = std::upper_bound(edges.begin(), edges.end(), path(t, c)) - edges.begin();
+        symbols[static_cast<size_t>(t)] += bin * radix;
+      }
+      radix *= k;
+    }
+  }
+  long num_ids = 0;
+  const std::vector<long> ids = block_ids(symbols, o.memory, num_ids);
+  est.beta = betas(ids, num_ids, {{0, n}}, o.max_lag, o.memory);
+  for (int a = 1; a <= o.max_lag; ++a) est.lags.push_back(a);
+  // Noise floor: the estimator on blocks n/2 apart, i.e. nearly independent pairs.
+  est.noise_floor = beta_of_segments(ids, num_ids, {{0, n}}, static_cast<int>(n / 2), o.memory);
+  est.fit = fit_exponential_rate(est.beta, est.noise_floor);
+  est.ci_low = est.ci_high = Vector::Constant(o.max_lag, std::nan(""));
+  est.beta1_low = est.beta1_high = std::nan("");
+  if (o.bootstrap > 0) {
+    const long len = std::min(n, std::max<long>(10L * (o.max_lag + o.memory), static_cast<long>(std::ceil(std::cbrt(static_cast<double>(n))))));
+    const long blocks = (n + len - 1) / len;
+    Rng rng(o.seed);
+    std::uniform_int_distribution<long> start(0, n - len);
+    std::vector<std::vector<double>> reps(static_cast<size_t>(o.max_lag));
+    std::vector<double> rates;
+    for (int b = 0; b < o.bootstrap; ++b) {
+      std::vector<Segment> segs;
+      for (long j = 0; j < blocks; ++j) segs.push_back({start(rng), len});
+      const Vector bb = betas(ids, num_ids, segs, o.max_lag, o.memory);
+      for (int a = 0; a < o.max_lag; ++a) reps[static_cast<size_t>(a)].push_back(bb(a));
+      const RateFit f = fit_exponential_rate(bb, est.noise_floor);
+      if (f.lags_used > 0) rates.push_back(f.beta1);
+    }
+    const double lo = 0.5 * (1 - o.level), hi = 1 - lo;
+    for (int a = 0; a < o.max_lag; ++a) {
+      est.ci_low(a) = quantile(reps[static_cast<size_t>(a)], lo);
+      est.ci_high(a) = quantile(reps[static_cast<size_t>(a)], hi);
+    }
+    est.beta1_low = quantile(rates, lo);
+    est.beta1_high = quantile(rates, hi);
+  }
+  return est;
+}
+
+}  // namespace apibrm::theory

@@ -1,0 +1,70 @@
+// β-mixing coefficients of a stationary sample path (thesis Assumption 4.2 and eq. 4.2; §4.8 "estimate
+// the β-mixing coefficients from one sample path"; McDonald, Shalizi & Schervish [58]).
+//   β(a) = E sup_B |P(B | σ(X_{≤0})) − P(B)| over B ∈ σ(X_{≥a}); for a stationary Markov chain
+//   β(a) = Σ_x π(x) TV(P^a(x, ·), π) = TV(law(X_0, X_a), π ⊗ π).
+// Exact values: finite ergodic chains, and the stationary Gaussian AR(1) X_t = φ X_{t−1} + √(1−φ²) e_t,
+//   β(a) = ∫ φ(x) TV(N(ρx, 1 − ρ²), N(0, 1)) dx with ρ = φ^a (a one-dimensional quadrature; the TV
+//   of two normals is exact through the crossing points of their densities).
+// Estimators: the plug-in estimator on a finite state space,
+//   β̂(a) = ½ Σ_{u,v} |p̂_a(u, v) − p̂(u) p̂'(v)|  over the pairs (B_t, B'_{t+a}) of memory-d blocks
+//   B_t = (X_{t−d+1}, ..., X_t), B'_{t+a} = (X_{t+a}, ..., X_{t+a+d−1});
+// and the histogram estimator for real-valued (scalar or vector) paths: the same on the path
+// discretised into k equal-frequency bins per variable, k = max(2, ⌊n^{1/(2dD+2)}⌋) for D variables
+// and memory d (the rule; `bins` overrides it). Its sampling bias is measured by the same estimator
+// on pairs of far-apart blocks (the `noise_floor`), and the exponential rate β(a) ≤ β̄₀ exp(−β̄₁ a)
+// is fitted by least squares on log β̂(a) over the lags where β̂(a) > 2 × noise_floor, with
+// moving-block bootstrap confidence intervals (blocks of max(10 L, n^{1/3}) steps; pairs never
+// straddle two blocks).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/types.h"
+
+namespace apibrm::theory {
+
+// π of an ergodic transition matrix (rows sum to 1).
+Vector stationary_distribution(const Matrix& P);
+// β(1..max_lag) of the stationary chain with transition matrix P.
+Vector exact_beta_finite_chain(const Matrix& P, int max_lag);
+// β(a) of the stationary Gaussian AR(1) with coefficient phi (|phi| < 1).
+double exact_beta_gaussian_ar1(double phi, int lag);
+// Total variation between N(m1, s1²) and N(m2, s2²), exactly.
+double tv_normals(double m1, double s1, double m2, double s2);
+
+struct MixingOptions {
+  int max_lag = 10;
+  int memory = 1;            // d
+  int bins = 0;              // per variable; 0: the rule above
+  int bootstrap = 200;       // replicates (0: no intervals)
+  double level = 0.95;
+  std::uint64_t seed = 1;
+  int finite_max_values = 64;  // a path whose every column has at most this many values is finite
+};
+
+struct RateFit {
+  double beta0 = 0.0, beta1 = 0.0;  // β(a) ≈ β̄₀ exp(−β̄₁ a)
+  int lags_used = 0;                // 0: no lag above the noise floor (rate not identifiable)
+};
+
+struct MixingEstimate {
+  std::vector<int> lags;
+  Vector beta, ci_low, ci_high;
+  double noise_floor = 0.0;
+  bool finite = false;   // plug-in on the path's own values (true) or histogram (false)
+  int bins = 0;          // per variable (histogram)
+  RateFit fit;
+  double beta1_low = 0.0, beta1_high = 0.0;  // bootstrap interval of β̄₁
+};
+
+// Symbols: one integer per time step (a finite-state path, or a discretised one).
+// β̂(1..max_lag) with memory-d blocks.
+Vector plugin_beta(const std::vector<long>& symbols, int max_lag, int memory = 1);
+
+// path: T × D (one row per time step). Throws InputError on an empty, too short or non-finite path.
+MixingEstimate estimate_mixing(const Matrix& path, const MixingOptions& options);
+
+RateFit fit_exponential_rate(const Vector& beta, double floor);
+
+}  // namespace apibrm::theory
