@@ -1,9 +1,23 @@
-// Exact Bellman-residual norms on a finite MDP (thesis §3.7, eq. 3.23; issue "theory_checks" §2):
-//   BR = Q − T^π Q, reported in sup norm and in L1(ν), L2(ν) for a distribution ν over (s, a)
-//   (uniform when ν is empty).
+// Bellman-residual norms (thesis §3.7, eq. 3.23; issue "theory_checks" §2): BR = Q − T^π Q with
+//   T^π Q(s, a) = E[r + γ (1 − d) Σ_a' π(a'|s') Q(s', a')], s' ~ P(·|s, a), d = 1 at a terminal transition.
+//   Exact on a finite MDP, in sup norm and in L1(ν), L2(ν) for a distribution ν over (s, a) (uniform
+//   when ν is empty).
+//   Through a generative model (continuous domains): at every point (s_i, a_i) of a sample from ν,
+//   m ≥ 2 independent next-state draws give residuals d_ik = Q(s_i, a_i) − r_ik − γ(1 − d) Σ π Q(s'_ik, ·).
+//   ‖BR‖²_{2,ν} is estimated without the double-sampling bias by the U-statistic
+//   (1/n) Σ_i [ (Σ_k d_ik)² − Σ_k d_ik² ] / (m(m − 1)), whose terms are products of independent
+//   draws (E[d_k d_l] = BR², k ≠ l), while the naive mean of d² adds the variance of r + γQ(s').
+//   ‖BR‖_{1,ν} is estimated by (1/n) Σ_i |mean_k d_ik| (biased upward by O(1/√m)) and the sup norm by
+//   the largest |mean_k d_ik| over the sample. Intervals: normal, over the points.
 #pragma once
 
+#include <utility>
+#include <vector>
+
+#include "core/mdp/domain.h"
 #include "core/mdp/tabular_mdp.h"
+#include "core/rl/policy.h"
+#include "core/rl/q_function.h"
 
 namespace apibrm::theory {
 
@@ -15,5 +29,20 @@ struct ResidualNorms {
 
 ResidualNorms bellman_residual(const TabularMdp& mdp, const Matrix& q, const TabularPolicy& pi,
                                const Matrix& nu = Matrix());
+
+struct ResidualEstimate {
+  double l1 = 0.0, l1_half = 0.0;                  // ‖BR‖_{1,ν} estimate and its interval half-width
+  double l2_squared = 0.0, l2_squared_half = 0.0;  // unbiased ‖BR‖²_{2,ν} and half-width
+  double l2 = 0.0;                                 // √max(0, l2_squared)
+  double naive_l2_squared = 0.0;                   // mean of d², biased by the next-state variance
+  double sup = 0.0;                                // max_i |mean_k d_ik|
+  long points = 0;
+  int draws = 0;
+};
+
+// points: a sample (s_i, a_i) from ν; draws = m ≥ 2 next-state draws per point; level of the intervals.
+ResidualEstimate estimate_bellman_residual(const Domain& domain, const QFunction& q, const Policy& pi,
+                                           const std::vector<std::pair<State, Action>>& points, int draws, Rng& rng,
+                                           double level = 0.95);
 
 }  // namespace apibrm::theory
