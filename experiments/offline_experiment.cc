@@ -144,6 +144,10 @@ RunOutput run_offline_experiment(const Config& config) {
   const auto wall1 = std::chrono::steady_clock::now();
   const double wall = std::chrono::duration<double>(wall1 - wall0).count();
   summary << "  wall time " << fmt(std::round(wall * 1e4) / 1e4) << " s\n";
+  summary << "  result: ";
+  if (results.contains("learned_policy"))
+    summary << "policy " << results["learned_policy"].get<std::string>() << ", loss " << fmt(results["loss"].get<double>()) << ", ";
+  summary << "support vectors " << last.svr.n_support() << " of " << last.samples << " samples\n";
 
   double solve_total = 0.0, build_total = 0.0;
   for (const auto& rec : result.iterations) {
