@@ -1,0 +1,87 @@
+#include "theory_checks/capacity.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "core/error.h"
+
+namespace apibrm::theory {
+
+Vector gram_spectrum(const Matrix& K) {
+  if (K.rows() == 0 || K.rows() != K.cols()) throw InputError("gram_spectrum: K must be square and non-empty");
+  if (!K.allFinite()) throw InputError("gram_spectrum: K has a NaN or infinite entry");
+  const Matrix S = 0.5 * (K + K.transpose()) / static_cast<double>(K.rows());
+  Eigen::SelfAdjointEigenSolver<Matrix> es(S, Eigen::EigenvaluesOnly);
+  Vector ev = es.eigenvalues().reverse();
+  return ev.cwiseMax(0.0);
+}
+
+DecayFit fit_eigen_decay(const Vector& spectrum, int first, int last) {
+  const int n = static_cast<int>(spectrum.size());
+  if (n < 8) throw InputError("fit_eigen_decay: at least 8 eigenvalues are needed");
+  DecayFit f;
+  f.first = first > 0 ? first : 2;
+  if (last > 0) {
+    f.last = std::min(last, n);
+  } else {
+    f.last = 1;
+    const int cap = std::max(f.first + 2, n / 4);
+    for (int i = 1; i <= std::min(cap, n); ++i)
+      if (spectrum(i - 1) > 1e-8 * spectrum(0)) f.last = i;
+  }
+  if (f.last - f.first + 1 < 3) throw InputError("fit_eigen_decay: the window [" + std::to_string(f.first) + ", " + std::to_string(f.last) + "] has fewer than 3 eigenvalues above the floor");
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, m = 0;
+  for (int i = f.first; i <= f.last; ++i) {
+    if (spectrum(i - 1) <= 0) continue;
+    const double x = std::log(static_cast<double>(i)), y = std::log(spectrum(i - 1));
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+    m += 1;
+  }
+  const double slope = (m * sxy - sx * sy) / (m * sxx - sx * sx);
+  f.b = -slope;
+  f.alpha = f.b > 0 ? 1.0 / f.b : std::numeric_limits<double>::infinity();
+  return f;
+}
+
+CapacityEstimate estimate_capacity(Index n, const std::function<Matrix(const std::vector<Index>&)>& gram, int replicates,
+                                   std::uint64_t seed, double level) {
+  require(replicates >= 0, "replicates", replicates, ">= 0");
+  require(level > 0 && level < 1, "level", level, "in (0, 1)");
+  std::vector<Index> all(static_cast<size_t>(n));
+  std::iota(all.begin(), all.end(), Index{0});
+  CapacityEstimate est;
+  est.spectrum = gram_spectrum(gram(all));
+  est.fit = fit_eigen_decay(est.spectrum);
+  est.alpha_low = est.alpha_high = std::nan("");
+  if (replicates == 0) return est;
+  Rng rng(seed);
+  std::vector<double> alphas;
+  for (int r = 0; r < replicates; ++r) {
+    std::vector<Index> idx = all;
+    std::shuffle(idx.begin(), idx.end(), rng);
+    idx.resize(static_cast<size_t>(n / 2));
+    std::sort(idx.begin(), idx.end());
+    try {
+      alphas.push_back(fit_eigen_decay(gram_spectrum(gram(idx))).alpha);
+    } catch (const InputError&) {
+    }
+  }
+  if (alphas.empty()) return est;
+  std::sort(alphas.begin(), alphas.end());
+  auto q = [&](double p) {
+    const double pos = p * static_cast<double>(alphas.size() - 1);
+    const size_t lo = static_cast<size_t>(std::floor(pos)), hi = std::min(alphas.size() - 1, lo + 1);
+    return alphas[lo] + (pos - static_cast<double>(lo)) * (alphas[hi] - alphas[lo]);
+  };
+  est.alpha_low = q(0.5 * (1 - level));
+  est.alpha_high = q(1 - 0.5 * (1 - level));
+  return est;
+}
+
+}  // namespace apibrm::theory
