@@ -17,9 +17,6 @@
 
 namespace apibrm::experiments {
 
-namespace {
-
-// Validated options from the config; ConfigError names the key.
 ApiBrmOptions api_options(const Config& c, bool finite) {
   ApiBrmOptions o;
   o.iterations = static_cast<int>(c.integer("api.iterations"));
@@ -40,8 +37,6 @@ ApiBrmOptions api_options(const Config& c, bool finite) {
   o.validate();
   return o;
 }
-
-}  // namespace
 
 RunOutput run_offline_experiment(const Config& config) {
   const auto wall0 = std::chrono::steady_clock::now();

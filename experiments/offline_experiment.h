@@ -4,6 +4,7 @@
 // Everything is computed before anything is written; the files then appear atomically.
 #pragma once
 
+#include "core/rl/api_brm.h"
 #include "experiments/common.h"
 #include "experiments/config.h"
 
@@ -11,5 +12,8 @@ namespace apibrm::experiments {
 
 // Validates the config (ConfigError naming the key) and runs the experiment.
 RunOutput run_offline_experiment(const Config& config);
+
+// The validated Algorithm 1 options of a config (svr.*, api.*); ConfigError names the key.
+ApiBrmOptions api_options(const Config& c, bool finite);
 
 }  // namespace apibrm::experiments

@@ -33,6 +33,7 @@ apibrm_test(mixing_test theory_checks/mixing_test.cc unit)
 apibrm_test(bellman_residual_test theory_checks/bellman_residual_test.cc unit)
 apibrm_test(concentrability_test theory_checks/concentrability_test.cc unit)
 apibrm_test(capacity_test theory_checks/capacity_test.cc unit)
+apibrm_test(bounds_test theory_checks/bounds_test.cc unit)
 
 add_test(NAME cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/cli_test.sh $<TARGET_FILE:apibrm> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_test PROPERTIES LABELS integration)

@@ -77,14 +77,20 @@ double error_propagation_weight(double gamma, int K, int k) {
 
 CpiResult concentrability_cpi(const TabularMdp& mdp, const Vector& rho, const Vector& nu, const TabularPolicy& pi_star,
                               int K, double r, ConcentrabilityForm form, double tail) {
+  return concentrability_cpi(mdp, rho, nu, pi_star, K, std::vector<double>{r}, form, tail).front();
+}
+
+std::vector<CpiResult> concentrability_cpi(const TabularMdp& mdp, const Vector& rho, const Vector& nu,
+                                           const TabularPolicy& pi_star, int K, const std::vector<double>& rs,
+                                           ConcentrabilityForm form, double tail) {
   const Index n = mdp.num_states(), size = n * mdp.num_actions();
   const int na = mdp.num_actions();
   check_distribution(rho, size, "rho");
   check_distribution(nu, size, "nu");
   require(K >= 1, "K", K, ">= 1");
-  require(r >= 0 && r <= 1, "r", r, "in [0, 1]");
+  for (double r : rs) require(r >= 0 && r <= 1, "r", r, "in [0, 1]");
   const double gamma = mdp.gamma();
-  CpiResult res;
+  CpiResult proto;
   // Terms of the series are ≤ c_max = (max 1/ν)^{1/2} when finite; keep m < M with γ^M c_max/(1−γ) < tail.
   const double c_max = std::sqrt(1.0 / nu.minCoeff());
   int M = 1;
@@ -92,7 +98,7 @@ CpiResult concentrability_cpi(const TabularMdp& mdp, const Vector& rho, const Ve
     while (2 * std::pow(gamma, M) * c_max / (1 - gamma) > tail && M < 100000) ++M;
   else
     M = static_cast<int>(std::ceil(std::log(tail * (1 - gamma)) / std::log(gamma))) + 1;
-  res.series_terms = M;
+  proto.series_terms = M;
   const std::vector<DeterministicPolicy> policies =
       form == ConcentrabilityForm::thesis ? std::vector<DeterministicPolicy>{DeterministicPolicy(static_cast<size_t>(n), 0)}
                                           : all_policies(n, na);
@@ -127,32 +133,37 @@ CpiResult concentrability_cpi(const TabularMdp& mdp, const Vector& rho, const Ve
     }
   }
   // DP: best[k](p) = max_q [ w_k (A[q][k] + B[p][k])² + best[k+1](q) ], best[K] = 0; π'_k = p, π'_{k+1} = q.
-  std::vector<double> next(P, 0.0);
-  std::vector<std::vector<size_t>> arg(static_cast<size_t>(K), std::vector<size_t>(P, 0));
-  for (int k = K - 1; k >= 0; --k) {
-    const double w = std::pow(error_propagation_weight(gamma, K, k), 2 * (1 - r));
-    std::vector<double> cur(P, -1.0);
-    for (size_t p = 0; p < P; ++p)
-      for (size_t q = 0; q < P; ++q) {
-        const double v = w * std::pow(A[q][static_cast<size_t>(k)] + B[p][static_cast<size_t>(k)], 2) + next[q];
-        if (v > cur[p]) {
-          cur[p] = v;
-          arg[static_cast<size_t>(k)][p] = q;
+  std::vector<CpiResult> results;
+  for (double r : rs) {
+    CpiResult res = proto;
+    std::vector<double> next(P, 0.0);
+    std::vector<std::vector<size_t>> arg(static_cast<size_t>(K), std::vector<size_t>(P, 0));
+    for (int k = K - 1; k >= 0; --k) {
+      const double w = std::pow(error_propagation_weight(gamma, K, k), 2 * (1 - r));
+      std::vector<double> cur(P, -1.0);
+      for (size_t p = 0; p < P; ++p)
+        for (size_t q = 0; q < P; ++q) {
+          const double v = w * std::pow(A[q][static_cast<size_t>(k)] + B[p][static_cast<size_t>(k)], 2) + next[q];
+          if (v > cur[p]) {
+            cur[p] = v;
+            arg[static_cast<size_t>(k)][p] = q;
+          }
         }
-      }
-    next = std::move(cur);
-  }
-  size_t best = 0;
-  for (size_t p = 1; p < P; ++p)
-    if (next[p] > next[best]) best = p;
-  res.value = std::pow((1 - gamma) / 2, 2) * next[best];
-  size_t p = best;
-  res.maximiser.push_back(policies[p]);
-  for (int k = 0; k < K; ++k) {
-    p = arg[static_cast<size_t>(k)][p];
+      next = std::move(cur);
+    }
+    size_t best = 0;
+    for (size_t p = 1; p < P; ++p)
+      if (next[p] > next[best]) best = p;
+    res.value = std::pow((1 - gamma) / 2, 2) * next[best];
+    size_t p = best;
     res.maximiser.push_back(policies[p]);
+    for (int k = 0; k < K; ++k) {
+      p = arg[static_cast<size_t>(k)][p];
+      res.maximiser.push_back(policies[p]);
+    }
+    results.push_back(std::move(res));
   }
-  return res;
+  return results;
 }
 
 }  // namespace apibrm::theory

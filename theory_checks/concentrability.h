@@ -37,6 +37,10 @@ struct CpiResult {
 
 CpiResult concentrability_cpi(const TabularMdp& mdp, const Vector& rho, const Vector& nu, const TabularPolicy& pi_star,
                               int K, double r, ConcentrabilityForm form = ConcentrabilityForm::fms2010, double tail = 1e-10);
+// The same for several r at once (the c series are computed once).
+std::vector<CpiResult> concentrability_cpi(const TabularMdp& mdp, const Vector& rho, const Vector& nu,
+                                           const TabularPolicy& pi_star, int K, const std::vector<double>& rs,
+                                           ConcentrabilityForm form = ConcentrabilityForm::fms2010, double tail = 1e-10);
 
 // a_k of Theorem 4.3, k = 0..K−1.
 double error_propagation_weight(double gamma, int K, int k);

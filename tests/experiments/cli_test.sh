@@ -103,6 +103,14 @@ bad "check mixing: path too short" "too few" check mixing --input short.csv --ma
 bad "check mixing: bad --max-lag" "--max-lag" check mixing --input ar.csv --max-lag 0 --out badrun
 bad "check: unknown check" "check nonsense" check nonsense
 
+# --- apibrm check bound
+"$bin" check bound --max-k 3 --out bound1 > bound.txt 2> err.txt; rc=$?
+check "check bound exits 0" '[ $rc -eq 0 ] && [ ! -s err.txt ]'
+check "check bound: bound.csv with one row per K" '[ $(wc -l < bound1/bound.csv) -eq 4 ] && head -1 bound1/bound.csv | grep -q "^K,loss,"'
+check "check bound: a result line" 'grep -q "^  result: the bound" bound.txt'
+bad "check bound on a continuous domain" "domain.name" check bound --set domain.name=car_on_hill --out badrun
+bad "check bound: --max-k 0" "--max-k" check bound --max-k 0 --out badrun
+
 # --- apibrm simulate
 "$bin" simulate cart_pole --state 0.01,0,0,0 --actions 1,0,1,1 --seed 5 > sim1.csv 2> err.txt; rc=$?
 check "simulate exits 0" '[ $rc -eq 0 ]'
