@@ -111,6 +111,14 @@ check "check bound: a result line" 'grep -q "^  result: the bound" bound.txt'
 bad "check bound on a continuous domain" "domain.name" check bound --set domain.name=car_on_hill --out badrun
 bad "check bound: --max-k 0" "--max-k" check bound --max-k 0 --out badrun
 
+# --- apibrm check rate
+"$bin" check rate --n-min 40 --n-max 160 --reps 3 --bootstrap 50 --out rate1 > rate.txt 2> err.txt; rc=$?
+check "check rate exits 0" '[ $rc -eq 0 ] && [ ! -s err.txt ]'
+check "check rate: rate.csv has n x reps rows, rate_fit.csv two quantities" '[ $(wc -l < rate1/rate.csv) -eq 10 ] && [ $(wc -l < rate1/rate_fit.csv) -eq 3 ]'
+check "check rate: a result line" 'grep -q "^  result: Bellman-residual slope" rate.txt'
+bad "check rate: lambda rule without alpha" "--alpha" check rate --c-rule lambda --out badrun
+bad "check rate: continuous domain" "domain.name" check rate --set domain.name=inverted_pendulum --out badrun
+
 # --- apibrm simulate
 "$bin" simulate cart_pole --state 0.01,0,0,0 --actions 1,0,1,1 --seed 5 > sim1.csv 2> err.txt; rc=$?
 check "simulate exits 0" '[ $rc -eq 0 ]'
