@@ -3,6 +3,9 @@
 #include <cmath>
 #include <filesystem>
 #include <array>
+#include <functional>
+#include <map>
+#include <type_traits>
 #include <fstream>
 #include <numeric>
 #include <iostream>
@@ -32,6 +35,13 @@ long parse_integer(const std::string& flag, const std::string& text) {
   if (text.empty() || end != text.c_str() + text.size() || v != std::floor(v) || !std::isfinite(v))
     throw ConfigError(flag + " " + text + ": must be an integer");
   return static_cast<long>(v);
+}
+
+double parse_number(const std::string& flag, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) throw ConfigError(flag + " " + text + ": must be a finite number");
+  return v;
 }
 
 std::vector<std::string> split(const std::string& text, char sep) {
@@ -85,6 +95,31 @@ Matrix read_path_csv(const std::string& file, const std::vector<std::string>& co
   return m;
 }
 
+// Flags of a check: `values` take one argument, `switches` none; other words go to `positional`
+// (at most one). Unknown flags are ConfigErrors that list the known ones.
+void parse_flags(const std::vector<std::string>& args, const std::string& command,
+                 const std::map<std::string, std::function<void(const std::string&)>>& values,
+                 const std::map<std::string, std::function<void()>>& switches, std::string* positional) {
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (auto v = values.find(a); v != values.end()) {
+      if (i + 1 >= args.size()) throw ConfigError(a + ": missing value");
+      v->second(args[++i]);
+    } else if (auto w = switches.find(a); w != switches.end()) {
+      w->second();
+    } else if (!a.empty() && a[0] == '-') {
+      std::string known;
+      for (const auto& [k, f] : values) known += (known.empty() ? "" : ", ") + k;
+      for (const auto& [k, f] : switches) known += ", " + k;
+      throw ConfigError(a + ": unknown option of '" + command + "' (known: " + known + ")");
+    } else if (positional && positional->empty()) {
+      *positional = a;
+    } else {
+      throw ConfigError(a + ": unexpected argument of '" + command + "'");
+    }
+  }
+}
+
 std::string csv_number(double v) { return std::isnan(v) ? "" : fmt(v); }
 
 int check_mixing(const std::vector<std::string>& args) {
@@ -92,23 +127,17 @@ int check_mixing(const std::vector<std::string>& args) {
   std::vector<std::string> columns;
   bool overwrite = false;
   theory::MixingOptions o;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw ConfigError(a + ": missing value");
-      return args[++i];
-    };
-    if (a == "--input") input = value();
-    else if (a == "--columns") columns = split(value(), ',');
-    else if (a == "--max-lag") o.max_lag = static_cast<int>(parse_integer(a, value()));
-    else if (a == "--memory") o.memory = static_cast<int>(parse_integer(a, value()));
-    else if (a == "--bins") o.bins = static_cast<int>(parse_integer(a, value()));
-    else if (a == "--bootstrap") o.bootstrap = static_cast<int>(parse_integer(a, value()));
-    else if (a == "--seed") o.seed = static_cast<std::uint64_t>(parse_integer(a, value()));
-    else if (a == "--out") out = value();
-    else if (a == "--overwrite") overwrite = true;
-    else throw ConfigError(a + ": unknown option of 'apibrm check mixing' (known: --input, --columns, --max-lag, --memory, --bins, --bootstrap, --seed, --out, --overwrite)");
-  }
+  auto integer = [](const char* flag, auto& target) { return [flag, &target](const std::string& v) { target = static_cast<std::remove_reference_t<decltype(target)>>(parse_integer(flag, v)); }; };
+  parse_flags(args, "apibrm check mixing",
+              {{"--input", [&](const std::string& v) { input = v; }},
+               {"--columns", [&](const std::string& v) { columns = split(v, ','); }},
+               {"--max-lag", integer("--max-lag", o.max_lag)},
+               {"--memory", integer("--memory", o.memory)},
+               {"--bins", integer("--bins", o.bins)},
+               {"--bootstrap", integer("--bootstrap", o.bootstrap)},
+               {"--seed", integer("--seed", o.seed)},
+               {"--out", [&](const std::string& v) { out = v; }}},
+              {{"--overwrite", [&] { overwrite = true; }}}, nullptr);
   if (input.empty()) throw ConfigError("--input: 'apibrm check mixing' needs a trajectory CSV");
   const Matrix path = read_path_csv(input, columns);
   const theory::MixingEstimate e = theory::estimate_mixing(path, o);
@@ -238,21 +267,12 @@ int check_bound(const std::vector<std::string>& args) {
   std::vector<std::string> sets;
   long max_k = 10;
   bool overwrite = false;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw ConfigError(a + ": missing value");
-      return args[++i];
-    };
-    if (a == "--set") sets.push_back(value());
-    else if (a == "--seed") sets.push_back("experiment.seed=" + value());
-    else if (a == "--max-k") max_k = parse_integer(a, value());
-    else if (a == "--out") out = value();
-    else if (a == "--overwrite") overwrite = true;
-    else if (!a.empty() && a[0] == '-') throw ConfigError(a + ": unknown option of 'apibrm check bound' (known: --set, --seed, --max-k, --out, --overwrite)");
-    else if (config_path.empty()) config_path = a;
-    else throw ConfigError(a + ": only one config file is accepted");
-  }
+  parse_flags(args, "apibrm check bound",
+              {{"--set", [&](const std::string& v) { sets.push_back(v); }},
+               {"--seed", [&](const std::string& v) { sets.push_back("experiment.seed=" + v); }},
+               {"--max-k", [&](const std::string& v) { max_k = parse_integer("--max-k", v); }},
+               {"--out", [&](const std::string& v) { out = v; }}},
+              {{"--overwrite", [&] { overwrite = true; }}}, &config_path);
   require(max_k >= 1 && max_k <= 50, "--max-k", static_cast<double>(max_k), "in [1, 50]");
   Config config = config_path.empty() ? Config::defaults() : Config::from_file(config_path);
   for (const auto& s : sets) config.set(s);
@@ -352,26 +372,18 @@ int check_rate(const std::vector<std::string>& args) {
   long n_min = 100, n_max = 6400, reps = 10, bootstrap = 1000;
   double alpha = std::nan(""), n0 = 0;
   bool overwrite = false;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw ConfigError(a + ": missing value");
-      return args[++i];
-    };
-    if (a == "--set") sets.push_back(value());
-    else if (a == "--n-min") n_min = parse_integer(a, value());
-    else if (a == "--n-max") n_max = parse_integer(a, value());
-    else if (a == "--reps") reps = parse_integer(a, value());
-    else if (a == "--bootstrap") bootstrap = parse_integer(a, value());
-    else if (a == "--n0") n0 = static_cast<double>(parse_integer(a, value()));
-    else if (a == "--c-rule") c_rule = value();
-    else if (a == "--alpha") alpha = std::strtod(value().c_str(), nullptr);
-    else if (a == "--out") out = value();
-    else if (a == "--overwrite") overwrite = true;
-    else if (!a.empty() && a[0] == '-') throw ConfigError(a + ": unknown option of 'apibrm check rate' (known: --set, --n-min, --n-max, --reps, --bootstrap, --n0, --c-rule, --alpha, --out, --overwrite)");
-    else if (config_path.empty()) config_path = a;
-    else throw ConfigError(a + ": only one config file is accepted");
-  }
+  auto integer = [](const char* flag, long& target) { return [flag, &target](const std::string& v) { target = parse_integer(flag, v); }; };
+  parse_flags(args, "apibrm check rate",
+              {{"--set", [&](const std::string& v) { sets.push_back(v); }},
+               {"--n-min", integer("--n-min", n_min)},
+               {"--n-max", integer("--n-max", n_max)},
+               {"--reps", integer("--reps", reps)},
+               {"--bootstrap", integer("--bootstrap", bootstrap)},
+               {"--n0", [&](const std::string& v) { n0 = static_cast<double>(parse_integer("--n0", v)); }},
+               {"--c-rule", [&](const std::string& v) { c_rule = v; }},
+               {"--alpha", [&](const std::string& v) { alpha = parse_number("--alpha", v); }},
+               {"--out", [&](const std::string& v) { out = v; }}},
+              {{"--overwrite", [&] { overwrite = true; }}}, &config_path);
   require(n_min >= 20, "--n-min", static_cast<double>(n_min), ">= 20");
   require(n_max >= 2 * n_min, "--n-max", static_cast<double>(n_max), ">= 2 x --n-min");
   require(reps >= 2, "--reps", static_cast<double>(reps), ">= 2");
