@@ -65,6 +65,17 @@ std::string v_grid_csv(const Domain& domain, const QFunction& q, const std::vect
   return value_table(domain, q, grid, false);
 }
 
+std::string evaluation_csv(const Domain& domain, const EvaluationResult& result) {
+  std::ostringstream out;
+  state_header(out, domain);
+  out << "mean_return,mean_steps,survived_fraction,goal_fraction\n";
+  for (const InitialStateResult& r : result.per_state) {
+    state_row(out, r.state);
+    out << fmt(r.mean_return) << "," << fmt(r.mean_steps) << "," << fmt(r.survived_fraction) << "," << fmt(r.goal_fraction) << "\n";
+  }
+  return out.str();
+}
+
 TrialsTable::TrialsTable(const Domain& domain) : domain_(domain) {
   out_ << "step,sim_time_s,episode,";
   state_header(out_, domain_);

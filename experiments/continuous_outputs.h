@@ -3,6 +3,7 @@
 //                      slice for the 4- and 5-D domains; thesis Figs. 5.6, 5.11, 5.17);
 //   q_grid.csv         Q̂(s, a) of the final Q̂ on that grid, one column per action (Figs. 5.5, 5.10, 5.16);
 //   v_grid.csv         V̂(s) = max_a Q̂(s, a) and the greedy action on that grid;
+//   evaluation.csv     the final score per initial state of the grid (mean return, steps, survived, goal);
 //   trials.csv         states and actions of every learning transition (Figs. 5.8, 5.13, 5.19–5.20, 5.23);
 //   trajectory.csv     the final greedy policy rolled out from one initial state (Fig. 5.18; for the
 //                      bicycle the (x_b, y_b) path of Figs. 5.23 and 5.25).
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "core/mdp/domain.h"
+#include "core/rl/evaluation.h"
 #include "core/rl/online_api_brm.h"
 #include "core/rl/q_function.h"
 
@@ -27,6 +29,9 @@ std::string policy_grid_csv(const Domain& domain, const QFunction& q, const std:
 std::string q_grid_csv(const Domain& domain, const QFunction& q, const std::vector<State>& grid);
 // Columns: the state variables, v, greedy.
 std::string v_grid_csv(const Domain& domain, const QFunction& q, const std::vector<State>& grid);
+
+// Columns: the state variables, mean_return, mean_steps, survived_fraction, goal_fraction.
+std::string evaluation_csv(const Domain& domain, const EvaluationResult& result);
 
 // trials.csv, filled one transition at a time: step, sim_time_s, episode, the state variables,
 // action, reward, terminal, exploration.

@@ -188,6 +188,7 @@ RunOutput run_online_experiment(const Config& config) {
     out.files[policy_grid_name(final_time)] = policy_grid_csv(domain, *result.q, cs.slice);
     out.files["q_grid.csv"] = q_grid_csv(domain, *result.q, cs.slice);
     out.files["v_grid.csv"] = v_grid_csv(domain, *result.q, cs.slice);
+    out.files["evaluation.csv"] = evaluation_csv(domain, last_eval);
     if (write_trials) out.files["trials.csv"] = trials.str();
     Rng traj_rng(static_cast<std::uint64_t>(setup.seed) ^ 0x27d4eb2fULL);
     const TrajectoryResult traj = greedy_trajectory(domain, *result.q, cs.trajectory_start, cs.trajectory_steps, traj_rng);

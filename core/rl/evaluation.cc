@@ -19,6 +19,8 @@ EvaluationResult evaluate_policy(const Domain& domain, const Policy& policy, con
   double total_return = 0.0, total_steps = 0.0, survived = 0.0, goal = 0.0;
   for (const State& s0 : options.initial_states) {
     if (s0.size() != domain.state_dim()) throw ConfigError("evaluation: an initial state has the wrong dimension");
+    InitialStateResult here;
+    here.state = s0;
     for (long run = 0; run < options.runs_per_state; ++run) {
       State s = s0;
       double ret = 0.0, discount = 1.0;
@@ -41,7 +43,17 @@ EvaluationResult evaluate_policy(const Domain& domain, const Policy& policy, con
       survived += (!failed && !reached) ? 1.0 : 0.0;
       goal += reached ? 1.0 : 0.0;
       ++res.episodes;
+      here.mean_return += ret;
+      here.mean_steps += static_cast<double>(t);
+      here.survived_fraction += (!failed && !reached) ? 1.0 : 0.0;
+      here.goal_fraction += reached ? 1.0 : 0.0;
     }
+    const double runs = static_cast<double>(options.runs_per_state);
+    here.mean_return /= runs;
+    here.mean_steps /= runs;
+    here.survived_fraction /= runs;
+    here.goal_fraction /= runs;
+    res.per_state.push_back(std::move(here));
   }
   const double n = static_cast<double>(res.episodes);
   res.score = total_return / n;

@@ -21,12 +21,22 @@ struct EvaluationOptions {
   void validate() const;
 };
 
+// The same statistics for one initial state.
+struct InitialStateResult {
+  State state;
+  double mean_return = 0.0;
+  double mean_steps = 0.0;
+  double survived_fraction = 0.0;
+  double goal_fraction = 0.0;
+};
+
 struct EvaluationResult {
   double score = 0.0;
   double mean_steps = 0.0;
   double survived_fraction = 0.0;
   double goal_fraction = 0.0;
   long episodes = 0;
+  std::vector<InitialStateResult> per_state;  // in the order of options.initial_states
 };
 
 EvaluationResult evaluate_policy(const Domain& domain, const Policy& policy, const EvaluationOptions& options, Rng& rng);

@@ -16,7 +16,7 @@ check() { if eval "$2"; then echo "ok   $name: $1"; else echo "FAIL $name: $1"; 
 check "exits 0" '[ $rc -eq 0 ]'
 check "stderr empty" '[ ! -s err.txt ]'
 check "summary has a result line" 'grep -q "^  result: score" summary.txt'
-for f in learning_curve.csv manifest.json q_grid.csv v_grid.csv trials.csv trajectory.csv policy_grid_1.csv; do
+for f in learning_curve.csv manifest.json q_grid.csv v_grid.csv evaluation.csv trials.csv trajectory.csv policy_grid_1.csv; do
   check "writes $f" '[ -s a/$f ]'
 done
 check "final policy snapshot" '[ $(ls a/policy_grid_*.csv | wc -l) -ge 2 ]'

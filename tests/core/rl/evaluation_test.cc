@@ -73,6 +73,17 @@ TEST(Evaluation, BalancingAndGoalFractions) {
   const EvaluationResult goal = evaluate_policy(*make_domain("car_on_hill"), Always(2, 1), o, rng);
   EXPECT_EQ(goal.goal_fraction, 1.0);
   EXPECT_EQ(goal.score, 1.0);
+  // Per initial state: the averages over the grid are the means of the per-state values.
+  State bottom(2);
+  bottom << -0.5, 0.0;
+  o.initial_states = {top, bottom};
+  const EvaluationResult two = evaluate_policy(*make_domain("car_on_hill"), Always(2, 1), o, rng);
+  ASSERT_EQ(two.per_state.size(), 2u);
+  EXPECT_EQ(two.per_state[0].state, top);
+  EXPECT_EQ(two.per_state[0].goal_fraction, 1.0);
+  EXPECT_EQ(two.per_state[1].goal_fraction, 0.0);  // full throttle from the bottom never reaches the top
+  EXPECT_NEAR(0.5 * (two.per_state[0].mean_return + two.per_state[1].mean_return), two.score, 1e-12);
+  EXPECT_NEAR(0.5 * (two.per_state[0].mean_steps + two.per_state[1].mean_steps), two.mean_steps, 1e-12);
 }
 
 // A domain whose policy input differs from its state: acting_state negates the state. From x = 1,
