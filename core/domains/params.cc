@@ -31,6 +31,12 @@ std::vector<double> param_list(const DomainParams& p, const std::string& key, co
   return v ? *v : fallback;
 }
 
+bool param_flag(const DomainParams& p, const std::string& key, bool fallback) {
+  const double v = param_number(p, key, fallback ? 1.0 : 0.0);
+  require(v == 0 || v == 1, "domain." + key, v, "0 or 1");
+  return v == 1;
+}
+
 void read_numbers(const DomainParams& p, std::initializer_list<std::pair<const char*, double*>> fields) {
   for (const auto& [key, field] : fields) *field = param_number(p, key, *field);
 }

@@ -18,6 +18,8 @@ using DomainParams = std::map<std::string, ParamValue>;
 double param_number(const DomainParams& p, const std::string& key, double fallback);
 std::string param_string(const DomainParams& p, const std::string& key, const std::string& fallback);
 std::vector<double> param_list(const DomainParams& p, const std::string& key, const std::vector<double>& fallback);
+// A 0/1 switch: p[key] must be the number 0 or 1 (ConfigError naming domain.<key> otherwise).
+bool param_flag(const DomainParams& p, const std::string& key, bool fallback);
 // Sets each *field from p[key] where p has the key (a number; ConfigError naming domain.<key> otherwise).
 void read_numbers(const DomainParams& p, std::initializer_list<std::pair<const char*, double*>> fields);
 // Throws ConfigError naming the first key of p that is not in `known`.

@@ -1,5 +1,7 @@
 #include "core/mdp/domain.h"
 
+#include <random>
+
 #include <stdexcept>
 
 #include "core/error.h"
@@ -35,6 +37,12 @@ State Domain::state_of_index(Index) const {
 
 Index Domain::tabular_index(const State&) const {
   throw std::logic_error(name() + " is not a finite domain");
+}
+
+double uniform_noise(double amplitude, Rng& rng) {
+  if (amplitude <= 0) return 0.0;
+  std::uniform_real_distribution<double> u(-amplitude, amplitude);
+  return u(rng);
 }
 
 }  // namespace apibrm

@@ -60,4 +60,8 @@ class Domain {
 // A terminal state absorbs: stepping from it returns it, terminal, with reward 0.
 StepResult absorbing(const State& s);
 
+// The uniform action noise of the continuous domains: U(−amplitude, amplitude), or 0 without a
+// draw when amplitude is 0 (a deterministic domain leaves the generator untouched).
+double uniform_noise(double amplitude, Rng& rng);
+
 }  // namespace apibrm

@@ -25,9 +25,7 @@ Bicycle::Options Bicycle::Options::from_params(const DomainParams& p, bool ride)
                    {"g", &o.g}, {"init_range", &o.init_range}, {"goal_x", &o.goal_x}, {"goal_y", &o.goal_y},
                    {"goal_radius", &o.goal_radius}, {"goal_reward", &o.goal_reward}, {"c_r", &o.c_r},
                    {"init_psi", &o.init_psi}});
-  const double r = param_number(p, "random_psi", 0.0);
-  require(r == 0 || r == 1, "domain.random_psi", r, "0 or 1");
-  o.random_psi = r == 1;
+  o.random_psi = param_flag(p, "random_psi", false);
   o.validate();
   return o;
 }
@@ -111,8 +109,7 @@ StepResult Bicycle::step(const State& s, Action a, Rng& rng) const {
   const double goal_dist = std::hypot(o_.goal_x - s(5), o_.goal_y - s(6));
   if (fallen(s) || (o_.ride && goal_dist <= o_.goal_radius)) return absorbing(s);
   StepResult out;
-  std::uniform_real_distribution<double> noise(-o_.noise, o_.noise);
-  const double T = torque(a), dw = displacement(a) + (o_.noise > 0 ? noise(rng) : 0.0);
+  const double T = torque(a), dw = displacement(a) + uniform_noise(o_.noise, rng);
   State x = s;
   const long n = std::max(1L, std::lround(o_.dt / o_.substep));
   const double h = o_.dt / static_cast<double>(n);

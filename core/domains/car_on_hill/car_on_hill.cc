@@ -16,9 +16,7 @@ CarOnHill::Options CarOnHill::Options::from_params(const DomainParams& p) {
   o.integrator = parse_integrator(param_string(p, "integrator", "euler"));
   read_numbers(p, {{"gamma", &o.gamma}, {"p_max", &o.p_max}, {"v_max", &o.v_max}, {"init_p", &o.init_p},
                    {"init_v", &o.init_v}, {"init_noise", &o.init_noise}});
-  const double r = param_number(p, "random_initial", 0.0);
-  require(r == 0 || r == 1, "domain.random_initial", r, "0 or 1");
-  o.random_initial = r == 1;
+  o.random_initial = param_flag(p, "random_initial", false);
   o.validate();
   return o;
 }
@@ -66,8 +64,7 @@ StepResult CarOnHill::step(const State& s, Action a, Rng& rng) const {
   check_step_input(s, a);
   if (is_terminal(s)) return absorbing(s);
   StepResult out;
-  std::uniform_real_distribution<double> noise(-o_.noise, o_.noise);
-  const double u = o_.force * (a == 1 ? 1.0 : -1.0) + (o_.noise > 0 ? noise(rng) : 0.0);
+  const double u = o_.force * (a == 1 ? 1.0 : -1.0) + uniform_noise(o_.noise, rng);
   OdeState x{s(0), s(1)};
   integrate([&](const OdeState& y, OdeState& d) { d[0] = y[1]; d[1] = acceleration(y[0], y[1], u); }, x, o_.dt, o_.substep,
             o_.integrator, {});

@@ -66,8 +66,7 @@ StepResult CartPole::step(const State& s, Action a, Rng& rng) const {
   check_step_input(s, a);
   if (is_terminal(s)) return absorbing(s);
   StepResult out;
-  std::uniform_real_distribution<double> noise(-o_.noise, o_.noise);
-  const double f = o_.force * (a == 1 ? 1.0 : -1.0) + (o_.noise > 0 ? noise(rng) : 0.0);
+  const double f = o_.force * (a == 1 ? 1.0 : -1.0) + uniform_noise(o_.noise, rng);
   OdeState x{s(0), s(1), s(2), s(3)};
   integrate(
       [&](const OdeState& y, OdeState& d) {

@@ -61,8 +61,7 @@ StepResult InvertedPendulum::step(const State& s, Action a, Rng& rng) const {
   check_step_input(s, a);
   if (std::abs(s(0)) > o_.theta_max) return absorbing(s);
   StepResult out;
-  std::uniform_real_distribution<double> noise(-o_.noise, o_.noise);
-  const double u = o_.force * (a - 1) + (o_.noise > 0 ? noise(rng) : 0.0);
+  const double u = o_.force * (a - 1) + uniform_noise(o_.noise, rng);
   OdeState x{s(0), s(1)};
   integrate([&](const OdeState& y, OdeState& d) { d[0] = y[1]; d[1] = angular_acceleration(y[0], y[1], u); }, x, o_.dt,
             o_.substep, o_.integrator, [&](OdeState& y) { y[1] = std::clamp(y[1], -o_.max_speed, o_.max_speed); });
