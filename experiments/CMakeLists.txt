@@ -9,6 +9,10 @@ add_library(apibrm_experiments STATIC
   progress.cc
   svr_command.cc
   simulate_command.cc
+  check_common.cc
+  check_mixing.cc
+  check_bound.cc
+  check_rate.cc
   check_command.cc)
 add_library(apibrm::experiments ALIAS apibrm_experiments)
 target_link_libraries(apibrm_experiments

@@ -1,0 +1,40 @@
+// Pieces the `apibrm check` commands share (experiments/check_*.cc): flag parsing, numeric CSV
+// input, log-log slopes, and the checks' entry points that check_command.cc dispatches to.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+
+namespace apibrm::experiments {
+
+long parse_integer(const std::string& flag, const std::string& text);
+double parse_number(const std::string& flag, const std::string& text);
+std::vector<std::string> split(const std::string& text, char sep);
+
+// A numeric CSV with a header row; `columns` selects by name (all columns when empty). InputError
+// names the file, line and column of a bad cell.
+Matrix read_path_csv(const std::string& file, const std::vector<std::string>& columns);
+
+// Flags of a check: `values` take one argument, `switches` none; other words go to `positional`
+// (at most one; none allowed when it is null). Unknown flags are ConfigErrors that list the known ones.
+void parse_flags(const std::vector<std::string>& args, const std::string& command,
+                 const std::map<std::string, std::function<void(const std::string&)>>& values,
+                 const std::map<std::string, std::function<void()>>& switches, std::string* positional);
+
+// A CSV cell: the number, or empty for NaN.
+std::string csv_number(double v);
+
+// Log-log least-squares slope of y on n, over the points with n ≥ n0 and y > 0 (NaN if < 2 points).
+double loglog_slope(const std::vector<double>& n, const std::vector<double>& y, double n0);
+
+// The checks (one file each).
+int check_mixing(const std::vector<std::string>& args);              // check_mixing.cc
+int check_mixing_calibration(const std::vector<std::string>& args);  // check_mixing.cc
+int check_bound(const std::vector<std::string>& args);               // check_bound.cc
+int check_rate(const std::vector<std::string>& args);                // check_rate.cc
+
+}  // namespace apibrm::experiments
