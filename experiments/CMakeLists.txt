@@ -13,6 +13,7 @@ add_library(apibrm_experiments STATIC
   check_mixing.cc
   check_bound.cc
   check_rate.cc
+  check_capacity.cc
   check_command.cc)
 add_library(apibrm::experiments ALIAS apibrm_experiments)
 target_link_libraries(apibrm_experiments

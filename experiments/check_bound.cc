@@ -96,14 +96,8 @@ int check_bound(const std::vector<std::string>& args) {
   manifest["config"] = config.to_json();
   manifest["seed"] = setup.seed;
   manifest["results"] = {{"rows", rows}, {"holds_fms", all_fms}, {"holds_thesis", all_thesis}, {"r_max", r_max}};
-  manifest["files"] = {"bound.csv"};
-  const std::filesystem::path target = out.empty() ? RunFolder::first_free(std::filesystem::path("runs") / ("bound-seed" + std::to_string(setup.seed)))
-                                                   : std::filesystem::path(out);
-  RunFolder folder(target, overwrite);
-  folder.write("bound.csv", csv.str());
-  folder.write("manifest.json", manifest.dump(2) + "\n");
-  folder.commit();
-  std::cout << summary.str() << "  wrote " << target.string() << "/ (bound.csv, manifest.json)\n";
+  const std::string written = write_check_folder(out, "bound-seed" + std::to_string(setup.seed), overwrite, {{"bound.csv", csv.str()}}, manifest);
+  std::cout << summary.str() << "  wrote " << written << "\n";
   return 0;
 }
 

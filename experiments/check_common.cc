@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "core/error.h"
 #include "experiments/common.h"
+#include "experiments/run_folder.h"
 
 namespace apibrm::experiments {
 
@@ -114,4 +116,22 @@ double loglog_slope(const std::vector<double>& n, const std::vector<double>& y, 
   if (m < 2) return std::nan("");
   return (m * sxy - sx * sy) / (m * sxx - sx * sx);
 }
+std::string write_check_folder(const std::string& out, const std::string& default_name, bool overwrite,
+                               const std::vector<std::pair<std::string, std::string>>& files, nlohmann::json manifest) {
+  const std::filesystem::path target =
+      out.empty() ? RunFolder::first_free(std::filesystem::path("runs") / default_name) : std::filesystem::path(out);
+  nlohmann::json names = nlohmann::json::array();
+  std::string listing;
+  for (const auto& [name, content] : files) {
+    names.push_back(name);
+    listing += name + ", ";
+  }
+  manifest["files"] = names;
+  RunFolder folder(target, overwrite);
+  for (const auto& [name, content] : files) folder.write(name, content);
+  folder.write("manifest.json", manifest.dump(2) + "\n");
+  folder.commit();
+  return target.string() + "/ (" + listing + "manifest.json)";
+}
+
 }  // namespace apibrm::experiments

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/types.h"
 
 namespace apibrm::experiments {
@@ -31,10 +33,16 @@ std::string csv_number(double v);
 // Log-log least-squares slope of y on n, over the points with n ≥ n0 and y > 0 (NaN if < 2 points).
 double loglog_slope(const std::vector<double>& n, const std::vector<double>& y, double n0);
 
+// Writes `files` and manifest.json (its "files" set to their names) atomically into `out`, or into
+// the first free runs/<default_name> when out is empty. Returns "DIR/ (name, ..., manifest.json)".
+std::string write_check_folder(const std::string& out, const std::string& default_name, bool overwrite,
+                               const std::vector<std::pair<std::string, std::string>>& files, nlohmann::json manifest);
+
 // The checks (one file each).
 int check_mixing(const std::vector<std::string>& args);              // check_mixing.cc
 int check_mixing_calibration(const std::vector<std::string>& args);  // check_mixing.cc
 int check_bound(const std::vector<std::string>& args);               // check_bound.cc
 int check_rate(const std::vector<std::string>& args);                // check_rate.cc
+int check_capacity(const std::vector<std::string>& args);            // check_capacity.cc
 
 }  // namespace apibrm::experiments

@@ -57,14 +57,8 @@ int check_mixing(const std::vector<std::string>& args) {
   manifest["results"] = {{"n", path.rows()}, {"variables", path.cols()}, {"estimator", estimator}, {"bins", e.bins},
                          {"noise_floor", e.noise_floor}, {"beta0", e.fit.beta0}, {"beta1", e.fit.beta1},
                          {"lags_used", e.fit.lags_used}};
-  manifest["files"] = {"mixing.csv", "mixing_fit.csv"};
-  const std::filesystem::path target = out.empty() ? RunFolder::first_free(std::filesystem::path("runs") / ("mixing-" + std::filesystem::path(input).stem().string()))
-                                                   : std::filesystem::path(out);
-  RunFolder folder(target, overwrite);
-  folder.write("mixing.csv", table.str());
-  folder.write("mixing_fit.csv", fit.str());
-  folder.write("manifest.json", manifest.dump(2) + "\n");
-  folder.commit();
+  const std::string written = write_check_folder(out, "mixing-" + std::filesystem::path(input).stem().string(), overwrite,
+                                                 {{"mixing.csv", table.str()}, {"mixing_fit.csv", fit.str()}}, manifest);
   std::cout << "apibrm check mixing: " << input << ", " << path.rows() << " steps x " << path.cols() << " variables, "
             << (e.finite ? "plug-in estimator on the path's values" : "histogram estimator, " + std::to_string(e.bins) + " bins per variable")
             << ", memory " << o.memory << "\n  lag  beta_hat   " << std::to_string(static_cast<int>(o.level * 100)) << "% interval\n";
@@ -80,7 +74,7 @@ int check_mixing(const std::vector<std::string>& args) {
               << ", " << fmt(e.beta1_high) << "], from " << e.fit.lags_used << " lags above twice the noise floor\n";
   else
     std::cout << "  result: no lag is above twice the noise floor: the rate is not identifiable from this path\n";
-  std::cout << "  wrote " << target.string() << "/ (manifest.json, mixing.csv, mixing_fit.csv)\n";
+  std::cout << "  wrote " << written << "\n";
   return 0;
 }
 

@@ -52,6 +52,20 @@ double KernelQFunction::value(const State& s, Action a) const {
   return alpha_.dot(k) + bias_;
 }
 
+double KernelQFunction::rkhs_norm2() const {
+  std::vector<Index> nz;
+  for (Index u = 0; u < alpha_.size(); ++u)
+    if (alpha_(u) != 0.0) nz.push_back(u);
+  double sum = 0.0;
+  for (size_t i = 0; i < nz.size(); ++i) {
+    const Index u = nz[i];
+    sum += alpha_(u) * alpha_(u) * kernel_(points_.row(u).transpose(), points_.row(u).transpose());
+    for (size_t j = i + 1; j < nz.size(); ++j)
+      sum += 2.0 * alpha_(u) * alpha_(nz[j]) * kernel_(points_.row(u).transpose(), points_.row(nz[j]).transpose());
+  }
+  return sum;
+}
+
 Vector KernelQFunction::values(const State& s) const {
   const int na = map_.num_actions();
   Vector q(na);

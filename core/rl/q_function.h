@@ -56,6 +56,9 @@ class KernelQFunction final : public QFunction {
   double value(const State& s, Action a) const;
   double bias() const { return bias_; }
   Index num_points() const { return points_.rows(); }
+  // ‖Q̂ − b‖²_H = αᵀ K α, the squared RKHS norm of the kernel part (the bias is not in H), over
+  // the points with α_u ≠ 0.
+  double rkhs_norm2() const;
 
  private:
   StateActionMap map_;

@@ -12,4 +12,8 @@ namespace apibrm {
 
 Dataset collect_episodes(const Domain& domain, const Policy& behaviour, int episodes, int steps, Rng& rng);
 
+// Exactly n transitions: episodes of at most `steps` transitions until n are collected, the last
+// one cut short. The same draws as collect_episodes with enough episodes, truncated to n.
+Dataset collect_transitions(const Domain& domain, const Policy& behaviour, long n, int steps, Rng& rng);
+
 }  // namespace apibrm

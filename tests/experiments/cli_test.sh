@@ -117,7 +117,20 @@ check "check rate exits 0" '[ $rc -eq 0 ] && [ ! -s err.txt ]'
 check "check rate: rate.csv has n x reps rows, rate_fit.csv two quantities" '[ $(wc -l < rate1/rate.csv) -eq 10 ] && [ $(wc -l < rate1/rate_fit.csv) -eq 3 ]'
 check "check rate: a result line" 'grep -q "^  result: Bellman-residual slope" rate.txt'
 bad "check rate: lambda rule without alpha" "--alpha" check rate --c-rule lambda --out badrun
-bad "check rate: continuous domain" "domain.name" check rate --set domain.name=inverted_pendulum --out badrun
+"$bin" check rate "$src/experiments/configs/checks/inverted_pendulum_rate.toml" --n-min 40 --n-max 80 --reps 2 --points 50 --bootstrap 20 --out rate2 > rate2.txt 2> err.txt; rc=$?
+check "check rate on the pendulum exits 0" '[ $rc -eq 0 ] && [ ! -s err.txt ]'
+check "check rate on the pendulum: estimated residuals with half-widths, no loss" '[ $(wc -l < rate2/rate.csv) -eq 5 ] && awk -F, "NR>1 && (\$4 <= 0 || \$5 <= 0 || \$6 != \"\") {bad=1} END {exit bad}" rate2/rate.csv'
+check "check rate on the pendulum: the loss is not checkable" 'grep -q "not checkable" rate2.txt'
+bad "check rate: lambda rule on a continuous domain needs --h-norm2" "--h-norm2" check rate "$src/experiments/configs/checks/inverted_pendulum_rate.toml" --c-rule lambda --alpha 0.5 --out badrun
+bad "check rate: --draws 1" "--draws" check rate --draws 1 --out badrun
+
+# --- apibrm check capacity
+"$bin" check capacity --n 200 --replicates 5 --out cap1 > cap.txt 2> err.txt; rc=$?
+check "check capacity exits 0" '[ $rc -eq 0 ] && [ ! -s err.txt ]'
+check "check capacity: a fit for the base and the Bellman Gram matrix" 'grep -q "^base,200," cap1/capacity_fit.csv && grep -q "^bellman," cap1/capacity_fit.csv'
+check "check capacity: 200 base eigenvalues, descending" '[ $(grep -c "^base," cap1/capacity_spectrum.csv) -eq 200 ] && grep "^base," cap1/capacity_spectrum.csv | cut -d, -f3 | sort -g -r -c'
+bad "check capacity: --n too small" "--n" check capacity --n 5 --out badrun
+bad "check capacity: unknown option" "--bins" check capacity --bins 3 --out badrun
 
 # --- apibrm simulate
 "$bin" simulate cart_pole --state 0.01,0,0,0 --actions 1,0,1,1 --seed 5 > sim1.csv 2> err.txt; rc=$?

@@ -56,5 +56,28 @@ TEST(KernelQFunction, PointsOffTheActionLatticeUseTheDirectSum) {
   for (int a = 0; a < 2; ++a) EXPECT_DOUBLE_EQ(v(a), q.value(s, a));
 }
 
+// ‖Q̂ − b‖²_H = αᵀ K α with the full Gram matrix (zero α entries included), and ‖2 k(z, ·)‖² = 4.
+TEST(KernelQFunction, RkhsNormIsTheQuadraticFormOfTheGramMatrix) {
+  const auto domain = make_domain("inverted_pendulum", {});
+  const StateActionMap map(*domain);
+  const StateActionRbf kernel = StateActionRbf::isotropic(3, 0.7);
+  Rng rng(5);
+  std::normal_distribution<double> g(0.0, 0.4);
+  const int m = 30;
+  Matrix pts(m, 3);
+  Vector alpha(m);
+  for (int u = 0; u < m; ++u) {
+    pts.row(u) << g(rng), g(rng), static_cast<double>(u % 3);
+    alpha(u) = u % 4 == 0 ? 0.0 : g(rng);
+  }
+  Matrix K(m, m);
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j) K(i, j) = kernel(pts.row(i).transpose(), pts.row(j).transpose());
+  const KernelQFunction q(map, kernel, pts, alpha, 1.5);
+  EXPECT_NEAR(q.rkhs_norm2(), alpha.dot(K * alpha), 1e-12);
+  const KernelQFunction single(map, kernel, pts.topRows(1), Vector::Constant(1, 2.0), -3.0);
+  EXPECT_DOUBLE_EQ(single.rkhs_norm2(), 4.0);
+}
+
 }  // namespace
 }  // namespace apibrm
