@@ -14,6 +14,7 @@ add_library(apibrm_experiments STATIC
   check_bound.cc
   check_rate.cc
   check_capacity.cc
+  check_concentrability.cc
   check_command.cc)
 add_library(apibrm::experiments ALIAS apibrm_experiments)
 target_link_libraries(apibrm_experiments

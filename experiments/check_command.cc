@@ -6,14 +6,15 @@
 namespace apibrm::experiments {
 
 int check_command(const std::vector<std::string>& args) {
-  if (args.empty()) throw ConfigError("check: missing NAME (known: mixing, mixing-calibration, bound, rate, capacity)");
+  if (args.empty()) throw ConfigError("check: missing NAME (known: mixing, mixing-calibration, bound, rate, capacity, concentrability)");
   const std::vector<std::string> rest(args.begin() + 1, args.end());
   if (args[0] == "mixing") return check_mixing(rest);
   if (args[0] == "mixing-calibration") return check_mixing_calibration(rest);
   if (args[0] == "bound") return check_bound(rest);
   if (args[0] == "rate") return check_rate(rest);
   if (args[0] == "capacity") return check_capacity(rest);
-  throw ConfigError("check " + args[0] + ": unknown check (known: mixing, mixing-calibration, bound, rate, capacity)");
+  if (args[0] == "concentrability") return check_concentrability(rest);
+  throw ConfigError("check " + args[0] + ": unknown check (known: mixing, mixing-calibration, bound, rate, capacity, concentrability)");
 }
 
 }  // namespace apibrm::experiments

@@ -44,5 +44,6 @@ int check_mixing_calibration(const std::vector<std::string>& args);  // check_mi
 int check_bound(const std::vector<std::string>& args);               // check_bound.cc
 int check_rate(const std::vector<std::string>& args);                // check_rate.cc
 int check_capacity(const std::vector<std::string>& args);            // check_capacity.cc
+int check_concentrability(const std::vector<std::string>& args);     // check_concentrability.cc
 
 }  // namespace apibrm::experiments

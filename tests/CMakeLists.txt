@@ -33,6 +33,7 @@ apibrm_test(continuous_outputs_test experiments/continuous_outputs_test.cc unit)
 apibrm_test(mixing_test theory_checks/mixing_test.cc unit)
 apibrm_test(bellman_residual_test theory_checks/bellman_residual_test.cc unit)
 apibrm_test(concentrability_test theory_checks/concentrability_test.cc unit)
+apibrm_test(concentrability_histogram_test theory_checks/concentrability_histogram_test.cc unit)
 apibrm_test(capacity_test theory_checks/capacity_test.cc unit)
 apibrm_test(bounds_test theory_checks/bounds_test.cc unit)
 

@@ -132,6 +132,16 @@ check "check capacity: 200 base eigenvalues, descending" '[ $(grep -c "^base," c
 bad "check capacity: --n too small" "--n" check capacity --n 5 --out badrun
 bad "check capacity: unknown option" "--bins" check capacity --bins 3 --out badrun
 
+# --- apibrm check concentrability
+"$bin" check concentrability "$src/experiments/configs/checks/inverted_pendulum_rate.toml" --policy greedy --m-max 3 --trajectories 500 --nu-samples 2000 --bins 1,4 --out conc1 > conc.txt 2> err.txt; rc=$?
+check "check concentrability exits 0" '[ $rc -eq 0 ] && [ ! -s err.txt ]'
+check "check concentrability: (m_max + 1) x bins rows" '[ $(wc -l < conc1/concentrability.csv) -eq 9 ] && head -1 conc1/concentrability.csv | grep -q "^m,bins,cells,c_hat,uncovered_mass,mass$"'
+check "check concentrability: a result line" 'grep -q "^  result: sum_m gamma^m c_hat" conc.txt'
+"$bin" check concentrability "$src/experiments/configs/checks/inverted_pendulum_rate.toml" --policy greedy --m-max 3 --trajectories 500 --nu-samples 2000 --bins 1,4 --out conc2 > /dev/null
+check "check concentrability: same seed, same file" 'cmp -s conc1/concentrability.csv conc2/concentrability.csv'
+bad "check concentrability: unknown policy" "--policy" check concentrability --policy optimal --out badrun
+bad "check concentrability: bins 0" "--bins" check concentrability --bins 0,4 --out badrun
+
 # --- apibrm simulate
 "$bin" simulate cart_pole --state 0.01,0,0,0 --actions 1,0,1,1 --seed 5 > sim1.csv 2> err.txt; rc=$?
 check "simulate exits 0" '[ $rc -eq 0 ]'

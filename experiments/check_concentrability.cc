@@ -1,0 +1,128 @@
+// `apibrm check concentrability`: the coefficients c(m) = ‖d(ρ(P^π)^m)/dν‖_{2,ν} (the terms of
+// eq. 4.14 with m1 = 0) on any domain by histogram density ratios (theory_checks/
+// concentrability_histogram.h), for m = 0..m_max and partitions of increasing resolution. ν is the
+// config's offline sampling distribution (uniform behaviour, episodes of sampling.steps), ρ the
+// domain's initial-state distribution with a₀ ~ π, and π either that uniform behaviour or the
+// greedy policy of the Q̂_K that `apibrm run` learns from the config's data.
+#include "experiments/check_common.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "core/rl/policy.h"
+#include "core/rl/sampling.h"
+#include "experiments/common.h"
+#include "experiments/config.h"
+#include "experiments/offline_experiment.h"
+#include "theory_checks/concentrability_histogram.h"
+
+namespace apibrm::experiments {
+
+int check_concentrability(const std::vector<std::string>& args) {
+  std::string config_path, out, policy_name = "uniform";
+  std::vector<std::string> sets;
+  std::vector<int> bins = {1, 2, 4, 8, 16};
+  long m_max = 10, trajectories = 20000, nu_samples = 50000;
+  bool overwrite = false;
+  auto integer = [](const char* flag, long& target) { return [flag, &target](const std::string& v) { target = parse_integer(flag, v); }; };
+  parse_flags(args, "apibrm check concentrability",
+              {{"--set", [&](const std::string& v) { sets.push_back(v); }},
+               {"--seed", [&](const std::string& v) { sets.push_back("experiment.seed=" + v); }},
+               {"--policy", [&](const std::string& v) { policy_name = v; }},
+               {"--m-max", integer("--m-max", m_max)},
+               {"--trajectories", integer("--trajectories", trajectories)},
+               {"--nu-samples", integer("--nu-samples", nu_samples)},
+               {"--bins",
+                [&](const std::string& v) {
+                  bins.clear();
+                  for (const std::string& b : split(v, ',')) bins.push_back(static_cast<int>(parse_integer("--bins", b)));
+                }},
+               {"--out", [&](const std::string& v) { out = v; }}},
+              {{"--overwrite", [&] { overwrite = true; }}}, &config_path);
+  if (policy_name != "uniform" && policy_name != "greedy")
+    throw ConfigError("--policy " + policy_name + ": must be uniform (the behaviour) or greedy (of the Q-hat that 'apibrm run' learns)");
+  require(m_max >= 0 && m_max <= 1000, "--m-max", static_cast<double>(m_max), "in [0, 1000]");
+  require(trajectories >= 100, "--trajectories", static_cast<double>(trajectories), ">= 100");
+  require(nu_samples >= 100, "--nu-samples", static_cast<double>(nu_samples), ">= 100");
+  if (bins.empty()) throw ConfigError("--bins: give at least one number of bins per coordinate");
+  for (int b : bins) require(b >= 1 && b <= 1000, "--bins", b, "in [1, 1000]");
+  Config config = config_path.empty() ? Config::defaults() : Config::from_file(config_path);
+  for (const auto& s : sets) config.set(s);
+  Setup setup = make_setup(config);
+  const Domain& domain = *setup.domain;
+  const int na = domain.num_actions(), steps = static_cast<int>(config.integer("sampling.steps"));
+  const UniformPolicy behaviour(na);
+  std::shared_ptr<const Policy> pi = std::make_shared<UniformPolicy>(na);
+  if (policy_name == "greedy") {
+    const ApiBrmOptions options = api_options(config, domain.tabular().has_value());
+    Rng rng(static_cast<std::uint64_t>(setup.seed));  // the data of `apibrm run` with this config and seed
+    const Dataset data = collect_episodes(domain, behaviour, static_cast<int>(config.integer("sampling.episodes")), steps, rng);
+    pi = std::make_shared<GreedyPolicy>(offline_api_brm(data, *setup.map, *setup.kernel, domain.discount(), options).q, na);
+  }
+  Rng nu_rng(static_cast<std::uint64_t>(setup.seed) * 7919ULL + 29), mu_rng(static_cast<std::uint64_t>(setup.seed) * 7919ULL + 31);
+  theory::StateActionSample nu;
+  {
+    const Dataset d = collect_transitions(domain, behaviour, nu_samples, steps, nu_rng);
+    nu.features.resize(nu_samples, domain.feature_dim());
+    for (size_t t = 0; t < d.size(); ++t) {
+      nu.features.row(static_cast<Index>(t)) = domain.features(d[t].state).transpose();
+      nu.actions.push_back(d[t].action);
+    }
+  }
+  const std::vector<theory::StateActionSample> mus = theory::propagate_distribution(domain, *pi, static_cast<int>(m_max), trajectories, mu_rng);
+  std::ostringstream csv, summary;
+  csv << "m,bins,cells,c_hat,uncovered_mass,mass\n";
+  summary << "apibrm check concentrability: " << domain.name() << ", pi = " << policy_name << ", rho = initial states, nu = "
+          << nu_samples << " transitions of the uniform behaviour; " << trajectories << " trajectories\n"
+          << "  c_hat(m) = ||d(rho P^m)/d nu||_2,nu by histogram (a lower bound); [uncovered mu mass]\n     m   mass    ";
+  for (int b : bins) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%-22s", ("bins " + std::to_string(b)).c_str());
+    summary << buf;
+  }
+  summary << "\n";
+  const double gamma = domain.discount();
+  double series = 0;
+  nlohmann::json rows = nlohmann::json::array();
+  for (int m = 0; m <= m_max; ++m) {
+    const theory::StateActionSample& mu = mus[static_cast<size_t>(m)];
+    char head[40];
+    std::snprintf(head, sizeof head, "  %4d   %.3f   ", m, mu.mass);
+    summary << head;
+    double finest = 0;
+    for (int b : bins) {
+      const theory::HistogramConcentrability h = theory::histogram_concentrability(mu, nu, b);
+      csv << m << "," << b << "," << h.cells << "," << csv_number(h.c) << "," << fmt(h.uncovered_mass) << "," << fmt(mu.mass) << "\n";
+      char cell[40];
+      std::snprintf(cell, sizeof cell, "%-8.4g [%-8.3g]    ", h.c, h.uncovered_mass);
+      summary << cell;
+      finest = std::isnan(h.c) ? 0 : h.c;
+      rows.push_back({{"m", m}, {"bins", b}, {"c_hat", std::isnan(h.c) ? nlohmann::json() : nlohmann::json(h.c)}, {"uncovered_mass", h.uncovered_mass}});
+    }
+    summary << "\n";
+    series += std::pow(gamma, m) * finest;
+  }
+  char result[80];
+  std::snprintf(result, sizeof result, "%.4g", series);
+  summary << "  result: sum_m gamma^m c_hat(m) for m <= " << m_max << " at " << bins.back() << " bins = " << result
+          << " (lower bounds: c_hat underestimates, more so where mass is uncovered)\n";
+  nlohmann::json manifest;
+  manifest["apibrm_version"] = APIBRM_VERSION;
+  manifest["command"] = "check concentrability";
+  manifest["config"] = config.to_json();
+  manifest["seed"] = setup.seed;
+  manifest["options"] = {{"policy", policy_name}, {"m_max", m_max}, {"trajectories", trajectories}, {"nu_samples", nu_samples}, {"bins", bins}};
+  manifest["results"] = {{"rows", rows}, {"discounted_series_finest", series}};
+  const std::string written = write_check_folder(out, "concentrability-seed" + std::to_string(setup.seed), overwrite,
+                                                 {{"concentrability.csv", csv.str()}}, manifest);
+  std::cout << summary.str() << "  wrote " << written << "\n";
+  return 0;
+}
+
+}  // namespace apibrm::experiments

@@ -1,0 +1,42 @@
+// Concentrability on continuous domains by histogram density ratios (issue "theory_checks" §3; thesis
+// Definition 4.2, eq. 4.14): for a distribution μ over state-action pairs and the sampling
+// distribution ν, c = ‖dμ/dν‖_{2,ν} = (∫ (dμ/dν)² dν)^{1/2}. On a partition of the feature space
+// φ(s) into cells A_j (a box of `bins` equal intervals per coordinate, the box spanned by the ν
+// sample) times the actions,
+//   ĉ² = Σ_j μ(A_j)² / ν(A_j),
+// which is ≤ c² (Jensen on each cell), so ĉ underestimates and grows as the partition is refined;
+// the check reports it for several `bins`. μ(A_j)² is estimated without bias, mass²·N_j(N_j − 1)/(N(N − 1)),
+// ν(A_j) by its frequency; μ mass in cells without a ν sample (or outside the box) is reported
+// apart: when it is > 0 the ratio dμ/dν is unbounded on the sample and c may be ∞.
+// μ_m = ρ (P^π)^m is sampled by simulating trajectories of π from ρ (the domain's initial states,
+// a₀ ~ π): the pairs (s_m, a_m) of the trajectories still running at step m. Terminated trajectories
+// leave the sample, so μ_m is a sub-probability of total mass `mass` (docs/DEVIATIONS.md T5: the
+// Q-error at an absorbing state is 0 and does not propagate).
+#pragma once
+
+#include <vector>
+
+#include "core/mdp/domain.h"
+#include "core/rl/policy.h"
+
+namespace apibrm::theory {
+
+struct StateActionSample {
+  Matrix features;               // φ(s) of each point, one row each
+  std::vector<Action> actions;   // its action
+  double mass = 1.0;             // total mass of the distribution the points are drawn from
+};
+
+struct HistogramConcentrability {
+  int bins = 0;                  // per feature coordinate
+  long cells = 0;                // cells (× actions) that hold a ν point
+  double c = 0.0;                // ĉ over those cells
+  double uncovered_mass = 0.0;   // μ mass in cells with no ν point
+};
+
+HistogramConcentrability histogram_concentrability(const StateActionSample& mu, const StateActionSample& nu, int bins);
+
+// μ_0..μ_{m_max} of `trajectories` runs of pi from the domain's initial states.
+std::vector<StateActionSample> propagate_distribution(const Domain& domain, const Policy& pi, int m_max, long trajectories, Rng& rng);
+
+}  // namespace apibrm::theory
