@@ -15,6 +15,7 @@ add_library(apibrm_experiments STATIC
   check_rate.cc
   check_capacity.cc
   check_concentrability.cc
+  check_claims.cc
   check_command.cc)
 add_library(apibrm::experiments ALIAS apibrm_experiments)
 target_link_libraries(apibrm_experiments

@@ -45,5 +45,6 @@ int check_bound(const std::vector<std::string>& args);               // check_bo
 int check_rate(const std::vector<std::string>& args);                // check_rate.cc
 int check_capacity(const std::vector<std::string>& args);            // check_capacity.cc
 int check_concentrability(const std::vector<std::string>& args);     // check_concentrability.cc
+int check_claims(const std::vector<std::string>& args);              // check_claims.cc
 
 }  // namespace apibrm::experiments

@@ -142,6 +142,15 @@ check "check concentrability: same seed, same file" 'cmp -s conc1/concentrabilit
 bad "check concentrability: unknown policy" "--policy" check concentrability --policy optimal --out badrun
 bad "check concentrability: bins 0" "--bins" check concentrability --bins 0,4 --out badrun
 
+# --- apibrm check claims: the ledger, and docs/CLAIMS.md is its current output
+(cd "$src" && "$bin" check claims --out "$work/claims1") > claims.txt 2> err.txt; rc=$?
+check "check claims exits 0" '[ $rc -eq 0 ] && [ ! -s err.txt ]'
+check "check claims: 14 claims with a verdict each" '[ $(wc -l < claims1/claims.csv) -eq 15 ] && [ $(grep -cE "^  \[(holds|fails|not checkable|holds for \|S\| only)\] " claims.txt) -eq 14 ]'
+check "check claims: docs/CLAIMS.md is up to date (regenerate: apibrm check claims, copy claims.md)" 'cmp -s claims1/claims.md "$src/docs/CLAIMS.md"'
+"$bin" check claims --recorded nowhere --out claims2 > claims2.txt 2> err.txt
+check "check claims without recorded studies: sparsity not checkable" '[ $(grep -c "^  \[not checkable\] §5 sparsity" claims2.txt) -eq 5 ]'
+bad "check claims: positional argument" "unexpected" check claims extra --out badrun
+
 # --- apibrm simulate
 "$bin" simulate cart_pole --state 0.01,0,0,0 --actions 1,0,1,1 --seed 5 > sim1.csv 2> err.txt; rc=$?
 check "simulate exits 0" '[ $rc -eq 0 ]'
