@@ -80,20 +80,6 @@ ChainRun chain_run(const Config& base, int K, const std::string& solver) {
   return run;
 }
 
-// The base Gram matrix over all state-action pairs (index s·|A| + a).
-Matrix pair_gram(const ChainRun& r) {
-  const Index ns = r.mdp.num_states();
-  const int na = r.mdp.num_actions();
-  Matrix K(ns * na, ns * na);
-  for (Index s = 0; s < ns; ++s)
-    for (int a = 0; a < na; ++a)
-      for (Index t = 0; t < ns; ++t)
-        for (int b = 0; b < na; ++b)
-          K(s * na + a, t * na + b) = (*r.setup.kernel)((*r.setup.map)(r.setup.domain->state_of_index(s), a),
-                                                        (*r.setup.map)(r.setup.domain->state_of_index(t), b));
-  return K;
-}
-
 double eps_loss(double z, double eps) { return std::max(0.0, std::abs(z) - eps); }
 
 // ℓ_{ε,Δ} of §3.13 (line 5505): 0 in the tube, (|z| − ε)² up to Δ, (Δ − ε)(2|z| − Δ − ε) beyond.
@@ -211,7 +197,7 @@ int check_claims(const std::vector<std::string>& args) {
 
   // ---- Theorem 3.2 and eq. 3.39, on the operator D^π = I − γ M^π over the pairs
   {
-    const Matrix Kb = pair_gram(run);
+    const Matrix Kb = pair_gram(run.setup, ns, na);
     Eigen::SelfAdjointEigenSolver<Matrix> base_es(Kb);
     double min_base = base_es.eigenvalues().minCoeff(), min_bellman = 1e300, max_gen = 0, max_dtd = 0;
     std::vector<TabularPolicy> policies = {run.pi.front(), TabularMdp::to_stochastic(TabularMdp::greedy(q_star), na),
@@ -319,11 +305,7 @@ int check_claims(const std::vector<std::string>& args) {
     const double alpha = 0.5;
     const TabularPolicy& pi0 = run.pi.front();
     const Matrix q_pi0 = mdp.evaluate(pi0);
-    const Matrix Kb = pair_gram(run);
-    Vector qv(np);
-    for (Index s = 0; s < ns; ++s)
-      for (int a = 0; a < na; ++a) qv(s * na + a) = q_pi0(s, a);
-    const double h_norm2 = qv.dot(Kb.ldlt().solve(qv));
+    const double h_norm2 = interpolant_norm2(run.setup, q_pi0);
     std::vector<double> ns_list, br_mean;
     for (long n = 100; n <= 6400; n *= 2) {
       const double lambda = std::pow(1.0 / (static_cast<double>(n) * h_norm2), 1.0 / (1.0 + 2.0 * alpha));

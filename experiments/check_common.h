@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/types.h"
+#include "experiments/common.h"
 
 namespace apibrm::experiments {
 
@@ -37,6 +38,11 @@ double loglog_slope(const std::vector<double>& n, const std::vector<double>& y, 
 // the first free runs/<default_name> when out is empty. Returns "DIR/ (name, ..., manifest.json)".
 std::string write_check_folder(const std::string& out, const std::string& default_name, bool overwrite,
                                const std::vector<std::pair<std::string, std::string>>& files, nlohmann::json manifest);
+
+// The base Gram matrix over all state-action pairs of a finite domain (index s·|A| + a).
+Matrix pair_gram(const Setup& setup, Index num_states, int num_actions);
+// ‖Q‖²_H of the minimum-norm interpolant of a tabulated Q (num_states × |A|) on those pairs: qᵀ K⁻¹ q.
+double interpolant_norm2(const Setup& setup, const Matrix& q);
 
 // The checks (one file each).
 int check_mixing(const std::vector<std::string>& args);              // check_mixing.cc

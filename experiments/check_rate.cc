@@ -10,7 +10,6 @@
 #include <array>
 #include <numeric>
 
-#include <Eigen/Cholesky>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
@@ -113,20 +112,8 @@ int check_rate(const std::vector<std::string>& args) {
     pi0 = TabularMdp::to_stochastic(TabularMdp::greedy(Matrix::Zero(ns, na)), na);
     const Matrix q_pi0 = mdp->evaluate(pi0);
     q_star = mdp->policy_iteration().q;
-    if (std::isnan(h_norm2)) {
-      // ‖Q^{π₀}‖²_H of its minimum-norm interpolant on the state-action points: qᵀ K⁻¹ q.
-      Matrix Kb(ns * na, ns * na);
-      Vector qv(ns * na);
-      for (Index s = 0; s < ns; ++s)
-        for (int a = 0; a < na; ++a) {
-          qv(s * na + a) = q_pi0(s, a);
-          for (Index t = 0; t < ns; ++t)
-            for (int b = 0; b < na; ++b)
-              Kb(s * na + a, t * na + b) =
-                  (*setup.kernel)((*setup.map)(setup.domain->state_of_index(s), a), (*setup.map)(setup.domain->state_of_index(t), b));
-        }
-      h_norm2 = qv.dot(Kb.ldlt().solve(qv));
-    }
+    // ‖Q^{π₀}‖²_H of its minimum-norm interpolant on the state-action points.
+    if (std::isnan(h_norm2)) h_norm2 = interpolant_norm2(setup, q_pi0);
   } else {
     if (c_rule == "lambda" && std::isnan(h_norm2))
       throw ConfigError("--h-norm2: --c-rule lambda on the continuous domain \"" + setup.domain->name() +
