@@ -19,7 +19,9 @@
 #include "experiments/config.h"
 #include "experiments/offline_experiment.h"
 #include "experiments/run_folder.h"
+#include "core/rl/evaluation.h"
 #include "theory_checks/bellman_residual.h"
+#include "theory_checks/grid_value_iteration.h"
 
 namespace apibrm::experiments {
 
@@ -33,6 +35,23 @@ struct RateMeasure {
   double q_norm2 = 0.0;        // ‖Q̂₁ − b‖²_H
   Index support = 0;           // |S ∪ E| of the first policy evaluation
 };
+
+// "lo:hi,lo:hi,...": the reference grid's box over the raw state variables.
+theory::GridSpec parse_grid_box(const std::string& text, const Domain& domain) {
+  if (text.empty()) throw ConfigError("--reference-box: --reference-nodes needs the box, lo:hi for each of " + std::to_string(domain.state_dim()) + " state variables");
+  const std::vector<std::string> parts = split(text, ',');
+  if (static_cast<int>(parts.size()) != domain.state_dim())
+    throw ConfigError("--reference-box " + text + ": needs lo:hi for each of the " + std::to_string(domain.state_dim()) + " state variables of " + domain.name());
+  theory::GridSpec g{Vector(domain.state_dim()), Vector(domain.state_dim()), std::vector<int>(parts.size(), 2)};
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const std::vector<std::string> ends = split(parts[i], ':');
+    if (ends.size() != 2) throw ConfigError("--reference-box " + text + ": '" + parts[i] + "' is not lo:hi");
+    g.lo(static_cast<Index>(i)) = parse_number("--reference-box", ends[0]);
+    g.hi(static_cast<Index>(i)) = parse_number("--reference-box", ends[1]);
+    if (!(g.hi(static_cast<Index>(i)) > g.lo(static_cast<Index>(i)))) throw ConfigError("--reference-box " + text + ": '" + parts[i] + "' needs lo < hi");
+  }
+  return g;
+}
 
 // Percentile bootstrap of the log-log slope of the per-n means: repetitions resampled
 // independently at every n. {slope, low, high}.
@@ -64,6 +83,8 @@ int check_rate(const std::vector<std::string>& args) {
   std::string config_path, out, c_rule = "fixed";
   std::vector<std::string> sets;
   long n_min = 100, n_max = 6400, reps = 10, bootstrap = 1000, points = 2000, draws = 4;
+  long reference_nodes = 0, reference_draws = 10, loss_states = 100, loss_rollouts = 10;
+  std::string reference_box;
   double alpha = std::nan(""), n0 = 0, h_norm2_flag = std::nan("");
   bool overwrite = false;
   auto integer = [](const char* flag, long& target) { return [flag, &target](const std::string& v) { target = parse_integer(flag, v); }; };
@@ -79,6 +100,11 @@ int check_rate(const std::vector<std::string>& args) {
                {"--c-rule", [&](const std::string& v) { c_rule = v; }},
                {"--alpha", [&](const std::string& v) { alpha = parse_number("--alpha", v); }},
                {"--h-norm2", [&](const std::string& v) { h_norm2_flag = parse_number("--h-norm2", v); }},
+               {"--reference-box", [&](const std::string& v) { reference_box = v; }},
+               {"--reference-nodes", integer("--reference-nodes", reference_nodes)},
+               {"--reference-draws", integer("--reference-draws", reference_draws)},
+               {"--loss-states", integer("--loss-states", loss_states)},
+               {"--loss-rollouts", integer("--loss-rollouts", loss_rollouts)},
                {"--out", [&](const std::string& v) { out = v; }}},
               {{"--overwrite", [&] { overwrite = true; }}}, &config_path);
   require(n_min >= 20, "--n-min", static_cast<double>(n_min), ">= 20");
@@ -88,6 +114,10 @@ int check_rate(const std::vector<std::string>& args) {
   require(points >= 10, "--points", static_cast<double>(points), ">= 10");
   require(draws >= 2, "--draws", static_cast<double>(draws), ">= 2 (the unbiased residual needs two independent next states)");
   if (!std::isnan(h_norm2_flag)) require(h_norm2_flag > 0, "--h-norm2", h_norm2_flag, "> 0");
+  if (reference_nodes != 0) require(reference_nodes >= 5 && reference_nodes <= 2001, "--reference-nodes", static_cast<double>(reference_nodes), "in [5, 2001] (0: no reference)");
+  require(reference_draws >= 1, "--reference-draws", static_cast<double>(reference_draws), ">= 1");
+  require(loss_states >= 1, "--loss-states", static_cast<double>(loss_states), ">= 1");
+  require(loss_rollouts >= 1, "--loss-rollouts", static_cast<double>(loss_rollouts), ">= 1");
   if (c_rule != "fixed" && c_rule != "lambda") throw ConfigError("--c-rule " + c_rule + ": must be fixed (svr.C) or lambda (Theorem 4.2's λ_n)");
   if (c_rule == "lambda") require(alpha > 0 && alpha < 1, "--alpha", alpha, "in (0, 1) (needed by --c-rule lambda)");
   Config base = config_path.empty() ? Config::defaults() : Config::from_file(config_path);
@@ -95,8 +125,11 @@ int check_rate(const std::vector<std::string>& args) {
   Setup setup = make_setup(base);
   const std::optional<TabularMdp> mdp = setup.domain->tabular();
   const bool finite = mdp.has_value();
-  // Continuous domains: only Q̂₁ (the evaluation of π₀) is measured, so one iteration suffices.
-  if (!finite) base.set("api.iterations=1");
+  const bool reference = !finite && reference_nodes > 0;
+  if (finite && reference_nodes > 0) throw ConfigError("--reference-nodes: a finite domain has its exact Q*; the reference grid is for continuous domains");
+  // Continuous domains without a reference Q*: only Q̂₁ (the evaluation of π₀) is measured, so one
+  // iteration suffices.
+  if (!finite && !reference) base.set("api.iterations=1");
   const int na = setup.domain->num_actions();
   const int steps = static_cast<int>(base.integer("sampling.steps"));
   // π₀ = greedy(Q̂₀ ≡ 0) is the policy the first iteration evaluates (DEVIATIONS A1).
@@ -107,6 +140,9 @@ int check_rate(const std::vector<std::string>& args) {
   Matrix q_star;
   Index ns = 0;
   std::vector<std::pair<State, Action>> nu_points;  // continuous: a held-out sample from ν
+  std::shared_ptr<const theory::GridQFunction> q_star_grid;  // continuous with a reference: Q* on a grid
+  std::vector<State> rho_states;                              // and the states of ρ
+  double reference_error = 0;                                  // mean |Q*_grid − Q*_coarse| over ρ
   if (finite) {
     ns = mdp->num_states();
     pi0 = TabularMdp::to_stochastic(TabularMdp::greedy(Matrix::Zero(ns, na)), na);
@@ -118,6 +154,21 @@ int check_rate(const std::vector<std::string>& args) {
     if (c_rule == "lambda" && std::isnan(h_norm2))
       throw ConfigError("--h-norm2: --c-rule lambda on the continuous domain \"" + setup.domain->name() +
                         "\" needs ||Q^pi0||_H^2 (Q^pi0 is not known exactly; the fixed-C sweep's rate.csv reports q_norm2)");
+    if (reference) {
+      // Q* on the grid (and on a coarser one for its error), ρ = initial states × all actions.
+      theory::GridSpec grid = parse_grid_box(reference_box, *setup.domain);
+      theory::GridSpec coarse = grid;
+      for (size_t i = 0; i < grid.nodes.size(); ++i) {
+        grid.nodes[i] = static_cast<int>(reference_nodes);
+        coarse.nodes[i] = static_cast<int>(reference_nodes / 2 + 1);
+      }
+      Rng grid_rng(static_cast<std::uint64_t>(setup.seed) * 7919ULL + 41);
+      q_star_grid = theory::grid_value_iteration(*setup.domain, grid, static_cast<int>(reference_draws), grid_rng).q;
+      const auto q_coarse = theory::grid_value_iteration(*setup.domain, coarse, static_cast<int>(reference_draws), grid_rng).q;
+      Rng rho_rng(static_cast<std::uint64_t>(setup.seed) * 7919ULL + 43);
+      for (long i = 0; i < loss_states; ++i) rho_states.push_back(setup.domain->initial_state(rho_rng));
+      for (const State& x : rho_states) reference_error += (q_star_grid->values(x) - q_coarse->values(x)).cwiseAbs().mean() / static_cast<double>(loss_states);
+    }
     // ν is the law of the data: the same behaviour and episodes, an independent stream.
     Rng rng(static_cast<std::uint64_t>(setup.seed) * 7919ULL + 17);
     for (const Transition& t : collect_transitions(*setup.domain, behaviour, points, steps, rng)) nu_points.emplace_back(t.state, t.action);
@@ -163,6 +214,19 @@ int check_rate(const std::vector<std::string>& args) {
             theory::estimate_bellman_residual(*setup.domain, *first.q, pi0_policy, nu_points, static_cast<int>(draws), draw_rng);
         m.residual = e.l2;
         m.residual_half = e.l2_squared_half;
+        if (reference) {
+          // ‖Q* − Q^{π_K}‖_{1,ρ}: Q^{π_K} by Monte Carlo until γ^t < 1e-4 or a terminal state.
+          const GreedyPolicy pi_k(res.q, na);
+          const long horizon = static_cast<long>(std::ceil(std::log(1e-4) / std::log(setup.domain->discount())));
+          Rng mc_rng(seed ^ 0x5bd1e995ULL);
+          double loss = 0;
+          for (const State& x : rho_states) {
+            const Vector qs = q_star_grid->values(x);
+            for (int a = 0; a < na; ++a)
+              loss += std::abs(qs(a) - monte_carlo_q(*setup.domain, pi_k, x, a, loss_rollouts, horizon, mc_rng));
+          }
+          m.loss = loss / static_cast<double>(rho_states.size() * static_cast<size_t>(na));
+        }
       }
       brs.push_back(m.residual);
       losses.push_back(m.loss);
@@ -178,7 +242,7 @@ int check_rate(const std::vector<std::string>& args) {
   Rng brng(7);
   const auto br_fit = bootstrap_slope(ns_list, br_reps, n0, bootstrap, brng);
   const std::array<double, 3> nan3 = {std::nan(""), std::nan(""), std::nan("")};
-  const auto loss_fit = finite ? bootstrap_slope(ns_list, loss_reps, n0, bootstrap, brng) : nan3;
+  const auto loss_fit = finite || reference ? bootstrap_slope(ns_list, loss_reps, n0, bootstrap, brng) : nan3;
   std::ostringstream fit_csv, summary;
   const double e42 = std::isnan(alpha) ? std::nan("") : -1.0 / (1.0 + 2.0 * alpha), e44 = std::isnan(alpha) ? std::nan("") : -1.0 / (2.0 * (1.0 + 2.0 * alpha));
   fit_csv << "quantity,slope,ci_low,ci_high,n0,theorem,bound_exponent\n"
@@ -195,24 +259,31 @@ int check_rate(const std::vector<std::string>& args) {
     const double br_mean = std::accumulate(br_reps[i].begin(), br_reps[i].end(), 0.0) / static_cast<double>(reps);
     const double loss_mean = std::accumulate(loss_reps[i].begin(), loss_reps[i].end(), 0.0) / static_cast<double>(reps);
     char loss_text[32] = "n/a", buf[160];
-    if (finite) std::snprintf(loss_text, sizeof loss_text, "%.5g", loss_mean);
+    if (finite || reference) std::snprintf(loss_text, sizeof loss_text, "%.5g", loss_mean);
     std::snprintf(buf, sizeof buf, "  %6.0f   %-26.5g  %-10s  %.1f\n", ns_list[i], br_mean, loss_text, support_mean[i]);
     summary << buf;
   }
   summary << "  result: Bellman-residual slope " << fmt(br_fit[0]) << " [" << csv_number(br_fit[1]) << ", " << csv_number(br_fit[2]) << "]"
           << (std::isnan(e42) ? "" : " against -1/(1+2 alpha) = " + fmt(e42)) << "; loss slope "
-          << (finite ? csv_number(loss_fit[0]) + " [" + csv_number(loss_fit[1]) + ", " + csv_number(loss_fit[2]) + "]" +
-                           (std::isnan(e44) ? "" : " against -1/(2(1+2 alpha)) = " + fmt(e44))
-                     : std::string("not checkable (Q* of a continuous domain is unknown)"))
+          << (finite || reference ? csv_number(loss_fit[0]) + " [" + csv_number(loss_fit[1]) + ", " + csv_number(loss_fit[2]) + "]" +
+                                        (std::isnan(e44) ? "" : " against -1/(2(1+2 alpha)) = " + fmt(e44))
+                                  : std::string("not checkable (Q* of a continuous domain is unknown; see --reference-nodes)"))
           << "\n";
+  if (reference)
+    summary << "  loss against a grid Q* (" << reference_nodes << " nodes per variable, " << reference_draws << " draws per node and action; "
+            << "Q^pi_K by " << loss_rollouts << " rollouts at " << loss_states << " initial states x " << na
+            << " actions); the grid's own error, mean |Q*_grid - Q*_coarse| over rho, is " << fmt(reference_error) << "\n";
   nlohmann::json manifest;
   manifest["apibrm_version"] = APIBRM_VERSION;
   manifest["command"] = "check rate";
   manifest["config"] = base.to_json();
   manifest["options"] = {{"n_min", n_min}, {"n_max", n_max}, {"reps", reps}, {"bootstrap", bootstrap}, {"n0", n0}, {"c_rule", c_rule},
-                         {"points", points}, {"draws", draws}};
+                         {"points", points}, {"draws", draws},
+                         {"reference_box", reference_box}, {"reference_nodes", reference_nodes}, {"reference_draws", reference_draws},
+                         {"loss_states", loss_states}, {"loss_rollouts", loss_rollouts}};
   manifest["results"] = {{"bellman_residual_slope", br_fit[0]}, {"bellman_residual_slope_ci", {br_fit[1], br_fit[2]}}, {"exact_residuals", finite}};
-  if (finite) manifest["results"]["loss_slope"] = loss_fit[0];
+  if (finite || reference) manifest["results"]["loss_slope"] = loss_fit[0];
+  if (reference) manifest["results"]["reference_error"] = reference_error;
   if (!std::isnan(h_norm2)) manifest["results"]["h_norm2"] = h_norm2;
   const std::string written = write_check_folder(out, "rate", overwrite, {{"rate.csv", csv.str()}, {"rate_fit.csv", fit_csv.str()}}, manifest);
   std::cout << summary.str() << "  wrote " << written << "\n";

@@ -36,6 +36,7 @@ apibrm_test(concentrability_test theory_checks/concentrability_test.cc unit)
 apibrm_test(concentrability_histogram_test theory_checks/concentrability_histogram_test.cc unit)
 apibrm_test(capacity_test theory_checks/capacity_test.cc unit)
 apibrm_test(bounds_test theory_checks/bounds_test.cc unit)
+apibrm_test(grid_value_iteration_test theory_checks/grid_value_iteration_test.cc unit)
 
 add_test(NAME cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/cli_test.sh $<TARGET_FILE:apibrm> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_test PROPERTIES LABELS integration)

@@ -83,4 +83,26 @@ std::vector<State> state_grid(const std::vector<double>& lo, const std::vector<d
   return out;
 }
 
+double monte_carlo_q(const Domain& domain, const Policy& policy, const State& s, Action a, long rollouts, long horizon, Rng& rng) {
+  require(rollouts >= 1, "rollouts", static_cast<double>(rollouts), ">= 1");
+  require(horizon >= 1, "horizon", static_cast<double>(horizon), ">= 1");
+  const double gamma = domain.discount();
+  double sum = 0;
+  for (long k = 0; k < rollouts; ++k) {
+    State x = s;
+    Action act = a;
+    double discount = 1, ret = 0;
+    for (long t = 0; t < horizon; ++t) {
+      StepResult r = domain.step(x, act, rng);
+      ret += discount * r.reward;
+      if (r.terminal) break;
+      discount *= gamma;
+      x = std::move(r.next_state);
+      act = policy.sample(domain.acting_state(x), rng);
+    }
+    sum += ret;
+  }
+  return sum / static_cast<double>(rollouts);
+}
+
 }  // namespace apibrm

@@ -42,6 +42,11 @@ struct EvaluationResult {
 EvaluationResult evaluate_policy(const Domain& domain, const Policy& policy, const EvaluationOptions& options, Rng& rng);
 
 // The Cartesian grid with counts[i] points evenly spaced on [lo[i], hi[i]] (one point: the midpoint).
+// Q^π(s, a) by Monte Carlo: the mean over `rollouts` episodes that take a first and then follow π
+// (given acting_state), of Σ_{t < T} γ^t r_t, T = the first terminal transition or `horizon`
+// (choose γ^horizon below the accuracy needed).
+double monte_carlo_q(const Domain& domain, const Policy& policy, const State& s, Action a, long rollouts, long horizon, Rng& rng);
+
 std::vector<State> state_grid(const std::vector<double>& lo, const std::vector<double>& hi, const std::vector<double>& counts);
 
 }  // namespace apibrm

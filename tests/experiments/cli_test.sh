@@ -123,6 +123,12 @@ check "check rate on the pendulum: estimated residuals with half-widths, no loss
 check "check rate on the pendulum: the loss is not checkable" 'grep -q "not checkable" rate2.txt'
 bad "check rate: lambda rule on a continuous domain needs --h-norm2" "--h-norm2" check rate "$src/experiments/configs/checks/inverted_pendulum_rate.toml" --c-rule lambda --alpha 0.5 --out badrun
 bad "check rate: --draws 1" "--draws" check rate --draws 1 --out badrun
+"$bin" check rate "$src/experiments/configs/checks/inverted_pendulum_rate.toml" --set api.iterations=2 --reference-box -1.5708:1.5708,-12.57:12.57 --reference-nodes 11 --loss-states 5 --loss-rollouts 2 --n-min 40 --n-max 80 --reps 2 --points 50 --bootstrap 20 --out rate3 > rate3.txt 2> err.txt; rc=$?
+check "check rate with a reference grid exits 0" '[ $rc -eq 0 ] && [ ! -s err.txt ]'
+check "check rate with a reference grid: a loss per run and its slope" 'awk -F, "NR>1 && \$6 == \"\" {bad=1} END {exit bad}" rate3/rate.csv && grep -q "^  loss against a grid Q\*" rate3.txt && grep -q "^loss,-\?[0-9]" rate3/rate_fit.csv'
+bad "check rate: a reference grid needs its box" "--reference-box" check rate "$src/experiments/configs/checks/inverted_pendulum_rate.toml" --reference-nodes 11 --out badrun
+bad "check rate: reference box of the wrong dimension" "--reference-box" check rate "$src/experiments/configs/checks/inverted_pendulum_rate.toml" --reference-nodes 11 --reference-box 0:1 --out badrun
+bad "check rate: no reference grid on a finite domain" "--reference-nodes" check rate --reference-nodes 11 --out badrun
 
 # --- apibrm check capacity
 "$bin" check capacity --n 200 --replicates 5 --out cap1 > cap.txt 2> err.txt; rc=$?

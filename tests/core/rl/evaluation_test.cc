@@ -55,6 +55,18 @@ TEST(Evaluation, MonteCarloMatchesExactValue) {
   EXPECT_NEAR(r.score, v(1), 0.05);
 }
 
+// monte_carlo_q: the first action is the given one, then π; the mean equals the exact Q^π(s, a).
+TEST(Evaluation, MonteCarloQMatchesExactActionValues) {
+  const ChainWalk cw;
+  const TabularMdp mdp = *cw.tabular();
+  const DeterministicPolicy pi(8, 1);
+  const Matrix q = mdp.evaluate(pi);
+  Rng rng(4);
+  for (Index s : {0, 3, 6})
+    for (int a = 0; a < 2; ++a) EXPECT_NEAR(monte_carlo_q(cw, Always(2, 1), cw.state_of_index(s), a, 4000, 300, rng), q(s, a), 0.05) << s << a;
+  EXPECT_THROW(monte_carlo_q(cw, Always(2, 1), cw.state_of_index(0), 0, 0, 10, rng), ConfigError);
+}
+
 TEST(Evaluation, BalancingAndGoalFractions) {
   Rng rng(3);
   EvaluationOptions o;
