@@ -327,13 +327,21 @@ int check_claims(const std::vector<std::string>& args) {
       br_mean.push_back(sum / reps);
     }
     const double slope = loglog_slope(ns_list, br_mean, 0);
+    // The recorded pendulum sweep (docs/RESULTS.md §4), when present.
+    std::string pendulum = "; no recorded pendulum sweep at " + recorded + "/inverted_pendulum_rate_lambda_fit.csv";
+    for (const auto& row : read_table(std::filesystem::path(recorded) / "inverted_pendulum_rate_lambda_fit.csv"))
+      if (row.count("quantity") && row.at("quantity") == "bellman_residual_l2")
+        pendulum = "; the recorded pendulum sweep with the λ_n rule (" + recorded + "/inverted_pendulum_rate_lambda_fit.csv): slope " +
+                   num(std::stod(row.at("slope")), 3) + " [" + num(std::stod(row.at("ci_low")), 3) + ", " + num(std::stod(row.at("ci_high")), 3) +
+                   "] against " + num(std::stod(row.at("bound_exponent")), 3);
     claims.push_back({"Thm 4.2", "‖Q̂ − T^πQ̂‖_{2,ν} ≤ c(δ) n^{−1/(1+2α)} with λ_n = (1/(n‖Q^π‖²_H))^{1/(1+2α)}", "6388-6420",
                       "chain walk, n = 100..6400 (×2), 10 repetitions, λ_n rule with α = 0.5, exact residual of the first evaluation; "
-                      "log-log slope of the mean (`apibrm check rate --c-rule lambda --alpha 0.5` adds a bootstrap CI; RESULTS.md §4 "
-                      "also has the pendulum)",
+                      "log-log slope of the mean (`apibrm check rate --c-rule lambda --alpha 0.5` adds a bootstrap CI); the pendulum's "
+                      "recorded sweep (RESULTS.md §4)",
                       "not checkable",
                       "measured slope " + num(slope, 3) + " against the bound's −1/(1+2α) = −0.5: an upper bound with an unknown constant "
-                      "cannot be refuted on a finite range, but the measured decay is slower than the exponent and close to −1/(2(1+2α)) = −0.25"});
+                      "cannot be refuted on a finite range, but the measured decay is slower than the exponent and close to −1/(2(1+2α)) = −0.25" +
+                          pendulum});
     claims.push_back({"eqs. 4.17 / 4.20", "Theorem 4.4's loss rate", "6641 and 6707",
                       "the two printed exponents, and what Theorem 4.3 (linear in ‖ε_k‖_{2,ν}) gives from Theorem 4.2 (4.11)", "fails",
                       "(4.17) states n^{−1/(2(1+2α))}, its proof ends with (4.20) n^{−1/(1+2α)}: at α = 0.5 −0.25 against −0.5. (4.20) is what "
