@@ -11,6 +11,7 @@
 
 #include "core/domains/registry.h"
 #include "core/error.h"
+#include "core/rl/evaluation.h"
 #include "core/rl/policy.h"
 #include "theory_checks/grid_value_iteration.h"
 
@@ -94,6 +95,17 @@ TEST(GridValueIteration, PendulumOptimumBoundsAndRefinement) {
       EXPECT_GE(v(1), mean - 0.05) << th << "," << om;
     }
   EXPECT_LT(max_refine, 0.05);
+  // The greedy policy of the grid Q* balances: its Monte-Carlo Q is close to Q* from the initial
+  // states, so a loss ‖Q* − Q^{π_K}‖ near 0.6 (falling within about 10 steps) is the learner's.
+  const GreedyPolicy greedy(qf, 3);
+  Rng init(12);
+  double loss = 0;
+  for (int i = 0; i < 20; ++i) {
+    const State s = domain->initial_state(init);
+    const Vector v = qf->values(s);
+    for (int a = 0; a < 3; ++a) loss += std::abs(v(a) - monte_carlo_q(*domain, greedy, s, a, 5, 180, mc)) / 60;
+  }
+  EXPECT_LT(loss, 0.05);
 }
 
 }  // namespace
