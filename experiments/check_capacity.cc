@@ -51,8 +51,7 @@ int check_capacity(const std::vector<std::string>& args) {
   {
     Matrix z(n, setup.map->dim());
     for (Index t = 0; t < n; ++t) z.row(t) = (*setup.map)(data[static_cast<size_t>(t)].state, data[static_cast<size_t>(t)].action).transpose();
-    for (Index t = 0; t < n; ++t)
-      for (Index p = 0; p <= t; ++p) base(t, p) = base(p, t) = (*setup.kernel)(z.row(t).transpose(), z.row(p).transpose());
+    for (Index t = 0; t < n; ++t) setup.kernel->row(z.row(t).transpose(), z, base.col(t));  // symmetric: column t = row t
   }
   const GreedyPolicy pi0(std::make_shared<ZeroQFunction>(na), na);
   BellmanSamples samples = build_bellman_samples(data, *setup.map, pi0, setup.domain->discount(), Formulation::per_transition);

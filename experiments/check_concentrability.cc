@@ -87,6 +87,8 @@ int check_concentrability(const std::vector<std::string>& args) {
     summary << buf;
   }
   summary << "\n";
+  std::vector<theory::CellHistogram> nu_cells;
+  for (int b : bins) nu_cells.emplace_back(nu, b);
   const double gamma = domain.discount();
   double series = 0;
   nlohmann::json rows = nlohmann::json::array();
@@ -96,8 +98,9 @@ int check_concentrability(const std::vector<std::string>& args) {
     std::snprintf(head, sizeof head, "  %4d   %.3f   ", m, mu.mass);
     summary << head;
     double finest = 0;
-    for (int b : bins) {
-      const theory::HistogramConcentrability h = theory::histogram_concentrability(mu, nu, b);
+    for (const theory::CellHistogram& cells : nu_cells) {
+      const int b = cells.bins();
+      const theory::HistogramConcentrability h = theory::histogram_concentrability(mu, cells);
       csv << m << "," << b << "," << h.cells << "," << csv_number(h.c) << "," << fmt(h.uncovered_mass) << "," << fmt(mu.mass) << "\n";
       char cell[40];
       std::snprintf(cell, sizeof cell, "%-8.4g [%-8.3g]    ", h.c, h.uncovered_mass);

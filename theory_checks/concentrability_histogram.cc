@@ -9,47 +9,47 @@
 
 namespace apibrm::theory {
 
-namespace {
+CellHistogram::CellHistogram(const StateActionSample& nu, int bins) : bins_(bins) {
+  require(bins >= 1, "bins", bins, ">= 1");
+  if (nu.features.rows() == 0) throw InputError("histogram_concentrability: the nu sample is empty");
+  if (static_cast<size_t>(nu.features.rows()) != nu.actions.size()) throw InputError("histogram_concentrability: one action per point is needed");
+  if (!nu.features.allFinite()) throw InputError("histogram_concentrability: a feature is NaN or infinite");
+  lo_ = nu.features.colwise().minCoeff().transpose();
+  hi_ = nu.features.colwise().maxCoeff().transpose();
+  for (Index t = 0; t < nu.features.rows(); ++t) counts_[key(nu.features.row(t).transpose(), nu.actions[static_cast<size_t>(t)])] += 1;
+  total_ = static_cast<double>(nu.features.rows()) / nu.mass;
+}
 
-// The cell of a point: one interval index per feature coordinate and the action, as a string key.
-// Points outside the box get an empty key.
-std::string cell_key(const Eigen::Ref<const Vector>& phi, Action a, const Vector& lo, const Vector& hi, int bins) {
+// One interval index per feature coordinate and the action, as a string key.
+std::string CellHistogram::key(const Eigen::Ref<const Vector>& phi, Action a) const {
   std::string key;
   key.reserve(static_cast<size_t>(phi.size() + 1) * sizeof(int));
   auto put = [&key](int v) { key.append(reinterpret_cast<const char*>(&v), sizeof v); };
   for (Index i = 0; i < phi.size(); ++i) {
-    if (phi(i) < lo(i) || phi(i) > hi(i)) return {};
-    const double width = hi(i) - lo(i);
-    const int j = width > 0 ? std::min(bins - 1, static_cast<int>(std::floor((phi(i) - lo(i)) / width * bins))) : 0;
+    if (phi(i) < lo_(i) || phi(i) > hi_(i)) return {};
+    const double width = hi_(i) - lo_(i);
+    const int j = width > 0 ? std::min(bins_ - 1, static_cast<int>(std::floor((phi(i) - lo_(i)) / width * bins_))) : 0;
     put(j);
   }
   put(a);
   return key;
 }
 
-}  // namespace
-
-HistogramConcentrability histogram_concentrability(const StateActionSample& mu, const StateActionSample& nu, int bins) {
-  require(bins >= 1, "bins", bins, ">= 1");
-  const Index d = nu.features.cols();
-  if (nu.features.rows() == 0) throw InputError("histogram_concentrability: the nu sample is empty");
-  if (mu.features.cols() != d) throw InputError("histogram_concentrability: mu and nu have different feature dimensions");
-  if (static_cast<size_t>(mu.features.rows()) != mu.actions.size() || static_cast<size_t>(nu.features.rows()) != nu.actions.size())
-    throw InputError("histogram_concentrability: one action per point is needed");
-  if (!nu.features.allFinite() || !mu.features.allFinite()) throw InputError("histogram_concentrability: a feature is NaN or infinite");
-  const Vector lo = nu.features.colwise().minCoeff().transpose(), hi = nu.features.colwise().maxCoeff().transpose();
-  std::unordered_map<std::string, double> nu_count, mu_count;
-  for (Index t = 0; t < nu.features.rows(); ++t) nu_count[cell_key(nu.features.row(t).transpose(), nu.actions[static_cast<size_t>(t)], lo, hi, bins)] += 1;
+HistogramConcentrability histogram_concentrability(const StateActionSample& mu, const CellHistogram& nu) {
+  if (mu.features.cols() != nu.dim()) throw InputError("histogram_concentrability: mu and nu have different feature dimensions");
+  if (static_cast<size_t>(mu.features.rows()) != mu.actions.size()) throw InputError("histogram_concentrability: one action per point is needed");
+  if (!mu.features.allFinite()) throw InputError("histogram_concentrability: a feature is NaN or infinite");
+  std::unordered_map<std::string, double> mu_count;
   double outside = 0;
   for (Index t = 0; t < mu.features.rows(); ++t) {
-    const std::string key = cell_key(mu.features.row(t).transpose(), mu.actions[static_cast<size_t>(t)], lo, hi, bins);
+    const std::string key = nu.key(mu.features.row(t).transpose(), mu.actions[static_cast<size_t>(t)]);
     if (key.empty()) outside += 1;
     else mu_count[key] += 1;
   }
   HistogramConcentrability out;
-  out.bins = bins;
-  out.cells = static_cast<long>(nu_count.size());
-  const double N = static_cast<double>(mu.features.rows()), M = static_cast<double>(nu.features.rows());
+  out.bins = nu.bins();
+  out.cells = static_cast<long>(nu.counts().size());
+  const double N = static_cast<double>(mu.features.rows());
   if (N < 2) {
     out.c = std::nan("");
     out.uncovered_mass = mu.mass;
@@ -57,17 +57,21 @@ HistogramConcentrability histogram_concentrability(const StateActionSample& mu, 
   }
   double c2 = 0, uncovered = outside;
   for (const auto& [key, n_mu] : mu_count) {
-    const auto it = nu_count.find(key);
-    if (it == nu_count.end()) {
+    const auto it = nu.counts().find(key);
+    if (it == nu.counts().end()) {
       uncovered += n_mu;
       continue;
     }
     const double mu2 = mu.mass * mu.mass * n_mu * (n_mu - 1) / (N * (N - 1));
-    c2 += mu2 / (it->second / M);
+    c2 += mu2 / (it->second / nu.total());
   }
-  out.c = std::sqrt(c2 / nu.mass);
+  out.c = std::sqrt(c2);
   out.uncovered_mass = mu.mass * uncovered / N;
   return out;
+}
+
+HistogramConcentrability histogram_concentrability(const StateActionSample& mu, const StateActionSample& nu, int bins) {
+  return histogram_concentrability(mu, CellHistogram(nu, bins));
 }
 
 std::vector<StateActionSample> propagate_distribution(const Domain& domain, const Policy& pi, int m_max, long trajectories, Rng& rng) {

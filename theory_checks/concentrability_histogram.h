@@ -14,6 +14,8 @@
 // Q-error at an absorbing state is 0 and does not propagate).
 #pragma once
 
+#include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "core/mdp/domain.h"
@@ -34,6 +36,26 @@ struct HistogramConcentrability {
   double uncovered_mass = 0.0;   // μ mass in cells with no ν point
 };
 
+// The cells of a ν sample at one resolution: the box it spans and its count per cell. Built once
+// and reused for every μ_m.
+class CellHistogram {
+ public:
+  CellHistogram(const StateActionSample& nu, int bins);
+  int bins() const { return bins_; }
+  // The cell of a point; empty outside the box.
+  std::string key(const Eigen::Ref<const Vector>& phi, Action a) const;
+  const std::unordered_map<std::string, double>& counts() const { return counts_; }
+  double total() const { return total_; }
+  Index dim() const { return lo_.size(); }
+
+ private:
+  int bins_;
+  Vector lo_, hi_;
+  std::unordered_map<std::string, double> counts_;
+  double total_ = 0;
+};
+
+HistogramConcentrability histogram_concentrability(const StateActionSample& mu, const CellHistogram& nu);
 HistogramConcentrability histogram_concentrability(const StateActionSample& mu, const StateActionSample& nu, int bins);
 
 // μ_0..μ_{m_max} of `trajectories` runs of pi from the domain's initial states.
