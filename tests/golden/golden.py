@@ -89,6 +89,8 @@ def run_all(binary, src, work):
         r = subprocess.run([binary] + args, cwd=folder, capture_output=True, text=True)
         if r.returncode != 0:
             sys.exit(f"golden: {name}: exit {r.returncode}: {r.stderr.strip()}")
+        with open(os.path.join(folder, "stdout.txt"), "w") as f:  # kept for reading, not compared
+            f.write(r.stdout)
         outdir = os.path.join(folder, "o")
         for root, _, files in os.walk(outdir):
             for f in sorted(files):
