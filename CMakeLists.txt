@@ -26,8 +26,10 @@ target_compile_options(apibrm_warnings INTERFACE
   $<BUILD_INTERFACE:$<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>>)
 
 add_subdirectory(core)
+add_subdirectory(config)
 add_subdirectory(theory_checks)
 add_subdirectory(experiments)
+add_subdirectory(app)
 
 if(APIBRM_BUILD_TESTS)
   enable_testing()
@@ -37,14 +39,14 @@ if(APIBRM_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# Installable, exported CMake package: find_package(apibrm) gives apibrm::core and apibrm::theory.
+# Installable, exported CMake package: find_package(apibrm) gives apibrm::core, apibrm::config and apibrm::theory.
 include(CMakePackageConfigHelpers)
-install(TARGETS apibrm_core apibrm_theory apibrm_warnings EXPORT apibrmTargets
+install(TARGETS apibrm_core apibrm_config apibrm_theory apibrm_warnings EXPORT apibrmTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/apibrm)
 install(TARGETS apibrm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY core theory_checks DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/apibrm
+install(DIRECTORY core config theory_checks DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/apibrm
         FILES_MATCHING PATTERN "*.h")
 install(EXPORT apibrmTargets NAMESPACE apibrm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/apibrm)
 configure_package_config_file(cmake/apibrmConfig.cmake.in

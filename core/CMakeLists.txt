@@ -1,5 +1,6 @@
 add_library(apibrm_core
   error.cc
+  text.cc
   mdp/domain.cc
   mdp/tabular_mdp.cc
   domains/params.cc
@@ -27,6 +28,7 @@ add_library(apibrm_core
   rl/api_brm.cc
   rl/online_api_brm.cc
   rl/evaluation.cc
+  rl/tabulate.cc
 )
 add_library(apibrm::core ALIAS apibrm_core)
 set_target_properties(apibrm_core PROPERTIES EXPORT_NAME core OUTPUT_NAME apibrm_core)

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "experiments/common.h"
+#include "core/text.h"
 
 namespace apibrm::experiments {
 

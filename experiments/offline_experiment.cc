@@ -5,145 +5,150 @@
 #include <cstdio>
 #include <sstream>
 
+#include "config/learner_options.h"
+#include "config/setup.h"
 #include "core/domains/chain_walk/chain_walk.h"
-#include "core/domains/registry.h"
 #include "core/error.h"
 #include "core/rl/api_brm.h"
 #include "core/rl/sampling.h"
-#include "experiments/common.h"
-#include "experiments/run_folder.h"
+#include "core/rl/tabulate.h"
+#include "core/text.h"
 #include "theory_checks/bellman_residual.h"
 
 
 namespace apibrm::experiments {
 
-ApiBrmOptions api_options(const Config& c, bool finite) {
-  ApiBrmOptions o;
-  o.iterations = static_cast<int>(c.integer("api.iterations"));
-  o.C = c.number("svr.C");
-  o.epsilon = c.number("svr.epsilon");
-  o.use_bias = c.boolean("svr.bias");
-  o.formulation = formulation_of(c, finite);
-  o.next_state_policy = parse_next_state_policy(c.string("api.next_state_policy"));
-  o.next_state_epsilon = c.number("api.next_state_epsilon");
-  o.smo.tolerance = c.number("svr.tolerance");
-  o.smo.shrinking = c.boolean("svr.shrinking");
-  const double mb = c.number("svr.cache_mb");
-  require(mb >= 1.0 && mb <= 1.0e6, "svr.cache_mb", mb, "in [1, 1e6]");
-  o.smo.cache_bytes = static_cast<std::size_t>(mb * 1024.0 * 1024.0);
-  o.smo.max_iterations = c.integer("svr.max_iterations");
-  o.solver = parse_solver(c.string("api.solver"));
-  o.refactor_every = c.integer("svr.refactor_every");
-  o.validate();
-  return o;
+namespace {
+
+struct OfflineData {
+  long episodes = 0, steps = 0;
+  Dataset data;
+};
+
+// sampling.*: Method-1's data, random episodes of the uniform behaviour policy.
+OfflineData collect_offline_data(const Config& config, const Domain& domain, long seed) {
+  OfflineData d;
+  d.episodes = config.integer("sampling.episodes");
+  d.steps = config.integer("sampling.steps");
+  require(d.episodes >= 1 && d.episodes <= 10000000, "sampling.episodes", static_cast<double>(d.episodes), "in [1, 1e7]");
+  require(d.steps >= 1 && d.steps <= 10000000, "sampling.steps", static_cast<double>(d.steps), "in [1, 1e7]");
+  if (config.string("sampling.behaviour") != "uniform")
+    throw ConfigError("sampling.behaviour = \"" + config.string("sampling.behaviour") + "\": must be \"uniform\"");
+  Rng rng(static_cast<std::uint64_t>(seed));
+  const UniformPolicy behaviour(domain.num_actions());
+  d.data = collect_episodes(domain, behaviour, static_cast<int>(d.episodes), static_cast<int>(d.steps), rng);
+  return d;
 }
+
+void summary_head(std::ostringstream& summary, const Config& config, const Domain& domain, long seed, const OfflineData& d,
+                  const ApiBrmResult& result, const ApiBrmOptions& options) {
+  summary << "apibrm run: " << config.string("experiment.name") << " — " << domain.name();
+  if (auto* cw = dynamic_cast<const ChainWalk*>(&domain)) summary << " (" << cw->options().variant << ", " << cw->options().states << " states)";
+  summary << ", offline API-BRMε (Method-1), seed " << seed << "\n";
+  summary << "  data: " << d.data.size() << " transitions (" << d.episodes << " episodes x " << d.steps
+          << " random actions) -> " << result.iterations.front().samples << " SVR samples (" << to_string(options.formulation) << ")\n";
+  summary << "  kernel: RBF, sigma " << config.number("kernel.sigma") << "; C = " << options.C << ", epsilon = "
+          << options.epsilon << ", gamma = " << domain.discount() << ", " << options.iterations << " policy iterations\n";
+}
+
+// iterations.csv's rows and the summary's iteration table on a finite domain: each Q̂_k against exact quantities.
+void finite_iterations(const Domain& domain, const TabularMdp& mdp, const ApiBrmResult& result, const ApiBrmOptions& options,
+                       const Vector& v_star, std::ostringstream& iter_csv, std::ostringstream& summary) {
+  const Index ns = mdp.num_states();
+  const auto names = domain.action_names();
+  summary << "  iter  policy evaluated      |S|  |E|  |R|   objective      KKT viol.   Bellman res. (sup)\n";
+  DeterministicPolicy evaluated(static_cast<size_t>(ns), 0);  // π_1 = greedy(Q_0 ≡ 0) = action 0
+  for (const PolicyIterationRecord& rec : result.iterations) {
+    const Matrix qk = tabulate(*rec.q, domain, ns);
+    const auto res = theory::bellman_residual(mdp, qk, TabularMdp::to_stochastic(evaluated, mdp.num_actions()));
+    const DeterministicPolicy greedy_k = TabularMdp::greedy(qk);
+    const Vector v_k = TabularMdp::state_values(mdp.evaluate(greedy_k), TabularMdp::to_stochastic(greedy_k, mdp.num_actions()));
+    const double loss_k = (v_star - v_k).maxCoeff();
+    const std::string pol = policy_string(evaluated, names);
+    iter_csv << rec.iteration << "," << pol << "," << rec.transitions << "," << rec.samples << "," << rec.points << ","
+             << rec.svr.n_support() << "," << rec.svr.n_margin << "," << rec.svr.n_error << "," << fmt(rec.svr.objective)
+             << "," << fmt(rec.svr.kkt_violation) << "," << fmt(rec.svr.dual_gap) << "," << rec.svr.iterations << ","
+             << svr::to_string(rec.svr.status) << "," << fmt(res.sup) << "," << fmt(loss_k) << ","
+             << (options.solver == PolicyEvaluationSolver::incremental ? rec.replaced : rec.samples) << "\n";
+    char line[200];
+    std::snprintf(line, sizeof line, "  %3d   %-20s %4ld %4ld %4ld  %12.6g  %10.3g  %10.4g\n", rec.iteration,
+                  pol.substr(0, 20).c_str(), static_cast<long>(rec.svr.n_margin), static_cast<long>(rec.svr.n_error),
+                  static_cast<long>(rec.svr.n_remaining), rec.svr.objective, rec.svr.kkt_violation, res.sup);
+    summary << line;
+    evaluated = greedy_k;
+  }
+}
+
+// Final: π̂ = greedy(Q̂_K), its exact Q^π̂, the optimal Q*; q_values.csv and the results.
+void finite_final(const Domain& domain, const TabularMdp& mdp, const ApiBrmResult& result, const Matrix& q_star,
+                  RunOutput& out, nlohmann::json& results, std::ostringstream& summary) {
+  const Index ns = mdp.num_states();
+  const auto names = domain.action_names();
+  const DeterministicPolicy pi_star = TabularMdp::greedy(q_star, 1e-9);
+  const Vector v_star = q_star.rowwise().maxCoeff();
+  const Matrix q_hat = tabulate(*result.q, domain, ns);
+  const DeterministicPolicy pi_hat = TabularMdp::greedy(q_hat);
+  const Matrix q_pi_hat = mdp.evaluate(pi_hat);
+  const Vector v_pi_hat = TabularMdp::state_values(q_pi_hat, TabularMdp::to_stochastic(pi_hat, mdp.num_actions()));
+  const double loss = (v_star - v_pi_hat).maxCoeff();
+  Index arg_s = 0, arg_a = 0;
+  const double max_err = (q_hat - q_pi_hat).cwiseAbs().maxCoeff(&arg_s, &arg_a);
+  out.files["q_values.csv"] = q_values_csv(domain, q_hat, q_pi_hat, q_star, pi_hat, pi_star);
+  const std::string learned = policy_string(pi_hat, names), optimal = policy_string(pi_star, names);
+  results["learned_policy"] = learned;
+  results["optimal_policy"] = optimal;
+  results["loss"] = loss;
+  results["max_abs_q_error"] = max_err;
+  results["max_abs_q_error_at"] = {{"state", domain.state_of_index(arg_s)(0)}, {"action", arg_a}};
+  summary << "  learned policy  " << learned << "\n  optimal policy  " << optimal
+          << (learned == optimal ? "   (identical)" : "   (differs)") << "\n";
+  summary << "  loss  max_s V*(s) - V^pi(s) = " << fmt(loss) << "\n";
+  summary << "  max |Q^ - Q^pi^| = " << fmt(max_err) << " (state " << fmt(domain.state_of_index(arg_s)(0)) << ", action "
+          << names[static_cast<size_t>(arg_a)] << "); Q^pi^ ranges over [" << fmt(q_pi_hat.minCoeff()) << ", "
+          << fmt(q_pi_hat.maxCoeff()) << "]\n";
+}
+
+}  // namespace
 
 RunOutput run_offline_experiment(const Config& config) {
   const auto wall0 = std::chrono::steady_clock::now();
   // ---- validate everything before any work
   Setup setup = make_setup(config);
   const long seed = setup.seed;
-  const std::unique_ptr<Domain>& domain = setup.domain;
-  const long episodes = config.integer("sampling.episodes"), steps = config.integer("sampling.steps");
-  require(episodes >= 1 && episodes <= 10000000, "sampling.episodes", static_cast<double>(episodes), "in [1, 1e7]");
-  require(steps >= 1 && steps <= 10000000, "sampling.steps", static_cast<double>(steps), "in [1, 1e7]");
-  if (config.string("sampling.behaviour") != "uniform")
-    throw ConfigError("sampling.behaviour = \"" + config.string("sampling.behaviour") + "\": must be \"uniform\"");
-  const std::optional<TabularMdp> mdp = domain->tabular();
+  const Domain& domain = *setup.domain;
+  const std::optional<TabularMdp> mdp = domain.tabular();
   const ApiBrmOptions options = api_options(config, mdp.has_value());
-  const StateActionMap& map = *setup.map;
-  const StateActionRbf& kernel = *setup.kernel;
-  const double gamma = domain->discount();
-
-  // ---- data (Method-1: uniform random behaviour policy)
-  Rng rng(static_cast<std::uint64_t>(seed));
-  const UniformPolicy behaviour(domain->num_actions());
-  const Dataset data = collect_episodes(*domain, behaviour, static_cast<int>(episodes), static_cast<int>(steps), rng);
+  const OfflineData d = collect_offline_data(config, domain, seed);
   const auto t_data = std::chrono::steady_clock::now();
-
-  // ---- learning
-  const ApiBrmResult result = offline_api_brm(data, map, kernel, gamma, options);
+  const ApiBrmResult result = offline_api_brm(d.data, *setup.map, *setup.kernel, domain.discount(), options);
   const auto t_learn = std::chrono::steady_clock::now();
 
   RunOutput out;
-  const auto names = domain->action_names();
   std::ostringstream iter_csv, summary;
   iter_csv << "iteration,policy_evaluated,transitions,samples,points,n_support,n_margin,n_error,objective,"
               "kkt_violation,dual_gap,solver_iterations,status,bellman_residual_sup,loss_greedy,resolved_samples\n";
   nlohmann::json results;
-  summary << "apibrm run: " << config.string("experiment.name") << " — " << domain->name();
-  if (auto* cw = dynamic_cast<const ChainWalk*>(domain.get())) summary << " (" << cw->options().variant << ", " << cw->options().states << " states)";
-  summary << ", offline API-BRMε (Method-1), seed " << seed << "\n";
-  summary << "  data: " << data.size() << " transitions (" << episodes << " episodes x " << steps
-          << " random actions) -> " << result.iterations.front().samples << " SVR samples (" << to_string(options.formulation) << ")\n";
-  summary << "  kernel: RBF, sigma " << config.number("kernel.sigma") << "; C = " << options.C << ", epsilon = "
-          << options.epsilon << ", gamma = " << gamma << ", " << options.iterations << " policy iterations\n";
-
+  summary_head(summary, config, domain, seed, d, result, options);
   if (mdp) {
-    const Index ns = mdp->num_states();
     const Matrix q_star = mdp->policy_iteration().q;  // exact (Howard), not value iteration
-    const DeterministicPolicy pi_star = TabularMdp::greedy(q_star, 1e-9);
-    const Vector v_star = q_star.rowwise().maxCoeff();
-    summary << "  iter  policy evaluated      |S|  |E|  |R|   objective      KKT viol.   Bellman res. (sup)\n";
-    DeterministicPolicy evaluated(static_cast<size_t>(ns), 0);  // π_1 = greedy(Q_0 ≡ 0) = action 0
-    for (const PolicyIterationRecord& rec : result.iterations) {
-      const Matrix qk = tabulate(*rec.q, *domain, ns);
-      const auto res = theory::bellman_residual(*mdp, qk, TabularMdp::to_stochastic(evaluated, mdp->num_actions()));
-      const DeterministicPolicy greedy_k = TabularMdp::greedy(qk);
-      const Vector v_k = TabularMdp::state_values(mdp->evaluate(greedy_k), TabularMdp::to_stochastic(greedy_k, mdp->num_actions()));
-      const double loss_k = (v_star - v_k).maxCoeff();
-      const std::string pol = policy_string(evaluated, names);
-      iter_csv << rec.iteration << "," << pol << "," << rec.transitions << "," << rec.samples << "," << rec.points << ","
-               << rec.svr.n_support() << "," << rec.svr.n_margin << "," << rec.svr.n_error << "," << fmt(rec.svr.objective)
-               << "," << fmt(rec.svr.kkt_violation) << "," << fmt(rec.svr.dual_gap) << "," << rec.svr.iterations << ","
-               << svr::to_string(rec.svr.status) << "," << fmt(res.sup) << "," << fmt(loss_k) << ","
-               << (options.solver == PolicyEvaluationSolver::incremental ? rec.replaced : rec.samples) << "\n";
-      char line[200];
-      std::snprintf(line, sizeof line, "  %3d   %-20s %4ld %4ld %4ld  %12.6g  %10.3g  %10.4g\n", rec.iteration,
-                    pol.substr(0, 20).c_str(), static_cast<long>(rec.svr.n_margin), static_cast<long>(rec.svr.n_error),
-                    static_cast<long>(rec.svr.n_remaining), rec.svr.objective, rec.svr.kkt_violation, res.sup);
-      summary << line;
-      evaluated = greedy_k;
-    }
-    // Final: π̂ = greedy(Q̂_K), its exact Q^π̂, the optimal Q*.
-    const Matrix q_hat = tabulate(*result.q, *domain, ns);
-    const DeterministicPolicy pi_hat = TabularMdp::greedy(q_hat);
-    const Matrix q_pi_hat = mdp->evaluate(pi_hat);
-    const Vector v_pi_hat = TabularMdp::state_values(q_pi_hat, TabularMdp::to_stochastic(pi_hat, mdp->num_actions()));
-    const double loss = (v_star - v_pi_hat).maxCoeff();
-    Index arg_s = 0, arg_a = 0;
-    const double max_err = (q_hat - q_pi_hat).cwiseAbs().maxCoeff(&arg_s, &arg_a);
-    out.files["q_values.csv"] = q_values_csv(*domain, q_hat, q_pi_hat, q_star, pi_hat, pi_star);
-    const std::string learned = policy_string(pi_hat, names), optimal = policy_string(pi_star, names);
-    results["learned_policy"] = learned;
-    results["optimal_policy"] = optimal;
-    results["loss"] = loss;
-    results["max_abs_q_error"] = max_err;
-    results["max_abs_q_error_at"] = {{"state", domain->state_of_index(arg_s)(0)}, {"action", arg_a}};
-    summary << "  learned policy  " << learned << "\n  optimal policy  " << optimal
-            << (learned == optimal ? "   (identical)" : "   (differs)") << "\n";
-    summary << "  loss  max_s V*(s) - V^pi(s) = " << fmt(loss) << "\n";
-    summary << "  max |Q^ - Q^pi^| = " << fmt(max_err) << " (state " << fmt(domain->state_of_index(arg_s)(0)) << ", action "
-            << names[static_cast<size_t>(arg_a)] << "); Q^pi^ ranges over [" << fmt(q_pi_hat.minCoeff()) << ", "
-            << fmt(q_pi_hat.maxCoeff()) << "]\n";
+    finite_iterations(domain, *mdp, result, options, q_star.rowwise().maxCoeff(), iter_csv, summary);
+    finite_final(domain, *mdp, result, q_star, out, results, summary);
   }
   const PolicyIterationRecord& last = result.iterations.back();
   summary << "  support vectors (last iteration): " << last.svr.n_support() << " of " << last.samples << " samples (|S| = "
           << last.svr.n_margin << " margin, |E| = " << last.svr.n_error << " error)\n";
   results["n_support_last"] = last.svr.n_support();
   results["samples_last"] = last.samples;
-  results["transitions"] = data.size();
+  results["transitions"] = d.data.size();
   results["formulation"] = to_string(options.formulation);
   out.files["iterations.csv"] = iter_csv.str();
 
-  const auto wall1 = std::chrono::steady_clock::now();
-  const double wall = std::chrono::duration<double>(wall1 - wall0).count();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   summary << "  wall time " << fmt(std::round(wall * 1e4) / 1e4) << " s\n";
   summary << "  result: ";
   if (results.contains("learned_policy"))
     summary << "policy " << results["learned_policy"].get<std::string>() << ", loss " << fmt(results["loss"].get<double>()) << ", ";
   summary << "support vectors " << last.svr.n_support() << " of " << last.samples << " samples\n";
-
   double solve_total = 0.0, build_total = 0.0;
   for (const auto& rec : result.iterations) {
     solve_total += rec.svr.solve_seconds;

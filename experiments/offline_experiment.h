@@ -4,16 +4,12 @@
 // Everything is computed before anything is written; the files then appear atomically.
 #pragma once
 
-#include "core/rl/api_brm.h"
-#include "experiments/common.h"
-#include "experiments/config.h"
+#include "config/config.h"
+#include "experiments/run_output.h"
 
 namespace apibrm::experiments {
 
 // Validates the config (ConfigError naming the key) and runs the experiment.
 RunOutput run_offline_experiment(const Config& config);
-
-// The validated Algorithm 1 options of a config (svr.*, api.*); ConfigError names the key.
-ApiBrmOptions api_options(const Config& c, bool finite);
 
 }  // namespace apibrm::experiments

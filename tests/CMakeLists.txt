@@ -28,7 +28,7 @@ apibrm_test(online_api_brm_test core/rl/online_api_brm_test.cc integration)
 apibrm_test(evaluation_test core/rl/evaluation_test.cc unit)
 apibrm_test(q_function_test core/rl/q_function_test.cc unit)
 apibrm_test(sampling_test core/rl/sampling_test.cc unit)
-apibrm_test(config_test experiments/config_test.cc unit)
+apibrm_test(config_test config/config_test.cc unit)
 apibrm_test(continuous_outputs_test experiments/continuous_outputs_test.cc unit)
 apibrm_test(mixing_test theory_checks/mixing_test.cc unit)
 apibrm_test(bellman_residual_test theory_checks/bellman_residual_test.cc unit)
@@ -60,3 +60,14 @@ foreach(config ${apibrm_continuous_configs})
             ${CMAKE_CURRENT_BINARY_DIR}/smoke/${name})
   set_tests_properties(smoke_${name} PROPERTIES LABELS smoke)
 endforeach()
+
+# Behaviour lock of the architecture refactoring: the same output files as recorded before it.
+add_test(NAME golden_outputs
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/golden/golden.py --bin $<TARGET_FILE:apibrm> --src ${PROJECT_SOURCE_DIR}
+          --work ${CMAKE_CURRENT_BINARY_DIR}/golden --compare ${PROJECT_SOURCE_DIR}/tests/golden/expected.txt)
+set_tests_properties(golden_outputs PROPERTIES LABELS integration)
+
+# No function in app/ or experiments/ longer than 80 lines.
+add_test(NAME function_length COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/function_length.py --max 80 app experiments
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(function_length PROPERTIES LABELS unit)

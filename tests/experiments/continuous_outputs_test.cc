@@ -8,7 +8,7 @@
 #include "core/domains/registry.h"
 #include "core/rl/evaluation.h"
 #include "experiments/continuous_outputs.h"
-#include "experiments/domain_defaults.h"
+#include "config/domain_defaults.h"
 
 namespace apibrm::experiments {
 namespace {

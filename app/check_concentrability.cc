@@ -1,0 +1,149 @@
+// `apibrm check concentrability`: the coefficients c(m) = ‖d(ρ(P^π)^m)/dν‖_{2,ν} (the terms of
+// eq. 4.14 with m1 = 0) on any domain by histogram density ratios (theory_checks/
+// concentrability_histogram.h), for m = 0..m_max and partitions of increasing resolution. ν is the
+// config's offline sampling distribution (uniform behaviour, episodes of sampling.steps), ρ the
+// domain's initial-state distribution with a₀ ~ π, and π either that uniform behaviour or the
+// greedy policy of the Q̂_K that `apibrm run` learns from the config's data.
+#include "app/check_common.h"
+#include "app/command.h"
+#include "app/config_flags.h"
+#include "config/learner_options.h"
+#include "config/setup.h"
+#include "core/error.h"
+#include "core/rl/api_brm.h"
+#include "core/rl/policy.h"
+#include "core/rl/sampling.h"
+#include "core/text.h"
+#include "theory_checks/concentrability_histogram.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+
+namespace apibrm::app {
+
+namespace {
+
+std::vector<int> bins_of(const Args& args) {
+  std::vector<int> bins;
+  for (const std::string& b : split(args.text("--bins"), ',')) bins.push_back(static_cast<int>(parse_integer("--bins", b)));
+  if (bins.empty()) throw ConfigError("--bins: give at least one number of bins per coordinate");
+  for (int b : bins) require(b >= 1 && b <= 1000, "--bins", b, "in [1, 1000]");
+  return bins;
+}
+
+// π: the uniform behaviour, or the greedy policy of the Q̂_K `apibrm run` learns from the config's data.
+std::shared_ptr<const Policy> policy_of(const std::string& name, const Config& config, const Setup& setup) {
+  const Domain& domain = *setup.domain;
+  const int na = domain.num_actions();
+  if (name == "uniform") return std::make_shared<UniformPolicy>(na);
+  const ApiBrmOptions options = api_options(config, domain.tabular().has_value());
+  Rng rng(static_cast<std::uint64_t>(setup.seed));  // the data of `apibrm run` with this config and seed
+  const Dataset data = collect_episodes(domain, UniformPolicy(na), static_cast<int>(config.integer("sampling.episodes")),
+                                        static_cast<int>(config.integer("sampling.steps")), rng);
+  return std::make_shared<GreedyPolicy>(offline_api_brm(data, *setup.map, *setup.kernel, domain.discount(), options).q, na);
+}
+
+// ν: nu_samples transitions of the uniform behaviour, as (φ(s), a).
+theory::StateActionSample nu_sample(const Domain& domain, long nu_samples, int steps, Rng& rng) {
+  theory::StateActionSample nu;
+  const Dataset d = collect_transitions(domain, UniformPolicy(domain.num_actions()), nu_samples, steps, rng);
+  nu.features.resize(nu_samples, domain.feature_dim());
+  for (size_t t = 0; t < d.size(); ++t) {
+    nu.features.row(static_cast<Index>(t)) = domain.features(d[t].state).transpose();
+    nu.actions.push_back(d[t].action);
+  }
+  return nu;
+}
+
+int check_concentrability(const Args& args) {
+  const std::string policy_name = args.text("--policy");
+  const long m_max = args.integer("--m-max"), trajectories = args.integer("--trajectories"),
+             nu_samples = args.integer("--nu-samples");
+  if (policy_name != "uniform" && policy_name != "greedy")
+    throw ConfigError("--policy " + policy_name + ": must be uniform (the behaviour) or greedy (of the Q-hat that 'apibrm run' learns)");
+  require(m_max >= 0 && m_max <= 1000, "--m-max", static_cast<double>(m_max), "in [0, 1000]");
+  require(trajectories >= 100, "--trajectories", static_cast<double>(trajectories), ">= 100");
+  require(nu_samples >= 100, "--nu-samples", static_cast<double>(nu_samples), ">= 100");
+  const std::vector<int> bins = bins_of(args);
+  const Config config = config_of(args, true);
+  Setup setup = make_setup(config);
+  const Domain& domain = *setup.domain;
+  const std::shared_ptr<const Policy> pi = policy_of(policy_name, config, setup);
+  Rng nu_rng(static_cast<std::uint64_t>(setup.seed) * 7919ULL + 29), mu_rng(static_cast<std::uint64_t>(setup.seed) * 7919ULL + 31);
+  const theory::StateActionSample nu = nu_sample(domain, nu_samples, static_cast<int>(config.integer("sampling.steps")), nu_rng);
+  const std::vector<theory::StateActionSample> mus = theory::propagate_distribution(domain, *pi, static_cast<int>(m_max), trajectories, mu_rng);
+  std::ostringstream csv, summary;
+  csv << "m,bins,cells,c_hat,uncovered_mass,mass\n";
+  summary << "apibrm check concentrability: " << domain.name() << ", pi = " << policy_name << ", rho = initial states, nu = "
+          << nu_samples << " transitions of the uniform behaviour; " << trajectories << " trajectories\n"
+          << "  c_hat(m) = ||d(rho P^m)/d nu||_2,nu by histogram (a lower bound); [uncovered mu mass]\n     m   mass    ";
+  for (int b : bins) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%-22s", ("bins " + std::to_string(b)).c_str());
+    summary << buf;
+  }
+  summary << "\n";
+  std::vector<theory::CellHistogram> nu_cells;
+  for (int b : bins) nu_cells.emplace_back(nu, b);
+  const double gamma = domain.discount();
+  double series = 0;
+  nlohmann::json rows = nlohmann::json::array();
+  for (int m = 0; m <= m_max; ++m) {
+    const theory::StateActionSample& mu = mus[static_cast<size_t>(m)];
+    char head[40];
+    std::snprintf(head, sizeof head, "  %4d   %.3f   ", m, mu.mass);
+    summary << head;
+    double finest = 0;
+    for (const theory::CellHistogram& cells : nu_cells) {
+      const int b = cells.bins();
+      const theory::HistogramConcentrability h = theory::histogram_concentrability(mu, cells);
+      csv << m << "," << b << "," << h.cells << "," << csv_number(h.c) << "," << fmt(h.uncovered_mass) << "," << fmt(mu.mass) << "\n";
+      char cell[40];
+      std::snprintf(cell, sizeof cell, "%-8.4g [%-8.3g]    ", h.c, h.uncovered_mass);
+      summary << cell;
+      finest = std::isnan(h.c) ? 0 : h.c;
+      rows.push_back({{"m", m}, {"bins", b}, {"c_hat", std::isnan(h.c) ? nlohmann::json() : nlohmann::json(h.c)}, {"uncovered_mass", h.uncovered_mass}});
+    }
+    summary << "\n";
+    series += std::pow(gamma, m) * finest;
+  }
+  char result[80];
+  std::snprintf(result, sizeof result, "%.4g", series);
+  summary << "  result: sum_m gamma^m c_hat(m) for m <= " << m_max << " at " << bins.back() << " bins = " << result
+          << " (lower bounds: c_hat underestimates, more so where mass is uncovered)\n";
+  nlohmann::json manifest = check_manifest("concentrability", &config);
+  manifest["seed"] = setup.seed;
+  manifest["options"] = {{"policy", policy_name}, {"m_max", m_max}, {"trajectories", trajectories}, {"nu_samples", nu_samples}, {"bins", bins}};
+  manifest["results"] = {{"rows", rows}, {"discounted_series_finest", series}};
+  const std::string written = write_check_folder(args, "concentrability-seed" + std::to_string(setup.seed),
+                                                 {{"concentrability.csv", csv.str()}}, manifest);
+  std::cout << summary.str() << "  wrote " << written << "\n";
+  return 0;
+}
+
+const RegisterCommand registered({
+    "check concentrability",
+    "the concentrability coefficients c(m) = ||d(rho P^m)/d nu||_2,nu by histogram density ratios, on any domain",
+    "[CONFIG.toml]",
+    {config_set_flag(), seed_flag(),
+     {"--policy", "uniform|greedy", "uniform", "pi: the uniform behaviour, or the greedy policy of the Q-hat 'apibrm run' learns"},
+     {"--m-max", "M", "10", "the largest number of steps m"},
+     {"--trajectories", "T", "20000", "trajectories from rho that estimate rho P^m"},
+     {"--nu-samples", "N", "50000", "transitions of the uniform behaviour that estimate nu"},
+     {"--bins", "B,B,...", "1,2,4,8,16", "partitions: bins per coordinate, coarse to fine"},
+     out_flag("runs/concentrability-seed<N>"), overwrite_flag()},
+    "The terms of eq. 4.14 with m1 = 0: nu is the config's offline sampling distribution, rho the domain's initial "
+    "states with a0 ~ pi. Histogram ratios are lower bounds; the uncovered mass says how much of rho P^m falls where nu "
+    "has none. Writes concentrability.csv and manifest.json.",
+    check_concentrability,
+});
+
+}  // namespace
+
+}  // namespace apibrm::app

@@ -1,0 +1,136 @@
+#include "app/check_common.h"
+#include "app/command.h"
+#include "app/config_flags.h"
+#include "core/error.h"
+#include "core/text.h"
+#include "theory_checks/mixing.h"
+#include "theory_checks/mixing_calibration.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <type_traits>
+
+#include <nlohmann/json.hpp>
+
+
+namespace apibrm::app {
+
+namespace {
+
+theory::MixingOptions mixing_options(const Args& args) {
+  theory::MixingOptions o;
+  o.max_lag = static_cast<int>(args.integer("--max-lag"));
+  o.memory = static_cast<int>(args.integer("--memory"));
+  o.bins = static_cast<int>(args.integer("--bins"));
+  o.bootstrap = static_cast<int>(args.integer("--bootstrap"));
+  o.seed = static_cast<std::uint64_t>(args.integer("--seed"));
+  return o;
+}
+
+int check_mixing(const Args& args) {
+  const std::string input = args.text("--input");
+  const std::vector<std::string> columns = args.given("--columns") ? split(args.text("--columns"), ',') : std::vector<std::string>{};
+  const theory::MixingOptions o = mixing_options(args);
+  if (input.empty()) throw ConfigError("--input: 'apibrm check mixing' needs a trajectory CSV");
+  const Matrix path = read_path_csv(input, columns);
+  const theory::MixingEstimate e = theory::estimate_mixing(path, o);
+  std::ostringstream table;
+  table << "lag,beta_hat,ci_low,ci_high\n";
+  for (size_t l = 0; l < e.lags.size(); ++l)
+    table << e.lags[l] << "," << fmt(e.beta(static_cast<Index>(l))) << "," << csv_number(e.ci_low(static_cast<Index>(l))) << ","
+          << csv_number(e.ci_high(static_cast<Index>(l))) << "\n";
+  const std::string estimator = e.finite ? "plugin" : "histogram";
+  std::ostringstream fit;
+  fit << "beta0,beta1,beta1_ci_low,beta1_ci_high,lags_used,noise_floor,estimator,bins,memory,n\n"
+      << (e.fit.lags_used ? fmt(e.fit.beta0) : "") << "," << (e.fit.lags_used ? fmt(e.fit.beta1) : "") << ","
+      << csv_number(e.beta1_low) << "," << csv_number(e.beta1_high) << "," << e.fit.lags_used << "," << fmt(e.noise_floor)
+      << "," << estimator << "," << e.bins << "," << o.memory << "," << path.rows() << "\n";
+  nlohmann::json manifest = check_manifest("mixing");
+  manifest["input"] = input;
+  manifest["options"] = {{"max_lag", o.max_lag}, {"memory", o.memory}, {"bins", o.bins}, {"bootstrap", o.bootstrap},
+                         {"level", o.level}, {"columns", columns}};
+  manifest["seed"] = o.seed;
+  manifest["results"] = {{"n", path.rows()}, {"variables", path.cols()}, {"estimator", estimator}, {"bins", e.bins},
+                         {"noise_floor", e.noise_floor}, {"beta0", e.fit.beta0}, {"beta1", e.fit.beta1},
+                         {"lags_used", e.fit.lags_used}};
+  const std::string written = write_check_folder(args, "mixing-" + std::filesystem::path(input).stem().string(),
+                                                 {{"mixing.csv", table.str()}, {"mixing_fit.csv", fit.str()}}, manifest);
+  std::cout << "apibrm check mixing: " << input << ", " << path.rows() << " steps x " << path.cols() << " variables, "
+            << (e.finite ? "plug-in estimator on the path's values" : "histogram estimator, " + std::to_string(e.bins) + " bins per variable")
+            << ", memory " << o.memory << "\n  lag  beta_hat   " << std::to_string(static_cast<int>(o.level * 100)) << "% interval\n";
+  for (size_t l = 0; l < e.lags.size(); ++l) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "  %3d  %.5f  [%.5f, %.5f]\n", e.lags[l], e.beta(static_cast<Index>(l)), e.ci_low(static_cast<Index>(l)),
+                  e.ci_high(static_cast<Index>(l)));
+    std::cout << buf;
+  }
+  std::cout << "  noise floor (blocks n/2 apart) " << fmt(e.noise_floor) << "\n";
+  if (e.fit.lags_used > 0)
+    std::cout << "  result: beta(a) <= " << fmt(e.fit.beta0) << " exp(-" << fmt(e.fit.beta1) << " a), rate interval [" << fmt(e.beta1_low)
+              << ", " << fmt(e.beta1_high) << "], from " << e.fit.lags_used << " lags above twice the noise floor\n";
+  else
+    std::cout << "  result: no lag is above twice the noise floor: the rate is not identifiable from this path\n";
+  std::cout << "  wrote " << written << "\n";
+  return 0;
+}
+
+int check_mixing_calibration(const Args& args) {
+  const long max_n = args.integer("--max-n");
+  const std::uint64_t seed = static_cast<std::uint64_t>(args.integer("--seed"));
+  require(max_n >= 1000, "--max-n", static_cast<double>(max_n), ">= 1000");
+  const std::vector<theory::CalibrationProcess> procs = theory::calibration_processes();
+  std::cout << "max over a = 1..10 of |beta_hat(a) - beta(a)| (plug-in on the chains, histogram on AR(1)), seed " << seed << "\n\n| n |";
+  for (const auto& p : procs) std::cout << " " << p.name << " |";
+  std::cout << "\n|---|";
+  for (size_t k = 0; k < procs.size(); ++k) std::cout << "---|";
+  std::cout << "\n";
+  for (long n = 1000; n <= max_n; n *= 10) {
+    std::cout << "| 10^" << static_cast<int>(std::round(std::log10(static_cast<double>(n)))) << " |";
+    for (size_t k = 0; k < procs.size(); ++k) {
+      Rng rng(seed * 1000003ULL + k);
+      const Matrix path = theory::simulate_path(procs[k], n, rng);
+      theory::MixingOptions o;
+      o.bootstrap = 0;
+      const theory::MixingEstimate e = theory::estimate_mixing(path, o);
+      char buf[32];
+      std::snprintf(buf, sizeof buf, " %.4f |", (e.beta - theory::exact_beta(procs[k], 10)).cwiseAbs().maxCoeff());
+      std::cout << buf << std::flush;
+    }
+    std::cout << "\n";
+  }
+  return 0;
+}
+
+const RegisterCommand registered_mixing({
+    "check mixing",
+    "beta-mixing coefficients of a trajectory, with bootstrap intervals and an exponential rate fit",
+    "",
+    {{"--input", "PATH.csv", "", "the trajectory: a header row, one row per time step, one column per state variable (required)"},
+     {"--columns", "A,B,...", "", "the columns to use (default: all), e.g. the state columns of trials.csv"},
+     {"--max-lag", "L", "10", "the largest lag a"},
+     {"--memory", "D", "1", "the block length d of the estimator"},
+     {"--bins", "K", "0", "histogram bins per variable (0: the rule of theory_checks/mixing.h)"},
+     {"--bootstrap", "B", "200", "bootstrap replicates of the intervals (0: none)"},
+     {"--seed", "N", "1", "the bootstrap's seed"},
+     out_flag("runs/mixing-<input name>"), overwrite_flag()},
+    "A path with at most 64 values per column uses the plug-in estimator, otherwise the histogram estimator. Writes "
+    "mixing.csv (lag, beta_hat, ci_low, ci_high), mixing_fit.csv (the exponential rate) and manifest.json.",
+    check_mixing,
+});
+
+const RegisterCommand registered_calibration({
+    "check mixing-calibration",
+    "the mixing estimators against the exact beta(a) on three finite chains and two Gaussian AR(1) processes",
+    "",
+    {{"--max-n", "N", "1000000", "the longest path, n = 10^3 .. N"}, {"--seed", "N", "1", "the seed of the simulated paths"}},
+    "Prints a Markdown table of max over a = 1..10 of |beta_hat(a) - beta(a)| for n = 10^3, 10^4, ... on stdout.",
+    check_mixing_calibration,
+});
+
+}  // namespace
+
+}  // namespace apibrm::app

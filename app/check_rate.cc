@@ -1,0 +1,165 @@
+// `apibrm check rate`: the n-sweep of Theorems 4.2 and 4.4 (theory_checks/rate_sweep.h) on the
+// command line: flags, rate.csv, rate_fit.csv, the summary and the manifest.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <numeric>
+#include <sstream>
+
+#include "app/check_common.h"
+#include "app/command.h"
+#include "app/config_flags.h"
+#include "config/setup.h"
+#include "core/error.h"
+#include "core/text.h"
+#include "theory_checks/rate_sweep.h"
+
+namespace apibrm::app {
+
+namespace {
+
+theory::RateSweepOptions sweep_options(const Args& args, const Config& base) {
+  theory::RateSweepOptions o;
+  o.n_min = args.integer("--n-min");
+  o.n_max = args.integer("--n-max");
+  o.reps = args.integer("--reps");
+  o.bootstrap = args.integer("--bootstrap");
+  o.points = args.integer("--points");
+  o.draws = args.integer("--draws");
+  o.n0 = static_cast<double>(args.integer("--n0"));
+  o.c_rule = args.text("--c-rule");
+  o.alpha = args.number("--alpha");
+  o.h_norm2 = args.number("--h-norm2");
+  o.reference_draws = args.integer("--reference-draws");
+  o.loss_states = args.integer("--loss-states");
+  o.loss_rollouts = args.integer("--loss-rollouts");
+  o.validate();
+  const long nodes = args.integer("--reference-nodes");
+  if (nodes != 0) {
+    require(nodes >= 5 && nodes <= 2001, "--reference-nodes", static_cast<double>(nodes), "in [5, 2001] (0: no reference)");
+    const Setup setup = make_setup(base);
+    if (!setup.domain->tabular())
+      o.reference = theory::parse_grid_box(args.text("--reference-box"), setup.domain->state_dim(), setup.domain->name(),
+                                           static_cast<int>(nodes));
+    else
+      throw ConfigError("--reference-nodes: a finite domain has its exact Q*; the reference grid is for continuous domains");
+  }
+  return o;
+}
+
+std::string rate_csv(const theory::RateSweep& s) {
+  std::ostringstream csv;
+  csv << "n,rep,C,bellman_residual_l2,bellman_residual_l2sq_half,loss,q_norm2,support\n";
+  for (const theory::RateRow& m : s.rows)
+    csv << m.n << "," << m.rep << "," << fmt(m.C) << "," << fmt(m.residual) << "," << fmt(m.residual_half) << ","
+        << csv_number(m.loss) << "," << fmt(m.q_norm2) << "," << m.support << "\n";
+  return csv.str();
+}
+
+std::string fit_csv(const theory::RateSweep& s, const theory::RateSweepOptions& o, double e42, double e44) {
+  const auto& br = s.residual_fit;
+  const auto& loss = s.loss_fit;
+  std::ostringstream fit;
+  fit << "quantity,slope,ci_low,ci_high,n0,theorem,bound_exponent\n"
+      << "bellman_residual_l2," << csv_number(br[0]) << "," << csv_number(br[1]) << "," << csv_number(br[2]) << "," << fmt(o.n0)
+      << ",4.2," << csv_number(e42) << "\n"
+      << "loss," << csv_number(loss[0]) << "," << csv_number(loss[1]) << "," << csv_number(loss[2]) << "," << fmt(o.n0) << ",4.4,"
+      << csv_number(e44) << "\n";
+  return fit.str();
+}
+
+std::string rate_summary(const theory::RateSweep& s, const theory::RateSweepOptions& o, double e42, double e44) {
+  std::ostringstream summary;
+  const bool loss = s.finite || s.reference;
+  summary << "apibrm check rate: " << s.domain << ", n = " << o.n_min << ".." << o.n_max << " (x2), " << o.reps << " repetitions, C "
+          << (o.c_rule == "fixed" ? "fixed at " + fmt(s.base.number("svr.C")) : "from lambda_n, alpha " + fmt(o.alpha)) << "; "
+          << (s.finite ? "exact residuals, ||Q^pi0||_H^2 = " + fmt(s.h_norm2)
+                       : "residuals estimated at " + std::to_string(o.points) + " held-out points from nu, " +
+                             std::to_string(o.draws) + " next-state draws each")
+          << "\n       n   mean ||Q1 - T^pi0 Q1||_2,nu   mean loss   mean |S u E|\n";
+  for (size_t i = 0; i < s.n.size(); ++i) {
+    const double reps = static_cast<double>(o.reps);
+    const double br_mean = std::accumulate(s.residuals[i].begin(), s.residuals[i].end(), 0.0) / reps;
+    const double loss_mean = std::accumulate(s.losses[i].begin(), s.losses[i].end(), 0.0) / reps;
+    char loss_text[32] = "n/a", buf[160];
+    if (loss) std::snprintf(loss_text, sizeof loss_text, "%.5g", loss_mean);
+    std::snprintf(buf, sizeof buf, "  %6.0f   %-26.5g  %-10s  %.1f\n", s.n[i], br_mean, loss_text, s.support_mean[i]);
+    summary << buf;
+  }
+  const auto& br = s.residual_fit;
+  const auto& lf = s.loss_fit;
+  summary << "  result: Bellman-residual slope " << fmt(br[0]) << " [" << csv_number(br[1]) << ", " << csv_number(br[2]) << "]"
+          << (std::isnan(e42) ? "" : " against -1/(1+2 alpha) = " + fmt(e42)) << "; loss slope "
+          << (loss ? csv_number(lf[0]) + " [" + csv_number(lf[1]) + ", " + csv_number(lf[2]) + "]" +
+                         (std::isnan(e44) ? "" : " against -1/(2(1+2 alpha)) = " + fmt(e44))
+                   : std::string("not checkable (Q* of a continuous domain is unknown; see --reference-nodes)"))
+          << "\n";
+  return summary.str();
+}
+
+std::string reference_summary(const Args& args, const theory::RateSweep& s, const theory::RateSweepOptions& o) {
+  return "  loss against a grid Q* (" + args.text("--reference-nodes") + " nodes per variable, " + std::to_string(o.reference_draws) +
+         " draws per node and action; Q^pi_K by " + std::to_string(o.loss_rollouts) + " rollouts at " +
+         std::to_string(o.loss_states) + " initial states x " + std::to_string(s.num_actions) +
+         " actions); the grid's own error, mean |Q*_grid - Q*_coarse| over rho, is " + fmt(s.reference_error) + "\n";
+}
+
+nlohmann::json rate_manifest(const Args& args, const theory::RateSweep& s, const theory::RateSweepOptions& o) {
+  nlohmann::json manifest = check_manifest("rate", &s.base);
+  manifest["options"] = {{"n_min", o.n_min}, {"n_max", o.n_max}, {"reps", o.reps}, {"bootstrap", o.bootstrap}, {"n0", o.n0},
+                         {"c_rule", o.c_rule}, {"points", o.points}, {"draws", o.draws},
+                         {"reference_box", args.text("--reference-box")}, {"reference_nodes", args.integer("--reference-nodes")},
+                         {"reference_draws", o.reference_draws}, {"loss_states", o.loss_states}, {"loss_rollouts", o.loss_rollouts}};
+  const auto& br = s.residual_fit;
+  manifest["results"] = {{"bellman_residual_slope", br[0]}, {"bellman_residual_slope_ci", {br[1], br[2]}}, {"exact_residuals", s.finite}};
+  if (s.finite || s.reference) manifest["results"]["loss_slope"] = s.loss_fit[0];
+  if (s.reference) manifest["results"]["reference_error"] = s.reference_error;
+  if (!std::isnan(s.h_norm2)) manifest["results"]["h_norm2"] = s.h_norm2;
+  return manifest;
+}
+
+int check_rate(const Args& args) {
+  const Config base = config_of(args);
+  const theory::RateSweepOptions o = sweep_options(args, base);
+  const theory::RateSweep s = theory::rate_sweep(base, o);
+  const double e42 = std::isnan(o.alpha) ? std::nan("") : -1.0 / (1.0 + 2.0 * o.alpha);
+  const double e44 = std::isnan(o.alpha) ? std::nan("") : -1.0 / (2.0 * (1.0 + 2.0 * o.alpha));
+  std::string summary = rate_summary(s, o, e42, e44);
+  if (s.reference) summary += reference_summary(args, s, o);
+  const std::string written =
+      write_check_folder(args, "rate", {{"rate.csv", rate_csv(s)}, {"rate_fit.csv", fit_csv(s, o, e42, e44)}}, rate_manifest(args, s, o));
+  std::cout << summary << "  wrote " << written << "\n";
+  return 0;
+}
+
+const RegisterCommand registered({
+    "check rate",
+    "Theorems 4.2 / 4.4: the Bellman residual and the loss against n, with bootstrap log-log slopes",
+    "[CONFIG.toml]",
+    {config_set_flag(),
+     {"--n-min", "N", "100", "the smallest data size n (n doubles up to --n-max)"},
+     {"--n-max", "N", "6400", "the largest data size n"},
+     {"--reps", "R", "10", "independent data sets per n"},
+     {"--bootstrap", "B", "1000", "bootstrap replicates of the slope intervals (0: none)"},
+     {"--n0", "N", "0", "the fits use n >= N"},
+     {"--c-rule", "fixed|lambda", "fixed", "C fixed at svr.C, or from Theorem 4.2's lambda_n = (1/(n h))^(1/(1+2 alpha))"},
+     {"--alpha", "A", "", "the capacity exponent of the lambda rule, in (0, 1); also prints the bounds' exponents"},
+     {"--h-norm2", "H", "", "||Q^pi0||_H^2 of the lambda rule (finite domains: the interpolant's, computed)"},
+     {"--points", "P", "2000", "continuous: held-out state-action points from nu for the residual"},
+     {"--draws", "D", "4", "continuous: next-state draws per point (>= 2: the unbiased U-statistic)"},
+     {"--reference-box", "LO:HI,...", "", "continuous: the reference grid's box, lo:hi per state variable"},
+     {"--reference-nodes", "N", "0", "continuous: nodes per variable of the grid Q* that makes the loss measurable (0: none)"},
+     {"--reference-draws", "D", "10", "next-state draws per grid node and action"},
+     {"--loss-states", "S", "100", "initial states of rho for the loss"},
+     {"--loss-rollouts", "R", "10", "Monte-Carlo rollouts per state and action for Q^pi_K"},
+     out_flag("runs/rate"),
+     overwrite_flag()},
+    "Finite domains: exact residuals and the exact loss ||Q* - Q^pi_K||_1,rho (rho uniform). Continuous domains: the "
+    "residual of Q-hat_1 estimated through the generative model; the loss only against a reference grid Q* (grid value "
+    "iteration). Writes rate.csv (one row per run), rate_fit.csv (the two slopes) and manifest.json.",
+    check_rate,
+});
+
+}  // namespace
+
+}  // namespace apibrm::app

@@ -1,0 +1,77 @@
+// The `apibrm` command line: dispatches to the command table (app/command.h).
+//   apibrm COMMAND [arguments]; apibrm check NAME [arguments]; apibrm help [COMMAND]; apibrm --help
+// Exit codes: 0 ok, 2 bad input (one line on stderr naming what is wrong), 1 internal failure.
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/command.h"
+#include "core/error.h"
+
+namespace {
+
+using namespace apibrm;
+using namespace apibrm::app;
+
+// "check rate ..." → the command "check rate"; "run ..." → "run". Erases the name from args.
+const Command& take_command(std::vector<std::string>& args) {
+  if (args.size() >= 2)
+    if (const Command* c = find_command(args[0] + " " + args[1])) {
+      args.erase(args.begin(), args.begin() + 2);
+      return *c;
+    }
+  if (const Command* c = find_command(args[0])) {
+    args.erase(args.begin());
+    return *c;
+  }
+  if (args[0] == "check") {
+    const std::string what = args.size() >= 2 ? "check " + args[1] + ": unknown check" : "check: missing NAME";
+    throw ConfigError(what + " (see apibrm help check)");
+  }
+  throw ConfigError("unknown command '" + args[0] + "' (see apibrm --help)");
+}
+
+int help(const std::vector<std::string>& args) {
+  std::string name;
+  for (size_t i = 1; i < args.size(); ++i) name += (name.empty() ? "" : " ") + args[i];
+  if (name.empty()) std::cout << overview_help();
+  else if (name == "check") std::cout << overview_help("check");
+  else if (name == "--markdown") std::cout << commands_markdown();
+  else if (const Command* c = find_command(name)) std::cout << command_help(*c);
+  else throw ConfigError("help " + name + ": unknown command (see apibrm --help)");
+  return 0;
+}
+
+int dispatch(std::vector<std::string> args) {
+  if (args.empty()) {
+    std::cerr << overview_help();
+    return 2;
+  }
+  if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") return help(args);
+  const Command& c = take_command(args);
+  if (c.raw_flags) return c.run(Args(args));
+  const Args parsed(c.name, c.flags, c.positional, args);
+  if (parsed.help()) {
+    std::cout << command_help(c);
+    return 0;
+  }
+  return c.run(parsed);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return dispatch(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const ConfigError& e) {
+    std::cerr << "apibrm: " << e.what() << "\n";
+    return 2;
+  } catch (const InputError& e) {
+    std::cerr << "apibrm: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "apibrm: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

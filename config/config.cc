@@ -1,0 +1,228 @@
+#include "config/config.h"
+
+#include <cmath>
+#include <toml++/toml.h>
+
+#include "core/error.h"
+
+namespace apibrm {
+
+namespace {
+
+enum class Type { boolean, number, integer, string, list };
+
+struct KeySpec {
+  Type type;
+  ConfigValue fallback;
+};
+
+// Defaults = thesis §5.5 (chain walk, Fig. 5.3): 1000 samples from 50 episodes of 20 random
+// actions, 4 policy iterations, σ = 1, C = 1, ε = 0.01, γ = 0.9 (the domain's).
+const std::map<std::string, KeySpec>& schema() {
+  static const std::map<std::string, KeySpec> s = {
+      {"experiment.name", {Type::string, std::string("chain_walk_8")}},
+      {"experiment.method", {Type::string, std::string("offline")}},
+      {"experiment.seed", {Type::integer, 1.0}},
+      {"domain.name", {Type::string, std::string("chain_walk")}},
+      {"sampling.episodes", {Type::integer, 50.0}},
+      {"sampling.steps", {Type::integer, 20.0}},
+      {"sampling.behaviour", {Type::string, std::string("uniform")}},
+      {"kernel.sigma", {Type::number, 1.0}},
+      {"kernel.weights", {Type::list, std::vector<double>{}}},
+      {"kernel.action_encoding", {Type::string, std::string("index")}},
+      {"svr.C", {Type::number, 1.0}},
+      {"svr.epsilon", {Type::number, 0.01}},
+      {"svr.bias", {Type::boolean, true}},
+      {"svr.tolerance", {Type::number, 1e-3}},
+      {"svr.shrinking", {Type::boolean, true}},
+      {"svr.cache_mb", {Type::number, 100.0}},
+      {"svr.max_iterations", {Type::integer, 0.0}},
+      {"api.iterations", {Type::integer, 4.0}},
+      {"api.formulation", {Type::string, std::string("auto")}},
+      {"api.next_state_policy", {Type::string, std::string("greedy")}},
+      {"api.next_state_epsilon", {Type::number, 0.1}},
+      {"api.solver", {Type::string, std::string("batch")}},
+      {"svr.refactor_every", {Type::integer, 200.0}},
+      {"online.steps", {Type::integer, 1000.0}},
+      {"online.episode_length", {Type::integer, 20.0}},
+      {"online.policy_period", {Type::integer, 10.0}},
+      {"online.explore_start", {Type::number, 1.0}},
+      {"online.explore_end", {Type::number, 0.1}},
+      {"online.explore_end_step", {Type::integer, 500.0}},
+      {"online.growth_period", {Type::integer, 50.0}},
+      {"online.initial_episodes", {Type::integer, 0.0}},
+      {"online.repair_every", {Type::integer, 0.0}},
+      {"evaluation.grid_low", {Type::list, std::vector<double>{}}},
+      {"evaluation.grid_high", {Type::list, std::vector<double>{}}},
+      {"evaluation.grid_counts", {Type::list, std::vector<double>{}}},
+      {"evaluation.runs", {Type::integer, 0.0}},
+      {"evaluation.max_steps", {Type::integer, 0.0}},
+      {"evaluation.every", {Type::integer, 0.0}},
+      {"output.snapshot_times", {Type::list, std::vector<double>{10, 50, 200}}},
+      {"output.slice_low", {Type::list, std::vector<double>{}}},
+      {"output.slice_high", {Type::list, std::vector<double>{}}},
+      {"output.slice_counts", {Type::list, std::vector<double>{}}},
+      {"output.trajectory_start", {Type::list, std::vector<double>{}}},
+      {"output.trajectory_steps", {Type::integer, 0.0}},
+      {"output.trials", {Type::boolean, true}},
+  };
+  return s;
+}
+
+const char* type_name(Type t) {
+  switch (t) {
+    case Type::boolean: return "a boolean (true/false)";
+    case Type::number: return "a number";
+    case Type::integer: return "an integer";
+    case Type::string: return "a string";
+    case Type::list: return "an array of numbers";
+  }
+  return "?";
+}
+
+std::string known_keys() {
+  std::string out;
+  for (const auto& [k, spec] : schema()) out += (out.empty() ? "" : ", ") + k;
+  return out + ", domain.<parameter>";
+}
+
+// TOML node → ConfigValue, or nullopt for tables and mixed arrays.
+std::optional<ConfigValue> convert(const toml::node& node) {
+  if (auto b = node.as_boolean()) return ConfigValue(b->get());
+  if (auto i = node.as_integer()) return ConfigValue(static_cast<double>(i->get()));
+  if (auto f = node.as_floating_point()) return ConfigValue(f->get());
+  if (auto s = node.as_string()) return ConfigValue(s->get());
+  if (auto a = node.as_array()) {
+    std::vector<double> v;
+    for (const toml::node& e : *a) {
+      if (auto i = e.as_integer()) v.push_back(static_cast<double>(i->get()));
+      else if (auto f = e.as_floating_point()) v.push_back(f->get());
+      else return std::nullopt;
+    }
+    return ConfigValue(std::move(v));
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Config Config::defaults() {
+  Config c;
+  for (const auto& [k, spec] : schema()) c.values_[k] = spec.fallback;
+  return c;
+}
+
+void Config::assign(const std::string& key, ConfigValue value, const std::string& where) {
+  const std::string at = where.empty() ? "" : " (" + where + ")";
+  auto it = schema().find(key);
+  if (it == schema().end()) {
+    if (key.rfind("domain.", 0) == 0 && key.size() > 7 && key.find('.', 7) == std::string::npos) {
+      values_[key] = std::move(value);  // checked by the domain's factory
+      return;
+    }
+    throw ConfigError(key + ": unknown configuration key" + at + "; known keys: " + known_keys());
+  }
+  const Type t = it->second.type;
+  const bool ok = (t == Type::boolean && std::holds_alternative<bool>(value)) ||
+                  ((t == Type::number || t == Type::integer) && std::holds_alternative<double>(value)) ||
+                  (t == Type::string && std::holds_alternative<std::string>(value)) ||
+                  (t == Type::list && std::holds_alternative<std::vector<double>>(value));
+  if (!ok) throw ConfigError(key + ": must be " + type_name(t) + at);
+  if (t == Type::integer) {
+    const double v = std::get<double>(value);
+    if (v != std::floor(v) || std::abs(v) > 9.0e15) throw ConfigError(key + ": must be an integer" + at);
+  }
+  if (t == Type::number && !std::isfinite(std::get<double>(value)))
+    throw ConfigError(key + ": must be a finite number" + at);
+  values_[key] = std::move(value);
+}
+
+Config Config::from_file(const std::string& path) {
+  Config c = defaults();
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    const auto& src = e.source();
+    if (src.begin.line == 0) throw InputError(path + ": cannot read file: " + std::string(e.description()));
+    throw InputError(path + ":" + std::to_string(src.begin.line) + ": TOML syntax error: " + std::string(e.description()));
+  }
+  for (auto&& [section_key, section_node] : root) {
+    const std::string section(section_key.str());
+    const toml::table* table = section_node.as_table();
+    if (!table) {
+      throw ConfigError(section + ": top-level keys are not allowed (" + path + ":" +
+                        std::to_string(section_node.source().begin.line) + "); put it in a [section]");
+    }
+    for (auto&& [key, node] : *table) {
+      const std::string full = section + "." + std::string(key.str());
+      const std::string where = path + ":" + std::to_string(node.source().begin.line);
+      auto v = convert(node);
+      if (!v) throw ConfigError(full + ": unsupported value (" + where + "); use a number, boolean, string or array of numbers");
+      c.assign(full, std::move(*v), where);
+    }
+  }
+  return c;
+}
+
+void Config::set(const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) throw ConfigError("--set " + assignment + ": expected key=value");
+  const std::string key = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  ConfigValue value = text;
+  try {
+    toml::table t = toml::parse("v = " + text);
+    if (auto v = convert(*t.get("v"))) value = *v;
+  } catch (const toml::parse_error&) {
+    // Not a TOML value: a bare string such as --set api.formulation=per_transition.
+  }
+  assign(key, std::move(value), "--set");
+}
+
+namespace {
+template <class T>
+const T& get_typed(const std::map<std::string, ConfigValue>& m, const std::string& key) {
+  auto it = m.find(key);
+  if (it == m.end()) throw ConfigError(key + ": missing configuration key");
+  if (const T* v = std::get_if<T>(&it->second)) return *v;
+  throw ConfigError(key + ": has the wrong type");
+}
+}  // namespace
+
+double Config::number(const std::string& key) const { return get_typed<double>(values_, key); }
+long Config::integer(const std::string& key) const {
+  const double v = get_typed<double>(values_, key);
+  if (v != std::floor(v)) throw ConfigError(key + ": must be an integer");
+  return static_cast<long>(v);
+}
+bool Config::boolean(const std::string& key) const { return get_typed<bool>(values_, key); }
+const std::string& Config::string(const std::string& key) const { return get_typed<std::string>(values_, key); }
+const std::vector<double>& Config::list(const std::string& key) const {
+  return get_typed<std::vector<double>>(values_, key);
+}
+
+DomainParams Config::domain_params() const {
+  DomainParams p;
+  for (const auto& [key, value] : values_) {
+    if (key.rfind("domain.", 0) != 0 || key == "domain.name") continue;
+    const std::string name = key.substr(7);
+    if (const bool* b = std::get_if<bool>(&value)) p[name] = *b ? 1.0 : 0.0;
+    else if (const double* d = std::get_if<double>(&value)) p[name] = *d;
+    else if (const std::string* s = std::get_if<std::string>(&value)) p[name] = *s;
+    else p[name] = std::get<std::vector<double>>(value);
+  }
+  return p;
+}
+
+nlohmann::json Config::to_json() const {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [key, value] : values_) {
+    const auto dot = key.find('.');
+    const std::string section = key.substr(0, dot), name = key.substr(dot + 1);
+    std::visit([&](const auto& v) { j[section][name] = v; }, value);
+  }
+  return j;
+}
+
+}  // namespace apibrm

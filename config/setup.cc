@@ -1,0 +1,30 @@
+#include "config/setup.h"
+
+#include "core/domains/registry.h"
+#include "core/error.h"
+
+namespace apibrm {
+
+Setup make_setup(const Config& config) {
+  Setup s;
+  s.seed = config.integer("experiment.seed");
+  require(s.seed >= 0, "experiment.seed", static_cast<double>(s.seed), ">= 0");
+  s.domain = make_domain(config.string("domain.name"), config.domain_params());
+  s.map = std::make_unique<StateActionMap>(*s.domain, parse_action_encoding(config.string("kernel.action_encoding")));
+  const std::vector<double>& weights = config.list("kernel.weights");
+  s.kernel = std::make_unique<StateActionRbf>(
+      weights.empty() ? StateActionRbf::isotropic(s.map->dim(), config.number("kernel.sigma"))
+                      : StateActionRbf(Eigen::Map<const Vector>(weights.data(), static_cast<Index>(weights.size()))));
+  if (s.kernel->dim() != s.map->dim())
+    throw ConfigError("kernel.weights: has " + std::to_string(s.kernel->dim()) + " entries but z = (phi(s), psi(a)) has " +
+                      std::to_string(s.map->dim()) + " components");
+  return s;
+}
+
+Formulation formulation_of(const Config& config, bool finite) {
+  const std::string form = config.string("api.formulation");
+  if (form == "auto") return finite ? Formulation::merged_sa : Formulation::per_transition;
+  return parse_formulation(form);
+}
+
+}  // namespace apibrm

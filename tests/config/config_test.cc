@@ -1,0 +1,82 @@
+// Config files and --set: defaults equal the thesis' chain-walk set-up; unknown keys, wrong types
+// and TOML syntax errors are errors that name the key or the line.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <functional>
+#include <unistd.h>
+#include <fstream>
+
+#include "core/error.h"
+#include "config/config.h"
+
+namespace apibrm {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string message(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+fs::path write_temp(const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / ("apibrm_cfg_" + std::to_string(::getpid()) + ".toml");
+  std::ofstream(p) << text;
+  return p;
+}
+
+TEST(Config, DefaultsAreTheThesisChainWalk) {
+  const Config c = Config::defaults();
+  EXPECT_EQ(c.string("domain.name"), "chain_walk");
+  EXPECT_EQ(c.integer("sampling.episodes"), 50);
+  EXPECT_EQ(c.integer("sampling.steps"), 20);
+  EXPECT_EQ(c.integer("api.iterations"), 4);
+  EXPECT_DOUBLE_EQ(c.number("kernel.sigma"), 1.0);
+  EXPECT_DOUBLE_EQ(c.number("svr.C"), 1.0);
+  EXPECT_DOUBLE_EQ(c.number("svr.epsilon"), 0.01);
+}
+
+TEST(Config, SetParsesTomlValuesAndBareWords) {
+  Config c = Config::defaults();
+  c.set("svr.C=10");
+  c.set("api.formulation=per_transition");
+  c.set("svr.bias=false");
+  c.set("domain.reward_states=[1, 20]");
+  EXPECT_DOUBLE_EQ(c.number("svr.C"), 10.0);
+  EXPECT_EQ(c.string("api.formulation"), "per_transition");
+  EXPECT_FALSE(c.boolean("svr.bias"));
+  EXPECT_EQ(std::get<std::vector<double>>(c.domain_params().at("reward_states")), (std::vector<double>{1, 20}));
+}
+
+TEST(Config, ErrorsNameTheKey) {
+  Config c = Config::defaults();
+  EXPECT_NE(message([&] { c.set("svr.CC=1"); }).find("svr.CC: unknown configuration key"), std::string::npos);
+  EXPECT_NE(message([&] { c.set("svr.C=abc"); }).find("svr.C: must be a number"), std::string::npos);
+  EXPECT_NE(message([&] { c.set("api.iterations=2.5"); }).find("api.iterations: must be an integer"), std::string::npos);
+  EXPECT_NE(message([&] { c.set("svr.C"); }).find("expected key=value"), std::string::npos);
+  const fs::path p = write_temp("[svr]\nC = 1\nepsilonn = 0.1\n");
+  EXPECT_NE(message([&] { Config::from_file(p.string()); }).find("svr.epsilonn: unknown configuration key"), std::string::npos);
+  std::ofstream(p) << "[svr]\nC = \"big\"\n";
+  const std::string wrong = message([&] { Config::from_file(p.string()); });
+  EXPECT_NE(wrong.find("svr.C: must be a number"), std::string::npos) << wrong;
+  EXPECT_NE(wrong.find(":2"), std::string::npos) << wrong;
+  std::ofstream(p) << "[svr]\nC = = 1\n";
+  EXPECT_NE(message([&] { Config::from_file(p.string()); }).find(":2: TOML syntax error"), std::string::npos);
+  fs::remove(p);
+  EXPECT_THROW(Config::from_file("/nonexistent.toml"), InputError);
+}
+
+TEST(Config, ShippedConfigParsesToTheDefaults) {
+  const Config c = Config::from_file(APIBRM_SOURCE_DIR "/experiments/configs/chain_walk_8.toml");
+  EXPECT_EQ(c.string("api.formulation"), "merged_sa");
+  EXPECT_DOUBLE_EQ(c.number("svr.C"), Config::defaults().number("svr.C"));
+  EXPECT_EQ(c.integer("sampling.episodes"), Config::defaults().integer("sampling.episodes"));
+}
+
+}  // namespace
+}  // namespace apibrm

@@ -1,0 +1,69 @@
+// The claims ledger (`apibrm check claims`, docs/CLAIMS.md): the thesis' checkable statements, each
+// a small function in its own file of theory_checks/claims/, listed in one table (ledger.cc).
+// Exact rows run on the 8-state chain walk of §5.5 (the default config, seed 1, 10 policy
+// iterations); the Chapter 5 sparsity rows read recorded seed studies (CSV files in `recorded`).
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/config.h"
+#include "theory_checks/finite_run.h"
+
+namespace apibrm::theory {
+
+struct Claim {
+  std::string id, statement, where, computation, verdict, numbers;  // where: thesis line numbers
+};
+
+// What every row reads: the defaults, the chain-walk run with K = 10, Q*, the recorded studies.
+struct LedgerContext {
+  LedgerContext(Config base, std::string recorded);
+  Config base;
+  std::string recorded;  // folder of the recorded seed studies (docs/results)
+  int K = 10;
+  FiniteRun run;
+  Matrix q_star;
+  // The chain-walk slope of the λ_n sweep (Theorem 4.2), computed once for the two rows that use it.
+  double rate_slope() const;
+
+ private:
+  mutable std::optional<double> rate_slope_;
+};
+
+struct ClaimRow {
+  std::string name;
+  std::function<Claim(const LedgerContext&)> compute;
+};
+
+// The table, in the order of the ledger.
+const std::vector<ClaimRow>& claim_rows();
+std::vector<Claim> run_ledger(const LedgerContext& context);
+
+// claims.md (docs/CLAIMS.md), claims.csv and the summary lines of `apibrm check claims`.
+std::string ledger_markdown(const std::vector<Claim>& claims, const std::string& recorded, const std::string& version);
+std::string ledger_csv(const std::vector<Claim>& claims);
+std::string ledger_text(const std::vector<Claim>& claims);
+
+// The rows (one file each).
+Claim claim_thm_2_1(const LedgerContext& c);          // thm_2_1.cc
+Claim claim_eq_3_26(const LedgerContext& c);          // eq_3_26.cc
+Claim claim_thm_3_2(const LedgerContext& c);          // thm_3_2.cc
+Claim claim_eq_3_39(const LedgerContext& c);          // eq_3_39.cc
+Claim claim_table_3_1(const LedgerContext& c);        // table_3_1.cc
+Claim claim_incremental_batch(const LedgerContext& c);  // incremental_batch.cc
+Claim claim_thm_4_3(const LedgerContext& c);          // thm_4_3.cc
+Claim claim_thm_4_2(const LedgerContext& c);          // thm_4_2.cc
+Claim claim_eq_4_17_4_20(const LedgerContext& c);     // eq_4_17_4_20.cc
+Claim claim_sparsity_pendulum(const LedgerContext& c);        // sparsity.cc
+Claim claim_sparsity_cart_pole(const LedgerContext& c);       // sparsity.cc
+Claim claim_sparsity_car(const LedgerContext& c);             // sparsity.cc
+Claim claim_sparsity_bicycle_balance(const LedgerContext& c); // sparsity.cc
+Claim claim_sparsity_bicycle_ride(const LedgerContext& c);    // sparsity.cc
+
+// Number formatting of the ledger's prose (%.*g).
+std::string num(double v, int digits = 4);
+
+}  // namespace apibrm::theory

@@ -1,0 +1,15 @@
+// The base Gram matrix over the state-action pairs of a finite domain, and ‖Q‖²_H of the
+// minimum-norm interpolant of a tabulated Q (the ‖Q^π‖²_H of Theorem 4.2's λ_n rule).
+#pragma once
+
+#include "config/setup.h"
+#include "core/types.h"
+
+namespace apibrm::theory {
+
+// K over all pairs of a finite domain, index s·|A| + a.
+Matrix pair_gram(const Setup& setup, Index num_states, int num_actions);
+// qᵀ K⁻¹ q for q (num_states × |A|) on those pairs.
+double interpolant_norm2(const Setup& setup, const Matrix& q);
+
+}  // namespace apibrm::theory

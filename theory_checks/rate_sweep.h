@@ -1,0 +1,57 @@
+// The n-sweep of Theorems 4.2 and 4.4 (`apibrm check rate`): for n = n_min, 2 n_min, .. ≤ n_max and
+// `reps` independent data sets each, the Bellman residual ‖Q̂₁ − T^{π₀}Q̂₁‖_{2,ν} of the first policy
+// evaluation (exact on finite domains, the unbiased generative-model estimate at held-out points
+// from ν on continuous ones) and the loss ‖Q* − Q^{π_K}‖_{1,ρ} (exact Q* on finite domains, a grid
+// Q* on continuous ones when a reference grid is given), with bootstrap log-log slopes.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/config.h"
+#include "theory_checks/grid_value_iteration.h"
+
+namespace apibrm::theory {
+
+struct RateSweepOptions {
+  long n_min = 100, n_max = 6400, reps = 10, bootstrap = 1000;
+  long points = 2000, draws = 4;           // continuous: held-out points from ν, next-state draws each
+  double n0 = 0;                            // the fits use n ≥ n0
+  std::string c_rule = "fixed";             // "fixed" (svr.C) or "lambda" (Theorem 4.2's λ_n)
+  double alpha = std::numeric_limits<double>::quiet_NaN();    // capacity exponent of the λ_n rule
+  double h_norm2 = std::numeric_limits<double>::quiet_NaN();  // ‖Q^{π₀}‖²_H (finite: computed when NaN)
+  std::optional<GridSpec> reference;        // continuous: the reference grid's box and nodes
+  long reference_draws = 10, loss_states = 100, loss_rollouts = 10;
+  void validate() const;  // ConfigError names the flag (--n-min, ...)
+};
+
+struct RateRow {
+  long n = 0, rep = 0;
+  double C = 0, residual = 0, residual_half = 0;  // half: the 95 % half-width of the squared norm (0 when exact)
+  double loss = std::numeric_limits<double>::quiet_NaN();
+  double q_norm2 = 0;  // ‖Q̂₁ − b‖²_H
+  Index support = 0;   // |S ∪ E| of the first policy evaluation
+};
+
+struct RateSweep {
+  Config base;                      // the config the runs derive from (api.iterations = 1 when only Q̂₁ counts)
+  std::string domain;
+  int num_actions = 0;
+  bool finite = false, reference = false;
+  std::vector<RateRow> rows;
+  std::vector<double> n;            // the sizes
+  std::vector<std::vector<double>> residuals, losses;  // per n, per repetition
+  std::vector<double> support_mean;
+  std::array<double, 3> residual_fit{}, loss_fit{};    // {slope, 2.5 %, 97.5 %}
+  double h_norm2 = std::numeric_limits<double>::quiet_NaN();
+  double reference_error = 0;       // mean |Q*_grid − Q*_coarse| over ρ
+};
+
+RateSweep rate_sweep(Config base, const RateSweepOptions& options);
+
+// "lo:hi,lo:hi,...": a reference box over the state variables with `nodes` nodes each.
+GridSpec parse_grid_box(const std::string& text, int state_dim, const std::string& domain, int nodes);
+
+}  // namespace apibrm::theory
