@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "config/domain_defaults.h"
+#include "core/domains/domain_spec.h"
 #include "core/error.h"
 
 namespace apibrm {
@@ -11,7 +11,7 @@ namespace apibrm {
 // A grid from three config lists, or the domain default when the first list is empty.
 namespace {
 std::vector<State> grid_of(const Config& c, const std::string& prefix, const std::string& low, const std::string& high,
-                           const std::string& counts, const GridSpec& fallback, int dim) {
+                           const std::string& counts, const GridDefaults& fallback, int dim) {
   const bool given = !c.list(prefix + low).empty();
   const auto& lo = given ? c.list(prefix + low) : fallback.low;
   const auto& hi = given ? c.list(prefix + high) : fallback.high;
@@ -26,7 +26,10 @@ std::vector<State> grid_of(const Config& c, const std::string& prefix, const std
 }  // namespace
 
 ContinuousSettings continuous_settings(const Config& c, const Domain& domain) {
-  const DomainDefaults d = domain_defaults(c.string("domain.name"));
+  const DomainSpec& spec = domain_spec(c.string("domain.name"));
+  if (!spec.outputs)
+    throw ConfigError("domain.name = \"" + spec.name + "\": no evaluation defaults; set evaluation.grid_low, grid_high, grid_counts");
+  const OutputDefaults& d = *spec.outputs;
   ContinuousSettings s;
   s.eval.initial_states = grid_of(c, "evaluation.", "grid_low", "grid_high", "grid_counts", d.evaluation, domain.state_dim());
   const long runs = c.integer("evaluation.runs"), cap = c.integer("evaluation.max_steps");

@@ -1,4 +1,5 @@
-// Domains by registry name (DESIGN.md §5): configs and the CLI pick a domain with a string.
+// Domains by registry name: configs and the CLI pick a domain with a string (the specs of
+// domain_spec.h; unknown names and parameters are ConfigErrors).
 #pragma once
 
 #include <memory>

@@ -8,7 +8,6 @@
 #include "core/domains/registry.h"
 #include "core/rl/evaluation.h"
 #include "experiments/continuous_outputs.h"
-#include "config/domain_defaults.h"
 
 namespace apibrm::experiments {
 namespace {
@@ -102,19 +101,6 @@ TEST(ContinuousOutputs, TrajectoryStopsAtTheGoal) {
   const TrajectoryResult capped = greedy_trajectory(*make_domain("inverted_pendulum", {{"noise", 0.0}}), LinearQ(3), State::Zero(2), 7, rng);
   EXPECT_EQ(capped.steps, 7);
   EXPECT_FALSE(capped.terminal);
-}
-
-TEST(ContinuousOutputs, EveryContinuousDomainHasDefaultsOfItsDimension) {
-  for (const char* name : {"inverted_pendulum", "cart_pole", "car_on_hill", "bicycle_balance", "bicycle_ride"}) {
-    const auto d = make_domain(name);
-    const DomainDefaults def = domain_defaults(name);
-    EXPECT_EQ(def.evaluation.low.size(), static_cast<size_t>(d->state_dim())) << name;
-    EXPECT_EQ(def.slice.counts.size(), static_cast<size_t>(d->state_dim())) << name;
-    EXPECT_EQ(def.trajectory_start.size(), static_cast<size_t>(d->state_dim())) << name;
-    EXPECT_GE(state_grid(def.evaluation.low, def.evaluation.high, def.evaluation.counts).size(), 8u) << name;
-  }
-  EXPECT_EQ(state_grid(domain_defaults("car_on_hill").evaluation.low, domain_defaults("car_on_hill").evaluation.high,
-                       domain_defaults("car_on_hill").evaluation.counts).size(), 289u);  // Ernst et al. 2005
 }
 
 }  // namespace

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/domains/domain_spec.h"
 #include "core/error.h"
+#include <numbers>
 
 namespace apibrm {
 
@@ -16,9 +18,6 @@ const double kThetaMax = 80.0 * std::numbers::pi / 180.0, kOmegaMax = std::numbe
 }  // namespace
 
 Bicycle::Options Bicycle::Options::from_params(const DomainParams& p, bool ride) {
-  reject_unknown(p, {"noise", "dt", "substep", "gamma", "v", "g", "init_range", "init_psi", "random_psi", "goal_x", "goal_y",
-                     "goal_radius", "goal_reward", "c_r"},
-                 ride ? "bicycle_ride" : "bicycle_balance");
   Options o;
   o.ride = ride;
   read_numbers(p, {{"noise", &o.noise}, {"dt", &o.dt}, {"substep", &o.substep}, {"gamma", &o.gamma}, {"v", &o.v},
@@ -146,5 +145,39 @@ StepResult Bicycle::step(const State& s, Action a, Rng& rng) const {
   }
   return out;
 }
+
+
+namespace {
+DomainSpec bicycle_spec(bool ride) {
+  constexpr double pi = std::numbers::pi;
+  // §5.9: S₀ = {(0, 0, 0, 0, ψ₀)}, ψ₀ ∈ [−π, π] (8 headings, π/4 apart); trials of 50 s (5000 steps);
+  // Figs. 5.23 / 5.25: the final policy from (0, 0, 0, 0, π/2) over 500 s.
+  OutputDefaults d{{{0, 0, 0, 0, -pi, 0, 0}, {0, 0, 0, 0, 3 * pi / 4, 0, 0}, {1, 1, 1, 1, 8, 1, 1}}, 10, 5000,
+                   {{-pi / 15, -2, 0, 0, 0, 0, 0}, {pi / 15, 2, 0, 0, 0, 0, 0}, {41, 41, 1, 1, 1, 1, 1}},
+                   {0, 0, 0, 0, pi / 2, 0, 0}, 50000};
+  return {ride ? "bicycle_ride" : "bicycle_balance",
+          std::string("thesis §5.9, Table 5.3; Randløv & Alstrøm 1998, as used by Ernst, Geurts & Wehenkel 2005") +
+              (ride ? "; riding to the goal (1000, 0)" : "; balancing"),
+          {{"noise", "0.02", "m", "the rider's displacement noise U(−noise, noise), once per control step"},
+           {"dt", "0.01", "s", "the control step"},
+           {"substep", "0.001", "s", "the integrator's step"},
+           {"gamma", "0.98", "", "the discount factor"},
+           {"v", "2.7778", "m/s", "the constant speed (10 km/h)"},
+           {"g", "9.82", "m/s²", "gravity"},
+           {"init_range", "0", "", "initial ω, ω̇, θ, θ̇ ~ U(−init_range, init_range); 0: at rest"},
+           {"init_psi", "0", "rad", "the initial heading ψ₀ when random_psi = 0"},
+           {"random_psi", "0", "", "1: ψ₀ ~ U(−π, π)"},
+           {"goal_x", "1000", "m", "the goal's x (riding)"},
+           {"goal_y", "0", "m", "the goal's y (riding)"},
+           {"goal_radius", "10", "m", "reaching the goal: the back wheel within this distance (terminal)"},
+           {"goal_reward", "0", "", "the reward of reaching the goal"},
+           {"c_r", "0.1", "", "the riding reward's scale c_r (δ(ψ_t) − δ(ψ_{t+1}))"}},
+          [ride](const DomainParams& p) -> std::unique_ptr<Domain> { return std::make_unique<Bicycle>(Bicycle::Options::from_params(p, ride)); },
+          d};
+}
+}  // namespace
+
+DomainSpec bicycle_balance_spec() { return bicycle_spec(false); }
+DomainSpec bicycle_ride_spec() { return bicycle_spec(true); }
 
 }  // namespace apibrm

@@ -20,8 +20,7 @@
 //   terminal with reward `goal_reward` (0).
 // Initial state (ω, ω̇, θ, θ̇) ~ U(−init_range, init_range), ψ₀ = init_psi or, with random_psi = 1,
 //   ψ₀ ~ U(−π, π); (x_b, y_b) = (0, 0).
-// Parameters: noise, dt, substep, gamma, v, g, init_range, init_psi, random_psi, goal_x, goal_y, goal_radius,
-//   goal_reward, c_r.
+// Parameters: bicycle_spec() in the .cc (names, defaults, units, meanings).
 #pragma once
 
 #include "core/domains/params.h"

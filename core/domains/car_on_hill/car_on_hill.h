@@ -7,8 +7,7 @@
 //   "and" in the −1 case is a typo, docs/DEVIATIONS.md); reward 0 otherwise. Terminal states absorb.
 //   Initial state (−0.5, 0) (the car at rest at the bottom), or uniform over [−1,1] × [−3,3]
 //   with random_initial = 1.
-// Parameters: mass, g, force, noise, dt, substep, integrator, gamma, p_max, v_max, init_p, init_v,
-//   random_initial, init_noise.
+// Parameters: car_on_hill_spec() in the .cc (names, defaults, units, meanings).
 #pragma once
 
 #include "core/domains/ode_integration.h"

@@ -2,15 +2,13 @@
 
 #include <cmath>
 
+#include "core/domains/domain_spec.h"
 #include "core/error.h"
+#include <numbers>
 
 namespace apibrm {
 
 CartPole::Options CartPole::Options::from_params(const DomainParams& p) {
-  reject_unknown(p, {"g", "pole_mass", "cart_mass", "length", "mu_c", "mu_p", "force", "noise", "dt", "substep",
-                     "integrator", "gamma", "max_theta_dot", "max_x_dot", "theta_max", "x_max", "init_range",
-                     "init_theta", "init_theta_dot", "init_x", "init_x_dot"},
-                 "cart_pole");
   Options o;
   read_numbers(p, {{"g", &o.g}, {"pole_mass", &o.pole_mass}, {"cart_mass", &o.cart_mass}, {"length", &o.length},
                    {"mu_c", &o.mu_c}, {"mu_p", &o.mu_p}, {"force", &o.force}, {"noise", &o.noise}, {"dt", &o.dt},
@@ -85,6 +83,39 @@ StepResult CartPole::step(const State& s, Action a, Rng& rng) const {
   out.terminal = is_terminal(out.next_state);
   out.reward = out.terminal ? -1.0 : 0.0;
   return out;
+}
+
+
+DomainSpec cart_pole_spec() {
+  constexpr double pi = std::numbers::pi;
+  // θ ∈ {−0.1, 0, 0.1} × x ∈ {−1, 0, 1}, at rest; balancing up to 60 s (3000 steps), §5.7 (DEVIATIONS E1).
+  OutputDefaults d{{{-0.1, 0, -1, 0}, {0.1, 0, 1, 0}, {3, 1, 3, 1}}, 10, 3000,
+                   {{-pi / 15, -pi, 0, 0}, {pi / 15, pi, 0, 0}, {41, 41, 1, 1}}, {0.05, 0, 0, 0}, 3000};
+  return {"cart_pole",
+          "thesis §5.7, Table 5.2; Barto, Sutton & Anderson 1983 (the printed eq. 5.2 is garbled)",
+          {{"g", "9.8", "m/s²", "gravity"},
+           {"pole_mass", "0.1", "kg", "the pole's mass m_p"},
+           {"cart_mass", "1", "kg", "the cart's mass m_c"},
+           {"length", "0.5", "m", "the pole's half-length l"},
+           {"mu_c", "0", "", "the cart's friction on the track"},
+           {"mu_p", "0", "", "the pole's friction on the cart"},
+           {"force", "10", "N", "the force of actions 0 and 1 (−force, +force)"},
+           {"noise", "1", "N", "the uniform force noise U(−noise, noise)"},
+           {"dt", "0.02", "s", "the control step"},
+           {"substep", "0.001", "s", "the integrator's step"},
+           {"integrator", "euler", "", "euler or rk4"},
+           {"gamma", "0.95", "", "the discount factor (the text; Table 5.2 says 0.9)"},
+           {"max_theta_dot", "3.1416", "rad/s", "θ̇ is saturated to [−max_theta_dot, max_theta_dot] (π)"},
+           {"max_x_dot", "1", "m/s", "ẋ is saturated to [−max_x_dot, max_x_dot]"},
+           {"theta_max", "0.20944", "rad", "terminal (reward −1) when |θ| > theta_max (π/15)"},
+           {"x_max", "2.4", "m", "terminal (reward −1) when |x| > x_max"},
+           {"init_range", "0.05", "", "every initial component ~ U(−init_range, init_range)"},
+           {"init_theta", "", "rad", "a fixed initial state: any of init_theta, init_theta_dot, init_x, init_x_dot (others 0)"},
+           {"init_theta_dot", "", "rad/s", "see init_theta"},
+           {"init_x", "", "m", "see init_theta"},
+           {"init_x_dot", "", "m/s", "see init_theta"}},
+          [](const DomainParams& p) -> std::unique_ptr<Domain> { return std::make_unique<CartPole>(CartPole::Options::from_params(p)); },
+          d};
 }
 
 }  // namespace apibrm

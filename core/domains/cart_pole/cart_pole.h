@@ -9,9 +9,7 @@
 //   Terminal, reward −1, when |θ| > π/15 or |x| > 2.4; reward 0 otherwise; γ = 0.95 (the text;
 //   Table 5.2 says 0.9). A terminal state absorbs.
 //   Initial states: every component ~ U(−init_range, init_range), init_range = 0.05, or fixed.
-// Parameters: g, pole_mass, cart_mass, length, mu_c, mu_p, force, noise, dt, substep, integrator,
-//   gamma, max_theta_dot, max_x_dot, theta_max, x_max, init_range, init_theta, init_theta_dot,
-//   init_x, init_x_dot.
+// Parameters: cart_pole_spec() in the .cc (names, defaults, units, meanings).
 #pragma once
 
 #include <numbers>

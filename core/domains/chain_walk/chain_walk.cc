@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/domains/domain_spec.h"
 #include "core/error.h"
 
 namespace apibrm {
@@ -29,7 +30,6 @@ ChainWalk::Options ChainWalk::Options::variant_defaults(const std::string& varia
 }
 
 ChainWalk::Options ChainWalk::Options::from_params(const DomainParams& p) {
-  reject_unknown(p, {"variant", "states", "reward_states", "noise", "gamma", "initial_state"}, "chain_walk");
   Options o = variant_defaults(param_string(p, "variant", "thesis8"));
   const double states = param_number(p, "states", o.states);
   require(states == std::floor(states) && states >= 2 && states <= 1e6, "domain.states", states,
@@ -132,6 +132,20 @@ std::optional<TabularMdp> ChainWalk::tabular() const {
     }
   }
   return TabularMdp(std::move(p), std::move(r), options_.gamma);
+}
+
+
+DomainSpec chain_walk_spec() {
+  return {"chain_walk",
+          "thesis §5.5 (lines 8009-8064); Lagoudakis & Parr 2003, §9.1",
+          {{"variant", "thesis8", "", "thesis8 (8 states, +1 at 2..7), lspi4, lspi20 or lspi50: the defaults of the other keys"},
+           {"states", "8", "", "the number of states N"},
+           {"reward_states", "[2, 3, 4, 5, 6, 7]", "", "the states (1-based) with reward +1"},
+           {"noise", "0.1", "", "the probability that a move goes the opposite way (thesis P_f)"},
+           {"gamma", "0.9", "", "the discount factor"},
+           {"initial_state", "0", "", "the fixed initial state number; 0: uniform over 1..N"}},
+          [](const DomainParams& p) -> std::unique_ptr<Domain> { return std::make_unique<ChainWalk>(ChainWalk::Options::from_params(p)); },
+          std::nullopt};
 }
 
 }  // namespace apibrm

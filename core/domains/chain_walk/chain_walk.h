@@ -9,8 +9,7 @@
 //   lspi4   — N = 4, +1 at states 2, 3 (optimal RRLL);
 //   lspi20  — N = 20, +1 at states 1 and 20;
 //   lspi50  — N = 50, +1 at states 10 and 41.
-// Parameters: variant, states, reward_states (array, 1-based), noise, gamma,
-//   initial_state (0 = uniform over 1..N, else the fixed state number).
+// Parameters: chain_walk_spec() in the .cc (names, defaults, units, meanings).
 #pragma once
 
 #include <vector>

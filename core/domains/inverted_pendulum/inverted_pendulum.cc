@@ -1,15 +1,15 @@
 #include "core/domains/inverted_pendulum/inverted_pendulum.h"
 
 #include <cmath>
+#include <cstdio>
 
+#include "core/domains/domain_spec.h"
 #include "core/error.h"
+#include <numbers>
 
 namespace apibrm {
 
 InvertedPendulum::Options InvertedPendulum::Options::from_params(const DomainParams& p) {
-  reject_unknown(p, {"g", "pole_mass", "cart_mass", "length", "noise", "force", "dt", "substep", "integrator", "gamma",
-                     "max_speed", "theta_max", "init_range", "init_theta", "init_theta_dot"},
-                 "inverted_pendulum");
   Options o;
   read_numbers(p, {{"g", &o.g}, {"pole_mass", &o.pole_mass}, {"cart_mass", &o.cart_mass}, {"length", &o.length},
                    {"noise", &o.noise}, {"force", &o.force}, {"dt", &o.dt}, {"substep", &o.substep}});
@@ -36,6 +36,12 @@ void InvertedPendulum::Options::validate() const {
 }
 
 InvertedPendulum::InvertedPendulum(Options o) : o_(o) { o_.validate(); }
+
+std::vector<std::string> InvertedPendulum::action_names() const {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%gN", o_.force);
+  return {std::string("-") + buf, "0N", std::string("+") + buf};
+}
 
 double InvertedPendulum::angular_acceleration(double theta, double theta_dot, double u) const {
   const double alpha = 1.0 / (o_.pole_mass + o_.cart_mass), m = o_.pole_mass, l = o_.length;
@@ -70,6 +76,34 @@ StepResult InvertedPendulum::step(const State& s, Action a, Rng& rng) const {
   out.terminal = std::abs(x[0]) > o_.theta_max;
   out.reward = out.terminal ? -1.0 : 0.0;
   return out;
+}
+
+
+DomainSpec inverted_pendulum_spec() {
+  constexpr double pi = std::numbers::pi;
+  // 5 × 5 initial states around upright; the score balances up to 300 s (3000 steps), §5.6 (DEVIATIONS E1).
+  OutputDefaults d{{{-0.5, -0.5}, {0.5, 0.5}, {5, 5}}, 10, 3000, {{-pi / 2, -6.0}, {pi / 2, 6.0}, {41, 41}}, {0.2, 0.0}, 3000};
+  return {"inverted_pendulum",
+          "thesis §5.6, eq. 5.1, Table 5.1; Lagoudakis & Parr 2003; Wang et al. 1996",
+          {{"g", "9.8", "m/s²", "gravity"},
+           {"pole_mass", "2", "kg", "the pole's mass m"},
+           {"cart_mass", "8", "kg", "the cart's mass M"},
+           {"length", "0.5", "m", "the pole's length l"},
+           {"force", "50", "N", "the force of actions 0 and 2 (−force, +force; action 1 is 0 N)"},
+           {"noise", "10", "N", "the uniform force noise U(−noise, noise)"},
+           {"dt", "0.1", "s", "the control step"},
+           {"substep", "0.001", "s", "the integrator's step"},
+           {"integrator", "euler", "", "euler or rk4"},
+           {"gamma", "0.95", "", "the discount factor"},
+           {"max_speed", "12.566", "rad/s", "θ̇ is saturated to [−max_speed, max_speed] (4π)"},
+           {"theta_max", "1.5708", "rad", "terminal (reward −1) when |θ| > theta_max (π/2)"},
+           {"init_range", "0.2", "rad, rad/s", "initial θ, θ̇ ~ U(−init_range, init_range)"},
+           {"init_theta", "", "rad", "a fixed initial θ (with init_theta_dot; unset: random)"},
+           {"init_theta_dot", "", "rad/s", "a fixed initial θ̇ (with init_theta; unset: random)"}},
+          [](const DomainParams& p) -> std::unique_ptr<Domain> {
+            return std::make_unique<InvertedPendulum>(InvertedPendulum::Options::from_params(p));
+          },
+          d};
 }
 
 }  // namespace apibrm

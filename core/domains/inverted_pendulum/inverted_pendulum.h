@@ -6,8 +6,7 @@
 //   Terminal, with reward −1, when |θ| > π/2; reward 0 otherwise; γ = 0.95.
 //   A terminal state absorbs: stepping from it returns it with reward 0.
 //   Initial states: θ, θ̇ ~ U(−init_range, init_range), init_range = 0.2 (or a fixed state).
-// Parameters: g, pole_mass, cart_mass, length, noise, dt, substep, integrator, gamma, max_speed,
-//   theta_max, init_range, init_theta, init_theta_dot (both given: a fixed initial state).
+// Parameters: inverted_pendulum_spec() in the .cc (names, defaults, units, meanings).
 #pragma once
 
 #include <numbers>
@@ -38,7 +37,7 @@ class InvertedPendulum final : public Domain {
   double discount() const override { return o_.gamma; }
   double control_step() const override { return o_.dt; }
   std::vector<std::string> state_names() const override { return {"theta", "theta_dot"}; }
-  std::vector<std::string> action_names() const override { return {"-50N", "0N", "+50N"}; }
+  std::vector<std::string> action_names() const override;  // "-50N", "0N", "+50N" at force = 50
   State initial_state(Rng& rng) const override;
   StepResult step(const State& s, Action a, Rng& rng) const override;
   // θ̈ at (θ, θ̇) under force u (eq. 5.1).
