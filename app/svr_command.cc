@@ -90,7 +90,7 @@ int svr_command(const Args& parsed) {
                                                    kernel_type == 0 ? FeatureKernelMatrix::Type::linear : FeatureKernelMatrix::Type::rbf,
                                                    gamma);
   const svr::Problem problem = svr::Problem::uniform(data.target, C, f.eps_tube, true);
-  svr::SmoOptions opt;
+  svr::SmoSettings opt;
   opt.tolerance = f.tol;
   opt.shrinking = f.shrinking;
   opt.cache_bytes = static_cast<std::size_t>(f.cache_mb * 1024 * 1024);

@@ -33,12 +33,12 @@ int main(int argc, char** argv) {
   PointSampleStore store(gamma);
   std::vector<svr::SampleId> ids;
   for (int i = 0; i < n; ++i) ids.push_back(store.insert(x.row(i).transpose()));
-  svr::IncrementalOptions io;
+  svr::ProblemSettings io;
   io.epsilon = eps;
   svr::IncrementalSvr inc(store, io);
   {
     const FeatureKernelMatrix k(x.topRows(n), FeatureKernelMatrix::Type::rbf, gamma);
-    svr::SmoOptions so;
+    svr::SmoSettings so;
     so.tolerance = 1e-9;
     so.cache_bytes = std::size_t(1) << 30;
     const svr::Problem p = svr::Problem::uniform(y.head(n), C, eps);

@@ -69,7 +69,7 @@ Warm& warm(int n, double kEps) {
   w->data = make_data(n, 1);
   w->extra = make_data(1000, 2);
   const FeatureKernelMatrix k(w->data.x, FeatureKernelMatrix::Type::rbf, kGamma);
-  svr::SmoOptions so;
+  svr::SmoSettings so;
   so.tolerance = 1e-9;
   so.cache_bytes = 1u << 30;
   const svr::Problem p = svr::Problem::uniform(w->data.y, kC, kEps);
@@ -77,7 +77,7 @@ Warm& warm(int n, double kEps) {
   w->store = std::make_unique<PointSampleStore>(kGamma);
   std::vector<svr::SampleId> ids;
   for (int i = 0; i < n; ++i) ids.push_back(w->store->insert(w->data.x.row(i).transpose()));
-  svr::IncrementalOptions io;
+  svr::ProblemSettings io;
   io.epsilon = kEps;
   w->svr = std::make_unique<svr::IncrementalSvr>(*w->store, io);
   w->svr->load(ids, p.target, p.bias_coef, p.box, batch.beta, batch.bias);

@@ -86,7 +86,7 @@ constexpr double kC = 1.0, kEps = 0.01, kTol = 1e-3;
 void BM_Ours(benchmark::State& state) {
   const Data& d = data(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   const DenseKernelMatrix k(d.k);
-  svr::SmoOptions o;
+  svr::SmoSettings o;
   o.tolerance = kTol;
   double obj = 0;
   for (auto _ : state) {

@@ -9,75 +9,14 @@ namespace apibrm {
 
 namespace {
 
-enum class Type { boolean, number, integer, string, list };
-
-struct KeySpec {
-  Type type;
-  ConfigValue fallback;
-};
-
-// Defaults = thesis §5.5 (chain walk, Fig. 5.3): 1000 samples from 50 episodes of 20 random
-// actions, 4 policy iterations, σ = 1, C = 1, ε = 0.01, γ = 0.9 (the domain's).
-const std::map<std::string, KeySpec>& schema() {
-  static const std::map<std::string, KeySpec> s = {
-      {"experiment.name", {Type::string, std::string("chain_walk_8")}},
-      {"experiment.method", {Type::string, std::string("offline")}},
-      {"experiment.seed", {Type::integer, 1.0}},
-      {"domain.name", {Type::string, std::string("chain_walk")}},
-      {"sampling.episodes", {Type::integer, 50.0}},
-      {"sampling.steps", {Type::integer, 20.0}},
-      {"sampling.behaviour", {Type::string, std::string("uniform")}},
-      {"kernel.sigma", {Type::number, 1.0}},
-      {"kernel.weights", {Type::list, std::vector<double>{}}},
-      {"kernel.action_encoding", {Type::string, std::string("index")}},
-      {"svr.C", {Type::number, 1.0}},
-      {"svr.epsilon", {Type::number, 0.01}},
-      {"svr.bias", {Type::boolean, true}},
-      {"svr.tolerance", {Type::number, 1e-3}},
-      {"svr.shrinking", {Type::boolean, true}},
-      {"svr.cache_mb", {Type::number, 100.0}},
-      {"svr.max_iterations", {Type::integer, 0.0}},
-      {"api.iterations", {Type::integer, 4.0}},
-      {"api.formulation", {Type::string, std::string("auto")}},
-      {"api.next_state_policy", {Type::string, std::string("greedy")}},
-      {"api.next_state_epsilon", {Type::number, 0.1}},
-      {"api.solver", {Type::string, std::string("batch")}},
-      {"svr.refactor_every", {Type::integer, 200.0}},
-      {"online.steps", {Type::integer, 1000.0}},
-      {"online.episode_length", {Type::integer, 20.0}},
-      {"online.policy_period", {Type::integer, 10.0}},
-      {"online.explore_start", {Type::number, 1.0}},
-      {"online.explore_end", {Type::number, 0.1}},
-      {"online.explore_end_step", {Type::integer, 500.0}},
-      {"online.growth_period", {Type::integer, 50.0}},
-      {"online.initial_episodes", {Type::integer, 0.0}},
-      {"online.repair_every", {Type::integer, 0.0}},
-      {"evaluation.grid_low", {Type::list, std::vector<double>{}}},
-      {"evaluation.grid_high", {Type::list, std::vector<double>{}}},
-      {"evaluation.grid_counts", {Type::list, std::vector<double>{}}},
-      {"evaluation.runs", {Type::integer, 0.0}},
-      {"evaluation.max_steps", {Type::integer, 0.0}},
-      {"evaluation.every", {Type::integer, 0.0}},
-      {"output.snapshot_times", {Type::list, std::vector<double>{10, 50, 200}}},
-      {"output.slice_low", {Type::list, std::vector<double>{}}},
-      {"output.slice_high", {Type::list, std::vector<double>{}}},
-      {"output.slice_counts", {Type::list, std::vector<double>{}}},
-      {"output.trajectory_start", {Type::list, std::vector<double>{}}},
-      {"output.trajectory_steps", {Type::integer, 0.0}},
-      {"output.trials", {Type::boolean, true}},
-  };
+// The schema: every key of config_keys() (option_fields.cc) by name.
+const std::map<std::string, const KeySpec*>& schema() {
+  static const std::map<std::string, const KeySpec*> s = [] {
+    std::map<std::string, const KeySpec*> m;
+    for (const KeySpec& k : config_keys()) m[k.key] = &k;
+    return m;
+  }();
   return s;
-}
-
-const char* type_name(Type t) {
-  switch (t) {
-    case Type::boolean: return "a boolean (true/false)";
-    case Type::number: return "a number";
-    case Type::integer: return "an integer";
-    case Type::string: return "a string";
-    case Type::list: return "an array of numbers";
-  }
-  return "?";
 }
 
 std::string known_keys() {
@@ -108,7 +47,7 @@ std::optional<ConfigValue> convert(const toml::node& node) {
 
 Config Config::defaults() {
   Config c;
-  for (const auto& [k, spec] : schema()) c.values_[k] = spec.fallback;
+  for (const auto& [k, spec] : schema()) c.values_[k] = spec->fallback;
   return c;
 }
 
@@ -122,17 +61,17 @@ void Config::assign(const std::string& key, ConfigValue value, const std::string
     }
     throw ConfigError(key + ": unknown configuration key" + at + "; known keys: " + known_keys());
   }
-  const Type t = it->second.type;
-  const bool ok = (t == Type::boolean && std::holds_alternative<bool>(value)) ||
-                  ((t == Type::number || t == Type::integer) && std::holds_alternative<double>(value)) ||
-                  (t == Type::string && std::holds_alternative<std::string>(value)) ||
-                  (t == Type::list && std::holds_alternative<std::vector<double>>(value));
+  const KeyType t = it->second->type;
+  const bool ok = (t == KeyType::boolean && std::holds_alternative<bool>(value)) ||
+                  ((t == KeyType::number || t == KeyType::integer) && std::holds_alternative<double>(value)) ||
+                  (t == KeyType::string && std::holds_alternative<std::string>(value)) ||
+                  (t == KeyType::list && std::holds_alternative<std::vector<double>>(value));
   if (!ok) throw ConfigError(key + ": must be " + type_name(t) + at);
-  if (t == Type::integer) {
+  if (t == KeyType::integer) {
     const double v = std::get<double>(value);
     if (v != std::floor(v) || std::abs(v) > 9.0e15) throw ConfigError(key + ": must be an integer" + at);
   }
-  if (t == Type::number && !std::isfinite(std::get<double>(value)))
+  if (t == KeyType::number && !std::isfinite(std::get<double>(value)))
     throw ConfigError(key + ": must be a finite number" + at);
   values_[key] = std::move(value);
 }

@@ -1,6 +1,6 @@
 // Run configuration: a TOML file of [section] tables, flattened to "section.key" values and
-// checked against a schema of known keys, types and defaults (the thesis' chain-walk set-up of
-// §5.5 when nothing is given). Keys under [domain] other than `name` are the domain's parameters
+// checked against the schema of known keys, types and defaults (config_keys() of keys.h; the
+// thesis' chain-walk set-up of §5.5 when nothing is given). Keys under [domain] other than `name` are the domain's parameters
 // and are checked by the domain itself. Every error is a ConfigError naming the key (or the file
 // and line for TOML syntax errors).
 #pragma once
@@ -12,11 +12,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "config/keys.h"
 #include "core/domains/params.h"
 
 namespace apibrm {
 
-using ConfigValue = std::variant<bool, double, std::string, std::vector<double>>;
 
 class Config {
  public:

@@ -7,10 +7,12 @@ add_library(apibrm_core
   domains/registry.cc
   domains/ode_integration.cc
   kernels/state_action_rbf.cc
+  kernels/point_set.cc
   kernels/kernel_matrix.cc
   kernels/bellman_kernel.cc
   kernels/feature_kernel.cc
   kernels/sample_stores.cc
+  svr/settings.cc
   svr/problem.cc
   svr/kkt.cc
   svr/smo.cc

@@ -46,9 +46,9 @@ void summary_head(std::ostringstream& summary, const Config& config, const Domai
   if (auto* cw = dynamic_cast<const ChainWalk*>(&domain)) summary << " (" << cw->options().variant << ", " << cw->options().states << " states)";
   summary << ", offline API-BRMε (Method-1), seed " << seed << "\n";
   summary << "  data: " << d.data.size() << " transitions (" << d.episodes << " episodes x " << d.steps
-          << " random actions) -> " << result.iterations.front().samples << " SVR samples (" << to_string(options.formulation) << ")\n";
-  summary << "  kernel: RBF, sigma " << config.number("kernel.sigma") << "; C = " << options.C << ", epsilon = "
-          << options.epsilon << ", gamma = " << domain.discount() << ", " << options.iterations << " policy iterations\n";
+          << " random actions) -> " << result.iterations.front().samples << " SVR samples (" << to_string(options.evaluation.formulation) << ")\n";
+  summary << "  kernel: RBF, sigma " << config.number("kernel.sigma") << "; C = " << options.evaluation.C << ", epsilon = "
+          << options.evaluation.problem.epsilon << ", gamma = " << domain.discount() << ", " << options.iterations << " policy iterations\n";
 }
 
 // iterations.csv's rows and the summary's iteration table on a finite domain: each Q̂_k against exact quantities.
@@ -140,7 +140,7 @@ RunOutput run_offline_experiment(const Config& config) {
   results["n_support_last"] = last.svr.n_support();
   results["samples_last"] = last.samples;
   results["transitions"] = d.data.size();
-  results["formulation"] = to_string(options.formulation);
+  results["formulation"] = to_string(options.evaluation.formulation);
   out.files["iterations.csv"] = iter_csv.str();
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -180,7 +180,7 @@ nlohmann::json online_results(const OnlineResult& result, const OnlineOptions& o
   results["margin_fraction_last"] = last.samples > 0 ? static_cast<double>(last.svr.n_margin) / n : 0.0;
   results["kkt_violation_last"] = last.svr.kkt_violation;
   results["solver_status"] = svr::to_string(last.svr.status);
-  results["formulation"] = to_string(options.formulation);
+  results["formulation"] = to_string(options.evaluation.formulation);
   return results;
 }
 
@@ -207,7 +207,7 @@ RunOutput run_online_experiment(const Config& config) {
           << (method == "growth" ? "online-growth API-BRMε (Method-3)" : "online API-BRMε (Method-2)") << ", seed " << setup.seed
           << "\n";
   summary << "  " << last.step << " transitions in " << result.episodes << " episodes, policy refreshed every "
-          << options.policy_period << " steps; " << last.samples << " SVR samples (" << to_string(options.formulation) << ")\n";
+          << options.policy_period << " steps; " << last.samples << " SVR samples (" << to_string(options.evaluation.formulation) << ")\n";
   summary << "  final: |S| = " << last.svr.n_margin << ", |E| = " << last.svr.n_error << ", |R| = " << last.svr.n_remaining
           << ", KKT violation " << fmt(last.svr.kkt_violation) << ", solver " << svr::to_string(last.svr.status) << "\n";
   nlohmann::json results = online_results(result, options);

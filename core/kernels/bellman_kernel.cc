@@ -25,13 +25,7 @@ Vector BellmanExpansion::point_weights(const Eigen::Ref<const Vector>& beta) con
   return alpha;
 }
 
-Index BellmanExpansionBuilder::point(const Eigen::Ref<const Vector>& z) {
-  if (z.size() != dim_) throw std::invalid_argument("BellmanExpansionBuilder: point has the wrong dimension");
-  std::string key(reinterpret_cast<const char*>(z.data()), sizeof(double) * static_cast<size_t>(dim_));
-  auto [it, inserted] = index_.try_emplace(std::move(key), static_cast<Index>(index_.size()));
-  if (inserted) flat_points_.insert(flat_points_.end(), z.data(), z.data() + dim_);
-  return it->second;
-}
+Index BellmanExpansionBuilder::point(const Eigen::Ref<const Vector>& z) { return points_.index(z); }
 
 void BellmanExpansionBuilder::add_sample(const std::vector<std::pair<Index, double>>& terms) {
   std::map<Index, double> merged;
@@ -45,9 +39,7 @@ void BellmanExpansionBuilder::add_sample(const std::vector<std::pair<Index, doub
 }
 
 BellmanExpansion BellmanExpansionBuilder::build() && {
-  const Index m = static_cast<Index>(index_.size());
-  out_.points = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-      flat_points_.data(), m, dim_);
+  out_.points = points_.storage().topRows(points_.size());
   return std::move(out_);
 }
 

@@ -2,7 +2,7 @@
 // Each sample t carries an empirical Bellman feature written as a finite expansion over
 // state-action points,
 //   Ψ̂_t = Σ_k coef_tk Φ(z_{u_tk}),
-// e.g. for one transition with next-state policy π_t (eq. 3.38, DESIGN.md §4):
+// e.g. for one transition with next-state policy π_t (eq. 3.38, docs/ARCHITECTURE.md):
 //   Ψ̂_t = Φ(s_t, a_t) − γ (1 − d_t) Σ_a' π_t(a'|s'_t) Φ(s'_t, a'),
 // and for the §3.11 merge by (s, a) the n_ij/n_i-weighted average of those (eq. 3.74).
 // Then
@@ -11,7 +11,7 @@
 //   K̃_tp = κ̂(z_t; p) − γ Σ_a' π(a'|s'_t) κ̂(s'_t, a'; p)                       (3.42)
 // and the bias coefficient of sample t is c_t = Σ_k coef_tk (= 1 − γ(1 − d_t) for one transition),
 // because the constant feature b enters Ψ̂ with the same coefficients as Φ.
-// Points are deduplicated, so finite domains have at most |S||A| of them whatever n is.
+// Points are deduplicated (point_set.h), so finite domains have at most |S||A| of them whatever n is.
 #pragma once
 
 #include <string>
@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "core/kernels/kernel_matrix.h"
+#include "core/kernels/point_set.h"
 #include "core/kernels/state_action_rbf.h"
 
 namespace apibrm {
@@ -40,7 +41,7 @@ struct BellmanExpansion {
 
 class BellmanExpansionBuilder {
  public:
-  explicit BellmanExpansionBuilder(int dim) : dim_(dim) {}
+  explicit BellmanExpansionBuilder(int dim) : points_(dim) {}
   // Index of point z, added if new.
   Index point(const Eigen::Ref<const Vector>& z);
   // Appends a sample with the given (point, coefficient) terms; terms on the same point are summed.
@@ -48,9 +49,7 @@ class BellmanExpansionBuilder {
   BellmanExpansion build() &&;
 
  private:
-  int dim_;
-  std::vector<double> flat_points_;
-  std::unordered_map<std::string, Index> index_;
+  PointSet points_;
   BellmanExpansion out_;
 };
 

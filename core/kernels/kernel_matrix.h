@@ -1,11 +1,20 @@
-// Row access to a symmetric n × n kernel (Gram) matrix, the one thing the SVR solvers need.
-//   KernelMatrix      — the contract: size, diagonal, compute row i.
+// How the two SVR solvers read the kernel, side by side:
+//   KernelMatrix      — the batch solver's contract (smo.h): a fixed set of n samples indexed
+//                       0..n−1; size, diagonal, compute row i. Implemented by DenseKernelMatrix,
+//                       FeatureKernelMatrix (LIBSVM's kernels) and BellmanKernel (K̃ of a data set).
+//   svr::SampleKernel — the incremental solver's contract (incremental.h): samples come and go, so
+//                       they are named by stable ids handed out by a store, and the solver asks for
+//                       the column K(·, c) over the ids it currently holds, or one entry.
+//                       Implemented by BellmanSampleStore and PointSampleStore (sample_stores.h).
+// Both compute the same K̃_tp = ⟨Ψ̂_t, Ψ̂_p⟩ for Bellman samples over the same deduplicated points
+// (point_set.h); neither ever stores an n × n matrix unless asked to (DenseKernelMatrix).
 //   DenseKernelMatrix — a stored matrix; rows are read in place, never copied.
 //   KernelRowCache    — an LRU cache of computed rows (LIBSVM-style); the two most recently
 //                       requested rows always stay valid, so an SMO step can hold rows i and j.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <list>
 #include <vector>
 
@@ -59,3 +68,17 @@ class KernelRowCache {
 };
 
 }  // namespace apibrm
+
+namespace apibrm::svr {
+
+using SampleId = std::uint64_t;
+
+class SampleKernel {
+ public:
+  virtual ~SampleKernel() = default;
+  // K(ids[k], c) for every k, written into out (size ids.size()).
+  virtual void column(SampleId c, const std::vector<SampleId>& ids, double* out) const = 0;
+  virtual double entry(SampleId a, SampleId b) const = 0;
+};
+
+}  // namespace apibrm::svr

@@ -5,26 +5,11 @@
 
 namespace apibrm {
 
-Index BellmanSampleStore::point(const Vector& z) {
-  if (z.size() != base_.dim()) throw std::invalid_argument("BellmanSampleStore: point of the wrong dimension");
-  std::string key(reinterpret_cast<const char*>(z.data()), sizeof(double) * static_cast<size_t>(z.size()));
-  auto [it, inserted] = point_index_.try_emplace(std::move(key), num_points_);
-  if (inserted) {
-    if (points_.rows() <= num_points_) {
-      Matrix grown(std::max<Index>(64, 2 * points_.rows()), base_.dim());
-      grown.topRows(num_points_) = points_.topRows(num_points_);
-      points_.swap(grown);
-    }
-    points_.row(num_points_) = z.transpose();
-    ++num_points_;
-  }
-  return it->second;
-}
 
 svr::SampleId BellmanSampleStore::insert(const std::vector<std::pair<Vector, double>>& terms) {
   std::vector<std::pair<Index, double>> t;
   for (const auto& [z, c] : terms) {
-    const Index u = point(z);
+    const Index u = points_.index(z);
     bool merged = false;
     for (auto& e : t)
       if (e.first == u) { e.second += c; merged = true; }
@@ -46,10 +31,10 @@ double BellmanSampleStore::bias_coefficient(svr::SampleId id) const {
 void BellmanSampleStore::column(svr::SampleId c, const std::vector<svr::SampleId>& ids, double* out) const {
   // g_u = Σ_k coef_ck κ(z_ck, z_u) over all points, then K̃(i, c) = Σ_l coef_il g_{u_il}.
   const auto& tc = terms_.at(c);
-  Vector g = Vector::Zero(num_points_), tmp(num_points_);
-  const Matrix pts = points_.topRows(num_points_);
+  Vector g = Vector::Zero(points_.size()), tmp(points_.size());
+  const Matrix pts = points_.storage().topRows(points_.size());
   for (const auto& [u, coef] : tc) {
-    base_.row(points_.row(u).transpose(), pts, tmp);
+    base_.row(points_.storage().row(u).transpose(), pts, tmp);
     g += coef * tmp;
   }
   for (size_t k = 0; k < ids.size(); ++k) {
@@ -62,12 +47,12 @@ void BellmanSampleStore::column(svr::SampleId c, const std::vector<svr::SampleId
 double BellmanSampleStore::entry(svr::SampleId a, svr::SampleId b) const {
   double s = 0.0;
   for (const auto& [u, cu] : terms_.at(a))
-    for (const auto& [v, cv] : terms_.at(b)) s += cu * cv * base_(points_.row(u).transpose(), points_.row(v).transpose());
+    for (const auto& [v, cv] : terms_.at(b)) s += cu * cv * base_(points_.storage().row(u).transpose(), points_.storage().row(v).transpose());
   return s;
 }
 
 Vector BellmanSampleStore::point_weights(const std::vector<svr::SampleId>& ids, const Vector& beta) const {
-  Vector alpha = Vector::Zero(num_points_);
+  Vector alpha = Vector::Zero(points_.size());
   for (size_t k = 0; k < ids.size(); ++k) {
     if (beta(static_cast<Index>(k)) == 0.0) continue;
     for (const auto& [u, coef] : terms_.at(ids[k])) alpha(u) += beta(static_cast<Index>(k)) * coef;
@@ -77,8 +62,8 @@ Vector BellmanSampleStore::point_weights(const std::vector<svr::SampleId>& ids, 
 
 double BellmanSampleStore::q_value(const Vector& z, const std::vector<svr::SampleId>& ids, const Vector& beta, double b) const {
   const Vector alpha = point_weights(ids, beta);
-  Vector k(num_points_);
-  base_.row(z, points_.topRows(num_points_), k);
+  Vector k(points_.size());
+  base_.row(z, points_.storage().topRows(points_.size()), k);
   return alpha.dot(k) + b;
 }
 

@@ -1,6 +1,6 @@
 // Growing sets of samples with stable ids, serving kernel columns to the incremental SVR.
 //   BellmanSampleStore — Bellman samples: each is an expansion Ψ̂ = Σ_k coef_k Φ(z_k) over
-//                        deduplicated state-action points (as BellmanExpansion), so
+//                        deduplicated state-action points (point_set.h, as BellmanExpansion), so
 //                        K̃(a, b) = Σ_k Σ_l coef_ak coef_bl κ(z_ak, z_bl)  (eq. 3.40).
 //   PointSampleStore   — plain feature vectors with the RBF kernel exp(−γ‖x − x'‖²) (LIBSVM's -t 2),
 //                        for plain ε-SVR and the comparison with LIBSVM.
@@ -11,14 +11,15 @@
 #include <utility>
 #include <vector>
 
+#include "core/kernels/point_set.h"
 #include "core/kernels/state_action_rbf.h"
-#include "core/svr/sample_kernel.h"
+#include "core/kernels/kernel_matrix.h"
 
 namespace apibrm {
 
 class BellmanSampleStore final : public svr::SampleKernel {
  public:
-  explicit BellmanSampleStore(StateActionRbf base) : base_(std::move(base)), points_(0, base_.dim()) {}
+  explicit BellmanSampleStore(StateActionRbf base) : base_(std::move(base)), points_(base_.dim()) {}
   // terms: (z, coefficient); returns the new sample's id.
   svr::SampleId insert(const std::vector<std::pair<Vector, double>>& terms);
   void erase(svr::SampleId id);
@@ -29,17 +30,14 @@ class BellmanSampleStore final : public svr::SampleKernel {
   double q_value(const Vector& z, const std::vector<svr::SampleId>& ids, const Vector& beta, double b) const;
   // α over points (eq. 3.70) for fast repeated evaluation: Q̂(z) = Σ_u α_u κ(z, z_u) + b.
   Vector point_weights(const std::vector<svr::SampleId>& ids, const Vector& beta) const;
-  const Matrix& points() const { return points_; }
-  Index num_points() const { return num_points_; }
+  const Matrix& points() const { return points_.storage(); }  // rows 0..num_points()−1
+  Index num_points() const { return points_.size(); }
   const StateActionRbf& base() const { return base_; }
   std::size_t size() const { return terms_.size(); }
 
  private:
-  Index point(const Vector& z);
   StateActionRbf base_;
-  Matrix points_;  // rows 0..num_points_-1 used (capacity grows)
-  Index num_points_ = 0;
-  std::unordered_map<std::string, Index> point_index_;
+  PointSet points_;
   std::unordered_map<svr::SampleId, std::vector<std::pair<Index, double>>> terms_;
   svr::SampleId next_id_ = 1;
 };

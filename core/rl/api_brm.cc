@@ -21,11 +21,18 @@ PolicyEvaluationSolver parse_solver(const std::string& name) {
   throw ConfigError("api.solver = \"" + name + "\": must be \"batch\" or \"incremental\"");
 }
 
-void ApiBrmOptions::validate() const {
-  require(refactor_every >= 1, "svr.refactor_every", static_cast<double>(refactor_every), ">= 1");
-  require(iterations >= 1 && iterations <= 10000, "api.iterations", iterations, "an integer in [1, 10000]");
+std::string to_string(PolicyEvaluationSolver s) { return s == PolicyEvaluationSolver::batch ? "batch" : "incremental"; }
+std::string to_string(NextStatePolicy p) { return p == NextStatePolicy::greedy ? "greedy" : "epsilon_greedy"; }
+
+void PolicyEvaluationSettings::validate() const {
+  incremental.validate();
   require(C > 0.0 && std::isfinite(C), "svr.C", C, "> 0");
-  require(epsilon >= 0.0 && std::isfinite(epsilon), "svr.epsilon", epsilon, ">= 0");
+  problem.validate();
+}
+
+void ApiBrmOptions::validate() const {
+  require(iterations >= 1 && iterations <= 10000, "api.iterations", iterations, "an integer in [1, 10000]");
+  evaluation.validate();
   require(next_state_epsilon >= 0.0 && next_state_epsilon <= 1.0, "api.next_state_epsilon", next_state_epsilon,
           "in [0, 1]");
   smo.validate();
@@ -39,13 +46,7 @@ namespace {
 class IncrementalEvaluation {
  public:
   IncrementalEvaluation(const StateActionMap& map, const StateActionRbf& kernel, const ApiBrmOptions& o)
-      : map_(map), store_(kernel), svr_(store_, [&] {
-          svr::IncrementalOptions io;
-          io.epsilon = o.epsilon;
-          io.use_bias = o.use_bias;
-          io.refactor_every = o.refactor_every;
-          return io;
-        }()) {}
+      : map_(map), store_(kernel), svr_(store_, o.evaluation.problem, o.evaluation.incremental) {}
 
   PolicyIterationRecord evaluate(const BellmanSamples& s, const ApiBrmOptions& o, int k, Index transitions) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -59,7 +60,7 @@ class IncrementalEvaluation {
       std::vector<std::pair<Vector, double>> terms;
       for (Index q = e.offsets[static_cast<size_t>(t)]; q < e.offsets[static_cast<size_t>(t) + 1]; ++q)
         terms.emplace_back(e.points.row(e.point[static_cast<size_t>(q)]).transpose(), e.coef[static_cast<size_t>(q)]);
-      const double C = o.C * static_cast<double>(s.count[static_cast<size_t>(t)]);
+      const double C = o.evaluation.C * static_cast<double>(s.count[static_cast<size_t>(t)]);
       if (static_cast<size_t>(t) < ids_.size()) {
         if (terms == terms_[static_cast<size_t>(t)]) continue;  // next-state action unchanged
         const svr::SampleId id = store_.insert(terms);
@@ -110,7 +111,7 @@ ApiBrmResult offline_api_brm(const Dataset& data, const StateActionMap& map, con
       next = std::make_unique<GreedyPolicy>(previous, map.num_actions());
     else
       next = std::make_unique<EpsilonGreedyPolicy>(previous, map.num_actions(), options.next_state_epsilon);
-    BellmanSamples samples = build_bellman_samples(data, map, *next, gamma, options.formulation);
+    BellmanSamples samples = build_bellman_samples(data, map, *next, gamma, options.evaluation.formulation);
     if (options.solver == PolicyEvaluationSolver::incremental) {
       PolicyIterationRecord rec = incremental.evaluate(samples, options, k, static_cast<Index>(data.size()));
       rec.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - rec.svr.solve_seconds;
@@ -120,7 +121,7 @@ ApiBrmResult offline_api_brm(const Dataset& data, const StateActionMap& map, con
       result.iterations.push_back(std::move(rec));
       continue;
     }
-    const svr::Problem problem = samples.problem(options.C, options.epsilon, options.use_bias);
+    const svr::Problem problem = samples.problem(options.evaluation.C, options.evaluation.problem);
     BellmanKernel bk(kernel, std::move(samples.expansion));
     // Small problems: store the Gram matrix so that rows are read in place.
     const Index n = bk.size();

@@ -14,6 +14,7 @@
 #include "core/kernels/state_action_rbf.h"
 #include "core/mdp/transition.h"
 #include "core/rl/bellman_samples.h"
+#include "core/rl/policy_evaluation_settings.h"
 #include "core/rl/q_function.h"
 #include "core/svr/smo.h"
 
@@ -26,18 +27,16 @@ enum class NextStatePolicy { greedy, epsilon_greedy };
 enum class PolicyEvaluationSolver { batch, incremental };
 PolicyEvaluationSolver parse_solver(const std::string& name);  // "batch" | "incremental"
 NextStatePolicy parse_next_state_policy(const std::string& name);  // "greedy" | "epsilon_greedy"
+std::string to_string(PolicyEvaluationSolver s);
+std::string to_string(NextStatePolicy p);
 
 struct ApiBrmOptions {
-  int iterations = 4;           // K policy iterations
-  double C = 1.0;               // λ = 1/(2nC) (§3.5)
-  double epsilon = 0.01;        // width of the ε-insensitive tube
-  bool use_bias = true;
-  Formulation formulation = Formulation::merged_sa;
+  int iterations = 4;                     // K policy iterations
+  PolicyEvaluationSettings evaluation;    // C, ε, bias, formulation, incremental solver
   NextStatePolicy next_state_policy = NextStatePolicy::greedy;
-  double next_state_epsilon = 0.1;  // for epsilon_greedy
-  svr::SmoOptions smo;
+  double next_state_epsilon = 0.1;        // for epsilon_greedy
+  svr::SmoSettings smo;                   // the batch solver
   PolicyEvaluationSolver solver = PolicyEvaluationSolver::batch;
-  long refactor_every = 200;  // incremental solver only
   void validate() const;  // throws ConfigError naming the field
 };
 

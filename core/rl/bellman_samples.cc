@@ -15,15 +15,14 @@ Formulation parse_formulation(const std::string& name) {
 
 std::string to_string(Formulation f) { return f == Formulation::merged_sa ? "merged_sa" : "per_transition"; }
 
-svr::Problem BellmanSamples::problem(double C, double epsilon, bool use_bias) const {
+svr::Problem BellmanSamples::problem(double C, const svr::ProblemSettings& settings) const {
   require(C > 0.0, "svr.C", C, "> 0");
   svr::Problem p;
   p.target = target;
   p.bias_coef = bias_coef;
   p.box.resize(target.size());
   for (Index t = 0; t < target.size(); ++t) p.box(t) = C * static_cast<double>(count[static_cast<size_t>(t)]);
-  p.epsilon = epsilon;
-  p.use_bias = use_bias;
+  p.settings = settings;
   return p;
 }
 

@@ -22,8 +22,7 @@ void OnlineOptions::validate() const {
   require(explore_end_step >= 1, "online.explore_end_step", static_cast<double>(explore_end_step), ">= 1");
   require(growth_period >= 1, "online.growth_period", static_cast<double>(growth_period), ">= 1");
   require(initial_episodes >= 0, "online.initial_episodes", static_cast<double>(initial_episodes), ">= 0");
-  require(C > 0 && std::isfinite(C), "svr.C", C, "> 0");
-  require(epsilon >= 0 && std::isfinite(epsilon), "svr.epsilon", epsilon, ">= 0");
+  evaluation.validate();
   require(repair_every >= 0, "online.repair_every", static_cast<double>(repair_every), ">= 0");
 }
 
@@ -37,15 +36,7 @@ std::string bytes(const Vector& v) {
 class OnlineSamples {
  public:
   OnlineSamples(const StateActionMap& map, const StateActionRbf& kernel, const OnlineOptions& o)
-      : map_(map), store_(kernel), o_(o), svr_(store_, make_options(o)) {}
-
-  static svr::IncrementalOptions make_options(const OnlineOptions& o) {
-    svr::IncrementalOptions io;
-    io.epsilon = o.epsilon;
-    io.use_bias = o.use_bias;
-    io.refactor_every = o.refactor_every;
-    return io;
-  }
+      : map_(map), store_(kernel), o_(o.evaluation), svr_(store_, o.evaluation.problem, o.evaluation.incremental) {}
 
   // Adds a transition whose next-state policy is pi (frozen now), exactly, to the solver.
   void add(const Transition& tr, const Vector& pi, double gamma) {
@@ -90,9 +81,8 @@ class OnlineSamples {
     p.target = r;
     p.bias_coef = c;
     p.box = C;
-    p.epsilon = o_.epsilon;
-    p.use_bias = o_.use_bias;
-    svr::SmoOptions so;
+    p.settings = o_.problem;
+    svr::SmoSettings so;
     so.tolerance = 1e-10;
     const svr::Solution sol = svr::solve_smo(DenseKernelMatrix(0.5 * (k + k.transpose())), p, so);
     svr_.load(ids, r, c, C, sol.beta, sol.bias);
@@ -164,7 +154,7 @@ class OnlineSamples {
   }
   const StateActionMap& map_;
   BellmanSampleStore store_;
-  const OnlineOptions& o_;
+  const PolicyEvaluationSettings& o_;
   svr::IncrementalSvr svr_;
   std::unordered_map<std::string, Group> groups_;
 };

@@ -20,6 +20,7 @@
 #include "core/kernels/sample_stores.h"
 #include "core/mdp/domain.h"
 #include "core/rl/bellman_samples.h"
+#include "core/rl/policy_evaluation_settings.h"
 #include "core/rl/q_function.h"
 #include "core/svr/incremental.h"
 
@@ -37,11 +38,7 @@ struct OnlineOptions {
   long explore_end_step = 500;    // T: ε∞ is reached at this step
   long growth_period = 50;        // K_e (Method-3)
   long initial_episodes = 0;      // D₀: random episodes of episode_length steps
-  double C = 1.0;
-  double epsilon = 0.01;
-  bool use_bias = true;
-  Formulation formulation = Formulation::merged_sa;
-  long refactor_every = 200;      // R refactorised after this many changes of S
+  PolicyEvaluationSettings evaluation;  // C, ε, bias, formulation, the incremental solver's settings
   long repair_every = 0;          // exact margin recomputation every this many steps (0: never)
   void validate() const;
 };

@@ -16,14 +16,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kFlat = 1e-9;
 }  // namespace
 
-void IncrementalOptions::validate() const {
-  require(epsilon >= 0.0 && std::isfinite(epsilon), "svr.epsilon", epsilon, ">= 0");
-  require(refactor_every >= 1, "svr.refactor_every", static_cast<double>(refactor_every), ">= 1");
-  require(kkt_tolerance > 0.0, "svr.kkt_tolerance", kkt_tolerance, "> 0");
-}
-
-IncrementalSvr::IncrementalSvr(const SampleKernel& kernel, IncrementalOptions options)
-    : kernel_(kernel), o_(options), off_(options.use_bias ? 1 : 0) {
+IncrementalSvr::IncrementalSvr(const SampleKernel& kernel, ProblemSettings problem, IncrementalSettings settings)
+    : kernel_(kernel), p_(problem), o_(settings), off_(problem.use_bias ? 1 : 0) {
+  p_.validate();
   o_.validate();
 }
 
@@ -119,7 +114,7 @@ void IncrementalSvr::add(SampleId id, double target, double bias_coef, double bo
   // h_c = Σ_j β_j K̃_cj + c_c b − r_c.
   double f = 0.0;
   for (Index t = 0; t < pc; ++t) f += beta_[static_cast<size_t>(t)] * kc(t);
-  h_[static_cast<size_t>(pc)] = f + (o_.use_bias ? bias_coef * b_ : 0.0) - target;
+  h_[static_cast<size_t>(pc)] = f + (p_.use_bias ? bias_coef * b_ : 0.0) - target;
   drive(pc, Mode::add, kc);
 }
 
@@ -163,7 +158,7 @@ void IncrementalSvr::replace(SampleId old_id, SampleId new_id, double target, do
 // Moves β of the sample at position pc: towards KKT (add) or towards 0 (remove).
 void IncrementalSvr::drive(Index pc, Mode mode, const Vector& kc) {
   const auto P = static_cast<size_t>(pc);
-  const double eps = o_.epsilon;
+  const double eps = p_.epsilon;
   if (mode == Mode::add && std::abs(h_[P]) <= eps) {
     set_[P] = kRemaining;
     return;
@@ -177,7 +172,7 @@ void IncrementalSvr::drive(Index pc, Mode mode, const Vector& kc) {
   for (int guard = 0; guard < 100000 + 20 * static_cast<int>(size()); ++guard) {
     const Index n = size();
     const Index s = static_cast<Index>(s_pos_.size());
-    const bool b_only = o_.use_bias && s == 0;
+    const bool b_only = p_.use_bias && s == 0;
     if (b_only) {
       for (Index i = 0; i < n; ++i) gamma(i) = c_[static_cast<size_t>(i)];
     } else {
@@ -458,7 +453,7 @@ void IncrementalSvr::erase_position(Index p) {
 
 double IncrementalSvr::violation(Index t) const {
   const auto T = static_cast<size_t>(t);
-  const double h = h_[T], e = o_.epsilon, C = C_[T], bt = beta_[T];
+  const double h = h_[T], e = p_.epsilon, C = C_[T], bt = beta_[T];
   double v = 0.0;
   if (bt == 0.0) v = std::max(0.0, std::abs(h) - e);
   else if (bt >= C) v = std::max(0.0, h + e);
@@ -483,7 +478,7 @@ void IncrementalSvr::recompute_margins() {
     }
   }
   for (Index t = 0; t < n; ++t)
-    h_[static_cast<size_t>(t)] = f(t) + (o_.use_bias ? c_[static_cast<size_t>(t)] * b_ : 0.0) - r_[static_cast<size_t>(t)];
+    h_[static_cast<size_t>(t)] = f(t) + (p_.use_bias ? c_[static_cast<size_t>(t)] * b_ : 0.0) - r_[static_cast<size_t>(t)];
   refactor();
 }
 
@@ -510,7 +505,7 @@ void IncrementalSvr::load(const std::vector<SampleId>& ids, const Vector& target
   if (target.size() != n || bias_coef.size() != n || box.size() != n || beta.size() != n)
     throw ConfigError("incremental svr: load() needs one target, c, C and beta per id");
   for (Index t = 0; t < n; ++t) append(ids[static_cast<size_t>(t)], target(t), bias_coef(t), box(t));
-  b_ = o_.use_bias ? b : 0.0;
+  b_ = p_.use_bias ? b : 0.0;
   // Sets from β (bounds within a relative 1e-9), S columns for the margin set.
   for (Index t = 0; t < n; ++t) {
     const auto T = static_cast<size_t>(t);
@@ -567,6 +562,16 @@ SvSet IncrementalSvr::set(SampleId id) const {
 
 Vector IncrementalSvr::betas() const { return Eigen::Map<const Vector>(beta_.data(), size()); }
 
+Solution IncrementalSvr::solution() const {
+  Solution sol;
+  sol.beta = betas();
+  sol.bias = b_;
+  sol.sets.reserve(id_.size());
+  for (const SampleId id : id_) sol.sets.push_back(set(id));
+  sol.info = info();
+  return sol;
+}
+
 Info IncrementalSvr::info() const {
   Info inf;
   inf.status = status_;
@@ -574,8 +579,8 @@ Info IncrementalSvr::info() const {
   double obj = 0.0;
   for (Index t = 0; t < size(); ++t) {
     const auto T = static_cast<size_t>(t);
-    const double f = h_[T] - (o_.use_bias ? c_[T] * b_ : 0.0) + r_[T];  // (K̃β)_t
-    obj += 0.5 * beta_[T] * f + o_.epsilon * std::abs(beta_[T]) - r_[T] * beta_[T];
+    const double f = h_[T] - (p_.use_bias ? c_[T] * b_ : 0.0) + r_[T];  // (K̃β)_t
+    obj += 0.5 * beta_[T] * f + p_.epsilon * std::abs(beta_[T]) - r_[T] * beta_[T];
     inf.kkt_violation = std::max(inf.kkt_violation, violation(t));
     if (set_[T] == kMargin) ++inf.n_margin;
     else if (set_[T] == kError) ++inf.n_error;

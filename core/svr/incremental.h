@@ -1,6 +1,6 @@
 // Exact incremental and decremental solver of the API-BRMε dual (3.52), thesis §3.12 and C.7
-// (Ma, Theiler & Perkins 2003, "accurate online SVR", with the bias coefficients c_t and box bounds
-// C_t of DESIGN.md §4). Every operation moves one multiplier β_c along the exact solution path,
+// (Ma, Theiler & Perkins 2003, "accurate online SVR", with the per-sample bias coefficients c_t and
+// box bounds C_t of docs/ARCHITECTURE.md, "The math contract"). Every operation moves one multiplier β_c along the exact solution path,
 // keeping every other sample at its KKT conditions (3.64), so that after each operation the
 // solution equals the batch solution of the same sample set.
 //   add(id, r, c, C)     new sample, β_c driven from 0 (cases [1]-[5] of §3.12)
@@ -15,6 +15,7 @@
 // Memory: h, β and the data of every sample; the kernel columns of S (n × |S|); R; an LRU cache of
 // columns of samples outside S (those that left S, or were computed for a removal), bounded by
 // cache_bytes and kept exact as samples come and go; never the n × n kernel.
+// Settings: ProblemSettings (ε, bias) as the batch solver, IncrementalSettings (settings.h).
 // Safeguards: every `refactor_every` changes of S, R is checked against B on a few columns and
 // refactorised from K̃_SS when the residual exceeds 1e-9 (and every tenth check); repair()
 // recomputes every margin exactly and re-adds any sample that drifted out of KKT.
@@ -24,23 +25,16 @@
 #include <unordered_map>
 #include <vector>
 
-#include "core/svr/sample_kernel.h"
+#include "core/kernels/kernel_matrix.h"
+#include "core/svr/settings.h"
 #include "core/svr/solution.h"
 
 namespace apibrm::svr {
 
-struct IncrementalOptions {
-  double epsilon = 0.01;
-  bool use_bias = true;
-  long refactor_every = 200;      // M: check R against B every M changes of S, refactorise if off
-  double kkt_tolerance = 1e-8;    // repair() re-adds samples violating KKT by more (scaled by c_t)
-  std::size_t cache_bytes = 100u << 20;  // LRU cache of kernel columns of samples outside S
-  void validate() const;
-};
 
 class IncrementalSvr {
  public:
-  IncrementalSvr(const SampleKernel& kernel, IncrementalOptions options);
+  IncrementalSvr(const SampleKernel& kernel, ProblemSettings problem, IncrementalSettings settings = {});
 
   // The sample must be known to the kernel store. Throws ConfigError on bad values or a known id.
   void add(SampleId id, double target, double bias_coef, double box);
@@ -64,6 +58,8 @@ class IncrementalSvr {
   const std::vector<SampleId>& ids() const { return id_; }
   double beta(SampleId id) const;
   Vector betas() const;  // in the order of ids()
+  // β, b and the sets in the order of ids(), with info(): the same Solution as solve_smo.
+  Solution solution() const;
   double bias() const { return b_; }
   double margin(SampleId id) const;  // h_t (3.62) as maintained
   SvSet set(SampleId id) const;
@@ -102,7 +98,8 @@ class IncrementalSvr {
  private:
 
   const SampleKernel& kernel_;
-  IncrementalOptions o_;
+  ProblemSettings p_;
+  IncrementalSettings o_;
   int off_;  // 1 with a bias (row/column 0 of R is b), else 0
   std::vector<SampleId> id_;
   std::vector<double> r_, c_, C_, beta_, h_;

@@ -39,7 +39,7 @@ Vector margin(const KernelMatrix& k, const Problem& p, const Eigen::Ref<const Ve
 
 double objective(const KernelMatrix& k, const Problem& p, const Eigen::Ref<const Vector>& beta) {
   const Vector f = kernel_times(k, beta);
-  return 0.5 * beta.dot(f) + p.epsilon * beta.cwiseAbs().sum() - p.target.dot(beta);
+  return 0.5 * beta.dot(f) + p.settings.epsilon * beta.cwiseAbs().sum() - p.target.dot(beta);
 }
 
 std::vector<SvSet> classify(const Problem& p, const Eigen::Ref<const Vector>& beta, double rel_tol) {
@@ -60,7 +60,7 @@ KktReport check_kkt(const KernelMatrix& k, const Problem& p, const Eigen::Ref<co
   KktReport rep;
   const Index n = p.size();
   const Vector f = kernel_times(k, beta);
-  rep.objective = 0.5 * beta.dot(f) + p.epsilon * beta.cwiseAbs().sum() - p.target.dot(beta);
+  rep.objective = 0.5 * beta.dot(f) + p.settings.epsilon * beta.cwiseAbs().sum() - p.target.dot(beta);
   // In units of b: v_t^± = (r_t − f_t ∓ ε) / c_t. Stationarity of α_t (resp. α*_t) says
   // b = v_t^- (resp. v_t^+) when free, b ≥ v^- at α_t = 0 ... (eq. 3.64 rewritten).
   double m_up = -std::numeric_limits<double>::infinity();   // max over I_up of v
@@ -69,9 +69,9 @@ KktReport check_kkt(const KernelMatrix& k, const Problem& p, const Eigen::Ref<co
     const double c = p.bias_coef(t), C = p.box(t);
     const double bt = std::clamp(beta(t), -C, C);
     const double alpha = std::max(bt, 0.0), alpha_star = std::max(-bt, 0.0);
-    const double va = (p.target(t) - f(t) - p.epsilon) / c;  // α_t's value of b
-    const double vs = (p.target(t) - f(t) + p.epsilon) / c;  // α*_t's value of b
-    const double bb = p.use_bias ? b : 0.0;
+    const double va = (p.target(t) - f(t) - p.settings.epsilon) / c;  // α_t's value of b
+    const double vs = (p.target(t) - f(t) + p.settings.epsilon) / c;  // α*_t's value of b
+    const double bb = p.settings.use_bias ? b : 0.0;
     // α_t: gradient (scaled) is bb − va; at 0 needs ≥ 0, at C needs ≤ 0, free needs = 0.
     auto viol = [&](double x, double g) {
       if (x <= 0.0) return std::max(0.0, -g);
@@ -85,7 +85,7 @@ KktReport check_kkt(const KernelMatrix& k, const Problem& p, const Eigen::Ref<co
     if (alpha_star < C) m_low = std::min(m_low, vs);
     rep.box = std::max(rep.box, std::abs(beta(t)) - C);
   }
-  if (p.use_bias) {
+  if (p.settings.use_bias) {
     rep.dual_gap = std::max(0.0, m_up - m_low);
     rep.equality = std::abs(p.bias_coef.dot(beta));
   } else {

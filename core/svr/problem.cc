@@ -13,7 +13,7 @@ void Problem::validate() const {
   if (n == 0) throw ConfigError("svr: empty data set: at least one sample is needed");
   if (box.size() != n) throw ConfigError("svr: box bounds C_t must have one entry per sample");
   if (bias_coef.size() != n) throw ConfigError("svr: bias coefficients c_t must have one entry per sample");
-  require(epsilon >= 0.0 && std::isfinite(epsilon), "svr.epsilon", epsilon, ">= 0 and finite");
+  settings.validate();
   for (Index t = 0; t < n; ++t) {
     require(std::isfinite(target(t)), "svr target[" + std::to_string(t) + "]", target(t), "finite");
     require(box(t) > 0.0 && std::isfinite(box(t)), "svr.C (sample " + std::to_string(t) + ")", box(t), "> 0 and finite");
@@ -28,8 +28,8 @@ Problem Problem::uniform(Vector target, double C, double epsilon, bool use_bias)
   p.target = std::move(target);
   p.bias_coef = Vector::Ones(n);
   p.box = Vector::Constant(n, C);
-  p.epsilon = epsilon;
-  p.use_bias = use_bias;
+  p.settings.epsilon = epsilon;
+  p.settings.use_bias = use_bias;
   require(C > 0.0 && std::isfinite(C), "svr.C", C, "> 0 and finite");
   return p;
 }

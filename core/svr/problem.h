@@ -1,11 +1,12 @@
-// The API-BRMε dual (thesis eq. 3.52, with DESIGN.md §4's per-sample bias coefficients c_t and
-// per-sample box bounds C_t):
+// The API-BRMε dual (thesis eq. 3.52, with per-sample bias coefficients c_t and per-sample box
+// bounds C_t; docs/ARCHITECTURE.md, "The math contract", and docs/DEVIATIONS.md K1):
 //   min_β  ½ βᵀ K̃ β + ε Σ_t |β_t| − Σ_t r_t β_t
 //   s.t.   Σ_t c_t β_t = 0   (only with a bias term),   −C_t ≤ β_t ≤ C_t,
 // where β_t = α_t − α*_t. The primal model is D̂Q(z_t) = ⟨Ψ̂_t, w⟩ + c_t b, w = Σ_t β_t Ψ̂_t.
 // With all c_t equal and all C_t = C this is LIBSVM's ε-SVR (-s 3) on a precomputed kernel.
 #pragma once
 
+#include "core/svr/settings.h"
 #include "core/types.h"
 
 namespace apibrm::svr {
@@ -14,8 +15,7 @@ struct Problem {
   Vector target;     // r_t
   Vector bias_coef;  // c_t > 0 (all 1 for plain ε-SVR; 1 − γ(1 − d_t) for API-BRMε)
   Vector box;        // C_t > 0
-  double epsilon = 0.0;
-  bool use_bias = true;
+  ProblemSettings settings;  // ε and the bias switch
 
   Index size() const { return target.size(); }
   // Throws ConfigError naming the first bad field (sizes, C_t ≤ 0, ε < 0, c_t ≤ 0, non-finite values).

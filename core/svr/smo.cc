@@ -12,11 +12,6 @@
 
 namespace apibrm::svr {
 
-void SmoOptions::validate() const {
-  require(tolerance > 0.0 && std::isfinite(tolerance), "svr.tolerance", tolerance, "> 0");
-  require(max_iterations >= 0, "svr.max_iterations", static_cast<double>(max_iterations), ">= 0");
-}
-
 namespace {
 
 constexpr double kTau = 1e-12;  // LIBSVM's TAU: floor of the curvature along the working pair
@@ -27,7 +22,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // variable proposes is v = −y ∇f / c_t:  v_t^+ = (r_t − f_t − ε)/c_t,  v_t^- = (r_t − f_t + ε)/c_t.
 class Smo {
  public:
-  Smo(const KernelMatrix& k, const Problem& p, const SmoOptions& o)
+  Smo(const KernelMatrix& k, const Problem& p, const SmoSettings& o)
       : k_(k), p_(p), o_(o), n_(p.size()),
         alpha_(Vector::Zero(n_)), alpha_star_(Vector::Zero(n_)), f_(Vector::Zero(n_)),
         cinv_(p.bias_coef.cwiseInverse()), diag_(n_) {
@@ -41,12 +36,12 @@ class Smo {
   Solution run() {
     const auto start = std::chrono::steady_clock::now();
     Solution sol;
-    sol.info.status = p_.use_bias ? run_paired() : run_single();
+    sol.info.status = p_.settings.use_bias ? run_paired() : run_single();
     sol.beta = alpha_ - alpha_star_;
-    sol.bias = p_.use_bias ? compute_bias() : 0.0;
+    sol.bias = p_.settings.use_bias ? compute_bias() : 0.0;
     sol.sets = classify(p_, sol.beta);
     sol.info.iterations = iter_;
-    sol.info.objective = 0.5 * sol.beta.dot(f_) + p_.epsilon * (alpha_ + alpha_star_).sum() - p_.target.dot(sol.beta);
+    sol.info.objective = 0.5 * sol.beta.dot(f_) + p_.settings.epsilon * (alpha_ + alpha_star_).sum() - p_.target.dot(sol.beta);
     const KktReport kkt = kkt_from_f(sol.bias);
     sol.info.kkt_violation = kkt.max_violation;
     sol.info.dual_gap = kkt.dual_gap;
@@ -61,8 +56,8 @@ class Smo {
   }
 
  private:
-  double va(Index t) const { return (p_.target(t) - f_(t) - p_.epsilon) * cinv_(t); }
-  double vs(Index t) const { return (p_.target(t) - f_(t) + p_.epsilon) * cinv_(t); }
+  double va(Index t) const { return (p_.target(t) - f_(t) - p_.settings.epsilon) * cinv_(t); }
+  double vs(Index t) const { return (p_.target(t) - f_(t) + p_.settings.epsilon) * cinv_(t); }
   bool up_a(Index t) const { return alpha_(t) < p_.box(t); }
   bool low_a(Index t) const { return alpha_(t) > 0.0; }
   bool up_s(Index t) const { return alpha_star_(t) > 0.0; }
@@ -179,7 +174,7 @@ class Smo {
       }
       if (k < 0 || worst < o_.tolerance) return Status::converged;
       const double kkk = std::max(diag_(k), kTau);
-      const double grad = k_is_a ? (f_(k) + p_.epsilon - p_.target(k)) : (-f_(k) + p_.epsilon + p_.target(k));
+      const double grad = k_is_a ? (f_(k) + p_.settings.epsilon - p_.target(k)) : (-f_(k) + p_.settings.epsilon + p_.target(k));
       double& x = k_is_a ? alpha_(k) : alpha_star_(k);
       const double next = std::clamp(x - grad / kkk, 0.0, p_.box(k));
       const double delta = next - x;
@@ -259,7 +254,7 @@ class Smo {
     // Same quantities as check_kkt, from the maintained f (all samples are active at exit).
     KktReport rep;
     double m = -kInf, M = kInf;
-    const double bb = p_.use_bias ? b : 0.0;
+    const double bb = p_.settings.use_bias ? b : 0.0;
     for (Index t = 0; t < n_; ++t) {
       const double C = p_.box(t), a = va(t), s = vs(t);
       auto viol = [&](double x, double g) {
@@ -273,13 +268,13 @@ class Smo {
       if (low_a(t)) M = std::min(M, a);
       if (low_s(t)) M = std::min(M, s);
     }
-    rep.dual_gap = p_.use_bias ? std::max(0.0, m - M) : rep.max_violation;
+    rep.dual_gap = p_.settings.use_bias ? std::max(0.0, m - M) : rep.max_violation;
     return rep;
   }
 
   const KernelMatrix& k_;
   const Problem& p_;
-  const SmoOptions& o_;
+  const SmoSettings& o_;
   Index n_;
   Vector alpha_, alpha_star_, f_, cinv_, diag_;
   std::unique_ptr<KernelRowCache> cache_;
@@ -289,7 +284,7 @@ class Smo {
 
 }  // namespace
 
-Solution solve_smo(const KernelMatrix& kernel, const Problem& problem, const SmoOptions& options) {
+Solution solve_smo(const KernelMatrix& kernel, const Problem& problem, const SmoSettings& options) {
   problem.validate();
   options.validate();
   if (kernel.size() != problem.size())

@@ -9,23 +9,14 @@
 // Only f = K̃β (n values) is kept, not a 2n gradient: every variable's gradient is read off f.
 #pragma once
 
-#include <cstddef>
-
 #include "core/kernels/kernel_matrix.h"
 #include "core/svr/problem.h"
+#include "core/svr/settings.h"
 #include "core/svr/solution.h"
 
 namespace apibrm::svr {
 
-struct SmoOptions {
-  double tolerance = 1e-3;            // LIBSVM's -e
-  bool shrinking = true;              // LIBSVM's -h
-  std::size_t cache_bytes = 100u << 20;  // LIBSVM's -m (100 MB)
-  long max_iterations = 0;            // 0: max(10^7, 100·2n) as LIBSVM
-  void validate() const;
-};
-
 // Solves from β = 0. The kernel must be symmetric positive semi-definite.
-Solution solve_smo(const KernelMatrix& kernel, const Problem& problem, const SmoOptions& options = {});
+Solution solve_smo(const KernelMatrix& kernel, const Problem& problem, const SmoSettings& settings = {});
 
 }  // namespace apibrm::svr

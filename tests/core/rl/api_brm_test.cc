@@ -27,7 +27,7 @@ TEST(BellmanSamples, MergingRules) {
   EXPECT_EQ(per.count, (std::vector<Index>{2, 1, 1}));
   EXPECT_NEAR(per.bias_coef(0), 0.1, 1e-15);
   EXPECT_NEAR(per.bias_coef(2), 1.0, 1e-15);  // terminal: c_t = 1
-  const svr::Problem p = per.problem(2.0, 0.01, true);
+  const svr::Problem p = per.problem(2.0, svr::ProblemSettings{0.01, true});
   EXPECT_EQ(p.box(0), 4.0);  // multiplicity · C
   const BellmanSamples merged = build_bellman_samples(d, map, uniform, 0.9, Formulation::merged_sa);
   ASSERT_EQ(merged.target.size(), 2);  // (3,R) and (5,L)
@@ -59,7 +59,7 @@ TEST(ApiBrm, QReconstructionIsBetaTimesHatKernelPlusBias) {
   const Dataset d = collect_episodes(cw, UniformPolicy(2), 10, 20, rng);
   const GreedyPolicy greedy(std::make_shared<ZeroQFunction>(2), 2);
   BellmanSamples bs = build_bellman_samples(d, map, greedy, 0.9, Formulation::per_transition);
-  const svr::Problem p = bs.problem(1.0, 0.01, true);
+  const svr::Problem p = bs.problem(1.0, svr::ProblemSettings{0.01, true});
   const StateActionRbf rbf = StateActionRbf::isotropic(map.dim(), 1.0);
   const BellmanKernel k(rbf, std::move(bs.expansion));
   const svr::Solution sol = svr::solve_smo(k, p);
@@ -75,7 +75,7 @@ std::string learn(unsigned seed, Formulation f, double* loss = nullptr) {
   Rng rng(seed);
   const Dataset d = collect_episodes(cw, UniformPolicy(2), 50, 20, rng);
   ApiBrmOptions o;
-  o.formulation = f;
+  o.evaluation.formulation = f;
   const ApiBrmResult r = offline_api_brm(d, map, StateActionRbf::isotropic(map.dim(), 1.0), 0.9, o);
   EXPECT_EQ(r.iterations.size(), 4u);
   const TabularMdp mdp = *cw.tabular();
@@ -137,10 +137,10 @@ TEST(ApiBrm, EpsilonGreedyNextStatePolicyAveragesOverActions) {
 
 TEST(ApiBrm, OptionsAreValidated) {
   ApiBrmOptions o;
-  o.C = 0.0;
+  o.evaluation.C = 0.0;
   EXPECT_THROW(o.validate(), ConfigError);
   o = ApiBrmOptions();
-  o.epsilon = -1;
+  o.evaluation.problem.epsilon = -1;
   EXPECT_THROW(o.validate(), ConfigError);
   o = ApiBrmOptions();
   o.iterations = 0;

@@ -47,7 +47,7 @@ TEST(OnlineApiBrm, GrowthAndPerTransitionVariantsRun) {
   o.steps = 300;
   o.method = OnlineMethod::growth;
   o.initial_episodes = 2;
-  o.formulation = Formulation::per_transition;
+  o.evaluation.formulation = Formulation::per_transition;
   o.repair_every = 100;
   Rng rng(4);
   long seen = 0, last_episode = 0;
@@ -77,7 +77,7 @@ TEST(OnlineApiBrm, InitialDataSolvedInBatchIsAnExactWarmStart) {
     OnlineOptions o;
     o.initial_episodes = 10;  // 200 transitions solved by SMO, then loaded
     o.steps = 10;
-    o.formulation = f;
+    o.evaluation.formulation = f;
     Rng rng(8);
     const OnlineResult r = online_api_brm(cw, map, StateActionRbf::isotropic(map.dim(), 1.0), o, rng);
     ASSERT_EQ(r.reports.size(), 1u);
@@ -96,7 +96,7 @@ TEST(OfflineApiBrm, IncrementalSolverEqualsBatch) {
   batch.smo.tolerance = 1e-10;
   inc.solver = PolicyEvaluationSolver::incremental;
   for (Formulation f : {Formulation::merged_sa, Formulation::per_transition}) {
-    batch.formulation = inc.formulation = f;
+    batch.evaluation.formulation = inc.evaluation.formulation = f;
     const ApiBrmResult a = offline_api_brm(d, map, StateActionRbf::isotropic(map.dim(), 1.0), 0.9, batch);
     const ApiBrmResult b = offline_api_brm(d, map, StateActionRbf::isotropic(map.dim(), 1.0), 0.9, inc);
     // Compare while both evaluated the same policy: per-transition Q̂ is nearly flat (ties at 1e-10,

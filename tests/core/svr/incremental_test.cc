@@ -50,8 +50,8 @@ Snapshot snapshot(const svr::SampleKernel& store, const svr::IncrementalSvr& inc
     s.p.bias_coef(i) = l.c;
     s.p.box(i) = l.C;
   }
-  s.p.epsilon = eps;
-  s.p.use_bias = bias;
+  s.p.settings.epsilon = eps;
+  s.p.settings.use_bias = bias;
   return s;
 }
 
@@ -82,11 +82,12 @@ TEST_P(IncrementalEqualsBatch, RandomOperationSequences) {
   BellmanSampleStore bellman(StateActionRbf::isotropic(map.dim(), 1.0));
   const svr::SampleKernel& store = sc.kind == 1 ? static_cast<const svr::SampleKernel&>(bellman) : points;
 
-  svr::IncrementalOptions o;
-  o.epsilon = sc.eps;
-  o.use_bias = sc.bias;
+  svr::ProblemSettings ps;
+  ps.epsilon = sc.eps;
+  ps.use_bias = sc.bias;
+  svr::IncrementalSettings o;
   o.refactor_every = 50;
-  svr::IncrementalSvr inc(store, o);
+  svr::IncrementalSvr inc(store, ps, o);
   std::map<SampleId, Live> live;
 
   auto new_sample = [&](double& r, double& c) -> SampleId {
@@ -154,7 +155,7 @@ TEST_P(IncrementalEqualsBatch, RandomOperationSequences) {
     ASSERT_LT(rep.equality, 1e-9 * std::max(1.0, s.p.box.sum()));
     ASSERT_LE(rep.box, 1e-12);
     if (op % sc.batch_every == 0 || op > 995) {
-      svr::SmoOptions so;
+      svr::SmoSettings so;
       so.tolerance = 1e-11;
       const svr::Solution batch = svr::solve_smo(dk, s.p, so);
       ASSERT_EQ(batch.info.status, svr::Status::converged);
@@ -206,10 +207,10 @@ TEST(IncrementalSvr, WarmStartFromBatchThenIncremental) {
   Matrix k(n, n);
   for (int i = 0; i < n; ++i) points.column(ids[static_cast<size_t>(i)], ids, k.col(i).data());
   const svr::Problem p = svr::Problem::uniform(r, 1.0, 0.05);
-  svr::SmoOptions so;
+  svr::SmoSettings so;
   so.tolerance = 1e-3;
   const svr::Solution loose = svr::solve_smo(DenseKernelMatrix(k), p, so);
-  svr::IncrementalOptions o;
+  svr::ProblemSettings o;
   o.epsilon = 0.05;
   svr::IncrementalSvr inc(points, o);
   EXPECT_THROW(inc.load(ids, p.target, p.bias_coef, p.box, loose.beta, loose.bias), ConfigError);  // refused, not mis-repaired
@@ -233,9 +234,45 @@ TEST(IncrementalSvr, WarmStartFromBatchThenIncremental) {
   EXPECT_LT(inc.info().kkt_violation, 1e-8);
 }
 
+// solution() is the batch solver's Solution: same β (in the order of ids()), b, sets and objective.
+TEST(IncrementalSvr, SolutionHasTheBatchSolversShape) {
+  PointSampleStore points(0.5);
+  Rng rng(11);
+  std::normal_distribution<double> g(0.0, 1.0);
+  const Index n = 40;
+  svr::ProblemSettings ps;
+  ps.epsilon = 0.05;
+  svr::IncrementalSvr inc(points, ps);
+  std::vector<SampleId> ids;
+  Vector r(n);
+  for (Index t = 0; t < n; ++t) {
+    Vector x(2);
+    x << g(rng), g(rng);
+    ids.push_back(points.insert(x));
+    r(t) = std::sin(x(0)) + 0.3 * x(1) + 0.1 * g(rng);
+    inc.add(ids.back(), r(t), 1.0, 1.0);
+  }
+  Matrix k(n, n);
+  for (Index t = 0; t < n; ++t) points.column(ids[static_cast<size_t>(t)], ids, k.col(t).data());
+  svr::SmoSettings so;
+  so.tolerance = 1e-10;
+  const svr::Solution batch = svr::solve_smo(DenseKernelMatrix(k), svr::Problem::uniform(r, 1.0, 0.05), so);
+  const svr::Solution s = inc.solution();
+  ASSERT_EQ(s.beta.size(), n);
+  ASSERT_EQ(s.sets.size(), static_cast<size_t>(n));
+  EXPECT_LE((s.beta - batch.beta).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_NEAR(s.bias, batch.bias, 1e-6);
+  EXPECT_NEAR(s.info.objective, batch.info.objective, 1e-8);
+  EXPECT_EQ(s.info.n_margin + s.info.n_error + s.info.n_remaining, n);
+  for (Index t = 0; t < n; ++t) {
+    EXPECT_EQ(s.sets[static_cast<size_t>(t)], inc.set(ids[static_cast<size_t>(t)]));
+    EXPECT_EQ(s.beta(t), inc.beta(ids[static_cast<size_t>(t)]));
+  }
+}
+
 TEST(IncrementalSvr, FirstSampleAndRepair) {
   PointSampleStore points(1.0);
-  svr::IncrementalOptions o;
+  svr::ProblemSettings o;
   o.epsilon = 0.1;
   svr::IncrementalSvr inc(points, o);
   Vector x(1);

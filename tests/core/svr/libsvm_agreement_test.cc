@@ -41,7 +41,7 @@ TEST_P(LibsvmAgreement, ObjectiveAndPredictionsAgree) {
   FeatureKernelMatrix rbf(x, FeatureKernelMatrix::Type::rbf, c.gamma);
   const Matrix k = rbf.to_dense();
   const svr::Problem problem = svr::Problem::uniform(y, c.C, c.p);
-  svr::SmoOptions opt;
+  svr::SmoSettings opt;
   opt.tolerance = 1e-6;
 
   svr::Solution ours;

@@ -71,7 +71,7 @@ TEST(LibsvmFormat, ModelLoadsInLibsvmAndPredictsTheSame) {
   const fs::path data_path = write_temp("train.txt", text);
   const svr::LibsvmData data = svr::read_libsvm(data_path.string());
   const FeatureKernelMatrix k(svr::dense_features(data), FeatureKernelMatrix::Type::rbf, 0.5);
-  svr::SmoOptions o;
+  svr::SmoSettings o;
   o.tolerance = 1e-6;
   const svr::Solution sol = svr::solve_smo(k, svr::Problem::uniform(data.target, 3.0, 0.1), o);
   svr::LibsvmModel m;

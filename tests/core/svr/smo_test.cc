@@ -48,7 +48,7 @@ TEST_P(SmoKkt, KktConditionsHold) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const Random r = make(n, seed, per_sample, bias);
     const DenseKernelMatrix k(FeatureKernelMatrix(r.x, FeatureKernelMatrix::Type::rbf, 0.7).to_dense());
-    svr::SmoOptions opt;
+    svr::SmoSettings opt;
     opt.tolerance = 1e-8;
     opt.shrinking = shrinking;
     const svr::Solution sol = svr::solve_smo(k, r.problem, opt);
@@ -66,11 +66,11 @@ TEST_P(SmoKkt, KktConditionsHold) {
     for (int t = 0; t < n; ++t) {
       const svr::SvSet set = sol.sets[static_cast<size_t>(t)];
       if (set == svr::SvSet::margin) {
-        EXPECT_NEAR(std::abs(h(t)), r.problem.epsilon, 1e-7 * r.problem.bias_coef(t) + 1e-12);
+        EXPECT_NEAR(std::abs(h(t)), r.problem.settings.epsilon, 1e-7 * r.problem.bias_coef(t) + 1e-12);
       } else if (set == svr::SvSet::remaining) {
-        EXPECT_LE(std::abs(h(t)), r.problem.epsilon + 1e-7);
+        EXPECT_LE(std::abs(h(t)), r.problem.settings.epsilon + 1e-7);
       } else {
-        EXPECT_GE(std::abs(h(t)), r.problem.epsilon - 1e-7);
+        EXPECT_GE(std::abs(h(t)), r.problem.settings.epsilon - 1e-7);
       }
     }
   }
@@ -84,7 +84,7 @@ TEST(Smo, ShrinkingCachingAndOrderDoNotChangeTheSolution) {
   const Random r = make(400, 11, true);
   const FeatureKernelMatrix rows(r.x, FeatureKernelMatrix::Type::rbf, 0.7);
   const DenseKernelMatrix dense(rows.to_dense());
-  svr::SmoOptions a, b;
+  svr::SmoSettings a, b;
   a.tolerance = b.tolerance = 1e-9;
   b.shrinking = false;
   b.cache_bytes = 8 * 400 * 3;  // 3 rows: constant eviction
@@ -112,7 +112,7 @@ TEST(Smo, PlantedInterpolationWithTinyTube) {
   const Matrix k = FeatureKernelMatrix(r.x, FeatureKernelMatrix::Type::rbf, 3.0).to_dense();
   const Vector beta_true = Vector::LinSpaced(40, -1.0, 1.0);
   svr::Problem p = svr::Problem::uniform(k * beta_true, 1e6, 0.0, false);
-  svr::SmoOptions opt;
+  svr::SmoSettings opt;
   opt.tolerance = 1e-10;
   const svr::Solution sol = svr::solve_smo(DenseKernelMatrix(k), p, opt);
   ASSERT_EQ(sol.info.status, svr::Status::converged);
@@ -122,7 +122,7 @@ TEST(Smo, PlantedInterpolationWithTinyTube) {
 TEST(Smo, EpsilonWiderThanTargetsGivesZero) {
   const Random r = make(50, 9, true);
   svr::Problem p = r.problem;
-  p.epsilon = 1.0 + p.target.cwiseAbs().maxCoeff();
+  p.settings.epsilon = 1.0 + p.target.cwiseAbs().maxCoeff();
   const svr::Solution sol = svr::solve_smo(DenseKernelMatrix(FeatureKernelMatrix(r.x, FeatureKernelMatrix::Type::rbf, 1.0).to_dense()), p);
   EXPECT_EQ(sol.beta.cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(sol.info.n_remaining, 50);
@@ -130,7 +130,7 @@ TEST(Smo, EpsilonWiderThanTargetsGivesZero) {
 
 TEST(Smo, MaxIterationIsAStatusNotAnException) {
   const Random r = make(200, 3, false);
-  svr::SmoOptions opt;
+  svr::SmoSettings opt;
   opt.tolerance = 1e-12;
   opt.max_iterations = 5;
   const svr::Solution sol = svr::solve_smo(DenseKernelMatrix(FeatureKernelMatrix(r.x, FeatureKernelMatrix::Type::rbf, 1.0).to_dense()), r.problem, opt);
@@ -145,7 +145,7 @@ TEST(Smo, BadProblemsAreConfigErrors) {
   p.box(3) = 0.0;
   EXPECT_THROW(svr::solve_smo(k, p), ConfigError);
   p = r.problem;
-  p.epsilon = -0.1;
+  p.settings.epsilon = -0.1;
   EXPECT_THROW(svr::solve_smo(k, p), ConfigError);
   p = r.problem;
   p.target(2) = std::nan("");

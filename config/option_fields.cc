@@ -1,0 +1,178 @@
+#include "config/option_fields.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/error.h"
+
+namespace apibrm {
+
+namespace {
+
+// A field whose member is reached by `ref`; the default is read from S{}.
+template <class S, class T>
+Field<S> field(const std::string& key, KeyType type, std::function<T&(S&)> ref, const std::string& meaning) {
+  S defaults{};
+  const T fallback = ref(defaults);
+  ConfigValue v;
+  if constexpr (std::is_same_v<T, bool>) v = fallback;
+  else v = static_cast<double>(fallback);
+  return {{key, type, v, meaning}, [key, type, ref](const Config& c, S& s) {
+            if constexpr (std::is_same_v<T, bool>) ref(s) = c.boolean(key);
+            else if (type == KeyType::integer) ref(s) = static_cast<T>(c.integer(key));
+            else ref(s) = static_cast<T>(c.number(key));
+          }};
+}
+
+// An enum member read from a string with parse and written with print.
+template <class S, class E>
+Field<S> choice(const std::string& key, std::function<E&(S&)> ref, E (*parse)(const std::string&),
+                std::string (*print)(E), const std::string& meaning) {
+  S defaults{};
+  return {{key, KeyType::string, print(ref(defaults)), meaning},
+          [key, ref, parse](const Config& c, S& s) { ref(s) = parse(c.string(key)); }};
+}
+
+constexpr double kMb = 1024.0 * 1024.0;
+
+}  // namespace
+
+const std::vector<Field<ApiBrmOptions>>& api_fields() {
+  using O = ApiBrmOptions;
+  static const std::vector<Field<O>> t = {
+      field<O, int>("api.iterations", KeyType::integer, [](O& o) -> int& { return o.iterations; },
+                    "K, the number of policy iterations of offline API-BRMe (Algorithm 1)"),
+      choice<O, NextStatePolicy>("api.next_state_policy", [](O& o) -> NextStatePolicy& { return o.next_state_policy; },
+                                 parse_next_state_policy, to_string,
+                                 "the policy in the next-state term: greedy, or epsilon_greedy (averaged; offline only)"),
+      field<O, double>("api.next_state_epsilon", KeyType::number, [](O& o) -> double& { return o.next_state_epsilon; },
+                       "the epsilon of api.next_state_policy = epsilon_greedy"),
+      choice<O, PolicyEvaluationSolver>("api.solver", [](O& o) -> PolicyEvaluationSolver& { return o.solver; }, parse_solver,
+                                        to_string, "offline policy evaluation: batch (SMO from scratch) or incremental (exact path)"),
+      field<O, double>("svr.tolerance", KeyType::number, [](O& o) -> double& { return o.smo.tolerance; },
+                       "SMO's stopping tolerance on the max-violating pair (LIBSVM's -e)"),
+      field<O, bool>("svr.shrinking", KeyType::boolean, [](O& o) -> bool& { return o.smo.shrinking; },
+                     "SMO's shrinking heuristic (LIBSVM's -h)"),
+      {{"svr.cache_mb", KeyType::number, static_cast<double>(svr::SmoSettings{}.cache_bytes) / kMb,
+        "SMO's kernel row cache in MB (LIBSVM's -m); Gram matrices that fit are stored whole"},
+       [](const Config& c, O& o) {
+         const double mb = c.number("svr.cache_mb");
+         require(mb >= 1.0 && mb <= 1.0e6, "svr.cache_mb", mb, "in [1, 1e6]");
+         o.smo.cache_bytes = static_cast<std::size_t>(mb * kMb);
+       }},
+      field<O, long>("svr.max_iterations", KeyType::integer, [](O& o) -> long& { return o.smo.max_iterations; },
+                     "SMO's iteration cap (0: max(10^7, 200 n), as LIBSVM)"),
+  };
+  return t;
+}
+
+const std::vector<Field<PolicyEvaluationSettings>>& evaluation_fields() {
+  using S = PolicyEvaluationSettings;
+  static const std::vector<Field<S>> t = {
+      field<S, double>("svr.C", KeyType::number, [](S& s) -> double& { return s.C; },
+                       "the box bound C per transition (lambda = 1/(2nC), §3.5); merged samples get C_i = n_i C"),
+      field<S, double>("svr.epsilon", KeyType::number, [](S& s) -> double& { return s.problem.epsilon; },
+                       "the width epsilon of the insensitive tube"),
+      field<S, bool>("svr.bias", KeyType::boolean, [](S& s) -> bool& { return s.problem.use_bias; },
+                     "a bias term b, entering each residual as c_t b (DEVIATIONS K1)"),
+      field<S, long>("svr.refactor_every", KeyType::integer, [](S& s) -> long& { return s.incremental.refactor_every; },
+                     "incremental solver: check R against B every this many changes of S, refactorise if off"),
+  };
+  return t;
+}
+
+const std::vector<Field<OnlineOptions>>& online_fields() {
+  using O = OnlineOptions;
+  static const std::vector<Field<O>> t = {
+      field<O, long>("online.steps", KeyType::integer, [](O& o) -> long& { return o.steps; }, "transitions collected online"),
+      field<O, long>("online.episode_length", KeyType::integer, [](O& o) -> long& { return o.episode_length; },
+                     "the longest learning episode (an episode also ends at a terminal state)"),
+      field<O, long>("online.policy_period", KeyType::integer, [](O& o) -> long& { return o.policy_period; },
+                     "K_P: the greedy policy is refreshed every K_P steps"),
+      field<O, double>("online.explore_start", KeyType::number, [](O& o) -> double& { return o.explore_start; },
+                       "Method-2: epsilon_0 of the epsilon-greedy behaviour"),
+      field<O, double>("online.explore_end", KeyType::number, [](O& o) -> double& { return o.explore_end; },
+                       "epsilon_inf, reached at online.explore_end_step (Method-3: the exploiting trials' epsilon)"),
+      field<O, long>("online.explore_end_step", KeyType::integer, [](O& o) -> long& { return o.explore_end_step; },
+                     "T: the step at which epsilon reaches epsilon_inf (geometric decay)"),
+      field<O, long>("online.growth_period", KeyType::integer, [](O& o) -> long& { return o.growth_period; },
+                     "K_e: Method-3 alternates exploring and exploiting trials of this many steps"),
+      field<O, long>("online.initial_episodes", KeyType::integer, [](O& o) -> long& { return o.initial_episodes; },
+                     "D_0: random episodes solved in batch and loaded as the warm start"),
+      field<O, long>("online.repair_every", KeyType::integer, [](O& o) -> long& { return o.repair_every; },
+                     "recompute every margin exactly every this many steps (0: never)"),
+  };
+  return t;
+}
+
+// The keys that configure the run itself rather than a learner struct: their defaults are the
+// thesis' chain-walk set-up of §5.5 (1000 samples from 50 episodes of 20 random actions, σ = 1).
+std::vector<KeySpec> run_keys() {
+  using V = std::vector<double>;
+  return {
+      {"experiment.name", KeyType::string, std::string("chain_walk_8"), "the run's name (the default folder runs/NAME-seedN)"},
+      {"experiment.method", KeyType::string, std::string("offline"),
+       "offline (Method-1, Algorithm 1), online (Method-2, Algorithm 3) or growth (Method-3)"},
+      {"experiment.seed", KeyType::integer, 1.0, "the seed of every random stream of the run"},
+      {"domain.name", KeyType::string, std::string("chain_walk"), "a registered domain; other domain.* keys are its parameters"},
+      {"sampling.episodes", KeyType::integer, 50.0, "offline: random episodes of the behaviour policy"},
+      {"sampling.steps", KeyType::integer, 20.0, "offline: steps per episode (and the episode length of the checks' data)"},
+      {"sampling.behaviour", KeyType::string, std::string("uniform"), "offline: the behaviour policy (uniform)"},
+      {"kernel.sigma", KeyType::number, 1.0, "the RBF width sigma of the base kernel on z = (phi(s), psi(a))"},
+      {"kernel.weights", KeyType::list, V{}, "per-component inverse widths of z instead of sigma (one per component)"},
+      {"kernel.action_encoding", KeyType::string, std::string("index"), "psi(a): index (a + 1) or one_hot"},
+      {"api.formulation", KeyType::string, std::string("auto"),
+       "auto (merged_sa on finite domains, per_transition otherwise), merged_sa (§3.11) or per_transition"},
+      {"evaluation.grid_low", KeyType::list, V{}, "continuous: the score's initial-state grid, low corner (empty: the domain's)"},
+      {"evaluation.grid_high", KeyType::list, V{}, "the grid's high corner"},
+      {"evaluation.grid_counts", KeyType::list, V{}, "the grid's points per state variable"},
+      {"evaluation.runs", KeyType::integer, 0.0, "Monte-Carlo episodes per initial state (0: the domain's)"},
+      {"evaluation.max_steps", KeyType::integer, 0.0, "the score's episode cap (0: the domain's)"},
+      {"evaluation.every", KeyType::integer, 0.0, "score the greedy policy every this many steps (0: only at the end)"},
+      {"output.snapshot_times", KeyType::list, V{10, 50, 200}, "simulated seconds of the policy_grid_T.csv snapshots"},
+      {"output.slice_low", KeyType::list, V{}, "the 2-D slice of the grid tables, low corner (empty: the domain's)"},
+      {"output.slice_high", KeyType::list, V{}, "the slice's high corner"},
+      {"output.slice_counts", KeyType::list, V{}, "the slice's points per state variable"},
+      {"output.trajectory_start", KeyType::list, V{}, "trajectory.csv's initial state (empty: the domain's)"},
+      {"output.trajectory_steps", KeyType::integer, 0.0, "trajectory.csv's length cap (0: the domain's)"},
+      {"output.trials", KeyType::boolean, true, "write trials.csv (every learning transition)"},
+  };
+}
+
+const std::vector<KeySpec>& config_keys() {
+  static const std::vector<KeySpec> keys = [] {
+    std::vector<KeySpec> k = run_keys();
+    for (const auto& f : api_fields()) k.push_back(f.spec);
+    for (const auto& f : evaluation_fields()) k.push_back(f.spec);
+    for (const auto& f : online_fields()) k.push_back(f.spec);
+    return k;
+  }();
+  return keys;
+}
+
+std::string type_name(KeyType t) {
+  switch (t) {
+    case KeyType::boolean: return "a boolean (true/false)";
+    case KeyType::number: return "a number";
+    case KeyType::integer: return "an integer";
+    case KeyType::string: return "a string";
+    case KeyType::list: return "an array of numbers";
+  }
+  return "?";
+}
+
+std::string toml_text(const ConfigValue& v) {
+  auto number = [](double d) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%g", d);
+    return std::string(buf);
+  };
+  if (const bool* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+  if (const double* d = std::get_if<double>(&v)) return number(*d);
+  if (const std::string* s = std::get_if<std::string>(&v)) return "\"" + *s + "\"";
+  std::string out = "[";
+  for (double d : std::get<std::vector<double>>(v)) out += (out.size() > 1 ? ", " : "") + number(d);
+  return out + "]";
+}
+
+}  // namespace apibrm

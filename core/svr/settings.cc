@@ -1,0 +1,23 @@
+#include "core/svr/settings.h"
+
+#include <cmath>
+
+#include "core/error.h"
+
+namespace apibrm::svr {
+
+void ProblemSettings::validate() const {
+  require(epsilon >= 0.0 && std::isfinite(epsilon), "svr.epsilon", epsilon, ">= 0 and finite");
+}
+
+void SmoSettings::validate() const {
+  require(tolerance > 0.0 && std::isfinite(tolerance), "svr.tolerance", tolerance, "> 0");
+  require(max_iterations >= 0, "svr.max_iterations", static_cast<double>(max_iterations), ">= 0");
+}
+
+void IncrementalSettings::validate() const {
+  require(refactor_every >= 1, "svr.refactor_every", static_cast<double>(refactor_every), ">= 1");
+  require(kkt_tolerance > 0.0, "svr.kkt_tolerance", kkt_tolerance, "> 0");
+}
+
+}  // namespace apibrm::svr

@@ -1,0 +1,37 @@
+// The settings of the two SVR solvers, in ProxSuite's shape (Settings / Results / Info; our results
+// are svr::Solution of solution.h, the same for both solvers):
+//   ProblemSettings     — what defines the optimisation problem (3.52) besides the samples, shared
+//                         by both solvers: the tube width ε and whether there is a bias term b;
+//   SmoSettings         — how the batch solver (smo.h) solves it: tolerance, shrinking, row cache, limit;
+//   IncrementalSettings — how the exact incremental solver (incremental.h) keeps it solved.
+// The per-sample data (r_t, c_t, C_t) is in svr::Problem for the batch solver and in each add()
+// for the incremental one. Every default here is the only place that default is written: the
+// config schema reads it (config/option_fields.cc).
+#pragma once
+
+#include <cstddef>
+
+namespace apibrm::svr {
+
+struct ProblemSettings {
+  double epsilon = 0.01;  // ε of the ε-insensitive loss (the thesis' chain-walk value, §5.5)
+  bool use_bias = true;   // a bias term b (the equality constraint Σ c_t β_t = 0)
+  void validate() const;  // ConfigError naming svr.epsilon
+};
+
+struct SmoSettings {
+  double tolerance = 1e-3;                 // LIBSVM's -e: stop when the max-violating-pair gap is below
+  bool shrinking = true;                   // LIBSVM's -h
+  std::size_t cache_bytes = 100u << 20;    // LIBSVM's -m (100 MB) of kernel rows
+  long max_iterations = 0;                 // 0: max(10^7, 100·2n), as LIBSVM
+  void validate() const;
+};
+
+struct IncrementalSettings {
+  long refactor_every = 200;               // check R against B every this many changes of S
+  double kkt_tolerance = 1e-8;             // repair() re-adds samples violating KKT by more (scaled by c_t)
+  std::size_t cache_bytes = 100u << 20;    // LRU cache of kernel columns of samples outside S
+  void validate() const;
+};
+
+}  // namespace apibrm::svr
