@@ -1,7 +1,9 @@
 # The `apibrm` command line: one file per command, registered in the command table (command.h).
-add_executable(apibrm
-  main.cc
+# An OBJECT library, so that every command's registration is linked into whatever uses it (the
+# executable and tests/app); a static library would drop them.
+add_library(apibrm_cli OBJECT
   command.cc
+  reference.cc
   flags.cc
   config_flags.cc
   check_common.cc
@@ -14,4 +16,8 @@ add_executable(apibrm
   check_capacity.cc
   check_concentrability.cc
   check_claims.cc)
-target_link_libraries(apibrm PRIVATE apibrm::experiments Boost::program_options apibrm_warnings)
+target_link_libraries(apibrm_cli PUBLIC apibrm::experiments Boost::program_options PRIVATE apibrm_warnings)
+
+add_executable(apibrm main.cc)
+target_link_libraries(apibrm PRIVATE apibrm_cli apibrm_warnings)
+set_target_properties(apibrm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})  # build/release/apibrm

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/command.h"
+#include "app/reference.h"
 #include "core/error.h"
 
 namespace {
@@ -37,7 +38,7 @@ int help(const std::vector<std::string>& args) {
   for (size_t i = 1; i < args.size(); ++i) name += (name.empty() ? "" : " ") + args[i];
   if (name.empty()) std::cout << overview_help();
   else if (name == "check") std::cout << overview_help("check");
-  else if (name == "--markdown") std::cout << commands_markdown();
+  else if (name == "--markdown") std::cout << reference_markdown();
   else if (const Command* c = find_command(name)) std::cout << command_help(*c);
   else throw ConfigError("help " + name + ": unknown command (see apibrm --help)");
   return 0;

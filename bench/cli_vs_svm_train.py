@@ -3,7 +3,7 @@
 
 Writes a random regression file (n samples, 5 features), runs each command `--repeat` times with the
 same flags (-s 3 -t 2 -c 1 -p 0.1 -g 0.2 -e 0.001), and prints median wall times, their ratio and
-both objectives. usage: cli_vs_svm_train.py --bin build/release/experiments/apibrm [--n 5000] [--repeat 3]
+both objectives. usage: cli_vs_svm_train.py --bin build/release/apibrm [--n 5000] [--repeat 3]
 """
 import argparse
 import math

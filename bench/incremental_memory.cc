@@ -1,5 +1,5 @@
-// Memory of the exact incremental SVR at scale (issue 3: "n = 50 000 with |S| ≈ 2 500 must fit in
-// 4 GB"). Builds n samples (5-D RBF ε-SVR, ε = 0.3: the sparse regime), solves them in batch at
+// Memory of the exact incremental SVR at scale (our target: n = 50 000 with |S| ≈ 2 500 in
+// 4 GB). Builds n samples (5-D RBF ε-SVR, ε = 0.3: the sparse regime), solves them in batch at
 // tolerance 1e-9 (ε = 0.1 gives |S| ≈ 3 000 at n = 50 000), warm-starts the incremental solver, releases the batch solver's cache, then
 // times `adds` further exact additions. Prints |S|, the solver's own bytes and the peak RSS.
 // usage: bench_incremental_memory [n = 50000] [adds = 20] [epsilon = 0.1]

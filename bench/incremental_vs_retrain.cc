@@ -1,4 +1,4 @@
-// The exact incremental SVR against re-solving from scratch, in one process (issue 3):
+// The exact incremental SVR against re-solving from scratch, in one process:
 // amortised time of one add at size n (the sample is then removed, untimed, so n stays fixed)
 // against a retrain on n + 1 samples with our batch SMO and with LIBSVM's svm_train.
 // Problem: plain ε-SVR (the incremental solver is generic over its kernel store, and LIBSVM can

@@ -1,4 +1,4 @@
-// Exceptions for caller misuse and bad input (DESIGN.md §3). Non-convergence is never an exception:
+// Exceptions for caller misuse and bad input (docs/ARCHITECTURE.md, "Conventions"). Non-convergence is never an exception:
 // solvers report it in their Info status.
 //   ConfigError — a configuration value is unknown, of the wrong type or out of range (names the key).
 //   InputError  — an input file or argument is malformed (names the file and line).

@@ -1,4 +1,4 @@
-// The project's vocabulary (DESIGN.md §3): the numeric types every module speaks.
+// The project's vocabulary (docs/ARCHITECTURE.md): the numeric types every module speaks.
 // double throughout; Eigen at boundaries (inputs as Eigen::Ref, owning types in results).
 #pragma once
 

@@ -1,4 +1,5 @@
-// The tables an online run on a continuous domain writes besides learning_curve.csv (DESIGN.md §6):
+// The tables an online run on a continuous domain writes besides learning_curve.csv
+// (docs/REFERENCE.md, "Output files"):
 //   policy_grid_T.csv  the greedy policy π̂(s) of Q̂ at simulated time T on a state grid (a 2-D
 //                      slice for the 4- and 5-D domains; thesis Figs. 5.6, 5.11, 5.17);
 //   q_grid.csv         Q̂(s, a) of the final Q̂ on that grid, one column per action (Figs. 5.5, 5.10, 5.16);

@@ -1,4 +1,4 @@
-// Atomic output (DESIGN.md §6: "written atomically (temp file + rename)").
+// Atomic output: every file of a run appears at once or not at all (docs/ARCHITECTURE.md).
 //   write_file_atomic — one file: written beside the target, fsync'd, renamed over it.
 //   RunFolder         — a run's folder: files go into a hidden temporary folder beside the target
 //                       and appear all at once when commit() renames it; if the run fails before

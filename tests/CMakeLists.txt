@@ -8,36 +8,40 @@ add_library(apibrm_libsvm_peer STATIC support/libsvm_peer.cc)
 target_include_directories(apibrm_libsvm_peer PUBLIC ${LIBSVM_INCLUDE_DIR})
 target_link_libraries(apibrm_libsvm_peer PUBLIC apibrm::core ${LIBSVM_LIBRARY} PRIVATE apibrm_warnings)
 
-function(apibrm_test name source label)
+# One test file per unit, linked against its own layer only (core tests see apibrm::core alone).
+function(apibrm_test name source label library)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE apibrm::experiments apibrm_libsvm_peer GTest::gtest_main apibrm_warnings)
+  target_link_libraries(${name} PRIVATE ${library} apibrm_libsvm_peer GTest::gtest_main apibrm_warnings)
   target_compile_definitions(${name} PRIVATE APIBRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-apibrm_test(tabular_mdp_test core/mdp/tabular_mdp_test.cc unit)
-apibrm_test(chain_walk_test core/domains/chain_walk_test.cc unit)
-apibrm_test(continuous_domains_test core/domains/continuous_domains_test.cc unit)
-apibrm_test(domain_spec_test core/domains/domain_spec_test.cc unit)
-apibrm_test(bellman_kernel_test core/kernels/bellman_kernel_test.cc unit)
-apibrm_test(smo_test core/svr/smo_test.cc unit)
-apibrm_test(libsvm_agreement_test core/svr/libsvm_agreement_test.cc integration)
-apibrm_test(libsvm_format_test core/svr/libsvm_format_test.cc unit)
-apibrm_test(incremental_test core/svr/incremental_test.cc unit)
-apibrm_test(api_brm_test core/rl/api_brm_test.cc integration)
-apibrm_test(online_api_brm_test core/rl/online_api_brm_test.cc integration)
-apibrm_test(evaluation_test core/rl/evaluation_test.cc unit)
-apibrm_test(q_function_test core/rl/q_function_test.cc unit)
-apibrm_test(sampling_test core/rl/sampling_test.cc unit)
-apibrm_test(config_test config/config_test.cc unit)
-apibrm_test(continuous_outputs_test experiments/continuous_outputs_test.cc unit)
-apibrm_test(mixing_test theory_checks/mixing_test.cc unit)
-apibrm_test(bellman_residual_test theory_checks/bellman_residual_test.cc unit)
-apibrm_test(concentrability_test theory_checks/concentrability_test.cc unit)
-apibrm_test(concentrability_histogram_test theory_checks/concentrability_histogram_test.cc unit)
-apibrm_test(capacity_test theory_checks/capacity_test.cc unit)
-apibrm_test(bounds_test theory_checks/bounds_test.cc unit)
-apibrm_test(grid_value_iteration_test theory_checks/grid_value_iteration_test.cc unit)
+# core/
+foreach(t text_test mdp/tabular_mdp_test domains/chain_walk_test domains/continuous_domains_test domains/domain_spec_test
+          kernels/state_action_rbf_test kernels/point_set_test kernels/bellman_kernel_test kernels/sample_stores_test
+          svr/problem_test svr/kkt_test svr/smo_test svr/libsvm_format_test svr/incremental_test
+          rl/policy_test rl/bellman_samples_test rl/q_function_test rl/sampling_test rl/evaluation_test rl/tabulate_test)
+  get_filename_component(n ${t} NAME)
+  apibrm_test(${n} core/${t}.cc unit apibrm::core)
+endforeach()
+apibrm_test(libsvm_agreement_test core/svr/libsvm_agreement_test.cc integration apibrm::core)
+apibrm_test(api_brm_test core/rl/api_brm_test.cc integration apibrm::core)
+apibrm_test(online_api_brm_test core/rl/online_api_brm_test.cc integration apibrm::core)
+# config/
+foreach(t config_test option_fields_test setup_test evaluation_settings_test)
+  apibrm_test(${t} config/${t}.cc unit apibrm::config)
+endforeach()
+# theory_checks/
+foreach(t mixing_test mixing_calibration_test bellman_residual_test concentrability_test concentrability_histogram_test
+          capacity_test capacity_grams_test bounds_test grid_value_iteration_test interpolant_test slopes_test
+          finite_run_test rate_sweep_test claims_test)
+  apibrm_test(${t} theory_checks/${t}.cc unit apibrm::theory)
+endforeach()
+# experiments/ and app/
+apibrm_test(continuous_outputs_test experiments/continuous_outputs_test.cc unit apibrm::experiments)
+apibrm_test(flags_test app/flags_test.cc unit apibrm_cli)
+apibrm_test(command_table_test app/command_table_test.cc unit apibrm_cli)
+apibrm_test(check_commands_test app/check_commands_test.cc integration apibrm_cli)
 
 add_test(NAME cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/cli_test.sh $<TARGET_FILE:apibrm> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_test PROPERTIES LABELS integration)
@@ -72,3 +76,9 @@ set_tests_properties(golden_outputs PROPERTIES LABELS integration)
 add_test(NAME function_length COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/function_length.py --max 80 app experiments
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(function_length PROPERTIES LABELS unit)
+
+# docs/REFERENCE.md and README against the command, key and domain tables; the docs stand alone.
+add_test(NAME reference_docs COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/reference_test.py --bin $<TARGET_FILE:apibrm>
+         --src ${PROJECT_SOURCE_DIR})
+add_test(NAME docs_stand_alone COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/docs_test.py --src ${PROJECT_SOURCE_DIR})
+set_tests_properties(reference_docs docs_stand_alone PROPERTIES LABELS unit)

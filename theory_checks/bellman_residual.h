@@ -1,4 +1,4 @@
-// Bellman-residual norms (thesis §3.7, eq. 3.23; issue "theory_checks" §2): BR = Q − T^π Q with
+// Bellman-residual norms (thesis §3.7, eq. 3.23): BR = Q − T^π Q with
 //   T^π Q(s, a) = E[r + γ (1 − d) Σ_a' π(a'|s') Q(s', a')], s' ~ P(·|s, a), d = 1 at a terminal transition.
 //   Exact on a finite MDP, in sup norm and in L1(ν), L2(ν) for a distribution ν over (s, a) (uniform
 //   when ν is empty).

@@ -1,4 +1,4 @@
-// Concentrability on continuous domains by histogram density ratios (issue "theory_checks" §3; thesis
+// Concentrability on continuous domains by histogram density ratios (thesis
 // Definition 4.2, eq. 4.14): for a distribution μ over state-action pairs and the sampling
 // distribution ν, c = ‖dμ/dν‖_{2,ν} = (∫ (dμ/dν)² dν)^{1/2}. On a partition of the feature space
 // φ(s) into cells A_j (a box of `bins` equal intervals per coordinate, the box spanned by the ν

@@ -6,7 +6,7 @@
 // over the grid nodes x, with m next-state draws per node and action, drawn once; the corners x_c
 // and weights w_c interpolate s'_k clamped into the box. Q*(s, ·) off the grid is interpolated the
 // same way. Its error comes from the grid (refine it: the check reports two resolutions) and from
-// the m draws; terminal transitions continue with 0 (absorbing states, DESIGN.md §4).
+// the m draws; terminal transitions continue with 0 (absorbing states, docs/ARCHITECTURE.md).
 #pragma once
 
 #include <memory>

@@ -1,6 +1,6 @@
 // The state-action RBF kernel of thesis §5.4 (line ~7905):
 //   κ(z, z') = exp(−½ (z − z')ᵀ Σ² (z − z')),  Σ = diag(w),  z = (φ(s), ψ(a)).
-// "Σ = I_d σ" means w_i = σ for every component (DESIGN.md §4).
+// "Σ = I_d σ" means w_i = σ for every component (docs/ARCHITECTURE.md, "The math contract").
 // The action encoding ψ(a) is the 1-based action index in one component (default), or one-hot.
 #pragma once
 

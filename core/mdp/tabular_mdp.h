@@ -1,6 +1,6 @@
 // A finite MDP with its exact model, and exact dynamic programming on it.
 //   P[a](s, s') transition probabilities, R(s, a) expected reward, γ the discount.
-//   Terminal states are absorbing with value 0 (DESIGN.md §4: Q(terminal, ·) = 0).
+//   Terminal states are absorbing with value 0 (Q(terminal, ·) = 0, docs/ARCHITECTURE.md).
 // Policy evaluation solves the Bellman equation exactly: (I − γ P^π) V = R^π, then
 // Q^π(s,a) = R(s,a) + γ Σ_s' P(s'|s,a) V^π(s')  (thesis §2.2; used as ground truth for Q̂).
 #pragma once

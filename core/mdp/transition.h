@@ -1,4 +1,4 @@
-// A transition (s, a, r, s', terminal) and a dataset D_n of them (thesis §3.2, DESIGN.md §4).
+// A transition (s, a, r, s', terminal) and a dataset D_n of them (thesis §3.2; docs/ARCHITECTURE.md).
 // terminal = true means s' is absorbing with Q(s', ·) = 0, so no bootstrap term is formed from it.
 #pragma once
 

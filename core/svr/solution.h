@@ -1,4 +1,4 @@
-// What every SVR solver returns (DESIGN.md §3: Result{solution..., Info}).
+// What both SVR solvers return (docs/ARCHITECTURE.md, "The math contract"): β, b, the sets, Info.
 // The KKT sets of thesis eq. (3.64): E error support vectors (|β_t| = C_t), S margin support
 // vectors (0 < |β_t| < C_t), R remaining samples (β_t = 0).
 #pragma once

@@ -1,11 +1,11 @@
 #!/usr/bin/python3
-"""Seed study of offline API-BRMe on the thesis' 8-state chain walk (issue: Foundation, "Done when").
+"""Seed study of offline API-BRMe on the thesis' 8-state chain walk (docs/RESULTS.md §1).
 
 Runs `apibrm run` for every seed and both formulations (merged_sa, per_transition), then prints
 and writes (seeds.csv, summary.md) how many seeds give exactly RRRRLLLL, the distribution of the
 loss max_s V*(s) - V^pi(s), and of max |Q^ - Q^pi^|.
 
-usage: chain_walk_seeds.py --bin build/release/experiments/apibrm [--seeds 1-20] [--out DIR] [--set k=v ...]
+usage: chain_walk_seeds.py --bin build/release/apibrm [--seeds 1-20] [--out DIR] [--set k=v ...]
 """
 import argparse
 import csv

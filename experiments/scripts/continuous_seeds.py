@@ -7,7 +7,7 @@ manifest.json, and prints and writes (seeds.csv, summary.md) mean ± 95 % confid
 the evaluation grid, the support-vector fraction |S ∪ E| / n and margin fraction |S| / n, whether
 the final trajectory reached the goal, wall time and peak memory.
 
-usage: continuous_seeds.py --bin build/release/experiments/apibrm --config CONFIG
+usage: continuous_seeds.py --bin build/release/apibrm --config CONFIG
                            [--seeds 1-10] [--jobs 2] [--out DIR] [--set k=v ...] [--reuse]
 """
 import argparse

@@ -8,31 +8,14 @@
 
 #include "core/domains/chain_walk/chain_walk.h"
 #include "core/error.h"
+#include "tests/support/table_q.h"
 #include "theory_checks/bellman_residual.h"
 
 namespace apibrm::theory {
 namespace {
 
-class TableQ final : public QFunction {
- public:
-  TableQ(const Domain& d, Matrix q) : d_(d), q_(std::move(q)) {}
-  Vector values(const State& s) const override { return q_.row(d_.tabular_index(s)).transpose(); }
-
- private:
-  const Domain& d_;
-  Matrix q_;
-};
-
-class TablePolicy final : public Policy {
- public:
-  TablePolicy(const Domain& d, Matrix pi) : d_(d), pi_(std::move(pi)) {}
-  int num_actions() const override { return static_cast<int>(pi_.cols()); }
-  Vector distribution(const State& s) const override { return pi_.row(d_.tabular_index(s)).transpose(); }
-
- private:
-  const Domain& d_;
-  Matrix pi_;
-};
+using testing_support::TablePolicy;
+using testing_support::TableQ;
 
 TEST(BellmanResidual, ExactNormsOfQpiAreZero) {
   const ChainWalk cw;

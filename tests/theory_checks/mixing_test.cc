@@ -1,6 +1,6 @@
 // β-mixing: exact values against closed forms and brute-force integration; the plug-in and
 // histogram estimators against the exact β(a), a = 1..10, at n = 10⁵ (three finite chains within
-// 0.02, two Gaussian AR(1) processes within 0.05, issue "theory_checks" Done-when); the rate fit;
+// 0.02, two Gaussian AR(1) processes within 0.05); the rate fit;
 // bootstrap intervals; bad paths.
 #include <gtest/gtest.h>
 

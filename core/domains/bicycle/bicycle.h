@@ -1,5 +1,5 @@
 // Bicycle balancing and riding (thesis §5.9, Table 5.3; Randløv & Alstrøm 1998 [71], as used by
-// Ernst, Geurts & Wehenkel 2005 [26]; decisions in DESIGN.md §5 and docs/DEVIATIONS.md).
+// Ernst, Geurts & Wehenkel 2005 [26]; decisions in docs/DEVIATIONS.md B1-B8).
 //   State (ω, ω̇, θ, θ̇, ψ, x_b, y_b): tilt, its rate, handlebar angle, its rate, heading, and the
 //   back wheel's position (not observed: φ(s) = (ω, ω̇, θ, θ̇, ψ)).
 //   Actions a ∈ 0..8: T = 2(⌊a/3⌋ − 1) N m on the handlebar, d = 0.02((a mod 3) − 1) m displacement

@@ -1,5 +1,5 @@
 // Cart-pole balancing (thesis §5.7, Table 5.2). The printed eq. (5.2) is a garbled form of Barto,
-// Sutton & Anderson (1983); we implement Barto's equations (DESIGN.md §5, docs/DEVIATIONS.md):
+// Sutton & Anderson (1983); we implement Barto's equations (DEVIATIONS D4):
 //   θ̈ = [g sin θ + cos θ (−F − m_p l θ̇² sin θ + μ_c sgn ẋ)/(m_c + m_p) − μ_p θ̇/(m_p l)]
 //        / [l (4/3 − m_p cos²θ/(m_c + m_p))]
 //   ẍ = [F + m_p l (θ̇² sin θ − θ̈ cos θ) − μ_c sgn ẋ] / (m_c + m_p)

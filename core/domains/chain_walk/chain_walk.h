@@ -4,7 +4,7 @@
 //   w.p. noise (P_f = 0.1); moves are clamped at the ends 1 and N.
 //   The reward depends on the current state: r(s, a) = 1 if s is a reward state, else 0.
 //   γ = 0.9. φ(s) is the one-hot vector of s (thesis Σ = I_9: 8 one-hot components + 1 action).
-// Variants (DESIGN.md §5, docs/DEVIATIONS.md):
+// Variants (docs/DEVIATIONS.md CW2):
 //   thesis8 — N = 8, reward +1 at every interior state, 0 at the ends 1 and N (optimal RRRRLLLL);
 //   lspi4   — N = 4, +1 at states 2, 3 (optimal RRLL);
 //   lspi20  — N = 20, +1 at states 1 and 20;

@@ -1,7 +1,7 @@
 // Inverted pendulum (thesis §5.6, eq. 5.1, Table 5.1; Lagoudakis & Parr 2003 [48]; Wang et al. 1996).
 //   State (θ, θ̇); actions 0, 1, 2 = −50, 0, +50 N; u = a + U(−noise, noise), noise = 10 N.
 //   θ̈ = (g sin θ − α m l θ̇² sin(2θ)/2 − α cos θ u) / (4l/3 − α m l cos²θ),
-//   g = 9.8, m = 2 kg (pole), M = 8 kg (cart), α = 1/(m + M), l = 0.5 m (DESIGN.md §5).
+//   g = 9.8, m = 2 kg (pole), M = 8 kg (cart), α = 1/(m + M), l = 0.5 m (DEVIATIONS D1).
 //   θ̇ saturated to [−4π, 4π]; control step dt = 0.1 s integrated with Euler sub-steps of 0.001 s.
 //   Terminal, with reward −1, when |θ| > π/2; reward 0 otherwise; γ = 0.95.
 //   A terminal state absorbs: stepping from it returns it with reward 0.

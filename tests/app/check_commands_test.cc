@@ -1,0 +1,117 @@
+// Each `apibrm check` command run directly through the command table (besides cli_test.sh, which
+// runs the binary): the files it writes, its manifest, its summary's result line, and that the
+// same arguments give the same files.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <random>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "app/command.h"
+#include "core/types.h"
+
+namespace apibrm::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Ran {
+  std::string out;  // stdout
+  fs::path dir;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("check_commands_test_" + std::to_string(getpid())) / name;
+  fs::remove_all(d);
+  fs::create_directories(d.parent_path());
+  return d;
+}
+
+Ran run(const std::string& command, std::vector<std::string> args, const std::string& folder, bool result_line = true) {
+  const fs::path dir = scratch(folder);
+  args.push_back("--out");
+  args.push_back(dir.string());
+  const Command* c = find_command(command);
+  EXPECT_NE(c, nullptr) << command;
+  testing::internal::CaptureStdout();
+  const int rc = c->run(Args(c->name, c->flags, c->positional, args));
+  Ran r{testing::internal::GetCapturedStdout(), dir};
+  EXPECT_EQ(rc, 0) << command;
+  if (result_line) {
+    EXPECT_NE(r.out.find("  result: "), std::string::npos) << r.out;
+  }
+  const nlohmann::json m = nlohmann::json::parse(slurp(dir / "manifest.json"));
+  EXPECT_EQ(m["command"], command);
+  for (const auto& f : m["files"]) EXPECT_TRUE(fs::exists(dir / f.get<std::string>())) << f;
+  return r;
+}
+
+const std::string kPendulum = std::string(APIBRM_SOURCE_DIR) + "/experiments/configs/checks/inverted_pendulum_rate.toml";
+
+TEST(CheckCommands, Bound) {
+  const Ran r = run("check bound", {"--max-k", "3"}, "bound");
+  const std::string csv = slurp(r.dir / "bound.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);  // header + K = 1..3
+}
+
+TEST(CheckCommands, RateIsReproducible) {
+  const std::vector<std::string> a = {"--n-min", "40", "--n-max", "80", "--reps", "2", "--bootstrap", "10"};
+  const Ran r1 = run("check rate", a, "rate1"), r2 = run("check rate", a, "rate2");
+  EXPECT_EQ(slurp(r1.dir / "rate.csv"), slurp(r2.dir / "rate.csv"));
+  EXPECT_EQ(slurp(r1.dir / "rate_fit.csv"), slurp(r2.dir / "rate_fit.csv"));
+}
+
+TEST(CheckCommands, Capacity) {
+  const Ran r = run("check capacity", {"--n", "64", "--replicates", "3"}, "capacity", false);  // no result line yet
+  EXPECT_NE(slurp(r.dir / "capacity_fit.csv").find("\nbase,64,"), std::string::npos);
+}
+
+TEST(CheckCommands, Concentrability) {
+  const Ran r = run("check concentrability", {kPendulum, "--m-max", "2", "--trajectories", "200", "--nu-samples", "500", "--bins", "1,2"},
+                    "concentrability");
+  const std::string csv = slurp(r.dir / "concentrability.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3 * 2);
+}
+
+TEST(CheckCommands, Mixing) {
+  const fs::path input = scratch("mixing_input.csv");
+  {
+    std::ofstream f(input);
+    f << "x\n";
+    Rng rng(1);
+    std::normal_distribution<double> g(0, 1);
+    double x = 0;
+    for (int t = 0; t < 2000; ++t) f << (x = 0.5 * x + g(rng)) << "\n";
+  }
+  const Ran r = run("check mixing", {"--input", input.string(), "--max-lag", "3", "--bootstrap", "10"}, "mixing");
+  const std::string csv = slurp(r.dir / "mixing.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "lag,beta_hat,ci_low,ci_high");
+}
+
+TEST(CheckCommands, Claims) {
+  const Ran r = run("check claims", {"--recorded", "/nonexistent"}, "claims");
+  EXPECT_NE(slurp(r.dir / "claims.md").find("# Claims ledger"), std::string::npos);
+}
+
+TEST(CheckCommands, MixingCalibrationPrintsItsTable) {
+  const Command* c = find_command("check mixing-calibration");
+  testing::internal::CaptureStdout();
+  EXPECT_EQ(c->run(Args(c->name, c->flags, c->positional, {"--max-n", "1000"})), 0);
+  const std::string out = testing::internal::GetCapturedStdout();
+  EXPECT_NE(out.find("| 10^3 |"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace apibrm::app

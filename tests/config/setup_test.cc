@@ -1,0 +1,49 @@
+// make_setup and formulation_of (config/setup.h): the domain, map and kernel of a config, with the
+// key named when they do not fit together.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "config/setup.h"
+#include "core/error.h"
+
+namespace apibrm {
+namespace {
+
+TEST(Setup, DefaultsAreTheThesisChainWalk) {
+  const apibrm::Setup s = make_setup(Config::defaults());
+  EXPECT_EQ(s.domain->name(), "chain_walk");
+  EXPECT_EQ(s.map->dim(), 9);  // 8 one-hot components + the action index (DEVIATIONS CW5)
+  EXPECT_TRUE(s.kernel->weights().isApprox(Vector::Ones(9)));
+  EXPECT_EQ(s.seed, 1);
+}
+
+TEST(Setup, WeightsMustMatchTheInput) {
+  Config c = Config::defaults();
+  c.set("domain.name=inverted_pendulum");
+  c.set("kernel.weights=[1, 2, 3]");
+  EXPECT_TRUE(make_setup(c).kernel->weights().isApprox((Vector(3) << 1, 2, 3).finished()));
+  c.set("kernel.weights=[1, 2]");
+  try {
+    make_setup(c);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("kernel.weights"), std::string::npos);
+  }
+  c.set("kernel.weights=[]");
+  c.set("experiment.seed=-3");
+  EXPECT_THROW(make_setup(c), ConfigError);
+}
+
+TEST(Setup, FormulationAuto) {
+  Config c = Config::defaults();
+  EXPECT_EQ(formulation_of(c, true), Formulation::merged_sa);
+  EXPECT_EQ(formulation_of(c, false), Formulation::per_transition);
+  c.set("api.formulation=per_transition");
+  EXPECT_EQ(formulation_of(c, true), Formulation::per_transition);
+  c.set("api.formulation=sideways");
+  EXPECT_THROW(formulation_of(c, true), ConfigError);
+}
+
+}  // namespace
+}  // namespace apibrm
