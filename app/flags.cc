@@ -40,7 +40,7 @@ Args::Args(const std::string& command, const std::vector<Flag>& flags, const std
   try {
     po::store(po::command_line_parser(args).options(d).positional(p).style(style).run(), vm);
   } catch (const po::error& e) {
-    throw ConfigError("apibrm " + command + ": " + e.what() + " (see apibrm help " + command + ")");
+    throw ConfigError(command + ": " + e.what() + " (see apibrm help " + command + ")");
   }
   help_ = vm["help"].as<bool>();
   for (const Flag& f : flags) {

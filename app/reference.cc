@@ -1,5 +1,6 @@
 #include "app/reference.h"
 
+#include <cctype>
 #include <sstream>
 
 #include "app/command.h"
@@ -42,7 +43,9 @@ std::string numbers(const std::vector<double>& v) {
 
 void domain_section(std::ostringstream& out, const DomainSpec& s) {
   const auto d = make_domain(s.name);
-  out << "### `" << s.name << "`\n\n" << s.citation << ". State (" << joined(d->state_names()) << "); actions "
+  std::string citation = s.citation;
+  if (!citation.empty()) citation[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(citation[0])));
+  out << "### `" << s.name << "`\n\n" << citation << ". State (" << joined(d->state_names()) << "); actions "
       << joined(d->action_names()) << "; γ = " << fmt(d->discount()) << (d->tabular() ? "; finite (exact Q* and Q^π)" : "")
       << ".\n\n| parameter | default | unit | meaning |\n|---|---|---|---|\n";
   for (const ParameterSpec& p : s.parameters)

@@ -53,7 +53,7 @@ SvrFlags parse_svr_flags(const std::vector<std::string>& args) {
       if (i + 1 >= args.size()) throw ConfigError("--model: missing file name");
       model_path = args[++i];
     } else if (!a.empty() && a[0] == '-') {
-      throw ConfigError(a + ": unknown option (known: -s 3, -t 0|2|4, -c, -p, -g, -e, -h, -m, --model)");
+      throw ConfigError(a + ": unknown option (known: -s 3, -t 0|2|4, -c, -p, -g, -e, -h, -m, --model; see apibrm help svr)");
     } else if (file.empty()) {
       file = a;
     } else {

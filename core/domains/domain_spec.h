@@ -3,7 +3,7 @@
 // .cc defines its spec function (e.g. chain_walk_spec()); core/CMakeLists.txt lists the domains,
 // one `apibrm_domain(FOLDER SPEC...)` line each, and generates the table of specs from that list
 // (a generated table instead of static self-registration, which a static library would drop).
-// The registry (registry.h), the unknown-parameter check, the README / REFERENCE domain tables
+// The registry (registry.h), the unknown-parameter check, the docs/REFERENCE.md domain tables
 // and the evaluation defaults all read these specs.
 #pragma once
 
@@ -15,6 +15,7 @@
 
 #include "core/domains/params.h"
 #include "core/mdp/domain.h"
+#include "core/text.h"
 
 namespace apibrm {
 
@@ -24,6 +25,31 @@ struct ParameterSpec {
   std::string unit;      // "m", "s", "N", "" for dimensionless
   std::string meaning;
 };
+
+// A numeric member of a domain's Options as a parameter. One table per domain serves both its
+// from_params (read_number_parameters) and its spec (number_parameter_specs), so that the name is
+// written once and the default once (in Options).
+template <class O>
+struct NumberParameter {
+  const char* name;
+  double O::*member;
+  const char* unit;
+  const char* meaning;
+};
+
+// Sets o.*member from p[name] where p has it (a number; ConfigError naming domain.<name> otherwise).
+template <class O>
+void read_number_parameters(const DomainParams& p, O& o, const std::vector<NumberParameter<O>>& table) {
+  for (const auto& e : table) o.*e.member = param_number(p, e.name, o.*e.member);
+}
+
+// The specs of the table, each default read from `defaults` (12 significant digits).
+template <class O>
+std::vector<ParameterSpec> number_parameter_specs(const std::vector<NumberParameter<O>>& table, const O& defaults = O{}) {
+  std::vector<ParameterSpec> out;
+  for (const auto& e : table) out.push_back({e.name, fmt(defaults.*e.member), e.unit, e.meaning});
+  return out;
+}
 
 struct GridDefaults {
   std::vector<double> low, high, counts;  // one entry per state variable

@@ -37,10 +37,6 @@ bool param_flag(const DomainParams& p, const std::string& key, bool fallback) {
   return v == 1;
 }
 
-void read_numbers(const DomainParams& p, std::initializer_list<std::pair<const char*, double*>> fields) {
-  for (const auto& [key, field] : fields) *field = param_number(p, key, *field);
-}
-
 void reject_unknown(const DomainParams& p, const std::vector<std::string>& known, const std::string& domain) {
   for (const auto& [key, value] : p) {
     if (std::find(known.begin(), known.end(), key) == known.end()) {

@@ -2,7 +2,6 @@
 // Each domain's factory takes the ones it knows and rejects any other with a ConfigError.
 #pragma once
 
-#include <initializer_list>
 #include <map>
 #include <string>
 #include <variant>
@@ -20,8 +19,6 @@ std::string param_string(const DomainParams& p, const std::string& key, const st
 std::vector<double> param_list(const DomainParams& p, const std::string& key, const std::vector<double>& fallback);
 // A 0/1 switch: p[key] must be the number 0 or 1 (ConfigError naming domain.<key> otherwise).
 bool param_flag(const DomainParams& p, const std::string& key, bool fallback);
-// Sets each *field from p[key] where p has the key (a number; ConfigError naming domain.<key> otherwise).
-void read_numbers(const DomainParams& p, std::initializer_list<std::pair<const char*, double*>> fields);
 // Throws ConfigError naming the first key of p that is not in `known`.
 void reject_unknown(const DomainParams& p, const std::vector<std::string>& known, const std::string& domain);
 

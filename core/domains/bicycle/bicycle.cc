@@ -17,13 +17,32 @@ const double kIdc = kMd * kR * kR, kIdv = 1.5 * kMd * kR * kR, kIdl = 0.5 * kMd 
 const double kThetaMax = 80.0 * std::numbers::pi / 180.0, kOmegaMax = std::numbers::pi / 15.0;
 }  // namespace
 
+namespace {
+using O = Bicycle::Options;
+const std::vector<NumberParameter<O>>& numbers() {
+  static const std::vector<NumberParameter<O>> t = {
+      {"noise", &O::noise, "m", "the rider's displacement noise U(−noise, noise), once per control step"},
+      {"dt", &O::dt, "s", "the control step"},
+      {"substep", &O::substep, "s", "the integrator's step"},
+      {"gamma", &O::gamma, "", "the discount factor"},
+      {"v", &O::v, "m/s", "the constant speed (10 km/h)"},
+      {"g", &O::g, "m/s²", "gravity"},
+      {"init_range", &O::init_range, "", "initial ω, ω̇, θ, θ̇ ~ U(−init_range, init_range); 0: at rest"},
+      {"init_psi", &O::init_psi, "rad", "the initial heading ψ₀ when random_psi = 0"},
+      {"goal_x", &O::goal_x, "m", "the goal's x (riding)"},
+      {"goal_y", &O::goal_y, "m", "the goal's y (riding)"},
+      {"goal_radius", &O::goal_radius, "m", "reaching the goal: the back wheel within this distance (terminal)"},
+      {"goal_reward", &O::goal_reward, "", "the reward of reaching the goal"},
+      {"c_r", &O::c_r, "", "the riding reward's scale c_r (δ(ψ_t) − δ(ψ_{t+1}))"},
+  };
+  return t;
+}
+}  // namespace
+
 Bicycle::Options Bicycle::Options::from_params(const DomainParams& p, bool ride) {
   Options o;
   o.ride = ride;
-  read_numbers(p, {{"noise", &o.noise}, {"dt", &o.dt}, {"substep", &o.substep}, {"gamma", &o.gamma}, {"v", &o.v},
-                   {"g", &o.g}, {"init_range", &o.init_range}, {"goal_x", &o.goal_x}, {"goal_y", &o.goal_y},
-                   {"goal_radius", &o.goal_radius}, {"goal_reward", &o.goal_reward}, {"c_r", &o.c_r},
-                   {"init_psi", &o.init_psi}});
+  read_number_parameters(p, o, numbers());
   o.random_psi = param_flag(p, "random_psi", false);
   o.validate();
   return o;
@@ -155,23 +174,12 @@ DomainSpec bicycle_spec(bool ride) {
   OutputDefaults d{{{0, 0, 0, 0, -pi, 0, 0}, {0, 0, 0, 0, 3 * pi / 4, 0, 0}, {1, 1, 1, 1, 8, 1, 1}}, 10, 5000,
                    {{-pi / 15, -2, 0, 0, 0, 0, 0}, {pi / 15, 2, 0, 0, 0, 0, 0}, {41, 41, 1, 1, 1, 1, 1}},
                    {0, 0, 0, 0, pi / 2, 0, 0}, 50000};
+  std::vector<ParameterSpec> parameters = number_parameter_specs(numbers());
+  parameters.push_back({"random_psi", "0", "", "1: ψ₀ ~ U(−π, π)"});
   return {ride ? "bicycle_ride" : "bicycle_balance",
           std::string("thesis §5.9, Table 5.3; Randløv & Alstrøm 1998, as used by Ernst, Geurts & Wehenkel 2005") +
               (ride ? "; riding to the goal (1000, 0)" : "; balancing"),
-          {{"noise", "0.02", "m", "the rider's displacement noise U(−noise, noise), once per control step"},
-           {"dt", "0.01", "s", "the control step"},
-           {"substep", "0.001", "s", "the integrator's step"},
-           {"gamma", "0.98", "", "the discount factor"},
-           {"v", "2.7778", "m/s", "the constant speed (10 km/h)"},
-           {"g", "9.82", "m/s²", "gravity"},
-           {"init_range", "0", "", "initial ω, ω̇, θ, θ̇ ~ U(−init_range, init_range); 0: at rest"},
-           {"init_psi", "0", "rad", "the initial heading ψ₀ when random_psi = 0"},
-           {"random_psi", "0", "", "1: ψ₀ ~ U(−π, π)"},
-           {"goal_x", "1000", "m", "the goal's x (riding)"},
-           {"goal_y", "0", "m", "the goal's y (riding)"},
-           {"goal_radius", "10", "m", "reaching the goal: the back wheel within this distance (terminal)"},
-           {"goal_reward", "0", "", "the reward of reaching the goal"},
-           {"c_r", "0.1", "", "the riding reward's scale c_r (δ(ψ_t) − δ(ψ_{t+1}))"}},
+          parameters,
           [ride](const DomainParams& p) -> std::unique_ptr<Domain> { return std::make_unique<Bicycle>(Bicycle::Options::from_params(p, ride)); },
           d};
 }

@@ -7,13 +7,31 @@
 
 namespace apibrm {
 
+namespace {
+using O = CarOnHill::Options;
+const std::vector<NumberParameter<O>>& numbers() {
+  static const std::vector<NumberParameter<O>> t = {
+      {"mass", &O::mass, "kg", "the car's mass m"},
+      {"g", &O::g, "m/s²", "gravity"},
+      {"force", &O::force, "N", "the force of actions 0 and 1 (−force, +force)"},
+      {"noise", &O::noise, "N", "the uniform force noise U(−noise, noise) (0: deterministic, as Ernst)"},
+      {"dt", &O::dt, "s", "the control step"},
+      {"substep", &O::substep, "s", "the integrator's step"},
+      {"gamma", &O::gamma, "", "the discount factor"},
+      {"p_max", &O::p_max, "m", "the goal: p > p_max with |ṗ| ≤ v_max (reward +1); p < −p_max fails (reward −1)"},
+      {"v_max", &O::v_max, "m/s", "|ṗ| > v_max fails (reward −1)"},
+      {"init_p", &O::init_p, "m", "the initial position (the bottom of the valley)"},
+      {"init_v", &O::init_v, "m/s", "the initial speed"},
+      {"init_noise", &O::init_noise, "", "(init_p, init_v) + U(−init_noise, init_noise) per component (§5.8)"},
+  };
+  return t;
+}
+}  // namespace
+
 CarOnHill::Options CarOnHill::Options::from_params(const DomainParams& p) {
   Options o;
-  read_numbers(p, {{"mass", &o.mass}, {"g", &o.g}, {"force", &o.force}, {"noise", &o.noise}, {"dt", &o.dt},
-                   {"substep", &o.substep}});
+  read_number_parameters(p, o, numbers());
   o.integrator = parse_integrator(param_string(p, "integrator", "euler"));
-  read_numbers(p, {{"gamma", &o.gamma}, {"p_max", &o.p_max}, {"v_max", &o.v_max}, {"init_p", &o.init_p},
-                   {"init_v", &o.init_v}, {"init_noise", &o.init_noise}});
   o.random_initial = param_flag(p, "random_initial", false);
   o.validate();
   return o;
@@ -80,22 +98,12 @@ StepResult CarOnHill::step(const State& s, Action a, Rng& rng) const {
 DomainSpec car_on_hill_spec() {
   // Ernst et al. 2005: the 289 states (0.125 i, 0.375 j), i, j ∈ −8..8; deterministic (1 run).
   OutputDefaults d{{{-1, -3}, {1, 3}, {17, 17}}, 1, 300, {{-1, -3}, {1, 3}, {61, 61}}, {-0.5, 0.0}, 300};
+  std::vector<ParameterSpec> parameters = number_parameter_specs(numbers());
+  parameters.push_back({"integrator", "euler", "", "euler, rk4 or adaptive (Boost.Odeint)"});
+  parameters.push_back({"random_initial", "0", "", "1: the initial state is uniform over [−1, 1] × [−3, 3]"});
   return {"car_on_hill",
           "thesis §5.8, eq. 5.3; Ernst, Geurts & Wehenkel 2005",
-          {{"mass", "1", "kg", "the car's mass m"},
-           {"g", "9.81", "m/s²", "gravity"},
-           {"force", "4", "N", "the force of actions 0 and 1 (−force, +force)"},
-           {"noise", "0", "N", "the uniform force noise U(−noise, noise) (0: deterministic, as Ernst)"},
-           {"dt", "0.1", "s", "the control step"},
-           {"substep", "0.001", "s", "the integrator's step"},
-           {"integrator", "euler", "", "euler or rk4"},
-           {"gamma", "0.95", "", "the discount factor"},
-           {"p_max", "1", "m", "the goal: p > p_max with |ṗ| ≤ v_max (reward +1); p < −p_max fails (reward −1)"},
-           {"v_max", "3", "m/s", "|ṗ| > v_max fails (reward −1)"},
-           {"init_p", "-0.5", "m", "the initial position (the bottom of the valley)"},
-           {"init_v", "0", "m/s", "the initial speed"},
-           {"random_initial", "0", "", "1: the initial state is uniform over [−1, 1] × [−3, 3]"},
-           {"init_noise", "0", "", "(init_p, init_v) + U(−init_noise, init_noise) per component (§5.8)"}},
+          parameters,
           [](const DomainParams& p) -> std::unique_ptr<Domain> { return std::make_unique<CarOnHill>(CarOnHill::Options::from_params(p)); },
           d};
 }

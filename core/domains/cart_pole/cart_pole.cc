@@ -8,14 +8,35 @@
 
 namespace apibrm {
 
+namespace {
+using O = CartPole::Options;
+const std::vector<NumberParameter<O>>& numbers() {
+  static const std::vector<NumberParameter<O>> t = {
+      {"g", &O::g, "m/s²", "gravity"},
+      {"pole_mass", &O::pole_mass, "kg", "the pole's mass m_p"},
+      {"cart_mass", &O::cart_mass, "kg", "the cart's mass m_c"},
+      {"length", &O::length, "m", "the pole's half-length l"},
+      {"mu_c", &O::mu_c, "", "the cart's friction on the track"},
+      {"mu_p", &O::mu_p, "", "the pole's friction on the cart"},
+      {"force", &O::force, "N", "the force of actions 0 and 1 (−force, +force)"},
+      {"noise", &O::noise, "N", "the uniform force noise U(−noise, noise)"},
+      {"dt", &O::dt, "s", "the control step"},
+      {"substep", &O::substep, "s", "the integrator's step"},
+      {"gamma", &O::gamma, "", "the discount factor (the text; Table 5.2 says 0.9)"},
+      {"max_theta_dot", &O::max_theta_dot, "rad/s", "θ̇ is saturated to [−max_theta_dot, max_theta_dot] (π)"},
+      {"max_x_dot", &O::max_x_dot, "m/s", "ẋ is saturated to [−max_x_dot, max_x_dot]"},
+      {"theta_max", &O::theta_max, "rad", "terminal (reward −1) when |θ| > theta_max (π/15)"},
+      {"x_max", &O::x_max, "m", "terminal (reward −1) when |x| > x_max"},
+      {"init_range", &O::init_range, "", "every initial component ~ U(−init_range, init_range)"},
+  };
+  return t;
+}
+}  // namespace
+
 CartPole::Options CartPole::Options::from_params(const DomainParams& p) {
   Options o;
-  read_numbers(p, {{"g", &o.g}, {"pole_mass", &o.pole_mass}, {"cart_mass", &o.cart_mass}, {"length", &o.length},
-                   {"mu_c", &o.mu_c}, {"mu_p", &o.mu_p}, {"force", &o.force}, {"noise", &o.noise}, {"dt", &o.dt},
-                   {"substep", &o.substep}});
+  read_number_parameters(p, o, numbers());
   o.integrator = parse_integrator(param_string(p, "integrator", "euler"));
-  read_numbers(p, {{"gamma", &o.gamma}, {"max_theta_dot", &o.max_theta_dot}, {"max_x_dot", &o.max_x_dot},
-                   {"theta_max", &o.theta_max}, {"x_max", &o.x_max}, {"init_range", &o.init_range}});
   const char* keys[] = {"init_theta", "init_theta_dot", "init_x", "init_x_dot"};
   for (int i = 0; i < 4; ++i)
     if (p.count(keys[i])) o.fixed_initial = true;
@@ -91,29 +112,15 @@ DomainSpec cart_pole_spec() {
   // θ ∈ {−0.1, 0, 0.1} × x ∈ {−1, 0, 1}, at rest; balancing up to 60 s (3000 steps), §5.7 (DEVIATIONS E1).
   OutputDefaults d{{{-0.1, 0, -1, 0}, {0.1, 0, 1, 0}, {3, 1, 3, 1}}, 10, 3000,
                    {{-pi / 15, -pi, 0, 0}, {pi / 15, pi, 0, 0}, {41, 41, 1, 1}}, {0.05, 0, 0, 0}, 3000};
+  std::vector<ParameterSpec> parameters = number_parameter_specs(numbers());
+  parameters.push_back({"integrator", "euler", "", "euler, rk4 or adaptive (Boost.Odeint)"});
+  parameters.push_back({"init_theta", "", "rad", "a fixed initial state: any of init_theta, init_theta_dot, init_x, init_x_dot (others 0)"});
+  parameters.push_back({"init_theta_dot", "", "rad/s", "see init_theta"});
+  parameters.push_back({"init_x", "", "m", "see init_theta"});
+  parameters.push_back({"init_x_dot", "", "m/s", "see init_theta"});
   return {"cart_pole",
           "thesis §5.7, Table 5.2; Barto, Sutton & Anderson 1983 (the printed eq. 5.2 is garbled)",
-          {{"g", "9.8", "m/s²", "gravity"},
-           {"pole_mass", "0.1", "kg", "the pole's mass m_p"},
-           {"cart_mass", "1", "kg", "the cart's mass m_c"},
-           {"length", "0.5", "m", "the pole's half-length l"},
-           {"mu_c", "0", "", "the cart's friction on the track"},
-           {"mu_p", "0", "", "the pole's friction on the cart"},
-           {"force", "10", "N", "the force of actions 0 and 1 (−force, +force)"},
-           {"noise", "1", "N", "the uniform force noise U(−noise, noise)"},
-           {"dt", "0.02", "s", "the control step"},
-           {"substep", "0.001", "s", "the integrator's step"},
-           {"integrator", "euler", "", "euler or rk4"},
-           {"gamma", "0.95", "", "the discount factor (the text; Table 5.2 says 0.9)"},
-           {"max_theta_dot", "3.1416", "rad/s", "θ̇ is saturated to [−max_theta_dot, max_theta_dot] (π)"},
-           {"max_x_dot", "1", "m/s", "ẋ is saturated to [−max_x_dot, max_x_dot]"},
-           {"theta_max", "0.20944", "rad", "terminal (reward −1) when |θ| > theta_max (π/15)"},
-           {"x_max", "2.4", "m", "terminal (reward −1) when |x| > x_max"},
-           {"init_range", "0.05", "", "every initial component ~ U(−init_range, init_range)"},
-           {"init_theta", "", "rad", "a fixed initial state: any of init_theta, init_theta_dot, init_x, init_x_dot (others 0)"},
-           {"init_theta_dot", "", "rad/s", "see init_theta"},
-           {"init_x", "", "m", "see init_theta"},
-           {"init_x_dot", "", "m/s", "see init_theta"}},
+          parameters,
           [](const DomainParams& p) -> std::unique_ptr<Domain> { return std::make_unique<CartPole>(CartPole::Options::from_params(p)); },
           d};
 }

@@ -9,13 +9,31 @@
 
 namespace apibrm {
 
+namespace {
+using O = InvertedPendulum::Options;
+const std::vector<NumberParameter<O>>& numbers() {
+  static const std::vector<NumberParameter<O>> t = {
+      {"g", &O::g, "m/s²", "gravity"},
+      {"pole_mass", &O::pole_mass, "kg", "the pole's mass m"},
+      {"cart_mass", &O::cart_mass, "kg", "the cart's mass M"},
+      {"length", &O::length, "m", "the pole's length l"},
+      {"force", &O::force, "N", "the force of actions 0 and 2 (−force, +force; action 1 is 0 N)"},
+      {"noise", &O::noise, "N", "the uniform force noise U(−noise, noise)"},
+      {"dt", &O::dt, "s", "the control step"},
+      {"substep", &O::substep, "s", "the integrator's step"},
+      {"gamma", &O::gamma, "", "the discount factor"},
+      {"max_speed", &O::max_speed, "rad/s", "θ̇ is saturated to [−max_speed, max_speed] (4π)"},
+      {"theta_max", &O::theta_max, "rad", "terminal (reward −1) when |θ| > theta_max (π/2)"},
+      {"init_range", &O::init_range, "rad, rad/s", "initial θ, θ̇ ~ U(−init_range, init_range)"},
+  };
+  return t;
+}
+}  // namespace
+
 InvertedPendulum::Options InvertedPendulum::Options::from_params(const DomainParams& p) {
   Options o;
-  read_numbers(p, {{"g", &o.g}, {"pole_mass", &o.pole_mass}, {"cart_mass", &o.cart_mass}, {"length", &o.length},
-                   {"noise", &o.noise}, {"force", &o.force}, {"dt", &o.dt}, {"substep", &o.substep}});
+  read_number_parameters(p, o, numbers());
   o.integrator = parse_integrator(param_string(p, "integrator", "euler"));
-  read_numbers(p, {{"gamma", &o.gamma}, {"max_speed", &o.max_speed}, {"theta_max", &o.theta_max},
-                   {"init_range", &o.init_range}});
   if (p.count("init_theta") || p.count("init_theta_dot")) {
     o.fixed_initial = true;
     o.init_theta = param_number(p, "init_theta", 0.0);
@@ -83,23 +101,13 @@ DomainSpec inverted_pendulum_spec() {
   constexpr double pi = std::numbers::pi;
   // 5 × 5 initial states around upright; the score balances up to 300 s (3000 steps), §5.6 (DEVIATIONS E1).
   OutputDefaults d{{{-0.5, -0.5}, {0.5, 0.5}, {5, 5}}, 10, 3000, {{-pi / 2, -6.0}, {pi / 2, 6.0}, {41, 41}}, {0.2, 0.0}, 3000};
+  std::vector<ParameterSpec> parameters = number_parameter_specs(numbers());
+  parameters.push_back({"integrator", "euler", "", "euler, rk4 or adaptive (Boost.Odeint)"});
+  parameters.push_back({"init_theta", "", "rad", "a fixed initial θ (with init_theta_dot; unset: random)"});
+  parameters.push_back({"init_theta_dot", "", "rad/s", "a fixed initial θ̇ (with init_theta; unset: random)"});
   return {"inverted_pendulum",
           "thesis §5.6, eq. 5.1, Table 5.1; Lagoudakis & Parr 2003; Wang et al. 1996",
-          {{"g", "9.8", "m/s²", "gravity"},
-           {"pole_mass", "2", "kg", "the pole's mass m"},
-           {"cart_mass", "8", "kg", "the cart's mass M"},
-           {"length", "0.5", "m", "the pole's length l"},
-           {"force", "50", "N", "the force of actions 0 and 2 (−force, +force; action 1 is 0 N)"},
-           {"noise", "10", "N", "the uniform force noise U(−noise, noise)"},
-           {"dt", "0.1", "s", "the control step"},
-           {"substep", "0.001", "s", "the integrator's step"},
-           {"integrator", "euler", "", "euler or rk4"},
-           {"gamma", "0.95", "", "the discount factor"},
-           {"max_speed", "12.566", "rad/s", "θ̇ is saturated to [−max_speed, max_speed] (4π)"},
-           {"theta_max", "1.5708", "rad", "terminal (reward −1) when |θ| > theta_max (π/2)"},
-           {"init_range", "0.2", "rad, rad/s", "initial θ, θ̇ ~ U(−init_range, init_range)"},
-           {"init_theta", "", "rad", "a fixed initial θ (with init_theta_dot; unset: random)"},
-           {"init_theta_dot", "", "rad/s", "a fixed initial θ̇ (with init_theta; unset: random)"}},
+          parameters,
           [](const DomainParams& p) -> std::unique_ptr<Domain> {
             return std::make_unique<InvertedPendulum>(InvertedPendulum::Options::from_params(p));
           },
