@@ -4,7 +4,8 @@ recorded before a refactoring (tests/golden/expected.txt).
 
 Every command runs in its own folder under --work. Each output file is normalised before hashing:
 CSV files lose their `wall_s` column (a timing); manifest.json loses `timings` and `peak_memory_kb`
-(and the source path, wherever it appears, becomes "$SRC"). Nothing else is exempt.
+(and the source path, wherever it appears, becomes "$SRC"). Nothing else is exempt. A command that
+writes no file (check mixing-calibration) has its stdout compared.
 
   golden.py --bin APIBRM --src SOURCE_DIR --work DIR --record tests/golden/expected.txt
   golden.py --bin APIBRM --src SOURCE_DIR --work DIR --compare tests/golden/expected.txt
@@ -25,6 +26,7 @@ CHAIN_WALK = ["chain_walk_8", "chain_walk_8_growth", "chain_walk_8_online"]
 CONTINUOUS = ["inverted_pendulum_online", "inverted_pendulum_growth", "cart_pole_online", "cart_pole_growth",
               "car_on_hill_online", "car_on_hill_online_local", "car_on_hill_growth", "bicycle_balance_online",
               "bicycle_balance_growth", "bicycle_ride_online", "bicycle_ride_growth"]
+STDOUT_COMPARED = {"check_mixing_calibration"}
 SVR_DATA = "1.5 1:0.1 2:0.2\n0.5 1:0.4 2:0.1\n-0.3 1:0.9 2:0.7\n2.0 1:0.3 2:0.8\n"
 
 
@@ -52,6 +54,9 @@ def commands(src):
         ("check_claims", ["check", "claims", "--recorded", os.path.join(src, "docs", "results"), "--out", "o"]),
         ("svr", ["svr", "train.txt", "-s", "3", "-t", "2", "-c", "10", "-p", "0.01", "-g", "0.5", "--model",
                  "o/train.model"]),
+        ("svr_readme", ["svr", "train.txt", "-s", "3", "-t", "2", "-c", "10", "-p", "0.01", "--model", "o/data.model"]),
+        # writes no file: its stdout (a Markdown table) is compared
+        ("check_mixing_calibration", ["check", "mixing-calibration", "--max-n", "10000"]),
     ]
     return out
 
@@ -82,7 +87,7 @@ def run_all(binary, src, work):
     for name, args in commands(src):
         folder = os.path.join(work, name)
         os.makedirs(folder)
-        if name == "svr":
+        if name.startswith("svr"):
             os.makedirs(os.path.join(folder, "o"))
             with open(os.path.join(folder, "train.txt"), "w") as f:
                 f.write(SVR_DATA)
@@ -92,6 +97,8 @@ def run_all(binary, src, work):
         with open(os.path.join(folder, "stdout.txt"), "w") as f:  # kept for reading, not compared
             f.write(r.stdout)
         outdir = os.path.join(folder, "o")
+        if name in STDOUT_COMPARED:
+            digests[name + "/stdout"] = hashlib.sha256(r.stdout.encode()).hexdigest()
         for root, _, files in os.walk(outdir):
             for f in sorted(files):
                 p = os.path.join(root, f)
