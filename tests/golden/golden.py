@@ -4,7 +4,7 @@ recorded before a refactoring (tests/golden/expected.txt).
 
 Every command runs in its own folder under --work. Each output file is normalised before hashing:
 CSV files lose their `wall_s` column (a timing); manifest.json loses `timings` and `peak_memory_kb`
-(and the source path, wherever it appears, becomes "$SRC"). Nothing else is exempt. A command that
+(the source path, wherever it appears in any file, becomes "$SRC"). Nothing else is exempt. A command that
 writes no file (check mixing-calibration) has its stdout compared.
 
   golden.py --bin APIBRM --src SOURCE_DIR --work DIR --record tests/golden/expected.txt
@@ -63,13 +63,13 @@ def commands(src):
 
 def normalise(path, src):
     with open(path, "rb") as f:
-        data = f.read()
+        data = f.read().replace(src.encode(), b"$SRC")
     name = os.path.basename(path)
     if name.endswith(".json"):
         m = json.loads(data)
         m.pop("timings", None)
         m.pop("peak_memory_kb", None)
-        return json.dumps(m, sort_keys=True).replace(src, "$SRC").encode()
+        return json.dumps(m, sort_keys=True).encode()
     if name.endswith(".csv"):
         lines = data.decode().split("\n")
         header = lines[0].split(",")
