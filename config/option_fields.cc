@@ -75,6 +75,12 @@ const std::vector<Field<PolicyEvaluationSettings>>& evaluation_fields() {
                        "the width epsilon of the insensitive tube"),
       field<S, bool>("svr.bias", KeyType::boolean, [](S& s) -> bool& { return s.problem.use_bias; },
                      "a bias term b, entering each residual as c_t b (DEVIATIONS K1)"),
+      choice<S, BiasCoefficient>("svr.bias_coefficient", [](S& s) -> BiasCoefficient& { return s.readings.bias; },
+                                 parse_bias_coefficient, to_string,
+                                 "c_t in front of b: absorbing, 1 - gamma(1 - d_t) (DEVIATIONS K1), or thesis, 1 - gamma on every sample (eqs. 3.45-3.52)"),
+      choice<S, TerminalReading>("api.terminal", [](S& s) -> TerminalReading& { return s.readings.terminal; },
+                                 parse_terminal_reading, to_string,
+                                 "after a terminal transition: absorbing (no next-state term, Q = 0) or bootstrap (the term kept; DEVIATIONS K9)"),
       field<S, long>("svr.refactor_every", KeyType::integer, [](S& s) -> long& { return s.incremental.refactor_every; },
                      "incremental solver: check R against B every this many changes of S, refactorise if off"),
   };

@@ -27,6 +27,7 @@ endforeach()
 apibrm_test(libsvm_agreement_test core/svr/libsvm_agreement_test.cc integration apibrm::core)
 apibrm_test(api_brm_test core/rl/api_brm_test.cc integration apibrm::core)
 apibrm_test(online_api_brm_test core/rl/online_api_brm_test.cc integration apibrm::core)
+apibrm_test(bellman_readings_test core/rl/bellman_readings_test.cc integration apibrm::core)  # 40 s: the pinned pendulum table
 # config/
 foreach(t config_test option_fields_test setup_test evaluation_settings_test)
   apibrm_test(${t} config/${t}.cc unit apibrm::config)

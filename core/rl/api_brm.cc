@@ -111,7 +111,7 @@ ApiBrmResult offline_api_brm(const Dataset& data, const StateActionMap& map, con
       next = std::make_unique<GreedyPolicy>(previous, map.num_actions());
     else
       next = std::make_unique<EpsilonGreedyPolicy>(previous, map.num_actions(), options.next_state_epsilon);
-    BellmanSamples samples = build_bellman_samples(data, map, *next, gamma, options.evaluation.formulation);
+    BellmanSamples samples = build_bellman_samples(data, map, *next, gamma, options.evaluation.formulation, options.evaluation.readings);
     if (options.solver == PolicyEvaluationSolver::incremental) {
       PolicyIterationRecord rec = incremental.evaluate(samples, options, k, static_cast<Index>(data.size()));
       rec.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - rec.svr.solve_seconds;

@@ -37,8 +37,23 @@ void check_finite(const Transition& tr, size_t i) {
 }
 }  // namespace
 
+BiasCoefficient parse_bias_coefficient(const std::string& name) {
+  if (name == "absorbing") return BiasCoefficient::absorbing;
+  if (name == "thesis") return BiasCoefficient::thesis;
+  throw ConfigError("svr.bias_coefficient = \"" + name + "\": must be \"absorbing\" (1 - gamma(1 - d_t)) or \"thesis\" (1 - gamma)");
+}
+
+TerminalReading parse_terminal_reading(const std::string& name) {
+  if (name == "absorbing") return TerminalReading::absorbing;
+  if (name == "bootstrap") return TerminalReading::bootstrap;
+  throw ConfigError("api.terminal = \"" + name + "\": must be \"absorbing\" or \"bootstrap\"");
+}
+
+std::string to_string(BiasCoefficient b) { return b == BiasCoefficient::thesis ? "thesis" : "absorbing"; }
+std::string to_string(TerminalReading t) { return t == TerminalReading::bootstrap ? "bootstrap" : "absorbing"; }
+
 BellmanSamples build_bellman_samples(const Dataset& data, const StateActionMap& map, const Policy& next_policy,
-                                     double gamma, Formulation formulation) {
+                                     double gamma, Formulation formulation, const BellmanReadings& readings) {
   if (data.empty()) throw ConfigError("api: empty data set: at least one transition is needed");
   require(gamma >= 0.0 && gamma < 1.0, "domain.gamma", gamma, "in [0, 1)");
   // Group transitions: by the whole transition (per_transition) or by (s, a) (merged_sa).
@@ -76,7 +91,7 @@ BellmanSamples build_bellman_samples(const Dataset& data, const StateActionMap& 
     for (size_t i : members) {
       const Transition& tr = data[i];
       reward_sum += tr.reward;
-      if (tr.terminal) continue;  // Q(terminal, ·) = 0: no bootstrap term
+      if (!readings.bootstraps(tr.terminal)) continue;  // Q(terminal, ·) = 0: no bootstrap term
       std::string skey;
       append_bytes(skey, tr.next_state);
       auto it = pi_cache.find(skey);
@@ -92,6 +107,7 @@ BellmanSamples build_bellman_samples(const Dataset& data, const StateActionMap& 
   }
   out.expansion = std::move(builder).build();
   out.bias_coef = out.expansion.bias_coefficients();
+  for (Index t = 0; t < out.bias_coef.size(); ++t) out.bias_coef(t) = readings.bias_coefficient(out.bias_coef(t), gamma);
   return out;
 }
 

@@ -5,8 +5,8 @@
 //   merged_sa      — the thesis' §3.11 formulation (eqs. 3.74-3.79): one sample per distinct (s,a)
 //                    with the empirical averages R̄_i = Σ_j (n_ij/n_i) r̄_ij and
 //                    Ψ̄_i = Σ_j (n_ij/n_i) Ψ̂_ij, box bound C_i = n_i·C.
-// The bias coefficient of every sample is the sum of its expansion coefficients
-// (1 − γ(1 − d_t), or its average over a merged group).
+// The bias coefficient of every sample is the sum of its expansion coefficients (1 − γ(1 − d_t),
+// or its average over a merged group), or 1 − γ under the thesis reading (BellmanReadings).
 #pragma once
 
 #include <string>
@@ -23,6 +23,26 @@ enum class Formulation { per_transition, merged_sa };
 Formulation parse_formulation(const std::string& name);  // "per_transition" | "merged_sa"
 std::string to_string(Formulation f);
 
+// Two readings of the thesis' residual that change verdicts (docs/DEVIATIONS.md K1, K9):
+//   bias coefficient — absorbing: c_t = 1 − γ(1 − d_t), the sum of the expansion's coefficients;
+//                      thesis: c_t = 1 − γ for every sample, as printed in eqs. 3.45-3.52.
+//   terminal         — absorbing: no next-state term after a terminal transition (Q(terminal) = 0);
+//                      bootstrap: the −γ Σ π Φ(s′, a′) term is kept (the formulas without a special case).
+enum class BiasCoefficient { absorbing, thesis };
+enum class TerminalReading { absorbing, bootstrap };
+BiasCoefficient parse_bias_coefficient(const std::string& name);  // "absorbing" | "thesis"
+TerminalReading parse_terminal_reading(const std::string& name);  // "absorbing" | "bootstrap"
+std::string to_string(BiasCoefficient b);
+std::string to_string(TerminalReading t);
+
+struct BellmanReadings {
+  BiasCoefficient bias = BiasCoefficient::absorbing;
+  TerminalReading terminal = TerminalReading::absorbing;
+  // c_t of a sample whose expansion coefficients sum to `coef_sum`.
+  double bias_coefficient(double coef_sum, double gamma) const { return bias == BiasCoefficient::thesis ? 1.0 - gamma : coef_sum; }
+  bool bootstraps(bool terminal) const { return !terminal || this->terminal == TerminalReading::bootstrap; }
+};
+
 struct BellmanSamples {
   BellmanExpansion expansion;
   Vector target;              // r_t or R̄_i
@@ -33,6 +53,6 @@ struct BellmanSamples {
 };
 
 BellmanSamples build_bellman_samples(const Dataset& data, const StateActionMap& map, const Policy& next_policy,
-                                     double gamma, Formulation formulation);
+                                     double gamma, Formulation formulation, const BellmanReadings& readings = {});
 
 }  // namespace apibrm

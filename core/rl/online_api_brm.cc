@@ -35,8 +35,8 @@ std::string bytes(const Vector& v) {
 // The learner's sample bookkeeping on top of the store and the incremental solver.
 class OnlineSamples {
  public:
-  OnlineSamples(const StateActionMap& map, const StateActionRbf& kernel, const OnlineOptions& o)
-      : map_(map), store_(kernel), o_(o.evaluation), svr_(store_, o.evaluation.problem, o.evaluation.incremental) {}
+  OnlineSamples(const StateActionMap& map, const StateActionRbf& kernel, const OnlineOptions& o, double gamma)
+      : map_(map), store_(kernel), o_(o.evaluation), gamma_(gamma), svr_(store_, o.evaluation.problem, o.evaluation.incremental) {}
 
   // Adds a transition whose next-state policy is pi (frozen now), exactly, to the solver.
   void add(const Transition& tr, const Vector& pi, double gamma) {
@@ -134,7 +134,7 @@ class OnlineSamples {
     g.z = z;
     g.count += 1;
     g.reward_sum += tr.reward;
-    if (!tr.terminal)
+    if (o_.readings.bootstraps(tr.terminal))
       for (int a = 0; a < map_.num_actions(); ++a)
         if (pi(a) > 0) g.next[bytes(map_(tr.next_state, a))] += gamma * pi(a);
     return g;
@@ -150,11 +150,12 @@ class OnlineSamples {
       terms.emplace_back(std::move(zn), -coef * w);
     }
     const svr::SampleId id = store_.insert(terms);
-    return {id, g.reward_sum * w, store_.bias_coefficient(id), o_.C * static_cast<double>(g.count)};
+    return {id, g.reward_sum * w, o_.readings.bias_coefficient(store_.bias_coefficient(id), gamma_), o_.C * static_cast<double>(g.count)};
   }
   const StateActionMap& map_;
   BellmanSampleStore store_;
   const PolicyEvaluationSettings& o_;
+  double gamma_;
   svr::IncrementalSvr svr_;
   std::unordered_map<std::string, Group> groups_;
 };
@@ -170,7 +171,7 @@ OnlineResult online_api_brm(const Domain& domain, const StateActionMap& map, con
   const auto t0 = std::chrono::steady_clock::now();
   const double gamma = domain.discount();
   const int na = domain.num_actions();
-  OnlineSamples samples(map, kernel, options);
+  OnlineSamples samples(map, kernel, options, domain.discount());
   OnlineResult result;
   std::shared_ptr<const QFunction> current = std::make_shared<ZeroQFunction>(na);
   auto greedy_dist = [&](const State& s) { return GreedyPolicy(current, na).distribution(s); };

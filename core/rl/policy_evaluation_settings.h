@@ -14,6 +14,7 @@ struct PolicyEvaluationSettings {
   svr::ProblemSettings problem;                       // ε and the bias switch
   Formulation formulation = Formulation::merged_sa;   // §3.11 on finite domains
   svr::IncrementalSettings incremental;               // api.solver = incremental, and online runs
+  BellmanReadings readings;                           // the bias coefficient and the terminal treatment
   void validate() const;                              // ConfigError naming svr.C, svr.epsilon, ...
 };
 

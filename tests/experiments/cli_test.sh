@@ -75,6 +75,8 @@ bad "unknown option" "--colour" run --colour --out badrun
 bad "unknown method" "experiment.method" run --set experiment.method=sideways --out badrun
 bad "K_P < 1" "online.policy_period" run --set experiment.method=online --set online.policy_period=0 --out badrun
 bad "unknown solver" "api.solver" run --set api.solver=magic --out badrun
+bad "unknown bias coefficient" "svr.bias_coefficient" run --set svr.bias_coefficient=halfway --out badrun
+bad "unknown terminal reading" "api.terminal" run --set experiment.method=online --set api.terminal=never --out badrun
 bad "evaluation grid of the wrong dimension" "evaluation.grid_low" run --set experiment.method=online --set domain.name=car_on_hill --set 'evaluation.grid_low=[0]' --set 'evaluation.grid_high=[1]' --set 'evaluation.grid_counts=[2]' --out badrun
 bad "slice of the wrong dimension" "output.slice_low" run --set experiment.method=online --set domain.name=car_on_hill --set 'output.slice_low=[0]' --out badrun
 bad "trajectory start of the wrong dimension" "output.trajectory_start" run --set experiment.method=online --set domain.name=cart_pole --set 'output.trajectory_start=[0,0]' --out badrun

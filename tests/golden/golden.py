@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Behaviour lock: runs a fixed list of apibrm commands and compares what they write with a set
-recorded before a refactoring (tests/golden/expected.txt).
+"""Behaviour lock: runs a fixed list of apibrm commands and compares what they write with a recorded
+set (tests/golden/expected.txt). It was recorded before the architecture refactoring with the binary
+of 96b0acb; it is re-recorded only for an intended change of outputs, named in the commit.
 
 Every command runs in its own folder under --work. Each output file is normalised before hashing:
 CSV files lose their `wall_s` column (a timing); manifest.json loses `timings` and `peak_memory_kb`
