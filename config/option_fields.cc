@@ -124,6 +124,8 @@ std::vector<KeySpec> run_keys() {
       {"sampling.episodes", KeyType::integer, 50.0, "offline: random episodes of the behaviour policy"},
       {"sampling.steps", KeyType::integer, 20.0, "offline: steps per episode (and the episode length of the checks' data)"},
       {"sampling.behaviour", KeyType::string, std::string("uniform"), "offline: the behaviour policy (uniform)"},
+      {"sampling.transitions", KeyType::string, std::string(""),
+       "offline: learn from this transitions.csv instead of collecting (empty: collect episodes)"},
       {"kernel.sigma", KeyType::number, 1.0, "the RBF width sigma of the base kernel on z = (phi(s), psi(a))"},
       {"kernel.weights", KeyType::list, V{}, "per-component inverse widths of z instead of sigma (one per component)"},
       {"kernel.action_encoding", KeyType::string, std::string("index"), "psi(a): index (a + 1) or one_hot"},

@@ -13,6 +13,7 @@
 #include "core/rl/sampling.h"
 #include "core/rl/tabulate.h"
 #include "core/text.h"
+#include "experiments/transitions_csv.h"
 #include "theory_checks/bellman_residual.h"
 
 
@@ -22,6 +23,7 @@ namespace {
 
 struct OfflineData {
   long episodes = 0, steps = 0;
+  std::string file;  // sampling.transitions, when the data come from a file
   Dataset data;
 };
 
@@ -34,6 +36,11 @@ OfflineData collect_offline_data(const Config& config, const Domain& domain, lon
   require(d.steps >= 1 && d.steps <= 10000000, "sampling.steps", static_cast<double>(d.steps), "in [1, 1e7]");
   if (config.string("sampling.behaviour") != "uniform")
     throw ConfigError("sampling.behaviour = \"" + config.string("sampling.behaviour") + "\": must be \"uniform\"");
+  d.file = config.string("sampling.transitions");
+  if (!d.file.empty()) {
+    d.data = read_transitions_csv(d.file, domain);
+    return d;
+  }
   Rng rng(static_cast<std::uint64_t>(seed));
   const UniformPolicy behaviour(domain.num_actions());
   d.data = collect_episodes(domain, behaviour, static_cast<int>(d.episodes), static_cast<int>(d.steps), rng);
@@ -45,8 +52,9 @@ void summary_head(std::ostringstream& summary, const Config& config, const Domai
   summary << "apibrm run: " << config.string("experiment.name") << " — " << domain.name();
   if (auto* cw = dynamic_cast<const ChainWalk*>(&domain)) summary << " (" << cw->options().variant << ", " << cw->options().states << " states)";
   summary << ", offline API-BRMε (Method-1), seed " << seed << "\n";
-  summary << "  data: " << d.data.size() << " transitions (" << d.episodes << " episodes x " << d.steps
-          << " random actions) -> " << result.iterations.front().samples << " SVR samples (" << to_string(options.evaluation.formulation) << ")\n";
+  summary << "  data: " << d.data.size() << " transitions ("
+          << (d.file.empty() ? std::to_string(d.episodes) + " episodes x " + std::to_string(d.steps) + " random actions" : "from " + d.file)
+          << ") -> " << result.iterations.front().samples << " SVR samples (" << to_string(options.evaluation.formulation) << ")\n";
   summary << "  kernel: RBF, sigma " << config.number("kernel.sigma") << "; C = " << options.evaluation.C << ", epsilon = "
           << options.evaluation.problem.epsilon << ", gamma = " << domain.discount() << ", " << options.iterations << " policy iterations\n";
 }
@@ -142,6 +150,7 @@ RunOutput run_offline_experiment(const Config& config) {
   results["transitions"] = d.data.size();
   results["formulation"] = to_string(options.evaluation.formulation);
   out.files["iterations.csv"] = iter_csv.str();
+  out.files["transitions.csv"] = transitions_csv(domain, d.data);
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   summary << "  wall time " << fmt(std::round(wall * 1e4) / 1e4) << " s\n";

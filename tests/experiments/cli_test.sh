@@ -77,6 +77,8 @@ bad "K_P < 1" "online.policy_period" run --set experiment.method=online --set on
 bad "unknown solver" "api.solver" run --set api.solver=magic --out badrun
 bad "unknown bias coefficient" "svr.bias_coefficient" run --set svr.bias_coefficient=halfway --out badrun
 bad "unknown terminal reading" "api.terminal" run --set experiment.method=online --set api.terminal=never --out badrun
+bad "missing transitions file" "nowhere.csv" run --set sampling.transitions=nowhere.csv --out badrun
+check "offline run writes transitions.csv" '[ $(($(wc -l < default/transitions.csv) - 1)) -eq 1000 ] && head -1 default/transitions.csv | grep -q "^state,action,reward,next_state,terminal$"'
 bad "evaluation grid of the wrong dimension" "evaluation.grid_low" run --set experiment.method=online --set domain.name=car_on_hill --set 'evaluation.grid_low=[0]' --set 'evaluation.grid_high=[1]' --set 'evaluation.grid_counts=[2]' --out badrun
 bad "slice of the wrong dimension" "output.slice_low" run --set experiment.method=online --set domain.name=car_on_hill --set 'output.slice_low=[0]' --out badrun
 bad "trajectory start of the wrong dimension" "output.trajectory_start" run --set experiment.method=online --set domain.name=cart_pole --set 'output.trajectory_start=[0,0]' --out badrun

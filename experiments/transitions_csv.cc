@@ -1,0 +1,82 @@
+#include "experiments/transitions_csv.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/text.h"
+
+namespace apibrm::experiments {
+
+namespace {
+std::string exact(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string header(const Domain& domain) {
+  std::string h;
+  for (const auto& n : domain.state_names()) h += n + ",";
+  h += "action,reward";
+  for (const auto& n : domain.state_names()) h += ",next_" + n;
+  return h + ",terminal";
+}
+
+double cell(const std::string& text, const std::string& where) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
+    throw InputError(where + ": '" + text + "' is not a finite number");
+  return v;
+}
+
+Transition parse_row(const std::vector<std::string>& cells, const Domain& domain, const std::string& where) {
+  const int d = domain.state_dim();
+  if (static_cast<int>(cells.size()) != 2 * d + 3)
+    throw InputError(where + ": has " + std::to_string(cells.size()) + " columns, the header " + std::to_string(2 * d + 3));
+  Transition t;
+  t.state.resize(d);
+  t.next_state.resize(d);
+  for (int i = 0; i < d; ++i) t.state(i) = cell(cells[static_cast<size_t>(i)], where);
+  const double a = cell(cells[static_cast<size_t>(d)], where);
+  if (a != std::floor(a) || a < 0 || a >= domain.num_actions())
+    throw InputError(where + ": action " + cells[static_cast<size_t>(d)] + " is not in 0.." + std::to_string(domain.num_actions() - 1));
+  t.action = static_cast<Action>(a);
+  t.reward = cell(cells[static_cast<size_t>(d + 1)], where);
+  for (int i = 0; i < d; ++i) t.next_state(i) = cell(cells[static_cast<size_t>(d + 2 + i)], where);
+  const std::string& term = cells.back();
+  if (term != "0" && term != "1") throw InputError(where + ": terminal must be 0 or 1, not '" + term + "'");
+  t.terminal = term == "1";
+  return t;
+}
+}  // namespace
+
+std::string transitions_csv(const Domain& domain, const Dataset& data) {
+  std::ostringstream out;
+  out << header(domain) << "\n";
+  for (const Transition& t : data) {
+    for (Index i = 0; i < t.state.size(); ++i) out << exact(t.state(i)) << ",";
+    out << t.action << "," << exact(t.reward);
+    for (Index i = 0; i < t.next_state.size(); ++i) out << "," << exact(t.next_state(i));
+    out << "," << (t.terminal ? 1 : 0) << "\n";
+  }
+  return out.str();
+}
+
+Dataset read_transitions_csv(const std::string& path, const Domain& domain) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open (sampling.transitions)");
+  std::string line;
+  if (!std::getline(in, line) || line != header(domain))
+    throw InputError(path + ":1: the header must be " + header(domain) + " (a transitions.csv of " + domain.name() + ")");
+  Dataset data;
+  for (long n = 2; std::getline(in, line); ++n)
+    if (!line.empty()) data.push_back(parse_row(split(line, ','), domain, path + ":" + std::to_string(n)));
+  if (data.empty()) throw InputError(path + ": no transitions (sampling.transitions)");
+  return data;
+}
+
+}  // namespace apibrm::experiments

@@ -1,0 +1,20 @@
+// transitions.csv: the data set D_n of an offline run, one row per transition (the state variables,
+// action, reward, the next-state variables as next_<name>, terminal), numbers written with 17
+// significant digits so that reading the file back (sampling.transitions = PATH) gives the same
+// doubles and therefore the same run.
+#pragma once
+
+#include <string>
+
+#include "core/mdp/domain.h"
+#include "core/mdp/transition.h"
+
+namespace apibrm::experiments {
+
+std::string transitions_csv(const Domain& domain, const Dataset& data);
+
+// InputError naming the file and line: a header that is not the domain's, a cell that is not a
+// finite number, an action out of range, a terminal flag other than 0/1, no rows.
+Dataset read_transitions_csv(const std::string& path, const Domain& domain);
+
+}  // namespace apibrm::experiments
