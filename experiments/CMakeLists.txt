@@ -6,6 +6,7 @@ add_library(apibrm_experiments STATIC
   offline_experiment.cc
   online_experiment.cc
   continuous_outputs.cc
+  final_outputs.cc
   progress.cc)
 add_library(apibrm::experiments ALIAS apibrm_experiments)
 target_link_libraries(apibrm_experiments PUBLIC apibrm::config apibrm::theory PRIVATE apibrm_warnings)

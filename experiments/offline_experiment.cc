@@ -13,7 +13,11 @@
 #include "core/rl/sampling.h"
 #include "core/rl/tabulate.h"
 #include "core/text.h"
+#include "experiments/final_outputs.h"
 #include "experiments/transitions_csv.h"
+#include "config/evaluation_settings.h"
+#include "core/rl/evaluation.h"
+#include "core/rl/policy.h"
 #include "theory_checks/bellman_residual.h"
 
 
@@ -87,6 +91,32 @@ void finite_iterations(const Domain& domain, const TabularMdp& mdp, const ApiBrm
   }
 }
 
+// iterations.csv's rows on a continuous domain: the solver's counts (no exact residual or loss).
+void continuous_iterations(const ApiBrmResult& result, const ApiBrmOptions& options, std::ostringstream& iter_csv) {
+  for (const PolicyIterationRecord& rec : result.iterations)
+    iter_csv << rec.iteration << ",greedy(Q" << rec.iteration - 1 << ")," << rec.transitions << "," << rec.samples << ","
+             << rec.points << "," << rec.svr.n_support() << "," << rec.svr.n_margin << "," << rec.svr.n_error << ","
+             << fmt(rec.svr.objective) << "," << fmt(rec.svr.kkt_violation) << "," << fmt(rec.svr.dual_gap) << ","
+             << rec.svr.iterations << "," << svr::to_string(rec.svr.status) << ",,,"
+             << (options.solver == PolicyEvaluationSolver::incremental ? rec.replaced : rec.samples) << "\n";
+}
+
+// The score of greedy(Q̂_K) on the evaluation grid and the tables of a continuous domain (as online runs).
+std::string continuous_final(const Domain& domain, const ContinuousSettings& cs, const ApiBrmResult& result, const OfflineData& d,
+                             long seed, RunOutput& out, nlohmann::json& results, std::ostringstream& summary) {
+  Rng eval_rng(static_cast<std::uint64_t>(seed) ^ 0x5bd1e995ULL);
+  const EvaluationResult ev = evaluate_policy(domain, GreedyPolicy(result.q, domain.num_actions()), cs.eval, eval_rng);
+  const PolicyIterationRecord& last = result.iterations.back();
+  const double n = static_cast<double>(last.samples);
+  results["support_fraction_last"] = static_cast<double>(last.svr.n_support()) / n;
+  results["margin_fraction_last"] = static_cast<double>(last.svr.n_margin) / n;
+  results["n_margin_last"] = last.svr.n_margin;
+  results["n_error_last"] = last.svr.n_error;
+  const double data_time = static_cast<double>(d.data.size()) * domain.control_step();
+  return continuous_final_outputs(domain, *result.q, cs, ev, {data_time, seed, results["support_fraction_last"].get<double>()}, out,
+                                  results, summary);
+}
+
 // Final: π̂ = greedy(Q̂_K), its exact Q^π̂, the optimal Q*; q_values.csv and the results.
 void finite_final(const Domain& domain, const TabularMdp& mdp, const ApiBrmResult& result, const Matrix& q_star,
                   RunOutput& out, nlohmann::json& results, std::ostringstream& summary) {
@@ -126,6 +156,8 @@ RunOutput run_offline_experiment(const Config& config) {
   const Domain& domain = *setup.domain;
   const std::optional<TabularMdp> mdp = domain.tabular();
   const ApiBrmOptions options = api_options(config, mdp.has_value());
+  ContinuousSettings cs;
+  if (!mdp) cs = continuous_settings(config, domain);
   const OfflineData d = collect_offline_data(config, domain, seed);
   const auto t_data = std::chrono::steady_clock::now();
   const ApiBrmResult result = offline_api_brm(d.data, *setup.map, *setup.kernel, domain.discount(), options);
@@ -141,7 +173,10 @@ RunOutput run_offline_experiment(const Config& config) {
     const Matrix q_star = mdp->policy_iteration().q;  // exact (Howard), not value iteration
     finite_iterations(domain, *mdp, result, options, q_star.rowwise().maxCoeff(), iter_csv, summary);
     finite_final(domain, *mdp, result, q_star, out, results, summary);
+  } else {
+    continuous_iterations(result, options, iter_csv);
   }
+  const std::string headline = mdp ? "" : continuous_final(domain, cs, result, d, seed, out, results, summary);
   const PolicyIterationRecord& last = result.iterations.back();
   summary << "  support vectors (last iteration): " << last.svr.n_support() << " of " << last.samples << " samples (|S| = "
           << last.svr.n_margin << " margin, |E| = " << last.svr.n_error << " error)\n";
@@ -155,9 +190,9 @@ RunOutput run_offline_experiment(const Config& config) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   summary << "  wall time " << fmt(std::round(wall * 1e4) / 1e4) << " s\n";
   summary << "  result: ";
-  if (results.contains("learned_policy"))
-    summary << "policy " << results["learned_policy"].get<std::string>() << ", loss " << fmt(results["loss"].get<double>()) << ", ";
-  summary << "support vectors " << last.svr.n_support() << " of " << last.samples << " samples\n";
+  if (!headline.empty()) summary << headline << "\n";
+  else summary << "policy " << results["learned_policy"].get<std::string>() << ", loss " << fmt(results["loss"].get<double>())
+               << ", support vectors " << last.svr.n_support() << " of " << last.samples << " samples\n";
   double solve_total = 0.0, build_total = 0.0;
   for (const auto& rec : result.iterations) {
     solve_total += rec.svr.solve_seconds;

@@ -14,6 +14,7 @@
 #include "core/rl/tabulate.h"
 #include "core/text.h"
 #include "experiments/continuous_outputs.h"
+#include "experiments/final_outputs.h"
 #include "experiments/progress.h"
 
 
@@ -107,42 +108,13 @@ void OnlineRecorder::progress_text(const OnlineReport& r, double sim_time) {
   progress_.update(online_steps_, text.str());
 }
 
-// The final tables of a continuous domain, the evaluation's results and the summary lines.
+// The final tables of a continuous domain (final_outputs.h) and trials.csv.
 std::string continuous_final(const Domain& domain, const OnlineResult& result, OnlineRecorder& rec, long seed,
                              double support_fraction, nlohmann::json& results, std::ostringstream& summary) {
-  const ContinuousSettings& cs = rec.cs_;
-  const EvaluationResult& ev = rec.last_eval;
-  RunOutput& out = rec.out;
+  if (rec.write_trials_) rec.out.files["trials.csv"] = rec.trials_.str();
   const double final_time = static_cast<double>(result.reports.back().step) * domain.control_step();
-  out.files[policy_grid_name(final_time)] = policy_grid_csv(domain, *result.q, cs.slice);
-  out.files["q_grid.csv"] = q_grid_csv(domain, *result.q, cs.slice);
-  out.files["v_grid.csv"] = v_grid_csv(domain, *result.q, cs.slice);
-  out.files["evaluation.csv"] = evaluation_csv(domain, ev);
-  if (rec.write_trials_) out.files["trials.csv"] = rec.trials_.str();
-  Rng traj_rng(static_cast<std::uint64_t>(seed) ^ 0x27d4eb2fULL);
-  const TrajectoryResult traj = greedy_trajectory(domain, *result.q, cs.trajectory_start, cs.trajectory_steps, traj_rng);
-  out.files["trajectory.csv"] = traj.csv;
-  results["score"] = ev.score;
-  results["balancing_steps"] = ev.mean_steps;
-  results["survived_fraction"] = ev.survived_fraction;
-  results["goal_fraction"] = ev.goal_fraction;
-  results["evaluation_states"] = cs.eval.initial_states.size();
-  results["evaluation_runs"] = cs.eval.runs_per_state;
-  results["evaluation_max_steps"] = cs.eval.max_steps;
-  results["trajectory_steps"] = traj.steps;
-  results["trajectory_terminal"] = traj.terminal;
-  results["trajectory_goal"] = traj.goal;
-  results["trajectory_return"] = traj.discounted_return;
-  summary << "  evaluation over " << cs.eval.initial_states.size() << " initial states x " << cs.eval.runs_per_state
-          << " runs (cap " << cs.eval.max_steps << " steps): score " << fmt(ev.score) << ", mean steps " << fmt(ev.mean_steps)
-          << ", survived " << fmt(ev.survived_fraction) << ", goal reached " << fmt(ev.goal_fraction) << "\n";
-  summary << "  trajectory from (";
-  for (Index i = 0; i < cs.trajectory_start.size(); ++i) summary << (i ? ", " : "") << fmt(cs.trajectory_start(i));
-  summary << "): " << traj.steps << " steps, "
-          << (traj.goal ? "reached the goal" : traj.terminal ? "ended in a failure state" : "no terminal state within the cap") << "\n";
-  return "score " + fmt(std::round(ev.score * 1e4) / 1e4) + ", balancing steps " + fmt(std::round(ev.mean_steps * 10) / 10) + "/" +
-         std::to_string(cs.eval.max_steps) + ", goal " + fmt(std::round(ev.goal_fraction * 1e3) / 1e3) + ", support vectors " +
-         fmt(std::round(support_fraction * 1e4) / 100) + " % of samples";
+  return continuous_final_outputs(domain, *result.q, rec.cs_, rec.last_eval, {final_time, seed, support_fraction}, rec.out,
+                                  results, summary);
 }
 
 // q_values.csv of a finite domain, its results and summary lines.

@@ -79,6 +79,9 @@ bad "unknown bias coefficient" "svr.bias_coefficient" run --set svr.bias_coeffic
 bad "unknown terminal reading" "api.terminal" run --set experiment.method=online --set api.terminal=never --out badrun
 bad "missing transitions file" "nowhere.csv" run --set sampling.transitions=nowhere.csv --out badrun
 check "offline run writes transitions.csv" '[ $(($(wc -l < default/transitions.csv) - 1)) -eq 1000 ] && head -1 default/transitions.csv | grep -q "^state,action,reward,next_state,terminal$"'
+"$bin" run --set domain.name=inverted_pendulum --set sampling.episodes=20 --set sampling.steps=50 --set api.iterations=2 --set evaluation.runs=1 --set evaluation.max_steps=20 --set output.trajectory_steps=20 --out offpend > offpend.txt 2> err.txt; rc=$?
+check "offline pendulum run is scored" '[ $rc -eq 0 ] && [ -s offpend/evaluation.csv ] && [ -s offpend/q_grid.csv ] && [ -s offpend/trajectory.csv ] && grep -q "\"score\"" offpend/manifest.json && grep -q "^  result: score" offpend.txt'
+check "offline pendulum: iterations.csv has a row per iteration" '[ $(wc -l < offpend/iterations.csv) -eq 3 ]'
 bad "evaluation grid of the wrong dimension" "evaluation.grid_low" run --set experiment.method=online --set domain.name=car_on_hill --set 'evaluation.grid_low=[0]' --set 'evaluation.grid_high=[1]' --set 'evaluation.grid_counts=[2]' --out badrun
 bad "slice of the wrong dimension" "output.slice_low" run --set experiment.method=online --set domain.name=car_on_hill --set 'output.slice_low=[0]' --out badrun
 bad "trajectory start of the wrong dimension" "output.trajectory_start" run --set experiment.method=online --set domain.name=cart_pole --set 'output.trajectory_start=[0,0]' --out badrun

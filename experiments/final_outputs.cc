@@ -1,0 +1,44 @@
+#include "experiments/final_outputs.h"
+
+#include <cmath>
+
+#include "core/text.h"
+#include "experiments/continuous_outputs.h"
+
+namespace apibrm::experiments {
+
+std::string continuous_final_outputs(const Domain& domain, const QFunction& q, const ContinuousSettings& cs,
+                                     const EvaluationResult& ev, const FinalOutputContext& context, RunOutput& out,
+                                     nlohmann::json& results, std::ostringstream& summary) {
+  const double support_fraction = context.support_fraction;
+  out.files[policy_grid_name(context.final_time)] = policy_grid_csv(domain, q, cs.slice);
+  out.files["q_grid.csv"] = q_grid_csv(domain, q, cs.slice);
+  out.files["v_grid.csv"] = v_grid_csv(domain, q, cs.slice);
+  out.files["evaluation.csv"] = evaluation_csv(domain, ev);
+  Rng traj_rng(static_cast<std::uint64_t>(context.seed) ^ 0x27d4eb2fULL);
+  const TrajectoryResult traj = greedy_trajectory(domain, q, cs.trajectory_start, cs.trajectory_steps, traj_rng);
+  out.files["trajectory.csv"] = traj.csv;
+  results["score"] = ev.score;
+  results["balancing_steps"] = ev.mean_steps;
+  results["survived_fraction"] = ev.survived_fraction;
+  results["goal_fraction"] = ev.goal_fraction;
+  results["evaluation_states"] = cs.eval.initial_states.size();
+  results["evaluation_runs"] = cs.eval.runs_per_state;
+  results["evaluation_max_steps"] = cs.eval.max_steps;
+  results["trajectory_steps"] = traj.steps;
+  results["trajectory_terminal"] = traj.terminal;
+  results["trajectory_goal"] = traj.goal;
+  results["trajectory_return"] = traj.discounted_return;
+  summary << "  evaluation over " << cs.eval.initial_states.size() << " initial states x " << cs.eval.runs_per_state
+          << " runs (cap " << cs.eval.max_steps << " steps): score " << fmt(ev.score) << ", mean steps " << fmt(ev.mean_steps)
+          << ", survived " << fmt(ev.survived_fraction) << ", goal reached " << fmt(ev.goal_fraction) << "\n";
+  summary << "  trajectory from (";
+  for (Index i = 0; i < cs.trajectory_start.size(); ++i) summary << (i ? ", " : "") << fmt(cs.trajectory_start(i));
+  summary << "): " << traj.steps << " steps, "
+          << (traj.goal ? "reached the goal" : traj.terminal ? "ended in a failure state" : "no terminal state within the cap") << "\n";
+  return "score " + fmt(std::round(ev.score * 1e4) / 1e4) + ", balancing steps " + fmt(std::round(ev.mean_steps * 10) / 10) + "/" +
+         std::to_string(cs.eval.max_steps) + ", goal " + fmt(std::round(ev.goal_fraction * 1e3) / 1e3) + ", support vectors " +
+         fmt(std::round(support_fraction * 1e4) / 100) + " % of samples";
+}
+
+}  // namespace apibrm::experiments
