@@ -10,6 +10,7 @@ add_library(apibrm_cli OBJECT
   run_command.cc
   svr_command.cc
   simulate_command.cc
+  evaluate_command.cc
   check_mixing.cc
   check_bound.cc
   check_rate.cc

@@ -1,6 +1,8 @@
 #include "config/config.h"
 
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <toml++/toml.h>
 
 #include "core/error.h"
@@ -152,6 +154,35 @@ DomainParams Config::domain_params() const {
     else p[name] = std::get<std::vector<double>>(value);
   }
   return p;
+}
+
+Config Config::from_json(const nlohmann::json& j, const std::string& where) {
+  Config c = defaults();
+  if (!j.is_object()) throw InputError(where + ": the config must be an object of sections");
+  for (const auto& [section, keys] : j.items()) {
+    if (!keys.is_object()) throw InputError(where + ": config section " + section + " must be an object");
+    for (const auto& [key, v] : keys.items()) {
+      ConfigValue value;
+      if (v.is_boolean()) value = v.get<bool>();
+      else if (v.is_number()) value = v.get<double>();
+      else if (v.is_string()) value = v.get<std::string>();
+      else if (v.is_array()) value = v.get<std::vector<double>>();
+      else throw InputError(where + ": config key " + section + "." + key + " has an unsupported value");
+      c.assign(section + "." + key, std::move(value), where);
+    }
+  }
+  return c;
+}
+
+std::string Config::hash() const {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (const unsigned char ch : to_json().dump()) {
+    h ^= ch;
+    h *= 1099511628211ULL;
+  }
+  char buf[20];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
 }
 
 nlohmann::json Config::to_json() const {

@@ -36,6 +36,10 @@ class Config {
 
   DomainParams domain_params() const;
   nlohmann::json to_json() const;  // {"section": {"key": value}}
+  // The inverse of to_json (a saved model's config); unknown keys and wrong types are ConfigErrors.
+  static Config from_json(const nlohmann::json& j, const std::string& where);
+  // FNV-1a 64 of to_json().dump(), as 16 hex digits: the same resolved config, the same hash.
+  std::string hash() const;
 
  private:
   void assign(const std::string& key, ConfigValue value, const std::string& where);

@@ -2,6 +2,7 @@
 add_library(apibrm_experiments STATIC
   run_folder.cc
   run_output.cc
+  model_file.cc
   transitions_csv.cc
   offline_experiment.cc
   online_experiment.cc

@@ -14,6 +14,7 @@
 #include "core/rl/tabulate.h"
 #include "core/text.h"
 #include "experiments/final_outputs.h"
+#include "experiments/model_file.h"
 #include "experiments/transitions_csv.h"
 #include "config/evaluation_settings.h"
 #include "core/rl/evaluation.h"
@@ -104,8 +105,8 @@ void continuous_iterations(const ApiBrmResult& result, const ApiBrmOptions& opti
 // The score of greedy(Q̂_K) on the evaluation grid and the tables of a continuous domain (as online runs).
 std::string continuous_final(const Domain& domain, const ContinuousSettings& cs, const ApiBrmResult& result, const OfflineData& d,
                              long seed, RunOutput& out, nlohmann::json& results, std::ostringstream& summary) {
-  Rng eval_rng(static_cast<std::uint64_t>(seed) ^ 0x5bd1e995ULL);
-  const EvaluationResult ev = evaluate_policy(domain, GreedyPolicy(result.q, domain.num_actions()), cs.eval, eval_rng);
+  const EvaluationResult ev =
+      evaluate_policy(domain, GreedyPolicy(result.q, domain.num_actions()), cs.eval, {static_cast<std::uint64_t>(seed), 0});
   const PolicyIterationRecord& last = result.iterations.back();
   const double n = static_cast<double>(last.samples);
   results["support_fraction_last"] = static_cast<double>(last.svr.n_support()) / n;
@@ -186,6 +187,7 @@ RunOutput run_offline_experiment(const Config& config) {
   results["formulation"] = to_string(options.evaluation.formulation);
   out.files["iterations.csv"] = iter_csv.str();
   out.files["transitions.csv"] = transitions_csv(domain, d.data);
+  out.files["model.json"] = model_json(config, *result.q, seed, 0);
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   summary << "  wall time " << fmt(std::round(wall * 1e4) / 1e4) << " s\n";

@@ -15,6 +15,7 @@
 #include "core/text.h"
 #include "experiments/continuous_outputs.h"
 #include "experiments/final_outputs.h"
+#include "experiments/model_file.h"
 #include "experiments/progress.h"
 
 
@@ -28,7 +29,7 @@ class OnlineRecorder {
  public:
   OnlineRecorder(const Config& config, const Domain& domain, const std::optional<TabularMdp>& mdp, const OnlineOptions& options,
                  long seed)
-      : domain_(domain), mdp_(mdp), options_(options), eval_rng_(static_cast<std::uint64_t>(seed) ^ 0x5bd1e995ULL),
+      : domain_(domain), mdp_(mdp), options_(options), seed_(static_cast<std::uint64_t>(seed)),
         progress_(options.steps), trials_(domain) {
     if (mdp_) v_star_ = mdp_->policy_iteration().q.rowwise().maxCoeff();
     // Continuous domains: the score by simulation over a grid (§5.4) every evaluation.every steps,
@@ -54,7 +55,7 @@ class OnlineRecorder {
   const Domain& domain_;
   const std::optional<TabularMdp>& mdp_;
   const OnlineOptions& options_;
-  Rng eval_rng_;
+  std::uint64_t seed_;
   ProgressBar progress_;
   long eval_every_ = 0, total_steps_ = 0, online_steps_ = 0;
   size_t next_snapshot_ = 0;
@@ -64,6 +65,7 @@ class OnlineRecorder {
   RunOutput out;
   ContinuousSettings cs_;
   EvaluationResult last_eval;
+  long last_eval_point_ = 0;  // the step of the last evaluation (its episode streams' point)
   Vector v_star_;
   std::ostringstream curve_;
   bool write_trials_ = false;
@@ -80,7 +82,8 @@ void OnlineRecorder::report(const OnlineReport& r) {
     loss = g.loss;
   } else {
     if ((eval_every_ > 0 && r.step % eval_every_ == 0) || final_report) {
-      last_eval = evaluate_policy(domain_, GreedyPolicy(r.q, domain_.num_actions()), cs_.eval, eval_rng_);
+      last_eval = evaluate_policy(domain_, GreedyPolicy(r.q, domain_.num_actions()), cs_.eval, {seed_, r.step});
+      last_eval_point_ = r.step;
       score = last_eval.score;
       steps = last_eval.mean_steps;
     }
@@ -173,6 +176,7 @@ RunOutput run_online_experiment(const Config& config) {
   const OnlineReport& last = result.reports.back();
   RunOutput& out = rec.out;
   out.files["learning_curve.csv"] = rec.curve_.str();
+  out.files["model.json"] = model_json(config, *result.q, setup.seed, rec.last_eval_point_);
   std::ostringstream summary;
   const std::string method = config.string("experiment.method");
   summary << "apibrm run: " << config.string("experiment.name") << " — " << domain.name() << ", "

@@ -15,6 +15,7 @@ void add_manifest(RunOutput& out, const Config& config, long seed, const nlohman
   manifest["apibrm_version"] = APIBRM_VERSION;
   manifest["command"] = "run";
   manifest["config"] = config.to_json();
+  manifest["config_hash"] = config.hash();
   manifest["seed"] = seed;
   manifest["compiler"] = std::string(__VERSION__);
   manifest["results"] = results;

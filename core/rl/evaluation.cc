@@ -1,6 +1,7 @@
 #include "core/rl/evaluation.h"
 
 #include <cmath>
+#include <random>
 
 #include "core/error.h"
 
@@ -12,16 +13,26 @@ void EvaluationOptions::validate() const {
   require(max_steps >= 1, "evaluation.max_steps", static_cast<double>(max_steps), ">= 1");
 }
 
-EvaluationResult evaluate_policy(const Domain& domain, const Policy& policy, const EvaluationOptions& options, Rng& rng) {
+Rng EpisodeStreams::stream(long state, long run) const {
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32), static_cast<std::uint32_t>(point),
+                    static_cast<std::uint32_t>(static_cast<std::uint64_t>(point) >> 32), static_cast<std::uint32_t>(state),
+                    static_cast<std::uint32_t>(run), 0x65766131u /* "eva1" */};
+  return Rng(seq);
+}
+
+EvaluationResult evaluate_policy(const Domain& domain, const Policy& policy, const EvaluationOptions& options,
+                                 const EpisodeStreams& streams) {
   options.validate();
   EvaluationResult res;
   const double gamma = domain.discount();
   double total_return = 0.0, total_steps = 0.0, survived = 0.0, goal = 0.0;
-  for (const State& s0 : options.initial_states) {
+  for (size_t k = 0; k < options.initial_states.size(); ++k) {
+    const State& s0 = options.initial_states[k];
     if (s0.size() != domain.state_dim()) throw ConfigError("evaluation: an initial state has the wrong dimension");
     InitialStateResult here;
     here.state = s0;
     for (long run = 0; run < options.runs_per_state; ++run) {
+      Rng rng = streams.stream(static_cast<long>(k), run);
       State s = s0;
       double ret = 0.0, discount = 1.0;
       long t = 0;

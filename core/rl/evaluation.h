@@ -39,7 +39,17 @@ struct EvaluationResult {
   std::vector<InitialStateResult> per_state;  // in the order of options.initial_states
 };
 
-EvaluationResult evaluate_policy(const Domain& domain, const Policy& policy, const EvaluationOptions& options, Rng& rng);
+// Every evaluation episode draws from its own stream, derived from (seed, point, initial state,
+// run): the score does not depend on the order in which episodes are run, and a saved model is
+// re-scored exactly (`apibrm evaluate`). point names the evaluation within a run (its step).
+struct EpisodeStreams {
+  std::uint64_t seed = 0;
+  long point = 0;
+  Rng stream(long state, long run) const;
+};
+
+EvaluationResult evaluate_policy(const Domain& domain, const Policy& policy, const EvaluationOptions& options,
+                                 const EpisodeStreams& streams);
 
 // The Cartesian grid with counts[i] points evenly spaced on [lo[i], hi[i]] (one point: the midpoint).
 // Q^π(s, a) by Monte Carlo: the mean over `rollouts` episodes that take a first and then follow π

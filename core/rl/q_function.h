@@ -56,6 +56,9 @@ class KernelQFunction final : public QFunction {
   double value(const State& s, Action a) const;
   double bias() const { return bias_; }
   Index num_points() const { return points_.rows(); }
+  const Matrix& points() const { return points_; }  // the expansion's z_u, one row each
+  const Vector& alpha() const { return alpha_; }    // their weights α_u
+  const StateActionRbf& kernel() const { return kernel_; }
   // ‖Q̂ − b‖²_H = αᵀ K α, the squared RKHS norm of the kernel part (the bias is not in H), over
   // the points with α_u ≠ 0.
   double rkhs_norm2() const;

@@ -82,6 +82,13 @@ check "offline run writes transitions.csv" '[ $(($(wc -l < default/transitions.c
 "$bin" run --set domain.name=inverted_pendulum --set sampling.episodes=20 --set sampling.steps=50 --set api.iterations=2 --set evaluation.runs=1 --set evaluation.max_steps=20 --set output.trajectory_steps=20 --out offpend > offpend.txt 2> err.txt; rc=$?
 check "offline pendulum run is scored" '[ $rc -eq 0 ] && [ -s offpend/evaluation.csv ] && [ -s offpend/q_grid.csv ] && [ -s offpend/trajectory.csv ] && grep -q "\"score\"" offpend/manifest.json && grep -q "^  result: score" offpend.txt'
 check "offline pendulum: iterations.csv has a row per iteration" '[ $(wc -l < offpend/iterations.csv) -eq 3 ]'
+"$bin" evaluate offpend/model.json --out offpend_eval > /dev/null 2> err.txt
+check "evaluate reproduces an offline run's evaluation.csv" 'cmp -s offpend/evaluation.csv offpend_eval/evaluation.csv && [ ! -s err.txt ]'
+"$bin" evaluate pend/model.json --out pend_eval > /dev/null 2> err.txt
+check "evaluate reproduces an online run's evaluation.csv" 'cmp -s pend/evaluation.csv pend_eval/evaluation.csv'
+bad "evaluate: only evaluation keys" "--set svr.C=2" evaluate offpend/model.json --set svr.C=2 --out badrun
+printf '{"format": "apibrm-model", "format_version": 7}' > old.json
+bad "evaluate: another format version" "format version 7" evaluate old.json --out badrun
 bad "evaluation grid of the wrong dimension" "evaluation.grid_low" run --set experiment.method=online --set domain.name=car_on_hill --set 'evaluation.grid_low=[0]' --set 'evaluation.grid_high=[1]' --set 'evaluation.grid_counts=[2]' --out badrun
 bad "slice of the wrong dimension" "output.slice_low" run --set experiment.method=online --set domain.name=car_on_hill --set 'output.slice_low=[0]' --out badrun
 bad "trajectory start of the wrong dimension" "output.trajectory_start" run --set experiment.method=online --set domain.name=cart_pole --set 'output.trajectory_start=[0,0]' --out badrun

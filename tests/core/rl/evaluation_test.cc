@@ -35,7 +35,7 @@ TEST(Evaluation, DeterministicChainWalkByHand) {
   o.max_steps = 4;
   Rng rng(1);
   // From 3 always R: states 3, 4, 5, 6 → rewards 1, 1, 1, 1 → 1 + 0.9 + 0.81 + 0.729.
-  const EvaluationResult r = evaluate_policy(*d, Always(2, 1), o, rng);
+  const EvaluationResult r = evaluate_policy(*d, Always(2, 1), o, EpisodeStreams{5, 0});
   EXPECT_NEAR(r.score, 1 + 0.9 + 0.81 + 0.729, 1e-12);
   EXPECT_EQ(r.mean_steps, 4.0);
   EXPECT_EQ(r.survived_fraction, 1.0);
@@ -51,7 +51,7 @@ TEST(Evaluation, MonteCarloMatchesExactValue) {
   o.runs_per_state = 4000;
   o.max_steps = 300;  // 0.9^300: truncation negligible
   Rng rng(2);
-  const EvaluationResult r = evaluate_policy(cw, Always(2, 1), o, rng);
+  const EvaluationResult r = evaluate_policy(cw, Always(2, 1), o, EpisodeStreams{5, 0});
   EXPECT_NEAR(r.score, v(1), 0.05);
 }
 
@@ -74,7 +74,7 @@ TEST(Evaluation, BalancingAndGoalFractions) {
   o.max_steps = 300;
   o.initial_states = {State::Constant(2, 0.0)};
   // Pushing always right makes the pendulum fall: nothing survives, every return is −γ^(T−1).
-  const EvaluationResult fall = evaluate_policy(*make_domain("inverted_pendulum"), Always(3, 2), o, rng);
+  const EvaluationResult fall = evaluate_policy(*make_domain("inverted_pendulum"), Always(3, 2), o, EpisodeStreams{5, 0});
   EXPECT_EQ(fall.survived_fraction, 0.0);
   EXPECT_LT(fall.score, 0.0);
   EXPECT_LT(fall.mean_steps, 300.0);
@@ -82,14 +82,14 @@ TEST(Evaluation, BalancingAndGoalFractions) {
   State top(2);
   top << 0.9, 2.0;
   o.initial_states = {top};
-  const EvaluationResult goal = evaluate_policy(*make_domain("car_on_hill"), Always(2, 1), o, rng);
+  const EvaluationResult goal = evaluate_policy(*make_domain("car_on_hill"), Always(2, 1), o, EpisodeStreams{5, 0});
   EXPECT_EQ(goal.goal_fraction, 1.0);
   EXPECT_EQ(goal.score, 1.0);
   // Per initial state: the averages over the grid are the means of the per-state values.
   State bottom(2);
   bottom << -0.5, 0.0;
   o.initial_states = {top, bottom};
-  const EvaluationResult two = evaluate_policy(*make_domain("car_on_hill"), Always(2, 1), o, rng);
+  const EvaluationResult two = evaluate_policy(*make_domain("car_on_hill"), Always(2, 1), o, EpisodeStreams{5, 0});
   ASSERT_EQ(two.per_state.size(), 2u);
   EXPECT_EQ(two.per_state[0].state, top);
   EXPECT_EQ(two.per_state[0].goal_fraction, 1.0);
@@ -137,7 +137,7 @@ TEST(Evaluation, PolicyActsOnTheActingStateAndGoalIsTheDomainsFlag) {
   o.runs_per_state = 2;
   o.max_steps = 5;
   Rng rng(1);
-  const EvaluationResult r = evaluate_policy(d, SignPolicy(), o, rng);  // acts on −1: action 1, the goal
+  const EvaluationResult r = evaluate_policy(d, SignPolicy(), o, EpisodeStreams{5, 0});  // acts on −1: action 1, the goal
   EXPECT_EQ(r.goal_fraction, 1.0);
   EXPECT_EQ(r.survived_fraction, 0.0);
   EXPECT_EQ(r.mean_steps, 1.0);
@@ -152,7 +152,7 @@ TEST(Evaluation, ErnstGrid) {
   EXPECT_THROW(state_grid({0.0}, {1.0, 2.0}, {3}), ConfigError);
   EvaluationOptions empty;
   Rng rng(1);
-  EXPECT_THROW(evaluate_policy(*make_domain("car_on_hill"), Always(2, 0), empty, rng), ConfigError);
+  EXPECT_THROW(evaluate_policy(*make_domain("car_on_hill"), Always(2, 0), empty, EpisodeStreams{5, 0}), ConfigError);
 }
 
 }  // namespace

@@ -1,0 +1,79 @@
+#include "experiments/model_file.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace apibrm::experiments {
+
+std::string model_json(const Config& config, const KernelQFunction& q, long seed, long evaluation_point) {
+  nlohmann::json m;
+  m["format"] = "apibrm-model";
+  m["format_version"] = kModelFormatVersion;
+  m["domain"] = config.string("domain.name");
+  m["config"] = config.to_json();
+  m["config_hash"] = config.hash();
+  m["seed"] = seed;
+  m["evaluation_point"] = evaluation_point;
+  m["kernel_weights"] = std::vector<double>(q.kernel().weights().data(), q.kernel().weights().data() + q.kernel().dim());
+  m["action_encoding"] = config.string("kernel.action_encoding");
+  m["bias"] = q.bias();
+  nlohmann::json points = nlohmann::json::array();
+  for (Index u = 0; u < q.points().rows(); ++u) {
+    const Vector z = q.points().row(u).transpose();
+    points.push_back(std::vector<double>(z.data(), z.data() + z.size()));
+  }
+  m["points"] = points;
+  m["alpha"] = std::vector<double>(q.alpha().data(), q.alpha().data() + q.alpha().size());
+  return m.dump(1) + "\n";
+}
+
+namespace {
+nlohmann::json parse_model(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open the model");
+  nlohmann::json m;
+  try {
+    m = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(path + ": not a JSON model (" + std::string(e.what()) + ")");
+  }
+  if (!m.is_object() || m.value("format", "") != "apibrm-model") throw InputError(path + ": not an apibrm model (format)");
+  if (m.value("format_version", 0) != kModelFormatVersion)
+    throw InputError(path + ": model format version " + std::to_string(m.value("format_version", 0)) + ", this apibrm reads " +
+                     std::to_string(kModelFormatVersion));
+  return m;
+}
+}  // namespace
+
+SavedModel read_model(const std::string& path) {
+  const nlohmann::json m = parse_model(path);
+  SavedModel s{Config::from_json(m.at("config"), path), {}, nullptr, m.value("seed", 0L), m.value("evaluation_point", 0L)};
+  if (s.config.hash() != m.value("config_hash", std::string()))
+    throw InputError(path + ": the config hash does not match its config (edited or corrupt)");
+  if (m.value("domain", std::string()) != s.config.string("domain.name"))
+    throw InputError(path + ": the model's domain is not its config's domain.name");
+  s.setup = make_setup(s.config);
+  const auto weights = m.at("kernel_weights").get<std::vector<double>>();
+  const Vector w = Eigen::Map<const Vector>(weights.data(), static_cast<Index>(weights.size()));
+  if (w.size() != s.setup.kernel->dim() || !(w.array() == s.setup.kernel->weights().array()).all())
+    throw InputError(path + ": the kernel weights are not those of its config");
+  const auto& pts = m.at("points");
+  const auto alpha = m.at("alpha").get<std::vector<double>>();
+  if (pts.size() != alpha.size()) throw InputError(path + ": points and alpha differ in length");
+  Matrix points(static_cast<Index>(pts.size()), s.setup.map->dim());
+  for (size_t u = 0; u < pts.size(); ++u) {
+    const auto z = pts[u].get<std::vector<double>>();
+    if (static_cast<int>(z.size()) != s.setup.map->dim())
+      throw InputError(path + ": point " + std::to_string(u) + " has " + std::to_string(z.size()) + " components, the domain's z has " +
+                       std::to_string(s.setup.map->dim()));
+    for (size_t i = 0; i < z.size(); ++i) points(static_cast<Index>(u), static_cast<Index>(i)) = z[i];
+  }
+  s.q = std::make_shared<KernelQFunction>(*s.setup.map, *s.setup.kernel, std::move(points),
+                                          Eigen::Map<const Vector>(alpha.data(), static_cast<Index>(alpha.size())),
+                                          m.at("bias").get<double>());
+  return s;
+}
+
+}  // namespace apibrm::experiments
