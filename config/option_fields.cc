@@ -127,6 +127,8 @@ std::vector<KeySpec> run_keys() {
       {"sampling.transitions", KeyType::string, std::string(""),
        "offline: learn from this transitions.csv instead of collecting (empty: collect episodes)"},
       {"kernel.sigma", KeyType::number, 1.0, "the RBF width sigma of the base kernel on z = (phi(s), psi(a))"},
+      {"kernel.sigma_reading", KeyType::string, std::string("weight"),
+       "weight: kappa = exp(-1/2 sigma^2 |z - z'|^2), as printed (line 7914); bandwidth: exp(-|z - z'|^2 / (2 sigma^2)) (DEVIATIONS K10)"},
       {"kernel.weights", KeyType::list, V{}, "per-component inverse widths of z instead of sigma (one per component)"},
       {"kernel.action_encoding", KeyType::string, std::string("index"), "psi(a): index (a + 1) or one_hot"},
       {"api.formulation", KeyType::string, std::string("auto"),

@@ -12,8 +12,13 @@ Setup make_setup(const Config& config) {
   s.domain = make_domain(config.string("domain.name"), config.domain_params());
   s.map = std::make_unique<StateActionMap>(*s.domain, parse_action_encoding(config.string("kernel.action_encoding")));
   const std::vector<double>& weights = config.list("kernel.weights");
+  const std::string reading = config.string("kernel.sigma_reading");
+  if (reading != "weight" && reading != "bandwidth")
+    throw ConfigError("kernel.sigma_reading = \"" + reading + "\": must be \"weight\" (w_i = sigma, line 7914) or \"bandwidth\" (w_i = 1/sigma)");
+  const double sigma = config.number("kernel.sigma");
+  require(sigma > 0.0 && std::isfinite(sigma), "kernel.sigma", sigma, "> 0 and finite");
   s.kernel = std::make_unique<StateActionRbf>(
-      weights.empty() ? StateActionRbf::isotropic(s.map->dim(), config.number("kernel.sigma"))
+      weights.empty() ? StateActionRbf::isotropic(s.map->dim(), reading == "weight" ? sigma : 1.0 / sigma)
                       : StateActionRbf(Eigen::Map<const Vector>(weights.data(), static_cast<Index>(weights.size()))));
   if (s.kernel->dim() != s.map->dim())
     throw ConfigError("kernel.weights: has " + std::to_string(s.kernel->dim()) + " entries but z = (phi(s), psi(a)) has " +

@@ -35,6 +35,21 @@ TEST(Setup, WeightsMustMatchTheInput) {
   EXPECT_THROW(make_setup(c), ConfigError);
 }
 
+TEST(Setup, SigmaReadings) {
+  Config c = Config::defaults();
+  c.set("kernel.sigma=0.5");
+  EXPECT_TRUE(make_setup(c).kernel->weights().isApprox(Vector::Constant(9, 0.5)));  // weight: w_i = σ (line 7914)
+  c.set("kernel.sigma_reading=bandwidth");
+  EXPECT_TRUE(make_setup(c).kernel->weights().isApprox(Vector::Constant(9, 2.0)));  // bandwidth: w_i = 1/σ
+  c.set("kernel.sigma_reading=radius");
+  try {
+    make_setup(c);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("kernel.sigma_reading"), std::string::npos);
+  }
+}
+
 TEST(Setup, FormulationAuto) {
   Config c = Config::defaults();
   EXPECT_EQ(formulation_of(c, true), Formulation::merged_sa);

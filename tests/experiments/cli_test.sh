@@ -76,6 +76,7 @@ bad "unknown method" "experiment.method" run --set experiment.method=sideways --
 bad "K_P < 1" "online.policy_period" run --set experiment.method=online --set online.policy_period=0 --out badrun
 bad "unknown solver" "api.solver" run --set api.solver=magic --out badrun
 bad "unknown bias coefficient" "svr.bias_coefficient" run --set svr.bias_coefficient=halfway --out badrun
+bad "unknown sigma reading" "kernel.sigma_reading" run --set kernel.sigma_reading=radius --out badrun
 bad "unknown terminal reading" "api.terminal" run --set experiment.method=online --set api.terminal=never --out badrun
 bad "missing transitions file" "nowhere.csv" run --set sampling.transitions=nowhere.csv --out badrun
 check "offline run writes transitions.csv" '[ $(($(wc -l < default/transitions.csv) - 1)) -eq 1000 ] && head -1 default/transitions.csv | grep -q "^state,action,reward,next_state,terminal$"'
