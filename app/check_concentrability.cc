@@ -7,6 +7,7 @@
 #include "app/check_common.h"
 #include "app/command.h"
 #include "app/config_flags.h"
+#include "experiments/model_file.h"
 #include "config/learner_options.h"
 #include "config/setup.h"
 #include "core/error.h"
@@ -74,13 +75,22 @@ int check_concentrability(const Args& args) {
   const Config config = config_of(args, true);
   Setup setup = make_setup(config);
   const Domain& domain = *setup.domain;
-  const std::shared_ptr<const Policy> pi = policy_of(policy_name, config, setup);
+  std::optional<experiments::SavedModel> model;  // --model: π = greedy(saved Q̂) instead of re-learning it
+  if (args.given("--model")) {
+    model = experiments::read_model(args.text("--model"));
+    if (model->config.string("domain.name") != config.string("domain.name") ||
+        model->config.domain_params() != config.domain_params())
+      throw ConfigError("--model " + args.text("--model") + ": a model of " + model->config.string("domain.name") +
+                        " with other parameters than the config's domain (" + config.string("domain.name") + ")");
+  }
+  const std::shared_ptr<const Policy> pi =
+      model ? std::make_shared<GreedyPolicy>(model->q, domain.num_actions()) : policy_of(policy_name, config, setup);
   Rng nu_rng(static_cast<std::uint64_t>(setup.seed) * 7919ULL + 29), mu_rng(static_cast<std::uint64_t>(setup.seed) * 7919ULL + 31);
   const theory::StateActionSample nu = nu_sample(domain, nu_samples, static_cast<int>(config.integer("sampling.steps")), nu_rng);
   const std::vector<theory::StateActionSample> mus = theory::propagate_distribution(domain, *pi, static_cast<int>(m_max), trajectories, mu_rng);
   std::ostringstream csv, summary;
   csv << "m,bins,cells,c_hat,uncovered_mass,mass\n";
-  summary << "apibrm check concentrability: " << domain.name() << ", pi = " << policy_name << ", rho = initial states, nu = "
+  summary << "apibrm check concentrability: " << domain.name() << ", pi = " << (model ? "greedy(" + args.text("--model") + ")" : policy_name) << ", rho = initial states, nu = "
           << nu_samples << " transitions of the uniform behaviour; " << trajectories << " trajectories\n"
           << "  c_hat(m) = ||d(rho P^m)/d nu||_2,nu by histogram (a lower bound); [uncovered mu mass]\n     m   mass    ";
   for (int b : bins) {
@@ -120,6 +130,7 @@ int check_concentrability(const Args& args) {
   nlohmann::json manifest = check_manifest("concentrability", &config);
   manifest["seed"] = setup.seed;
   manifest["options"] = {{"policy", policy_name}, {"m_max", m_max}, {"trajectories", trajectories}, {"nu_samples", nu_samples}, {"bins", bins}};
+  if (model) manifest["options"]["model"] = args.text("--model");  // π = greedy(saved Q̂), not --policy
   manifest["results"] = {{"rows", rows}, {"discounted_series_finest", series}};
   const std::string written = write_check_folder(args, "concentrability-seed" + std::to_string(setup.seed),
                                                  {{"concentrability.csv", csv.str()}}, manifest);
@@ -133,6 +144,7 @@ const RegisterCommand registered({
     "[CONFIG.toml]",
     {config_set_flag(), seed_flag(),
      {"--policy", "uniform|greedy", "uniform", "pi: the uniform behaviour, or the greedy policy of the Q-hat 'apibrm run' learns"},
+     {"--model", "MODEL", "", "pi: the greedy policy of a saved model.json of the config's domain (instead of --policy)"},
      {"--m-max", "M", "10", "the largest number of steps m"},
      {"--trajectories", "T", "20000", "trajectories from rho that estimate rho P^m"},
      {"--nu-samples", "N", "50000", "transitions of the uniform behaviour that estimate nu"},

@@ -90,6 +90,9 @@ check "evaluate reproduces an online run's evaluation.csv" 'cmp -s pend/evaluati
 bad "evaluate: only evaluation keys" "--set svr.C=2" evaluate offpend/model.json --set svr.C=2 --out badrun
 printf '{"format": "apibrm-model", "format_version": 7}' > old.json
 bad "evaluate: another format version" "format version 7" evaluate old.json --out badrun
+"$bin" check concentrability --set domain.name=inverted_pendulum --model offpend/model.json --m-max 2 --trajectories 200 --nu-samples 500 --bins 1,2 --out concmodel > /dev/null 2> err.txt
+check "check concentrability --model: pi from the saved Q-hat" '[ -s concmodel/concentrability.csv ] && grep -q "\"model\": \"offpend/model.json\"" concmodel/manifest.json'
+bad "check concentrability --model of another domain" "--model" check concentrability --model offpend/model.json --out badrun
 bad "evaluation grid of the wrong dimension" "evaluation.grid_low" run --set experiment.method=online --set domain.name=car_on_hill --set 'evaluation.grid_low=[0]' --set 'evaluation.grid_high=[1]' --set 'evaluation.grid_counts=[2]' --out badrun
 bad "slice of the wrong dimension" "output.slice_low" run --set experiment.method=online --set domain.name=car_on_hill --set 'output.slice_low=[0]' --out badrun
 bad "trajectory start of the wrong dimension" "output.trajectory_start" run --set experiment.method=online --set domain.name=cart_pole --set 'output.trajectory_start=[0,0]' --out badrun
