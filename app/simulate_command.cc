@@ -1,11 +1,15 @@
 #include "app/command.h"
 
 #include <cmath>
+#include <memory>
+#include <optional>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
 
 #include "core/domains/registry.h"
+#include "core/rl/policy.h"
+#include "experiments/model_file.h"
 #include "core/error.h"
 #include "config/config.h"
 #include "core/text.h"
@@ -28,18 +32,50 @@ std::vector<double> parse_list(const std::string& flag, const std::string& text)
   return out;
 }
 
+// The actions to apply: the --actions list, or (--model) the greedy policy of a saved Q̂ for --steps steps.
+struct ActionSource {
+  std::vector<double> list;
+  std::optional<experiments::SavedModel> model;
+  std::unique_ptr<GreedyPolicy> greedy;
+  size_t steps = 0;
+  Action at(size_t k, const Domain& d, const State& s) const {
+    return greedy ? greedy->action(d.acting_state(s)) : static_cast<Action>(list[k]);
+  }
+};
+
+ActionSource action_source(const Args& args, const Domain& domain) {
+  ActionSource src;
+  if (args.given("--model") == args.given("--actions")) throw ConfigError("simulate: give either --actions or --model (with --steps)");
+  if (args.given("--actions")) {
+    src.list = parse_list("--actions", args.text("--actions"));
+    for (double a : src.list)
+      if (a != std::floor(a) || a < 0 || a >= domain.num_actions())
+        throw ConfigError("--actions: " + fmt(a) + " is not an action index in 0.." + std::to_string(domain.num_actions() - 1));
+    src.steps = src.list.size();
+    return src;
+  }
+  if (!args.given("--steps")) throw ConfigError("--steps: simulate --model needs the number of steps");
+  const long steps = args.integer("--steps");
+  require(steps >= 1, "--steps", static_cast<double>(steps), ">= 1");
+  src.steps = static_cast<size_t>(steps);
+  src.model = experiments::read_model(args.text("--model"));
+  if (src.model->config.string("domain.name") != domain.name())
+    throw ConfigError("--model " + args.text("--model") + ": a model of " + src.model->config.string("domain.name") + ", not " + domain.name());
+  src.greedy = std::make_unique<GreedyPolicy>(src.model->q, domain.num_actions());
+  return src;
+}
+
 int simulate(const Args& args) {
   const std::string name = args.positional();
   if (name.empty())
     throw ConfigError("simulate: missing domain (usage: apibrm simulate DOMAIN --state x,y,... --actions i,j,... [--seed N] [--set param=value])");
   const std::vector<double> state = args.given("--state") ? parse_list("--state", args.text("--state")) : std::vector<double>{};
-  const std::vector<double> actions = args.given("--actions") ? parse_list("--actions", args.text("--actions")) : std::vector<double>{};
   const long seed = args.integer("--seed");
   if (seed < 0) throw ConfigError("--seed " + args.text("--seed") + ": must be an integer >= 0");
   Config params = Config::defaults();  // only its domain.* part is used
   for (std::string kv : args.all("--set")) params.set(kv.rfind("domain.", 0) == 0 ? kv : "domain." + kv);
   if (state.empty()) throw ConfigError("simulate: --state is required");
-  if (actions.empty()) throw ConfigError("simulate: --actions is required");
+  if (!args.given("--actions") && !args.given("--model")) throw ConfigError("simulate: --actions is required");
   const auto domain = make_domain(name, params.domain_params());
   if (static_cast<int>(state.size()) != domain->state_dim())
     throw ConfigError("--state: " + name + " has " + std::to_string(domain->state_dim()) + " state variables (" + [&] {
@@ -47,9 +83,7 @@ int simulate(const Args& args) {
       for (const auto& n : domain->state_names()) s += (s.empty() ? "" : ",") + n;
       return s;
     }() + "), got " + std::to_string(state.size()));
-  for (double a : actions)
-    if (a != std::floor(a) || a < 0 || a >= domain->num_actions())
-      throw ConfigError("--actions: " + fmt(a) + " is not an action index in 0.." + std::to_string(domain->num_actions() - 1));
+  const ActionSource actions = action_source(args, *domain);
   // Compute everything, then print: bad input never leaves a partial table on stdout.
   std::ostringstream out;
   out << "step";
@@ -59,11 +93,12 @@ int simulate(const Args& args) {
   State s = Eigen::Map<const Vector>(state.data(), static_cast<Index>(state.size()));
   size_t k = 0;
   bool terminal = false;
-  for (; k < actions.size() && !terminal; ++k) {
-    const StepResult r = domain->step(s, static_cast<Action>(actions[k]), rng);
+  for (; k < actions.steps && !terminal; ++k) {
+    const Action a = actions.at(k, *domain, s);
+    const StepResult r = domain->step(s, a, rng);
     out << k;
     for (Index i = 0; i < s.size(); ++i) out << "," << fmt(s(i));
-    out << "," << static_cast<int>(actions[k]) << "," << fmt(r.reward) << "," << (r.terminal ? 1 : 0) << "\n";
+    out << "," << a << "," << fmt(r.reward) << "," << (r.terminal ? 1 : 0) << "\n";
     s = r.next_state;
     terminal = r.terminal;
   }
@@ -79,7 +114,9 @@ const RegisterCommand registered({
     "step a domain's generative model by hand: a CSV of states, actions, rewards on stdout",
     "DOMAIN",
     {{"--state", "X,Y,...", "", "the initial state, one value per state variable (required)"},
-     {"--actions", "I,J,...", "", "the action indices to apply in order (required); stops at a terminal state"},
+     {"--actions", "I,J,...", "", "the action indices to apply in order (or --model); stops at a terminal state"},
+     {"--model", "MODEL", "", "instead of --actions: the greedy policy of a saved model.json of this domain"},
+     {"--steps", "N", "", "with --model: the number of steps"},
      {"--seed", "N", "1", "the seed of the domain's noise"},
      {"--set", "PARAM=VALUE", "", "a domain parameter (domain. may be left out: --set noise=0)", true}},
     "Columns: step, the state variables, action, reward, terminal; one row per step and a last row with the final "

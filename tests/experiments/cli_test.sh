@@ -93,6 +93,10 @@ bad "evaluate: another format version" "format version 7" evaluate old.json --ou
 "$bin" check concentrability --set domain.name=inverted_pendulum --model offpend/model.json --m-max 2 --trajectories 200 --nu-samples 500 --bins 1,2 --out concmodel > /dev/null 2> err.txt
 check "check concentrability --model: pi from the saved Q-hat" '[ -s concmodel/concentrability.csv ] && grep -q "\"model\": \"offpend/model.json\"" concmodel/manifest.json'
 bad "check concentrability --model of another domain" "--model" check concentrability --model offpend/model.json --out badrun
+"$bin" simulate inverted_pendulum --model offpend/model.json --state 0.1,0 --steps 5 --set noise=0 > simmodel.csv 2> err.txt; rc=$?
+check "simulate --model rolls out the saved greedy policy" '[ $rc -eq 0 ] && [ $(wc -l < simmodel.csv) -ge 3 ] && [ $(wc -l < simmodel.csv) -le 7 ]'
+bad "simulate --model needs --steps" "--steps" simulate inverted_pendulum --model offpend/model.json --state 0.1,0
+bad "simulate --model of another domain" "a model of inverted_pendulum" simulate cart_pole --model offpend/model.json --state 0,0,0,0 --steps 3
 bad "evaluation grid of the wrong dimension" "evaluation.grid_low" run --set experiment.method=online --set domain.name=car_on_hill --set 'evaluation.grid_low=[0]' --set 'evaluation.grid_high=[1]' --set 'evaluation.grid_counts=[2]' --out badrun
 bad "slice of the wrong dimension" "output.slice_low" run --set experiment.method=online --set domain.name=car_on_hill --set 'output.slice_low=[0]' --out badrun
 bad "trajectory start of the wrong dimension" "output.trajectory_start" run --set experiment.method=online --set domain.name=cart_pole --set 'output.trajectory_start=[0,0]' --out badrun
