@@ -7,8 +7,8 @@ namespace apibrm {
 
 Index PointSet::index(const Eigen::Ref<const Vector>& z) {
   if (z.size() != dim_) throw std::invalid_argument("PointSet: point of the wrong dimension");
-  const Vector copy = z;  // contiguous bytes for the key
-  std::string key(reinterpret_cast<const char*>(copy.data()), sizeof(double) * static_cast<size_t>(dim_));
+  // Ref<const Vector> has unit inner stride: its dim_ doubles are contiguous, the key needs no copy.
+  std::string key(reinterpret_cast<const char*>(z.data()), sizeof(double) * static_cast<size_t>(dim_));
   auto [it, inserted] = index_.try_emplace(std::move(key), size_);
   if (inserted) {
     if (points_.rows() <= size_) {
