@@ -21,9 +21,6 @@ OnlineOptions online_options(const Config& c, bool finite) {
   for (const auto& f : online_fields()) f.read(c, o);
   for (const auto& f : evaluation_fields()) f.read(c, o.evaluation);
   o.evaluation.formulation = formulation_of(c, finite);
-  if (c.string("api.next_state_policy") != "greedy")
-    throw ConfigError("api.next_state_policy = \"" + c.string("api.next_state_policy") +
-                      "\": online runs freeze the greedy next-state policy (\"greedy\")");
   o.validate();
   return o;
 }

@@ -42,11 +42,6 @@ const std::vector<Field<ApiBrmOptions>>& api_fields() {
   static const std::vector<Field<O>> t = {
       field<O, int>("api.iterations", KeyType::integer, [](O& o) -> int& { return o.iterations; },
                     "K, the number of policy iterations of offline API-BRMe (Algorithm 1)"),
-      choice<O, NextStatePolicy>("api.next_state_policy", [](O& o) -> NextStatePolicy& { return o.next_state_policy; },
-                                 parse_next_state_policy, to_string,
-                                 "the policy in the next-state term: greedy, or epsilon_greedy (averaged; offline only)"),
-      field<O, double>("api.next_state_epsilon", KeyType::number, [](O& o) -> double& { return o.next_state_epsilon; },
-                       "the epsilon of api.next_state_policy = epsilon_greedy"),
       choice<O, PolicyEvaluationSolver>("api.solver", [](O& o) -> PolicyEvaluationSolver& { return o.solver; }, parse_solver,
                                         to_string, "offline policy evaluation: batch (SMO from scratch) or incremental (exact path)"),
       field<O, double>("svr.tolerance", KeyType::number, [](O& o) -> double& { return o.smo.tolerance; },
@@ -81,6 +76,11 @@ const std::vector<Field<PolicyEvaluationSettings>>& evaluation_fields() {
       choice<S, TerminalReading>("api.terminal", [](S& s) -> TerminalReading& { return s.readings.terminal; },
                                  parse_terminal_reading, to_string,
                                  "after a terminal transition: absorbing (no next-state term, Q = 0) or bootstrap (the term kept; DEVIATIONS K9)"),
+      choice<S, NextStatePolicy>("api.next_state_policy", [](S& s) -> NextStatePolicy& { return s.readings.next_state; },
+                                 parse_next_state_policy, to_string,
+                                 "the policy in the next-state term: greedy, or epsilon_greedy (averaged over a'; online: frozen at arrival, DEVIATIONS I6)"),
+      field<S, double>("api.next_state_epsilon", KeyType::number, [](S& s) -> double& { return s.readings.next_state_epsilon; },
+                       "the epsilon of api.next_state_policy = epsilon_greedy"),
       field<S, long>("svr.refactor_every", KeyType::integer, [](S& s) -> long& { return s.incremental.refactor_every; },
                      "incremental solver: check R against B every this many changes of S, refactorise if off"),
   };

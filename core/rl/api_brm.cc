@@ -9,11 +9,6 @@
 
 namespace apibrm {
 
-NextStatePolicy parse_next_state_policy(const std::string& name) {
-  if (name == "greedy") return NextStatePolicy::greedy;
-  if (name == "epsilon_greedy") return NextStatePolicy::epsilon_greedy;
-  throw ConfigError("api.next_state_policy = \"" + name + "\": must be \"greedy\" or \"epsilon_greedy\"");
-}
 
 PolicyEvaluationSolver parse_solver(const std::string& name) {
   if (name == "batch") return PolicyEvaluationSolver::batch;
@@ -22,19 +17,18 @@ PolicyEvaluationSolver parse_solver(const std::string& name) {
 }
 
 std::string to_string(PolicyEvaluationSolver s) { return s == PolicyEvaluationSolver::batch ? "batch" : "incremental"; }
-std::string to_string(NextStatePolicy p) { return p == NextStatePolicy::greedy ? "greedy" : "epsilon_greedy"; }
 
 void PolicyEvaluationSettings::validate() const {
   incremental.validate();
   require(C > 0.0 && std::isfinite(C), "svr.C", C, "> 0");
   problem.validate();
+  require(readings.next_state_epsilon >= 0.0 && readings.next_state_epsilon <= 1.0, "api.next_state_epsilon",
+          readings.next_state_epsilon, "in [0, 1]");
 }
 
 void ApiBrmOptions::validate() const {
   require(iterations >= 1 && iterations <= 10000, "api.iterations", iterations, "an integer in [1, 10000]");
   evaluation.validate();
-  require(next_state_epsilon >= 0.0 && next_state_epsilon <= 1.0, "api.next_state_epsilon", next_state_epsilon,
-          "in [0, 1]");
   smo.validate();
 }
 
@@ -106,11 +100,7 @@ ApiBrmResult offline_api_brm(const Dataset& data, const StateActionMap& map, con
   std::shared_ptr<const QFunction> previous = std::make_shared<ZeroQFunction>(map.num_actions());
   for (int k = 1; k <= options.iterations; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
-    std::unique_ptr<Policy> next;
-    if (options.next_state_policy == NextStatePolicy::greedy)
-      next = std::make_unique<GreedyPolicy>(previous, map.num_actions());
-    else
-      next = std::make_unique<EpsilonGreedyPolicy>(previous, map.num_actions(), options.next_state_epsilon);
+    const std::unique_ptr<Policy> next = options.evaluation.readings.next_policy(previous, map.num_actions());
     BellmanSamples samples = build_bellman_samples(data, map, *next, gamma, options.evaluation.formulation, options.evaluation.readings);
     if (options.solver == PolicyEvaluationSolver::incremental) {
       PolicyIterationRecord rec = incremental.evaluate(samples, options, k, static_cast<Index>(data.size()));

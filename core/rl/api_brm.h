@@ -20,21 +20,16 @@
 
 namespace apibrm {
 
-enum class NextStatePolicy { greedy, epsilon_greedy };
 // batch: every policy iteration re-solves the dual from scratch with SMO.
 // incremental: the exact incremental solver keeps the previous solution and replaces only the
 //              samples whose Bellman feature changed (their next-state action changed).
 enum class PolicyEvaluationSolver { batch, incremental };
 PolicyEvaluationSolver parse_solver(const std::string& name);  // "batch" | "incremental"
-NextStatePolicy parse_next_state_policy(const std::string& name);  // "greedy" | "epsilon_greedy"
 std::string to_string(PolicyEvaluationSolver s);
-std::string to_string(NextStatePolicy p);
 
 struct ApiBrmOptions {
   int iterations = 4;                     // K policy iterations
   PolicyEvaluationSettings evaluation;    // C, ε, bias, formulation, incremental solver
-  NextStatePolicy next_state_policy = NextStatePolicy::greedy;
-  double next_state_epsilon = 0.1;        // for epsilon_greedy
   svr::SmoSettings smo;                   // the batch solver
   PolicyEvaluationSolver solver = PolicyEvaluationSolver::batch;
   void validate() const;  // throws ConfigError naming the field

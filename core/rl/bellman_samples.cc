@@ -52,6 +52,19 @@ TerminalReading parse_terminal_reading(const std::string& name) {
 std::string to_string(BiasCoefficient b) { return b == BiasCoefficient::thesis ? "thesis" : "absorbing"; }
 std::string to_string(TerminalReading t) { return t == TerminalReading::bootstrap ? "bootstrap" : "absorbing"; }
 
+NextStatePolicy parse_next_state_policy(const std::string& name) {
+  if (name == "greedy") return NextStatePolicy::greedy;
+  if (name == "epsilon_greedy") return NextStatePolicy::epsilon_greedy;
+  throw ConfigError("api.next_state_policy = \"" + name + "\": must be \"greedy\" or \"epsilon_greedy\"");
+}
+
+std::string to_string(NextStatePolicy p) { return p == NextStatePolicy::greedy ? "greedy" : "epsilon_greedy"; }
+
+std::unique_ptr<Policy> BellmanReadings::next_policy(std::shared_ptr<const QFunction> q, int num_actions) const {
+  if (next_state == NextStatePolicy::greedy) return std::make_unique<GreedyPolicy>(std::move(q), num_actions);
+  return std::make_unique<EpsilonGreedyPolicy>(std::move(q), num_actions, next_state_epsilon);
+}
+
 BellmanSamples build_bellman_samples(const Dataset& data, const StateActionMap& map, const Policy& next_policy,
                                      double gamma, Formulation formulation, const BellmanReadings& readings) {
   if (data.empty()) throw ConfigError("api: empty data set: at least one transition is needed");

@@ -9,6 +9,7 @@
 // or its average over a merged group), or 1 − γ under the thesis reading (BellmanReadings).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,19 +29,28 @@ std::string to_string(Formulation f);
 //                      thesis: c_t = 1 − γ for every sample, as printed in eqs. 3.45-3.52.
 //   terminal         — absorbing: no next-state term after a terminal transition (Q(terminal) = 0);
 //                      bootstrap: the −γ Σ π Φ(s′, a′) term is kept (the formulas without a special case).
+//   next-state policy — greedy: π = π̂(·, Q̂) (Algorithms 1 and 3); epsilon_greedy: π(a′|s′) mixes
+//                      the greedy action with the uniform one, the term averaged over a′ (I6).
 enum class BiasCoefficient { absorbing, thesis };
+enum class NextStatePolicy { greedy, epsilon_greedy };
 enum class TerminalReading { absorbing, bootstrap };
 BiasCoefficient parse_bias_coefficient(const std::string& name);  // "absorbing" | "thesis"
 TerminalReading parse_terminal_reading(const std::string& name);  // "absorbing" | "bootstrap"
 std::string to_string(BiasCoefficient b);
 std::string to_string(TerminalReading t);
+NextStatePolicy parse_next_state_policy(const std::string& name);  // "greedy" | "epsilon_greedy"
+std::string to_string(NextStatePolicy p);
 
 struct BellmanReadings {
-  BiasCoefficient bias = BiasCoefficient::absorbing;
+  BiasCoefficient bias = BiasCoefficient::thesis;  // as printed (DEVIATIONS K1)
   TerminalReading terminal = TerminalReading::absorbing;
+  NextStatePolicy next_state = NextStatePolicy::greedy;
+  double next_state_epsilon = 0.1;  // for epsilon_greedy
   // c_t of a sample whose expansion coefficients sum to `coef_sum`.
   double bias_coefficient(double coef_sum, double gamma) const { return bias == BiasCoefficient::thesis ? 1.0 - gamma : coef_sum; }
   bool bootstraps(bool terminal) const { return !terminal || this->terminal == TerminalReading::bootstrap; }
+  // The policy of the next-state term, derived from the current Q̂.
+  std::unique_ptr<Policy> next_policy(std::shared_ptr<const QFunction> q, int num_actions) const;
 };
 
 struct BellmanSamples {

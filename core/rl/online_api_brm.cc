@@ -174,9 +174,10 @@ OnlineResult online_api_brm(const Domain& domain, const StateActionMap& map, con
   OnlineSamples samples(map, kernel, options, domain.discount());
   OnlineResult result;
   std::shared_ptr<const QFunction> current = std::make_shared<ZeroQFunction>(na);
-  auto greedy_dist = [&](const State& s) { return GreedyPolicy(current, na).distribution(s); };
+  const BellmanReadings& readings = options.evaluation.readings;
+  auto next_dist = [&](const State& s) { return readings.next_policy(current, na)->distribution(s); };
 
-  // D₀: random episodes, next-state policy greedy(Q̂₀ ≡ 0), solved in batch.
+  // D₀: random episodes, next-state policy from Q̂₀ ≡ 0, solved in batch.
   const UniformPolicy uniform(na);
   long step = 0;
   Dataset d0;
@@ -187,7 +188,7 @@ OnlineResult online_api_brm(const Domain& domain, const StateActionMap& map, con
       const Action a = uniform.sample(s, rng);
       StepResult r = domain.step(s, a, rng);
       d0.push_back({s, a, r.reward, r.next_state, r.terminal});
-      d0_pi.push_back(greedy_dist(r.next_state));
+      d0_pi.push_back(next_dist(r.next_state));
       ++step;
       if (r.terminal) break;
       s = std::move(r.next_state);
@@ -212,7 +213,8 @@ OnlineResult online_api_brm(const Domain& domain, const StateActionMap& map, con
     const GreedyPolicy greedy(current, na);
     const Action a = u01(rng) < explore ? uniform.sample(s, rng) : greedy.action(domain.acting_state(s));
     StepResult r = domain.step(s, a, rng);
-    samples.add({s, a, r.reward, r.next_state, r.terminal}, greedy.distribution(r.next_state), gamma);
+    const Vector pi = readings.next_state == NextStatePolicy::greedy ? greedy.distribution(r.next_state) : next_dist(r.next_state);
+    samples.add({s, a, r.reward, r.next_state, r.terminal}, pi, gamma);
     ++step;
     ++in_episode;
     if (on_transition) on_transition({step, result.episodes, &s, a, r.reward, r.terminal, explore});

@@ -62,8 +62,8 @@ TEST(OptionFields, ValuesReachTheirMembers) {
   EXPECT_FALSE(o.smo.shrinking);
   EXPECT_EQ(o.smo.max_iterations, 99);
   EXPECT_EQ(o.solver, PolicyEvaluationSolver::incremental);
-  EXPECT_EQ(o.next_state_policy, NextStatePolicy::epsilon_greedy);
-  EXPECT_EQ(o.next_state_epsilon, 0.2);
+  EXPECT_EQ(o.evaluation.readings.next_state, NextStatePolicy::epsilon_greedy);
+  EXPECT_EQ(o.evaluation.readings.next_state_epsilon, 0.2);
   Config on = Config::defaults();
   for (const char* s : {"online.steps=321", "online.policy_period=3", "online.growth_period=9", "online.explore_end=0.05"})
     on.set(s);

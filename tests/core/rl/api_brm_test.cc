@@ -22,7 +22,7 @@ TEST(BellmanSamples, MergingRules) {
   const UniformPolicy uniform(2);
   Dataset d = {{st(3), 1, 1.0, st(4), false}, {st(3), 1, 1.0, st(4), false}, {st(3), 1, 1.0, st(2), false},
                {st(5), 0, 1.0, st(4), true}};
-  const BellmanSamples per = build_bellman_samples(d, map, uniform, 0.9, Formulation::per_transition);
+  const BellmanSamples per = build_bellman_samples(d, map, uniform, 0.9, Formulation::per_transition, {BiasCoefficient::absorbing});
   ASSERT_EQ(per.target.size(), 3);  // the two identical transitions merge
   EXPECT_EQ(per.count, (std::vector<Index>{2, 1, 1}));
   EXPECT_NEAR(per.bias_coef(0), 0.1, 1e-15);
@@ -127,8 +127,8 @@ TEST(ApiBrm, EpsilonGreedyNextStatePolicyAveragesOverActions) {
   Rng rng(2);
   const Dataset d = collect_episodes(cw, UniformPolicy(2), 50, 20, rng);
   ApiBrmOptions o;
-  o.next_state_policy = NextStatePolicy::epsilon_greedy;
-  o.next_state_epsilon = 0.1;
+  o.evaluation.readings.next_state = NextStatePolicy::epsilon_greedy;
+  o.evaluation.readings.next_state_epsilon = 0.1;
   const ApiBrmResult r = offline_api_brm(d, map, StateActionRbf::isotropic(map.dim(), 1.0), 0.9, o);
   // Both next-state actions enter every Bellman feature: all 16 (s, a) points are in the expansion.
   EXPECT_EQ(r.iterations.back().points, 16);

@@ -23,11 +23,11 @@ TEST(BellmanReadings, CoefficientsOfATerminalTransition) {
   Transition step{State::Constant(2, 0.1), 1, 0.0, State::Constant(2, 0.12), false};
   const Dataset d = {fall, step};
   const double gamma = 0.95;
-  const BellmanSamples absorbing = build_bellman_samples(d, map, next, gamma, Formulation::per_transition);
+  const BellmanSamples absorbing =
+      build_bellman_samples(d, map, next, gamma, Formulation::per_transition, {BiasCoefficient::absorbing, TerminalReading::absorbing});
   EXPECT_NEAR(absorbing.bias_coef(0), 1.0, 1e-15);  // no next-state term after the fall
   EXPECT_NEAR(absorbing.bias_coef(1), 1 - gamma, 1e-15);
-  const BellmanSamples thesis =
-      build_bellman_samples(d, map, next, gamma, Formulation::per_transition, {BiasCoefficient::thesis, TerminalReading::absorbing});
+  const BellmanSamples thesis = build_bellman_samples(d, map, next, gamma, Formulation::per_transition);  // the default
   EXPECT_NEAR(thesis.bias_coef(0), 1 - gamma, 1e-15);  // (1 − γ)b on every residual
   EXPECT_EQ(thesis.expansion.offsets, absorbing.expansion.offsets);  // the features are unchanged
   const BellmanSamples bootstrap =

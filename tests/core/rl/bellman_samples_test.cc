@@ -32,10 +32,15 @@ TEST(BellmanSamples, PerTransitionCoefficientsAndTerminals) {
   Toy t;
   const double gamma = 0.9;
   const Dataset d = {tr(1, 0, 0.0, 2), tr(2, 1, 1.0, 2, true)};
-  const BellmanSamples s = build_bellman_samples(d, t.map, t.next, gamma, Formulation::per_transition);
+  const BellmanSamples s =
+      build_bellman_samples(d, t.map, t.next, gamma, Formulation::per_transition, {BiasCoefficient::absorbing});
   ASSERT_EQ(s.expansion.size(), 2);
   EXPECT_NEAR(s.bias_coef(0), 1 - gamma, 1e-15);  // 1 − γ·(½ + ½)
   EXPECT_NEAR(s.bias_coef(1), 1.0, 1e-15);        // terminal: no next-state term
+  // The default reading is the thesis' (1 − γ) on every sample, the terminal one included.
+  const BellmanSamples th = build_bellman_samples(d, t.map, t.next, gamma, Formulation::per_transition);
+  EXPECT_NEAR(th.bias_coef(0), 1 - gamma, 1e-15);
+  EXPECT_NEAR(th.bias_coef(1), 1 - gamma, 1e-15);
   EXPECT_EQ(s.target(1), 1.0);
   // sample 0: +1 on z(1, 0), −γ/2 on z(2, 0) and z(2, 1)
   const auto& e = s.expansion;

@@ -87,6 +87,30 @@ TEST(OnlineApiBrm, InitialDataSolvedInBatchIsAnExactWarmStart) {
   }
 }
 
+// The ε-greedy next-state reading online (DEVIATIONS I6): with ε = 0 it is the greedy run bit for
+// bit; with ε = 0.1 every report still satisfies the KKT conditions and Q̂ differs.
+TEST(OnlineApiBrm, EpsilonGreedyNextStatePolicy) {
+  const ChainWalk cw;
+  const StateActionMap map(cw);
+  auto run = [&](NextStatePolicy p, double eps) {
+    OnlineOptions o;
+    o.steps = 300;
+    o.evaluation.readings.next_state = p;
+    o.evaluation.readings.next_state_epsilon = eps;
+    Rng rng(5);
+    const OnlineResult r = online_api_brm(cw, map, StateActionRbf::isotropic(map.dim(), 1.0), o, rng, [](const OnlineReport& rep) {
+      EXPECT_EQ(rep.svr.status, svr::Status::converged);
+      EXPECT_LT(rep.svr.kkt_violation, 1e-8);
+    });
+    Matrix q(8, 2);
+    for (int s = 0; s < 8; ++s) q.row(s) = r.q->values(State::Constant(1, s + 1)).transpose();
+    return q;
+  };
+  const Matrix greedy = run(NextStatePolicy::greedy, 0.1);
+  EXPECT_EQ(run(NextStatePolicy::epsilon_greedy, 0.0), greedy);
+  EXPECT_GT((run(NextStatePolicy::epsilon_greedy, 0.1) - greedy).cwiseAbs().maxCoeff(), 1e-3);
+}
+
 TEST(OfflineApiBrm, IncrementalSolverEqualsBatch) {
   const ChainWalk cw;
   const StateActionMap map(cw);

@@ -1,0 +1,125 @@
+#!/usr/bin/python3
+"""The readings matrix of the Chapter 5 seed studies (docs/RESULTS.md §5, docs/CLAIMS.md).
+
+Every reading sets all five switches explicitly, so a run does not depend on the binary's
+defaults. The study varies one switch at a time from the defaults, plus the all-thesis and the
+all-deviation combinations (docs/DEVIATIONS.md K1, K8, K9, K10, I6):
+
+  switch                  thesis side (printed)       deviation side
+  svr.bias_coefficient    thesis  (1 - gamma)b        absorbing  c_t = 1 - gamma(1 - d_t)
+  api.terminal            bootstrap (no special case) absorbing  (Q(terminal) = 0)
+  kernel.sigma_reading    weight                      bandwidth
+  api.formulation         merged_sa (§3.11)           per_transition
+  api.next_state_policy   greedy (Algorithms 1, 3)    epsilon_greedy (0.1, averaged)
+
+The defaults are the printed form where it is well-defined and `absorbing` for terminal states.
+For each (reading, config) it runs continuous_seeds.py and copies its seeds.csv and summary.md to
+RESULTS/READING/CONFIG.{seeds.csv,summary.md}; the run folders stay under --work. A pair whose
+seeds.csv already exists is skipped unless --redo, so an interrupted study resumes.
+
+usage: readings_study.py --bin build/release/apibrm [--readings defaults,bias_absorbing,...]
+                         [--configs inverted_pendulum_online,...] [--seeds 1-5] [--jobs 2]
+                         [--results docs/results/readings] [--work /tmp/readings]
+"""
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+
+DEFAULTS = {"svr.bias_coefficient": "thesis", "api.terminal": "absorbing", "kernel.sigma_reading": "weight",
+            "api.formulation": "per_transition", "api.next_state_policy": "greedy"}
+THESIS = {"svr.bias_coefficient": "thesis", "api.terminal": "bootstrap", "kernel.sigma_reading": "weight",
+          "api.formulation": "merged_sa", "api.next_state_policy": "greedy"}
+DEVIATION = {"svr.bias_coefficient": "absorbing", "api.terminal": "absorbing", "kernel.sigma_reading": "bandwidth",
+             "api.formulation": "per_transition", "api.next_state_policy": "epsilon_greedy"}
+
+
+def one_switch(key, value):
+    r = dict(DEFAULTS)
+    r[key] = value
+    return r
+
+
+READINGS = {
+    "defaults": DEFAULTS,
+    "bias_absorbing": one_switch("svr.bias_coefficient", "absorbing"),
+    "terminal_bootstrap": one_switch("api.terminal", "bootstrap"),
+    "sigma_bandwidth": one_switch("kernel.sigma_reading", "bandwidth"),
+    "samples_merged": one_switch("api.formulation", "merged_sa"),
+    "next_state_epsilon_greedy": one_switch("api.next_state_policy", "epsilon_greedy"),
+    "all_thesis": THESIS,
+    "all_deviation": DEVIATION,
+}
+
+# The bicycle at 50 s of simulated time until the full runs fit (docs/RESULTS.md §3).
+SHORT_BICYCLE = ["online.steps=5000", "online.explore_end_step=2000", "evaluation.every=0"]
+CONFIGS = {
+    "inverted_pendulum_online": [],
+    "cart_pole_online": [],
+    "car_on_hill_online": [],
+    "car_on_hill_online_local": [],
+    "car_on_hill_growth": [],
+    "bicycle_balance_online": SHORT_BICYCLE,
+    "bicycle_ride_online": SHORT_BICYCLE,
+}
+
+
+def reading_sets(name):
+    return [f"{k}={v}" for k, v in READINGS[name].items()]
+
+
+def run_pair(args, reading, config):
+    dest = os.path.join(args.results, reading)
+    seeds_csv = os.path.join(dest, f"{config}.seeds.csv")
+    if os.path.exists(seeds_csv) and not args.redo:
+        print(f"skip {reading}/{config}: {seeds_csv} exists", flush=True)
+        return
+    work = os.path.join(args.work, reading, config)
+    cmd = [sys.executable, os.path.join(HERE, "continuous_seeds.py"), "--bin", args.bin,
+           "--config", os.path.join(ROOT, "experiments", "configs", config + ".toml"),
+           "--seeds", args.seeds, "--jobs", str(args.jobs), "--out", work, "--reuse"]
+    for s in reading_sets(reading) + CONFIGS[config]:
+        cmd += ["--set", s]
+    print(f"run {reading}/{config}: seeds {args.seeds}", flush=True)
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    os.makedirs(dest, exist_ok=True)
+    for src, dst in (("seeds.csv", seeds_csv), ("summary.md", os.path.join(dest, f"{config}.summary.md"))):
+        shutil.copyfile(os.path.join(work, src), dst + ".tmp")
+        os.replace(dst + ".tmp", dst)
+    print(f"done {reading}/{config}", flush=True)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--bin", default=os.path.join(ROOT, "build", "release", "apibrm"))
+    ap.add_argument("--readings", default=",".join(READINGS))
+    ap.add_argument("--configs", default=",".join(CONFIGS))
+    ap.add_argument("--seeds", default="1-5")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--results", default=os.path.join(ROOT, "docs", "results", "readings"))
+    ap.add_argument("--work", default="/tmp/readings")
+    ap.add_argument("--redo", action="store_true", help="re-run pairs whose seeds.csv exists")
+    ap.add_argument("--list", action="store_true", help="print every reading's switches and exit")
+    args = ap.parse_args()
+    if args.list:
+        for name in READINGS:
+            print(name + ": " + " ".join(reading_sets(name)))
+        return
+    for name in args.readings.split(","):
+        if name not in READINGS:
+            sys.exit(f"--readings: unknown reading {name!r} (known: {', '.join(READINGS)})")
+    for name in args.configs.split(","):
+        if name not in CONFIGS:
+            sys.exit(f"--configs: unknown config {name!r} (known: {', '.join(CONFIGS)})")
+    args.bin = os.path.abspath(args.bin)
+    for reading in args.readings.split(","):
+        for config in args.configs.split(","):
+            run_pair(args, reading, config)
+
+
+if __name__ == "__main__":
+    main()
