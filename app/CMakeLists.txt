@@ -11,6 +11,7 @@ add_library(apibrm_cli OBJECT
   svr_command.cc
   simulate_command.cc
   evaluate_command.cc
+  reference_command.cc
   check_mixing.cc
   check_bound.cc
   check_rate.cc

@@ -9,6 +9,8 @@ add_library(apibrm_theory
   capacity_grams.cc
   bounds.cc
   grid_value_iteration.cc
+  lqr.cc
+  reference_controllers.cc
   interpolant.cc
   slopes.cc
   finite_run.cc

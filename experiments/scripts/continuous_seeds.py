@@ -7,8 +7,13 @@ manifest.json, and prints and writes (seeds.csv, summary.md) mean ± 95 % confid
 the evaluation grid, the support-vector fraction |S ∪ E| / n and margin fraction |S| / n, whether
 the final trajectory reached the goal, wall time and peak memory.
 
+With --command reference it runs `apibrm reference CONFIG --seed S` instead: the reference
+controller (grid value iteration or LQR) scored with the same grid, runs, caps and streams; the
+quantities a reference does not have (support vectors, samples) are left empty.
+
 usage: continuous_seeds.py --bin build/release/apibrm --config CONFIG
                            [--seeds 1-10] [--jobs 2] [--out DIR] [--set k=v ...] [--reuse]
+                           [--command run|reference]
 """
 import argparse
 import csv
@@ -50,7 +55,7 @@ def mean_ci(values):
 def run_one(args, seed):
     run_dir = os.path.join(args.out, f"seed{seed}")
     if not (args.reuse and os.path.exists(os.path.join(run_dir, "manifest.json"))):
-        cmd = [args.bin, "run", args.config, "--seed", str(seed), "--out", run_dir, "--overwrite"]
+        cmd = [args.bin, args.command, args.config, "--seed", str(seed), "--out", run_dir, "--overwrite"]
         for s in args.set:
             cmd += ["--set", s]
         env = dict(os.environ, APIBRM_NO_PROGRESS="1")
@@ -60,9 +65,11 @@ def run_one(args, seed):
     row = {"seed": seed}
     for key, _ in FIELDS:
         if key == "wall_s":
-            row[key] = m["timings"]["wall_s"]
+            row[key] = m["timings"]["wall_s"] if "timings" in m else m["controller"]["build_s"]
         elif key == "peak_memory_mb":
-            row[key] = m["peak_memory_kb"] / 1024.0
+            row[key] = m["peak_memory_kb"] / 1024.0 if "peak_memory_kb" in m else ""
+        elif key not in m["results"]:
+            row[key] = ""
         else:
             v = m["results"][key]
             row[key] = float(v) if not isinstance(v, bool) else (1.0 if v else 0.0)
@@ -78,6 +85,8 @@ def main():
     ap.add_argument("--out", default=None)
     ap.add_argument("--set", action="append", default=[], help="extra --set key=value for every run")
     ap.add_argument("--reuse", action="store_true", help="keep the runs whose manifest.json already exists in --out")
+    ap.add_argument("--command", choices=["run", "reference"], default="run",
+                    help="reference: score the reference controller instead of learning")
     args = ap.parse_args()
     seeds = parse_seeds(args.seeds)
     args.out = args.out or tempfile.mkdtemp(prefix="continuous_seeds_")
@@ -92,7 +101,9 @@ def main():
     lines = [f"{name}: {len(seeds)} seeds ({args.seeds}){' with ' + ' '.join(args.set) if args.set else ''}", "",
              "| quantity | mean ± 95% CI | min | max |", "|---|---|---|---|"]
     for key, label in FIELDS:
-        vals = [r[key] for r in rows]
+        vals = [r[key] for r in rows if r[key] != ""]
+        if not vals:
+            continue
         m, h = mean_ci(vals)
         lines.append(f"| {label} | {m:.4g} ± {h:.2g} | {min(vals):.4g} | {max(vals):.4g} |")
     text = "\n".join(lines) + "\n"

@@ -14,7 +14,8 @@ all-deviation combinations (docs/DEVIATIONS.md K1, K8, K9, K10, I6):
 
 The defaults are the printed form where it is well-defined and `absorbing` for terminal states.
 For each (reading, config) it runs continuous_seeds.py and copies its seeds.csv and summary.md to
-RESULTS/READING/CONFIG.{seeds.csv,summary.md}; the run folders stay under --work. A pair whose
+RESULTS/READING/CONFIG.{seeds.csv,summary.md}; the run folders stay under --work. The name
+`reference` instead scores the reference controllers (apibrm reference) into RESULTS/reference/. A pair whose
 seeds.csv already exists is skipped unless --redo, so an interrupted study resumes.
 
 usage: readings_study.py --bin build/release/apibrm [--readings defaults,bias_absorbing,...]
@@ -68,8 +69,12 @@ CONFIGS = {
 }
 
 
+# Not a reading: the reference controllers (apibrm reference), scored on the same grids and seeds.
+REFERENCE = "reference"
+
+
 def reading_sets(name):
-    return [f"{k}={v}" for k, v in READINGS[name].items()]
+    return [] if name == REFERENCE else [f"{k}={v}" for k, v in READINGS[name].items()]
 
 
 def run_pair(args, reading, config):
@@ -82,6 +87,8 @@ def run_pair(args, reading, config):
     cmd = [sys.executable, os.path.join(HERE, "continuous_seeds.py"), "--bin", args.bin,
            "--config", os.path.join(ROOT, "experiments", "configs", config + ".toml"),
            "--seeds", args.seeds, "--jobs", str(args.jobs), "--out", work, "--reuse"]
+    if reading == REFERENCE:
+        cmd += ["--command", "reference"]
     for s in reading_sets(reading) + CONFIGS[config]:
         cmd += ["--set", s]
     print(f"run {reading}/{config}: seeds {args.seeds}", flush=True)
@@ -110,7 +117,7 @@ def main():
             print(name + ": " + " ".join(reading_sets(name)))
         return
     for name in args.readings.split(","):
-        if name not in READINGS:
+        if name not in READINGS and name != REFERENCE:
             sys.exit(f"--readings: unknown reading {name!r} (known: {', '.join(READINGS)})")
     for name in args.configs.split(","):
         if name not in CONFIGS:

@@ -87,6 +87,12 @@ check "offline pendulum: iterations.csv has a row per iteration" '[ $(wc -l < of
 check "evaluate reproduces an offline run's evaluation.csv" 'cmp -s offpend/evaluation.csv offpend_eval/evaluation.csv && [ ! -s err.txt ]'
 "$bin" evaluate pend/model.json --out pend_eval > /dev/null 2> err.txt
 check "evaluate reproduces an online run's evaluation.csv" 'cmp -s pend/evaluation.csv pend_eval/evaluation.csv'
+"$bin" reference "$src/experiments/configs/car_on_hill_online_local.toml" --nodes 41,41 --out ref_car > ref_out.txt 2> err.txt; rc=$?
+check "reference: the car's grid VI is scored" '[ $rc -eq 0 ] && [ -s ref_car/evaluation.csv ] && [ -s ref_car/trajectory.csv ] && grep -q "result: score" ref_out.txt && grep -q grid_vi ref_car/manifest.json'
+"$bin" reference "$src/experiments/configs/car_on_hill_online_local.toml" --nodes 41,41 --out ref_car2 > /dev/null 2>&1
+check "reference: same seed, same evaluation.csv" 'cmp -s ref_car/evaluation.csv ref_car2/evaluation.csv'
+bad "reference: unknown controller" "--controller pid" reference "$src/experiments/configs/car_on_hill_online_local.toml" --controller pid --out badrun
+bad "reference: lqr has no car equilibrium" "--controller lqr" reference "$src/experiments/configs/car_on_hill_online_local.toml" --controller lqr --out badrun
 bad "evaluate: only evaluation keys" "--set svr.C=2" evaluate offpend/model.json --set svr.C=2 --out badrun
 printf '{"format": "apibrm-model", "format_version": 7}' > old.json
 bad "evaluate: another format version" "format version 7" evaluate old.json --out badrun
