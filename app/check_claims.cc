@@ -18,11 +18,16 @@ int check_claims(const Args& args) {
   manifest["seed"] = context.run.setup.seed;
   manifest["options"] = {{"recorded", recorded}};
   nlohmann::json verdicts = nlohmann::json::array();
-  for (const theory::Claim& c : claims) verdicts.push_back({{"claim", c.id}, {"verdict", c.verdict}});
+  for (const theory::Claim& c : claims) {
+    nlohmann::json row = {{"claim", c.id}, {"statement", c.statement}, {"verdict", c.verdict}};
+    for (const theory::ReadingVerdict& r : c.by_reading) row["by_reading"][r.reading] = r.verdict;
+    verdicts.push_back(row);
+  }
   manifest["results"] = {{"claims", verdicts}};
   const std::string written = write_check_folder(
       args, "claims",
-      {{"claims.md", theory::ledger_markdown(claims, recorded, APIBRM_VERSION)}, {"claims.csv", theory::ledger_csv(claims)}},
+      {{"claims.md", theory::ledger_markdown(claims, recorded, APIBRM_VERSION)}, {"claims.csv", theory::ledger_csv(claims)},
+       {"claims_by_reading.csv", theory::ledger_readings_csv(claims)}},
       manifest);
   std::cout << theory::ledger_text(claims) << "  wrote " << written << "\n";
   return 0;
@@ -32,13 +37,15 @@ const RegisterCommand registered({
     "check claims",
     "the claims ledger: every checkable statement of the thesis with its computation and verdict (docs/CLAIMS.md)",
     "",
-    {{"--recorded", "DIR", "docs/results", "folder of the recorded seed studies the Chapter 5 sparsity rows read"},
+    {{"--recorded", "DIR", "docs/results", "folder of the recorded studies; the Chapter 5 rows read its readings/ matrix"},
      out_flag("runs/claims"),
      overwrite_flag()},
     "The exact rows run on the 8-state chain walk of §5.5 (default config, seed 1, 10 policy iterations) in about half "
-    "a second; the sparsity rows read the seed studies in --recorded. Verdicts: holds, fails, not checkable, and "
-    "'holds for |S| only' where only the margin vectors satisfy a sparsity claim. Writes claims.md, claims.csv, "
-    "manifest.json.",
+    "a second. The Chapter 5 rows (balancing, the goal, sparsity) read the readings matrix recorded under "
+    "--recorded/readings (experiments/scripts/readings_study.py) and give a verdict under every reading, beside the "
+    "reference controller: holds or fails when the 95 % interval over the seeds lies on one side of the threshold, "
+    "undecided when it contains it, and 'holds for |S| only' where only the margin vectors satisfy a sparsity claim. "
+    "Writes claims.md, claims.csv, claims_by_reading.csv, manifest.json.",
     check_claims,
 });
 

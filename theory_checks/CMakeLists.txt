@@ -27,7 +27,9 @@ add_library(apibrm_theory
   claims/thm_4_3.cc
   claims/thm_4_2.cc
   claims/eq_4_17_4_20.cc
-  claims/sparsity.cc)
+  claims/sparsity.cc
+  claims/chapter5.cc
+  claims/reading_study.cc)
 add_library(apibrm::theory ALIAS apibrm_theory)
 set_target_properties(apibrm_theory PROPERTIES EXPORT_NAME theory OUTPUT_NAME apibrm_theory)
 target_link_libraries(apibrm_theory PUBLIC apibrm::config PRIVATE apibrm_warnings)

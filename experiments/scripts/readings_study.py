@@ -100,6 +100,17 @@ def run_pair(args, reading, config):
     print(f"done {reading}/{config}", flush=True)
 
 
+def write_legend(results):
+    """RESULTS/readings.csv: every reading in the study's order with its switches (the ledger's legend)."""
+    os.makedirs(results, exist_ok=True)
+    path = os.path.join(results, "readings.csv")
+    with open(path + ".tmp", "w") as f:
+        f.write("reading,switches\n")
+        for name in READINGS:
+            f.write(f"{name},{' '.join(reading_sets(name))}\n")
+    os.replace(path + ".tmp", path)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--bin", default=os.path.join(ROOT, "build", "release", "apibrm"))
@@ -113,6 +124,7 @@ def main():
     ap.add_argument("--list", action="store_true", help="print every reading's switches and exit")
     args = ap.parse_args()
     if args.list:
+        write_legend(args.results)
         for name in READINGS:
             print(name + ": " + " ".join(reading_sets(name)))
         return
@@ -122,6 +134,7 @@ def main():
     for name in args.configs.split(","):
         if name not in CONFIGS:
             sys.exit(f"--configs: unknown config {name!r} (known: {', '.join(CONFIGS)})")
+    write_legend(args.results)
     args.bin = os.path.abspath(args.bin)
     for reading in args.readings.split(","):
         for config in args.configs.split(","):

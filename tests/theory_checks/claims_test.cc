@@ -1,6 +1,7 @@
 // The claims ledger (theory_checks/claims/): one row per table entry with distinct names, every
-// verdict one of the four, thesis lines on every row, the sparsity rows not checkable without
-// recorded studies and judged from a planted study.
+// verdict one of the five, thesis lines on every row, the Chapter 5 rows not checkable without a
+// recorded readings matrix and judged per reading from a planted one (holds, undecided, holds for
+// |S| only, not run), with the second table of claims.md and claims_by_reading.csv.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,11 +18,11 @@ namespace {
 TEST(Claims, TableAndVerdicts) {
   std::set<std::string> names;
   for (const ClaimRow& r : claim_rows()) EXPECT_TRUE(names.insert(r.name).second) << r.name;
-  EXPECT_EQ(claim_rows().size(), 14u);
+  EXPECT_EQ(claim_rows().size(), 19u);
   const LedgerContext context(Config::defaults(), "/nonexistent");
   const std::vector<Claim> claims = run_ledger(context);
-  ASSERT_EQ(claims.size(), 14u);
-  const std::set<std::string> verdicts = {"holds", "fails", "not checkable", "holds for |S| only"};
+  ASSERT_EQ(claims.size(), 19u);
+  const std::set<std::string> verdicts = {"holds", "fails", "not checkable", "holds for |S| only", "undecided"};
   for (const Claim& c : claims) {
     EXPECT_TRUE(verdicts.count(c.verdict)) << c.id << ": " << c.verdict;
     EXPECT_FALSE(c.where.empty()) << c.id;
@@ -30,22 +31,38 @@ TEST(Claims, TableAndVerdicts) {
   EXPECT_EQ(claims[0].id, "Thm 2.1");
   EXPECT_EQ(claims[0].verdict, "holds");
   EXPECT_EQ(claims[3].verdict, "fails");  // eq. 3.39 (DEVIATIONS T6)
-  for (size_t i = 9; i < 14; ++i) EXPECT_EQ(claims[i].verdict, "not checkable") << claims[i].statement;
+  for (size_t i = 9; i < 19; ++i) EXPECT_EQ(claims[i].verdict, "not checkable") << claims[i].statement;
   EXPECT_NE(ledger_markdown(claims, "/nonexistent", "x").find("| Thm 2.1 |"), std::string::npos);
   const std::string csv = ledger_csv(claims);
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 15);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 20);
 }
 
-TEST(Claims, SparsityFromAPlantedStudy) {
+TEST(Claims, ChapterFiveFromAPlantedReadingsMatrix) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("claims_test_" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir / "inverted_pendulum_online.seeds.csv")
-      << "seed,support_fraction_last,margin_fraction_last\n1,0.03,0.01\n2,0.05,0.02\n";
-  std::ofstream(dir / "car_on_hill_online.seeds.csv") << "seed,support_fraction_last,margin_fraction_last\n1,0.4,0.04\n";
+  const std::filesystem::path m = dir / "readings";
+  for (const char* sub : {"defaults", "bias_absorbing", "reference"}) std::filesystem::create_directories(m / sub);
+  std::ofstream(m / "readings.csv") << "reading,switches\ndefaults,a=1\nbias_absorbing,a=2\n";
+  const std::string header = "seed,support_fraction_last,margin_fraction_last,survived_fraction\n";
+  std::ofstream(m / "defaults" / "inverted_pendulum_online.seeds.csv") << header << "1,0.03,0.01,0.95\n2,0.035,0.01,0.97\n3,0.04,0.01,0.99\n";
+  std::ofstream(m / "bias_absorbing" / "inverted_pendulum_online.seeds.csv") << header << "1,0.4,0.01,0.1\n2,0.5,0.01,0.9\n";
+  std::ofstream(m / "reference" / "inverted_pendulum_online.seeds.csv") << "seed,survived_fraction\n1,1\n2,1\n";
   const LedgerContext context(Config::defaults(), dir.string());
-  EXPECT_EQ(claim_sparsity_pendulum(context).verdict, "holds");       // mean 4 % < 5 %
-  EXPECT_EQ(claim_sparsity_car(context).verdict, "holds for |S| only");  // 40 % > 10 % > 4 %
-  EXPECT_EQ(claim_sparsity_cart_pole(context).verdict, "not checkable");
+  const Claim sparse = claim_sparsity_pendulum(context);
+  ASSERT_EQ(sparse.by_reading.size(), 2u);
+  EXPECT_EQ(sparse.verdict, "holds");  // 3.5 % ± 1.2 % < 5 %
+  EXPECT_EQ(sparse.by_reading[1].verdict, "holds for |S| only");  // 45 % > 5 % > 1 %
+  const Claim balance = claim_pendulum_balancing(context);
+  EXPECT_EQ(balance.verdict, "holds");                      // 0.97 ± 0.05 ≥ 0.9 × 1
+  EXPECT_EQ(balance.by_reading[1].verdict, "undecided");    // 0.5 ± 5.1 contains 0.9
+  EXPECT_EQ(claim_car_top(context).by_reading[0].verdict, "not run");
+  EXPECT_EQ(claim_cart_pole_balancing(context).verdict, "not checkable");  // no reference recorded
+  const std::vector<Claim> rows = {sparse, balance};
+  const std::string md = ledger_markdown(rows, dir.string(), "x");
+  EXPECT_NE(md.find("## Chapter 5 under each reading"), std::string::npos);
+  EXPECT_NE(md.find("| claim | reference controller | defaults | bias_absorbing |"), std::string::npos);
+  EXPECT_NE(md.find("\\|S\\|/n"), std::string::npos);  // pipes inside a cell are escaped
+  const std::string csv = ledger_readings_csv(rows);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 3);  // header, then reference + 2 readings per claim
   std::filesystem::remove_all(dir);
 }
 

@@ -1,7 +1,8 @@
 // The claims ledger (`apibrm check claims`, docs/CLAIMS.md): the thesis' checkable statements, each
 // a small function in its own file of theory_checks/claims/, listed in one table (ledger.cc).
 // Exact rows run on the 8-state chain walk of §5.5 (the default config, seed 1, 10 policy
-// iterations); the Chapter 5 sparsity rows read recorded seed studies (CSV files in `recorded`).
+// iterations); the Chapter 5 rows read the recorded readings matrix (CSV files under `recorded`)
+// and give a verdict per reading, with the reference controllers' numbers beside them.
 #pragma once
 
 #include <functional>
@@ -14,8 +15,15 @@
 
 namespace apibrm::theory {
 
+// A Chapter 5 claim's verdict under one reading of the readings matrix (docs/RESULTS.md §5).
+struct ReadingVerdict {
+  std::string reading, verdict, numbers;
+};
+
 struct Claim {
   std::string id, statement, where, computation, verdict, numbers;  // where: thesis line numbers
+  std::vector<ReadingVerdict> by_reading;  // Chapter 5 rows: one verdict per reading
+  std::string reference;                   // Chapter 5 rows: the reference controller's numbers
 };
 
 // What every row reads: the defaults, the chain-walk run with K = 10, Q*, the recorded studies.
@@ -45,6 +53,7 @@ std::vector<Claim> run_ledger(const LedgerContext& context);
 // claims.md (docs/CLAIMS.md), claims.csv and the summary lines of `apibrm check claims`.
 std::string ledger_markdown(const std::vector<Claim>& claims, const std::string& recorded, const std::string& version);
 std::string ledger_csv(const std::vector<Claim>& claims);
+std::string ledger_readings_csv(const std::vector<Claim>& claims);  // claims_by_reading.csv: one row per (claim, reading)
 std::string ledger_text(const std::vector<Claim>& claims);
 
 // The rows (one file each).
@@ -62,6 +71,11 @@ Claim claim_sparsity_cart_pole(const LedgerContext& c);       // sparsity.cc
 Claim claim_sparsity_car(const LedgerContext& c);             // sparsity.cc
 Claim claim_sparsity_bicycle_balance(const LedgerContext& c); // sparsity.cc
 Claim claim_sparsity_bicycle_ride(const LedgerContext& c);    // sparsity.cc
+Claim claim_pendulum_balancing(const LedgerContext& c);       // chapter5.cc
+Claim claim_cart_pole_balancing(const LedgerContext& c);      // chapter5.cc
+Claim claim_car_top(const LedgerContext& c);                  // chapter5.cc
+Claim claim_bicycle_balancing(const LedgerContext& c);        // chapter5.cc
+Claim claim_bicycle_riding(const LedgerContext& c);           // chapter5.cc
 
 // Number formatting of the ledger's prose (%.*g).
 std::string num(double v, int digits = 4);

@@ -1,56 +1,51 @@
 // Chapter 5's sparsity claims (thesis lines 8152-8153, 8241-8242, 8520-8522, 8690-8692,
-// 8735-8737): the support vectors stay below 5 % or 10 % of the samples. Read from the recorded
-// 10-seed studies (experiments/scripts/continuous_seeds.py); DEVIATIONS E7 for |S| against |S ∪ E|.
+// 8735-8737): the support vectors stay below 5 % or 10 % of the samples, judged per reading of the
+// recorded readings matrix (experiments/scripts/readings_study.py). Support vectors are |S ∪ E|
+// (β ≠ 0); where only the margin vectors |S| satisfy the claim the verdict says so (DEVIATIONS E7).
 #include "theory_checks/claims/ledger.h"
-#include "theory_checks/claims/recorded.h"
+#include "theory_checks/claims/reading_study.h"
 
 namespace apibrm::theory {
 
 namespace {
 struct Sparsity {
-  std::string domain, file, where;
+  std::string domain, config, where;
   double claim;
 };
 
+ReadingVerdict sparsity_verdict(const LedgerContext& ctx, const Sparsity& st, const std::string& reading) {
+  const Estimate sv = recorded_estimate(ctx.recorded, reading, st.config, "support_fraction_last");
+  const Estimate margin = recorded_estimate(ctx.recorded, reading, st.config, "margin_fraction_last");
+  std::string verdict = threshold_verdict(sv, st.claim, false);
+  if (verdict != "holds" && threshold_verdict(margin, st.claim, false) == "holds") verdict = "holds for |S| only";
+  return {reading, verdict, sv.seeds == 0 ? "not run" : sv.text() + ", |S|/n " + num(margin.mean, 3)};
+}
+
 Claim sparsity_claim(const LedgerContext& ctx, const Sparsity& st) {
-  const auto rows = read_table(std::filesystem::path(ctx.recorded) / st.file);
-  Claim c{"§5 sparsity", "the support vectors stay below " + num(100 * st.claim) + " % of the samples (" + st.domain + ")",
-          st.where,
-          "the recorded 10-seed study " + ctx.recorded + "/" + st.file +
-              " (experiments/scripts/continuous_seeds.py): mean final |S ∪ E|/n (β ≠ 0) and |S|/n (margin vectors only)",
-          "not checkable", ""};
-  if (rows.empty()) {
-    c.numbers = "no recorded study at " + ctx.recorded + "/" + st.file + " (run the script, or pass --recorded DIR)";
-    return c;
-  }
-  double sv = 0, margin = 0;
-  for (const auto& r : rows) {
-    sv += std::stod(r.at("support_fraction_last"));
-    margin += std::stod(r.at("margin_fraction_last"));
-  }
-  sv /= static_cast<double>(rows.size());
-  margin /= static_cast<double>(rows.size());
-  c.verdict = sv < st.claim ? "holds" : margin < st.claim ? "holds for |S| only" : "fails";
-  c.numbers = std::to_string(rows.size()) + " seeds: |S ∪ E|/n = " + num(100 * sv, 3) + " %, |S|/n = " + num(100 * margin, 3) +
-              " % (DEVIATIONS E7)";
+  Claim c{"§5 sparsity", "the support vectors stay below " + num(100 * st.claim) + " % of the samples (" + st.domain + ")", st.where,
+          "the readings matrix of `" + st.config +
+              "` (experiments/scripts/readings_study.py): final |S ∪ E|/n (β ≠ 0), mean ± 95 % CI over the seeds, and |S|/n "
+              "(margin vectors only, DEVIATIONS E7)",
+          "", "", {}, "no support vectors (a controller)"};
+  judge_by_reading(c, ctx.recorded, [&](const std::string& reading) { return sparsity_verdict(ctx, st, reading); });
   return c;
 }
 }  // namespace
 
 Claim claim_sparsity_pendulum(const LedgerContext& c) {
-  return sparsity_claim(c, {"inverted pendulum", "inverted_pendulum_online.seeds.csv", "8152-8153", 0.05});
+  return sparsity_claim(c, {"inverted pendulum", "inverted_pendulum_online", "8152-8153", 0.05});
 }
 Claim claim_sparsity_cart_pole(const LedgerContext& c) {
-  return sparsity_claim(c, {"cart-pole", "cart_pole_online.seeds.csv", "8241-8242", 0.10});
+  return sparsity_claim(c, {"cart-pole", "cart_pole_online", "8241-8242", 0.10});
 }
 Claim claim_sparsity_car(const LedgerContext& c) {
-  return sparsity_claim(c, {"car on the hill", "car_on_hill_online.seeds.csv", "8520-8522", 0.10});
+  return sparsity_claim(c, {"car on the hill", "car_on_hill_online", "8520-8522", 0.10});
 }
 Claim claim_sparsity_bicycle_balance(const LedgerContext& c) {
-  return sparsity_claim(c, {"bicycle balancing (50 s of the thesis' 500 s)", "bicycle_balance_5000.seeds.csv", "8690-8692", 0.05});
+  return sparsity_claim(c, {"bicycle balancing, 50 s of the thesis' 500 s", "bicycle_balance_online", "8690-8692", 0.05});
 }
 Claim claim_sparsity_bicycle_ride(const LedgerContext& c) {
-  return sparsity_claim(c, {"bicycle riding (50 s of the thesis' 500 s)", "bicycle_ride_5000.seeds.csv", "8735-8737", 0.05});
+  return sparsity_claim(c, {"bicycle riding, 50 s of the thesis' 500 s", "bicycle_ride_online", "8735-8737", 0.05});
 }
 
 }  // namespace apibrm::theory

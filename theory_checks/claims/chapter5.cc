@@ -1,0 +1,69 @@
+// Chapter 5's performance claims, judged per reading of the readings matrix against the reference
+// controllers (docs/RESULTS.md §5): the pendulum (line 8136), the cart-pole (8234-8236) and the
+// bicycle (8683-8686) balance, the car reaches the top from (−0.5, 0) (Fig. 5.18, lines 8461,
+// 8480), the bicycle rides to the goal (Fig. 5.25, lines 8745-8748).
+//   balancing: the survived fraction of the evaluation episodes (the config's grid, runs and cap)
+//              must reach 90 % of the reference controller's, which shows what is recoverable;
+//   the goal:  the final greedy trajectory reaches the goal in at least half of the seeds ("a
+//              typical trajectory").
+// A verdict is decided only when the 95 % interval over the seeds lies on one side.
+#include "theory_checks/claims/ledger.h"
+#include "theory_checks/claims/reading_study.h"
+
+namespace apibrm::theory {
+
+namespace {
+
+struct Performance {
+  std::string id, statement, where, config, statistic, what, label;
+  bool relative;     // the threshold is `level` × the reference controller's mean
+  double level;
+};
+
+Claim performance_claim(const LedgerContext& ctx, const Performance& p) {
+  const Estimate ref = recorded_estimate(ctx.recorded, "reference", p.config, p.statistic);
+  const double threshold = p.relative ? p.level * ref.mean : p.level;
+  Claim c{p.id, p.statement, p.where,
+          "the readings matrix of `" + p.config + "` (Method-2, experiments/scripts/readings_study.py): " + p.what +
+              ", mean ± 95 % CI over the seeds, against " + (p.relative ? num(100 * p.level) + " % of the reference controller's" : num(p.level)) +
+              " (threshold " + num(threshold, 3) + ")",
+          "", "", {}, p.label + " " + ref.text()};
+  if (p.relative && ref.seeds == 0) {
+    c.verdict = "not checkable";
+    c.numbers = "no reference controller recorded (readings_study.py --readings reference)";
+    return c;
+  }
+  judge_by_reading(c, ctx.recorded, [&](const std::string& reading) {
+    const Estimate e = recorded_estimate(ctx.recorded, reading, p.config, p.statistic);
+    return ReadingVerdict{reading, threshold_verdict(e, threshold, true), e.seeds ? p.label + " " + e.text() : e.text()};
+  });
+  return c;
+}
+
+const std::string kBalance = "the survived fraction of the evaluation episodes";
+const std::string kGoal = "the fraction of seeds whose final greedy trajectory reaches the goal";
+
+}  // namespace
+
+Claim claim_pendulum_balancing(const LedgerContext& c) {
+  return performance_claim(c, {"§5.6 balancing", "online API-BRMε balances the inverted pendulum (score over a grid of initial states, up to 3000 steps)",
+                               "8136-8137", "inverted_pendulum_online", "survived_fraction", kBalance, "survived", true, 0.9});
+}
+Claim claim_cart_pole_balancing(const LedgerContext& c) {
+  return performance_claim(c, {"§5.7 balancing", "online API-BRMε balances the cart-pole (score over a grid of initial states, up to 3000 steps)",
+                               "8234-8236", "cart_pole_online", "survived_fraction", kBalance, "survived", true, 0.9});
+}
+Claim claim_car_top(const LedgerContext& c) {
+  return performance_claim(c, {"§5.8 goal", "a typical trajectory of the learned policy from (−0.5, 0) reaches the top of the hill (Fig. 5.18)",
+                               "8461, 8480", "car_on_hill_online", "trajectory_goal", kGoal, "goal in", false, 0.5});
+}
+Claim claim_bicycle_balancing(const LedgerContext& c) {
+  return performance_claim(c, {"§5.9 balancing", "online API-BRMε balances the bicycle (score over S₀ = {(0, 0, 0, 0, ψ₀)}; 50 s of the thesis' 500 s)",
+                               "8683-8686", "bicycle_balance_online", "survived_fraction", kBalance, "survived", true, 0.9});
+}
+Claim claim_bicycle_riding(const LedgerContext& c) {
+  return performance_claim(c, {"§5.9 goal", "the final policy rides the bicycle to the goal at (1000, 0) (Fig. 5.25; 50 s of the thesis' 500 s)",
+                               "8745-8748", "bicycle_ride_online", "trajectory_goal", kGoal, "goal in", false, 0.5});
+}
+
+}  // namespace apibrm::theory

@@ -1,0 +1,82 @@
+#include "theory_checks/claims/reading_study.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "theory_checks/claims/recorded.h"
+
+namespace apibrm::theory {
+
+namespace {
+
+// Two-sided 95 % quantiles t_{0.975, df} of Student's t, df = 1..30 (as continuous_seeds.py).
+double t975(int df) {
+  static const double t[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                             2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                             2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  return df >= 1 && df <= 30 ? t[df - 1] : 1.960;
+}
+
+std::filesystem::path study_file(const std::string& recorded, const std::string& reading, const std::string& config) {
+  return std::filesystem::path(recorded) / "readings" / reading / (config + ".seeds.csv");
+}
+
+}  // namespace
+
+std::string Estimate::text() const {
+  if (seeds == 0) return "not run";
+  return num(mean, 3) + " ± " + num(half_width, 2) + " (n = " + std::to_string(seeds) + ")";
+}
+
+std::vector<std::string> study_readings(const std::string& recorded) {
+  std::vector<std::string> out;
+  for (const auto& row : read_table(std::filesystem::path(recorded) / "readings" / "readings.csv")) out.push_back(row.at("reading"));
+  return out;
+}
+
+Estimate recorded_estimate(const std::string& recorded, const std::string& reading, const std::string& config,
+                           const std::string& statistic) {
+  std::vector<double> v;
+  for (const auto& row : read_table(study_file(recorded, reading, config))) {
+    const auto it = row.find(statistic);
+    if (it != row.end() && !it->second.empty()) v.push_back(std::stod(it->second));
+  }
+  Estimate e;
+  e.seeds = static_cast<int>(v.size());
+  if (v.empty()) return e;
+  for (double x : v) e.mean += x / static_cast<double>(v.size());
+  if (v.size() < 2) return e;
+  double ss = 0;
+  for (double x : v) ss += (x - e.mean) * (x - e.mean);
+  e.half_width = t975(e.seeds - 1) * std::sqrt(ss / (e.seeds - 1) / e.seeds);
+  if (e.half_width < 1e-12 * std::max(1.0, std::abs(e.mean))) e.half_width = 0.0;  // equal seeds: rounding only
+  return e;
+}
+
+std::string threshold_verdict(const Estimate& e, double threshold, bool at_least) {
+  if (e.seeds == 0) return "not run";
+  const double lo = e.mean - e.half_width, hi = e.mean + e.half_width;
+  if (at_least) return lo >= threshold ? "holds" : hi < threshold ? "fails" : "undecided";
+  return hi < threshold ? "holds" : lo >= threshold ? "fails" : "undecided";
+}
+
+void judge_by_reading(Claim& claim, const std::string& recorded,
+                      const std::function<ReadingVerdict(const std::string& reading)>& verdict) {
+  const std::vector<std::string> readings = study_readings(recorded);
+  if (readings.empty()) {
+    claim.verdict = "not checkable";
+    claim.numbers = "no recorded readings matrix at " + recorded + "/readings (experiments/scripts/readings_study.py)";
+    return;
+  }
+  for (const std::string& r : readings) claim.by_reading.push_back(verdict(r));
+  const ReadingVerdict& d = claim.by_reading.front();  // the defaults come first
+  claim.verdict = d.verdict;
+  std::string differ;
+  for (const ReadingVerdict& r : claim.by_reading)
+    if (r.verdict != d.verdict && r.verdict != "not run") differ += (differ.empty() ? "" : ", ") + r.reading + " " + r.verdict;
+  claim.numbers = d.reading + ": " + d.numbers + "; reference controller: " + claim.reference + "; " +
+                  (differ.empty() ? "no other reading changes the verdict" : "other verdicts: " + differ);
+}
+
+}  // namespace apibrm::theory

@@ -1,0 +1,36 @@
+// The recorded readings matrix of Chapter 5 (experiments/scripts/readings_study.py): for a config,
+// the per-seed table of every reading (RECORDED/readings/READING/CONFIG.seeds.csv), in the order of
+// RECORDED/readings/readings.csv, and of the reference controllers (RECORDED/readings/reference/).
+// A statistic of a reading is its mean over the seeds with the 95 % half-width (Student t); a
+// verdict against a threshold is decided only when the interval lies on one side of it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "theory_checks/claims/ledger.h"
+
+namespace apibrm::theory {
+
+struct Estimate {
+  int seeds = 0;  // 0: no recorded study
+  double mean = 0.0, half_width = 0.0;
+  std::string text() const;  // "0.31 ± 0.19 (10 seeds)"
+};
+
+// The readings in the study's order (readings.csv), empty when the matrix was not recorded.
+std::vector<std::string> study_readings(const std::string& recorded);
+// The column `statistic` of READING/CONFIG.seeds.csv ("reference" for the reference controllers).
+Estimate recorded_estimate(const std::string& recorded, const std::string& reading, const std::string& config,
+                           const std::string& statistic);
+
+// "holds" when the interval lies at or above (at_least) / below (!at_least) the threshold, "fails"
+// when it lies on the other side, "undecided" when it straddles it, "not run" without data.
+std::string threshold_verdict(const Estimate& e, double threshold, bool at_least);
+
+// Fills claim.by_reading (one cell per reading) with verdict(reading), and claim.verdict with the
+// defaults' verdict; claim.numbers names the readings whose verdict differs from the defaults'.
+void judge_by_reading(Claim& claim, const std::string& recorded,
+                      const std::function<ReadingVerdict(const std::string& reading)>& verdict);
+
+}  // namespace apibrm::theory
