@@ -139,6 +139,8 @@ std::vector<KeySpec> run_keys() {
       {"evaluation.runs", KeyType::integer, 0.0, "Monte-Carlo episodes per initial state (0: the domain's)"},
       {"evaluation.max_steps", KeyType::integer, 0.0, "the score's episode cap (0: the domain's)"},
       {"evaluation.every", KeyType::integer, 0.0, "score the greedy policy every this many steps (0: only at the end)"},
+      {"evaluation.every_iteration", KeyType::boolean, false,
+       "offline, continuous: score greedy(Q_k) after every policy iteration (iterations.csv; the final streams)"},
       {"output.snapshot_times", KeyType::list, V{10, 50, 200}, "simulated seconds of the policy_grid_T.csv snapshots"},
       {"output.slice_low", KeyType::list, V{}, "the 2-D slice of the grid tables, low corner (empty: the domain's)"},
       {"output.slice_high", KeyType::list, V{}, "the slice's high corner"},

@@ -82,7 +82,7 @@ void finite_iterations(const Domain& domain, const TabularMdp& mdp, const ApiBrm
              << rec.svr.n_support() << "," << rec.svr.n_margin << "," << rec.svr.n_error << "," << fmt(rec.svr.objective)
              << "," << fmt(rec.svr.kkt_violation) << "," << fmt(rec.svr.dual_gap) << "," << rec.svr.iterations << ","
              << svr::to_string(rec.svr.status) << "," << fmt(res.sup) << "," << fmt(loss_k) << ","
-             << (options.solver == PolicyEvaluationSolver::incremental ? rec.replaced : rec.samples) << "\n";
+             << (options.solver == PolicyEvaluationSolver::incremental ? rec.replaced : rec.samples) << ",,,,\n";
     char line[200];
     std::snprintf(line, sizeof line, "  %3d   %-20s %4ld %4ld %4ld  %12.6g  %10.3g  %10.4g\n", rec.iteration,
                   pol.substr(0, 20).c_str(), static_cast<long>(rec.svr.n_margin), static_cast<long>(rec.svr.n_error),
@@ -92,14 +92,26 @@ void finite_iterations(const Domain& domain, const TabularMdp& mdp, const ApiBrm
   }
 }
 
-// iterations.csv's rows on a continuous domain: the solver's counts (no exact residual or loss).
-void continuous_iterations(const ApiBrmResult& result, const ApiBrmOptions& options, std::ostringstream& iter_csv) {
-  for (const PolicyIterationRecord& rec : result.iterations)
+// iterations.csv's rows on a continuous domain: the solver's counts (no exact residual or loss),
+// and with evaluation.every_iteration the score of greedy(Q̂_k) on the evaluation grid, with the
+// final evaluation's episode streams (point 0), so iteration K's score is the run's score.
+void continuous_iterations(const Domain& domain, const ContinuousSettings& cs, long seed, bool every_iteration,
+                           const ApiBrmResult& result, const ApiBrmOptions& options, std::ostringstream& iter_csv) {
+  for (const PolicyIterationRecord& rec : result.iterations) {
     iter_csv << rec.iteration << ",greedy(Q" << rec.iteration - 1 << ")," << rec.transitions << "," << rec.samples << ","
              << rec.points << "," << rec.svr.n_support() << "," << rec.svr.n_margin << "," << rec.svr.n_error << ","
              << fmt(rec.svr.objective) << "," << fmt(rec.svr.kkt_violation) << "," << fmt(rec.svr.dual_gap) << ","
              << rec.svr.iterations << "," << svr::to_string(rec.svr.status) << ",,,"
-             << (options.solver == PolicyEvaluationSolver::incremental ? rec.replaced : rec.samples) << "\n";
+             << (options.solver == PolicyEvaluationSolver::incremental ? rec.replaced : rec.samples);
+    if (every_iteration) {
+      const EvaluationResult ev =
+          evaluate_policy(domain, GreedyPolicy(rec.q, domain.num_actions()), cs.eval, {static_cast<std::uint64_t>(seed), 0});
+      iter_csv << "," << fmt(ev.score) << "," << fmt(ev.mean_steps) << "," << fmt(ev.survived_fraction) << "," << fmt(ev.goal_fraction);
+    } else {
+      iter_csv << ",,,,";
+    }
+    iter_csv << "\n";
+  }
 }
 
 // The score of greedy(Q̂_K) on the evaluation grid and the tables of a continuous domain (as online runs).
@@ -167,7 +179,8 @@ RunOutput run_offline_experiment(const Config& config) {
   RunOutput out;
   std::ostringstream iter_csv, summary;
   iter_csv << "iteration,policy_evaluated,transitions,samples,points,n_support,n_margin,n_error,objective,"
-              "kkt_violation,dual_gap,solver_iterations,status,bellman_residual_sup,loss_greedy,resolved_samples\n";
+              "kkt_violation,dual_gap,solver_iterations,status,bellman_residual_sup,loss_greedy,resolved_samples,"
+              "score,balancing_steps,survived_fraction,goal_fraction\n";
   nlohmann::json results;
   summary_head(summary, config, domain, seed, d, result, options);
   if (mdp) {
@@ -175,7 +188,7 @@ RunOutput run_offline_experiment(const Config& config) {
     finite_iterations(domain, *mdp, result, options, q_star.rowwise().maxCoeff(), iter_csv, summary);
     finite_final(domain, *mdp, result, q_star, out, results, summary);
   } else {
-    continuous_iterations(result, options, iter_csv);
+    continuous_iterations(domain, cs, seed, config.boolean("evaluation.every_iteration"), result, options, iter_csv);
   }
   const std::string headline = mdp ? "" : continuous_final(domain, cs, result, d, seed, out, results, summary);
   const PolicyIterationRecord& last = result.iterations.back();

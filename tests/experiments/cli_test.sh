@@ -83,6 +83,11 @@ check "offline run writes transitions.csv" '[ $(($(wc -l < default/transitions.c
 "$bin" run --set domain.name=inverted_pendulum --set sampling.episodes=20 --set sampling.steps=50 --set api.iterations=2 --set evaluation.runs=1 --set evaluation.max_steps=20 --set output.trajectory_steps=20 --out offpend > offpend.txt 2> err.txt; rc=$?
 check "offline pendulum run is scored" '[ $rc -eq 0 ] && [ -s offpend/evaluation.csv ] && [ -s offpend/q_grid.csv ] && [ -s offpend/trajectory.csv ] && grep -q "\"score\"" offpend/manifest.json && grep -q "^  result: score" offpend.txt'
 check "offline pendulum: iterations.csv has a row per iteration" '[ $(wc -l < offpend/iterations.csv) -eq 3 ]'
+# the Lagoudakis & Parr offline config, small: every iteration scored, the last one with the run's score
+"$bin" run "$src/experiments/configs/offline/inverted_pendulum_lagoudakis_parr.toml" --set sampling.episodes=40 --set api.iterations=3 --set evaluation.runs=1 --set evaluation.max_steps=30 --set output.trajectory_steps=30 --out lp > /dev/null 2> err.txt; rc=$?
+check "offline L&P config: a score per iteration" '[ $rc -eq 0 ] && [ $(cut -d, -f17 lp/iterations.csv | grep -c "[0-9]") -eq 3 ]'
+check "offline L&P config: iteration K scores as the run" '[ "$(tail -1 lp/iterations.csv | cut -d, -f17)" = "$(python3 -c "import json; print(format(json.load(open(\"lp/manifest.json\"))[\"results\"][\"score\"], \".12g\"))")" ]'
+check "offline runs without evaluation.every_iteration leave the score columns empty" '[ -z "$(tail -1 offpend/iterations.csv | cut -d, -f17)" ]'
 "$bin" evaluate offpend/model.json --out offpend_eval > /dev/null 2> err.txt
 check "evaluate reproduces an offline run's evaluation.csv" 'cmp -s offpend/evaluation.csv offpend_eval/evaluation.csv && [ ! -s err.txt ]'
 "$bin" evaluate pend/model.json --out pend_eval > /dev/null 2> err.txt

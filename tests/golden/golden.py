@@ -52,7 +52,8 @@ def commands(src):
         ("check_capacity", ["check", "capacity", "--n", "200", "--replicates", "5", "--out", "o"]),
         ("check_concentrability", ["check", "concentrability", pend, "--policy", "greedy", "--m-max", "3",
                                    "--trajectories", "500", "--nu-samples", "2000", "--bins", "1,4", "--out", "o"]),
-        ("check_claims", ["check", "claims", "--recorded", os.path.join(src, "docs", "results"), "--out", "o"]),
+        # Without recorded studies: the readings matrix grows as studies arrive; the exact rows are compared.
+        ("check_claims", ["check", "claims", "--recorded", os.path.join(src, "tests", "golden", "no_recorded_studies"), "--out", "o"]),
         ("svr", ["svr", "train.txt", "-s", "3", "-t", "2", "-c", "10", "-p", "0.01", "-g", "0.5", "--model",
                  "o/train.model"]),
         ("svr_readme", ["svr", "train.txt", "-s", "3", "-t", "2", "-c", "10", "-p", "0.01", "--model", "o/data.model"]),
