@@ -84,4 +84,7 @@ set_tests_properties(function_length PROPERTIES LABELS unit)
 add_test(NAME reference_docs COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/reference_test.py --bin $<TARGET_FILE:apibrm>
          --src ${PROJECT_SOURCE_DIR})
 add_test(NAME docs_stand_alone COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/docs_test.py --src ${PROJECT_SOURCE_DIR})
-set_tests_properties(reference_docs docs_stand_alone PROPERTIES LABELS unit)
+# docs/RESULTS.md's readings tables are the recorded readings matrix (regenerate: readings_tables.py --update).
+add_test(NAME results_tables COMMAND python3 ${PROJECT_SOURCE_DIR}/experiments/scripts/readings_tables.py
+         --results ${PROJECT_SOURCE_DIR}/docs/results/readings --check ${PROJECT_SOURCE_DIR}/docs/RESULTS.md)
+set_tests_properties(reference_docs docs_stand_alone results_tables PROPERTIES LABELS unit)

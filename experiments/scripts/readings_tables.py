@@ -1,0 +1,113 @@
+#!/usr/bin/python3
+"""The Chapter 5 tables of docs/RESULTS.md from the recorded readings matrix.
+
+Reads docs/results/readings/READING/CONFIG.seeds.csv (experiments/scripts/readings_study.py) and
+prints one markdown table per config: the reference controller first, then every reading in the
+study's order (readings.csv), with mean ± 95 % half-width (Student t) over the seeds. With
+--update FILE it replaces the block between the markers
+
+    <!-- readings-tables:begin -->  ...  <!-- readings-tables:end -->
+
+in FILE; with --check FILE it exits 1 when that block is not the current output.
+
+usage: readings_tables.py [--results docs/results/readings] [--update FILE | --check FILE]
+"""
+import argparse
+import csv
+import math
+import os
+import statistics
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, HERE)
+from continuous_seeds import mean_ci  # noqa: E402
+from readings_study import CONFIGS  # noqa: E402
+
+BEGIN, END = "<!-- readings-tables:begin -->", "<!-- readings-tables:end -->"
+TITLES = {
+    "inverted_pendulum_online": "Pendulum, Method-2, 1000 s (cap 3000 steps, 5 × 5 grid)",
+    "cart_pole_online": "Cart-pole, Method-2, 500 s (cap 3000 steps, 9 states)",
+    "car_on_hill_online": "Car on the hill, Method-2, 500 s (cap 300 steps, Ernst's 289 states; trajectory from (−0.5, 0))",
+    "car_on_hill_online_local": "Car on the hill, Method-2, local, 100 s",
+    "car_on_hill_growth": "Car on the hill, Method-3, 100 s",
+    "bicycle_balance_online": "Bicycle balancing, Method-2, 50 s of the thesis' 500 s (cap 5000 steps, 8 headings)",
+    "bicycle_ride_online": "Bicycle riding, Method-2, 50 s of the thesis' 500 s (cap 5000 steps; trajectory ≤ 50 000 steps)",
+}
+COLUMNS = [("balancing_steps", "balancing steps"), ("survived_fraction", "survived"), ("goal_fraction", "goal (grid)"),
+           ("trajectory_goal", "trajectory goal"), ("trajectory_steps", "trajectory steps"),
+           ("support_fraction_last", "\\|S ∪ E\\| / n"), ("margin_fraction_last", "\\|S\\| / n"), ("wall_s", "wall (s)")]
+
+
+def read_rows(path):
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def cell(rows, key):
+    vals = [float(r[key]) for r in rows if r.get(key, "") != ""]
+    if not vals:
+        return "-"
+    m, h = mean_ci(vals)
+    text = f"{m:.0f}" if abs(m) >= 100 else f"{m:.3g}"
+    if math.isnan(h) or abs(h) < 1e-12 * max(1.0, abs(m)):
+        return text
+    return text + " ± " + (f"{h:.0f}" if abs(h) >= 100 else f"{h:.2g}")
+
+
+def readings(results):
+    return [r["reading"] for r in read_rows(os.path.join(results, "readings.csv"))]
+
+
+def table(results, config):
+    lines = [f"**{TITLES.get(config, config)}** (`{config}`)", "",
+             "| reading | seeds | " + " | ".join(label for _, label in COLUMNS) + " |",
+             "|---" * (len(COLUMNS) + 2) + "|"]
+    for name in ["reference"] + readings(results):
+        rows = read_rows(os.path.join(results, name, config + ".seeds.csv"))
+        label = "reference controller" if name == "reference" else name
+        if not rows:
+            lines.append(f"| {label} | not run |" + " |" * len(COLUMNS))
+            continue
+        lines.append(f"| {label} | {len(rows)} | " + " | ".join(cell(rows, key) for key, _ in COLUMNS) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def block(results):
+    return "\n".join(table(results, c) for c in CONFIGS)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--results", default=os.path.join(ROOT, "docs", "results", "readings"))
+    ap.add_argument("--update", metavar="FILE")
+    ap.add_argument("--check", metavar="FILE")
+    args = ap.parse_args()
+    text = block(args.results)
+    target = args.update or args.check
+    if not target:
+        sys.stdout.write(text)
+        return
+    with open(target) as f:
+        doc = f.read()
+    if BEGIN not in doc or END not in doc:
+        sys.exit(f"{target}: no {BEGIN} ... {END} block")
+    head, rest = doc.split(BEGIN, 1)
+    _, tail = rest.split(END, 1)
+    new = head + BEGIN + "\n" + text + END + tail
+    if args.check:
+        if new != doc:
+            sys.exit(f"readings_tables: {target}'s tables are not the recorded data (regenerate: readings_tables.py --update {target})")
+        print(f"readings_tables: {target} agrees with {args.results}")
+        return
+    with open(target + ".tmp", "w") as f:
+        f.write(new)
+    os.replace(target + ".tmp", target)
+    print(f"readings_tables: {target} updated")
+
+
+if __name__ == "__main__":
+    main()
