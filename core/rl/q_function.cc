@@ -17,9 +17,12 @@ KernelQFunction::KernelQFunction(StateActionMap map, StateActionRbf kernel, Matr
   if (points_.cols() != d || kernel_.dim() != d) return;
   std::vector<Vector> psi;
   for (int a = 0; a < na; ++a) psi.push_back(map_.action_part(a));
+  // Points with α_u = 0 (most of an offline expansion's next-state points) add nothing: they are
+  // left out of the factorised form, which is what values() evaluates.
   std::unordered_map<std::string, Index> distinct;  // φ part (bytes) → column
-  std::vector<std::pair<Index, int>> where(static_cast<size_t>(points_.rows()));
+  std::vector<std::pair<Index, int>> where(static_cast<size_t>(points_.rows()), {-1, -1});
   for (Index u = 0; u < points_.rows(); ++u) {
+    if (alpha_(u) == 0.0) continue;
     int act = -1;
     for (int b = 0; b < na && act < 0; ++b)
       if (points_.row(u).tail(d - fd).transpose() == psi[static_cast<size_t>(b)]) act = b;
@@ -34,6 +37,7 @@ KernelQFunction::KernelQFunction(StateActionMap map, StateActionRbf kernel, Matr
   state_weights_ = Matrix::Zero(na, m);
   for (Index u = 0; u < points_.rows(); ++u) {
     const auto [col, act] = where[static_cast<size_t>(u)];
+    if (col < 0) continue;
     state_points_.row(col) = points_.row(u).head(fd);
     state_weights_(act, col) += alpha_(u);
   }

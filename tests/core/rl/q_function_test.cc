@@ -1,6 +1,7 @@
 // KernelQFunction::values factorises the RBF into state and action parts (one exponential per
 // point); it must equal the direct sum Σ_u α_u κ(z(s,a), z_u) + b of value(s, a) for every action,
-// with index and one-hot action encodings, per-component weights, and 2, 4 and 5-D states.
+// with index and one-hot action encodings, per-component weights, and 2, 4 and 5-D states, also
+// when a third of the points carry α_u = 0 (which the factorised form leaves out).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -25,7 +26,7 @@ void check_factorised(const std::string& domain_name, ActionEncoding enc, bool a
     State s = domain->initial_state(rng);
     for (Index i = 0; i < s.size(); ++i) s(i) += g(rng);
     pts.row(u) = map(s, u % domain->num_actions()).transpose();
-    alpha(u) = g(rng);
+    alpha(u) = u % 3 == 0 ? 0.0 : g(rng);  // zero weights: left out of the factorised form
   }
   const KernelQFunction q(map, StateActionRbf(w), pts, alpha, 0.37);
   for (int trial = 0; trial < 20; ++trial) {
