@@ -58,6 +58,7 @@ READINGS = {
 
 # The bicycle at 50 s of simulated time until the full runs fit (docs/RESULTS.md §3).
 SHORT_BICYCLE = ["online.steps=5000", "online.explore_end_step=2000", "evaluation.every=0"]
+# name -> extra sets; a name with a folder (offline/...) is a config under experiments/configs/ there.
 CONFIGS = {
     "inverted_pendulum_online": [],
     "cart_pole_online": [],
@@ -66,7 +67,12 @@ CONFIGS = {
     "car_on_hill_growth": [],
     "bicycle_balance_online": SHORT_BICYCLE,
     "bicycle_ride_online": SHORT_BICYCLE,
+    "offline/inverted_pendulum_lagoudakis_parr": [],  # Method-1 on the data of Lagoudakis & Parr (§5.6)
 }
+
+
+def stem(config):
+    return os.path.basename(config)
 
 
 # Not a reading: the reference controllers (apibrm reference), scored on the same grids and seeds.
@@ -79,11 +85,11 @@ def reading_sets(name):
 
 def run_pair(args, reading, config):
     dest = os.path.join(args.results, reading)
-    seeds_csv = os.path.join(dest, f"{config}.seeds.csv")
+    seeds_csv = os.path.join(dest, f"{stem(config)}.seeds.csv")
     if os.path.exists(seeds_csv) and not args.redo:
         print(f"skip {reading}/{config}: {seeds_csv} exists", flush=True)
         return
-    work = os.path.join(args.work, reading, config)
+    work = os.path.join(args.work, reading, stem(config))
     cmd = [sys.executable, os.path.join(HERE, "continuous_seeds.py"), "--bin", args.bin,
            "--config", os.path.join(ROOT, "experiments", "configs", config + ".toml"),
            "--seeds", args.seeds, "--jobs", str(args.jobs), "--out", work, "--reuse"]
@@ -94,7 +100,7 @@ def run_pair(args, reading, config):
     print(f"run {reading}/{config}: seeds {args.seeds}", flush=True)
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
     os.makedirs(dest, exist_ok=True)
-    for src, dst in (("seeds.csv", seeds_csv), ("summary.md", os.path.join(dest, f"{config}.summary.md"))):
+    for src, dst in (("seeds.csv", seeds_csv), ("summary.md", os.path.join(dest, f"{stem(config)}.summary.md"))):
         shutil.copyfile(os.path.join(work, src), dst + ".tmp")
         os.replace(dst + ".tmp", dst)
     print(f"done {reading}/{config}", flush=True)

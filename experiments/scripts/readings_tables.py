@@ -23,7 +23,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 from continuous_seeds import mean_ci  # noqa: E402
-from readings_study import CONFIGS  # noqa: E402
+from readings_study import CONFIGS, stem  # noqa: E402
 
 BEGIN, END = "<!-- readings-tables:begin -->", "<!-- readings-tables:end -->"
 TITLES = {
@@ -34,6 +34,7 @@ TITLES = {
     "car_on_hill_growth": "Car on the hill, Method-3, 100 s",
     "bicycle_balance_online": "Bicycle balancing, Method-2, 50 s of the thesis' 500 s (cap 5000 steps, 8 headings)",
     "bicycle_ride_online": "Bicycle riding, Method-2, 50 s of the thesis' 500 s (cap 5000 steps; trajectory ≤ 50 000 steps)",
+    "inverted_pendulum_lagoudakis_parr": "Pendulum, Method-1 (offline, K = 10) on the data of Lagoudakis & Parr (1000 trials ≤ 10 steps; 5 × 5 grid)",
 }
 COLUMNS = [("balancing_steps", "balancing steps"), ("survived_fraction", "survived"), ("goal_fraction", "goal (grid)"),
            ("trajectory_goal", "trajectory goal"), ("trajectory_steps", "trajectory steps"),
@@ -77,7 +78,7 @@ def table(results, config):
 
 
 def block(results):
-    return "\n".join(table(results, c) for c in CONFIGS)
+    return "\n".join(table(results, stem(c)) for c in CONFIGS)
 
 
 def main():

@@ -78,6 +78,10 @@ bad "unknown solver" "api.solver" run --set api.solver=magic --out badrun
 bad "unknown bias coefficient" "svr.bias_coefficient" run --set svr.bias_coefficient=halfway --out badrun
 bad "unknown sigma reading" "kernel.sigma_reading" run --set kernel.sigma_reading=radius --out badrun
 bad "unknown terminal reading" "api.terminal" run --set experiment.method=online --set api.terminal=never --out badrun
+bad "unknown next-state policy (online)" "api.next_state_policy" run --set experiment.method=online --set api.next_state_policy=softmax --out badrun
+bad "next-state epsilon out of range" "api.next_state_epsilon" run --set experiment.method=online --set api.next_state_policy=epsilon_greedy --set api.next_state_epsilon=1.5 --out badrun
+bad "every_iteration not a boolean" "evaluation.every_iteration" run --set evaluation.every_iteration=3 --out badrun
+check "online runs take the epsilon-greedy next-state policy" '"$bin" run "$src/experiments/configs/chain_walk_8_online.toml" --set api.next_state_policy=epsilon_greedy --out oneps > /dev/null 2>&1 && [ -s oneps/q_values.csv ]'
 bad "missing transitions file" "nowhere.csv" run --set sampling.transitions=nowhere.csv --out badrun
 check "offline run writes transitions.csv" '[ $(($(wc -l < default/transitions.csv) - 1)) -eq 1000 ] && head -1 default/transitions.csv | grep -q "^state,action,reward,next_state,terminal$"'
 "$bin" run --set domain.name=inverted_pendulum --set sampling.episodes=20 --set sampling.steps=50 --set api.iterations=2 --set evaluation.runs=1 --set evaluation.max_steps=20 --set output.trajectory_steps=20 --out offpend > offpend.txt 2> err.txt; rc=$?
