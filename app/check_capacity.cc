@@ -81,6 +81,12 @@ int check_capacity(const Args& args) {
     results[r.kernel] = {{"b", r.e.fit.b}, {"alpha", r.e.fit.alpha}, {"alpha_ci", {r.e.alpha_low, r.e.alpha_high}},
                          {"window", {r.e.fit.first, r.e.fit.last}}, {"size", size}};
   }
+  summary << "  result:";
+  for (const Row& r : rows) {
+    char buf[120] = " no fit";
+    if (r.ok) std::snprintf(buf, sizeof buf, " alpha %.4g [%.4g, %.4g]", r.e.fit.alpha, r.e.alpha_low, r.e.alpha_high);
+    summary << " " << r.kernel << buf << (&r == &rows.back() ? "\n" : ";");
+  }
   if (setup.domain->tabular())
     summary << "  note: a finite domain's Gram matrices have rank <= |S||A|, so the entropy exponent is 0 in the limit; the fit describes the "
                "decay before the rank is reached\n";
