@@ -113,10 +113,10 @@ const RegisterCommand registered({
      overwrite_flag()},
     "A reference, not a bound: a state the controller recovers from is recoverable, one it does not is 'not shown "
     "recoverable'. grid_vi is value iteration on a regular grid of the raw state with multilinear interpolation "
-    "(pendulum [-pi/2, pi/2] x [-6, 6], car [-1, 1] x [-3, 3]); lqr is discounted LQR on the noise-free linearisation "
-    "at the zero state (cart-pole: theta, theta-dot, x, x-dot; bicycle: omega, omega-dot, theta, theta-dot, and psi "
-    "when riding), cost diag(1/scale^2), projected onto the domain's actions by a one-step lookahead on the noise-free "
-    "model. The evaluation uses the config's grid, runs, caps and seed, with the episode streams of a run's final "
+    "(pendulum [-pi/2, pi/2] x [-6, 6], car [-1, 1] x [-3, 3]); lqr is the infinite-horizon LQR of the noise-free "
+    "linearisation at the zero state (cart-pole: theta, theta-dot, x, x-dot; bicycle: omega, omega-dot, theta, "
+    "theta-dot, and psi when riding, with its setpoint kept within 0.2 rad of the current heading), cost "
+    "diag(1/scale^2), projected onto the domain's actions by a one-step lookahead on the noise-free model. The evaluation uses the config's grid, runs, caps and seed, with the episode streams of a run's final "
     "evaluation, so the numbers stand beside a run's. Writes evaluation.csv, trajectory.csv and manifest.json.",
     reference,
 });

@@ -3,9 +3,11 @@
 // recoverable; one it does not is "not shown recoverable".
 //   grid_vi — value iteration on a regular grid of the raw state (theory_checks/grid_value_iteration),
 //             the default for the 2-D domains (pendulum, car);
-//   lqr     — discounted LQR on the noise-free linearisation at the upright equilibrium, projected
-//             onto the actions by a one-step lookahead (theory_checks/lqr), the default for the
-//             cart-pole and the bicycle.
+//   lqr     — the infinite-horizon (undiscounted) LQR of the noise-free linearisation at the upright
+//             equilibrium, projected onto the actions by a one-step lookahead (theory_checks/lqr),
+//             the default for the cart-pole and the bicycle. Undiscounted because the MDP's
+//             γ = 0.98 at the bicycle's 0.01 s steps is a horizon of 0.5 s, too short to steer: with
+//             it the riding bicycle turned away from the goal.
 // Per domain, the box and node counts of grid_vi and the variables and cost scales of lqr are the
 // table in reference_controllers.cc (docs/REFERENCE.md lists them under `apibrm reference`).
 #pragma once
