@@ -106,14 +106,16 @@ def run_pair(args, reading, config):
     print(f"done {reading}/{config}", flush=True)
 
 
+def legend():
+    """readings.csv: every reading in the study's order with its switches (the ledger's legend)."""
+    return "reading,switches\n" + "".join(f"{name},{' '.join(reading_sets(name))}\n" for name in READINGS)
+
+
 def write_legend(results):
-    """RESULTS/readings.csv: every reading in the study's order with its switches (the ledger's legend)."""
     os.makedirs(results, exist_ok=True)
     path = os.path.join(results, "readings.csv")
     with open(path + ".tmp", "w") as f:
-        f.write("reading,switches\n")
-        for name in READINGS:
-            f.write(f"{name},{' '.join(reading_sets(name))}\n")
+        f.write(legend())
     os.replace(path + ".tmp", path)
 
 

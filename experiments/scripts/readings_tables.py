@@ -8,7 +8,8 @@ study's order (readings.csv), with mean ± 95 % half-width (Student t) over the 
 
     <!-- readings-tables:begin -->  ...  <!-- readings-tables:end -->
 
-in FILE; with --check FILE it exits 1 when that block is not the current output.
+in FILE; with --check FILE it exits 1 when that block is not the current output, or when
+readings.csv is not readings_study.py's list of readings.
 
 usage: readings_tables.py [--results docs/results/readings] [--update FILE | --check FILE]
 """
@@ -23,7 +24,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 from continuous_seeds import mean_ci  # noqa: E402
-from readings_study import CONFIGS, stem  # noqa: E402
+from readings_study import CONFIGS, legend, stem  # noqa: E402
 
 BEGIN, END = "<!-- readings-tables:begin -->", "<!-- readings-tables:end -->"
 TITLES = {
@@ -100,6 +101,9 @@ def main():
     _, tail = rest.split(END, 1)
     new = head + BEGIN + "\n" + text + END + tail
     if args.check:
+        with open(os.path.join(args.results, "readings.csv")) as f:
+            if f.read() != legend():
+                sys.exit(f"readings_tables: {args.results}/readings.csv is not readings_study.py's list of readings")
         if new != doc:
             sys.exit(f"readings_tables: {target}'s tables are not the recorded data (regenerate: readings_tables.py --update {target})")
         print(f"readings_tables: {target} agrees with {args.results}")
