@@ -53,6 +53,8 @@ def cell(rows, key):
     vals = [float(r[key]) for r in rows if r.get(key, "") != ""]
     if not vals:
         return "-"
+    if all(v in (0.0, 1.0) for v in vals) and key.startswith("trajectory_goal"):
+        return f"{int(sum(vals))}/{len(vals)}"
     m, h = mean_ci(vals)
     text = f"{m:.0f}" if abs(m) >= 100 else f"{m:.3g}"
     if math.isnan(h) or abs(h) < 1e-12 * max(1.0, abs(m)):

@@ -55,6 +55,14 @@ TEST(Claims, ChapterFiveFromAPlantedReadingsMatrix) {
   EXPECT_EQ(balance.verdict, "holds");                      // 0.97 ± 0.05 ≥ 0.9 × 1
   EXPECT_EQ(balance.by_reading[1].verdict, "undecided");    // 0.5 ± 5.1 contains 0.9
   EXPECT_EQ(claim_car_top(context).by_reading[0].verdict, "not run");
+  // A 0/1 outcome per seed gets the exact binomial interval: 0 of 5 is [0, 0.52], undecided
+  // against 1/2; 0 of 10 is [0, 0.31], fails.
+  std::ofstream(m / "defaults" / "car_on_hill_online.seeds.csv") << "seed,trajectory_goal\n1,0\n2,0\n3,0\n4,0\n5,0\n";
+  const Claim car5 = claim_car_top(context);
+  EXPECT_EQ(car5.verdict, "undecided");
+  EXPECT_NE(car5.by_reading[0].numbers.find("0/5 [0, 0.52]"), std::string::npos) << car5.by_reading[0].numbers;
+  std::ofstream(m / "defaults" / "car_on_hill_online.seeds.csv") << "seed,trajectory_goal\n1,0\n2,0\n3,0\n4,0\n5,0\n6,0\n7,0\n8,0\n9,0\n10,0\n";
+  EXPECT_EQ(claim_car_top(context).verdict, "fails");
   EXPECT_EQ(claim_cart_pole_balancing(context).verdict, "not checkable");  // no reference recorded
   const std::vector<Claim> rows = {sparse, balance};
   const std::string md = ledger_markdown(rows, dir.string(), "x");

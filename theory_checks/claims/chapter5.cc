@@ -6,7 +6,8 @@
 //              must reach 90 % of the reference controller's, which shows what is recoverable;
 //   the goal:  the final greedy trajectory reaches the goal in at least half of the seeds ("a
 //              typical trajectory").
-// A verdict is decided only when the 95 % interval over the seeds lies on one side.
+// A verdict is decided only when the 95 % interval over the seeds lies on one side (Student t for
+// the survived fraction, Clopper-Pearson for the 0/1 goal outcome of each seed).
 #include "theory_checks/claims/ledger.h"
 #include "theory_checks/claims/reading_study.h"
 

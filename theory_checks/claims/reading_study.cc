@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <tuple>
+
+#include <boost/math/distributions/beta.hpp>
 
 #include "theory_checks/claims/recorded.h"
 
@@ -24,9 +27,22 @@ std::filesystem::path study_file(const std::string& recorded, const std::string&
 
 }  // namespace
 
+namespace {
+// The exact binomial 95 % interval of k successes in n trials.
+std::pair<double, double> clopper_pearson(int k, int n) {
+  using boost::math::beta_distribution;
+  const double lo = k == 0 ? 0.0 : boost::math::quantile(beta_distribution<>(k, n - k + 1), 0.025);
+  const double hi = k == n ? 1.0 : boost::math::quantile(beta_distribution<>(k + 1, n - k), 0.975);
+  return {lo, hi};
+}
+}  // namespace
+
 std::string Estimate::text() const {
   if (seeds == 0) return "not run";
-  return num(mean, 3) + " ± " + num(half_width, 2) + " (n = " + std::to_string(seeds) + ")";
+  if (binary)
+    return std::to_string(static_cast<int>(std::lround(mean * seeds))) + "/" + std::to_string(seeds) + " [" + num(low, 2) + ", " +
+           num(high, 2) + "]";
+  return num(mean, 3) + " ± " + num(high - mean, 2) + " (n = " + std::to_string(seeds) + ")";
 }
 
 std::vector<std::string> study_readings(const std::string& recorded) {
@@ -45,18 +61,32 @@ Estimate recorded_estimate(const std::string& recorded, const std::string& readi
   Estimate e;
   e.seeds = static_cast<int>(v.size());
   if (v.empty()) return e;
-  for (double x : v) e.mean += x / static_cast<double>(v.size());
-  if (v.size() < 2) return e;
-  double ss = 0;
-  for (double x : v) ss += (x - e.mean) * (x - e.mean);
-  e.half_width = t975(e.seeds - 1) * std::sqrt(ss / (e.seeds - 1) / e.seeds);
-  if (e.half_width < 1e-12 * std::max(1.0, std::abs(e.mean))) e.half_width = 0.0;  // equal seeds: rounding only
+  int ones = 0;
+  e.binary = true;
+  for (double x : v) {
+    e.mean += x / static_cast<double>(v.size());
+    e.binary = e.binary && (x == 0.0 || x == 1.0);
+    ones += x == 1.0;
+  }
+  if (e.binary) {
+    std::tie(e.low, e.high) = clopper_pearson(ones, e.seeds);
+    return e;
+  }
+  double half = 0.0;
+  if (v.size() >= 2) {
+    double ss = 0;
+    for (double x : v) ss += (x - e.mean) * (x - e.mean);
+    half = t975(e.seeds - 1) * std::sqrt(ss / (e.seeds - 1) / e.seeds);
+    if (half < 1e-12 * std::max(1.0, std::abs(e.mean))) half = 0.0;  // equal seeds: rounding only
+  }
+  e.low = e.mean - half;
+  e.high = e.mean + half;
   return e;
 }
 
 std::string threshold_verdict(const Estimate& e, double threshold, bool at_least) {
   if (e.seeds == 0) return "not run";
-  const double lo = e.mean - e.half_width, hi = e.mean + e.half_width;
+  const double lo = e.low, hi = e.high;
   if (at_least) return lo >= threshold ? "holds" : hi < threshold ? "fails" : "undecided";
   return hi < threshold ? "holds" : lo >= threshold ? "fails" : "undecided";
 }

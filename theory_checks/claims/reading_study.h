@@ -1,8 +1,10 @@
 // The recorded readings matrix of Chapter 5 (experiments/scripts/readings_study.py): for a config,
 // the per-seed table of every reading (RECORDED/readings/READING/CONFIG.seeds.csv), in the order of
 // RECORDED/readings/readings.csv, and of the reference controllers (RECORDED/readings/reference/).
-// A statistic of a reading is its mean over the seeds with the 95 % half-width (Student t); a
-// verdict against a threshold is decided only when the interval lies on one side of it.
+// A statistic of a reading is its mean over the seeds with a 95 % interval: Student t for a
+// measured quantity, Clopper-Pearson (exact binomial) for a 0/1 outcome per seed such as "the
+// trajectory reached the goal". A verdict against a threshold is decided only when the interval
+// lies on one side of it.
 #pragma once
 
 #include <string>
@@ -14,8 +16,9 @@ namespace apibrm::theory {
 
 struct Estimate {
   int seeds = 0;  // 0: no recorded study
-  double mean = 0.0, half_width = 0.0;
-  std::string text() const;  // "0.31 ± 0.19 (10 seeds)"
+  double mean = 0.0, low = 0.0, high = 0.0;
+  bool binary = false;       // every seed's value is 0 or 1: Clopper-Pearson
+  std::string text() const;  // "0.31 ± 0.19 (n = 10)" or "3/10 [0.067, 0.65]"
 };
 
 // The readings in the study's order (readings.csv), empty when the matrix was not recorded.
