@@ -92,6 +92,8 @@ check "offline pendulum: iterations.csv has a row per iteration" '[ $(wc -l < of
 check "offline L&P config: a score per iteration" '[ $rc -eq 0 ] && [ $(cut -d, -f17 lp/iterations.csv | grep -c "[0-9]") -eq 3 ]'
 check "offline L&P config: iteration K scores as the run" '[ "$(tail -1 lp/iterations.csv | cut -d, -f17)" = "$(python3 -c "import json; print(format(json.load(open(\"lp/manifest.json\"))[\"results\"][\"score\"], \".12g\"))")" ]'
 check "offline runs without evaluation.every_iteration leave the score columns empty" '[ -z "$(tail -1 offpend/iterations.csv | cut -d, -f17)" ]'
+"$bin" run "$src/experiments/configs/offline/car_on_hill_iid.toml" --set sampling.episodes=300 --set api.iterations=2 --set output.trajectory_steps=30 --out cariid > /dev/null 2> err.txt; rc=$?
+check "offline car config (i.i.d. one-step data): scored per iteration" '[ $rc -eq 0 ] && [ $(cut -d, -f17 cariid/iterations.csv | grep -c "[0-9]") -eq 2 ] && [ $(($(wc -l < cariid/transitions.csv) - 1)) -eq 300 ]'
 "$bin" evaluate offpend/model.json --out offpend_eval > /dev/null 2> err.txt
 check "evaluate reproduces an offline run's evaluation.csv" 'cmp -s offpend/evaluation.csv offpend_eval/evaluation.csv && [ ! -s err.txt ]'
 "$bin" evaluate pend/model.json --out pend_eval > /dev/null 2> err.txt
