@@ -75,8 +75,8 @@ add_test(NAME golden_outputs
           --work ${CMAKE_CURRENT_BINARY_DIR}/golden --compare ${PROJECT_SOURCE_DIR}/tests/golden/expected.txt)
 set_tests_properties(golden_outputs PROPERTIES LABELS integration)
 
-# No function in app/ or experiments/ longer than 80 lines.
-add_test(NAME function_length COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/function_length.py --max 80 app experiments
+# No function in the library or the tool longer than 80 lines.
+add_test(NAME function_length COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/function_length.py --max 80 core config theory_checks experiments app
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(function_length PROPERTIES LABELS unit)
 

@@ -155,138 +155,155 @@ void IncrementalSvr::replace(SampleId old_id, SampleId new_id, double target, do
   add(new_id, target, bias_coef, box);
 }
 
-// Moves β of the sample at position pc: towards KKT (add) or towards 0 (remove).
+// Moves β of the sample at position pc: towards KKT (add) or towards 0 (remove), one segment of
+// the piecewise-linear path at a time (§3.12): sensitivities, the first event, the step, the
+// migration of the sample the event concerns.
 void IncrementalSvr::drive(Index pc, Mode mode, const Vector& kc) {
   const auto P = static_cast<size_t>(pc);
-  const double eps = p_.epsilon;
-  if (mode == Mode::add && std::abs(h_[P]) <= eps) {
+  if (mode == Mode::add && std::abs(h_[P]) <= p_.epsilon) {
     set_[P] = kRemaining;
     return;
   }
   const double q = mode == Mode::add ? (h_[P] > 0 ? -1.0 : 1.0) : (beta_[P] > 0 ? -1.0 : 1.0);
-  const double scale = std::max(1.0, std::abs(kc(pc)));
-  Vector gamma(size()), bh;
-  // Samples found linearly dependent on S during this operation: their margins cannot be held at
-  // the tube independently, so they are not offered to S again (degenerate case).
-  std::vector<char> dependent(static_cast<size_t>(size()), 0);
+  Path path{pc, mode, q, std::max(1.0, std::abs(kc(pc))), kc, Vector(size()), Vector(),
+            std::vector<char>(static_cast<size_t>(size()), 0)};
   for (int guard = 0; guard < 100000 + 20 * static_cast<int>(size()); ++guard) {
-    const Index n = size();
-    const Index s = static_cast<Index>(s_pos_.size());
-    const bool b_only = p_.use_bias && s == 0;
-    if (b_only) {
-      for (Index i = 0; i < n; ++i) gamma(i) = c_[static_cast<size_t>(i)];
-    } else {
-      Vector rhs(off_ + s);
-      if (off_) rhs(0) = c_[P];
-      for (Index j = 0; j < s; ++j) rhs(off_ + j) = kc(s_pos_[static_cast<size_t>(j)]);
-      bh.noalias() = -(R() * rhs);
-      gamma.noalias() = kc.head(n) + scol_.topLeftCorner(n, s) * bh.tail(s);
-      if (off_) gamma += bh(0) * Eigen::Map<const Vector>(c_.data(), n);
-      for (Index j = 0; j < s; ++j) gamma(s_pos_[static_cast<size_t>(j)]) = 0.0;
-    }
-    // Smallest step λ > 0 at which something happens.
-    enum Kind { none, c_margin, c_bound, c_zero, s_to_e, s_to_r, to_s } kind = none;
-    double best = kInf;
-    Index who = -1;
-    auto take = [&](double lambda, Kind k, Index w) {
-      lambda = std::max(0.0, lambda);
-      if (lambda < best) { best = lambda; kind = k; who = w; }
-    };
-    if (mode == Mode::add && gamma(pc) > kFlat * scale) take((std::abs(h_[P]) - eps) / gamma(pc), c_margin, pc);
-    if (!b_only) {
-      if (mode == Mode::add) take(C_[P] - q * beta_[P], c_bound, pc);
-      else take(std::abs(beta_[P]), c_zero, pc);
-      for (Index j = 0; j < s; ++j) {
-        const Index p = s_pos_[static_cast<size_t>(j)];
-        const double d = q * bh(off_ + j);
-        const double side = side_[static_cast<size_t>(p)];  // allowed sign of β_p
-        const double bp = beta_[static_cast<size_t>(p)];
-        if (d * side > 0) take((C_[static_cast<size_t>(p)] - side * bp) / std::abs(d), s_to_e, j);
-        else if (d * side < 0) take(side * bp / std::abs(d), s_to_r, j);
-      }
-    }
-    for (Index i = 0; i < n; ++i) {
-      const auto I = static_cast<size_t>(i);
-      if (i == pc || set_[I] == kMargin || dependent[I]) continue;
-      const double g = q * gamma(i);
-      if (std::abs(g) <= kFlat * scale) continue;
-      const double hi = h_[I];
-      if (set_[I] == kError) {
-        if (beta_[I] > 0 && g > 0) take((-eps - hi) / g, to_s, i);
-        else if (beta_[I] < 0 && g < 0) take((hi - eps) / -g, to_s, i);
-      } else {
-        take(g > 0 ? (eps - hi) / g : (hi + eps) / -g, to_s, i);
-      }
-    }
-    if (kind == none || !std::isfinite(best)) {
+    sensitivities(path);
+    const NextEvent e = next_event(path);
+    if (e.kind == Event::none || !std::isfinite(e.lambda)) {
       status_ = Status::numerical_failure;
       if (mode == Mode::add) set_[P] = beta_[P] == 0.0 ? kRemaining : kError;
       return;
     }
     ++steps_;
-    if (best == 0.0) ++zero_steps_;
-    // Apply the step.
-    const double step = q * best;
-    if (b_only) {
-      b_ += step;
-    } else {
-      beta_[P] += step;
-      for (Index j = 0; j < s; ++j) beta_[static_cast<size_t>(s_pos_[static_cast<size_t>(j)])] += bh(off_ + j) * step;
-      if (off_) b_ += bh(0) * step;
-    }
-    for (Index i = 0; i < n; ++i) h_[static_cast<size_t>(i)] += gamma(i) * step;
-    // Migrate.
-    switch (kind) {
-      case c_margin:
-        h_[P] = -q * eps;  // β_c moved with sign q, so it sits on the side h = −q ε
-        if (beta_[P] == 0.0) {
-          set_[P] = kRemaining;  // b alone brought it into the tube
-        } else {
-          set_[P] = kMargin;  // possibly the first member of S (b-only step after S emptied)
-          if (!s_insert(pc, kc, q)) set_[P] = kError, status_ = Status::numerical_failure;
-        }
-        return;
-      case c_bound:
-        beta_[P] = q * C_[P];
-        set_[P] = kError;
-        return;
-      case c_zero:
-        beta_[P] = 0.0;
-        return;
-      case s_to_e:
-      case s_to_r: {
-        const auto Pp = static_cast<size_t>(s_pos_[static_cast<size_t>(who)]);
-        if (kind == s_to_e) {
-          beta_[Pp] = side_[Pp] * C_[Pp];
-          set_[Pp] = kError;
-        } else {
-          beta_[Pp] = 0.0;
-          set_[Pp] = kRemaining;
-        }
-        s_erase(who);
-        break;
-      }
-      case to_s: {
-        const auto W = static_cast<size_t>(who);
-        // From E: keeps the sign of β = ±C. From R: a margin rising to +ε takes β ≤ 0, one falling to −ε β ≥ 0.
-        const double side = set_[W] == kError ? (beta_[W] > 0 ? 1.0 : -1.0) : (q * gamma(who) > 0 ? -1.0 : 1.0);
-        Vector kp;
-        column_of(who, kp);
-        const signed char before = set_[W];
-        set_[W] = kMargin;
-        if (s_insert(who, kp, side)) {
-          h_[W] = -side * eps;
-        } else {
-          set_[W] = before;
-          dependent[W] = 1;
-        }
-        break;
-      }
-      case none:
-        break;
-    }
+    if (e.lambda == 0.0) ++zero_steps_;
+    apply_step(path, q * e.lambda);
+    if (migrate(path, e)) return;
   }
   status_ = Status::max_iter;
+}
+
+void IncrementalSvr::NextEvent::offer(double l, Event k, Index w) {
+  l = std::max(0.0, l);
+  if (l < lambda) {
+    lambda = l;
+    kind = k;
+    who = w;
+  }
+}
+
+// γ(i) = ∂h_i/∂β_c and bh = ∂(b, β_S)/∂β_c = −R [c_c; K̃_Sc] for the current S (eq. 3.90).
+void IncrementalSvr::sensitivities(Path& path) {
+  const Index n = size(), s = static_cast<Index>(s_pos_.size());
+  path.b_only = p_.use_bias && s == 0;
+  if (path.b_only) {
+    for (Index i = 0; i < n; ++i) path.gamma(i) = c_[static_cast<size_t>(i)];
+    return;
+  }
+  Vector rhs(off_ + s);
+  if (off_) rhs(0) = c_[static_cast<size_t>(path.pc)];
+  for (Index j = 0; j < s; ++j) rhs(off_ + j) = path.kc(s_pos_[static_cast<size_t>(j)]);
+  path.bh.noalias() = -(R() * rhs);
+  path.gamma.noalias() = path.kc.head(n) + scol_.topLeftCorner(n, s) * path.bh.tail(s);
+  if (off_) path.gamma += path.bh(0) * Eigen::Map<const Vector>(c_.data(), n);
+  for (Index j = 0; j < s; ++j) path.gamma(s_pos_[static_cast<size_t>(j)]) = 0.0;
+}
+
+// The smallest step at which a sample changes set: c reaching the tube, its bound or 0; a member
+// of S reaching its bound (→ E) or 0 (→ R); a sample of E or R reaching the tube (→ S).
+IncrementalSvr::NextEvent IncrementalSvr::next_event(const Path& path) const {
+  const auto P = static_cast<size_t>(path.pc);
+  const double eps = p_.epsilon, q = path.q;
+  NextEvent e;
+  if (path.mode == Mode::add && path.gamma(path.pc) > kFlat * path.scale)
+    e.offer((std::abs(h_[P]) - eps) / path.gamma(path.pc), Event::c_margin, path.pc);
+  if (!path.b_only) {
+    if (path.mode == Mode::add) e.offer(C_[P] - q * beta_[P], Event::c_bound, path.pc);
+    else e.offer(std::abs(beta_[P]), Event::c_zero, path.pc);
+    for (Index j = 0; j < static_cast<Index>(s_pos_.size()); ++j) {
+      const auto p = static_cast<size_t>(s_pos_[static_cast<size_t>(j)]);
+      const double d = q * path.bh(off_ + j), side = side_[p];  // side: the allowed sign of β_p
+      if (d * side > 0) e.offer((C_[p] - side * beta_[p]) / std::abs(d), Event::s_to_e, j);
+      else if (d * side < 0) e.offer(side * beta_[p] / std::abs(d), Event::s_to_r, j);
+    }
+  }
+  for (Index i = 0; i < size(); ++i) {
+    const auto I = static_cast<size_t>(i);
+    if (i == path.pc || set_[I] == kMargin || path.dependent[I]) continue;
+    const double g = q * path.gamma(i);
+    if (std::abs(g) <= kFlat * path.scale) continue;
+    const double hi = h_[I];
+    if (set_[I] == kError) {
+      if (beta_[I] > 0 && g > 0) e.offer((-eps - hi) / g, Event::to_s, i);
+      else if (beta_[I] < 0 && g < 0) e.offer((hi - eps) / -g, Event::to_s, i);
+    } else {
+      e.offer(g > 0 ? (eps - hi) / g : (hi + eps) / -g, Event::to_s, i);
+    }
+  }
+  return e;
+}
+
+// β_c, β_S and b move by the step along the sensitivities, and every margin h with them.
+void IncrementalSvr::apply_step(const Path& path, double step) {
+  if (path.b_only) {
+    b_ += step;
+  } else {
+    beta_[static_cast<size_t>(path.pc)] += step;
+    for (Index j = 0; j < static_cast<Index>(s_pos_.size()); ++j)
+      beta_[static_cast<size_t>(s_pos_[static_cast<size_t>(j)])] += path.bh(off_ + j) * step;
+    if (off_) b_ += path.bh(0) * step;
+  }
+  for (Index i = 0; i < size(); ++i) h_[static_cast<size_t>(i)] += path.gamma(i) * step;
+}
+
+bool IncrementalSvr::migrate(Path& path, const NextEvent& e) {
+  const auto P = static_cast<size_t>(path.pc);
+  const double q = path.q;
+  switch (e.kind) {
+    case Event::c_margin:
+      h_[P] = -q * p_.epsilon;  // β_c moved with sign q, so it sits on the side h = −q ε
+      if (beta_[P] == 0.0) {
+        set_[P] = kRemaining;  // b alone brought it into the tube
+      } else {
+        set_[P] = kMargin;  // possibly the first member of S (b-only step after S emptied)
+        if (!s_insert(path.pc, path.kc, q)) set_[P] = kError, status_ = Status::numerical_failure;
+      }
+      return true;
+    case Event::c_bound:
+      beta_[P] = q * C_[P];
+      set_[P] = kError;
+      return true;
+    case Event::c_zero:
+      beta_[P] = 0.0;
+      return true;
+    case Event::s_to_e:
+    case Event::s_to_r: {
+      const auto Pp = static_cast<size_t>(s_pos_[static_cast<size_t>(e.who)]);
+      beta_[Pp] = e.kind == Event::s_to_e ? side_[Pp] * C_[Pp] : 0.0;
+      set_[Pp] = e.kind == Event::s_to_e ? kError : kRemaining;
+      s_erase(e.who);
+      return false;
+    }
+    case Event::to_s: {
+      const auto W = static_cast<size_t>(e.who);
+      // From E: keeps the sign of β = ±C. From R: a margin rising to +ε takes β ≤ 0, one falling to −ε β ≥ 0.
+      const double side = set_[W] == kError ? (beta_[W] > 0 ? 1.0 : -1.0) : (q * path.gamma(e.who) > 0 ? -1.0 : 1.0);
+      Vector kp;
+      column_of(e.who, kp);
+      const signed char before = set_[W];
+      set_[W] = kMargin;
+      if (s_insert(e.who, kp, side)) {
+        h_[W] = -side * p_.epsilon;
+      } else {
+        set_[W] = before;
+        path.dependent[W] = 1;
+      }
+      return false;
+    }
+    case Event::none:
+      break;
+  }
+  return false;
 }
 
 bool IncrementalSvr::s_insert(Index p, const Vector& kp, double side) {

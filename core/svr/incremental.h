@@ -21,6 +21,7 @@
 // recomputes every margin exactly and re-adds any sample that drifted out of KKT.
 #pragma once
 
+#include <limits>
 #include <list>
 #include <unordered_map>
 #include <vector>
@@ -72,8 +73,32 @@ class IncrementalSvr {
  private:
   enum : signed char { kRemaining = 0, kMargin = 1, kError = 2, kMoving = 3 };
   enum class Mode { add, remove };
+  // One add or remove in progress: the moving sample pc, its direction q and kernel column, the
+  // sensitivities of the current segment (γ = ∂h/∂β_c, bh = ∂(b, β_S)/∂β_c) and the samples found
+  // linearly dependent on S during the operation (not offered to S again).
+  struct Path {
+    Index pc;
+    Mode mode;
+    double q, scale;
+    const Vector& kc;
+    Vector gamma, bh;
+    std::vector<char> dependent;
+    bool b_only = false;  // S is empty and there is a bias: only b can move
+  };
+  // The first event along the segment: its kind, step length λ ≥ 0 and the sample concerned.
+  enum class Event { none, c_margin, c_bound, c_zero, s_to_e, s_to_r, to_s };
+  struct NextEvent {
+    Event kind = Event::none;
+    double lambda = std::numeric_limits<double>::infinity();
+    Index who = -1;
+    void offer(double l, Event k, Index w);
+  };
   Index append(SampleId id, double target, double bias_coef, double box);
   void drive(Index pc, Mode mode, const Vector& kc);
+  void sensitivities(Path& path);
+  NextEvent next_event(const Path& path) const;
+  void apply_step(const Path& path, double step);
+  bool migrate(Path& path, const NextEvent& e);  // true: the operation is complete
   void column_of(Index p, Vector& out);
   bool s_insert(Index p, const Vector& kp, double side);  // false: p is linearly dependent on S
   void s_erase(Index j);
