@@ -22,7 +22,8 @@ struct Performance {
 };
 
 Claim performance_claim(const LedgerContext& ctx, const Performance& p) {
-  const Estimate ref = recorded_estimate(ctx.recorded, "reference", p.config, p.statistic);
+  const bool binary = !p.relative;  // the goal claims: a 0/1 outcome per seed
+  const Estimate ref = recorded_estimate(ctx.recorded, "reference", p.config, p.statistic, binary);
   const double threshold = p.relative ? p.level * ref.mean : p.level;
   Claim c{p.id, p.statement, p.where,
           "the readings matrix of `" + p.config + "` (Method-2, experiments/scripts/readings_study.py): " + p.what +
@@ -35,7 +36,7 @@ Claim performance_claim(const LedgerContext& ctx, const Performance& p) {
     return c;
   }
   judge_by_reading(c, ctx.recorded, [&](const std::string& reading) {
-    const Estimate e = recorded_estimate(ctx.recorded, reading, p.config, p.statistic);
+    const Estimate e = recorded_estimate(ctx.recorded, reading, p.config, p.statistic, binary);
     return ReadingVerdict{reading, threshold_verdict(e, threshold, true), e.seeds ? p.label + " " + e.text() : e.text()};
   });
   return c;

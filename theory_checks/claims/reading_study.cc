@@ -7,6 +7,7 @@
 
 #include <boost/math/distributions/beta.hpp>
 
+#include "core/error.h"
 #include "theory_checks/claims/recorded.h"
 
 namespace apibrm::theory {
@@ -52,7 +53,7 @@ std::vector<std::string> study_readings(const std::string& recorded) {
 }
 
 Estimate recorded_estimate(const std::string& recorded, const std::string& reading, const std::string& config,
-                           const std::string& statistic) {
+                           const std::string& statistic, bool binary) {
   std::vector<double> v;
   for (const auto& row : read_table(study_file(recorded, reading, config))) {
     const auto it = row.find(statistic);
@@ -62,10 +63,11 @@ Estimate recorded_estimate(const std::string& recorded, const std::string& readi
   e.seeds = static_cast<int>(v.size());
   if (v.empty()) return e;
   int ones = 0;
-  e.binary = true;
+  e.binary = binary;
   for (double x : v) {
     e.mean += x / static_cast<double>(v.size());
-    e.binary = e.binary && (x == 0.0 || x == 1.0);
+    if (binary && x != 0.0 && x != 1.0)
+      throw InputError(study_file(recorded, reading, config).string() + ": " + statistic + " = " + num(x) + " is not 0 or 1");
     ones += x == 1.0;
   }
   if (e.binary) {

@@ -17,15 +17,16 @@ namespace apibrm::theory {
 struct Estimate {
   int seeds = 0;  // 0: no recorded study
   double mean = 0.0, low = 0.0, high = 0.0;
-  bool binary = false;       // every seed's value is 0 or 1: Clopper-Pearson
+  bool binary = false;       // a 0/1 outcome per seed: Clopper-Pearson
   std::string text() const;  // "0.31 ± 0.19 (n = 10)" or "3/10 [0.067, 0.65]"
 };
 
 // The readings in the study's order (readings.csv), empty when the matrix was not recorded.
 std::vector<std::string> study_readings(const std::string& recorded);
-// The column `statistic` of READING/CONFIG.seeds.csv ("reference" for the reference controllers).
+// The column `statistic` of READING/CONFIG.seeds.csv ("reference" for the reference controllers);
+// binary: the column is a 0/1 outcome per seed (InputError if a value is neither).
 Estimate recorded_estimate(const std::string& recorded, const std::string& reading, const std::string& config,
-                           const std::string& statistic);
+                           const std::string& statistic, bool binary = false);
 
 // "holds" when the interval lies at or above (at_least) / below (!at_least) the threshold, "fails"
 // when it lies on the other side, "undecided" when it straddles it, "not run" without data.
