@@ -13,7 +13,8 @@ namespace {
 int check_claims(const Args& args) {
   const std::string recorded = args.text("--recorded");
   const theory::LedgerContext context(Config::defaults(), recorded);
-  const std::vector<theory::Claim> claims = theory::run_ledger(context);
+  std::vector<theory::Claim> claims = theory::run_ledger(context);
+  theory::judge_exact_rows_by_reading(claims, context);
   nlohmann::json manifest = check_manifest("claims", &context.base);
   manifest["seed"] = context.run.setup.seed;
   manifest["options"] = {{"recorded", recorded}};
@@ -41,7 +42,8 @@ const RegisterCommand registered({
      out_flag("runs/claims"),
      overwrite_flag()},
     "The exact rows run on the 8-state chain walk of §5.5 (default config, seed 1, 10 policy iterations) in about half "
-    "a second. The Chapter 5 rows (balancing, the goal, sparsity) read the readings matrix recorded under "
+    "a second, and again under every reading of the recorded readings matrix (its switches applied; a few seconds). "
+    "The Chapter 5 rows (balancing, the goal, sparsity) read the readings matrix recorded under "
     "--recorded/readings (experiments/scripts/readings_study.py) and give a verdict under every reading, beside the "
     "reference controller: holds or fails when the 95 % interval over the seeds lies on one side of the threshold, "
     "undecided when it contains it, and 'holds for |S| only' where only the margin vectors satisfy a sparsity claim. "

@@ -27,12 +27,13 @@ FiniteRun finite_run(const Config& c) {
   const ApiBrmResult res = offline_api_brm(data, *setup.map, *setup.kernel, setup.domain->discount(), api_options(c, true));
   const Index ns = mdp.num_states();
   const int na = mdp.num_actions();
-  FiniteRun run{std::move(setup), std::move(mdp), std::move(data), {}, {}, Vector::Zero(ns * na)};
+  FiniteRun run{std::move(setup), std::move(mdp), std::move(data), {}, {}, {}, Vector::Zero(ns * na)};
   Matrix previous = Matrix::Zero(ns, na);
   for (const PolicyIterationRecord& rec : res.iterations) {
     run.pi.push_back(TabularMdp::to_stochastic(TabularMdp::greedy(previous), na));
     previous = tabulate(*rec.q, *run.setup.domain, ns);
     run.q.push_back(previous);
+    run.status.push_back(rec.svr.status);
   }
   for (const Transition& t : run.data) run.nu(run.setup.domain->tabular_index(t.state) * na + t.action) += 1.0;
   run.nu /= run.nu.sum();

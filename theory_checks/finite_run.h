@@ -8,6 +8,7 @@
 
 #include "config/config.h"
 #include "config/setup.h"
+#include "core/svr/solution.h"
 #include "core/mdp/tabular_mdp.h"
 #include "core/mdp/transition.h"
 
@@ -19,6 +20,7 @@ struct FiniteRun {
   Dataset data;
   std::vector<Matrix> q;          // Q̂_{k+1} tabulated, k = 0..K−1
   std::vector<TabularPolicy> pi;  // π_k
+  std::vector<svr::Status> status;  // the solver's status of each evaluation
   Vector nu;                      // the data's state-action distribution (index s·|A| + a)
 };
 

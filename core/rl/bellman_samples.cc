@@ -94,6 +94,7 @@ BellmanSamples build_bellman_samples(const Dataset& data, const StateActionMap& 
   out.count.reserve(groups.size());
   // The next-state policy is evaluated once per distinct next state.
   std::unordered_map<std::string, Vector> pi_cache;
+  std::vector<double> boot_fraction;
   for (size_t g = 0; g < groups.size(); ++g) {
     const auto& members = groups[g];
     const Transition& first = data[members.front()];
@@ -101,10 +102,12 @@ BellmanSamples build_bellman_samples(const Dataset& data, const StateActionMap& 
     std::vector<std::pair<Index, double>> terms;
     terms.emplace_back(builder.point(map(first.state, first.action)), 1.0);
     double reward_sum = 0.0;
+    size_t bootstrapped = 0;
     for (size_t i : members) {
       const Transition& tr = data[i];
       reward_sum += tr.reward;
       if (!readings.bootstraps(tr.terminal)) continue;  // Q(terminal, ·) = 0: no bootstrap term
+      ++bootstrapped;
       std::string skey;
       append_bytes(skey, tr.next_state);
       auto it = pi_cache.find(skey);
@@ -115,12 +118,14 @@ BellmanSamples build_bellman_samples(const Dataset& data, const StateActionMap& 
     }
     // per_transition groups hold identical transitions: the average is the transition itself.
     out.target(static_cast<Index>(g)) = reward_sum * w;
+    boot_fraction.push_back(static_cast<double>(bootstrapped) * w);
     out.count.push_back(static_cast<Index>(members.size()));
     builder.add_sample(terms);
   }
   out.expansion = std::move(builder).build();
-  out.bias_coef = out.expansion.bias_coefficients();
-  for (Index t = 0; t < out.bias_coef.size(); ++t) out.bias_coef(t) = readings.bias_coefficient(out.bias_coef(t), gamma);
+  out.bias_coef.resize(static_cast<Index>(groups.size()));
+  for (Index t = 0; t < out.bias_coef.size(); ++t)
+    out.bias_coef(t) = readings.bias_coefficient(boot_fraction[static_cast<size_t>(t)], gamma);
   return out;
 }
 

@@ -46,8 +46,13 @@ struct BellmanReadings {
   TerminalReading terminal = TerminalReading::absorbing;
   NextStatePolicy next_state = NextStatePolicy::greedy;
   double next_state_epsilon = 0.1;  // for epsilon_greedy
-  // c_t of a sample whose expansion coefficients sum to `coef_sum`.
-  double bias_coefficient(double coef_sum, double gamma) const { return bias == BiasCoefficient::thesis ? 1.0 - gamma : coef_sum; }
+  // c_t of a sample of which a fraction `bootstrapped` of its transitions keep the next-state term:
+  // absorbing gives 1 − γ·bootstrapped, the sum of the expansion's coefficients in exact arithmetic
+  // (Σ_a′ π(a′|s′) = 1), computed from the count so that rounding in the π weights cannot make
+  // equal coefficients differ (which the incremental solver's degeneracy test would see).
+  double bias_coefficient(double bootstrapped, double gamma) const {
+    return bias == BiasCoefficient::thesis ? 1.0 - gamma : 1.0 - gamma * bootstrapped;
+  }
   bool bootstraps(bool terminal) const { return !terminal || this->terminal == TerminalReading::bootstrap; }
   // The policy of the next-state term, derived from the current Q̂.
   std::unique_ptr<Policy> next_policy(std::shared_ptr<const QFunction> q, int num_actions) const;

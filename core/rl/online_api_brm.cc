@@ -109,6 +109,7 @@ class OnlineSamples {
   struct Group {
     Vector z;
     long count = 0;
+    long bootstrapped = 0;  // transitions that keep the next-state term
     double reward_sum = 0.0;
     std::map<std::string, double> next;  // next point → Σ γ π (summed over the group's transitions)
     svr::SampleId id = 0;
@@ -134,6 +135,7 @@ class OnlineSamples {
     g.z = z;
     g.count += 1;
     g.reward_sum += tr.reward;
+    if (o_.readings.bootstraps(tr.terminal)) ++g.bootstrapped;
     if (o_.readings.bootstraps(tr.terminal))
       for (int a = 0; a < map_.num_actions(); ++a)
         if (pi(a) > 0) g.next[bytes(map_(tr.next_state, a))] += gamma * pi(a);
@@ -150,7 +152,8 @@ class OnlineSamples {
       terms.emplace_back(std::move(zn), -coef * w);
     }
     const svr::SampleId id = store_.insert(terms);
-    return {id, g.reward_sum * w, o_.readings.bias_coefficient(store_.bias_coefficient(id), gamma_), o_.C * static_cast<double>(g.count)};
+    return {id, g.reward_sum * w, o_.readings.bias_coefficient(static_cast<double>(g.bootstrapped) * w, gamma_),
+            o_.C * static_cast<double>(g.count)};
   }
   const StateActionMap& map_;
   BellmanSampleStore store_;

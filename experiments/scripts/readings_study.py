@@ -9,7 +9,8 @@ all-deviation combinations (docs/DEVIATIONS.md K1, K8, K9, K10, I6):
   svr.bias_coefficient    thesis  (1 - gamma)b        absorbing  c_t = 1 - gamma(1 - d_t)
   api.terminal            bootstrap (no special case) absorbing  (Q(terminal) = 0)
   kernel.sigma_reading    weight                      bandwidth
-  api.formulation         merged_sa (§3.11)           per_transition
+  api.formulation         merged_sa (§3.11)           per_transition (default auto: merged_sa on
+                                                      finite domains, per_transition on continuous ones)
   api.next_state_policy   greedy (Algorithms 1, 3)    epsilon_greedy (0.1, averaged)
 
 The defaults are the printed form where it is well-defined and `absorbing` for terminal states.
@@ -32,7 +33,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 
 DEFAULTS = {"svr.bias_coefficient": "thesis", "api.terminal": "absorbing", "kernel.sigma_reading": "weight",
-            "api.formulation": "per_transition", "api.next_state_policy": "greedy"}
+            "api.formulation": "auto", "api.next_state_policy": "greedy"}
 THESIS = {"svr.bias_coefficient": "thesis", "api.terminal": "bootstrap", "kernel.sigma_reading": "weight",
           "api.formulation": "merged_sa", "api.next_state_policy": "greedy"}
 DEVIATION = {"svr.bias_coefficient": "absorbing", "api.terminal": "absorbing", "kernel.sigma_reading": "bandwidth",

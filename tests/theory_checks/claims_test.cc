@@ -66,11 +66,18 @@ TEST(Claims, ChapterFiveFromAPlantedReadingsMatrix) {
   EXPECT_EQ(claim_cart_pole_balancing(context).verdict, "not checkable");  // no reference recorded
   const std::vector<Claim> rows = {sparse, balance};
   const std::string md = ledger_markdown(rows, dir.string(), "x");
-  EXPECT_NE(md.find("## Chapter 5 under each reading"), std::string::npos);
+  EXPECT_NE(md.find("## Every claim under each reading"), std::string::npos);
   EXPECT_NE(md.find("| claim | reference controller | defaults | bias_absorbing |"), std::string::npos);
   EXPECT_NE(md.find("\\|S\\|/n"), std::string::npos);  // pipes inside a cell are escaped
   const std::string csv = ledger_readings_csv(rows);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 3);  // header, then reference + 2 readings per claim
+  // The exact rows are recomputed under each recorded reading (its switches applied to chain walk).
+  std::ofstream(m / "readings.csv") << "reading,switches\ndefaults,api.formulation=auto\nper,api.formulation=per_transition\n";
+  std::vector<Claim> all = run_ledger(context);
+  judge_exact_rows_by_reading(all, context);
+  ASSERT_EQ(all[0].by_reading.size(), 2u);  // Thm 2.1
+  EXPECT_EQ(all[0].by_reading[0].verdict, all[0].verdict);
+  EXPECT_EQ(all[0].by_reading[1].reading, "per");
   std::filesystem::remove_all(dir);
 }
 

@@ -11,6 +11,7 @@
 #include "core/rl/tabulate.h"
 #include "core/text.h"
 #include "theory_checks/bellman_residual.h"
+#include "theory_checks/claims/reading_study.h"
 #include "theory_checks/interpolant.h"
 #include "theory_checks/slopes.h"
 
@@ -70,16 +71,16 @@ const std::vector<ClaimRow>& claim_rows() {
       {"thm_4_3", claim_thm_4_3},
       {"thm_4_2", claim_thm_4_2},
       {"eq_4_17_4_20", claim_eq_4_17_4_20},
-      {"pendulum_balancing", claim_pendulum_balancing},
-      {"cart_pole_balancing", claim_cart_pole_balancing},
-      {"car_top", claim_car_top},
-      {"bicycle_balancing", claim_bicycle_balancing},
-      {"bicycle_riding", claim_bicycle_riding},
-      {"sparsity_pendulum", claim_sparsity_pendulum},
-      {"sparsity_cart_pole", claim_sparsity_cart_pole},
-      {"sparsity_car", claim_sparsity_car},
-      {"sparsity_bicycle_balance", claim_sparsity_bicycle_balance},
-      {"sparsity_bicycle_ride", claim_sparsity_bicycle_ride},
+      {"pendulum_balancing", claim_pendulum_balancing, false},
+      {"cart_pole_balancing", claim_cart_pole_balancing, false},
+      {"car_top", claim_car_top, false},
+      {"bicycle_balancing", claim_bicycle_balancing, false},
+      {"bicycle_riding", claim_bicycle_riding, false},
+      {"sparsity_pendulum", claim_sparsity_pendulum, false},
+      {"sparsity_cart_pole", claim_sparsity_cart_pole, false},
+      {"sparsity_car", claim_sparsity_car, false},
+      {"sparsity_bicycle_balance", claim_sparsity_bicycle_balance, false},
+      {"sparsity_bicycle_ride", claim_sparsity_bicycle_ride, false},
   };
   return rows;
 }
@@ -88,6 +89,30 @@ std::vector<Claim> run_ledger(const LedgerContext& context) {
   std::vector<Claim> out;
   for (const ClaimRow& row : claim_rows()) out.push_back(row.compute(context));
   return out;
+}
+
+void judge_exact_rows_by_reading(std::vector<Claim>& claims, const LedgerContext& context) {
+  for (const auto& [reading, switches] : study_reading_switches(context.recorded)) {
+    Config c = context.base;
+    for (const std::string& kv : split(switches, ' ')) {
+      const size_t eq = kv.find('=');
+      if (eq != std::string::npos) c.set(kv.substr(0, eq) + "=\"" + kv.substr(eq + 1) + "\"");
+    }
+    const LedgerContext under(c, context.recorded);
+    const std::vector<ClaimRow>& rows = claim_rows();
+    for (size_t i = 0; i < rows.size() && i < claims.size(); ++i) {
+      if (!rows[i].exact) continue;
+      const Claim r = rows[i].compute(under);
+      claims[i].by_reading.push_back({reading, r.verdict, ""});
+    }
+  }
+  for (size_t i = 0; i < claims.size() && i < claim_rows().size(); ++i) {
+    if (!claim_rows()[i].exact) continue;
+    std::string differ;
+    for (const ReadingVerdict& r : claims[i].by_reading)
+      if (r.verdict != claims[i].verdict) differ += (differ.empty() ? "" : ", ") + r.reading + " " + r.verdict;
+    if (!differ.empty()) claims[i].numbers += " (other readings: " + differ + ")";
+  }
 }
 
 namespace {
@@ -109,7 +134,8 @@ std::string readings_markdown(const std::vector<Claim>& claims, const std::strin
     if (!c.by_reading.empty()) first = first ? first : &c;
   if (!first) return "";
   std::ostringstream md;
-  md << "\n## Chapter 5 under each reading\n\nEach cell is the verdict under one reading of the thesis, with the mean ± 95 % "
+  md << "\n## Every claim under each reading\n\nEach cell is the verdict under one reading of the thesis. The exact rows are "
+     << "recomputed on chain walk with the reading's switches; the Chapter 5 rows give the mean and 95 % "
      << "interval over the seeds (`undecided`: the interval contains the threshold). The readings vary one switch at a time "
      << "from the defaults, plus all-thesis and all-deviation; their switches are listed in `" << recorded
      << "/readings/readings.csv` and docs/RESULTS.md §5. The reference column is the reference controller of `apibrm "
@@ -120,9 +146,9 @@ std::string readings_markdown(const std::vector<Claim>& claims, const std::strin
   md << "\n";
   for (const Claim& c : claims) {
     if (c.by_reading.empty()) continue;
-    md << "| " << cell(c.id + ": " + c.statement) << " (line " << c.where << ") | " << cell(c.reference) << " |";
+    md << "| " << cell(c.id + ": " + c.statement) << " (line " << c.where << ") | " << (c.reference.empty() ? "-" : cell(c.reference)) << " |";
     for (const ReadingVerdict& r : c.by_reading)
-      md << " " << (r.verdict == "not run" ? "not run" : "**" + cell(r.verdict) + "** " + cell(r.numbers)) << " |";
+      md << " " << (r.verdict == "not run" ? "not run" : "**" + cell(r.verdict) + "**" + (r.numbers.empty() ? "" : " " + cell(r.numbers))) << " |";
     md << "\n";
   }
   return md.str();

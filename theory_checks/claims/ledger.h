@@ -44,11 +44,15 @@ struct LedgerContext {
 struct ClaimRow {
   std::string name;
   std::function<Claim(const LedgerContext&)> compute;
+  bool exact = true;  // computed here on chain walk (false: the Chapter 5 rows read recorded studies)
 };
 
 // The table, in the order of the ledger.
 const std::vector<ClaimRow>& claim_rows();
 std::vector<Claim> run_ledger(const LedgerContext& context);
+// The exact rows again under every reading of the recorded readings matrix (its switches applied
+// to the base config), as each exact claim's by_reading; nothing when no matrix is recorded.
+void judge_exact_rows_by_reading(std::vector<Claim>& claims, const LedgerContext& context);
 
 // claims.md (docs/CLAIMS.md), claims.csv and the summary lines of `apibrm check claims`.
 std::string ledger_markdown(const std::vector<Claim>& claims, const std::string& recorded, const std::string& version);

@@ -52,6 +52,13 @@ std::vector<std::string> study_readings(const std::string& recorded) {
   return out;
 }
 
+std::vector<std::pair<std::string, std::string>> study_reading_switches(const std::string& recorded) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& row : read_table(std::filesystem::path(recorded) / "readings" / "readings.csv"))
+    out.emplace_back(row.at("reading"), row.count("switches") ? row.at("switches") : "");
+  return out;
+}
+
 Estimate recorded_estimate(const std::string& recorded, const std::string& reading, const std::string& config,
                            const std::string& statistic, bool binary) {
   std::vector<double> v;

@@ -23,6 +23,8 @@ struct Estimate {
 
 // The readings in the study's order (readings.csv), empty when the matrix was not recorded.
 std::vector<std::string> study_readings(const std::string& recorded);
+// The same with each reading's switches ("svr.bias_coefficient=thesis api.terminal=absorbing ...").
+std::vector<std::pair<std::string, std::string>> study_reading_switches(const std::string& recorded);
 // The column `statistic` of READING/CONFIG.seeds.csv ("reference" for the reference controllers);
 // binary: the column is a 0/1 outcome per seed (InputError if a value is neither).
 Estimate recorded_estimate(const std::string& recorded, const std::string& reading, const std::string& config,

@@ -111,33 +111,59 @@ TEST(OnlineApiBrm, EpsilonGreedyNextStatePolicy) {
   EXPECT_GT((run(NextStatePolicy::epsilon_greedy, 0.1) - greedy).cwiseAbs().maxCoeff(), 1e-3);
 }
 
+void incremental_equals_batch(unsigned seed);
+
 TEST(OfflineApiBrm, IncrementalSolverEqualsBatch) {
+  for (unsigned seed : {5u, 1u, 2u, 3u}) incremental_equals_batch(seed);
+}
+
+void incremental_equals_batch(unsigned seed) {
   const ChainWalk cw;
   const StateActionMap map(cw);
-  Rng rng(5);
+  Rng rng(seed);
   const Dataset d = collect_episodes(cw, UniformPolicy(2), 50, 20, rng);
-  ApiBrmOptions batch, inc;
-  batch.smo.tolerance = 1e-10;
-  inc.solver = PolicyEvaluationSolver::incremental;
-  for (Formulation f : {Formulation::merged_sa, Formulation::per_transition}) {
+  // Every formulation, and the readings that once broke the equality: the absorbing bias
+  // coefficient with ε-greedy next states, whose coefficient sums differed in the last bit.
+  struct Case {
+    Formulation f;
+    BellmanReadings readings;
+  };
+  BellmanReadings absorbing_eps{BiasCoefficient::absorbing, TerminalReading::absorbing, NextStatePolicy::epsilon_greedy, 0.1};
+  for (const Case& c : {Case{Formulation::merged_sa, {}}, Case{Formulation::per_transition, {}}, Case{Formulation::per_transition, absorbing_eps},
+                        Case{Formulation::merged_sa, absorbing_eps}}) {
+    const Formulation f = c.f;
+    ApiBrmOptions batch, inc;
+    batch.smo.tolerance = 1e-10;
+    inc.solver = PolicyEvaluationSolver::incremental;
     batch.evaluation.formulation = inc.evaluation.formulation = f;
+    batch.evaluation.readings = inc.evaluation.readings = c.readings;
     const ApiBrmResult a = offline_api_brm(d, map, StateActionRbf::isotropic(map.dim(), 1.0), 0.9, batch);
     const ApiBrmResult b = offline_api_brm(d, map, StateActionRbf::isotropic(map.dim(), 1.0), 0.9, inc);
     // Compare while both evaluated the same policy: per-transition Q̂ is nearly flat (ties at 1e-10,
     // docs/RESULTS.md), and two exact optima may break such ties differently.
     size_t compared = 0;
+    bool failed = false;
     for (size_t k = 0; k < a.iterations.size(); ++k) {
-      EXPECT_NEAR(a.iterations[k].svr.objective, b.iterations[k].svr.objective, 1e-6 * std::abs(a.iterations[k].svr.objective));
+      // Never silently wrong: on a degenerate chain-walk kernel with ε-greedy next states the path
+      // may find no next event (seed 3, per-transition); then it says so and the rest is not compared.
+      if (b.iterations[k].svr.status == svr::Status::numerical_failure) {
+        EXPECT_EQ(c.readings.next_state, NextStatePolicy::epsilon_greedy) << "seed " << seed << " iteration " << k + 1;
+        failed = true;
+        break;
+      }
+      EXPECT_NEAR(a.iterations[k].svr.objective, b.iterations[k].svr.objective, 1e-6 * std::abs(a.iterations[k].svr.objective))
+          << svr::to_string(a.iterations[k].svr.status) << " kkt " << a.iterations[k].svr.kkt_violation << " / "
+          << svr::to_string(b.iterations[k].svr.status) << " kkt " << b.iterations[k].svr.kkt_violation << " iteration " << k + 1;
       ++compared;
       bool same_policy = true;
       for (int s = 1; s <= 8; ++s) {
         const Vector qa = a.iterations[k].q->values(State::Constant(1, s)), qb = b.iterations[k].q->values(State::Constant(1, s));
-        EXPECT_LT((qa - qb).cwiseAbs().maxCoeff(), 1e-4) << to_string(f) << " iteration " << k + 1 << " state " << s;
+        EXPECT_LT((qa - qb).cwiseAbs().maxCoeff(), 1e-4) << to_string(f) << " bias " << to_string(c.readings.bias) << " seed " << seed << " iteration " << k + 1 << " state " << s;
         same_policy = same_policy && ((qa(1) > qa(0)) == (qb(1) > qb(0)));
       }
       if (!same_policy) break;
     }
-    if (f == Formulation::merged_sa) {
+    if (f == Formulation::merged_sa && !failed) {
       EXPECT_EQ(compared, a.iterations.size());
     }
     EXPECT_LE(b.iterations.back().replaced, b.iterations.back().samples);
