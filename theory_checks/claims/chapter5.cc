@@ -19,10 +19,11 @@ struct Performance {
   std::string id, statement, where, config, statistic, what, label;
   bool relative;     // the threshold is `level` × the reference controller's mean
   double level;
+  bool binary;       // the statistic is a 0/1 outcome per seed (Clopper-Pearson)
 };
 
 Claim performance_claim(const LedgerContext& ctx, const Performance& p) {
-  const bool binary = !p.relative;  // the goal claims: a 0/1 outcome per seed
+  const bool binary = p.binary;
   const Estimate ref = recorded_estimate(ctx.recorded, "reference", p.config, p.statistic, binary);
   const double threshold = p.relative ? p.level * ref.mean : p.level;
   Claim c{p.id, p.statement, p.where,
@@ -49,23 +50,23 @@ const std::string kGoal = "the fraction of seeds whose final greedy trajectory r
 
 Claim claim_pendulum_balancing(const LedgerContext& c) {
   return performance_claim(c, {"§5.6 balancing", "online API-BRMε balances the inverted pendulum (score over a grid of initial states, up to 3000 steps)",
-                               "8136-8137", "inverted_pendulum_online", "survived_fraction", kBalance, "survived", true, 0.9});
+                               "8136-8137", "inverted_pendulum_online", "survived_fraction", kBalance, "survived", true, 0.9, false});
 }
 Claim claim_cart_pole_balancing(const LedgerContext& c) {
   return performance_claim(c, {"§5.7 balancing", "online API-BRMε balances the cart-pole (score over a grid of initial states, up to 3000 steps)",
-                               "8234-8236", "cart_pole_online", "survived_fraction", kBalance, "survived", true, 0.9});
+                               "8234-8236", "cart_pole_online", "survived_fraction", kBalance, "survived", true, 0.9, false});
 }
 Claim claim_car_top(const LedgerContext& c) {
   return performance_claim(c, {"§5.8 goal", "a typical trajectory of the learned policy from (−0.5, 0) reaches the top of the hill (Fig. 5.18)",
-                               "8461, 8480", "car_on_hill_online", "trajectory_goal", kGoal, "goal in", false, 0.5});
+                               "8461, 8480", "car_on_hill_online", "trajectory_goal", kGoal, "goal in", false, 0.5, true});
 }
 Claim claim_bicycle_balancing(const LedgerContext& c) {
   return performance_claim(c, {"§5.9 balancing", "online API-BRMε balances the bicycle (score over S₀ = {(0, 0, 0, 0, ψ₀)}; 50 s of the thesis' 500 s)",
-                               "8683-8686", "bicycle_balance_online", "survived_fraction", kBalance, "survived", true, 0.9});
+                               "8683-8686", "bicycle_balance_online", "survived_fraction", kBalance, "survived", true, 0.9, false});
 }
 Claim claim_bicycle_riding(const LedgerContext& c) {
   return performance_claim(c, {"§5.9 goal", "the final policy rides the bicycle to the goal at (1000, 0) (Fig. 5.25; 50 s of the thesis' 500 s)",
-                               "8745-8748", "bicycle_ride_online", "trajectory_goal", kGoal, "goal in", false, 0.5});
+                               "8745-8748", "bicycle_ride_online", "trajectory_goal", kGoal, "goal in", false, 0.5, true});
 }
 
 }  // namespace apibrm::theory
