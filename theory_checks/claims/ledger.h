@@ -22,8 +22,8 @@ struct ReadingVerdict {
 
 struct Claim {
   std::string id, statement, where, computation, verdict, numbers;  // where: thesis line numbers
-  std::vector<ReadingVerdict> by_reading;  // Chapter 5 rows: one verdict per reading
-  std::string reference;                   // Chapter 5 rows: the reference controller's numbers
+  std::vector<ReadingVerdict> by_reading{};  // Chapter 5 rows: one verdict per reading
+  std::string reference{};                   // Chapter 5 rows: the reference controller's numbers
 };
 
 // What every row reads: the defaults, the chain-walk run with K = 10, Q*, the recorded studies.
