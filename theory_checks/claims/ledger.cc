@@ -147,8 +147,15 @@ std::string readings_markdown(const std::vector<Claim>& claims, const std::strin
   for (const Claim& c : claims) {
     if (c.by_reading.empty()) continue;
     md << "| " << cell(c.id + ": " + c.statement) << " (line " << c.where << ") | " << (c.reference.empty() ? "-" : cell(c.reference)) << " |";
-    for (const ReadingVerdict& r : c.by_reading)
-      md << " " << (r.verdict == "not run" ? "not run" : "**" + cell(r.verdict) + "**" + (r.numbers.empty() ? "" : " " + cell(r.numbers))) << " |";
+    for (const ReadingVerdict& r : c.by_reading) {
+      if (r.verdict == "not run") {
+        md << " not run |";
+        continue;
+      }
+      md << " **" << cell(r.verdict) << "**";
+      if (!r.numbers.empty()) md << " " << cell(r.numbers);
+      md << " |";
+    }
     md << "\n";
   }
   return md.str();
