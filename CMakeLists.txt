@@ -19,6 +19,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(OpenMP REQUIRED)  # core/parallel.cc (GCC's libgomp)
 
 # Warnings for our own targets only (never leaks into consumers of the installed package).
 add_library(apibrm_warnings INTERFACE)

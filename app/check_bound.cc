@@ -86,7 +86,8 @@ const RegisterCommand registered({
     "Theorem 4.3's error-propagation bound against the measured loss, K = 1..max-k, exact on a finite domain",
     "[CONFIG.toml]",
     {config_set_flag(), seed_flag(), {"--max-k", "K", "10", "the largest number of policy iterations K"},
-     out_flag("runs/bound-seed<N>"), overwrite_flag()},
+     out_flag("runs/bound-seed<N>"), overwrite_flag(),
+     threads_flag()},
     "Runs offline API-BRMe on the config's data (the same as 'apibrm run'), then for each K compares "
     "||Q* - Q^pi_K||_1,rho (rho uniform) with the bound in the FMS 2010 form and the thesis' printed form, from the "
     "exact concentrability C_PI,rho,nu(K, r) and the exact residuals ||eps_k||_2,nu (nu the data). Writes bound.csv "

@@ -106,7 +106,8 @@ const RegisterCommand registered({
     "[CONFIG.toml]",
     {config_set_flag(), seed_flag(), {"--n", "N", "1500", "transitions of the uniform behaviour (a dense N x N eigenproblem)"},
      {"--replicates", "B", "50", "half-sample replicates of the interval on alpha"}, out_flag("runs/capacity-seed<N>"),
-     overwrite_flag()},
+     overwrite_flag(),
+     threads_flag()},
     "Fits lambda_i ~ i^-b to the eigenvalues of K/n over a documented window and reports alpha = 1/b with a half-sample "
     "interval, for the base kernel and the Bellman kernel under pi_0. Writes capacity_spectrum.csv, capacity_fit.csv, "
     "manifest.json.",

@@ -40,7 +40,8 @@ const RegisterCommand registered({
     "",
     {{"--recorded", "DIR", "docs/results", "folder of the recorded studies; the Chapter 5 rows read its readings/ matrix"},
      out_flag("runs/claims"),
-     overwrite_flag()},
+     overwrite_flag(),
+     threads_flag()},
     "The exact rows run on the 8-state chain walk of §5.5 (default config, seed 1, 10 policy iterations) in about half "
     "a second, and again under every reading of the recorded readings matrix (its switches applied; a few seconds). "
     "The Chapter 5 rows (balancing, the goal, sparsity) read the readings matrix recorded under "

@@ -149,7 +149,8 @@ const RegisterCommand registered({
      {"--trajectories", "T", "20000", "trajectories from rho that estimate rho P^m"},
      {"--nu-samples", "N", "50000", "transitions of the uniform behaviour that estimate nu"},
      {"--bins", "B,B,...", "1,2,4,8,16", "partitions: bins per coordinate, coarse to fine"},
-     out_flag("runs/concentrability-seed<N>"), overwrite_flag()},
+     out_flag("runs/concentrability-seed<N>"), overwrite_flag(),
+     threads_flag()},
     "The terms of eq. 4.14 with m1 = 0: nu is the config's offline sampling distribution, rho the domain's initial "
     "states with a0 ~ pi. Histogram ratios are lower bounds; the uncovered mass says how much of rho P^m falls where nu "
     "has none. Writes concentrability.csv and manifest.json.",

@@ -116,7 +116,8 @@ const RegisterCommand registered_mixing({
      {"--bins", "K", "0", "histogram bins per variable (0: the rule of theory_checks/mixing.h)"},
      {"--bootstrap", "B", "200", "bootstrap replicates of the intervals (0: none)"},
      {"--seed", "N", "1", "the bootstrap's seed"},
-     out_flag("runs/mixing-<input name>"), overwrite_flag()},
+     out_flag("runs/mixing-<input name>"), overwrite_flag(),
+     threads_flag()},
     "A path with at most 64 values per column uses the plug-in estimator, otherwise the histogram estimator. Writes "
     "mixing.csv (lag, beta_hat, ci_low, ci_high), mixing_fit.csv (the exponential rate) and manifest.json.",
     check_mixing,

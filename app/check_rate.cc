@@ -153,7 +153,8 @@ const RegisterCommand registered({
      {"--loss-states", "S", "100", "initial states of rho for the loss"},
      {"--loss-rollouts", "R", "10", "Monte-Carlo rollouts per state and action for Q^pi_K"},
      out_flag("runs/rate"),
-     overwrite_flag()},
+     overwrite_flag(),
+     threads_flag()},
     "Finite domains: exact residuals and the exact loss ||Q* - Q^pi_K||_1,rho (rho uniform). Continuous domains: the "
     "residual of Q-hat_1 estimated through the generative model; the loss only against a reference grid Q* (grid value "
     "iteration). Writes rate.csv (one row per run), rate_fit.csv (the two slopes) and manifest.json.",

@@ -10,6 +10,9 @@ Flag out_flag(const std::string& default_folder) {
   return {"--out", "DIR", default_folder, "the output folder (it must not exist, unless --overwrite)"};
 }
 Flag overwrite_flag() { return {"--overwrite", "", "", "replace an existing output folder"}; }
+Flag threads_flag() {
+  return {"--threads", "N", "0", "threads for the parallel parts (evaluation episodes); 0: every core. The output files are the same for every N"};
+}
 
 Config config_of(const Args& args, bool with_seed) {
   Config config = args.positional().empty() ? Config::defaults() : Config::from_file(args.positional());

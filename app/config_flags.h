@@ -1,5 +1,5 @@
 // The flags every config-driven command shares (run and the checks): CONFIG.toml, --set, --seed,
-// --out, --overwrite, and the Config they make.
+// --out, --overwrite, --threads, and the Config they make.
 #pragma once
 
 #include <string>
@@ -13,6 +13,7 @@ Flag config_set_flag();                          // --set KEY=VALUE (repeatable)
 Flag seed_flag();                                // --seed N: experiment.seed
 Flag out_flag(const std::string& default_folder);
 Flag overwrite_flag();
+Flag threads_flag();                             // --threads N: read by dispatch (app/main.cc)
 
 // The defaults, overridden by the positional CONFIG.toml, then by each --set in order (and --seed
 // when the command has it). ConfigError / InputError name the key or the file and line.

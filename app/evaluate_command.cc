@@ -66,7 +66,8 @@ const RegisterCommand registered({
     {{"--set", "evaluation.KEY=VALUE", "", "change the evaluation (grid, runs, cap)", true},
      {"--seed", "N", "the run's", "the seed of the evaluation episodes"},
      out_flag("runs/evaluate-<run folder>"),
-     overwrite_flag()},
+     overwrite_flag(),
+     threads_flag()},
     "Every evaluation episode draws from its own stream, derived from the seed, the evaluation point recorded in the "
     "model, the initial state and the run index, so the same model and settings give the same evaluation.csv. A model "
     "of another format version, or whose config hash does not match its config, is refused. Writes evaluation.csv "

@@ -9,6 +9,7 @@
 #include "app/command.h"
 #include "app/reference.h"
 #include "core/error.h"
+#include "core/parallel.h"
 
 namespace {
 
@@ -44,6 +45,16 @@ int help(const std::vector<std::string>& args) {
   return 0;
 }
 
+// --threads N, for the commands that have it (app/config_flags.h): the thread count of core/parallel.h.
+void apply_threads(const Command& c, const Args& args) {
+  for (const Flag& f : c.flags)
+    if (f.name == "--threads") {
+      const long n = args.integer("--threads");
+      if (n < 0 || n > 1024) throw ConfigError("--threads " + std::to_string(n) + ": must be between 0 (every core) and 1024");
+      set_threads(static_cast<int>(n));
+    }
+}
+
 int dispatch(std::vector<std::string> args) {
   if (args.empty()) {
     std::cerr << overview_help();
@@ -57,6 +68,7 @@ int dispatch(std::vector<std::string> args) {
     std::cout << command_help(c);
     return 0;
   }
+  apply_threads(c, parsed);
   return c.run(parsed);
 }
 

@@ -110,7 +110,8 @@ const RegisterCommand registered({
      config_set_flag(),
      seed_flag(),
      out_flag("runs/reference-<experiment.name>"),
-     overwrite_flag()},
+     overwrite_flag(),
+     threads_flag()},
     "A reference, not a bound: a state the controller recovers from is recoverable, one it does not is 'not shown "
     "recoverable'. grid_vi is value iteration on a regular grid of the raw state with multilinear interpolation "
     "(pendulum [-pi/2, pi/2] x [-6, 6], car [-1, 1] x [-3, 3]); lqr is the infinite-horizon LQR of the noise-free "

@@ -52,7 +52,8 @@ const RegisterCommand registered({
     {config_set_flag(),
      seed_flag(),
      out_flag("runs/<experiment.name>-seed<N>"),
-     overwrite_flag()},
+     overwrite_flag(),
+     threads_flag()},
     "experiment.method chooses the data regime: offline (Method-1: Algorithm 1 on random episodes), online "
     "(Method-2: Algorithm 3) or growth (Method-3). Writes q_values.csv and iterations.csv or learning_curve.csv on "
     "finite domains, the evaluation tables on continuous ones, and manifest.json; the folder appears at once when the "

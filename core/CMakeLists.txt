@@ -1,6 +1,7 @@
 add_library(apibrm_core
   error.cc
   text.cc
+  parallel.cc
   mdp/domain.cc
   mdp/tabular_mdp.cc
   domains/params.cc
@@ -19,6 +20,7 @@ add_library(apibrm_core
   svr/libsvm_format.cc
   svr/incremental.cc
   rl/q_function.cc
+  rl/certified_greedy.cc
   rl/policy.cc
   rl/sampling.cc
   rl/bellman_samples.cc
@@ -57,5 +59,5 @@ target_include_directories(apibrm_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/apibrm>)
-target_link_libraries(apibrm_core PUBLIC Eigen3::Eigen PRIVATE apibrm_warnings)
+target_link_libraries(apibrm_core PUBLIC Eigen3::Eigen PRIVATE apibrm_warnings OpenMP::OpenMP_CXX)
 target_compile_features(apibrm_core PUBLIC cxx_std_20)

@@ -7,12 +7,7 @@
 namespace apibrm::experiments {
 
 namespace {
-Action argmax(const Vector& q) {
-  Action best = 0;  // ties: the lowest index, as GreedyPolicy
-  for (Index a = 1; a < q.size(); ++a)
-    if (q(a) > q(best)) best = static_cast<Action>(a);
-  return best;
-}
+Action argmax(const Vector& q) { return QFunction::argmax_lowest(q); }  // ties: the lowest index, as GreedyPolicy
 
 void state_header(std::ostringstream& out, const Domain& domain) {
   for (const std::string& n : domain.state_names()) out << n << ",";

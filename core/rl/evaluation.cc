@@ -4,6 +4,7 @@
 #include <random>
 
 #include "core/error.h"
+#include "core/parallel.h"
 
 namespace apibrm {
 
@@ -20,50 +21,73 @@ Rng EpisodeStreams::stream(long state, long run) const {
   return Rng(seq);
 }
 
+namespace {
+
+struct Episode {
+  double ret = 0.0;
+  long steps = 0;
+  bool failed = false, reached = false;
+};
+
+Episode run_episode(const Domain& domain, const Policy& policy, const State& s0, long max_steps, Rng rng) {
+  const double gamma = domain.discount();
+  Episode e;
+  State s = s0;
+  double discount = 1.0;
+  for (; e.steps < max_steps; ++e.steps) {
+    const StepResult r = domain.step(s, policy.sample(domain.acting_state(s), rng), rng);
+    e.ret += discount * r.reward;
+    discount *= gamma;
+    if (r.terminal) {
+      e.reached = r.goal;
+      e.failed = !r.goal;
+      ++e.steps;
+      break;
+    }
+    s = r.next_state;
+  }
+  return e;
+}
+
+}  // namespace
+
+// The episodes run in parallel, each into its own slot; the sums are then taken in the serial order
+// (initial state, then run), so the result does not depend on the thread count (core/parallel.h).
 EvaluationResult evaluate_policy(const Domain& domain, const Policy& policy, const EvaluationOptions& options,
                                  const EpisodeStreams& streams) {
   options.validate();
-  EvaluationResult res;
-  const double gamma = domain.discount();
-  double total_return = 0.0, total_steps = 0.0, survived = 0.0, goal = 0.0;
-  for (size_t k = 0; k < options.initial_states.size(); ++k) {
-    const State& s0 = options.initial_states[k];
+  for (const State& s0 : options.initial_states)
     if (s0.size() != domain.state_dim()) throw ConfigError("evaluation: an initial state has the wrong dimension");
+  const long runs = options.runs_per_state, n_states = static_cast<long>(options.initial_states.size());
+  std::vector<Episode> episodes(static_cast<size_t>(n_states * runs));
+  parallel_for(n_states * runs, [&](long i) {
+    const long k = i / runs, run = i % runs;
+    episodes[static_cast<size_t>(i)] =
+        run_episode(domain, policy, options.initial_states[static_cast<size_t>(k)], options.max_steps, streams.stream(k, run));
+  });
+  EvaluationResult res;
+  double total_return = 0.0, total_steps = 0.0, survived = 0.0, goal = 0.0;
+  for (long k = 0; k < n_states; ++k) {
     InitialStateResult here;
-    here.state = s0;
-    for (long run = 0; run < options.runs_per_state; ++run) {
-      Rng rng = streams.stream(static_cast<long>(k), run);
-      State s = s0;
-      double ret = 0.0, discount = 1.0;
-      long t = 0;
-      bool failed = false, reached = false;
-      for (; t < options.max_steps; ++t) {
-        const StepResult r = domain.step(s, policy.sample(domain.acting_state(s), rng), rng);
-        ret += discount * r.reward;
-        discount *= gamma;
-        if (r.terminal) {
-          reached = r.goal;
-          failed = !r.goal;
-          ++t;
-          break;
-        }
-        s = r.next_state;
-      }
-      total_return += ret;
-      total_steps += static_cast<double>(t);
-      survived += (!failed && !reached) ? 1.0 : 0.0;
-      goal += reached ? 1.0 : 0.0;
+    here.state = options.initial_states[static_cast<size_t>(k)];
+    for (long run = 0; run < runs; ++run) {
+      const Episode& e = episodes[static_cast<size_t>(k * runs + run)];
+      const double survives = (!e.failed && !e.reached) ? 1.0 : 0.0, reached = e.reached ? 1.0 : 0.0;
+      total_return += e.ret;
+      total_steps += static_cast<double>(e.steps);
+      survived += survives;
+      goal += reached;
       ++res.episodes;
-      here.mean_return += ret;
-      here.mean_steps += static_cast<double>(t);
-      here.survived_fraction += (!failed && !reached) ? 1.0 : 0.0;
-      here.goal_fraction += reached ? 1.0 : 0.0;
+      here.mean_return += e.ret;
+      here.mean_steps += static_cast<double>(e.steps);
+      here.survived_fraction += survives;
+      here.goal_fraction += reached;
     }
-    const double runs = static_cast<double>(options.runs_per_state);
-    here.mean_return /= runs;
-    here.mean_steps /= runs;
-    here.survived_fraction /= runs;
-    here.goal_fraction /= runs;
+    const double r = static_cast<double>(runs);
+    here.mean_return /= r;
+    here.mean_steps /= r;
+    here.survived_fraction /= r;
+    here.goal_fraction /= r;
     res.per_state.push_back(std::move(here));
   }
   const double n = static_cast<double>(res.episodes);

@@ -18,13 +18,7 @@ Action Policy::sample(const State& s, Rng& rng) const {
 GreedyPolicy::GreedyPolicy(std::shared_ptr<const QFunction> q, int num_actions)
     : q_(std::move(q)), num_actions_(num_actions) {}
 
-Action GreedyPolicy::action(const State& s) const {
-  const Vector q = q_->values(s);
-  Action best = 0;
-  for (Index a = 1; a < q.size(); ++a)
-    if (q(a) > q(best)) best = static_cast<Action>(a);
-  return best;
-}
+Action GreedyPolicy::action(const State& s) const { return q_->greedy_action(s); }
 
 Vector GreedyPolicy::distribution(const State& s) const {
   Vector p = Vector::Zero(num_actions_);

@@ -48,6 +48,22 @@ KernelQFunction::KernelQFunction(StateActionMap map, StateActionRbf kernel, Matr
       action_factor_(a, b) = std::exp(-(w2.tail(d - fd).array() * (psi[static_cast<size_t>(a)] - psi[static_cast<size_t>(b)]).array().square()).sum());
   half_w2_state_ = w2.head(fd);
   factorised_ = true;
+  greedy_ = std::make_shared<const CertifiedGreedy>(state_points_, state_weights_, action_factor_, half_w2_state_, bias_);
+}
+
+Action QFunction::argmax_lowest(const Vector& q) {
+  Action best = 0;
+  for (Index a = 1; a < q.size(); ++a)
+    if (q(a) > q(best)) best = static_cast<Action>(a);
+  return best;
+}
+
+Action KernelQFunction::greedy_action(const State& s) const {
+  if (greedy_) {
+    const int a = greedy_->action(map_.domain().features(s));
+    if (a >= 0) return a;
+  }
+  return argmax_lowest(values(s));
 }
 
 double KernelQFunction::value(const State& s, Action a) const {

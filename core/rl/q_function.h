@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "core/kernels/state_action_rbf.h"
+#include "core/rl/certified_greedy.h"
 #include "core/mdp/domain.h"
 
 namespace apibrm {
@@ -38,6 +39,9 @@ class QFunction {
  public:
   virtual ~QFunction() = default;
   virtual Vector values(const State& s) const = 0;  // Q(s, ·), one entry per action
+  // argmax_a Q(s, a), ties to the lowest action index: the argmax of values(s).
+  virtual Action greedy_action(const State& s) const { return argmax_lowest(values(s)); }
+  static Action argmax_lowest(const Vector& q);
 };
 
 class ZeroQFunction final : public QFunction {
@@ -53,12 +57,16 @@ class KernelQFunction final : public QFunction {
  public:
   KernelQFunction(StateActionMap map, StateActionRbf kernel, Matrix points, Vector alpha, double bias);
   Vector values(const State& s) const override;
+  // The certified fast path (certified_greedy.h) where it can tell, values() where it cannot: always
+  // the argmax of values(s).
+  Action greedy_action(const State& s) const override;
   double value(const State& s, Action a) const;
   double bias() const { return bias_; }
   Index num_points() const { return points_.rows(); }
   const Matrix& points() const { return points_; }  // the expansion's z_u, one row each
   const Vector& alpha() const { return alpha_; }    // their weights α_u
   const StateActionRbf& kernel() const { return kernel_; }
+  const CertifiedGreedy* certified_greedy() const { return greedy_.get(); }  // nullptr: not factorised
   // ‖Q̂ − b‖²_H = αᵀ K α, the squared RKHS norm of the kernel part (the bias is not in H), over
   // the points with α_u ≠ 0.
   double rkhs_norm2() const;
@@ -75,6 +83,7 @@ class KernelQFunction final : public QFunction {
   Matrix state_weights_;   // |A| × distinct φ: Σ α_u over the points (φ, ψ(b)) for row b
   Matrix action_factor_;   // exp(−½‖ψ(a) − ψ(b)‖²_Σ), |A| × |A|
   Vector half_w2_state_;   // ½ w_i² over the φ components
+  std::shared_ptr<const CertifiedGreedy> greedy_;  // set with the factorised form
 };
 
 }  // namespace apibrm

@@ -56,6 +56,9 @@ def run_one(args, seed):
     run_dir = os.path.join(args.out, f"seed{seed}")
     if not (args.reuse and os.path.exists(os.path.join(run_dir, "manifest.json"))):
         cmd = [args.bin, args.command, args.config, "--seed", str(seed), "--out", run_dir, "--overwrite"]
+        # The seeds are the parallelism: each run gets its share of the cores (the files do not
+        # depend on the thread count).
+        cmd += ["--threads", str(max(1, (os.cpu_count() or 1) // max(1, args.jobs)))]
         for s in args.set:
             cmd += ["--set", s]
         env = dict(os.environ, APIBRM_NO_PROGRESS="1")

@@ -62,6 +62,8 @@ bad() {  # name, expected text, args...
 bad "unknown key" "svr.CC" run --set svr.CC=1 --out badrun
 bad "wrong type" "svr.C: must be a number" run --set svr.C=abc --out badrun
 bad "C <= 0" "svr.C" run --set svr.C=0 --out badrun
+bad "negative threads" "--threads -1" run --threads -1 --out badrun
+bad "threads not a number" "--threads two" check rate --threads two --out badrun
 bad "epsilon < 0" "svr.epsilon" run --set svr.epsilon=-0.5 --out badrun
 bad "gamma = 1" "domain.gamma" run --set domain.gamma=1 --out badrun
 bad "gamma < 0" "domain.gamma" run --set domain.gamma=-0.1 --out badrun

@@ -6,6 +6,7 @@
 #include "core/domains/chain_walk/chain_walk.h"
 #include "core/domains/registry.h"
 #include "core/error.h"
+#include "core/parallel.h"
 #include "core/rl/evaluation.h"
 
 namespace apibrm {
@@ -65,6 +66,29 @@ TEST(Evaluation, MonteCarloQMatchesExactActionValues) {
   for (Index s : {0, 3, 6})
     for (int a = 0; a < 2; ++a) EXPECT_NEAR(monte_carlo_q(cw, Always(2, 1), cw.state_of_index(s), a, 4000, 300, rng), q(s, a), 0.05) << s << a;
   EXPECT_THROW(monte_carlo_q(cw, Always(2, 1), cw.state_of_index(0), 0, 0, 10, rng), ConfigError);
+}
+
+// The episodes run in parallel; every number is the same, to the bit, for 1, 2 and 3 threads.
+TEST(Evaluation, IdenticalForEveryThreadCount) {
+  EvaluationOptions o;
+  o.runs_per_state = 4;
+  o.max_steps = 200;
+  for (double x : {-0.2, 0.0, 0.15}) o.initial_states.push_back(State::Constant(2, x));
+  const auto domain = make_domain("inverted_pendulum");
+  const UniformPolicy noisy(3);  // a random policy: the episodes' streams matter
+  std::vector<EvaluationResult> r;
+  for (int t : {1, 2, 3}) {
+    set_threads(t);
+    r.push_back(evaluate_policy(*domain, noisy, o, EpisodeStreams{9, 4}));
+  }
+  set_threads(0);
+  for (const EvaluationResult& x : r) {
+    EXPECT_EQ(x.score, r[0].score);
+    EXPECT_EQ(x.mean_steps, r[0].mean_steps);
+    EXPECT_EQ(x.survived_fraction, r[0].survived_fraction);
+    ASSERT_EQ(x.per_state.size(), 3u);
+    for (size_t k = 0; k < 3; ++k) EXPECT_EQ(x.per_state[k].mean_return, r[0].per_state[k].mean_return);
+  }
 }
 
 TEST(Evaluation, BalancingAndGoalFractions) {

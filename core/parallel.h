@@ -1,0 +1,19 @@
+// Threads for the work that splits into independent pieces: evaluation episodes, rollouts, grid
+// points. The rule that keeps every output independent of the thread count: piece i writes only to
+// its own slot i (its own random stream included), and the caller reduces the slots in index order
+// afterwards, so a sum is added up in the same order whatever the number of threads.
+//   set_threads(N)  the --threads flag: N ≥ 1 threads, or 0 for every core (the default)
+//   threads()       the number parallel_for uses
+//   parallel_for    runs body(i) for i in [0, n), in any order, on threads() threads; an exception
+//                   thrown by a piece is rethrown (the one of the lowest index) after all have run
+#pragma once
+
+#include <functional>
+
+namespace apibrm {
+
+void set_threads(int n);
+int threads();
+void parallel_for(long n, const std::function<void(long)>& body);
+
+}  // namespace apibrm

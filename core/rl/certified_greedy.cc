@@ -1,0 +1,121 @@
+#include "core/rl/certified_greedy.h"
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+namespace apibrm {
+
+namespace {
+
+// Ulps allowed for the two exponentials together (the fast one measures ≤ 1, tests/core/rl).
+constexpr double kExpUlps = 8.0;
+constexpr double kUnit = 0x1p-52;
+constexpr double kSafety = 4.0;
+
+// exp(−d) for 0 ≤ d ≤ 700: n = round(−d/ln 2) by the 1.5·2⁵² shift, r = −d − n ln 2 (Cody-Waite,
+// two parts), e^r by its Taylor polynomial of degree 13 (|r| ≤ ½ ln 2: truncation < 10⁻¹⁷), times
+// 2ⁿ built in the exponent bits. Inline and branch-free so the loop below vectorises.
+inline double exp_neg_inline(double d) {
+  const double x = -d, shifter = 0x1.8p52;
+  const double t = x * 1.4426950408889634 + shifter;
+  const double n = t - shifter;
+  const double r = (x - n * 0.693147180369123816490) - n * 1.90821492927058770002e-10;
+  double p = 1.0 / 6227020800.0;
+  for (double c : {1.0 / 479001600.0, 1.0 / 39916800.0, 1.0 / 3628800.0, 1.0 / 362880.0, 1.0 / 40320.0, 1.0 / 5040.0,
+                   1.0 / 720.0, 1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0})
+    p = p * r + c;
+  const std::uint64_t bits = (std::bit_cast<std::uint64_t>(t) << 52) + (std::uint64_t{1023} << 52);
+  return d <= 700.0 ? p * std::bit_cast<double>(bits) : 0.0;
+}
+
+struct Sums {
+  double t = 0.0, s = 0.0, sd = 0.0;  // Σ W e, Σ |W| e, Σ |W| e d
+};
+
+// d_k += h (x_k − φ)² over the components in the reference order, then the three sums.
+__attribute__((target_clones("avx512f", "avx2", "default")))
+void group_sums(const double* const* coords, const double* phi, const double* h, long dim, const double* w,
+                const double* aw, long m, double* d, Sums* out) {
+  for (long k = 0; k < m; ++k) d[k] = 0.0;
+  for (long i = 0; i < dim; ++i) {
+    const double* x = coords[i];
+    const double p = phi[i], hi = h[i];
+    for (long k = 0; k < m; ++k) {
+      const double diff = x[k] - p;
+      d[k] += hi * (diff * diff);
+    }
+  }
+  double t = 0.0, s = 0.0, sd = 0.0;
+#pragma omp simd reduction(+ : t, s, sd)
+  for (long k = 0; k < m; ++k) {
+    const double e = exp_neg_inline(d[k]);
+    t += w[k] * e;
+    const double ae = aw[k] * e;
+    s += ae;
+    sd += ae * d[k];
+  }
+  *out = {t, s, sd};
+}
+
+}  // namespace
+
+double CertifiedGreedy::exp_neg(double d) { return exp_neg_inline(d); }
+
+CertifiedGreedy::CertifiedGreedy(const Matrix& state_points, const Matrix& state_weights, const Matrix& action_factor,
+                                 const Vector& half_w2, double bias)
+    : action_factor_(action_factor), half_w2_(half_w2), bias_(bias), m_(state_points.rows()) {
+  const Index na = state_weights.rows(), dim = state_points.cols();
+  groups_.resize(static_cast<size_t>(na));
+  for (Index b = 0; b < na; ++b) {
+    std::vector<Index> members;
+    for (Index u = 0; u < state_weights.cols(); ++u)
+      if (state_weights(b, u) != 0.0) members.push_back(u);
+    Group& g = groups_[static_cast<size_t>(b)];
+    const Index mb = static_cast<Index>(members.size());
+    g.coords.assign(static_cast<size_t>(dim), Vector(mb));
+    g.weights.resize(mb);
+    for (Index k = 0; k < mb; ++k) {
+      const Index u = members[static_cast<size_t>(k)];
+      for (Index i = 0; i < dim; ++i) g.coords[static_cast<size_t>(i)](k) = state_points(u, i);
+      g.weights(k) = state_weights(b, u);
+    }
+    g.abs_weights = g.weights.cwiseAbs();
+    g.l1 = g.abs_weights.sum();
+  }
+}
+
+int CertifiedGreedy::action(const Vector& phi) const {
+  if (!phi.allFinite() || phi.size() != half_w2_.size()) return -1;
+  const Index na = static_cast<Index>(groups_.size()), dim = phi.size();
+  thread_local std::vector<double> scratch;
+  thread_local std::vector<const double*> columns;
+  Vector t(na), err(na);
+  for (Index b = 0; b < na; ++b) {
+    const Group& g = groups_[static_cast<size_t>(b)];
+    const long mb = static_cast<long>(g.weights.size());
+    if (scratch.size() < static_cast<size_t>(mb)) scratch.resize(static_cast<size_t>(mb));
+    columns.clear();
+    for (const Vector& c : g.coords) columns.push_back(c.data());
+    Sums sums;
+    group_sums(columns.data(), phi.data(), half_w2_.data(), static_cast<long>(dim), g.weights.data(),
+               g.abs_weights.data(), mb, scratch.data(), &sums);
+    t(b) = sums.t;
+    err(b) = kSafety * kUnit *
+                 ((kExpUlps + 2.0 * static_cast<double>(m_ + 2)) * sums.s + static_cast<double>(dim + 2) * sums.sd) +
+             1e-300 * g.l1;
+  }
+  const Vector q = (action_factor_ * t).array() + bias_;
+  // The products F t and the bias, rounded in both paths.
+  const Vector round = kSafety * kUnit * static_cast<double>(na + 2) * ((action_factor_ * t.cwiseAbs()).array() + std::abs(bias_));
+  const Vector eq = action_factor_ * err + round;
+  if (!q.allFinite() || !eq.allFinite()) return -1;
+  Index best = 0;
+  for (Index a = 1; a < na; ++a)
+    if (q(a) > q(best)) best = a;
+  for (Index a = 0; a < na; ++a)
+    if (a != best && !(q(best) - q(a) > eq(best) + eq(a))) return -1;
+  return static_cast<int>(best);
+}
+
+}  // namespace apibrm
