@@ -13,4 +13,4 @@ target_link_libraries(bench_incremental_vs_retrain PRIVATE apibrm::core apibrm_l
 add_executable(bench_incremental_memory incremental_memory.cc)
 target_link_libraries(bench_incremental_memory PRIVATE apibrm::core apibrm_warnings)
 add_executable(bench_evaluation_speed evaluation_speed.cc)
-target_link_libraries(bench_evaluation_speed PRIVATE apibrm::config apibrm::core benchmark::benchmark apibrm_warnings)
+target_link_libraries(bench_evaluation_speed PRIVATE apibrm::experiments benchmark::benchmark apibrm_warnings)
