@@ -94,6 +94,7 @@ int svr_command(const Args& parsed) {
   opt.tolerance = f.tol;
   opt.shrinking = f.shrinking;
   opt.cache_bytes = static_cast<std::size_t>(f.cache_mb * 1024 * 1024);
+  opt.float_rows = true;  // LIBSVM's choice for computed rows: twice the rows in the same -m
   const svr::Solution sol = svr::solve_smo(*kernel, problem, opt);
 
   svr::LibsvmModel model;

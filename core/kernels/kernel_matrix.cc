@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <type_traits>
 
 namespace apibrm {
 
@@ -20,26 +21,39 @@ void DenseKernelMatrix::compute_row(Index i, double* out) const {
   std::copy_n(stored_row(i), k_.rows(), out);
 }
 
-KernelRowCache::KernelRowCache(const KernelMatrix& kernel, std::size_t bytes)
+template <class Scalar>
+BasicKernelRowCache<Scalar>::BasicKernelRowCache(const KernelMatrix& kernel, std::size_t bytes)
     : kernel_(kernel),
-      capacity_(std::max<std::size_t>(2, bytes / (sizeof(double) * std::max<std::size_t>(1, static_cast<std::size_t>(kernel.size()))))),
+      capacity_(std::max<std::size_t>(2, bytes / (sizeof(Scalar) * std::max<std::size_t>(1, static_cast<std::size_t>(kernel.size()))))),
       slot_of_row_(static_cast<std::size_t>(kernel.size()), -1) {
   capacity_ = std::min<std::size_t>(capacity_, static_cast<std::size_t>(std::max<Index>(2, kernel.size())));
 }
 
-const double* KernelRowCache::row(Index i) {
+template <class Scalar>
+void BasicKernelRowCache<Scalar>::fill(Index i, Scalar* out) {
+  if constexpr (std::is_same_v<Scalar, double>) {
+    kernel_.compute_row(i, out);
+  } else {
+    scratch_.resize(static_cast<std::size_t>(kernel_.size()));
+    kernel_.compute_row(i, scratch_.data());
+    for (std::size_t t = 0; t < scratch_.size(); ++t) out[t] = static_cast<Scalar>(scratch_[t]);
+  }
+}
+
+template <class Scalar>
+const Scalar* BasicKernelRowCache<Scalar>::row(Index i) {
   const auto ii = static_cast<std::size_t>(i);
   if (slot_of_row_[ii] >= 0) {
     const auto slot = static_cast<std::size_t>(slot_of_row_[ii]);
     lru_.splice(lru_.begin(), lru_, where_[slot]);
     ++hits_;
-    return slots_[slot].data();
+    return slots_[slot].get();
   }
   ++misses_;
   std::size_t slot;
   if (slots_.size() < capacity_) {
     slot = slots_.size();
-    slots_.emplace_back(static_cast<std::size_t>(kernel_.size()));
+    slots_.emplace_back(new Scalar[static_cast<std::size_t>(kernel_.size())]);  // uninitialised: fill() writes it
     row_of_slot_.push_back(i);
     lru_.push_front(slot);
     where_.push_back(lru_.begin());
@@ -50,8 +64,11 @@ const double* KernelRowCache::row(Index i) {
     lru_.splice(lru_.begin(), lru_, where_[slot]);
   }
   slot_of_row_[ii] = static_cast<long>(slot);
-  kernel_.compute_row(i, slots_[slot].data());
-  return slots_[slot].data();
+  fill(i, slots_[slot].get());
+  return slots_[slot].get();
 }
+
+template class BasicKernelRowCache<double>;
+template class BasicKernelRowCache<float>;
 
 }  // namespace apibrm

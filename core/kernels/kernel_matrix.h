@@ -11,11 +11,13 @@
 //   DenseKernelMatrix — a stored matrix; rows are read in place, never copied.
 //   KernelRowCache    — an LRU cache of computed rows (LIBSVM-style); the two most recently
 //                       requested rows always stay valid, so an SMO step can hold rows i and j.
+//                       FloatKernelRowCache keeps them in float, as LIBSVM does.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <list>
+#include <memory>
 #include <vector>
 
 #include "core/types.h"
@@ -47,25 +49,33 @@ class DenseKernelMatrix final : public KernelMatrix {
   Matrix k_;
 };
 
-class KernelRowCache {
+// Rows are stored as Scalar: double (KernelRowCache, the default: exact rows) or float
+// (FloatKernelRowCache, LIBSVM's Qfloat: half the memory per row, each entry rounded once from the
+// double row). Slots are allocated uninitialised, when first needed.
+template <class Scalar>
+class BasicKernelRowCache {
  public:
-  // Keeps at most max(2, bytes / (8 n)) rows.
-  KernelRowCache(const KernelMatrix& kernel, std::size_t bytes);
-  const double* row(Index i);
+  // Keeps at most max(2, bytes / (sizeof(Scalar) n)) rows.
+  BasicKernelRowCache(const KernelMatrix& kernel, std::size_t bytes);
+  const Scalar* row(Index i);
   std::size_t capacity_rows() const { return capacity_; }
   std::size_t hits() const { return hits_; }
   std::size_t misses() const { return misses_; }
 
  private:
+  void fill(Index i, Scalar* out);
   const KernelMatrix& kernel_;
   std::size_t capacity_;
-  std::vector<std::vector<double>> slots_;           // row storage
+  std::vector<std::unique_ptr<Scalar[]>> slots_;     // row storage
+  std::vector<double> scratch_;                      // a double row (float caches only)
   std::vector<long> slot_of_row_;                    // -1 when not cached
   std::vector<Index> row_of_slot_;
   std::list<std::size_t> lru_;                       // front = most recent slot
   std::vector<std::list<std::size_t>::iterator> where_;
   std::size_t hits_ = 0, misses_ = 0;
 };
+using KernelRowCache = BasicKernelRowCache<double>;
+using FloatKernelRowCache = BasicKernelRowCache<float>;
 
 }  // namespace apibrm
 

@@ -23,6 +23,8 @@ struct SmoSettings {
   double tolerance = 1e-3;                 // LIBSVM's -e: stop when the max-violating-pair gap is below
   bool shrinking = true;                   // LIBSVM's -h
   std::size_t cache_bytes = 100u << 20;    // LIBSVM's -m (100 MB) of kernel rows
+  bool float_rows = false;                 // cache computed rows in float (LIBSVM's Qfloat; `apibrm svr`);
+                                           // stored matrices and the Bellman kernels keep double rows
   long max_iterations = 0;                 // 0: max(10^7, 100·2n), as LIBSVM
   void validate() const;
 };

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 #include "core/error.h"
@@ -20,6 +21,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // The solver state. Variable (t, +) is α_t with y = +1, (t, −) is α*_t with y = −1.
 // In the rescaled variables x̄ = c_t x the constraint is Σ y x̄ = 0 and the "value of b" that a
 // variable proposes is v = −y ∇f / c_t:  v_t^+ = (r_t − f_t − ε)/c_t,  v_t^- = (r_t − f_t + ε)/c_t.
+// R: the scalar of the cached kernel rows (double, or float with SmoSettings::float_rows).
+template <class R>
 class Smo {
  public:
   Smo(const KernelMatrix& k, const Problem& p, const SmoSettings& o)
@@ -27,7 +30,7 @@ class Smo {
         alpha_(Vector::Zero(n_)), alpha_star_(Vector::Zero(n_)), f_(Vector::Zero(n_)),
         cinv_(p.bias_coef.cwiseInverse()), diag_(n_) {
     for (Index t = 0; t < n_; ++t) diag_(t) = k_.diagonal(t);
-    if (!k_.stored_row(0)) cache_ = std::make_unique<KernelRowCache>(k_, o_.cache_bytes);
+    if (!k_.stored_row(0)) cache_ = std::make_unique<BasicKernelRowCache<R>>(k_, o_.cache_bytes);
     active_.resize(static_cast<size_t>(n_));
     for (Index t = 0; t < n_; ++t) active_[static_cast<size_t>(t)] = t;
     max_iter_ = o_.max_iterations > 0 ? o_.max_iterations : std::max<long>(10000000L, 200L * static_cast<long>(n_));
@@ -63,16 +66,17 @@ class Smo {
   bool up_s(Index t) const { return alpha_star_(t) > 0.0; }
   bool low_s(Index t) const { return alpha_star_(t) < p_.box(t); }
 
-  const double* row(Index t) {
-    if (const double* r = k_.stored_row(t)) return r;
+  const R* row(Index t) {
+    if constexpr (std::is_same_v<R, double>)
+      if (const double* r = k_.stored_row(t)) return r;
     return cache_->row(t);
   }
 
   // f[active] += d * K(t, active).
   void axpy_row(Index t, double d) {
-    const double* r = row(t);
+    const R* r = row(t);
     if (static_cast<Index>(active_.size()) == n_) {
-      f_ += d * Eigen::Map<const Vector>(r, n_);
+      f_ += d * Eigen::Map<const Eigen::Matrix<R, Eigen::Dynamic, 1>>(r, n_).template cast<double>();
     } else {
       for (Index q : active_) f_(q) += d * r[q];
     }
@@ -111,7 +115,7 @@ class Smo {
         if (e.i < 0 || e.m - e.M < o_.tolerance) return Status::converged;
       }
       const Index i = e.i;
-      const double* ki = row(i);
+      const R* ki = row(i);
       // Second-order choice of j among I_low with v_j < m: maximise (m − v_j)² / a_ij.
       Index j = -1;
       bool j_is_a = true;
@@ -220,7 +224,7 @@ class Smo {
     for (Index q = 0; q < n_; ++q) {
       const double b = alpha_(q) - alpha_star_(q);
       if (b == 0.0) continue;
-      const double* r = row(q);
+      const R* r = row(q);
       for (Index t : inactive_) f_(t) += b * r[t];
     }
     inactive_.clear();
@@ -277,7 +281,7 @@ class Smo {
   const SmoSettings& o_;
   Index n_;
   Vector alpha_, alpha_star_, f_, cinv_, diag_;
-  std::unique_ptr<KernelRowCache> cache_;
+  std::unique_ptr<BasicKernelRowCache<R>> cache_;
   std::vector<Index> active_, inactive_;
   long iter_ = 0, max_iter_ = 0;
 };
@@ -290,8 +294,8 @@ Solution solve_smo(const KernelMatrix& kernel, const Problem& problem, const Smo
   if (kernel.size() != problem.size())
     throw ConfigError("svr: kernel matrix is " + std::to_string(kernel.size()) + " x " +
                       std::to_string(kernel.size()) + " but there are " + std::to_string(problem.size()) + " samples");
-  Smo smo(kernel, problem, options);
-  return smo.run();
+  if (options.float_rows && !kernel.stored_row(0)) return Smo<float>(kernel, problem, options).run();
+  return Smo<double>(kernel, problem, options).run();
 }
 
 }  // namespace apibrm::svr

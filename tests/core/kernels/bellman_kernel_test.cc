@@ -141,6 +141,20 @@ TEST(KernelRowCache, RowsAreExactAndTheLastTwoSurvive) {
   EXPECT_EQ(cache.hits(), 2u);
 }
 
+// The float cache holds each entry of the double row rounded once, in half the bytes per row.
+TEST(KernelRowCache, FloatRowsAreTheDoubleRowsRounded) {
+  const RandomBellman r = make(30, 5, 0.2);
+  const BellmanKernel k(StateActionRbf(Vector::Constant(3, 1.0)), r.expansion);
+  const Matrix dense = k.to_dense();
+  FloatKernelRowCache cache(k, 4 * 30 * 3);  // three rows
+  EXPECT_EQ(cache.capacity_rows(), 3u);
+  for (int i : {2, 11, 29, 2}) {
+    const float* row = cache.row(i);
+    for (int p = 0; p < 30; ++p) ASSERT_EQ(row[p], static_cast<float>(dense(p, i)));
+  }
+  EXPECT_EQ(cache.hits(), 1u);
+}
+
 TEST(StateActionRbf, WeightedGaussian) {
   const StateActionRbf k(Vector::Constant(2, 2.0));
   Vector a(2), b(2);

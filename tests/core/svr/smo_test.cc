@@ -106,6 +106,29 @@ TEST(Smo, ShrinkingCachingAndOrderDoNotChangeTheSolution) {
   EXPECT_NEAR(s1.info.objective, s3.info.objective, 1e-9 * std::abs(s1.info.objective));
 }
 
+// Float rows (LIBSVM's Qfloat, `apibrm svr`): the same problem solved on rows rounded to float
+// reaches the double solution's objective to float accuracy, with its KKT conditions at tolerance;
+// a stored matrix ignores the switch (bit-identical to double rows).
+TEST(Smo, FloatRowsAgreeWithDoubleRows) {
+  const Random r = make(400, 11, true);
+  const FeatureKernelMatrix rows(r.x, FeatureKernelMatrix::Type::rbf, 0.7);
+  svr::SmoSettings d, f;
+  d.tolerance = f.tolerance = 1e-6;
+  f.float_rows = true;
+  f.cache_bytes = 4 * 400 * 5;  // 5 float rows: constant eviction
+  const svr::Solution sd = svr::solve_smo(rows, r.problem, d);
+  const svr::Solution sf = svr::solve_smo(rows, r.problem, f);
+  EXPECT_EQ(sf.info.status, svr::Status::converged);
+  EXPECT_NEAR(sd.info.objective, sf.info.objective, 1e-5 * std::abs(sd.info.objective));
+  EXPECT_NE(sd.info.objective, sf.info.objective);  // the rows really were rounded
+  EXPECT_LT(sf.info.kkt_violation, 1e-5);
+  const DenseKernelMatrix dense(rows.to_dense());
+  const svr::Solution stored = svr::solve_smo(dense, r.problem, f);
+  const svr::Solution stored_d = svr::solve_smo(dense, r.problem, d);
+  EXPECT_EQ(stored.info.objective, stored_d.info.objective);
+  EXPECT_EQ(stored.beta, stored_d.beta);
+}
+
 TEST(Smo, PlantedInterpolationWithTinyTube) {
   // Large C, ε = 0, bias off: the SVR interpolates, β solves Kβ = y.
   const Random r = make(40, 5, false, false);
