@@ -12,6 +12,7 @@ add_library(apibrm_core
   kernels/kernel_matrix.cc
   kernels/bellman_kernel.cc
   kernels/feature_kernel.cc
+  kernels/fast_exp.cc
   kernels/sample_stores.cc
   svr/settings.cc
   svr/problem.cc
@@ -60,4 +61,7 @@ target_include_directories(apibrm_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/apibrm>)
 target_link_libraries(apibrm_core PUBLIC Eigen3::Eigen PRIVATE apibrm_warnings OpenMP::OpenMP_CXX)
+# The AVX-512 clones of core/kernels/fast_exp.cc and core/rl/certified_greedy.cc may use FMA; no
+# multiply-add is fused, so every clone computes the baseline's bits (the baseline has no FMA).
+target_compile_options(apibrm_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 target_compile_features(apibrm_core PUBLIC cxx_std_20)

@@ -1,6 +1,8 @@
 #include "core/kernels/feature_kernel.h"
 
-#include <cmath>
+#include <algorithm>
+
+#include "core/kernels/fast_exp.h"
 
 namespace apibrm {
 
@@ -15,8 +17,8 @@ void FeatureKernelMatrix::compute_row(Index i, double* out) const {
   Eigen::Map<Vector> row(out, x_.rows());
   row.noalias() = x_ * x_.row(i).transpose();
   if (type_ == Type::rbf) {
-    for (Index j = 0; j < x_.rows(); ++j)
-      out[j] = std::exp(-gamma_ * std::max(0.0, sq_norm_(i) + sq_norm_(j) - 2.0 * out[j]));
+    for (Index j = 0; j < x_.rows(); ++j) out[j] = gamma_ * std::max(0.0, sq_norm_(i) + sq_norm_(j) - 2.0 * out[j]);
+    exp_neg_array(out, out, static_cast<long>(x_.rows()));
     out[i] = 1.0;
   }
 }
@@ -25,7 +27,8 @@ Vector FeatureKernelMatrix::against(const Eigen::Ref<const Vector>& z) const {
   Vector k = x_ * z;
   if (type_ == Type::rbf) {
     const double zz = z.squaredNorm();
-    for (Index j = 0; j < x_.rows(); ++j) k(j) = std::exp(-gamma_ * std::max(0.0, sq_norm_(j) + zz - 2.0 * k(j)));
+    for (Index j = 0; j < x_.rows(); ++j) k(j) = gamma_ * std::max(0.0, sq_norm_(j) + zz - 2.0 * k(j));
+    exp_neg_array(k.data(), k.data(), static_cast<long>(k.size()));
   }
   return k;
 }

@@ -1,33 +1,17 @@
 #include "core/rl/certified_greedy.h"
 
-#include <bit>
 #include <cmath>
-#include <cstdint>
+
+#include "core/kernels/fast_exp.h"
 
 namespace apibrm {
 
 namespace {
 
-// Ulps allowed for the two exponentials together (the fast one measures ≤ 1, tests/core/rl).
+// Ulps allowed for the two exponentials together (the fast one measures ≤ 1, fast_exp_test).
 constexpr double kExpUlps = 8.0;
 constexpr double kUnit = 0x1p-52;
 constexpr double kSafety = 4.0;
-
-// exp(−d) for 0 ≤ d ≤ 700: n = round(−d/ln 2) by the 1.5·2⁵² shift, r = −d − n ln 2 (Cody-Waite,
-// two parts), e^r by its Taylor polynomial of degree 13 (|r| ≤ ½ ln 2: truncation < 10⁻¹⁷), times
-// 2ⁿ built in the exponent bits. Inline and branch-free so the loop below vectorises.
-inline double exp_neg_inline(double d) {
-  const double x = -d, shifter = 0x1.8p52;
-  const double t = x * 1.4426950408889634 + shifter;
-  const double n = t - shifter;
-  const double r = (x - n * 0.693147180369123816490) - n * 1.90821492927058770002e-10;
-  double p = 1.0 / 6227020800.0;
-  for (double c : {1.0 / 479001600.0, 1.0 / 39916800.0, 1.0 / 3628800.0, 1.0 / 362880.0, 1.0 / 40320.0, 1.0 / 5040.0,
-                   1.0 / 720.0, 1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0})
-    p = p * r + c;
-  const std::uint64_t bits = (std::bit_cast<std::uint64_t>(t) << 52) + (std::uint64_t{1023} << 52);
-  return d <= 700.0 ? p * std::bit_cast<double>(bits) : 0.0;
-}
 
 struct Sums {
   double t = 0.0, s = 0.0, sd = 0.0;  // Σ W e, Σ |W| e, Σ |W| e d
@@ -49,7 +33,7 @@ void group_sums(const double* const* coords, const double* phi, const double* h,
   double t = 0.0, s = 0.0, sd = 0.0;
 #pragma omp simd reduction(+ : t, s, sd)
   for (long k = 0; k < m; ++k) {
-    const double e = exp_neg_inline(d[k]);
+    const double e = apibrm::exp_neg(d[k]);
     t += w[k] * e;
     const double ae = aw[k] * e;
     s += ae;
@@ -59,8 +43,6 @@ void group_sums(const double* const* coords, const double* phi, const double* h,
 }
 
 }  // namespace
-
-double CertifiedGreedy::exp_neg(double d) { return exp_neg_inline(d); }
 
 CertifiedGreedy::CertifiedGreedy(const Matrix& state_points, const Matrix& state_weights, const Matrix& action_factor,
                                  const Vector& half_w2, double bias)

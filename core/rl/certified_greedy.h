@@ -2,8 +2,8 @@
 //   argmax_a Q̂(s, a),  Q̂(s, a) = Σ_b F_ab t_b(s) + bias,  t_b(s) = Σ_{u ∈ U_b} W_bu exp(−d_u(s)),
 //   d_u(s) = ½‖φ(s) − φ_u‖²_Σ,  F_ab = exp(−½‖ψ(a) − ψ(b)‖²_Σ),
 // where U_b are the distinct states that carry weight for action b (most states carry one action,
-// so the sums run over the nonzeros of W only). The exponential is a vectorised polynomial compiled
-// for AVX-512, AVX2 and SSE2 and chosen at run time; next to each t_b it sums the bound
+// so the sums run over the nonzeros of W only). The exponential is core/kernels/fast_exp.h's, in a
+// loop compiled for AVX-512, AVX2 and SSE2 and chosen at run time; next to each t_b it sums the bound
 //   |t_b − t_b^ref| ≤ E_b = c·2⁻⁵²·Σ_u |W_bu| e_u (K + (dim φ + 2)·d_u + 2m) + 10⁻³⁰⁰‖W_b‖₁,
 // on how far it can lie from the reference path (KernelQFunction::values: Eigen's exponential and
 // products; K covers both exponentials' error in ulps, m the summation order, the last term the
@@ -28,8 +28,6 @@ class CertifiedGreedy {
                   const Vector& half_w2, double bias);
   // The reference path's argmax (ties to the lowest index), or −1 when the bound cannot tell.
   int action(const Vector& phi) const;
-  // exp(−d) as the fast path computes it (for the accuracy test); 0 beyond d = 700.
-  static double exp_neg(double d);
 
  private:
   struct Group {                   // the states that carry weight for one action b

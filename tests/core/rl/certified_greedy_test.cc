@@ -1,6 +1,5 @@
 // The certified greedy action (core/rl/certified_greedy.h) against the reference path, the argmax
-// of KernelQFunction::values: its exponential is within 1 ulp of std::exp on [0, 700] and 0 beyond;
-// on random expansions over four domains (2 to 9 actions) every certified action is the reference
+// of KernelQFunction::values (its exponential is tested in tests/core/kernels/fast_exp_test.cc): on random expansions over four domains (2 to 9 actions) every certified action is the reference
 // argmax and almost every state is certified; exact ties (symmetric weights, an all-zero expansion)
 // and a NaN state are never certified, and greedy_action() then still returns the reference argmax.
 #include <gtest/gtest.h>
@@ -14,19 +13,6 @@
 
 namespace apibrm {
 namespace {
-
-TEST(CertifiedGreedy, ExponentialWithinOneUlpOfStdExp) {
-  double worst = 0.0;
-  for (long k = 0; k <= 2000000; ++k) {
-    const double d = 700.0 * static_cast<double>(k) / 2000000.0;
-    const double ref = std::exp(-d), mine = CertifiedGreedy::exp_neg(d);
-    worst = std::max(worst, std::abs(mine - ref) / (ref * std::numeric_limits<double>::epsilon()));
-  }
-  EXPECT_LE(worst, 1.0);  // the bound allows 8 for both exponentials together
-  EXPECT_EQ(CertifiedGreedy::exp_neg(0.0), 1.0);
-  EXPECT_EQ(CertifiedGreedy::exp_neg(700.5), 0.0);
-  EXPECT_EQ(CertifiedGreedy::exp_neg(1e300), 0.0);
-}
 
 State jitter(const Domain& domain, Rng& rng, double sd) {
   std::normal_distribution<double> g(0.0, sd);
