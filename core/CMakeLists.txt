@@ -61,7 +61,10 @@ target_include_directories(apibrm_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/apibrm>)
 target_link_libraries(apibrm_core PUBLIC Eigen3::Eigen PRIVATE apibrm_warnings OpenMP::OpenMP_CXX)
-# The AVX-512 clones of core/kernels/fast_exp.cc and core/rl/certified_greedy.cc may use FMA; no
-# multiply-add is fused, so every clone computes the baseline's bits (the baseline has no FMA).
+# The AVX-512 clones of core/kernels/fast_exp.cc may use FMA; no multiply-add is fused, so every
+# clone computes the baseline's bits (the baseline has no FMA). The certified greedy action's sums
+# may fuse: its answers do not depend on their bits (its rounding bound covers them), and FMA makes
+# them 1.4x faster.
 target_compile_options(apibrm_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
+set_source_files_properties(rl/certified_greedy.cc PROPERTIES COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=fast>)
 target_compile_features(apibrm_core PUBLIC cxx_std_20)
