@@ -3,9 +3,10 @@
 // exponential, one thread), the certified fast path (core/rl/certified_greedy.h) on one thread,
 // and on every core. All three must give the same score to the bit (checked and printed); the
 // table prints each cost as a ratio of the reference path's.
-// The model of README's table, a 5000-point Q̂ (the shipped pendulum run under the K1 reading):
-//   apibrm run experiments/configs/inverted_pendulum_online.toml --set svr.bias_coefficient=absorbing \
-//     --set evaluation.every=0 --out /tmp/pendulum-k1
+// The model of docs/REFERENCE.md's table (7308 points, 4840 support vectors): the shipped pendulum
+// run under the K1 reading, written by
+//   apibrm run experiments/configs/inverted_pendulum_online.toml --set svr.bias_coefficient=absorbing
+//              --set evaluation.every=0 --out /tmp/pendulum-k1
 //   bench_evaluation_speed /tmp/pendulum-k1/model.json [--benchmark_repetitions=5]
 #include <cstdio>
 #include <memory>
