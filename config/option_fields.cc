@@ -107,6 +107,15 @@ const std::vector<Field<OnlineOptions>>& online_fields() {
                      "D_0: random episodes solved in batch and loaded as the warm start"),
       field<O, long>("online.repair_every", KeyType::integer, [](O& o) -> long& { return o.repair_every; },
                      "recompute every margin exactly every this many steps (0: never)"),
+      choice<O, OnlineSolver>("online.solver", [](O& o) -> OnlineSolver& { return o.solver; }, parse_online_solver, to_string,
+                              "exact (the incremental solver, the batch solution after every sample) or tolerance "
+                              "(re-solved to online.tolerance at every policy period)"),
+      field<O, double>("online.tolerance", KeyType::number, [](O& o) -> double& { return o.decomposition.tolerance; },
+                       "the tolerance solver's max-violating-pair gap at every policy period (LIBSVM's -e)"),
+      field<O, long>("online.max_working", KeyType::integer, [](O& o) -> long& { return o.decomposition.max_working; },
+                     "the tolerance solver's largest working set (solved as one dense block)"),
+      field<O, bool>("online.check_exact", KeyType::boolean, [](O& o) -> bool& { return o.check_exact; },
+                     "tolerance solver: run the exact one on the same samples too; learning_curve.csv's exact_q_gap"),
   };
   return t;
 }

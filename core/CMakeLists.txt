@@ -20,6 +20,7 @@ add_library(apibrm_core
   svr/smo.cc
   svr/libsvm_format.cc
   svr/incremental.cc
+  svr/decomposition.cc
   rl/q_function.cc
   rl/certified_greedy.cc
   rl/policy.cc

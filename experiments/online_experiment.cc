@@ -40,7 +40,7 @@ class OnlineRecorder {
     write_trials_ = config.boolean("output.trials") && !mdp_;
     total_steps_ = options.steps + options.initial_episodes * options.episode_length;
     curve_ << "sim_time_s,samples,score,balancing_steps,n_support,support_fraction,wall_s,step,n_margin,n_error,"
-              "kkt_violation,exploration,loss\n";
+              "kkt_violation,exploration,loss,exact_q_gap\n";
   }
   void report(const OnlineReport& r);
   void transition(const OnlineTransition& t) {
@@ -96,7 +96,8 @@ void OnlineRecorder::report(const OnlineReport& r) {
   curve_ << fmt(sim_time) << "," << r.samples << "," << (std::isnan(score) ? "" : fmt(score)) << ","
          << (std::isnan(steps) ? "" : fmt(steps)) << "," << r.svr.n_support() << "," << fmt(frac) << "," << fmt(r.wall_s) << ","
          << r.step << "," << r.svr.n_margin << "," << r.svr.n_error << "," << fmt(r.svr.kkt_violation) << ","
-         << fmt(r.exploration) << "," << (mdp_ ? fmt(loss) : "") << "\n";
+         << fmt(r.exploration) << "," << (mdp_ ? fmt(loss) : "") << ","
+         << (std::isnan(r.exact_q_gap) ? "" : fmt(r.exact_q_gap)) << "\n";
   progress_text(r, sim_time);
 }
 
@@ -141,6 +142,10 @@ std::string finite_final(const Domain& domain, const TabularMdp& mdp, const Onli
   return "policy " + policy_string(g.policy, names) + ", loss " + fmt(g.loss);
 }
 
+std::string solver_text(const OnlineOptions& o) {
+  return o.solver == OnlineSolver::exact ? "solver" : "tolerance solver (gap < " + fmt(o.decomposition.tolerance) + ")";
+}
+
 nlohmann::json online_results(const OnlineResult& result, const OnlineOptions& options) {
   const OnlineReport& last = result.reports.back();
   const double n = static_cast<double>(last.samples);
@@ -155,6 +160,7 @@ nlohmann::json online_results(const OnlineResult& result, const OnlineOptions& o
   results["margin_fraction_last"] = last.samples > 0 ? static_cast<double>(last.svr.n_margin) / n : 0.0;
   results["kkt_violation_last"] = last.svr.kkt_violation;
   results["solver_status"] = svr::to_string(last.svr.status);
+  results["online_solver"] = to_string(options.solver);
   results["formulation"] = to_string(options.evaluation.formulation);
   return results;
 }
@@ -185,7 +191,8 @@ RunOutput run_online_experiment(const Config& config) {
   summary << "  " << last.step << " transitions in " << result.episodes << " episodes, policy refreshed every "
           << options.policy_period << " steps; " << last.samples << " SVR samples (" << to_string(options.evaluation.formulation) << ")\n";
   summary << "  final: |S| = " << last.svr.n_margin << ", |E| = " << last.svr.n_error << ", |R| = " << last.svr.n_remaining
-          << ", KKT violation " << fmt(last.svr.kkt_violation) << ", solver " << svr::to_string(last.svr.status) << "\n";
+          << ", KKT violation " << fmt(last.svr.kkt_violation) << ", " << solver_text(options) << " "
+          << svr::to_string(last.svr.status) << "\n";
   nlohmann::json results = online_results(result, options);
   const std::string headline =
       mdp ? finite_final(domain, *mdp, result, rec, results, summary)

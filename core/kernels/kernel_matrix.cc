@@ -72,3 +72,22 @@ template class BasicKernelRowCache<double>;
 template class BasicKernelRowCache<float>;
 
 }  // namespace apibrm
+
+namespace apibrm::svr {
+
+void SampleKernel::combine(const std::vector<SampleId>& cs, const Vector& w, const std::vector<SampleId>& ids,
+                           double* out) const {
+  Vector col(static_cast<Index>(ids.size()));
+  Eigen::Map<Vector> o(out, static_cast<Index>(ids.size()));
+  o.setZero();
+  for (size_t j = 0; j < cs.size(); ++j) {
+    column(cs[j], ids, col.data());
+    o += w(static_cast<Index>(j)) * col;
+  }
+}
+
+void SampleKernel::block(const std::vector<SampleId>& rows, const std::vector<SampleId>& cols, double* out) const {
+  for (size_t j = 0; j < cols.size(); ++j) column(cols[j], rows, out + j * rows.size());
+}
+
+}  // namespace apibrm::svr

@@ -89,6 +89,11 @@ class SampleKernel {
   // K(ids[k], c) for every k, written into out (size ids.size()).
   virtual void column(SampleId c, const std::vector<SampleId>& ids, double* out) const = 0;
   virtual double entry(SampleId a, SampleId b) const = 0;
+  // out[k] = Σ_j w(j) K(ids[k], cs[j]): a weighted sum of columns (the default: column by column).
+  virtual void combine(const std::vector<SampleId>& cs, const Vector& w, const std::vector<SampleId>& ids,
+                       double* out) const;
+  // The block K(rows[i], cols[j]), column-major (the default: column by column).
+  virtual void block(const std::vector<SampleId>& rows, const std::vector<SampleId>& cols, double* out) const;
 };
 
 }  // namespace apibrm::svr

@@ -1,7 +1,11 @@
 #include "core/kernels/sample_stores.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include "core/kernels/fast_exp.h"
+#include "core/parallel.h"
 
 namespace apibrm {
 
@@ -51,6 +55,81 @@ double BellmanSampleStore::entry(svr::SampleId a, svr::SampleId b) const {
   return s;
 }
 
+BellmanSampleStore::Gathered BellmanSampleStore::gather(const std::vector<svr::SampleId>& ids) const {
+  Gathered g;
+  std::unordered_map<Index, Index> slot;
+  g.terms.resize(ids.size());
+  for (size_t k = 0; k < ids.size(); ++k)
+    for (const auto& [u, coef] : terms_.at(ids[k])) {
+      const auto [it, fresh] = slot.emplace(u, static_cast<Index>(g.points.size()));
+      if (fresh) g.points.push_back(u);
+      g.terms[k].emplace_back(it->second, coef);
+    }
+  return g;
+}
+
+void BellmanSampleStore::kernel_rows(const std::vector<Index>& dst, const std::vector<Index>& src,
+                                     const std::function<void(Index, const double*)>& body) const {
+  const int d = base_.dim();
+  const Index m = static_cast<Index>(src.size());
+  const Matrix& z = points_.storage();
+  std::vector<double> by_dim(static_cast<size_t>(m) * static_cast<size_t>(d));  // component i of point v at [i m + v]
+  for (int i = 0; i < d; ++i)
+    for (Index v = 0; v < m; ++v) by_dim[static_cast<size_t>(i * m + v)] = z(src[static_cast<size_t>(v)], i);
+  const Vector h = 0.5 * base_.weights().array().square().matrix();
+  constexpr long kChunk = 64;
+  const long n = static_cast<long>(dst.size());
+  parallel_for((n + kChunk - 1) / kChunk, [&](long chunk) {
+    std::vector<double> row(static_cast<size_t>(m));
+    for (long q = chunk * kChunk; q < std::min(n, (chunk + 1) * kChunk); ++q) {
+      std::fill(row.begin(), row.end(), 0.0);
+      for (int i = 0; i < d; ++i) {
+        const double zi = z(dst[static_cast<size_t>(q)], i), hi = h(i);
+        const double* p = by_dim.data() + static_cast<size_t>(i * m);
+        for (Index v = 0; v < m; ++v) row[static_cast<size_t>(v)] += hi * (zi - p[v]) * (zi - p[v]);
+      }
+      exp_neg_array(row.data(), row.data(), static_cast<long>(m));
+      body(static_cast<Index>(q), row.data());
+    }
+  });
+}
+
+void BellmanSampleStore::combine(const std::vector<svr::SampleId>& cs, const Vector& w,
+                                 const std::vector<svr::SampleId>& ids, double* out) const {
+  // α_v = Σ_j w_j coef_{c_j v} over the points of cs, g_u = Σ_v α_v κ(z_u, z_v) over the points of
+  // ids, out_k = Σ_l coef_{k l} g_{u_kl}.
+  const Gathered src = gather(cs), dst = gather(ids);
+  std::vector<double> alpha(src.points.size(), 0.0);
+  for (size_t j = 0; j < cs.size(); ++j)
+    for (const auto& [v, coef] : src.terms[j]) alpha[static_cast<size_t>(v)] += w(static_cast<Index>(j)) * coef;
+  std::vector<double> g(dst.points.size());
+  kernel_rows(dst.points, src.points, [&](Index i, const double* row) {
+    double s = 0.0;
+    for (size_t v = 0; v < alpha.size(); ++v) s += alpha[v] * row[v];
+    g[static_cast<size_t>(i)] = s;
+  });
+  for (size_t k = 0; k < ids.size(); ++k) {
+    double s = 0.0;
+    for (const auto& [u, coef] : dst.terms[k]) s += coef * g[static_cast<size_t>(u)];
+    out[k] = s;
+  }
+}
+
+void BellmanSampleStore::block(const std::vector<svr::SampleId>& rows, const std::vector<svr::SampleId>& cols,
+                               double* out) const {
+  const Gathered r = gather(rows), c = gather(cols);
+  const size_t m = c.points.size();
+  std::vector<double> kz(r.points.size() * m);  // κ between the points, row-major
+  kernel_rows(r.points, c.points, [&](Index i, const double* row) { std::copy(row, row + m, kz.begin() + static_cast<long>(static_cast<size_t>(i) * m)); });
+  for (size_t j = 0; j < cols.size(); ++j)
+    for (size_t i = 0; i < rows.size(); ++i) {
+      double s = 0.0;
+      for (const auto& [u, cu] : r.terms[i])
+        for (const auto& [v, cv] : c.terms[j]) s += cu * cv * kz[static_cast<size_t>(u) * m + static_cast<size_t>(v)];
+      out[j * rows.size() + i] = s;
+    }
+}
+
 Vector BellmanSampleStore::point_weights(const std::vector<svr::SampleId>& ids, const Vector& beta) const {
   Vector alpha = Vector::Zero(points_.size());
   for (size_t k = 0; k < ids.size(); ++k) {
@@ -58,6 +137,25 @@ Vector BellmanSampleStore::point_weights(const std::vector<svr::SampleId>& ids, 
     for (const auto& [u, coef] : terms_.at(ids[k])) alpha(u) += beta(static_cast<Index>(k)) * coef;
   }
   return alpha;
+}
+
+Vector BellmanSampleStore::point_values(const Vector& alpha) const {
+  std::vector<Index> src, dst(static_cast<size_t>(num_points()));
+  std::vector<double> a;
+  for (Index u = 0; u < num_points(); ++u) {
+    dst[static_cast<size_t>(u)] = u;
+    if (alpha(u) != 0.0) {
+      src.push_back(u);
+      a.push_back(alpha(u));
+    }
+  }
+  Vector out(num_points());
+  kernel_rows(dst, src, [&](Index i, const double* row) {
+    double s = 0.0;
+    for (size_t v = 0; v < a.size(); ++v) s += a[v] * row[v];
+    out(i) = s;
+  });
+  return out;
 }
 
 double BellmanSampleStore::q_value(const Vector& z, const std::vector<svr::SampleId>& ids, const Vector& beta, double b) const {

@@ -6,6 +6,7 @@
 //                        for plain ε-SVR and the comparison with LIBSVM.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -26,16 +27,34 @@ class BellmanSampleStore final : public svr::SampleKernel {
   double bias_coefficient(svr::SampleId id) const;  // c = Σ_k coef_k
   void column(svr::SampleId c, const std::vector<svr::SampleId>& ids, double* out) const override;
   double entry(svr::SampleId a, svr::SampleId b) const override;
+  // The decomposition solver's products (kernel_matrix.h), over the distinct points involved only,
+  // on every core (each output entry is computed by one thread: the same bits for any thread
+  // count), with the fast exponential of fast_exp.h (within 1 ulp of std::exp per kernel value).
+  void combine(const std::vector<svr::SampleId>& cs, const Vector& w, const std::vector<svr::SampleId>& ids,
+               double* out) const override;
+  void block(const std::vector<svr::SampleId>& rows, const std::vector<svr::SampleId>& cols, double* out) const override;
   // Q̂(z) = Σ_t β_t κ̂(z; t) + b for the samples ids with multipliers beta (eq. 3.69).
   double q_value(const Vector& z, const std::vector<svr::SampleId>& ids, const Vector& beta, double b) const;
   // α over points (eq. 3.70) for fast repeated evaluation: Q̂(z) = Σ_u α_u κ(z, z_u) + b.
   Vector point_weights(const std::vector<svr::SampleId>& ids, const Vector& beta) const;
+  // Σ_v α_v κ(z_u, z_v) at every point u (the fast exponential, every core).
+  Vector point_values(const Vector& alpha) const;
   const Matrix& points() const { return points_.storage(); }  // rows 0..num_points()−1
   Index num_points() const { return points_.size(); }
   const StateActionRbf& base() const { return base_; }
   std::size_t size() const { return terms_.size(); }
 
  private:
+  using Terms = std::vector<std::pair<Index, double>>;
+  // The distinct points of the samples ids (in first-seen order) and each sample's terms over them.
+  struct Gathered {
+    std::vector<Index> points;
+    std::vector<std::vector<std::pair<Index, double>>> terms;  // per sample: (slot in points, coef)
+  };
+  Gathered gather(const std::vector<svr::SampleId>& ids) const;
+  // body(i, row) for every i < dst.size(), row[v] = κ(z_dst[i], z_src[v]) for v < src.size().
+  void kernel_rows(const std::vector<Index>& dst, const std::vector<Index>& src,
+                   const std::function<void(Index, const double*)>& body) const;
   StateActionRbf base_;
   PointSet points_;
   std::unordered_map<svr::SampleId, std::vector<std::pair<Index, double>>> terms_;

@@ -13,6 +13,14 @@
 
 namespace apibrm {
 
+OnlineSolver parse_online_solver(const std::string& name) {
+  if (name == "exact") return OnlineSolver::exact;
+  if (name == "tolerance") return OnlineSolver::tolerance;
+  throw ConfigError("online.solver = \"" + name + "\": must be \"exact\" or \"tolerance\"");
+}
+
+std::string to_string(OnlineSolver s) { return s == OnlineSolver::exact ? "exact" : "tolerance"; }
+
 void OnlineOptions::validate() const {
   require(steps >= 1, "online.steps", static_cast<double>(steps), ">= 1");
   require(episode_length >= 1, "online.episode_length", static_cast<double>(episode_length), ">= 1");
@@ -24,6 +32,9 @@ void OnlineOptions::validate() const {
   require(initial_episodes >= 0, "online.initial_episodes", static_cast<double>(initial_episodes), ">= 0");
   evaluation.validate();
   require(repair_every >= 0, "online.repair_every", static_cast<double>(repair_every), ">= 0");
+  decomposition.validate();
+  if (check_exact && solver != OnlineSolver::tolerance)
+    throw ConfigError("online.check_exact = true: needs online.solver = \"tolerance\"");
 }
 
 namespace {
@@ -36,24 +47,36 @@ std::string bytes(const Vector& v) {
 class OnlineSamples {
  public:
   OnlineSamples(const StateActionMap& map, const StateActionRbf& kernel, const OnlineOptions& o, double gamma)
-      : map_(map), store_(kernel), o_(o.evaluation), gamma_(gamma), svr_(store_, o.evaluation.problem, o.evaluation.incremental) {}
+      : map_(map), store_(kernel), o_(o.evaluation), gamma_(gamma) {
+    auto exact = [&] { return std::make_unique<svr::IncrementalSvr>(store_, o.evaluation.problem, o.evaluation.incremental); };
+    if (o.solver == OnlineSolver::exact) {
+      svr_ = exact();
+    } else {
+      svr_ = std::make_unique<svr::DecompositionSvr>(store_, o.evaluation.problem, o.decomposition);
+      if (o.check_exact) exact_ = exact();
+    }
+  }
 
   // Adds a transition whose next-state policy is pi (frozen now), exactly, to the solver.
   void add(const Transition& tr, const Vector& pi, double gamma) {
     Group& g = record(tr, pi, gamma);
     if (g.count > 1 && o_.formulation == Formulation::per_transition) {
-      svr_.update_bound(g.id, o_.C * static_cast<double>(g.count));  // an identical transition again
+      for_each_solver([&](svr::OnlineSvr& s) { s.update_bound(g.id, o_.C * static_cast<double>(g.count)); });  // an identical transition again
       return;
     }
     const Sample smp = build(g);
     if (g.count == 1) {
-      svr_.add(smp.id, smp.r, smp.c, smp.C);
+      for_each_solver([&](svr::OnlineSvr& s) { s.add(smp.id, smp.r, smp.c, smp.C); });
     } else {
-      svr_.replace(g.id, smp.id, smp.r, smp.c, smp.C);
+      for_each_solver([&](svr::OnlineSvr& s) { s.replace(g.id, smp.id, smp.r, smp.c, smp.C); });
       store_.erase(g.id);
     }
     g.id = smp.id;
   }
+
+  // The solver's solution brought to its accuracy (the tolerance solver re-solves here).
+  void settle() { svr_->settle(); }
+  void repair() { for_each_solver([](svr::OnlineSvr& s) { s.repair(); }); }
 
   // D₀ solved in batch (SMO at tolerance 1e-10 on its Bellman Gram matrix), then loaded as the
   // incremental solver's warm start. The solver must be empty.
@@ -85,11 +108,19 @@ class OnlineSamples {
     svr::SmoSettings so;
     so.tolerance = 1e-10;
     const svr::Solution sol = svr::solve_smo(DenseKernelMatrix(0.5 * (k + k.transpose())), p, so);
-    svr_.load(ids, r, c, C, sol.beta, sol.bias);
+    for_each_solver([&](svr::OnlineSvr& s) { s.load(ids, r, c, C, sol.beta, sol.bias); });
+  }
+
+  // check_exact: max over the store's points of |Q̂ − Q̂_exact| (NaN without the exact solver).
+  double exact_q_gap() const {
+    if (!exact_) return std::numeric_limits<double>::quiet_NaN();
+    const Vector d = store_.point_weights(svr_->ids(), svr_->betas()) - store_.point_weights(exact_->ids(), exact_->betas());
+    const Vector dq = store_.point_values(d).array() + (svr_->bias() - exact_->bias());
+    return dq.size() > 0 ? dq.cwiseAbs().maxCoeff() : 0.0;
   }
 
   std::shared_ptr<const KernelQFunction> q() const {
-    const Vector alpha = store_.point_weights(svr_.ids(), svr_.betas());
+    const Vector alpha = store_.point_weights(svr_->ids(), svr_->betas());
     // Keep only the points that carry weight.
     std::vector<Index> keep;
     for (Index u = 0; u < alpha.size(); ++u)
@@ -100,10 +131,10 @@ class OnlineSamples {
       pts.row(static_cast<Index>(k)) = store_.points().row(keep[k]);
       a(static_cast<Index>(k)) = alpha(keep[k]);
     }
-    return std::make_shared<KernelQFunction>(map_, store_.base(), std::move(pts), std::move(a), svr_.bias());
+    return std::make_shared<KernelQFunction>(map_, store_.base(), std::move(pts), std::move(a), svr_->bias());
   }
 
-  svr::IncrementalSvr& svr() { return svr_; }
+  const svr::OnlineSvr& svr() const { return *svr_; }
 
  private:
   struct Group {
@@ -155,11 +186,18 @@ class OnlineSamples {
     return {id, g.reward_sum * w, o_.readings.bias_coefficient(static_cast<double>(g.bootstrapped) * w, gamma_),
             o_.C * static_cast<double>(g.count)};
   }
+  // The solver, and the exact one beside it (check_exact), see the same operations.
+  template <class F>
+  void for_each_solver(F&& f) {
+    f(*svr_);
+    if (exact_) f(*exact_);
+  }
   const StateActionMap& map_;
   BellmanSampleStore store_;
   const PolicyEvaluationSettings& o_;
   double gamma_;
-  svr::IncrementalSvr svr_;
+  std::unique_ptr<svr::OnlineSvr> svr_;
+  std::unique_ptr<svr::IncrementalSvr> exact_;
   std::unordered_map<std::string, Group> groups_;
 };
 
@@ -198,7 +236,10 @@ OnlineResult online_api_brm(const Domain& domain, const StateActionMap& map, con
     }
   }
   samples.add_batch(d0, d0_pi, gamma);
-  if (options.initial_episodes > 0) current = samples.q();
+  if (options.initial_episodes > 0) {
+    samples.settle();
+    current = samples.q();
+  }
 
   State s = domain.initial_state(rng);
   long in_episode = 0;
@@ -221,7 +262,7 @@ OnlineResult online_api_brm(const Domain& domain, const StateActionMap& map, con
     ++step;
     ++in_episode;
     if (on_transition) on_transition({step, result.episodes, &s, a, r.reward, r.terminal, explore});
-    if (options.repair_every > 0 && step % options.repair_every == 0) samples.svr().repair();
+    if (options.repair_every > 0 && step % options.repair_every == 0) samples.repair();
     if (r.terminal || in_episode >= options.episode_length) {
       s = domain.initial_state(rng);
       in_episode = 0;
@@ -230,6 +271,7 @@ OnlineResult online_api_brm(const Domain& domain, const StateActionMap& map, con
       s = std::move(r.next_state);
     }
     if ((k + 1) % options.policy_period == 0 || k + 1 == options.steps) {
+      samples.settle();
       auto q = samples.q();
       current = q;
       OnlineReport rep;
@@ -238,6 +280,7 @@ OnlineResult online_api_brm(const Domain& domain, const StateActionMap& map, con
       rep.svr = samples.svr().info();
       rep.exploration = explore;
       rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      rep.exact_q_gap = samples.exact_q_gap();
       rep.q = q;
       result.q = q;
       if (on_report) on_report(rep);

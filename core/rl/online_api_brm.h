@@ -10,11 +10,18 @@
 //   (SMO) and loaded as the incremental solver's warm start.
 //   Episodes end at a terminal transition or after `episode_length` steps and restart from the
 //   domain's initial-state distribution.
+// The solver (online.solver): exact, the incremental solver that keeps the batch solution after
+// every sample (the reference), or tolerance, the decomposition solver that re-solves the same
+// dual, warm-started, to a stated max-violating-pair gap at every policy period
+// (core/svr/decomposition.h); check_exact runs the exact one beside it on the same samples and
+// reports how far apart their Q̂ are.
 // Finite domains can merge by (s, a) (§3.11): a new transition of a known (s, a) replaces that
 // sample by the updated average (eq. 3.74) with C_i = n_i·C.
 #pragma once
 
 #include <functional>
+#include <limits>
+#include <string>
 #include <memory>
 
 #include "core/kernels/sample_stores.h"
@@ -22,11 +29,15 @@
 #include "core/rl/bellman_samples.h"
 #include "core/rl/policy_evaluation_settings.h"
 #include "core/rl/q_function.h"
+#include "core/svr/decomposition.h"
 #include "core/svr/incremental.h"
 
 namespace apibrm {
 
 enum class OnlineMethod { online, growth };  // Method-2, Method-3
+enum class OnlineSolver { exact, tolerance };
+OnlineSolver parse_online_solver(const std::string& name);  // "exact" | "tolerance"
+std::string to_string(OnlineSolver s);
 
 struct OnlineOptions {
   OnlineMethod method = OnlineMethod::online;
@@ -40,6 +51,9 @@ struct OnlineOptions {
   long initial_episodes = 0;      // D₀: random episodes of episode_length steps
   PolicyEvaluationSettings evaluation;  // C, ε, bias, formulation, the incremental solver's settings
   long repair_every = 0;          // exact margin recomputation every this many steps (0: never)
+  OnlineSolver solver = OnlineSolver::exact;
+  svr::DecompositionSettings decomposition;  // the tolerance solver's tolerance and working sets
+  bool check_exact = false;       // tolerance: also run the exact solver and report the Q̂ gap
   void validate() const;
 };
 
@@ -49,6 +63,8 @@ struct OnlineReport {
   svr::Info svr;                  // |S|, |E|, |R|, KKT violation, objective, status
   double exploration = 0.0;       // current ε of the behaviour policy
   double wall_s = 0.0;
+  // check_exact: max over the state-action points of the samples of |Q̂ − Q̂_exact|, else NaN.
+  double exact_q_gap = std::numeric_limits<double>::quiet_NaN();
   std::shared_ptr<const KernelQFunction> q;  // the greedy policy's Q̂ just refreshed
 };
 

@@ -27,44 +27,45 @@
 #include <vector>
 
 #include "core/kernels/kernel_matrix.h"
+#include "core/svr/online_svr.h"
 #include "core/svr/settings.h"
 #include "core/svr/solution.h"
 
 namespace apibrm::svr {
 
 
-class IncrementalSvr {
+class IncrementalSvr final : public OnlineSvr {
  public:
   IncrementalSvr(const SampleKernel& kernel, ProblemSettings problem, IncrementalSettings settings = {});
 
   // The sample must be known to the kernel store. Throws ConfigError on bad values or a known id.
-  void add(SampleId id, double target, double bias_coef, double box);
+  void add(SampleId id, double target, double bias_coef, double box) override;
   void remove(SampleId id);
   void update_target(SampleId id, double target);
-  void update_bound(SampleId id, double box);
+  void update_bound(SampleId id, double box) override;
   // Replace old_id by new_id (already in the kernel store) with new data.
-  void replace(SampleId old_id, SampleId new_id, double target, double bias_coef, double box);
+  void replace(SampleId old_id, SampleId new_id, double target, double bias_coef, double box) override;
   // Recompute all margins from the kernel, refactorise R, re-add samples out of KKT; returns how many.
-  Index repair();
+  Index repair() override;
   // Warm start from a batch solution (β, b) of the same samples (e.g. D₀ solved by SMO): sets are
   // read off β, margins computed exactly, then repair() re-adds whatever violates KKT by more than
   // kkt_tolerance. The solver must be empty.
   void load(const std::vector<SampleId>& ids, const Vector& target, const Vector& bias_coef, const Vector& box,
-            const Vector& beta, double b);
+            const Vector& beta, double b) override;
   // Bytes held by the solver's own arrays (S columns with their capacity, R, per-sample data).
-  std::size_t memory_bytes() const;
+  std::size_t memory_bytes() const override;
 
-  Index size() const { return static_cast<Index>(id_.size()); }
+  Index size() const override { return static_cast<Index>(id_.size()); }
   bool contains(SampleId id) const { return pos_.count(id) > 0; }
-  const std::vector<SampleId>& ids() const { return id_; }
+  const std::vector<SampleId>& ids() const override { return id_; }
   double beta(SampleId id) const;
-  Vector betas() const;  // in the order of ids()
+  Vector betas() const override;  // in the order of ids()
   // β, b and the sets in the order of ids(), with info(): the same Solution as solve_smo.
   Solution solution() const;
-  double bias() const { return b_; }
+  double bias() const override { return b_; }
   double margin(SampleId id) const;  // h_t (3.62) as maintained
   SvSet set(SampleId id) const;
-  Info info() const;  // objective from the maintained margins, |S| |E| |R|, KKT violation, status
+  Info info() const override;  // objective from the maintained margins, |S| |E| |R|, KKT violation, status
   Status status() const { return status_; }
   long operations() const { return operations_; }
   long steps() const { return steps_; }  // path segments (migrations) taken so far

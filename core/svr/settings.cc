@@ -20,4 +20,10 @@ void IncrementalSettings::validate() const {
   require(kkt_tolerance > 0.0, "svr.kkt_tolerance", kkt_tolerance, "> 0");
 }
 
+void DecompositionSettings::validate() const {
+  require(tolerance > 0.0 && std::isfinite(tolerance), "online.tolerance", tolerance, "> 0");
+  require(max_working >= 2, "online.max_working", static_cast<double>(max_working), ">= 2");
+  require(max_rounds >= 1, "online.max_rounds", static_cast<double>(max_rounds), ">= 1");
+}
+
 }  // namespace apibrm::svr

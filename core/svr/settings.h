@@ -3,7 +3,8 @@
 //   ProblemSettings     — what defines the optimisation problem (3.52) besides the samples, shared
 //                         by both solvers: the tube width ε and whether there is a bias term b;
 //   SmoSettings         — how the batch solver (smo.h) solves it: tolerance, shrinking, row cache, limit;
-//   IncrementalSettings — how the exact incremental solver (incremental.h) keeps it solved.
+//   IncrementalSettings — how the exact incremental solver (incremental.h) keeps it solved;
+//   DecompositionSettings — how the tolerance solver (decomposition.h) re-solves it.
 // The per-sample data (r_t, c_t, C_t) is in svr::Problem for the batch solver and in each add()
 // for the incremental one. Every default here is the only place that default is written: the
 // config schema reads it (config/option_fields.cc).
@@ -33,6 +34,13 @@ struct IncrementalSettings {
   long refactor_every = 200;               // check R against B every this many changes of S
   double kkt_tolerance = 1e-8;             // repair() re-adds samples violating KKT by more (scaled by c_t)
   std::size_t cache_bytes = 100u << 20;    // LRU cache of kernel columns of samples outside S
+  void validate() const;
+};
+
+struct DecompositionSettings {
+  double tolerance = 1e-3;                 // stop when the max-violating-pair gap is below (LIBSVM's -e)
+  long max_working = 1000;                 // the largest working set solved at once (a dense block)
+  long max_rounds = 10000;                 // working sets per solve before giving up (status max_iter)
   void validate() const;
 };
 

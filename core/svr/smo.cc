@@ -25,11 +25,16 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 template <class R>
 class Smo {
  public:
-  Smo(const KernelMatrix& k, const Problem& p, const SmoSettings& o)
+  Smo(const KernelMatrix& k, const Problem& p, const SmoSettings& o, const WarmStart* start)
       : k_(k), p_(p), o_(o), n_(p.size()),
         alpha_(Vector::Zero(n_)), alpha_star_(Vector::Zero(n_)), f_(Vector::Zero(n_)),
         cinv_(p.bias_coef.cwiseInverse()), diag_(n_) {
     for (Index t = 0; t < n_; ++t) diag_(t) = k_.diagonal(t);
+    if (start) {
+      alpha_ = start->beta.cwiseMax(0.0);
+      alpha_star_ = (-start->beta).cwiseMax(0.0);
+      f_ = start->f;
+    }
     if (!k_.stored_row(0)) cache_ = std::make_unique<BasicKernelRowCache<R>>(k_, o_.cache_bytes);
     active_.resize(static_cast<size_t>(n_));
     for (Index t = 0; t < n_; ++t) active_[static_cast<size_t>(t)] = t;
@@ -286,16 +291,26 @@ class Smo {
   long iter_ = 0, max_iter_ = 0;
 };
 
+void check_start(const Problem& p, const WarmStart& w) {
+  if (w.beta.size() != p.size() || w.f.size() != p.size())
+    throw ConfigError("svr: the warm start has " + std::to_string(w.beta.size()) + " multipliers for " +
+                      std::to_string(p.size()) + " samples");
+  for (Index t = 0; t < p.size(); ++t)
+    if (!(std::abs(w.beta(t)) <= p.box(t)) || !std::isfinite(w.f(t)))
+      throw ConfigError("svr: the warm start leaves the box at sample " + std::to_string(t + 1));
+}
+
 }  // namespace
 
-Solution solve_smo(const KernelMatrix& kernel, const Problem& problem, const SmoSettings& options) {
+Solution solve_smo(const KernelMatrix& kernel, const Problem& problem, const SmoSettings& options, const WarmStart* start) {
   problem.validate();
   options.validate();
   if (kernel.size() != problem.size())
     throw ConfigError("svr: kernel matrix is " + std::to_string(kernel.size()) + " x " +
                       std::to_string(kernel.size()) + " but there are " + std::to_string(problem.size()) + " samples");
-  if (options.float_rows && !kernel.stored_row(0)) return Smo<float>(kernel, problem, options).run();
-  return Smo<double>(kernel, problem, options).run();
+  if (start) check_start(problem, *start);
+  if (options.float_rows && !kernel.stored_row(0)) return Smo<float>(kernel, problem, options, start).run();
+  return Smo<double>(kernel, problem, options, start).run();
 }
 
 }  // namespace apibrm::svr

@@ -6,6 +6,7 @@
 //   - Shrinking (LIBSVM's rule, per sample), a kernel-row cache (KernelRowCache) unless rows are stored.
 //   - Without bias (use_bias = false) there is no equality constraint: greedy coordinate descent on
 //     single variables with the same stopping rule.
+// A warm start (β, K̃β) replaces β = 0 (the decomposition solver's subproblems).
 // Only f = K̃β (n values) is kept, not a 2n gradient: every variable's gradient is read off f.
 #pragma once
 
@@ -16,7 +17,16 @@
 
 namespace apibrm::svr {
 
-// Solves from β = 0. The kernel must be symmetric positive semi-definite.
-Solution solve_smo(const KernelMatrix& kernel, const Problem& problem, const SmoSettings& settings = {});
+// A feasible starting point: β with |β_t| ≤ C_t (and Σ c_t β_t = 0 with a bias), and f = K̃β.
+// The decomposition solver (decomposition.h) starts each working set's solve from its current β.
+struct WarmStart {
+  Vector beta;
+  Vector f;
+};
+
+// Solves from β = 0, or from `start`. The kernel must be symmetric positive semi-definite. Throws
+// ConfigError when the start has the wrong size or leaves the box.
+Solution solve_smo(const KernelMatrix& kernel, const Problem& problem, const SmoSettings& settings = {},
+                   const WarmStart* start = nullptr);
 
 }  // namespace apibrm::svr

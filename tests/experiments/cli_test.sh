@@ -24,8 +24,9 @@ check "--set per_transition runs" '"$bin" run --set api.formulation=per_transiti
 
 # --- online (Method-2), growth (Method-3), offline on the incremental solver
 check "online config runs" '"$bin" run "$src/experiments/configs/chain_walk_8_online.toml" --out online > /dev/null'
-check "learning_curve.csv header" '[ "$(head -1 online/learning_curve.csv)" = "sim_time_s,samples,score,balancing_steps,n_support,support_fraction,wall_s,step,n_margin,n_error,kkt_violation,exploration,loss" ]'
+check "learning_curve.csv header" '[ "$(head -1 online/learning_curve.csv)" = "sim_time_s,samples,score,balancing_steps,n_support,support_fraction,wall_s,step,n_margin,n_error,kkt_violation,exploration,loss,exact_q_gap" ]'
 check "learning_curve.csv: a row every K_P = 10 steps" '[ $(($(wc -l < online/learning_curve.csv) - 1)) -eq 100 ]'
+check "tolerance solver with check_exact: the Q-hat gap in every row" '"$bin" run "$src/experiments/configs/chain_walk_8_online.toml" --set online.solver=tolerance --set online.check_exact=true --out tol > /dev/null && [ $(cut -d, -f14 tol/learning_curve.csv | grep -c "[0-9]") -eq 100 ]'
 check "growth config runs" '"$bin" run "$src/experiments/configs/chain_walk_8_growth.toml" --out growth > /dev/null && [ -s growth/q_values.csv ]'
 check "offline on the incremental solver runs" '"$bin" run --set api.solver=incremental --out offinc > /dev/null && grep -q resolved_samples offinc/iterations.csv'
 "$bin" run "$src/experiments/configs/chain_walk_8_online.toml" --seed 3 --out on3a > /dev/null
@@ -63,6 +64,9 @@ bad "unknown key" "svr.CC" run --set svr.CC=1 --out badrun
 bad "wrong type" "svr.C: must be a number" run --set svr.C=abc --out badrun
 bad "C <= 0" "svr.C" run --set svr.C=0 --out badrun
 bad "negative threads" "--threads -1" run --threads -1 --out badrun
+bad "unknown online solver" "online.solver" run "$src/experiments/configs/chain_walk_8_online.toml" --set online.solver=fast --out badrun
+bad "online tolerance <= 0" "online.tolerance" run "$src/experiments/configs/chain_walk_8_online.toml" --set online.solver=tolerance --set online.tolerance=0 --out badrun
+bad "check_exact needs the tolerance solver" "online.check_exact" run "$src/experiments/configs/chain_walk_8_online.toml" --set online.check_exact=true --out badrun
 bad "threads not a number" "--threads two" check rate --threads two --out badrun
 bad "epsilon < 0" "svr.epsilon" run --set svr.epsilon=-0.5 --out badrun
 bad "gamma = 1" "domain.gamma" run --set domain.gamma=1 --out badrun

@@ -1,7 +1,8 @@
 // The sample stores (core/kernels/sample_stores.h) against the batch representation: a
 // BellmanSampleStore serves the same K̃ entries and columns as BellmanKernel on the same samples,
-// its c_t is the sum of the coefficients, and erased samples are gone; PointSampleStore is the RBF
-// exp(−γ‖x − x′‖²).
+// its c_t is the sum of the coefficients, and erased samples are gone; its combine, block and
+// point_values (the fast exponential, every core) equal the column-by-column products to 1e-13 and do
+// not depend on the thread count; PointSampleStore is the RBF exp(−γ‖x − x′‖²).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 
 #include "core/kernels/bellman_kernel.h"
 #include "core/kernels/sample_stores.h"
+#include "core/parallel.h"
 
 namespace apibrm {
 namespace {
@@ -43,6 +45,44 @@ TEST(BellmanSampleStore, SameKernelAsTheBatchRepresentation) {
   EXPECT_EQ(store.size(), 12u);
   store.erase(ids[0]);
   EXPECT_EQ(store.size(), 11u);
+}
+
+TEST(BellmanSampleStore, CombineBlockAndPointValuesAreTheColumnProducts) {
+  const StateActionRbf base = StateActionRbf::isotropic(3, 1.5);
+  Rng rng(9);
+  std::uniform_real_distribution<double> u(-1, 1);
+  BellmanSampleStore store(base);
+  std::vector<svr::SampleId> ids;
+  for (int t = 0; t < 300; ++t) {
+    Vector z(3), z2(3);
+    z << u(rng), u(rng), 1 + t % 3;
+    z2 << u(rng), u(rng), 1 + (t / 3) % 3;
+    ids.push_back(t % 7 == 0 ? store.insert({{z, 1.0}}) : store.insert({{z, 1.0}, {z2, -0.95}}));
+  }
+  const std::vector<svr::SampleId> cs(ids.begin() + 10, ids.begin() + 150);
+  Vector w(static_cast<Index>(cs.size()));
+  for (Index j = 0; j < w.size(); ++j) w(j) = u(rng);
+  Vector fast(300), slow(300);
+  store.combine(cs, w, ids, fast.data());
+  store.svr::SampleKernel::combine(cs, w, ids, slow.data());
+  EXPECT_LT((fast - slow).cwiseAbs().maxCoeff(), 1e-13 * slow.cwiseAbs().maxCoeff());
+  Matrix bfast(300, static_cast<Index>(cs.size())), bslow(300, static_cast<Index>(cs.size()));
+  store.block(ids, cs, bfast.data());
+  store.svr::SampleKernel::block(ids, cs, bslow.data());
+  EXPECT_LT((bfast - bslow).cwiseAbs().maxCoeff(), 1e-13);
+  // Q̂ at the points (eq. 3.70) from the weights of the same combination.
+  const Vector alpha = store.point_weights(cs, w);
+  const Vector at_points = store.point_values(alpha);
+  for (Index v = 0; v < store.num_points(); v += 17) {
+    double s = 0.0;
+    for (Index q = 0; q < store.num_points(); ++q) s += alpha(q) * base(store.points().row(v).transpose(), store.points().row(q).transpose());
+    EXPECT_NEAR(at_points(v), s, 1e-12);
+  }
+  set_threads(1);
+  Vector one(300);
+  store.combine(cs, w, ids, one.data());
+  set_threads(0);
+  EXPECT_EQ(one, fast);
 }
 
 TEST(BellmanSampleStore, SharesPoints) {

@@ -1,10 +1,14 @@
 // Online API-BRMε (Algorithm 3, Method-2) and online growth (Method-3) on the thesis' chain walk:
 // the same policy quality as offline API-BRMε (loss ≤ 0.05 on at least 18 of seeds 1-20 with 1000
 // transitions), reports every K_P steps with the KKT conditions holding, and the offline
-// algorithm on the incremental solver equals the batch one.
+// algorithm on the incremental solver equals the batch one. The tolerance solver, with the exact one
+// run beside it on the same samples (check_exact), gives a Q̂ within the stated tolerance of the
+// exact Q̂ at every policy period, on the chain walk (merged samples: replacements), the pendulum and
+// the bicycle, and its KKT gap is below the tolerance at every report.
 #include <gtest/gtest.h>
 
 #include "core/domains/chain_walk/chain_walk.h"
+#include "core/domains/registry.h"
 #include "core/rl/api_brm.h"
 #include "core/rl/online_api_brm.h"
 #include "core/rl/sampling.h"
@@ -112,6 +116,39 @@ TEST(OnlineApiBrm, EpsilonGreedyNextStatePolicy) {
 }
 
 void incremental_equals_batch(unsigned seed);
+
+// Runs the tolerance solver with check_exact; every report's Q̂ gap and KKT gap below the tolerance.
+void expect_tolerance_run_matches_exact(const Domain& d, double sigma, OnlineOptions o) {
+  const StateActionMap map(d);
+  o.solver = OnlineSolver::tolerance;
+  o.check_exact = true;
+  Rng rng(3);
+  double worst = 0.0;
+  long reports = 0;
+  online_api_brm(d, map, StateActionRbf::isotropic(map.dim(), sigma), o, rng, [&](const OnlineReport& rep) {
+    ++reports;
+    EXPECT_EQ(rep.svr.status, svr::Status::converged);
+    EXPECT_LT(rep.svr.dual_gap, o.decomposition.tolerance);
+    worst = std::max(worst, rep.exact_q_gap);
+  });
+  EXPECT_EQ(reports, o.steps / o.policy_period);
+  EXPECT_LT(worst, o.decomposition.tolerance) << d.name();
+  EXPECT_GT(worst, 0.0);  // they are two solvers
+}
+
+TEST(OnlineApiBrm, ToleranceSolverMatchesTheExactQAtEveryPolicyPeriod) {
+  OnlineOptions o;
+  o.decomposition.tolerance = 1e-3;
+  expect_tolerance_run_matches_exact(ChainWalk(), 1.0, o);  // merged by (s, a): replace()
+  o.steps = 1500;
+  o.episode_length = 3000;
+  o.explore_end_step = 1000;
+  expect_tolerance_run_matches_exact(*make_domain("inverted_pendulum"), 1.0, o);
+  o.steps = 1000;
+  o.episode_length = 100;
+  o.explore_end_step = 1000;
+  expect_tolerance_run_matches_exact(*make_domain("bicycle_balance", {{"random_psi", 1.0}}), 1.5, o);
+}
 
 TEST(OfflineApiBrm, IncrementalSolverEqualsBatch) {
   for (unsigned seed : {5u, 1u, 2u, 3u}) incremental_equals_batch(seed);

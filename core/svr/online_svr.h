@@ -1,0 +1,41 @@
+// What the online learner (core/rl/online_api_brm.h) asks of a solver of the API-BRMε dual (3.52)
+// whose samples arrive one at a time. Two solvers implement it:
+//   IncrementalSvr   (incremental.h)   exact: after every operation, the batch solution of the
+//                                      samples held (the reference);
+//   DecompositionSvr (decomposition.h) to a tolerance: operations only record the samples, and
+//                                      settle() re-solves the same dual, warm-started, until the
+//                                      max-violating-pair gap is below the stated tolerance.
+// The learner calls settle() before it reads the solution (at every policy period).
+#pragma once
+
+#include <vector>
+
+#include "core/kernels/kernel_matrix.h"
+#include "core/svr/solution.h"
+
+namespace apibrm::svr {
+
+class OnlineSvr {
+ public:
+  virtual ~OnlineSvr() = default;
+  // A new sample (known to the kernel store) with its target r, bias coefficient c and box C.
+  virtual void add(SampleId id, double target, double bias_coef, double box) = 0;
+  virtual void update_bound(SampleId id, double box) = 0;
+  // Replace old_id by new_id (already in the kernel store) with new data.
+  virtual void replace(SampleId old_id, SampleId new_id, double target, double bias_coef, double box) = 0;
+  // Recompute every margin from the kernel and restore the solver's accuracy; returns the samples re-solved.
+  virtual Index repair() = 0;
+  // Warm start from a solution (β, b) of the same samples; the solver must be empty.
+  virtual void load(const std::vector<SampleId>& ids, const Vector& target, const Vector& bias_coef, const Vector& box,
+                    const Vector& beta, double b) = 0;
+  // Bring the solution to the solver's accuracy (the exact solver is always there).
+  virtual void settle() {}
+  virtual const std::vector<SampleId>& ids() const = 0;
+  virtual Vector betas() const = 0;  // in the order of ids()
+  virtual double bias() const = 0;
+  virtual Info info() const = 0;
+  virtual Index size() const = 0;
+  virtual std::size_t memory_bytes() const = 0;
+};
+
+}  // namespace apibrm::svr
