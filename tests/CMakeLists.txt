@@ -75,6 +75,11 @@ add_test(NAME golden_outputs
           --work ${CMAKE_CURRENT_BINARY_DIR}/golden --compare ${PROJECT_SOURCE_DIR}/tests/golden/expected.txt)
 set_tests_properties(golden_outputs PROPERTIES LABELS integration)
 
+# README's performance table script, at toy sizes (one run a side): it runs, and its thread check holds.
+add_test(NAME perf_table_smoke COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/perf_table.py --bin $<TARGET_FILE:apibrm>
+         --src ${PROJECT_SOURCE_DIR} --repeat 1 --repeat-online 1 --svr-n 300 --online-steps 100 --tolerances 1e-2 --eval-steps 200)
+set_tests_properties(perf_table_smoke PROPERTIES LABELS smoke)
+
 # No function in the library or the tool longer than 80 lines.
 add_test(NAME function_length COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/function_length.py --max 80 core config theory_checks experiments app
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
