@@ -101,21 +101,24 @@ void DecompositionSvr::absorb(double rho) {
   apply_delta(ps, Eigen::Map<const Vector>(ds.data(), static_cast<Index>(ds.size())));
 }
 
-void DecompositionSvr::remove(SampleId id) {
+Index DecompositionSvr::position(SampleId id) const {
   const auto it = pos_.find(id);
   if (it == pos_.end()) throw ConfigError("svr: unknown sample id " + std::to_string(id));
-  const Index p = it->second;
+  return it->second;
+}
+
+double DecompositionSvr::take_out(Index p) {
   const double rho = c_[p] * beta_[p];
   if (beta_[p] != 0.0) apply_delta({p}, Vector::Constant(1, -beta_[p]));
   erase_position(p);
-  absorb(rho);
+  return rho;
 }
 
+void DecompositionSvr::remove(SampleId id) { absorb(take_out(position(id))); }
+
 void DecompositionSvr::update_bound(SampleId id, double box) {
-  const auto it = pos_.find(id);
-  if (it == pos_.end()) throw ConfigError("svr: unknown sample id " + std::to_string(id));
+  const Index p = position(id);
   require(box > 0.0 && std::isfinite(box), "svr.C", box, "> 0");
-  const Index p = it->second;
   C_[p] = box;
   const double clipped = std::clamp(beta_[p], -box, box);
   if (clipped == beta_[p]) return;
@@ -126,12 +129,7 @@ void DecompositionSvr::update_bound(SampleId id, double box) {
 }
 
 void DecompositionSvr::replace(SampleId old_id, SampleId new_id, double target, double bias_coef, double box) {
-  const auto it = pos_.find(old_id);
-  if (it == pos_.end()) throw ConfigError("svr: unknown sample id " + std::to_string(old_id));
-  const Index p = it->second;
-  const double rho = c_[p] * beta_[p];
-  if (beta_[p] != 0.0) apply_delta({p}, Vector::Constant(1, -beta_[p]));
-  erase_position(p);
+  const double rho = take_out(position(old_id));
   append(new_id, target, bias_coef, box);
   absorb(rho);  // the new sample first
 }
@@ -303,7 +301,7 @@ double DecompositionSvr::compute_bias() const {
 Vector DecompositionSvr::betas() const { return Eigen::Map<const Vector>(beta_.data(), size()); }
 
 double DecompositionSvr::margin(SampleId id) const {
-  const Index t = pos_.at(id);
+  const Index t = position(id);
   return f_[t] + c_[t] * b_ - r_[t];
 }
 

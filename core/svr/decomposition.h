@@ -54,6 +54,8 @@ class DecompositionSvr final : public OnlineSvr {
   };
   Index append(SampleId id, double target, double bias_coef, double box);
   void erase_position(Index p);
+  Index position(SampleId id) const;  // ConfigError for an unknown id
+  double take_out(Index p);           // β_p → 0 (f updated), p erased; returns c_p β_p to absorb
   double va(Index t) const { return (r_[t] - f_[t] - p_.epsilon) / c_[t]; }
   double vs(Index t) const { return (r_[t] - f_[t] + p_.epsilon) / c_[t]; }
   Extremes extremes() const;
