@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/parallel.h"
 
 namespace apibrm::svr {
 
@@ -204,7 +205,15 @@ void IncrementalSvr::sensitivities(Path& path) {
   if (off_) rhs(0) = c_[static_cast<size_t>(path.pc)];
   for (Index j = 0; j < s; ++j) rhs(off_ + j) = path.kc(s_pos_[static_cast<size_t>(j)]);
   path.bh.noalias() = -(R() * rhs);
-  path.gamma.noalias() = path.kc.head(n) + scol_.topLeftCorner(n, s) * path.bh.tail(s);
+  // γ = K̃_ic + K̃_iS β̂_S, in blocks of rows on every core: each block is Eigen's product on those
+  // rows, which gives every row the bits of the whole product (the same column order), so γ does
+  // not depend on the thread count. This product is the add's cost: one pass over n × |S|.
+  constexpr Index kRows = 2048;
+  const auto bh = path.bh.tail(s);
+  parallel_for((n + kRows - 1) / kRows, [&](long block) {
+    const Index r0 = static_cast<Index>(block) * kRows, len = std::min(kRows, n - r0);
+    path.gamma.segment(r0, len).noalias() = path.kc.segment(r0, len) + scol_.block(r0, 0, len, s) * bh;
+  });
   if (off_) path.gamma += path.bh(0) * Eigen::Map<const Vector>(c_.data(), n);
   for (Index j = 0; j < s; ++j) path.gamma(s_pos_[static_cast<size_t>(j)]) = 0.0;
 }
