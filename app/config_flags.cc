@@ -11,7 +11,7 @@ Flag out_flag(const std::string& default_folder) {
 }
 Flag overwrite_flag() { return {"--overwrite", "", "", "replace an existing output folder"}; }
 Flag threads_flag() {
-  return {"--threads", "N", "0", "threads for the parallel parts (evaluation episodes); 0: every core. The output files are the same for every N"};
+  return {"--threads", "N", "0", "threads for the parallel parts (evaluation episodes, the checks' runs and bootstrap replicates, the exact solver's products); 0: every core. The output files are the same for every N"};
 }
 
 Config config_of(const Args& args, bool with_seed) {

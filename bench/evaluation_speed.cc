@@ -1,7 +1,7 @@
 // The cost of one score (thesis §5.4) with a saved Q̂ (a run's model.json), on the evaluation grid
 // of the model's own config: the reference path (the argmax of KernelQFunction::values, Eigen's
 // exponential, one thread), the certified fast path (core/rl/certified_greedy.h) on one thread,
-// and on every core. All three must give the same score to the bit (checked and printed); the
+// and on --threads N threads (default: every core). All three must give the same score to the bit (checked and printed); the
 // table prints each cost as a ratio of the reference path's.
 // The model of docs/REFERENCE.md's table (7308 points, 4840 support vectors): the shipped pendulum
 // run under the K1 reading, written by
@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "bench/ratio_reporter.h"
+#include "bench/threads_flag.h"
 #include "config/evaluation_settings.h"
 #include "core/parallel.h"
 #include "core/rl/evaluation.h"
@@ -42,11 +43,12 @@ class ReferenceGreedy final : public Policy {
 };
 
 experiments::SavedModel* g_model = nullptr;
+int g_threads = 1;  // --threads N: the threaded run's count
 
 EvaluationResult score(bool reference, int threads) {
   const experiments::SavedModel& m = *g_model;
   const Domain& domain = *m.setup.domain;
-  set_threads(threads);
+  set_threads(threads == 0 ? g_threads : threads);
   const EvaluationOptions eval = continuous_settings(m.config, domain).eval;
   const GreedyPolicy fast(m.q, domain.num_actions());
   const ReferenceGreedy ref(m.q, domain.num_actions());
@@ -69,9 +71,10 @@ class Table final : public bench::RatioReporter {
                 static_cast<long>(g_model->q->num_points()), static_cast<long>(counter("score/0/1/iterations:1", "steps")),
                 std::thread::hardware_concurrency());
     std::printf("  reference path, 1 thread   %7.2f s  1\n", ref);
-    for (const char* name : {"score/1/1/iterations:1", "score/1/0/iterations:1"})
-      std::printf("  certified, %-15s %7.2f s  %.3f of the reference\n",
-                  std::string(name) == "score/1/1/iterations:1" ? "1 thread" : "every core", time(name), time(name) / ref);
+    for (const char* name : {"score/1/1/iterations:1", "score/1/0/iterations:1"}) {
+      const std::string label = std::string(name) == "score/1/1/iterations:1" ? "1 thread" : std::to_string(g_threads) + " threads";
+      std::printf("  certified, %-15s %7.2f s  %.3f of the reference\n", label.c_str(), time(name), time(name) / ref);
+    }
     const double s = counter("score/0/1/iterations:1", "score");
     const bool same = s == counter("score/1/1/iterations:1", "score") && s == counter("score/1/0/iterations:1", "score");
     std::printf("  scores identical: %s (%.17g)\n", same ? "yes" : "NO", s);
@@ -82,9 +85,10 @@ class Table final : public bench::RatioReporter {
 }  // namespace apibrm
 
 int main(int argc, char** argv) {
+  apibrm::g_threads = apibrm::bench::take_threads_flag(argc, argv);
   benchmark::Initialize(&argc, argv);
   if (argc != 2) {
-    std::fprintf(stderr, "usage: bench_evaluation_speed MODEL.json [benchmark flags]\n");
+    std::fprintf(stderr, "usage: bench_evaluation_speed MODEL.json [--threads N] [benchmark flags]\n");
     return 2;
   }
   apibrm::experiments::SavedModel model = apibrm::experiments::read_model(argv[1]);

@@ -2,7 +2,7 @@
 // 4 GB). Builds n samples (5-D RBF ε-SVR, ε = 0.3: the sparse regime), solves them in batch at
 // tolerance 1e-9 (ε = 0.1 gives |S| ≈ 3 000 at n = 50 000), warm-starts the incremental solver, releases the batch solver's cache, then
 // times `adds` further exact additions. Prints |S|, the solver's own bytes and the peak RSS.
-// usage: bench_incremental_memory [n = 50000] [adds = 20] [epsilon = 0.1]
+// usage: bench_incremental_memory [n = 50000] [adds = 20] [epsilon = 0.1] [--threads N]
 #include <sys/resource.h>
 
 #include <chrono>
@@ -14,9 +14,12 @@
 #include "core/kernels/sample_stores.h"
 #include "core/svr/incremental.h"
 #include "core/svr/smo.h"
+#include "bench/threads_flag.h"
 
 int main(int argc, char** argv) {
   using namespace apibrm;
+  const int threads = bench::take_threads_flag(argc, argv);
+  std::printf("threads: %d (--threads N; 0: every core)\n", threads);
   const int n = argc > 1 ? std::atoi(argv[1]) : 50000;
   const int adds = argc > 2 ? std::atoi(argv[2]) : 20;
   const double eps = argc > 3 ? std::atof(argv[3]) : 0.1;

@@ -21,6 +21,7 @@
 #include "core/svr/incremental.h"
 #include "core/svr/smo.h"
 #include "bench/ratio_reporter.h"
+#include "bench/threads_flag.h"
 #include "tests/support/libsvm_peer.h"
 
 namespace {
@@ -162,7 +163,9 @@ class IncrementalRatios final : public bench::RatioReporter {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const int threads = apibrm::bench::take_threads_flag(argc, argv);
   benchmark::Initialize(&argc, argv);
+  std::printf("threads: %d (--threads N; 0: every core)\n", threads);
   IncrementalRatios reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();

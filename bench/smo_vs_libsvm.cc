@@ -18,6 +18,7 @@
 #include "core/svr/kkt.h"
 #include "core/svr/smo.h"
 #include "bench/ratio_reporter.h"
+#include "bench/threads_flag.h"
 #include "tests/support/libsvm_peer.h"
 
 namespace {
@@ -138,7 +139,9 @@ class SmoRatios final : public bench::RatioReporter {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const int threads = apibrm::bench::take_threads_flag(argc, argv);
   benchmark::Initialize(&argc, argv);
+  std::printf("threads: %d (--threads N; 0: every core)\n", threads);
   SmoRatios reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "core/error.h"
+#include "core/parallel.h"
 
 namespace apibrm::theory {
 
@@ -60,18 +61,25 @@ CapacityEstimate estimate_capacity(Index n, const std::function<Matrix(const std
   est.fit = fit_eigen_decay(est.spectrum);
   est.alpha_low = est.alpha_high = std::nan("");
   if (replicates == 0) return est;
+  // Half-samples drawn in replicate order from one stream, then fitted in parallel into their own
+  // slots (NaN: the fit failed), so the interval does not depend on --threads.
   Rng rng(seed);
-  std::vector<double> alphas;
-  for (int r = 0; r < replicates; ++r) {
-    std::vector<Index> idx = all;
+  std::vector<std::vector<Index>> halves(static_cast<size_t>(replicates), all);
+  for (std::vector<Index>& idx : halves) {
     std::shuffle(idx.begin(), idx.end(), rng);
     idx.resize(static_cast<size_t>(n / 2));
     std::sort(idx.begin(), idx.end());
+  }
+  std::vector<double> fits(halves.size(), std::nan(""));
+  parallel_for(replicates, [&](long r) {
     try {
-      alphas.push_back(fit_eigen_decay(gram_spectrum(gram(idx))).alpha);
+      fits[static_cast<size_t>(r)] = fit_eigen_decay(gram_spectrum(gram(halves[static_cast<size_t>(r)]))).alpha;
     } catch (const InputError&) {
     }
-  }
+  });
+  std::vector<double> alphas;
+  for (double a : fits)
+    if (!std::isnan(a)) alphas.push_back(a);
   if (alphas.empty()) return est;
   std::sort(alphas.begin(), alphas.end());
   auto q = [&](double p) {

@@ -12,6 +12,7 @@
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 
 #include "core/error.h"
+#include "core/parallel.h"
 
 namespace apibrm::theory {
 
@@ -177,6 +178,40 @@ RateFit fit_exponential_rate(const Vector& beta, double floor) {
   return f;
 }
 
+namespace {
+
+// The moving-block bootstrap (blocks of max(10 (lag + d), n^{1/3}) steps): the intervals of β̂(a)
+// and of the fitted rate β̄₁.
+void bootstrap_intervals(const std::vector<long>& ids, long num_ids, long n, const MixingOptions& o, MixingEstimate& est) {
+  const long len = std::min(n, std::max<long>(10L * (o.max_lag + o.memory), static_cast<long>(std::ceil(std::cbrt(static_cast<double>(n))))));
+  const long blocks = (n + len - 1) / len;
+  Rng rng(o.seed);
+  std::uniform_int_distribution<long> start(0, n - len);
+  // The block starts are drawn in replicate order from one stream; the replicates then run in
+  // parallel into their own slots, so the intervals do not depend on --threads.
+  std::vector<std::vector<Segment>> draws(static_cast<size_t>(o.bootstrap));
+  for (std::vector<Segment>& segs : draws)
+    for (long j = 0; j < blocks; ++j) segs.push_back({start(rng), len});
+  std::vector<Vector> bbs(draws.size());
+  parallel_for(o.bootstrap, [&](long b) { bbs[static_cast<size_t>(b)] = betas(ids, num_ids, draws[static_cast<size_t>(b)], o.max_lag, o.memory); });
+  std::vector<std::vector<double>> reps(static_cast<size_t>(o.max_lag));
+  std::vector<double> rates;
+  for (const Vector& bb : bbs) {
+    for (int a = 0; a < o.max_lag; ++a) reps[static_cast<size_t>(a)].push_back(bb(a));
+    const RateFit f = fit_exponential_rate(bb, est.noise_floor);
+    if (f.lags_used > 0) rates.push_back(f.beta1);
+  }
+  const double lo = 0.5 * (1 - o.level), hi = 1 - lo;
+  for (int a = 0; a < o.max_lag; ++a) {
+    est.ci_low(a) = quantile(reps[static_cast<size_t>(a)], lo);
+    est.ci_high(a) = quantile(reps[static_cast<size_t>(a)], hi);
+  }
+  est.beta1_low = quantile(rates, lo);
+  est.beta1_high = quantile(rates, hi);
+}
+
+}  // namespace
+
 MixingEstimate estimate_mixing(const Matrix& path, const MixingOptions& o) {
   const long n = static_cast<long>(path.rows());
   const int D = static_cast<int>(path.cols());
@@ -231,29 +266,7 @@ MixingEstimate estimate_mixing(const Matrix& path, const MixingOptions& o) {
   est.fit = fit_exponential_rate(est.beta, est.noise_floor);
   est.ci_low = est.ci_high = Vector::Constant(o.max_lag, std::nan(""));
   est.beta1_low = est.beta1_high = std::nan("");
-  if (o.bootstrap > 0) {
-    const long len = std::min(n, std::max<long>(10L * (o.max_lag + o.memory), static_cast<long>(std::ceil(std::cbrt(static_cast<double>(n))))));
-    const long blocks = (n + len - 1) / len;
-    Rng rng(o.seed);
-    std::uniform_int_distribution<long> start(0, n - len);
-    std::vector<std::vector<double>> reps(static_cast<size_t>(o.max_lag));
-    std::vector<double> rates;
-    for (int b = 0; b < o.bootstrap; ++b) {
-      std::vector<Segment> segs;
-      for (long j = 0; j < blocks; ++j) segs.push_back({start(rng), len});
-      const Vector bb = betas(ids, num_ids, segs, o.max_lag, o.memory);
-      for (int a = 0; a < o.max_lag; ++a) reps[static_cast<size_t>(a)].push_back(bb(a));
-      const RateFit f = fit_exponential_rate(bb, est.noise_floor);
-      if (f.lags_used > 0) rates.push_back(f.beta1);
-    }
-    const double lo = 0.5 * (1 - o.level), hi = 1 - lo;
-    for (int a = 0; a < o.max_lag; ++a) {
-      est.ci_low(a) = quantile(reps[static_cast<size_t>(a)], lo);
-      est.ci_high(a) = quantile(reps[static_cast<size_t>(a)], hi);
-    }
-    est.beta1_low = quantile(rates, lo);
-    est.beta1_high = quantile(rates, hi);
-  }
+  if (o.bootstrap > 0) bootstrap_intervals(ids, num_ids, n, o, est);
   return est;
 }
 

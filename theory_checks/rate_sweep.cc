@@ -5,6 +5,7 @@
 #include "config/learner_options.h"
 #include "config/setup.h"
 #include "core/error.h"
+#include "core/parallel.h"
 #include "core/rl/api_brm.h"
 #include "core/rl/evaluation.h"
 #include "core/rl/policy.h"
@@ -170,22 +171,33 @@ RateSweep rate_sweep(Config base, const RateSweepOptions& o) {
                       "\" needs ||Q^pi0||_H^2 (Q^pi0 is not known exactly; the fixed-C sweep's rate.csv reports q_norm2)");
   const Reference ref = sweep.finite ? finite_reference(setup, *mdp, sweep)
                                      : continuous_reference(setup, o, static_cast<int>(base.integer("sampling.steps")), sweep);
+  // Every (n, repetition) is an independent run on its own seeds: they run in parallel, each into
+  // its own slot, and are gathered in (n, repetition) order, so the files do not depend on --threads.
+  std::vector<std::pair<long, double>> sizes;  // n and its C
   for (long n = o.n_min; n <= o.n_max; n *= 2) {
     double C = base.number("svr.C");
     if (o.c_rule == "lambda") {
       const double lambda = std::pow(1.0 / (static_cast<double>(n) * sweep.h_norm2), 1.0 / (1.0 + 2.0 * o.alpha));
       C = 1.0 / (2.0 * static_cast<double>(n) * lambda);
     }
+    sizes.emplace_back(n, C);
+  }
+  std::vector<RateRow> rows(sizes.size() * static_cast<size_t>(o.reps));
+  parallel_for(static_cast<long>(rows.size()), [&](long i) {
+    const auto& [n, C] = sizes[static_cast<size_t>(i / o.reps)];
+    rows[static_cast<size_t>(i)] = measure(setup, mdp, ref, o, base, n, i % o.reps, C);
+  });
+  for (size_t k = 0; k < sizes.size(); ++k) {
     std::vector<double> brs, losses;
     double support = 0;
     for (long r = 0; r < o.reps; ++r) {
-      const RateRow m = measure(setup, mdp, ref, o, base, n, r, C);
+      const RateRow& m = rows[k * static_cast<size_t>(o.reps) + static_cast<size_t>(r)];
       brs.push_back(m.residual);
       losses.push_back(m.loss);
       support += static_cast<double>(m.support) / static_cast<double>(o.reps);
       sweep.rows.push_back(m);
     }
-    sweep.n.push_back(static_cast<double>(n));
+    sweep.n.push_back(static_cast<double>(sizes[k].first));
     sweep.residuals.push_back(brs);
     sweep.losses.push_back(losses);
     sweep.support_mean.push_back(support);

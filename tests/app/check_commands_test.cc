@@ -1,6 +1,7 @@
 // Each `apibrm check` command run directly through the command table (besides cli_test.sh, which
 // runs the binary): the files it writes, its manifest, its summary's result line, and that the
-// same arguments give the same files.
+// same arguments give the same files, on one thread and on two (the checks' runs and bootstrap
+// replicates are parallel: core/parallel.h).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/command.h"
+#include "core/parallel.h"
 #include "core/types.h"
 
 namespace apibrm::app {
@@ -68,14 +70,24 @@ TEST(CheckCommands, Bound) {
 
 TEST(CheckCommands, RateIsReproducible) {
   const std::vector<std::string> a = {"--n-min", "40", "--n-max", "80", "--reps", "2", "--bootstrap", "10"};
-  const Ran r1 = run("check rate", a, "rate1"), r2 = run("check rate", a, "rate2");
+  set_threads(1);
+  const Ran r1 = run("check rate", a, "rate1");
+  set_threads(2);
+  const Ran r2 = run("check rate", a, "rate2");
+  set_threads(0);
   EXPECT_EQ(slurp(r1.dir / "rate.csv"), slurp(r2.dir / "rate.csv"));
   EXPECT_EQ(slurp(r1.dir / "rate_fit.csv"), slurp(r2.dir / "rate_fit.csv"));
 }
 
 TEST(CheckCommands, Capacity) {
-  const Ran r = run("check capacity", {"--n", "64", "--replicates", "3"}, "capacity", false);  // no result line yet
+  const std::vector<std::string> a = {"--n", "64", "--replicates", "5"};
+  set_threads(1);
+  const Ran r = run("check capacity", a, "capacity", false);  // no result line yet
+  set_threads(2);
+  const Ran r2 = run("check capacity", a, "capacity2", false);
+  set_threads(0);
   EXPECT_NE(slurp(r.dir / "capacity_fit.csv").find("\nbase,64,"), std::string::npos);
+  EXPECT_EQ(slurp(r.dir / "capacity_fit.csv"), slurp(r2.dir / "capacity_fit.csv"));
 }
 
 TEST(CheckCommands, Concentrability) {
@@ -95,9 +107,15 @@ TEST(CheckCommands, Mixing) {
     double x = 0;
     for (int t = 0; t < 2000; ++t) f << (x = 0.5 * x + g(rng)) << "\n";
   }
-  const Ran r = run("check mixing", {"--input", input.string(), "--max-lag", "3", "--bootstrap", "10"}, "mixing");
+  const std::vector<std::string> a = {"--input", input.string(), "--max-lag", "3", "--bootstrap", "10"};
+  set_threads(1);
+  const Ran r = run("check mixing", a, "mixing");
+  set_threads(2);
+  const Ran r2 = run("check mixing", a, "mixing2");
+  set_threads(0);
   const std::string csv = slurp(r.dir / "mixing.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "lag,beta_hat,ci_low,ci_high");
+  EXPECT_EQ(csv, slurp(r2.dir / "mixing.csv"));
 }
 
 TEST(CheckCommands, Claims) {
