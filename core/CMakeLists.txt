@@ -30,6 +30,8 @@ add_library(apibrm_core
   rl/online_api_brm.cc
   rl/evaluation.cc
   rl/tabulate.cc
+  rl/baselines/linear_basis.cc
+  rl/baselines/lspi.cc
 )
 add_library(apibrm::core ALIAS apibrm_core)
 

@@ -20,13 +20,18 @@ endfunction()
 foreach(t text_test parallel_test mdp/tabular_mdp_test domains/chain_walk_test domains/continuous_domains_test domains/domain_spec_test
           kernels/state_action_rbf_test kernels/fast_exp_test kernels/point_set_test kernels/bellman_kernel_test kernels/sample_stores_test
           svr/problem_test svr/kkt_test svr/smo_test svr/libsvm_format_test svr/incremental_test svr/decomposition_test
-          rl/policy_test rl/bellman_samples_test rl/q_function_test rl/certified_greedy_test rl/sampling_test rl/evaluation_test rl/tabulate_test)
+          rl/policy_test rl/bellman_samples_test rl/q_function_test rl/certified_greedy_test rl/sampling_test rl/evaluation_test rl/tabulate_test
+          rl/baselines/linear_basis_test)
   get_filename_component(n ${t} NAME)
   apibrm_test(${n} core/${t}.cc unit apibrm::core)
 endforeach()
 apibrm_test(libsvm_agreement_test core/svr/libsvm_agreement_test.cc integration apibrm::core)
 apibrm_test(api_brm_test core/rl/api_brm_test.cc integration apibrm::core)
 apibrm_test(online_api_brm_test core/rl/online_api_brm_test.cc integration apibrm::core)
+# dlib (Debian libdlib-dev; its config links BLAS and LAPACK) is the peer LSPI is checked against.
+find_package(dlib REQUIRED)
+apibrm_test(lspi_test core/rl/baselines/lspi_test.cc unit apibrm::core)
+target_link_libraries(lspi_test PRIVATE dlib::dlib)
 apibrm_test(bellman_readings_test core/rl/bellman_readings_test.cc integration apibrm::core)  # 40 s: the pinned pendulum table
 # config/
 foreach(t config_test option_fields_test setup_test evaluation_settings_test)

@@ -1,0 +1,89 @@
+// Linear architectures for the parametric baselines (thesis §2.8, lines 2386-2402; Lagoudakis &
+// Parr 2003, §5): Q(s, a) = φ(s, a)ᵀ w with φ(s, a) = e_a ⊗ φ_S(s), one block of the same m state
+// functions per action, so r = |A| m weights.
+//   PolynomialBasis  φ_S(s) = (1, s_i, s_i², ..., s_i^d for each read variable i): the chain walk's
+//                    1, s, s² (Lagoudakis & Parr's 4- and 8-state chains; s the state number).
+//   RbfGridBasis     φ_S(s) = (1, exp(−½ Σ_i ((s_i − μ_i) / w_i)²) for each centre μ of a grid):
+//                    the pendulum's constant + 3 × 3 grid on {−π/4, 0, π/4} × {−1, 0, 1} with
+//                    w = σ = 1 (thesis lines 8107-8112), and the grids of the other domains.
+// Both read the raw state a policy acts on (Domain::acting_state), components `variables`.
+//   LinearQFunction  the QFunction of a basis and a weight vector; greedy ties to the lowest action.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/rl/q_function.h"
+
+namespace apibrm {
+
+class StateBasis {
+ public:
+  virtual ~StateBasis() = default;
+  virtual int size() const = 0;                       // m
+  virtual Vector values(const State& s) const = 0;    // φ_S(s), m entries
+  virtual std::string describe() const = 0;           // one line for summaries and model files
+};
+
+class PolynomialBasis final : public StateBasis {
+ public:
+  PolynomialBasis(std::vector<int> variables, int degree);
+  int size() const override { return 1 + static_cast<int>(variables_.size()) * degree_; }
+  Vector values(const State& s) const override;
+  std::string describe() const override;
+  int degree() const { return degree_; }
+  const std::vector<int>& variables() const { return variables_; }
+
+ private:
+  std::vector<int> variables_;
+  int degree_;
+};
+
+class RbfGridBasis final : public StateBasis {
+ public:
+  // A full grid: counts[i] equidistant centres from low[i] to high[i] (one centre at the midpoint
+  // when counts[i] = 1) on variable variables[i], widths w_i.
+  RbfGridBasis(std::vector<int> variables, const Vector& low, const Vector& high, const std::vector<int>& counts,
+               const Vector& widths);
+  int size() const override { return 1 + static_cast<int>(centres_.rows()); }
+  Vector values(const State& s) const override;
+  std::string describe() const override;
+  const Matrix& centres() const { return centres_; }  // one row per centre
+  const Vector& widths() const { return widths_; }
+  const std::vector<int>& variables() const { return variables_; }
+
+ private:
+  std::vector<int> variables_;
+  Matrix centres_;
+  Vector widths_;
+};
+
+// φ(s, a) = e_a ⊗ φ_S(s).
+class LinearBasis {
+ public:
+  LinearBasis(std::shared_ptr<const StateBasis> state_basis, int num_actions);
+  int size() const { return state_basis_->size() * num_actions_; }  // r = |A| m
+  int block() const { return state_basis_->size(); }               // m
+  int num_actions() const { return num_actions_; }
+  Vector features(const State& s, Action a) const;  // the full r-vector (tests, dlib's peer)
+  const StateBasis& state_basis() const { return *state_basis_; }
+
+ private:
+  std::shared_ptr<const StateBasis> state_basis_;
+  int num_actions_;
+};
+
+class LinearQFunction final : public QFunction {
+ public:
+  LinearQFunction(LinearBasis basis, Vector weights);
+  Vector values(const State& s) const override;  // Q(s, a) = w_aᵀ φ_S(s), w_a the a-th block
+  const Vector& weights() const { return weights_; }
+  const LinearBasis& basis() const { return basis_; }
+
+ private:
+  LinearBasis basis_;
+  Vector weights_;
+};
+
+}  // namespace apibrm
