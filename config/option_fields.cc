@@ -120,6 +120,34 @@ const std::vector<Field<OnlineOptions>>& online_fields() {
   return t;
 }
 
+const std::vector<Field<LspiSettings>>& lspi_fields() {
+  using S = LspiSettings;
+  static const std::vector<Field<S>> t = {
+      field<S, double>("lspi.lambda", KeyType::number, [](S& s) -> double& { return s.lambda; },
+                       "LSPI / LSBRM: the ridge lambda of A + lambda I (dlib's default)"),
+      field<S, int>("lspi.iterations", KeyType::integer, [](S& s) -> int& { return s.max_iterations; },
+                    "LSPI / LSBRM: the most policy iterations"),
+      field<S, double>("lspi.tolerance", KeyType::number, [](S& s) -> double& { return s.tolerance; },
+                       "LSPI / LSBRM: stop when |w_k - w_(k-1)| is at most this (or the greedy next actions are unchanged)"),
+  };
+  return t;
+}
+
+// The keys of the parametric baselines' architecture (config/baseline_options.h has the defaults).
+std::vector<KeySpec> basis_keys() {
+  using V = std::vector<double>;
+  return {
+      {"lspi.basis", KeyType::string, std::string("auto"),
+       "auto (polynomial on the chain walk, rbf_grid elsewhere), polynomial or rbf_grid: the features of every action"},
+      {"lspi.degree", KeyType::integer, 2.0, "polynomial basis: 1, s, ..., s^degree of each variable"},
+      {"lspi.variables", KeyType::list, V{}, "the state variables the basis reads, by index (empty: the domain's default)"},
+      {"lspi.rbf_low", KeyType::list, V{}, "rbf_grid: the grid's low corner, one entry per variable (empty: the domain's default)"},
+      {"lspi.rbf_high", KeyType::list, V{}, "rbf_grid: the grid's high corner"},
+      {"lspi.rbf_counts", KeyType::list, V{}, "rbf_grid: centres per variable"},
+      {"lspi.rbf_widths", KeyType::list, V{}, "rbf_grid: the Gaussians' widths per variable (empty: the grid spacing)"},
+  };
+}
+
 // The keys that configure the run itself rather than a learner struct: their defaults are the
 // thesis' chain-walk set-up of §5.5 (1000 samples from 50 episodes of 20 random actions, σ = 1).
 std::vector<KeySpec> run_keys() {
@@ -128,6 +156,8 @@ std::vector<KeySpec> run_keys() {
       {"experiment.name", KeyType::string, std::string("chain_walk_8"), "the run's name (the default folder runs/NAME-seedN)"},
       {"experiment.method", KeyType::string, std::string("offline"),
        "offline (Method-1, Algorithm 1), online (Method-2, Algorithm 3) or growth (Method-3)"},
+      {"experiment.algorithm", KeyType::string, std::string("api_brm"),
+       "the learner: api_brm (API-BRMe, every method), lspi or lsbrm (offline only; docs/REFERENCE.md, \"Baselines\")"},
       {"experiment.seed", KeyType::integer, 1.0, "the seed of every random stream of the run"},
       {"domain.name", KeyType::string, std::string("chain_walk"), "a registered domain; other domain.* keys are its parameters"},
       {"sampling.episodes", KeyType::integer, 50.0, "offline: random episodes of the behaviour policy"},
@@ -166,6 +196,8 @@ const std::vector<KeySpec>& config_keys() {
     for (const auto& f : api_fields()) k.push_back(f.spec);
     for (const auto& f : evaluation_fields()) k.push_back(f.spec);
     for (const auto& f : online_fields()) k.push_back(f.spec);
+    for (const auto& f : lspi_fields()) k.push_back(f.spec);
+    for (const KeySpec& b : basis_keys()) k.push_back(b);
     return k;
   }();
   return keys;

@@ -8,6 +8,7 @@
 
 #include "config/config.h"
 #include "core/rl/api_brm.h"
+#include "core/rl/baselines/lspi.h"
 #include "core/rl/online_api_brm.h"
 
 namespace apibrm {
@@ -21,5 +22,6 @@ struct Field {
 const std::vector<Field<ApiBrmOptions>>& api_fields();                   // api.*, the batch solver's svr.*
 const std::vector<Field<PolicyEvaluationSettings>>& evaluation_fields(); // svr.C, svr.epsilon, svr.bias, svr.refactor_every
 const std::vector<Field<OnlineOptions>>& online_fields();                // online.*
+const std::vector<Field<LspiSettings>>& lspi_fields();                   // lspi.lambda, lspi.iterations, lspi.tolerance
 
 }  // namespace apibrm

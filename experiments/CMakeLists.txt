@@ -4,7 +4,9 @@ add_library(apibrm_experiments STATIC
   run_output.cc
   model_file.cc
   transitions_csv.cc
+  offline_data.cc
   offline_experiment.cc
+  baseline_experiment.cc
   online_experiment.cc
   continuous_outputs.cc
   final_outputs.cc

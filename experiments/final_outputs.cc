@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/text.h"
+#include "core/rl/tabulate.h"
 #include "experiments/continuous_outputs.h"
 
 namespace apibrm::experiments {
@@ -36,9 +37,39 @@ std::string continuous_final_outputs(const Domain& domain, const QFunction& q, c
   for (Index i = 0; i < cs.trajectory_start.size(); ++i) summary << (i ? ", " : "") << fmt(cs.trajectory_start(i));
   summary << "): " << traj.steps << " steps, "
           << (traj.goal ? "reached the goal" : traj.terminal ? "ended in a failure state" : "no terminal state within the cap") << "\n";
-  return "score " + fmt(std::round(ev.score * 1e4) / 1e4) + ", balancing steps " + fmt(std::round(ev.mean_steps * 10) / 10) + "/" +
-         std::to_string(cs.eval.max_steps) + ", goal " + fmt(std::round(ev.goal_fraction * 1e3) / 1e3) + ", support vectors " +
-         fmt(std::round(support_fraction * 1e4) / 100) + " % of samples";
+  const std::string head = "score " + fmt(std::round(ev.score * 1e4) / 1e4) + ", balancing steps " + fmt(std::round(ev.mean_steps * 10) / 10) +
+                           "/" + std::to_string(cs.eval.max_steps) + ", goal " + fmt(std::round(ev.goal_fraction * 1e3) / 1e3);
+  if (std::isnan(support_fraction)) return head;
+  return head + ", support vectors " + fmt(std::round(support_fraction * 1e4) / 100) + " % of samples";
+}
+
+// Final: π̂ = greedy(Q̂_K), its exact Q^π̂, the optimal Q*; q_values.csv and the results.
+void finite_final_outputs(const Domain& domain, const TabularMdp& mdp, const QFunction& q, const Matrix& q_star, RunOutput& out,
+                          nlohmann::json& results, std::ostringstream& summary) {
+  const Index ns = mdp.num_states();
+  const auto names = domain.action_names();
+  const DeterministicPolicy pi_star = TabularMdp::greedy(q_star, 1e-9);
+  const Vector v_star = q_star.rowwise().maxCoeff();
+  const Matrix q_hat = tabulate(q, domain, ns);
+  const DeterministicPolicy pi_hat = TabularMdp::greedy(q_hat);
+  const Matrix q_pi_hat = mdp.evaluate(pi_hat);
+  const Vector v_pi_hat = TabularMdp::state_values(q_pi_hat, TabularMdp::to_stochastic(pi_hat, mdp.num_actions()));
+  const double loss = (v_star - v_pi_hat).maxCoeff();
+  Index arg_s = 0, arg_a = 0;
+  const double max_err = (q_hat - q_pi_hat).cwiseAbs().maxCoeff(&arg_s, &arg_a);
+  out.files["q_values.csv"] = q_values_csv(domain, q_hat, q_pi_hat, q_star, pi_hat, pi_star);
+  const std::string learned = policy_string(pi_hat, names), optimal = policy_string(pi_star, names);
+  results["learned_policy"] = learned;
+  results["optimal_policy"] = optimal;
+  results["loss"] = loss;
+  results["max_abs_q_error"] = max_err;
+  results["max_abs_q_error_at"] = {{"state", domain.state_of_index(arg_s)(0)}, {"action", arg_a}};
+  summary << "  learned policy  " << learned << "\n  optimal policy  " << optimal
+          << (learned == optimal ? "   (identical)" : "   (differs)") << "\n";
+  summary << "  loss  max_s V*(s) - V^pi(s) = " << fmt(loss) << "\n";
+  summary << "  max |Q^ - Q^pi^| = " << fmt(max_err) << " (state " << fmt(domain.state_of_index(arg_s)(0)) << ", action "
+          << names[static_cast<size_t>(arg_a)] << "); Q^pi^ ranges over [" << fmt(q_pi_hat.minCoeff()) << ", "
+          << fmt(q_pi_hat.maxCoeff()) << "]\n";
 }
 
 }  // namespace apibrm::experiments

@@ -15,6 +15,7 @@
 #include "core/text.h"
 #include "experiments/final_outputs.h"
 #include "experiments/model_file.h"
+#include "experiments/offline_data.h"
 #include "experiments/transitions_csv.h"
 #include "config/evaluation_settings.h"
 #include "core/rl/evaluation.h"
@@ -26,40 +27,12 @@ namespace apibrm::experiments {
 
 namespace {
 
-struct OfflineData {
-  long episodes = 0, steps = 0;
-  std::string file;  // sampling.transitions, when the data come from a file
-  Dataset data;
-};
-
-// sampling.*: Method-1's data, random episodes of the uniform behaviour policy.
-OfflineData collect_offline_data(const Config& config, const Domain& domain, long seed) {
-  OfflineData d;
-  d.episodes = config.integer("sampling.episodes");
-  d.steps = config.integer("sampling.steps");
-  require(d.episodes >= 1 && d.episodes <= 10000000, "sampling.episodes", static_cast<double>(d.episodes), "in [1, 1e7]");
-  require(d.steps >= 1 && d.steps <= 10000000, "sampling.steps", static_cast<double>(d.steps), "in [1, 1e7]");
-  if (config.string("sampling.behaviour") != "uniform")
-    throw ConfigError("sampling.behaviour = \"" + config.string("sampling.behaviour") + "\": must be \"uniform\"");
-  d.file = config.string("sampling.transitions");
-  if (!d.file.empty()) {
-    d.data = read_transitions_csv(d.file, domain);
-    return d;
-  }
-  Rng rng(static_cast<std::uint64_t>(seed));
-  const UniformPolicy behaviour(domain.num_actions());
-  d.data = collect_episodes(domain, behaviour, static_cast<int>(d.episodes), static_cast<int>(d.steps), rng);
-  return d;
-}
-
 void summary_head(std::ostringstream& summary, const Config& config, const Domain& domain, long seed, const OfflineData& d,
                   const ApiBrmResult& result, const ApiBrmOptions& options) {
   summary << "apibrm run: " << config.string("experiment.name") << " — " << domain.name();
   if (auto* cw = dynamic_cast<const ChainWalk*>(&domain)) summary << " (" << cw->options().variant << ", " << cw->options().states << " states)";
   summary << ", offline API-BRMε (Method-1), seed " << seed << "\n";
-  summary << "  data: " << d.data.size() << " transitions ("
-          << (d.file.empty() ? std::to_string(d.episodes) + " episodes x " + std::to_string(d.steps) + " random actions" : "from " + d.file)
-          << ") -> " << result.iterations.front().samples << " SVR samples (" << to_string(options.evaluation.formulation) << ")\n";
+  summary << "  data: " << describe(d) << " -> " << result.iterations.front().samples << " SVR samples (" << to_string(options.evaluation.formulation) << ")\n";
   summary << "  kernel: RBF, sigma " << config.number("kernel.sigma") << "; C = " << options.evaluation.C << ", epsilon = "
           << options.evaluation.problem.epsilon << ", gamma = " << domain.discount() << ", " << options.iterations << " policy iterations\n";
 }
@@ -130,35 +103,6 @@ std::string continuous_final(const Domain& domain, const ContinuousSettings& cs,
                                   results, summary);
 }
 
-// Final: π̂ = greedy(Q̂_K), its exact Q^π̂, the optimal Q*; q_values.csv and the results.
-void finite_final(const Domain& domain, const TabularMdp& mdp, const ApiBrmResult& result, const Matrix& q_star,
-                  RunOutput& out, nlohmann::json& results, std::ostringstream& summary) {
-  const Index ns = mdp.num_states();
-  const auto names = domain.action_names();
-  const DeterministicPolicy pi_star = TabularMdp::greedy(q_star, 1e-9);
-  const Vector v_star = q_star.rowwise().maxCoeff();
-  const Matrix q_hat = tabulate(*result.q, domain, ns);
-  const DeterministicPolicy pi_hat = TabularMdp::greedy(q_hat);
-  const Matrix q_pi_hat = mdp.evaluate(pi_hat);
-  const Vector v_pi_hat = TabularMdp::state_values(q_pi_hat, TabularMdp::to_stochastic(pi_hat, mdp.num_actions()));
-  const double loss = (v_star - v_pi_hat).maxCoeff();
-  Index arg_s = 0, arg_a = 0;
-  const double max_err = (q_hat - q_pi_hat).cwiseAbs().maxCoeff(&arg_s, &arg_a);
-  out.files["q_values.csv"] = q_values_csv(domain, q_hat, q_pi_hat, q_star, pi_hat, pi_star);
-  const std::string learned = policy_string(pi_hat, names), optimal = policy_string(pi_star, names);
-  results["learned_policy"] = learned;
-  results["optimal_policy"] = optimal;
-  results["loss"] = loss;
-  results["max_abs_q_error"] = max_err;
-  results["max_abs_q_error_at"] = {{"state", domain.state_of_index(arg_s)(0)}, {"action", arg_a}};
-  summary << "  learned policy  " << learned << "\n  optimal policy  " << optimal
-          << (learned == optimal ? "   (identical)" : "   (differs)") << "\n";
-  summary << "  loss  max_s V*(s) - V^pi(s) = " << fmt(loss) << "\n";
-  summary << "  max |Q^ - Q^pi^| = " << fmt(max_err) << " (state " << fmt(domain.state_of_index(arg_s)(0)) << ", action "
-          << names[static_cast<size_t>(arg_a)] << "); Q^pi^ ranges over [" << fmt(q_pi_hat.minCoeff()) << ", "
-          << fmt(q_pi_hat.maxCoeff()) << "]\n";
-}
-
 }  // namespace
 
 RunOutput run_offline_experiment(const Config& config) {
@@ -186,7 +130,7 @@ RunOutput run_offline_experiment(const Config& config) {
   if (mdp) {
     const Matrix q_star = mdp->policy_iteration().q;  // exact (Howard), not value iteration
     finite_iterations(domain, *mdp, result, options, q_star.rowwise().maxCoeff(), iter_csv, summary);
-    finite_final(domain, *mdp, result, q_star, out, results, summary);
+    finite_final_outputs(domain, *mdp, *result.q, q_star, out, results, summary);
   } else {
     continuous_iterations(domain, cs, seed, config.boolean("evaluation.every_iteration"), result, options, iter_csv);
   }

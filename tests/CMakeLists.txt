@@ -34,7 +34,7 @@ apibrm_test(lspi_test core/rl/baselines/lspi_test.cc unit apibrm::core)
 target_link_libraries(lspi_test PRIVATE dlib::dlib)
 apibrm_test(bellman_readings_test core/rl/bellman_readings_test.cc integration apibrm::core)  # 40 s: the pinned pendulum table
 # config/
-foreach(t config_test option_fields_test setup_test evaluation_settings_test)
+foreach(t config_test option_fields_test setup_test evaluation_settings_test baseline_options_test)
   apibrm_test(${t} config/${t}.cc unit apibrm::config)
 endforeach()
 # theory_checks/
@@ -47,6 +47,7 @@ endforeach()
 apibrm_test(continuous_outputs_test experiments/continuous_outputs_test.cc unit apibrm::experiments)
 apibrm_test(transitions_csv_test experiments/transitions_csv_test.cc unit apibrm::experiments)
 apibrm_test(model_file_test experiments/model_file_test.cc unit apibrm::experiments)
+apibrm_test(baseline_experiment_test experiments/baseline_experiment_test.cc integration apibrm::experiments)
 apibrm_test(flags_test app/flags_test.cc unit apibrm_cli)
 apibrm_test(command_table_test app/command_table_test.cc unit apibrm_cli)
 apibrm_test(check_commands_test app/check_commands_test.cc integration apibrm_cli)

@@ -64,6 +64,12 @@ bad "unknown key" "svr.CC" run --set svr.CC=1 --out badrun
 bad "wrong type" "svr.C: must be a number" run --set svr.C=abc --out badrun
 bad "C <= 0" "svr.C" run --set svr.C=0 --out badrun
 bad "negative threads" "--threads -1" run --threads -1 --out badrun
+bad "unknown algorithm" "experiment.algorithm" run --set experiment.algorithm=sarsa --out badrun
+bad "lspi online" "experiment.method" run "$src/experiments/configs/chain_walk_8_online.toml" --set experiment.algorithm=lspi --out badrun
+bad "lspi lambda < 0" "lspi.lambda" run --set experiment.algorithm=lspi --set lspi.lambda=-1 --out badrun
+bad "unknown basis" "lspi.basis" run --set experiment.algorithm=lsbrm --set lspi.basis=fourier --out badrun
+bad "rbf grid of the wrong size" "lspi.rbf_low" run "$src/experiments/configs/offline/inverted_pendulum_lagoudakis_parr.toml" --set experiment.algorithm=lspi --set "lspi.rbf_low=[0]" --set "lspi.rbf_high=[1,1]" --set "lspi.rbf_counts=[3,3]" --out badrun
+bad "basis variable out of range" "lspi.variables" run --set experiment.algorithm=lspi --set "lspi.variables=[4]" --out badrun
 bad "unknown online solver" "online.solver" run "$src/experiments/configs/chain_walk_8_online.toml" --set online.solver=fast --out badrun
 bad "online tolerance <= 0" "online.tolerance" run "$src/experiments/configs/chain_walk_8_online.toml" --set online.solver=tolerance --set online.tolerance=0 --out badrun
 bad "check_exact needs the tolerance solver" "online.check_exact" run "$src/experiments/configs/chain_walk_8_online.toml" --set online.check_exact=true --out badrun

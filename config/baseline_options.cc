@@ -1,0 +1,106 @@
+#include "config/baseline_options.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "config/option_fields.h"
+#include "core/error.h"
+
+namespace apibrm {
+
+namespace {
+
+struct GridDefault {
+  std::vector<int> variables;
+  std::vector<double> low, high, counts, widths;  // widths empty: the spacing
+};
+
+// The per-domain defaults of the header.
+GridDefault grid_default(const std::string& domain) {
+  constexpr double pi = std::numbers::pi;
+  if (domain == "inverted_pendulum") return {{0, 1}, {-pi / 4, -1}, {pi / 4, 1}, {3, 3}, {1, 1}};
+  if (domain == "car_on_hill") return {{0, 1}, {-1, -3}, {1, 3}, {13, 13}, {}};
+  if (domain == "cart_pole") return {{0, 1, 2, 3}, {-pi / 15, -2, -2.4, -2}, {pi / 15, 2, 2.4, 2}, {3, 3, 3, 3}, {}};
+  if (domain == "bicycle_balance") return {{0, 1, 2, 3}, {-pi / 15, -2, -pi / 2, -2}, {pi / 15, 2, pi / 2, 2}, {3, 3, 3, 3}, {}};
+  if (domain == "bicycle_ride")
+    return {{0, 1, 2, 3, 4}, {-pi / 15, -2, -pi / 2, -2, -pi}, {pi / 15, 2, pi / 2, 2, pi}, {3, 3, 3, 3, 3}, {}};
+  throw ConfigError("lspi.basis = \"rbf_grid\" on domain \"" + domain + "\": no default grid; set lspi.variables, lspi.rbf_low, lspi.rbf_high and lspi.rbf_counts");
+}
+
+std::vector<int> indices(const std::vector<double>& v, const std::string& key, int state_dim) {
+  std::vector<int> out;
+  for (double x : v) {
+    require(x == std::floor(x) && x >= 0 && x < state_dim, key, x, "a state variable index in [0, " + std::to_string(state_dim) + ")");
+    out.push_back(static_cast<int>(x));
+  }
+  return out;
+}
+
+Vector vec(const std::vector<double>& v) { return Eigen::Map<const Vector>(v.data(), static_cast<Index>(v.size())); }
+
+std::shared_ptr<const StateBasis> rbf_grid(const Config& c, const Domain& domain) {
+  const bool given = !c.list("lspi.rbf_low").empty() || !c.list("lspi.rbf_high").empty() || !c.list("lspi.rbf_counts").empty();
+  GridDefault g;
+  if (given) {
+    g = {indices(c.list("lspi.variables"), "lspi.variables", domain.state_dim()), c.list("lspi.rbf_low"), c.list("lspi.rbf_high"),
+         c.list("lspi.rbf_counts"), c.list("lspi.rbf_widths")};
+    if (g.variables.empty())
+      for (int i = 0; i < domain.state_dim(); ++i) g.variables.push_back(i);
+  } else {
+    g = grid_default(domain.name());
+    if (!c.list("lspi.rbf_widths").empty()) g.widths = c.list("lspi.rbf_widths");
+  }
+  std::vector<int> counts;
+  for (double x : g.counts) {
+    require(x == std::floor(x) && x >= 1, "lspi.rbf_counts", x, "a positive integer");
+    counts.push_back(static_cast<int>(x));
+  }
+  if (g.widths.empty())
+    for (size_t i = 0; i < counts.size() && i < g.low.size() && i < g.high.size(); ++i)
+      g.widths.push_back(counts[i] > 1 ? (g.high[i] - g.low[i]) / (counts[i] - 1) : 1.0);
+  return std::make_shared<RbfGridBasis>(g.variables, vec(g.low), vec(g.high), counts, vec(g.widths));
+}
+
+}  // namespace
+
+std::string to_string(Algorithm a) {
+  switch (a) {
+    case Algorithm::api_brm: return "api_brm";
+    case Algorithm::lspi: return "lspi";
+    case Algorithm::lsbrm: return "lsbrm";
+  }
+  return "?";
+}
+
+Algorithm algorithm_of(const Config& c) {
+  const std::string name = c.string("experiment.algorithm"), method = c.string("experiment.method");
+  if (name == "api_brm") return Algorithm::api_brm;
+  if (name != "lspi" && name != "lsbrm")
+    throw ConfigError("experiment.algorithm = \"" + name + "\": must be \"api_brm\", \"lspi\" or \"lsbrm\"");
+  if (method != "offline")
+    throw ConfigError("experiment.algorithm = \"" + name + "\" with experiment.method = \"" + method + "\": " + name +
+                      " runs offline only (experiment.method = \"offline\")");
+  return name == "lspi" ? Algorithm::lspi : Algorithm::lsbrm;
+}
+
+LspiSettings lspi_settings(const Config& c, Algorithm a) {
+  LspiSettings s;
+  for (const auto& f : lspi_fields()) f.read(c, s);
+  s.fit = a == Algorithm::lsbrm ? LinearFit::bellman_residual : LinearFit::lstd_q;
+  s.validate();
+  return s;
+}
+
+LinearBasis linear_basis(const Config& c, const Domain& domain) {
+  std::string kind = c.string("lspi.basis");
+  if (kind == "auto") kind = domain.name() == "chain_walk" ? "polynomial" : "rbf_grid";
+  if (kind == "polynomial") {
+    std::vector<int> vars = indices(c.list("lspi.variables"), "lspi.variables", domain.state_dim());
+    if (vars.empty()) vars = {0};
+    return LinearBasis(std::make_shared<PolynomialBasis>(vars, static_cast<int>(c.integer("lspi.degree"))), domain.num_actions());
+  }
+  if (kind == "rbf_grid") return LinearBasis(rbf_grid(c, domain), domain.num_actions());
+  throw ConfigError("lspi.basis = \"" + kind + "\": must be \"auto\", \"polynomial\" or \"rbf_grid\"");
+}
+
+}  // namespace apibrm

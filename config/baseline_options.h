@@ -1,0 +1,30 @@
+// The learner of a run (experiment.algorithm) and the parametric baselines' options read from a
+// config: lspi.* for LSPI and LSBRM (core/rl/baselines/lspi.h), and their linear architecture.
+// Where a config leaves the basis empty it is the literature's for the domain, else a documented
+// grid of ours (docs/REFERENCE.md, "Baselines"):
+//   chain_walk         1, s, s² per action (Lagoudakis & Parr 2003, thesis line 8034)
+//   inverted_pendulum  constant + 3 × 3 RBFs on {−π/4, 0, π/4} × {−1, 0, 1}, σ = 1 (thesis 8107-8112)
+//   car_on_hill        constant + 13 × 13 RBFs on [−1, 1] × [−3, 3] (Buşoniu et al.'s 13 × 13
+//                      grid, thesis line 8423, with Gaussians for their bilinear interpolation)
+//   cart_pole          constant + 3⁴ RBFs on θ, θ̇, x, ẋ
+//   bicycle_balance    constant + 3⁴ RBFs on ω, ω̇, θ, θ̇ (9 actions: 738 weights)
+//   bicycle_ride       the same and ψ (3⁵ centres, 2196 weights)
+// The widths are the grid spacings unless the literature gives them.
+#pragma once
+
+#include <string>
+
+#include "config/config.h"
+#include "core/mdp/domain.h"
+#include "core/rl/baselines/lspi.h"
+
+namespace apibrm {
+
+enum class Algorithm { api_brm, lspi, lsbrm };
+std::string to_string(Algorithm a);
+// experiment.algorithm, checked against experiment.method (ConfigError naming both).
+Algorithm algorithm_of(const Config& c);
+LspiSettings lspi_settings(const Config& c, Algorithm a);
+LinearBasis linear_basis(const Config& c, const Domain& domain);
+
+}  // namespace apibrm

@@ -1,0 +1,34 @@
+#include "experiments/offline_data.h"
+
+#include "core/error.h"
+#include "core/rl/policy.h"
+#include "core/rl/sampling.h"
+#include "experiments/transitions_csv.h"
+
+namespace apibrm::experiments {
+
+OfflineData collect_offline_data(const Config& config, const Domain& domain, long seed) {
+  OfflineData d;
+  d.episodes = config.integer("sampling.episodes");
+  d.steps = config.integer("sampling.steps");
+  require(d.episodes >= 1 && d.episodes <= 10000000, "sampling.episodes", static_cast<double>(d.episodes), "in [1, 1e7]");
+  require(d.steps >= 1 && d.steps <= 10000000, "sampling.steps", static_cast<double>(d.steps), "in [1, 1e7]");
+  if (config.string("sampling.behaviour") != "uniform")
+    throw ConfigError("sampling.behaviour = \"" + config.string("sampling.behaviour") + "\": must be \"uniform\"");
+  d.file = config.string("sampling.transitions");
+  if (!d.file.empty()) {
+    d.data = read_transitions_csv(d.file, domain);
+    return d;
+  }
+  Rng rng(static_cast<std::uint64_t>(seed));
+  const UniformPolicy behaviour(domain.num_actions());
+  d.data = collect_episodes(domain, behaviour, static_cast<int>(d.episodes), static_cast<int>(d.steps), rng);
+  return d;
+}
+
+std::string describe(const OfflineData& d) {
+  return std::to_string(d.data.size()) + " transitions (" +
+         (d.file.empty() ? std::to_string(d.episodes) + " episodes x " + std::to_string(d.steps) + " random actions" : "from " + d.file) + ")";
+}
+
+}  // namespace apibrm::experiments

@@ -1,0 +1,65 @@
+// config/baseline_options.h: experiment.algorithm with its methods, the lspi.* settings reaching
+// their struct, and the default architectures (sizes of the header's table, Lagoudakis & Parr's
+// pendulum grid exactly).
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "config/baseline_options.h"
+#include "config/setup.h"
+#include "core/error.h"
+
+namespace apibrm {
+namespace {
+
+Config with(std::initializer_list<std::string> sets) {
+  Config c = Config::defaults();
+  for (const std::string& s : sets) c.set(s);
+  return c;
+}
+
+TEST(BaselineOptions, AlgorithmAndMethod) {
+  EXPECT_EQ(algorithm_of(Config::defaults()), Algorithm::api_brm);
+  EXPECT_EQ(algorithm_of(with({"experiment.algorithm=lspi"})), Algorithm::lspi);
+  EXPECT_EQ(algorithm_of(with({"experiment.algorithm=lsbrm"})), Algorithm::lsbrm);
+  EXPECT_EQ(algorithm_of(with({"experiment.algorithm=api_brm", "experiment.method=online"})), Algorithm::api_brm);
+  EXPECT_THROW(algorithm_of(with({"experiment.algorithm=lspi", "experiment.method=growth"})), ConfigError);
+  EXPECT_THROW(algorithm_of(with({"experiment.algorithm=dqn"})), ConfigError);
+}
+
+TEST(BaselineOptions, SettingsReachTheirStruct) {
+  const LspiSettings s = lspi_settings(with({"lspi.lambda=0.5", "lspi.iterations=7", "lspi.tolerance=0.1"}), Algorithm::lsbrm);
+  EXPECT_EQ(s.lambda, 0.5);
+  EXPECT_EQ(s.max_iterations, 7);
+  EXPECT_EQ(s.tolerance, 0.1);
+  EXPECT_EQ(s.fit, LinearFit::bellman_residual);
+  EXPECT_EQ(lspi_settings(Config::defaults(), Algorithm::lspi).lambda, LspiSettings{}.lambda);
+}
+
+int weights(std::initializer_list<std::string> sets) {
+  const Config c = with(sets);
+  const Setup s = make_setup(c);
+  return linear_basis(c, *s.domain).size();
+}
+
+TEST(BaselineOptions, DefaultArchitectures) {
+  EXPECT_EQ(weights({}), 6);  // chain walk: 1, s, s² per action
+  EXPECT_EQ(weights({"domain.name=inverted_pendulum"}), 30);
+  EXPECT_EQ(weights({"domain.name=car_on_hill"}), 2 * 170);
+  EXPECT_EQ(weights({"domain.name=cart_pole"}), 2 * 82);
+  EXPECT_EQ(weights({"domain.name=bicycle_balance"}), 9 * 82);
+  EXPECT_EQ(weights({"domain.name=bicycle_ride"}), 9 * 244);
+  EXPECT_EQ(weights({"domain.name=inverted_pendulum", "lspi.rbf_low=[0]", "lspi.rbf_high=[1]", "lspi.rbf_counts=[4]",
+                     "lspi.variables=[1]"}),
+            3 * 5);
+  const Config c = with({"domain.name=inverted_pendulum"});
+  const LinearBasis b = linear_basis(c, *make_setup(c).domain);
+  const auto& g = dynamic_cast<const RbfGridBasis&>(b.state_basis());
+  EXPECT_NEAR(g.centres()(0, 0), -std::numbers::pi / 4, 1e-15);
+  EXPECT_EQ(g.centres()(0, 1), -1.0);
+  EXPECT_EQ(g.widths()(0), 1.0);
+  EXPECT_EQ(g.widths()(1), 1.0);
+}
+
+}  // namespace
+}  // namespace apibrm
