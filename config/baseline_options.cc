@@ -68,19 +68,24 @@ std::string to_string(Algorithm a) {
     case Algorithm::api_brm: return "api_brm";
     case Algorithm::lspi: return "lspi";
     case Algorithm::lsbrm: return "lsbrm";
+    case Algorithm::fqi_extra_trees: return "fqi_extra_trees";
   }
   return "?";
 }
 
+bool offline_only(Algorithm a) { return a != Algorithm::api_brm; }
+
 Algorithm algorithm_of(const Config& c) {
   const std::string name = c.string("experiment.algorithm"), method = c.string("experiment.method");
-  if (name == "api_brm") return Algorithm::api_brm;
-  if (name != "lspi" && name != "lsbrm")
-    throw ConfigError("experiment.algorithm = \"" + name + "\": must be \"api_brm\", \"lspi\" or \"lsbrm\"");
-  if (method != "offline")
+  Algorithm a = Algorithm::api_brm;
+  for (Algorithm x : {Algorithm::api_brm, Algorithm::lspi, Algorithm::lsbrm, Algorithm::fqi_extra_trees})
+    if (name == to_string(x)) a = x;
+  if (to_string(a) != name)
+    throw ConfigError("experiment.algorithm = \"" + name + "\": must be \"api_brm\", \"lspi\", \"lsbrm\" or \"fqi_extra_trees\"");
+  if (offline_only(a) && method != "offline")
     throw ConfigError("experiment.algorithm = \"" + name + "\" with experiment.method = \"" + method + "\": " + name +
                       " runs offline only (experiment.method = \"offline\")");
-  return name == "lspi" ? Algorithm::lspi : Algorithm::lsbrm;
+  return a;
 }
 
 LspiSettings lspi_settings(const Config& c, Algorithm a) {
@@ -101,6 +106,13 @@ LinearBasis linear_basis(const Config& c, const Domain& domain) {
   }
   if (kind == "rbf_grid") return LinearBasis(rbf_grid(c, domain), domain.num_actions());
   throw ConfigError("lspi.basis = \"" + kind + "\": must be \"auto\", \"polynomial\" or \"rbf_grid\"");
+}
+
+FqiSettings fqi_settings(const Config& c, int inputs) {
+  FqiSettings s;
+  for (const auto& f : fqi_fields()) f.read(c, s);
+  s.validate(inputs);
+  return s;
 }
 
 }  // namespace apibrm

@@ -1,5 +1,6 @@
-// The learner of a run (experiment.algorithm) and the parametric baselines' options read from a
-// config: lspi.* for LSPI and LSBRM (core/rl/baselines/lspi.h), and their linear architecture.
+// The learner of a run (experiment.algorithm) and the baselines' options read from a config:
+// lspi.* for LSPI and LSBRM (core/rl/baselines/lspi.h) with their linear architecture, fqi.* for
+// fitted Q iteration with extremely randomised trees (core/rl/baselines/fitted_q.h).
 // Where a config leaves the basis empty it is the literature's for the domain, else a documented
 // grid of ours (docs/REFERENCE.md, "Baselines"):
 //   chain_walk         1, s, s² per action (Lagoudakis & Parr 2003, thesis line 8034)
@@ -16,15 +17,18 @@
 
 #include "config/config.h"
 #include "core/mdp/domain.h"
+#include "core/rl/baselines/fitted_q.h"
 #include "core/rl/baselines/lspi.h"
 
 namespace apibrm {
 
-enum class Algorithm { api_brm, lspi, lsbrm };
+enum class Algorithm { api_brm, lspi, lsbrm, fqi_extra_trees };
+bool offline_only(Algorithm a);
 std::string to_string(Algorithm a);
 // experiment.algorithm, checked against experiment.method (ConfigError naming both).
 Algorithm algorithm_of(const Config& c);
 LspiSettings lspi_settings(const Config& c, Algorithm a);
 LinearBasis linear_basis(const Config& c, const Domain& domain);
+FqiSettings fqi_settings(const Config& c, int inputs);  // fqi.*; inputs: the state variables + 1 (the action)
 
 }  // namespace apibrm

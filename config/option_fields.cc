@@ -133,6 +133,20 @@ const std::vector<Field<LspiSettings>>& lspi_fields() {
   return t;
 }
 
+const std::vector<Field<FqiSettings>>& fqi_fields() {
+  using S = FqiSettings;
+  static const std::vector<Field<S>> t = {
+      field<S, int>("fqi.iterations", KeyType::integer, [](S& s) -> int& { return s.iterations; },
+                    "fitted Q iteration: N, the number of iterations Q_k = fit(r + gamma max_a Q_(k-1))"),
+      field<S, int>("fqi.trees", KeyType::integer, [](S& s) -> int& { return s.trees.trees; }, "extra trees: M, trees per ensemble"),
+      field<S, int>("fqi.k", KeyType::integer, [](S& s) -> int& { return s.trees.k; },
+                    "extra trees: K, random candidate inputs per split (0: every input, Ernst et al.'s choice)"),
+      field<S, int>("fqi.n_min", KeyType::integer, [](S& s) -> int& { return s.trees.n_min; },
+                    "extra trees: the smallest node that is split"),
+  };
+  return t;
+}
+
 // The keys of the parametric baselines' architecture (config/baseline_options.h has the defaults).
 std::vector<KeySpec> basis_keys() {
   using V = std::vector<double>;
@@ -157,7 +171,7 @@ std::vector<KeySpec> run_keys() {
       {"experiment.method", KeyType::string, std::string("offline"),
        "offline (Method-1, Algorithm 1), online (Method-2, Algorithm 3) or growth (Method-3)"},
       {"experiment.algorithm", KeyType::string, std::string("api_brm"),
-       "the learner: api_brm (API-BRMe, every method), lspi or lsbrm (offline only; docs/REFERENCE.md, \"Baselines\")"},
+       "the learner: api_brm (API-BRMe, every method), lspi, lsbrm or fqi_extra_trees (offline only; docs/REFERENCE.md, \"Baselines\")"},
       {"experiment.seed", KeyType::integer, 1.0, "the seed of every random stream of the run"},
       {"domain.name", KeyType::string, std::string("chain_walk"), "a registered domain; other domain.* keys are its parameters"},
       {"sampling.episodes", KeyType::integer, 50.0, "offline: random episodes of the behaviour policy"},
@@ -198,6 +212,7 @@ const std::vector<KeySpec>& config_keys() {
     for (const auto& f : online_fields()) k.push_back(f.spec);
     for (const auto& f : lspi_fields()) k.push_back(f.spec);
     for (const KeySpec& b : basis_keys()) k.push_back(b);
+    for (const auto& f : fqi_fields()) k.push_back(f.spec);
     return k;
   }();
   return keys;

@@ -8,6 +8,7 @@
 
 #include "config/config.h"
 #include "core/rl/api_brm.h"
+#include "core/rl/baselines/fitted_q.h"
 #include "core/rl/baselines/lspi.h"
 #include "core/rl/online_api_brm.h"
 
@@ -23,5 +24,6 @@ const std::vector<Field<ApiBrmOptions>>& api_fields();                   // api.
 const std::vector<Field<PolicyEvaluationSettings>>& evaluation_fields(); // svr.C, svr.epsilon, svr.bias, svr.refactor_every
 const std::vector<Field<OnlineOptions>>& online_fields();                // online.*
 const std::vector<Field<LspiSettings>>& lspi_fields();                   // lspi.lambda, lspi.iterations, lspi.tolerance
+const std::vector<Field<FqiSettings>>& fqi_fields();                     // fqi.iterations, fqi.trees, fqi.k, fqi.n_min
 
 }  // namespace apibrm

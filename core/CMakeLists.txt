@@ -32,6 +32,8 @@ add_library(apibrm_core
   rl/tabulate.cc
   rl/baselines/linear_basis.cc
   rl/baselines/lspi.cc
+  rl/baselines/extra_trees.cc
+  rl/baselines/fitted_q.cc
 )
 add_library(apibrm::core ALIAS apibrm_core)
 

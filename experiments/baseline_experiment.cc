@@ -47,11 +47,63 @@ std::string linear_model_json(const Config& config, Algorithm algorithm, const L
   return m.dump(1) + "\n";
 }
 
-std::string iterations_csv(const LspiResult& r) {
-  std::ostringstream out;
-  out << "iteration,weight_change,policy_changes\n";
-  for (const LspiIteration& it : r.iterations) out << it.iteration << "," << fmt(it.weight_change) << "," << it.policy_changes << "\n";
-  return out.str();
+// What a baseline learner hands back: its Q, its files, and the summary lines of its fit.
+struct BaselineFit {
+  std::shared_ptr<const QFunction> q;
+  std::map<std::string, std::string> files;  // iterations.csv and the model file
+  std::string lines;                         // the summary's description of the learner and its stop
+  long iterations = 0, model_size = 0;       // model size: weights, or tree nodes
+  std::string stop;
+};
+
+BaselineFit fit_linear(const Config& config, Algorithm algorithm, const Domain& domain, const Dataset& data, long seed) {
+  const LspiSettings settings = lspi_settings(config, algorithm);
+  const LinearBasis basis = linear_basis(config, domain);
+  const LspiResult r = lspi(data, basis, domain.discount(), settings);
+  BaselineFit fit{r.q, {}, "", static_cast<long>(r.iterations.size()), basis.size(), r.stop};
+  std::ostringstream csv, lines;
+  csv << "iteration,weight_change,policy_changes\n";
+  for (const LspiIteration& it : r.iterations) csv << it.iteration << "," << fmt(it.weight_change) << "," << it.policy_changes << "\n";
+  fit.files["iterations.csv"] = csv.str();
+  fit.files["linear_model.json"] = linear_model_json(config, algorithm, *r.q, seed);
+  lines << "  basis: " << basis.state_basis().describe() << ", " << basis.num_actions() << " actions (" << basis.size()
+        << " weights); lambda = " << settings.lambda << ", gamma = " << domain.discount() << "\n";
+  lines << "  " << r.iterations.size() << " policy iterations, stopped on: " << r.stop << " (last weight change "
+        << fmt(r.iterations.back().weight_change) << ")\n";
+  fit.lines = lines.str();
+  return fit;
+}
+
+BaselineFit fit_trees(const Config& config, const Domain& domain, const Dataset& data, long seed) {
+  const FqiSettings settings = fqi_settings(config, domain.state_dim() + 1);
+  const FqiResult r = fitted_q_iteration(data, domain.num_actions(), domain.discount(), settings, static_cast<std::uint64_t>(seed));
+  const ExtraTrees& trees = r.q->trees();
+  BaselineFit fit{r.q, {}, "", static_cast<long>(r.iterations.size()), trees.num_nodes(), "iteration count"};
+  std::ostringstream csv, lines;
+  csv << "iteration,max_change,nodes\n";
+  for (const FqiIteration& it : r.iterations) csv << it.iteration << "," << fmt(it.max_change) << "," << it.nodes << "\n";
+  fit.files["iterations.csv"] = csv.str();
+  const nlohmann::json m = {{"format", "apibrm-extra-trees-summary"}, {"algorithm", "fqi_extra_trees"}, {"domain", domain.name()},
+                            {"config", config.to_json()}, {"config_hash", config.hash()}, {"seed", seed},
+                            {"inputs", trees.inputs()}, {"trees", trees.num_trees()}, {"nodes", trees.num_nodes()},
+                            {"k", settings.trees.k}, {"n_min", settings.trees.n_min}, {"iterations", settings.iterations}};
+  fit.files["fqi_model.json"] = m.dump(1) + "\n";
+  lines << "  extra trees: M = " << settings.trees.trees << ", K = " << (settings.trees.k == 0 ? domain.state_dim() + 1 : settings.trees.k)
+        << ", n_min = " << settings.trees.n_min << " on (state, action); gamma = " << domain.discount() << "\n";
+  lines << "  " << settings.iterations << " iterations; last max |Q_N - Q_(N-1)| on the data " << fmt(r.iterations.back().max_change)
+        << "; " << trees.num_nodes() << " nodes\n";
+  fit.lines = lines.str();
+  return fit;
+}
+
+std::string learner_name(Algorithm a) {
+  switch (a) {
+    case Algorithm::lspi: return "LSPI (LSTD-Q)";
+    case Algorithm::lsbrm: return "LSBRM (least-squares Bellman residual)";
+    case Algorithm::fqi_extra_trees: return "fitted Q iteration, extremely randomised trees";
+    case Algorithm::api_brm: break;
+  }
+  return "API-BRMe";
 }
 
 }  // namespace
@@ -63,42 +115,35 @@ RunOutput run_baseline_experiment(const Config& config) {
   const long seed = setup.seed;
   const Domain& domain = *setup.domain;
   const std::optional<TabularMdp> mdp = domain.tabular();
-  const LspiSettings settings = lspi_settings(config, algorithm);
-  const LinearBasis basis = linear_basis(config, domain);
   ContinuousSettings cs;
   if (!mdp) cs = continuous_settings(config, domain);
   const OfflineData d = collect_offline_data(config, domain, seed);
   const auto t_data = std::chrono::steady_clock::now();
-  const LspiResult result = lspi(d.data, basis, domain.discount(), settings);
+  const BaselineFit fit = algorithm == Algorithm::fqi_extra_trees ? fit_trees(config, domain, d.data, seed)
+                                                                  : fit_linear(config, algorithm, domain, d.data, seed);
   const auto t_learn = std::chrono::steady_clock::now();
 
-  RunOutput out;
+  RunOutput out{fit.files, "", {}};
   std::ostringstream summary;
   nlohmann::json results;
-  const std::string name = algorithm == Algorithm::lspi ? "LSPI (LSTD-Q)" : "LSBRM (least-squares Bellman residual)";
-  summary << "apibrm run: " << config.string("experiment.name") << " — " << domain.name() << ", offline " << name << ", seed " << seed << "\n";
-  summary << "  data: " << describe(d) << "\n";
-  summary << "  basis: " << basis.state_basis().describe() << ", " << basis.num_actions() << " actions (" << basis.size()
-          << " weights); lambda = " << settings.lambda << ", gamma = " << domain.discount() << "\n";
-  summary << "  " << result.iterations.size() << " policy iterations, stopped on: " << result.stop << " (last weight change "
-          << fmt(result.iterations.back().weight_change) << ")\n";
+  summary << "apibrm run: " << config.string("experiment.name") << " — " << domain.name() << ", offline " << learner_name(algorithm)
+          << ", seed " << seed << "\n";
+  summary << "  data: " << describe(d) << "\n" << fit.lines;
   std::string headline;
   if (mdp) {
-    finite_final_outputs(domain, *mdp, *result.q, mdp->policy_iteration().q, out, results, summary);
+    finite_final_outputs(domain, *mdp, *fit.q, mdp->policy_iteration().q, out, results, summary);
   } else {
     const EvaluationResult ev =
-        evaluate_policy(domain, GreedyPolicy(result.q, domain.num_actions()), cs.eval, {static_cast<std::uint64_t>(seed), 0});
+        evaluate_policy(domain, GreedyPolicy(fit.q, domain.num_actions()), cs.eval, {static_cast<std::uint64_t>(seed), 0});
     const double data_time = static_cast<double>(d.data.size()) * domain.control_step();
-    headline = continuous_final_outputs(domain, *result.q, cs, ev, {data_time, seed, std::nan("")}, out, results, summary);
+    headline = continuous_final_outputs(domain, *fit.q, cs, ev, {data_time, seed, std::nan("")}, out, results, summary);
   }
   results["algorithm"] = to_string(algorithm);
   results["transitions"] = d.data.size();
-  results["policy_iterations"] = result.iterations.size();
-  results["stop"] = result.stop;
-  results["model_size"] = basis.size();
-  out.files["iterations.csv"] = iterations_csv(result);
+  results["iterations"] = fit.iterations;
+  results["stop"] = fit.stop;
+  results["model_size"] = fit.model_size;
   out.files["transitions.csv"] = transitions_csv(domain, d.data);
-  out.files["linear_model.json"] = linear_model_json(config, algorithm, *result.q, seed);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   summary << "  wall time " << fmt(std::round(wall * 1e4) / 1e4) << " s\n  result: ";
   if (mdp) summary << "policy " << results["learned_policy"].get<std::string>() << ", loss " << fmt(results["loss"].get<double>()) << "\n";

@@ -22,6 +22,8 @@ TEST(BaselineOptions, AlgorithmAndMethod) {
   EXPECT_EQ(algorithm_of(Config::defaults()), Algorithm::api_brm);
   EXPECT_EQ(algorithm_of(with({"experiment.algorithm=lspi"})), Algorithm::lspi);
   EXPECT_EQ(algorithm_of(with({"experiment.algorithm=lsbrm"})), Algorithm::lsbrm);
+  EXPECT_EQ(algorithm_of(with({"experiment.algorithm=fqi_extra_trees"})), Algorithm::fqi_extra_trees);
+  EXPECT_THROW(algorithm_of(with({"experiment.algorithm=fqi_extra_trees", "experiment.method=online"})), ConfigError);
   EXPECT_EQ(algorithm_of(with({"experiment.algorithm=api_brm", "experiment.method=online"})), Algorithm::api_brm);
   EXPECT_THROW(algorithm_of(with({"experiment.algorithm=lspi", "experiment.method=growth"})), ConfigError);
   EXPECT_THROW(algorithm_of(with({"experiment.algorithm=dqn"})), ConfigError);
@@ -34,6 +36,13 @@ TEST(BaselineOptions, SettingsReachTheirStruct) {
   EXPECT_EQ(s.tolerance, 0.1);
   EXPECT_EQ(s.fit, LinearFit::bellman_residual);
   EXPECT_EQ(lspi_settings(Config::defaults(), Algorithm::lspi).lambda, LspiSettings{}.lambda);
+  const FqiSettings f = fqi_settings(with({"fqi.iterations=9", "fqi.trees=4", "fqi.k=1", "fqi.n_min=5"}), 3);
+  EXPECT_EQ(f.iterations, 9);
+  EXPECT_EQ(f.trees.trees, 4);
+  EXPECT_EQ(f.trees.k, 1);
+  EXPECT_EQ(f.trees.n_min, 5);
+  EXPECT_EQ(fqi_settings(Config::defaults(), 2).trees.trees, ExtraTreesSettings{}.trees);
+  EXPECT_THROW(fqi_settings(with({"fqi.k=3"}), 2), ConfigError);
 }
 
 int weights(std::initializer_list<std::string> sets) {

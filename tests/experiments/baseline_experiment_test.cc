@@ -1,5 +1,5 @@
 // experiments/baseline_experiment.h end to end: LSPI on the thesis' 8-state chain writes the files
-// of an API-BRMε run and finds RRRRLLLL; the same seed gives the same files; and on Lagoudakis &
+// of an API-BRMε run and finds RRRRLLLL, as does fitted Q iteration with extra trees; the same seed gives the same files; and on Lagoudakis &
 // Parr's pendulum data (1000 episodes of random actions, their 30-function basis) LSPI's greedy
 // policy balances for 3000 steps from (0, 0) on at least 8 of 10 seeds (Lagoudakis & Parr 2003,
 // thesis lines 8105-8118).
@@ -21,6 +21,16 @@ TEST(BaselineExperiment, LspiOnTheChainWalkWritesTheRunFiles) {
   EXPECT_EQ(a.results["learned_policy"], "RRRRLLLL");
   EXPECT_EQ(a.results["algorithm"], "lspi");
   for (const char* f : {"q_values.csv", "iterations.csv", "transitions.csv", "linear_model.json"}) EXPECT_EQ(a.files.at(f), b.files.at(f)) << f;
+}
+
+TEST(BaselineExperiment, FittedQOnTheChainWalk) {
+  Config c = Config::defaults();
+  c.set("experiment.algorithm=fqi_extra_trees");
+  c.set("fqi.iterations=30");
+  const RunOutput out = run_baseline_experiment(c);
+  EXPECT_TRUE(out.files.count("fqi_model.json"));
+  EXPECT_EQ(out.results["learned_policy"], "RRRRLLLL");
+  EXPECT_GT(out.results["model_size"].get<long>(), 50);  // tree nodes
 }
 
 TEST(BaselineExperiment, LspiBalancesThePendulumFromRestOnEightOfTenSeeds) {
