@@ -8,6 +8,7 @@ add_library(apibrm_cli OBJECT
   config_flags.cc
   check_common.cc
   run_command.cc
+  compare_command.cc
   svr_command.cc
   simulate_command.cc
   evaluate_command.cc

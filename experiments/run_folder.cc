@@ -75,7 +75,13 @@ RunFolder::~RunFolder() {
   }
 }
 
-void RunFolder::write(const std::string& name, const std::string& content) { write_and_sync(temp_ / name, content); }
+void RunFolder::write(const std::string& name, const std::string& content) {
+  const fs::path rel(name);
+  if (rel.empty() || rel.is_absolute() || name.find("..") != std::string::npos)
+    throw InputError("run folder: \"" + name + "\" is not a file name inside the folder");
+  if (rel.has_parent_path()) fs::create_directories(temp_ / rel.parent_path());
+  write_and_sync(temp_ / rel, content);
+}
 
 void RunFolder::commit() {
   std::error_code ec;

@@ -21,6 +21,7 @@ class RunFolder {
   RunFolder(const RunFolder&) = delete;
   RunFolder& operator=(const RunFolder&) = delete;
 
+  // name: a path inside the folder ("runs/lspi-seed1/q_values.csv"); its folders are created.
   void write(const std::string& name, const std::string& content);
   void commit();
   const std::filesystem::path& target() const { return target_; }

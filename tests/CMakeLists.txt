@@ -48,6 +48,7 @@ apibrm_test(continuous_outputs_test experiments/continuous_outputs_test.cc unit 
 apibrm_test(transitions_csv_test experiments/transitions_csv_test.cc unit apibrm::experiments)
 apibrm_test(model_file_test experiments/model_file_test.cc unit apibrm::experiments)
 apibrm_test(baseline_experiment_test experiments/baseline_experiment_test.cc integration apibrm::experiments)
+apibrm_test(comparison_test experiments/comparison_test.cc integration apibrm::experiments)
 apibrm_test(flags_test app/flags_test.cc unit apibrm_cli)
 apibrm_test(command_table_test app/command_table_test.cc unit apibrm_cli)
 apibrm_test(check_commands_test app/check_commands_test.cc integration apibrm_cli)

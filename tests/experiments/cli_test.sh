@@ -70,6 +70,8 @@ bad "lspi lambda < 0" "lspi.lambda" run --set experiment.algorithm=lspi --set ls
 bad "unknown basis" "lspi.basis" run --set experiment.algorithm=lsbrm --set lspi.basis=fourier --out badrun
 bad "rbf grid of the wrong size" "lspi.rbf_low" run "$src/experiments/configs/offline/inverted_pendulum_lagoudakis_parr.toml" --set experiment.algorithm=lspi --set "lspi.rbf_low=[0]" --set "lspi.rbf_high=[1,1]" --set "lspi.rbf_counts=[3,3]" --out badrun
 bad "fqi n_min < 2" "fqi.n_min" run --set experiment.algorithm=fqi_extra_trees --set fqi.n_min=1 --out badrun
+bad "compare: bad seeds" "--seeds" compare --seeds 3-1 --out badrun
+bad "compare: unknown algorithm" "experiment.algorithm" compare --algorithms api_brm,sarsa --seeds 1 --out badrun
 bad "basis variable out of range" "lspi.variables" run --set experiment.algorithm=lspi --set "lspi.variables=[4]" --out badrun
 bad "unknown online solver" "online.solver" run "$src/experiments/configs/chain_walk_8_online.toml" --set online.solver=fast --out badrun
 bad "online tolerance <= 0" "online.tolerance" run "$src/experiments/configs/chain_walk_8_online.toml" --set online.solver=tolerance --set online.tolerance=0 --out badrun

@@ -66,6 +66,14 @@ Estimate recorded_estimate(const std::string& recorded, const std::string& readi
     const auto it = row.find(statistic);
     if (it != row.end() && !it->second.empty()) v.push_back(std::stod(it->second));
   }
+  if (binary)
+    for (double x : v)
+      if (x != 0.0 && x != 1.0)
+        throw InputError(study_file(recorded, reading, config).string() + ": " + statistic + " = " + num(x) + " is not 0 or 1");
+  return estimate_of(v, binary);
+}
+
+Estimate estimate_of(const std::vector<double>& v, bool binary) {
   Estimate e;
   e.seeds = static_cast<int>(v.size());
   if (v.empty()) return e;
@@ -73,8 +81,6 @@ Estimate recorded_estimate(const std::string& recorded, const std::string& readi
   e.binary = binary;
   for (double x : v) {
     e.mean += x / static_cast<double>(v.size());
-    if (binary && x != 0.0 && x != 1.0)
-      throw InputError(study_file(recorded, reading, config).string() + ": " + statistic + " = " + num(x) + " is not 0 or 1");
     ones += x == 1.0;
   }
   if (e.binary) {

@@ -30,6 +30,10 @@ std::vector<std::pair<std::string, std::string>> study_reading_switches(const st
 Estimate recorded_estimate(const std::string& recorded, const std::string& reading, const std::string& config,
                            const std::string& statistic, bool binary = false);
 
+// The mean of v with its 95 % interval: Student t, or Clopper-Pearson when binary (v holds 0/1
+// outcomes; a value that is neither counts as 0).
+Estimate estimate_of(const std::vector<double>& v, bool binary = false);
+
 // "holds" when the interval lies at or above (at_least) / below (!at_least) the threshold, "fails"
 // when it lies on the other side, "undecided" when it straddles it, "not run" without data.
 std::string threshold_verdict(const Estimate& e, double threshold, bool at_least);

@@ -1,0 +1,162 @@
+#include "experiments/comparison.h"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "config/baseline_options.h"
+#include "core/error.h"
+#include "core/text.h"
+#include "experiments/baseline_experiment.h"
+#include "experiments/offline_experiment.h"
+#include "experiments/online_experiment.h"
+#include "theory_checks/claims/reading_study.h"
+
+namespace apibrm::experiments {
+
+std::vector<long> parse_seeds(const std::string& text) {
+  std::vector<long> seeds;
+  for (const std::string& part : split(text, ',')) {
+    const size_t dash = part.find('-');
+    try {
+      size_t used = 0;
+      const long lo = std::stol(part.substr(0, dash), &used);
+      const long hi = dash == std::string::npos ? lo : std::stol(part.substr(dash + 1));
+      if (lo < 0 || hi < lo || hi - lo > 100000) throw std::invalid_argument(part);
+      for (long s = lo; s <= hi; ++s) seeds.push_back(s);
+    } catch (const std::exception&) {
+      throw ConfigError("--seeds " + text + ": must be seeds and ranges like 1-10 or 1,3,5-7 (non-negative, increasing)");
+    }
+  }
+  std::set<long> unique(seeds.begin(), seeds.end());
+  if (seeds.empty() || unique.size() != seeds.size()) throw ConfigError("--seeds " + text + ": empty, or a seed twice");
+  return seeds;
+}
+
+namespace {
+
+struct Row {
+  std::string algorithm, method;
+  long seed = 0;
+  nlohmann::json results;
+  double learning_s = 0;
+};
+
+// The config of one run: the algorithm, the seed, and offline for a baseline.
+Config run_config(const Config& base, const std::string& algorithm, long seed) {
+  Config c = base;
+  c.set("experiment.algorithm=\"" + algorithm + "\"");
+  c.set("experiment.seed=" + std::to_string(seed));
+  if (algorithm != "api_brm") c.set("experiment.method=\"offline\"");
+  algorithm_of(c);  // refuses an unknown name or combination before any run
+  return c;
+}
+
+RunOutput run_one(const Config& c) {
+  const Algorithm a = algorithm_of(c);
+  if (a != Algorithm::api_brm) return run_baseline_experiment(c);
+  return c.string("experiment.method") == "offline" ? run_offline_experiment(c) : run_online_experiment(c);
+}
+
+double number(const nlohmann::json& r, const char* key) {
+  return r.contains(key) && r[key].is_number() ? r[key].get<double>() : std::nan("");
+}
+
+// The model's size: support vectors for API-BRMε, weights or tree nodes for a baseline.
+double model_size(const nlohmann::json& r) { return r.contains("model_size") ? number(r, "model_size") : number(r, "n_support_last"); }
+
+std::string comparison_csv(const std::vector<Row>& rows) {
+  std::ostringstream out;
+  out << "algorithm,method,seed,transitions,score,balancing_steps,goal_fraction,loss,optimal,learning_s,model_size\n";
+  for (const Row& r : rows) {
+    const nlohmann::json& x = r.results;
+    const bool finite = x.contains("learned_policy");
+    out << r.algorithm << "," << r.method << "," << r.seed << "," << csv_number(number(x, "transitions")) << ","
+        << csv_number(number(x, "score")) << "," << csv_number(number(x, "balancing_steps")) << "," << csv_number(number(x, "goal_fraction"))
+        << "," << csv_number(number(x, "loss")) << ","
+        << (finite ? (x["learned_policy"] == x["optimal_policy"] ? "1" : "0") : "") << "," << fmt(r.learning_s) << ","
+        << csv_number(model_size(x)) << "\n";
+  }
+  return out.str();
+}
+
+std::string cell(const std::vector<Row>& rows, const std::string& algorithm, const std::function<double(const Row&)>& f, bool binary) {
+  std::vector<double> v;
+  for (const Row& r : rows)
+    if (r.algorithm == algorithm && !std::isnan(f(r))) v.push_back(f(r));
+  return v.empty() ? "-" : theory::estimate_of(v, binary).text();
+}
+
+std::string summary_md(const ComparisonRequest& q, const std::vector<Row>& rows, bool finite) {
+  std::ostringstream out;
+  out << "# Comparison: " << q.config.string("experiment.name") << " (" << q.config.string("domain.name") << "), " << q.seeds.size()
+      << " seeds\n\nMeans with 95 % intervals over the seeds (Student t"
+      << (finite ? "; the optimal-policy count with Clopper-Pearson" : "") << "). Learning time is wall time.\n\n";
+  if (finite) out << "| algorithm | method | optimal policy | loss | learning (s) | model size |\n|---|---|---|---|---|---|\n";
+  else out << "| algorithm | method | score | balancing steps | goal fraction | learning (s) | model size |\n|---|---|---|---|---|---|---|\n";
+  for (const std::string& a : q.algorithms) {
+    std::string method;
+    for (const Row& r : rows)
+      if (r.algorithm == a) method = r.method;
+    out << "| " << a << " | " << method << " | ";
+    if (finite) {
+      out << cell(rows, a, [](const Row& r) { return r.results["learned_policy"] == r.results["optimal_policy"] ? 1.0 : 0.0; }, true) << " | "
+          << cell(rows, a, [](const Row& r) { return number(r.results, "loss"); }, false) << " | ";
+    } else {
+      for (const char* k : {"score", "balancing_steps", "goal_fraction"})
+        out << cell(rows, a, [k](const Row& r) { return number(r.results, k); }, false) << " | ";
+    }
+    out << cell(rows, a, [](const Row& r) { return r.learning_s; }, false) << " | "
+        << cell(rows, a, [](const Row& r) { return model_size(r.results); }, false) << " |\n";
+  }
+  return out.str();
+}
+
+}  // namespace
+
+RunOutput run_comparison(const ComparisonRequest& q, const std::function<void(const std::string&)>& progress) {
+  if (q.algorithms.empty()) throw ConfigError("--algorithms: name at least one algorithm");
+  std::set<std::string> seen;
+  for (const std::string& a : q.algorithms) {
+    if (!seen.insert(a).second) throw ConfigError("--algorithms: " + a + " twice");
+    run_config(q.config, a, q.seeds.front());
+  }
+  RunOutput out;
+  std::vector<Row> rows;
+  bool finite = false;
+  const size_t total = q.algorithms.size() * q.seeds.size();
+  for (long seed : q.seeds) {
+    std::string data;  // the seed's transitions.csv, from its first offline run
+    for (const std::string& a : q.algorithms) {
+      const Config c = run_config(q.config, a, seed);
+      const auto t0 = std::chrono::steady_clock::now();
+      RunOutput run = run_one(c);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      Row row{a, c.string("experiment.method"), seed, run.results, 0.0};
+      const nlohmann::json manifest = nlohmann::json::parse(run.files.at("manifest.json"));
+      row.learning_s = manifest["timings"].value("learning_s", wall);
+      finite = finite || run.results.contains("learned_policy");
+      if (run.files.count("transitions.csv")) {
+        if (data.empty()) data = run.files.at("transitions.csv");
+        else if (data != run.files.at("transitions.csv"))
+          throw std::logic_error("compare: " + a + " seed " + std::to_string(seed) + " learned from other data than the first offline run");
+      }
+      const std::string folder = "runs/" + a + "-seed" + std::to_string(seed) + "/";
+      for (auto& [name, content] : run.files) out.files[folder + name] = std::move(content);
+      rows.push_back(std::move(row));
+      progress("compare: [" + std::to_string(rows.size()) + "/" + std::to_string(total) + "] " + a + " seed " + std::to_string(seed) +
+               ", " + fmt(std::round(wall * 100) / 100) + " s");
+    }
+    if (!data.empty()) out.files["data/seed-" + std::to_string(seed) + ".transitions.csv"] = data;
+  }
+  out.files["comparison.csv"] = comparison_csv(rows);
+  out.summary = summary_md(q, rows, finite);
+  out.files["summary.md"] = out.summary;
+  nlohmann::json results = {{"algorithms", q.algorithms}, {"seeds", q.seeds}, {"runs", rows.size()}};
+  add_manifest(out, q.config, q.seeds.front(), results, nlohmann::json::object());
+  return out;
+}
+
+}  // namespace apibrm::experiments

@@ -1,0 +1,36 @@
+// `apibrm compare`: several learners on one config, seed by seed, on the same data and scored the
+// same way (docs/REFERENCE.md, "Baselines").
+//   - For each seed, every offline learner (lspi, lsbrm, fqi_extra_trees, and api_brm when the
+//     config is offline) learns from the same data: Method-1's episodes of that seed, or the
+//     config's sampling.transitions. The baselines run offline on an online config too, on the
+//     config's sampling.* data. The comparison checks that every offline run wrote the same
+//     transitions.csv and keeps one copy per seed (data/seed-S.transitions.csv).
+//   - api_brm on an online or growth config runs that method with the seed.
+//   - Every run's files are kept under runs/ALGORITHM-seedS/; comparison.csv has one row per run;
+//     summary.md the means with 95 % intervals per algorithm (Student t; Clopper-Pearson for the
+//     finite domains' "optimal policy found").
+// Everything is computed before anything is written (the caller commits one RunFolder).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "config/config.h"
+#include "experiments/run_output.h"
+
+namespace apibrm::experiments {
+
+struct ComparisonRequest {
+  Config config;                        // the shared config (experiment.algorithm is set per run)
+  std::vector<std::string> algorithms;  // in the order of the tables
+  std::vector<long> seeds;
+};
+
+// "1-10", "3", "1,4,7-9" → seeds; ConfigError naming --seeds otherwise.
+std::vector<long> parse_seeds(const std::string& text);
+
+// progress(line) is called once per finished run.
+RunOutput run_comparison(const ComparisonRequest& request, const std::function<void(const std::string&)>& progress);
+
+}  // namespace apibrm::experiments
