@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "config/baseline_options.h"
 #include "experiments/baseline_experiment.h"
+#include "experiments/baseline_online_experiment.h"
 #include "experiments/offline_experiment.h"
 #include "experiments/online_experiment.h"
 #include "experiments/run_folder.h"
@@ -31,9 +32,11 @@ int run(const Args& args) {
   if (method != "offline" && method != "online" && method != "growth")
     throw ConfigError("experiment.method = \"" + method +
                       "\": must be \"offline\" (Method-1), \"online\" (Method-2) or \"growth\" (Method-3)");
-  const RunOutput output = algorithm_of(config) != Algorithm::api_brm ? experiments::run_baseline_experiment(config)
-                            : method == "offline"                      ? experiments::run_offline_experiment(config)
-                                                                       : experiments::run_online_experiment(config);
+  const bool baseline = algorithm_of(config) != Algorithm::api_brm;
+  const RunOutput output = baseline ? (method == "offline" ? experiments::run_baseline_experiment(config)
+                                                           : experiments::run_baseline_online_experiment(config))
+                           : method == "offline" ? experiments::run_offline_experiment(config)
+                                                 : experiments::run_online_experiment(config);
   const std::filesystem::path target = run_target(args, config);
   experiments::RunFolder folder(target, args.on("--overwrite"));
   for (const auto& [name, content] : output.files) folder.write(name, content);
@@ -57,7 +60,7 @@ const RegisterCommand registered({
      out_flag("runs/<experiment.name>-seed<N>"),
      overwrite_flag(),
      threads_flag()},
-    "experiment.algorithm chooses the learner (api_brm, or the offline baselines lspi and lsbrm); experiment.method chooses the data regime: offline (Method-1: Algorithm 1 on random episodes), online "
+    "experiment.algorithm chooses the learner (api_brm, or the baselines lspi, lsbrm, fqi_extra_trees, q_learning); experiment.method chooses the data regime: offline (Method-1: Algorithm 1 on random episodes), online "
     "(Method-2: Algorithm 3) or growth (Method-3). Writes q_values.csv and iterations.csv or learning_curve.csv on "
     "finite domains, the evaluation tables on continuous ones, and manifest.json; the folder appears at once when the "
     "run has finished (docs/REFERENCE.md, 'Output files').",

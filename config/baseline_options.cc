@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <set>
 
 #include "config/option_fields.h"
 #include "core/error.h"
@@ -69,22 +70,26 @@ std::string to_string(Algorithm a) {
     case Algorithm::lspi: return "lspi";
     case Algorithm::lsbrm: return "lsbrm";
     case Algorithm::fqi_extra_trees: return "fqi_extra_trees";
+    case Algorithm::q_learning: return "q_learning";
   }
   return "?";
 }
 
-bool offline_only(Algorithm a) { return a != Algorithm::api_brm; }
+bool runs_offline(Algorithm a) { return a != Algorithm::q_learning; }
+bool runs_online(Algorithm a) { return a == Algorithm::api_brm || a == Algorithm::lspi || a == Algorithm::q_learning; }
 
 Algorithm algorithm_of(const Config& c) {
   const std::string name = c.string("experiment.algorithm"), method = c.string("experiment.method");
   Algorithm a = Algorithm::api_brm;
-  for (Algorithm x : {Algorithm::api_brm, Algorithm::lspi, Algorithm::lsbrm, Algorithm::fqi_extra_trees})
+  for (Algorithm x : {Algorithm::api_brm, Algorithm::lspi, Algorithm::lsbrm, Algorithm::fqi_extra_trees, Algorithm::q_learning})
     if (name == to_string(x)) a = x;
   if (to_string(a) != name)
-    throw ConfigError("experiment.algorithm = \"" + name + "\": must be \"api_brm\", \"lspi\", \"lsbrm\" or \"fqi_extra_trees\"");
-  if (offline_only(a) && method != "offline")
-    throw ConfigError("experiment.algorithm = \"" + name + "\" with experiment.method = \"" + method + "\": " + name +
-                      " runs offline only (experiment.method = \"offline\")");
+    throw ConfigError("experiment.algorithm = \"" + name + "\": must be \"api_brm\", \"lspi\", \"lsbrm\", \"fqi_extra_trees\" or \"q_learning\"");
+  if (a == Algorithm::api_brm) return a;
+  const bool ok = method == "offline" ? runs_offline(a) : method == "online" && runs_online(a);
+  if (!ok)
+    throw ConfigError("experiment.algorithm = \"" + name + "\" with experiment.method = \"" + method + "\": " + name + " runs " +
+                      (runs_offline(a) && runs_online(a) ? "offline or online" : runs_offline(a) ? "offline only" : "online only"));
   return a;
 }
 
@@ -105,13 +110,31 @@ LinearBasis linear_basis(const Config& c, const Domain& domain) {
     return LinearBasis(std::make_shared<PolynomialBasis>(vars, static_cast<int>(c.integer("lspi.degree"))), domain.num_actions());
   }
   if (kind == "rbf_grid") return LinearBasis(rbf_grid(c, domain), domain.num_actions());
-  throw ConfigError("lspi.basis = \"" + kind + "\": must be \"auto\", \"polynomial\" or \"rbf_grid\"");
+  if (kind == "grid") {
+    const auto g = std::dynamic_pointer_cast<const RbfGridBasis>(rbf_grid(c, domain));
+    Vector low(g->centres().cols()), high(g->centres().cols());
+    std::vector<int> counts;
+    for (Index i = 0; i < low.size(); ++i) {
+      low(i) = g->centres().col(i).minCoeff();
+      high(i) = g->centres().col(i).maxCoeff();
+      counts.push_back(static_cast<int>(std::set<double>(g->centres().col(i).data(), g->centres().col(i).data() + g->centres().rows()).size()));
+    }
+    return LinearBasis(std::make_shared<GridIndicatorBasis>(g->variables(), low, high, counts), domain.num_actions());
+  }
+  throw ConfigError("lspi.basis = \"" + kind + "\": must be \"auto\", \"polynomial\", \"rbf_grid\" or \"grid\"");
 }
 
 FqiSettings fqi_settings(const Config& c, int inputs) {
   FqiSettings s;
   for (const auto& f : fqi_fields()) f.read(c, s);
   s.validate(inputs);
+  return s;
+}
+
+QLearningSettings q_learning_settings(const Config& c) {
+  QLearningSettings s;
+  for (const auto& f : q_learning_fields()) f.read(c, s);
+  s.validate();
   return s;
 }
 

@@ -10,7 +10,8 @@
 //   cart_pole          constant + 3⁴ RBFs on θ, θ̇, x, ẋ
 //   bicycle_balance    constant + 3⁴ RBFs on ω, ω̇, θ, θ̇ (9 actions: 738 weights)
 //   bicycle_ride       the same and ψ (3⁵ centres, 2196 weights)
-// The widths are the grid spacings unless the literature gives them.
+// The widths are the grid spacings unless the literature gives them. lspi.basis = "grid" is the
+// one-hot cell of a uniform grid over the same box (a tabular discretisation), counts as given.
 #pragma once
 
 #include <string>
@@ -19,16 +20,21 @@
 #include "core/mdp/domain.h"
 #include "core/rl/baselines/fitted_q.h"
 #include "core/rl/baselines/lspi.h"
+#include "core/rl/baselines/q_learning.h"
 
 namespace apibrm {
 
-enum class Algorithm { api_brm, lspi, lsbrm, fqi_extra_trees };
-bool offline_only(Algorithm a);
+enum class Algorithm { api_brm, lspi, lsbrm, fqi_extra_trees, q_learning };
+// The methods an algorithm runs: api_brm every one, lspi offline and online, lsbrm and
+// fqi_extra_trees offline, q_learning online.
+bool runs_offline(Algorithm a);
+bool runs_online(Algorithm a);
 std::string to_string(Algorithm a);
 // experiment.algorithm, checked against experiment.method (ConfigError naming both).
 Algorithm algorithm_of(const Config& c);
 LspiSettings lspi_settings(const Config& c, Algorithm a);
 LinearBasis linear_basis(const Config& c, const Domain& domain);
-FqiSettings fqi_settings(const Config& c, int inputs);  // fqi.*; inputs: the state variables + 1 (the action)
+FqiSettings fqi_settings(const Config& c, int inputs);
+QLearningSettings q_learning_settings(const Config& c);  // q_learning.*  // fqi.*; inputs: the state variables + 1 (the action)
 
 }  // namespace apibrm

@@ -147,12 +147,25 @@ const std::vector<Field<FqiSettings>>& fqi_fields() {
   return t;
 }
 
+const std::vector<Field<QLearningSettings>>& q_learning_fields() {
+  using S = QLearningSettings;
+  static const std::vector<Field<S>> t = {
+      field<S, double>("q_learning.step_size", KeyType::number, [](S& s) -> double& { return s.step_size; },
+                       "Q-learning: the step size alpha of w += alpha delta phi(s, a)"),
+      field<S, long>("q_learning.replay_size", KeyType::integer, [](S& s) -> long& { return s.replay_size; },
+                     "Q-learning: experience replay over the last this many transitions (0: no replay)"),
+      field<S, int>("q_learning.replay_updates", KeyType::integer, [](S& s) -> int& { return s.replay_updates; },
+                    "Q-learning: replayed transitions per step, drawn uniformly from the buffer"),
+  };
+  return t;
+}
+
 // The keys of the parametric baselines' architecture (config/baseline_options.h has the defaults).
 std::vector<KeySpec> basis_keys() {
   using V = std::vector<double>;
   return {
       {"lspi.basis", KeyType::string, std::string("auto"),
-       "auto (polynomial on the chain walk, rbf_grid elsewhere), polynomial or rbf_grid: the features of every action"},
+       "auto (polynomial on the chain walk, rbf_grid elsewhere), polynomial, rbf_grid, or grid (the one-hot cell of the same grid): the features of every action"},
       {"lspi.degree", KeyType::integer, 2.0, "polynomial basis: 1, s, ..., s^degree of each variable"},
       {"lspi.variables", KeyType::list, V{}, "the state variables the basis reads, by index (empty: the domain's default)"},
       {"lspi.rbf_low", KeyType::list, V{}, "rbf_grid: the grid's low corner, one entry per variable (empty: the domain's default)"},
@@ -171,7 +184,7 @@ std::vector<KeySpec> run_keys() {
       {"experiment.method", KeyType::string, std::string("offline"),
        "offline (Method-1, Algorithm 1), online (Method-2, Algorithm 3) or growth (Method-3)"},
       {"experiment.algorithm", KeyType::string, std::string("api_brm"),
-       "the learner: api_brm (API-BRMe, every method), lspi, lsbrm or fqi_extra_trees (offline only; docs/REFERENCE.md, \"Baselines\")"},
+       "the learner: api_brm (every method), lspi (offline, online), lsbrm, fqi_extra_trees (offline), q_learning (online; docs/REFERENCE.md, \"Baselines\")"},
       {"experiment.seed", KeyType::integer, 1.0, "the seed of every random stream of the run"},
       {"domain.name", KeyType::string, std::string("chain_walk"), "a registered domain; other domain.* keys are its parameters"},
       {"sampling.episodes", KeyType::integer, 50.0, "offline: random episodes of the behaviour policy"},
@@ -213,6 +226,7 @@ const std::vector<KeySpec>& config_keys() {
     for (const auto& f : lspi_fields()) k.push_back(f.spec);
     for (const KeySpec& b : basis_keys()) k.push_back(b);
     for (const auto& f : fqi_fields()) k.push_back(f.spec);
+    for (const auto& f : q_learning_fields()) k.push_back(f.spec);
     return k;
   }();
   return keys;

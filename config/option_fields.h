@@ -10,6 +10,7 @@
 #include "core/rl/api_brm.h"
 #include "core/rl/baselines/fitted_q.h"
 #include "core/rl/baselines/lspi.h"
+#include "core/rl/baselines/q_learning.h"
 #include "core/rl/online_api_brm.h"
 
 namespace apibrm {
@@ -25,5 +26,6 @@ const std::vector<Field<PolicyEvaluationSettings>>& evaluation_fields(); // svr.
 const std::vector<Field<OnlineOptions>>& online_fields();                // online.*
 const std::vector<Field<LspiSettings>>& lspi_fields();                   // lspi.lambda, lspi.iterations, lspi.tolerance
 const std::vector<Field<FqiSettings>>& fqi_fields();                     // fqi.iterations, fqi.trees, fqi.k, fqi.n_min
+const std::vector<Field<QLearningSettings>>& q_learning_fields();        // q_learning.*
 
 }  // namespace apibrm

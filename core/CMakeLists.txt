@@ -34,6 +34,9 @@ add_library(apibrm_core
   rl/baselines/lspi.cc
   rl/baselines/extra_trees.cc
   rl/baselines/fitted_q.cc
+  rl/baselines/online_loop.cc
+  rl/baselines/q_learning.cc
+  rl/baselines/online_lspi.cc
 )
 add_library(apibrm::core ALIAS apibrm_core)
 

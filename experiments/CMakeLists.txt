@@ -7,6 +7,7 @@ add_library(apibrm_experiments STATIC
   offline_data.cc
   offline_experiment.cc
   baseline_experiment.cc
+  baseline_online_experiment.cc
   comparison.cc
   online_experiment.cc
   continuous_outputs.cc

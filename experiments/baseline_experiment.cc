@@ -11,41 +11,13 @@
 #include "core/rl/policy.h"
 #include "core/text.h"
 #include "experiments/final_outputs.h"
+#include "experiments/model_file.h"
 #include "experiments/offline_data.h"
 #include "experiments/transitions_csv.h"
 
 namespace apibrm::experiments {
 
 namespace {
-
-// linear_model.json: the architecture and the weights, enough to rebuild Q = φᵀw.
-std::string linear_model_json(const Config& config, Algorithm algorithm, const LinearQFunction& q, long seed) {
-  nlohmann::json m;
-  m["format"] = "apibrm-linear-model";
-  m["algorithm"] = to_string(algorithm);
-  m["domain"] = config.string("domain.name");
-  m["config"] = config.to_json();
-  m["config_hash"] = config.hash();
-  m["seed"] = seed;
-  const StateBasis& b = q.basis().state_basis();
-  m["basis"] = b.describe();
-  if (const auto* p = dynamic_cast<const PolynomialBasis*>(&b)) {
-    m["polynomial"] = {{"variables", p->variables()}, {"degree", p->degree()}};
-  } else if (const auto* g = dynamic_cast<const RbfGridBasis*>(&b)) {
-    nlohmann::json centres = nlohmann::json::array();
-    for (Index c = 0; c < g->centres().rows(); ++c) {
-      std::vector<double> row;
-      for (Index i = 0; i < g->centres().cols(); ++i) row.push_back(g->centres()(c, i));
-      centres.push_back(row);
-    }
-    m["rbf_grid"] = {{"variables", g->variables()},
-                     {"widths", std::vector<double>(g->widths().data(), g->widths().data() + g->widths().size())},
-                     {"centres", centres}};
-  }
-  m["num_actions"] = q.basis().num_actions();
-  m["weights"] = std::vector<double>(q.weights().data(), q.weights().data() + q.weights().size());
-  return m.dump(1) + "\n";
-}
 
 // What a baseline learner hands back: its Q, its files, and the summary lines of its fit.
 struct BaselineFit {
@@ -65,7 +37,7 @@ BaselineFit fit_linear(const Config& config, Algorithm algorithm, const Domain& 
   csv << "iteration,weight_change,policy_changes\n";
   for (const LspiIteration& it : r.iterations) csv << it.iteration << "," << fmt(it.weight_change) << "," << it.policy_changes << "\n";
   fit.files["iterations.csv"] = csv.str();
-  fit.files["linear_model.json"] = linear_model_json(config, algorithm, *r.q, seed);
+  fit.files["linear_model.json"] = linear_model_json(config, to_string(algorithm), *r.q, seed);
   lines << "  basis: " << basis.state_basis().describe() << ", " << basis.num_actions() << " actions (" << basis.size()
         << " weights); lambda = " << settings.lambda << ", gamma = " << domain.discount() << "\n";
   lines << "  " << r.iterations.size() << " policy iterations, stopped on: " << r.stop << " (last weight change "
@@ -101,6 +73,7 @@ std::string learner_name(Algorithm a) {
     case Algorithm::lspi: return "LSPI (LSTD-Q)";
     case Algorithm::lsbrm: return "LSBRM (least-squares Bellman residual)";
     case Algorithm::fqi_extra_trees: return "fitted Q iteration, extremely randomised trees";
+    case Algorithm::q_learning: return "Q-learning";
     case Algorithm::api_brm: break;
   }
   return "API-BRMe";

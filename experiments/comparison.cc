@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/text.h"
 #include "experiments/baseline_experiment.h"
+#include "experiments/baseline_online_experiment.h"
 #include "experiments/offline_experiment.h"
 #include "experiments/online_experiment.h"
 #include "theory_checks/claims/reading_study.h"
@@ -44,19 +45,25 @@ struct Row {
   double learning_s = 0;
 };
 
-// The config of one run: the algorithm, the seed, and offline for a baseline.
+// The config of one run: the algorithm, the seed, and the method: the config's own for api_brm
+// (and for online LSPI on an online config), online for Q-learning, offline otherwise.
 Config run_config(const Config& base, const std::string& algorithm, long seed) {
   Config c = base;
   c.set("experiment.algorithm=\"" + algorithm + "\"");
   c.set("experiment.seed=" + std::to_string(seed));
-  if (algorithm != "api_brm") c.set("experiment.method=\"offline\"");
+  const std::string method = base.string("experiment.method");
+  std::string run_method = method;
+  if (algorithm == "q_learning") run_method = "online";
+  else if (algorithm != "api_brm" && !(algorithm == "lspi" && method == "online")) run_method = "offline";
+  c.set("experiment.method=\"" + run_method + "\"");
   algorithm_of(c);  // refuses an unknown name or combination before any run
   return c;
 }
 
 RunOutput run_one(const Config& c) {
   const Algorithm a = algorithm_of(c);
-  if (a != Algorithm::api_brm) return run_baseline_experiment(c);
+  if (a != Algorithm::api_brm)
+    return c.string("experiment.method") == "online" ? run_baseline_online_experiment(c) : run_baseline_experiment(c);
   return c.string("experiment.method") == "offline" ? run_offline_experiment(c) : run_online_experiment(c);
 }
 
@@ -69,13 +76,13 @@ double model_size(const nlohmann::json& r) { return r.contains("model_size") ? n
 
 std::string comparison_csv(const std::vector<Row>& rows) {
   std::ostringstream out;
-  out << "algorithm,method,seed,transitions,score,balancing_steps,goal_fraction,loss,optimal,learning_s,model_size\n";
+  out << "algorithm,method,seed,transitions,score,balancing_steps,goal_fraction,trajectory_steps,loss,optimal,learning_s,model_size\n";
   for (const Row& r : rows) {
     const nlohmann::json& x = r.results;
     const bool finite = x.contains("learned_policy");
     out << r.algorithm << "," << r.method << "," << r.seed << "," << csv_number(number(x, "transitions")) << ","
         << csv_number(number(x, "score")) << "," << csv_number(number(x, "balancing_steps")) << "," << csv_number(number(x, "goal_fraction"))
-        << "," << csv_number(number(x, "loss")) << ","
+        << "," << csv_number(number(x, "trajectory_steps")) << "," << csv_number(number(x, "loss")) << ","
         << (finite ? (x["learned_policy"] == x["optimal_policy"] ? "1" : "0") : "") << "," << fmt(r.learning_s) << ","
         << csv_number(model_size(x)) << "\n";
   }
@@ -95,7 +102,7 @@ std::string summary_md(const ComparisonRequest& q, const std::vector<Row>& rows,
       << " seeds\n\nMeans with 95 % intervals over the seeds (Student t"
       << (finite ? "; the optimal-policy count with Clopper-Pearson" : "") << "). Learning time is wall time.\n\n";
   if (finite) out << "| algorithm | method | optimal policy | loss | learning (s) | model size |\n|---|---|---|---|---|---|\n";
-  else out << "| algorithm | method | score | balancing steps | goal fraction | learning (s) | model size |\n|---|---|---|---|---|---|---|\n";
+  else out << "| algorithm | method | score | balancing steps | goal fraction | trajectory steps | learning (s) | model size |\n|---|---|---|---|---|---|---|---|\n";
   for (const std::string& a : q.algorithms) {
     std::string method;
     for (const Row& r : rows)
@@ -105,7 +112,7 @@ std::string summary_md(const ComparisonRequest& q, const std::vector<Row>& rows,
       out << cell(rows, a, [](const Row& r) { return r.results["learned_policy"] == r.results["optimal_policy"] ? 1.0 : 0.0; }, true) << " | "
           << cell(rows, a, [](const Row& r) { return number(r.results, "loss"); }, false) << " | ";
     } else {
-      for (const char* k : {"score", "balancing_steps", "goal_fraction"})
+      for (const char* k : {"score", "balancing_steps", "goal_fraction", "trajectory_steps"})
         out << cell(rows, a, [k](const Row& r) { return number(r.results, k); }, false) << " | ";
     }
     out << cell(rows, a, [](const Row& r) { return r.learning_s; }, false) << " | "

@@ -29,6 +29,34 @@ std::string model_json(const Config& config, const KernelQFunction& q, long seed
   return m.dump(1) + "\n";
 }
 
+std::string linear_model_json(const Config& config, const std::string& algorithm, const LinearQFunction& q, long seed) {
+  nlohmann::json m;
+  m["format"] = "apibrm-linear-model";
+  m["algorithm"] = algorithm;
+  m["domain"] = config.string("domain.name");
+  m["config"] = config.to_json();
+  m["config_hash"] = config.hash();
+  m["seed"] = seed;
+  const StateBasis& b = q.basis().state_basis();
+  m["basis"] = b.describe();
+  if (const auto* p = dynamic_cast<const PolynomialBasis*>(&b)) {
+    m["polynomial"] = {{"variables", p->variables()}, {"degree", p->degree()}};
+  } else if (const auto* g = dynamic_cast<const RbfGridBasis*>(&b)) {
+    nlohmann::json centres = nlohmann::json::array();
+    for (Index c = 0; c < g->centres().rows(); ++c) {
+      std::vector<double> row;
+      for (Index i = 0; i < g->centres().cols(); ++i) row.push_back(g->centres()(c, i));
+      centres.push_back(row);
+    }
+    m["rbf_grid"] = {{"variables", g->variables()},
+                     {"widths", std::vector<double>(g->widths().data(), g->widths().data() + g->widths().size())},
+                     {"centres", centres}};
+  }
+  m["num_actions"] = q.basis().num_actions();
+  m["weights"] = std::vector<double>(q.weights().data(), q.weights().data() + q.weights().size());
+  return m.dump(1) + "\n";
+}
+
 namespace {
 nlohmann::json parse_model(const std::string& path) {
   std::ifstream in(path);

@@ -11,6 +11,7 @@
 
 #include "config/config.h"
 #include "config/setup.h"
+#include "core/rl/baselines/linear_basis.h"
 #include "core/rl/q_function.h"
 
 namespace apibrm::experiments {
@@ -18,6 +19,9 @@ namespace apibrm::experiments {
 constexpr int kModelFormatVersion = 1;
 
 std::string model_json(const Config& config, const KernelQFunction& q, long seed, long evaluation_point);
+// linear_model.json of LSPI, LSBRM and Q-learning: the architecture (polynomial degrees, RBF centres
+// and widths) and the weights, enough to rebuild Q = φᵀw (docs/REFERENCE.md, "Output files").
+std::string linear_model_json(const Config& config, const std::string& algorithm, const LinearQFunction& q, long seed);
 
 struct SavedModel {
   Config config;

@@ -37,6 +37,14 @@ void OnlineOptions::validate() const {
     throw ConfigError("online.check_exact = true: needs online.solver = \"tolerance\"");
 }
 
+double behaviour_epsilon(const OnlineOptions& options, long k) {
+  if (options.method == OnlineMethod::growth) return (k / options.growth_period) % 2 == 0 ? 1.0 : options.explore_end;
+  const double frac = std::min(1.0, static_cast<double>(k) / static_cast<double>(options.explore_end_step));
+  return options.explore_start > 0
+             ? std::max(options.explore_end, options.explore_start * std::pow(options.explore_end / options.explore_start, frac))
+             : options.explore_end;
+}
+
 namespace {
 
 std::string bytes(const Vector& v) {
@@ -245,15 +253,7 @@ OnlineResult online_api_brm(const Domain& domain, const StateActionMap& map, con
   long in_episode = 0;
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   for (long k = 0; k < options.steps; ++k) {
-    double explore;
-    if (options.method == OnlineMethod::online) {
-      const double frac = std::min(1.0, static_cast<double>(k) / static_cast<double>(options.explore_end_step));
-      explore = options.explore_start > 0
-                    ? std::max(options.explore_end, options.explore_start * std::pow(options.explore_end / options.explore_start, frac))
-                    : options.explore_end;
-    } else {
-      explore = (k / options.growth_period) % 2 == 0 ? 1.0 : options.explore_end;
-    }
+    const double explore = behaviour_epsilon(options, k);
     const GreedyPolicy greedy(current, na);
     const Action a = u01(rng) < explore ? uniform.sample(s, rng) : greedy.action(domain.acting_state(s));
     StepResult r = domain.step(s, a, rng);

@@ -69,6 +69,10 @@ struct OnlineReport {
 };
 
 // One transition of the learning trials (for trials.csv).
+// ε of the behaviour policy before step k (0-based): Method-2's geometric decay from ε₀ to ε∞ at
+// step T, or Method-3's alternation of exploring (ε = 1) and exploiting (ε∞) trials of K_e steps.
+double behaviour_epsilon(const OnlineOptions& options, long k);
+
 struct OnlineTransition {
   long step = 0;          // 1-based, D₀ included
   long episode = 0;       // 0-based learning trial (D₀ episodes are not reported)

@@ -24,8 +24,16 @@ TEST(BaselineOptions, AlgorithmAndMethod) {
   EXPECT_EQ(algorithm_of(with({"experiment.algorithm=lsbrm"})), Algorithm::lsbrm);
   EXPECT_EQ(algorithm_of(with({"experiment.algorithm=fqi_extra_trees"})), Algorithm::fqi_extra_trees);
   EXPECT_THROW(algorithm_of(with({"experiment.algorithm=fqi_extra_trees", "experiment.method=online"})), ConfigError);
+  EXPECT_EQ(algorithm_of(with({"experiment.algorithm=lspi", "experiment.method=online"})), Algorithm::lspi);
+  EXPECT_EQ(algorithm_of(with({"experiment.algorithm=q_learning", "experiment.method=online"})), Algorithm::q_learning);
+  EXPECT_THROW(algorithm_of(with({"experiment.algorithm=q_learning"})), ConfigError);  // offline
+  EXPECT_THROW(algorithm_of(with({"experiment.algorithm=lsbrm", "experiment.method=online"})), ConfigError);
   EXPECT_EQ(algorithm_of(with({"experiment.algorithm=api_brm", "experiment.method=online"})), Algorithm::api_brm);
   EXPECT_THROW(algorithm_of(with({"experiment.algorithm=lspi", "experiment.method=growth"})), ConfigError);
+  const QLearningSettings q = q_learning_settings(with({"q_learning.step_size=0.2", "q_learning.replay_size=0"}));
+  EXPECT_EQ(q.step_size, 0.2);
+  EXPECT_EQ(q.replay_size, 0);
+  EXPECT_THROW(q_learning_settings(with({"q_learning.replay_updates=0"})), ConfigError);
   EXPECT_THROW(algorithm_of(with({"experiment.algorithm=dqn"})), ConfigError);
 }
 
@@ -61,6 +69,7 @@ TEST(BaselineOptions, DefaultArchitectures) {
   EXPECT_EQ(weights({"domain.name=inverted_pendulum", "lspi.rbf_low=[0]", "lspi.rbf_high=[1]", "lspi.rbf_counts=[4]",
                      "lspi.variables=[1]"}),
             3 * 5);
+  EXPECT_EQ(weights({"domain.name=inverted_pendulum", "lspi.basis=grid"}), 3 * 9);  // one-hot cells of the 3 x 3 grid
   const Config c = with({"domain.name=inverted_pendulum"});
   const LinearBasis b = linear_basis(c, *make_setup(c).domain);
   const auto& g = dynamic_cast<const RbfGridBasis&>(b.state_basis());

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "experiments/baseline_experiment.h"
+#include "experiments/baseline_online_experiment.h"
 
 namespace apibrm::experiments {
 namespace {
@@ -31,6 +32,17 @@ TEST(BaselineExperiment, FittedQOnTheChainWalk) {
   EXPECT_TRUE(out.files.count("fqi_model.json"));
   EXPECT_EQ(out.results["learned_policy"], "RRRRLLLL");
   EXPECT_GT(out.results["model_size"].get<long>(), 50);  // tree nodes
+}
+
+TEST(BaselineExperiment, OnlineLspiAndQLearningOnTheChainWalk) {
+  for (const char* algorithm : {"lspi", "q_learning"}) {
+    Config c = Config::from_file(std::string(APIBRM_SOURCE_DIR) + "/experiments/configs/chain_walk_8_online.toml");
+    c.set(std::string("experiment.algorithm=") + algorithm);
+    const RunOutput a = run_baseline_online_experiment(c), b = run_baseline_online_experiment(c);
+    for (const char* f : {"q_values.csv", "learning_curve.csv", "linear_model.json", "manifest.json"}) EXPECT_TRUE(a.files.count(f)) << f;
+    EXPECT_EQ(a.files.at("q_values.csv"), b.files.at("q_values.csv")) << algorithm;
+    EXPECT_EQ(a.files.at("linear_model.json"), b.files.at("linear_model.json")) << algorithm;
+  }
 }
 
 TEST(BaselineExperiment, LspiBalancesThePendulumFromRestOnEightOfTenSeeds) {

@@ -65,7 +65,9 @@ bad "wrong type" "svr.C: must be a number" run --set svr.C=abc --out badrun
 bad "C <= 0" "svr.C" run --set svr.C=0 --out badrun
 bad "negative threads" "--threads -1" run --threads -1 --out badrun
 bad "unknown algorithm" "experiment.algorithm" run --set experiment.algorithm=sarsa --out badrun
-bad "lspi online" "experiment.method" run "$src/experiments/configs/chain_walk_8_online.toml" --set experiment.algorithm=lspi --out badrun
+bad "lsbrm online" "experiment.method" run "$src/experiments/configs/chain_walk_8_online.toml" --set experiment.algorithm=lsbrm --out badrun
+bad "q_learning offline" "experiment.method" run --set experiment.algorithm=q_learning --out badrun
+bad "q_learning step size" "q_learning.step_size" run "$src/experiments/configs/chain_walk_8_online.toml" --set experiment.algorithm=q_learning --set q_learning.step_size=2 --out badrun
 bad "lspi lambda < 0" "lspi.lambda" run --set experiment.algorithm=lspi --set lspi.lambda=-1 --out badrun
 bad "unknown basis" "lspi.basis" run --set experiment.algorithm=lsbrm --set lspi.basis=fourier --out badrun
 bad "rbf grid of the wrong size" "lspi.rbf_low" run "$src/experiments/configs/offline/inverted_pendulum_lagoudakis_parr.toml" --set experiment.algorithm=lspi --set "lspi.rbf_low=[0]" --set "lspi.rbf_high=[1,1]" --set "lspi.rbf_counts=[3,3]" --out badrun

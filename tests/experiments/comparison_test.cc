@@ -27,7 +27,7 @@ std::string without_times(const std::string& csv) {
     std::vector<std::string> cells;
     std::stringstream ss(line);
     for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-    cells.erase(cells.begin() + 9);
+    cells.erase(cells.begin() + 10);
     for (const std::string& c : cells) out += c + ",";
     out += "\n";
   }

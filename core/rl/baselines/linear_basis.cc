@@ -1,5 +1,6 @@
 #include "core/rl/baselines/linear_basis.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -87,6 +88,44 @@ Vector RbfGridBasis::values(const State& s) const {
 std::string RbfGridBasis::describe() const {
   return "constant + " + std::to_string(centres_.rows()) + " Gaussian RBFs on a grid over " + std::to_string(variables_.size()) +
          " variable(s), " + std::to_string(size()) + " functions per action";
+}
+
+GridIndicatorBasis::GridIndicatorBasis(std::vector<int> variables, const Vector& low, const Vector& high, const std::vector<int>& counts)
+    : variables_(std::move(variables)), low_(low), high_(high), counts_(counts) {
+  check_variables(variables_, "grid basis");
+  const Index d = static_cast<Index>(variables_.size());
+  if (low.size() != d || high.size() != d || static_cast<Index>(counts.size()) != d)
+    throw ConfigError("lspi.rbf_low, lspi.rbf_high, lspi.rbf_counts: need one entry per variable of lspi.variables (" + std::to_string(d) + ")");
+  long total = 1;
+  for (Index i = 0; i < d; ++i) {
+    require(counts[static_cast<size_t>(i)] >= 1, "lspi.rbf_counts", counts[static_cast<size_t>(i)], ">= 1");
+    require(high(i) > low(i), "lspi.rbf_high", high(i), "> lspi.rbf_low");
+    total *= counts[static_cast<size_t>(i)];
+    require(total <= 10000000, "lspi.rbf_counts", static_cast<double>(total), "a grid of at most 1e7 cells");
+  }
+  cells_ = static_cast<int>(total);
+}
+
+Index GridIndicatorBasis::cell(const State& s) const {
+  Index c = 0;
+  for (size_t i = 0; i < variables_.size(); ++i) {
+    const int n = counts_[i];
+    const double x = (component(s, variables_[i]) - low_(static_cast<Index>(i))) / (high_(static_cast<Index>(i)) - low_(static_cast<Index>(i)));
+    const int j = std::clamp(static_cast<int>(std::floor(x * n)), 0, n - 1);
+    c = c * n + j;
+  }
+  return c;
+}
+
+Vector GridIndicatorBasis::values(const State& s) const {
+  Vector phi = Vector::Zero(cells_);
+  phi(cell(s)) = 1.0;
+  return phi;
+}
+
+std::string GridIndicatorBasis::describe() const {
+  return "one-hot cell of a uniform grid over " + std::to_string(variables_.size()) + " variable(s), " + std::to_string(cells_) +
+         " cells per action";
 }
 
 LinearBasis::LinearBasis(std::shared_ptr<const StateBasis> state_basis, int num_actions)

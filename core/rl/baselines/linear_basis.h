@@ -3,6 +3,7 @@
 // functions per action, so r = |A| m weights.
 //   PolynomialBasis  φ_S(s) = (1, s_i, s_i², ..., s_i^d for each read variable i): the chain walk's
 //                    1, s, s² (Lagoudakis & Parr's 4- and 8-state chains; s the state number).
+//   GridIndicatorBasis  the one-hot cell of a uniform grid (a tabular discretisation).
 //   RbfGridBasis     φ_S(s) = (1, exp(−½ Σ_i ((s_i − μ_i) / w_i)²) for each centre μ of a grid):
 //                    the pendulum's constant + 3 × 3 grid on {−π/4, 0, π/4} × {−1, 0, 1} with
 //                    w = σ = 1 (thesis lines 8107-8112), and the grids of the other domains.
@@ -57,6 +58,24 @@ class RbfGridBasis final : public StateBasis {
   std::vector<int> variables_;
   Matrix centres_;
   Vector widths_;
+};
+
+// The one-hot vector of the cell of a uniform grid (counts[i] cells from low[i] to high[i] on
+// variable variables[i]; a state outside the box takes the nearest cell): a linear architecture
+// that is a tabular one on that discretisation (Q-learning on a uniform grid).
+class GridIndicatorBasis final : public StateBasis {
+ public:
+  GridIndicatorBasis(std::vector<int> variables, const Vector& low, const Vector& high, const std::vector<int>& counts);
+  int size() const override { return cells_; }
+  Vector values(const State& s) const override;
+  std::string describe() const override;
+  Index cell(const State& s) const;
+
+ private:
+  std::vector<int> variables_;
+  Vector low_, high_;
+  std::vector<int> counts_;
+  int cells_ = 1;
 };
 
 // φ(s, a) = e_a ⊗ φ_S(s).
