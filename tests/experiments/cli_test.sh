@@ -19,6 +19,12 @@ check "default run writes its files" '[ -s default/manifest.json ] && [ -s defau
 check "q_values.csv header" '[ "$(head -1 default/q_values.csv)" = "state,action,q_learned,q_exact_learned_policy,q_exact_optimal,greedy_learned,greedy_optimal" ]'
 check "q_values.csv has 16 rows" '[ $(($(wc -l < default/q_values.csv) - 1)) -eq 16 ]'
 check "summary names the learned policy" 'grep -q "learned policy" out.txt'
+
+# apibrm compare: two learners, two seeds, one folder with the table, the summary and every run.
+"$bin" compare --algorithms api_brm,lspi --seeds 1-2 --out cmp > cmp.txt 2> cmperr.txt; rc=$?
+check "compare exits 0 with one progress line per run" '[ $rc -eq 0 ] && [ $(grep -c "^compare: \[" cmperr.txt) -eq 4 ]'
+check "compare writes its table, summary and runs" '[ $(wc -l < cmp/comparison.csv) -eq 5 ] && [ -s cmp/summary.md ] && [ -s cmp/runs/lspi-seed2/q_values.csv ] && [ -s cmp/data/seed-1.transitions.csv ]'
+check "compare prints the summary table" 'grep -q "| lspi | offline | 2/2" cmp.txt'
 check "shipped config runs" '"$bin" run "$src/experiments/configs/chain_walk_8.toml" --out shipped > /dev/null'
 check "--set per_transition runs" '"$bin" run --set api.formulation=per_transition --out per > /dev/null'
 
