@@ -29,6 +29,7 @@ add_library(apibrm_theory
   claims/eq_4_17_4_20.cc
   claims/sparsity.cc
   claims/chapter5.cc
+  claims/comparisons.cc
   claims/reading_study.cc)
 add_library(apibrm::theory ALIAS apibrm_theory)
 set_target_properties(apibrm_theory PROPERTIES EXPORT_NAME theory OUTPUT_NAME apibrm_theory)

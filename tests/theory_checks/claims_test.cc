@@ -18,10 +18,10 @@ namespace {
 TEST(Claims, TableAndVerdicts) {
   std::set<std::string> names;
   for (const ClaimRow& r : claim_rows()) EXPECT_TRUE(names.insert(r.name).second) << r.name;
-  EXPECT_EQ(claim_rows().size(), 19u);
+  EXPECT_EQ(claim_rows().size(), 24u);
   const LedgerContext context(Config::defaults(), "/nonexistent");
   const std::vector<Claim> claims = run_ledger(context);
-  ASSERT_EQ(claims.size(), 19u);
+  ASSERT_EQ(claims.size(), 24u);
   const std::set<std::string> verdicts = {"holds", "fails", "not checkable", "holds for |S| only", "undecided"};
   for (const Claim& c : claims) {
     EXPECT_TRUE(verdicts.count(c.verdict)) << c.id << ": " << c.verdict;
@@ -31,10 +31,10 @@ TEST(Claims, TableAndVerdicts) {
   EXPECT_EQ(claims[0].id, "Thm 2.1");
   EXPECT_EQ(claims[0].verdict, "holds");
   EXPECT_EQ(claims[3].verdict, "fails");  // eq. 3.39 (DEVIATIONS T6)
-  for (size_t i = 9; i < 19; ++i) EXPECT_EQ(claims[i].verdict, "not checkable") << claims[i].statement;
+  for (size_t i = 9; i < 24; ++i) EXPECT_EQ(claims[i].verdict, "not checkable") << claims[i].statement;
   EXPECT_NE(ledger_markdown(claims, "/nonexistent", "x").find("| Thm 2.1 |"), std::string::npos);
   const std::string csv = ledger_csv(claims);
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 20);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 25);
 }
 
 TEST(Claims, ChapterFiveFromAPlantedReadingsMatrix) {
@@ -64,6 +64,16 @@ TEST(Claims, ChapterFiveFromAPlantedReadingsMatrix) {
   std::ofstream(m / "defaults" / "car_on_hill_online.seeds.csv") << "seed,trajectory_goal\n1,0\n2,0\n3,0\n4,0\n5,0\n6,0\n7,0\n8,0\n9,0\n10,0\n";
   EXPECT_EQ(claim_car_top(context).verdict, "fails");
   EXPECT_EQ(claim_cart_pole_balancing(context).verdict, "not checkable");  // no reference recorded
+  // A comparative claim pairs API-BRMε's seeds (the matrix) with the baseline's (the comparison).
+  EXPECT_EQ(claim_cmp_pendulum_q_learning(context).verdict, "not checkable");  // no comparison recorded
+  std::filesystem::create_directories(dir / "comparisons");
+  std::ofstream(dir / "comparisons" / "inverted_pendulum_online.comparison.csv")
+      << "algorithm,method,seed,score\nq_learning,online,1,-0.5\nq_learning,online,2,-0.6\nq_learning,online,3,-0.4\n";
+  std::ofstream(m / "defaults" / "inverted_pendulum_online.seeds.csv")
+      << "seed,support_fraction_last,margin_fraction_last,survived_fraction,score\n1,0.03,0.01,0.95,-0.2\n2,0.035,0.01,0.97,-0.25\n3,0.04,0.01,0.99,-0.15\n";
+  const Claim q = claim_cmp_pendulum_q_learning(context);
+  EXPECT_EQ(q.verdict, "holds") << q.numbers;                  // differences 0.3, 0.35, 0.25
+  EXPECT_EQ(q.by_reading[1].verdict, "not run") << q.numbers;   // bias_absorbing has no score column
   const std::vector<Claim> rows = {sparse, balance};
   const std::string md = ledger_markdown(rows, dir.string(), "x");
   EXPECT_NE(md.find("## Every claim under each reading"), std::string::npos);

@@ -78,6 +78,11 @@ Claim claim_sparsity_bicycle_ride(const LedgerContext& c);    // sparsity.cc
 Claim claim_pendulum_balancing(const LedgerContext& c);       // chapter5.cc
 Claim claim_cart_pole_balancing(const LedgerContext& c);      // chapter5.cc
 Claim claim_car_top(const LedgerContext& c);                  // chapter5.cc
+Claim claim_cmp_pendulum_q_learning(const LedgerContext& c);  // comparisons.cc
+Claim claim_cmp_pendulum_lspi(const LedgerContext& c);        // comparisons.cc
+Claim claim_cmp_car_online_lspi(const LedgerContext& c);      // comparisons.cc
+Claim claim_cmp_car_offline_lspi(const LedgerContext& c);     // comparisons.cc
+Claim claim_cmp_computation(const LedgerContext& c);          // comparisons.cc
 Claim claim_bicycle_balancing(const LedgerContext& c);        // chapter5.cc
 Claim claim_bicycle_riding(const LedgerContext& c);           // chapter5.cc
 

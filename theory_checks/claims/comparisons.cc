@@ -1,0 +1,104 @@
+// Chapter 5's comparative claims, judged per reading (docs/RESULTS.md §6): API-BRMε against a
+// baseline on the same config and the same seeds, so on the same data where the data are offline.
+//   API-BRMε's rows:  the readings matrix, RECORDED/readings/READING/CONFIG.seeds.csv; a config the
+//                     matrix does not hold takes, for the defaults only, the api_brm rows of the
+//                     comparison (apibrm compare runs the binary's defaults, the matrix's "defaults").
+//   the baseline's:   apibrm compare's table, RECORDED/comparisons/CONFIG.comparison.csv (a
+//                     baseline does not depend on API-BRMε's readings).
+// The statistic is paired by seed, d_s = API-BRMε's − the baseline's (the other way round when
+// lower is better). "API-BRMε does better" holds when the 95 % t interval of the mean of d lies
+// above 0, fails when it lies below, and is undecided when it straddles 0.
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "theory_checks/claims/ledger.h"
+#include "theory_checks/claims/reading_study.h"
+#include "theory_checks/claims/recorded.h"
+
+namespace apibrm::theory {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Comparative {
+  std::string id, statement, where, config, baseline, statistic, label;
+  bool higher_is_better;
+  bool defaults_only;  // the statistic exists in the comparison only (learning time)
+};
+
+using BySeed = std::map<long, double>;
+
+BySeed column(const fs::path& file, const std::string& statistic, const std::string& algorithm = "") {
+  BySeed out;
+  for (const auto& row : read_table(file)) {
+    if (!algorithm.empty() && row.at("algorithm") != algorithm) continue;
+    const auto it = row.find(statistic);
+    if (it == row.end() || it->second.empty()) continue;
+    out[std::stol(row.at("seed"))] = std::stod(it->second);
+  }
+  return out;
+}
+
+ReadingVerdict paired(const std::string& reading, const BySeed& ours, const BySeed& theirs, const Comparative& p) {
+  std::vector<double> d, a, b;
+  for (const auto& [seed, x] : ours)
+    if (theirs.count(seed)) {
+      d.push_back(p.higher_is_better ? x - theirs.at(seed) : theirs.at(seed) - x);
+      a.push_back(x);
+      b.push_back(theirs.at(seed));
+    }
+  if (d.empty()) return {reading, "not run", "not run"};
+  const Estimate e = estimate_of(d);
+  const std::string verdict = e.low > 0 ? "holds" : e.high < 0 ? "fails" : "undecided";
+  return {reading, verdict,
+          p.label + " API-BRMε " + estimate_of(a).text() + " against " + p.baseline + " " + estimate_of(b).text() + ", paired difference " +
+              e.text()};
+}
+
+Claim comparative_claim(const LedgerContext& ctx, const Comparative& p) {
+  const fs::path table = fs::path(ctx.recorded) / "comparisons" / (p.config + ".comparison.csv");
+  const BySeed theirs = column(table, p.statistic, p.baseline);
+  Claim c{p.id, p.statement, p.where,
+          "API-BRMε (readings matrix of `" + p.config + "`) against " + p.baseline + " (apibrm compare, " + table.filename().string() +
+              "), " + p.label + " paired by seed, 95 % t interval of the difference" + (p.higher_is_better ? "" : " (lower is better)"),
+          "", "", {}, p.baseline + " " + estimate_of([&] { std::vector<double> v; for (auto& [s, x] : theirs) v.push_back(x); return v; }()).text()};
+  if (theirs.empty()) {
+    c.verdict = "not checkable";
+    c.numbers = "no recorded comparison at " + table.string() + " (apibrm compare, docs/RESULTS.md §6)";
+    return c;
+  }
+  judge_by_reading(c, ctx.recorded, [&](const std::string& reading) {
+    const fs::path study = fs::path(ctx.recorded) / "readings" / reading / (p.config + ".seeds.csv");
+    BySeed ours = p.defaults_only ? BySeed{} : column(study, p.statistic);
+    if (ours.empty() && reading == "defaults") ours = column(table, p.statistic, "api_brm");
+    return paired(reading, ours, theirs, p);
+  });
+  return c;
+}
+
+}  // namespace
+
+Claim claim_cmp_pendulum_q_learning(const LedgerContext& c) {
+  return comparative_claim(c, {"§5.6 vs Q-learning", "online API-BRMε scores better on the pendulum than Q-learning, which needs a discretisation and cannot estimate unvisited states",
+                               "8137-8141", "inverted_pendulum_online", "q_learning", "score", "score", true, false});
+}
+Claim claim_cmp_pendulum_lspi(const LedgerContext& c) {
+  return comparative_claim(c, {"§5.6 vs LSPI", "API-BRMε generalises better than LSPI on Lagoudakis & Parr's pendulum data (Fig. 5.4; conclusions)",
+                               "8105-8118, 8789-8790", "inverted_pendulum_lagoudakis_parr", "lspi", "score", "score", true, false});
+}
+Claim claim_cmp_car_online_lspi(const LedgerContext& c) {
+  return comparative_claim(c, {"§5.8 vs online LSPI", "online API-BRMε scores better on the car on the hill than online LSPI (Figs. 5.14-5.15)",
+                               "8417-8450", "car_on_hill_online", "lspi", "score", "score", true, false});
+}
+Claim claim_cmp_car_offline_lspi(const LedgerContext& c) {
+  return comparative_claim(c, {"§5.8 vs offline LSPI", "API-BRMε scores better on the car on the hill than offline LSPI on the same 10 000 i.i.d. samples (Figs. 5.14-5.15)",
+                               "8417-8436", "car_on_hill_iid", "lspi", "score", "score", true, false});
+}
+Claim claim_cmp_computation(const LedgerContext& c) {
+  return comparative_claim(c, {"§6 computation", "API-BRMε's computation is lower than that of other methods (learning time against LSPI on the same pendulum data)",
+                               "8789-8790", "inverted_pendulum_lagoudakis_parr", "lspi", "learning_s", "learning time (s)", false, true});
+}
+
+}  // namespace apibrm::theory
