@@ -124,6 +124,10 @@ RunOutput run_baseline_online_experiment(const Config& config) {
   results["transitions"] = options.steps;
   results["episodes"] = episodes;
   results["model_size"] = lq.weights().size();
+  if (const auto* ql = dynamic_cast<const QLearning*>(learner.get()); ql && ql->diverged_at() > 0) {
+    results["diverged_at_step"] = ql->diverged_at();
+    summary << "  Q-learning diverged at transition " << ql->diverged_at() << ": its weights stopped there (lower q_learning.step_size)\n";
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   summary << "  wall time " << fmt(std::round(wall * 1e4) / 1e4) << " s\n  result: " << headline << "\n";
   add_manifest(out, config, setup.seed, results, {{"wall_s", wall}});

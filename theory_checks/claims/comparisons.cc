@@ -75,6 +75,10 @@ Claim comparative_claim(const LedgerContext& ctx, const Comparative& p) {
     if (ours.empty() && reading == "defaults") ours = column(table, p.statistic, "api_brm");
     return paired(reading, ours, theirs, p);
   });
+  if (c.verdict == "not run") {
+    c.verdict = "not checkable";
+    c.numbers = "no API-BRMε rows recorded for " + p.config + " under the defaults (readings matrix or comparison); " + c.numbers;
+  }
   return c;
 }
 

@@ -18,7 +18,7 @@ QLearning::QLearning(LinearBasis basis, double gamma, QLearningSettings settings
   s_.validate();
 }
 
-void QLearning::update(const Transition& t) {
+bool QLearning::update(const Transition& t) {
   const StateBasis& b = basis_.state_basis();
   const Index m = basis_.block();
   const Vector f = b.values(t.state);
@@ -30,16 +30,23 @@ void QLearning::update(const Transition& t) {
     target += gamma_ * best;
   }
   auto block = w_.segment(static_cast<Index>(t.action) * m, m);
-  block += s_.step_size * (target - block.dot(f)) * f;
+  const Vector next = block + s_.step_size * (target - block.dot(f)) * f;
+  if (!next.allFinite()) return false;
+  block = next;
+  return true;
 }
 
 void QLearning::observe(const Transition& t, Rng& rng) {
-  update(t);
-  if (s_.replay_size == 0) return;
-  buffer_.push_back(t);
-  if (static_cast<long>(buffer_.size()) > s_.replay_size) buffer_.pop_front();
-  std::uniform_int_distribution<size_t> pick(0, buffer_.size() - 1);
-  for (int k = 0; k < s_.replay_updates; ++k) update(buffer_[pick(rng)]);
+  ++observed_;
+  if (diverged_at_ > 0) return;
+  bool ok = update(t);
+  if (s_.replay_size > 0) {
+    buffer_.push_back(t);
+    if (static_cast<long>(buffer_.size()) > s_.replay_size) buffer_.pop_front();
+    std::uniform_int_distribution<size_t> pick(0, buffer_.size() - 1);
+    for (int k = 0; k < s_.replay_updates && ok; ++k) ok = update(buffer_[pick(rng)]);
+  }
+  if (!ok) diverged_at_ = observed_;
 }
 
 }  // namespace apibrm

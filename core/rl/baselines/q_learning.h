@@ -6,6 +6,9 @@
 // replay_updates transitions drawn uniformly are updated the same way. With the one-hot basis of a
 // uniform grid (lspi.basis = "grid") this is tabular Q-learning on that discretisation.
 // The greedy Q used by the behaviour is the current w (improve() is a no-op: every step learns).
+// Linear Q-learning can diverge (off-policy with function approximation, thesis lines 1436-1441):
+// an update that would make w non-finite is not applied, learning stops there, and diverged_at()
+// reports the transition (the run's summary and manifest say so).
 #pragma once
 
 #include <deque>
@@ -29,14 +32,16 @@ class QLearning final : public OnlineLearner {
   void observe(const Transition& t, Rng& rng) override;
   std::shared_ptr<const QFunction> q() const override { return std::make_shared<LinearQFunction>(basis_, w_); }
   const Vector& weights() const { return w_; }
+  long diverged_at() const { return diverged_at_; }  // the transition whose update diverged (0: none)
 
  private:
-  void update(const Transition& t);
+  bool update(const Transition& t);  // false: the update would make w non-finite (not applied)
   LinearBasis basis_;
   double gamma_;
   QLearningSettings s_;
   Vector w_;
   std::deque<Transition> buffer_;
+  long observed_ = 0, diverged_at_ = 0;
 };
 
 }  // namespace apibrm

@@ -2,7 +2,8 @@
 // answers: the loop's schedule (every transition observed once, improve() every policy period,
 // episodes restarted, ε from behaviour_epsilon); online LSPI's Sherman–Morrison A⁻¹ equals the
 // direct inverse of λI + Σ u vᵀ; Q-learning's fixed point on a one-state problem (r / (1 − γ)),
-// with and without replay; both find RRRRLLLL on the 8-state chain walk.
+// with and without replay, and its divergence stopped with finite weights; both find RRRRLLLL on
+// the 8-state chain walk.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -90,6 +91,20 @@ TEST(OnlineBaselines, QLearningFixedPointOnOneState) {
     Rng rng(3);
     for (int k = 0; k < 200; ++k) q.observe(t, rng);
     EXPECT_NEAR(q.q()->values(t.state)(0), 2.0, 1e-9) << "replay " << replay;
+  }
+  // A step size far too large for the features: the update that would overflow is refused, and
+  // learning stops there with finite weights.
+  {
+    const LinearBasis big(std::make_shared<PolynomialBasis>(std::vector<int>{0}, 1), 1);
+    QLearningSettings s;
+    s.step_size = 1.0;
+    s.replay_size = 0;
+    QLearning q(big, 0.99, s);
+    Rng rng(4);
+    const Transition far{State::Constant(1, 1e3), 0, 1.0, State::Constant(1, 1e3), false};
+    for (int k = 0; k < 400 && q.diverged_at() == 0; ++k) q.observe(far, rng);
+    EXPECT_GT(q.diverged_at(), 0);
+    EXPECT_TRUE(q.weights().allFinite());
   }
   QLearningSettings bad;
   bad.step_size = 0;
