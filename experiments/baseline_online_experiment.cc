@@ -43,6 +43,13 @@ std::unique_ptr<OnlineLearner> make_learner(const Config& c, Algorithm a, const 
 
 // learning_curve.csv, the snapshots and the last score while the loop runs.
 struct Recorder {
+  Recorder(const Config& c, const Domain& d, const std::optional<TabularMdp>& m, long total, long run_seed)
+      : domain(d), mdp(m), eval_every(c.integer("evaluation.every")), steps(total), seed(static_cast<std::uint64_t>(run_seed)) {
+    require(eval_every >= 0, "evaluation.every", static_cast<double>(eval_every), ">= 0 (0: only at the end)");
+    if (mdp) v_star = mdp->policy_iteration().q.rowwise().maxCoeff();
+    else cs = continuous_settings(c, domain);
+    curve << "sim_time_s,step,score,balancing_steps,exploration,wall_s,loss\n";
+  }
   const Domain& domain;
   const std::optional<TabularMdp>& mdp;
   ContinuousSettings cs;
@@ -86,11 +93,7 @@ RunOutput run_baseline_online_experiment(const Config& config) {
   const OnlineOptions options = online_options(config, mdp.has_value());
   std::string description;
   std::unique_ptr<OnlineLearner> learner = make_learner(config, algorithm, domain, description);
-  Recorder rec{domain, mdp, {}, config.integer("evaluation.every"), options.steps, static_cast<std::uint64_t>(setup.seed), {}, {}, {}, {}, 0};
-  require(rec.eval_every >= 0, "evaluation.every", static_cast<double>(rec.eval_every), ">= 0 (0: only at the end)");
-  if (mdp) rec.v_star = mdp->policy_iteration().q.rowwise().maxCoeff();
-  else rec.cs = continuous_settings(config, domain);
-  rec.curve << "sim_time_s,step,score,balancing_steps,exploration,wall_s,loss\n";
+  Recorder rec(config, domain, mdp, options.steps, setup.seed);
   TrialsTable trials(domain);
   const bool write_trials = config.boolean("output.trials") && !mdp;
   ProgressBar progress(options.steps);
