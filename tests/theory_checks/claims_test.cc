@@ -77,7 +77,7 @@ TEST(Claims, ChapterFiveFromAPlantedReadingsMatrix) {
   const std::vector<Claim> rows = {sparse, balance};
   const std::string md = ledger_markdown(rows, dir.string(), "x");
   EXPECT_NE(md.find("## Every claim under each reading"), std::string::npos);
-  EXPECT_NE(md.find("| claim | reference controller | defaults | bias_absorbing |"), std::string::npos);
+  EXPECT_NE(md.find("| claim | reference controller or baseline | defaults | bias_absorbing |"), std::string::npos);
   EXPECT_NE(md.find("\\|S\\|/n"), std::string::npos);  // pipes inside a cell are escaped
   const std::string csv = ledger_readings_csv(rows);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 3);  // header, then reference + 2 readings per claim

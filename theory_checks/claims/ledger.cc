@@ -144,7 +144,8 @@ std::string readings_markdown(const std::vector<Claim>& claims, const std::strin
      << "interval over the seeds (`undecided`: the interval contains the threshold). The readings vary one switch at a time "
      << "from the defaults, plus all-thesis and all-deviation; their switches are listed in `" << recorded
      << "/readings/readings.csv` and docs/RESULTS.md §5. The reference column is the reference controller of `apibrm "
-     << "reference` on the same grids, runs and caps.\n\n| claim | reference controller |";
+     << "reference` on the same grids, runs and caps; for a comparative row (§5.6 vs, §5.8 vs, §6) it is the baseline "
+     << "of `apibrm compare` on the same seeds.\n\n| claim | reference controller or baseline |";
   for (const ReadingVerdict& r : first->by_reading) md << " " << r.reading << " |";
   md << "\n|---|---|";
   for (size_t i = 0; i < first->by_reading.size(); ++i) md << "---|";
