@@ -37,7 +37,7 @@ const RegisterCommand registered({
      overwrite_flag(),
      threads_flag()},
     "Every offline learner of a seed learns from the same data (Method-1's episodes of that seed, or sampling.transitions); "
-    "the baselines run offline on an online config too, on its sampling.* data; api_brm runs the config's method. Writes "
+    "on an online config lspi and q_learning run online, lsbrm and fqi_extra_trees offline on its sampling.* data; api_brm runs the config's method. Writes "
     "comparison.csv (one row per run; learning_s is the only column that changes between identical runs), summary.md (means "
     "with 95 % intervals), data/seed-S.transitions.csv and every run's files under runs/ALGORITHM-seedS/.",
     compare,

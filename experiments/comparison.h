@@ -2,10 +2,11 @@
 // same way (docs/REFERENCE.md, "Baselines").
 //   - For each seed, every offline learner (lspi, lsbrm, fqi_extra_trees, and api_brm when the
 //     config is offline) learns from the same data: Method-1's episodes of that seed, or the
-//     config's sampling.transitions. The baselines run offline on an online config too, on the
-//     config's sampling.* data. The comparison checks that every offline run wrote the same
+//     config's sampling.transitions. The comparison checks that every offline run wrote the same
 //     transitions.csv and keeps one copy per seed (data/seed-S.transitions.csv).
-//   - api_brm on an online or growth config runs that method with the seed.
+//   - On an online config lspi runs online LSPI; q_learning always runs online; lsbrm and
+//     fqi_extra_trees run offline on the config's sampling.* data; api_brm runs the config's
+//     method with the seed.
 //   - Every run's files are kept under runs/ALGORITHM-seedS/; comparison.csv has one row per run;
 //     summary.md the means with 95 % intervals per algorithm (Student t; Clopper-Pearson for the
 //     finite domains' "optimal policy found").
