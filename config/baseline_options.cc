@@ -110,7 +110,7 @@ LinearBasis linear_basis(const Config& c, const Domain& domain) {
     return LinearBasis(std::make_shared<PolynomialBasis>(vars, static_cast<int>(c.integer("lspi.degree"))), domain.num_actions());
   }
   if (kind == "rbf_grid") return LinearBasis(rbf_grid(c, domain), domain.num_actions());
-  if (kind == "grid") {
+  if (kind == "grid" || kind == "bilinear") {
     const auto g = std::dynamic_pointer_cast<const RbfGridBasis>(rbf_grid(c, domain));
     Vector low(g->centres().cols()), high(g->centres().cols());
     std::vector<int> counts;
@@ -119,9 +119,11 @@ LinearBasis linear_basis(const Config& c, const Domain& domain) {
       high(i) = g->centres().col(i).maxCoeff();
       counts.push_back(static_cast<int>(std::set<double>(g->centres().col(i).data(), g->centres().col(i).data() + g->centres().rows()).size()));
     }
+    if (kind == "bilinear")
+      return LinearBasis(std::make_shared<MultilinearGridBasis>(g->variables(), low, high, counts), domain.num_actions());
     return LinearBasis(std::make_shared<GridIndicatorBasis>(g->variables(), low, high, counts), domain.num_actions());
   }
-  throw ConfigError("lspi.basis = \"" + kind + "\": must be \"auto\", \"polynomial\", \"rbf_grid\" or \"grid\"");
+  throw ConfigError("lspi.basis = \"" + kind + "\": must be \"auto\", \"polynomial\", \"rbf_grid\", \"grid\" or \"bilinear\"");
 }
 
 FqiSettings fqi_settings(const Config& c, int inputs) {

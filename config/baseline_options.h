@@ -11,7 +11,8 @@
 //   bicycle_balance    constant + 3⁴ RBFs on ω, ω̇, θ, θ̇ (9 actions: 738 weights)
 //   bicycle_ride       the same and ψ (3⁵ centres, 2196 weights)
 // The widths are the grid spacings unless the literature gives them. lspi.basis = "grid" is the
-// one-hot cell of a uniform grid over the same box (a tabular discretisation), counts as given.
+// one-hot cell of a uniform grid over the same box (a tabular discretisation), counts as given;
+// "bilinear" is multilinear interpolation on the same nodes (Buşoniu et al.'s car: 13 × 13).
 #pragma once
 
 #include <string>

@@ -165,7 +165,7 @@ std::vector<KeySpec> basis_keys() {
   using V = std::vector<double>;
   return {
       {"lspi.basis", KeyType::string, std::string("auto"),
-       "auto (polynomial on the chain walk, rbf_grid elsewhere), polynomial, rbf_grid, or grid (the one-hot cell of the same grid): the features of every action"},
+       "auto (polynomial on the chain walk, rbf_grid elsewhere), polynomial, rbf_grid, grid (the one-hot cell of the same grid) or bilinear (multilinear interpolation on its nodes): the features of every action"},
       {"lspi.degree", KeyType::integer, 2.0, "polynomial basis: 1, s, ..., s^degree of each variable"},
       {"lspi.variables", KeyType::list, V{}, "the state variables the basis reads, by index (empty: the domain's default)"},
       {"lspi.rbf_low", KeyType::list, V{}, "rbf_grid: the grid's low corner, one entry per variable (empty: the domain's default)"},

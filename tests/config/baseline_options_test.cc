@@ -70,6 +70,7 @@ TEST(BaselineOptions, DefaultArchitectures) {
                      "lspi.variables=[1]"}),
             3 * 5);
   EXPECT_EQ(weights({"domain.name=inverted_pendulum", "lspi.basis=grid"}), 3 * 9);  // one-hot cells of the 3 x 3 grid
+  EXPECT_EQ(weights({"domain.name=car_on_hill", "lspi.basis=bilinear"}), 2 * 169);  // Busoniu et al.'s 13 x 13 nodes
   const Config c = with({"domain.name=inverted_pendulum"});
   const LinearBasis b = linear_basis(c, *make_setup(c).domain);
   const auto& g = dynamic_cast<const RbfGridBasis&>(b.state_basis());

@@ -128,6 +128,53 @@ std::string GridIndicatorBasis::describe() const {
          " cells per action";
 }
 
+MultilinearGridBasis::MultilinearGridBasis(std::vector<int> variables, const Vector& low, const Vector& high, const std::vector<int>& counts)
+    : variables_(std::move(variables)), low_(low), high_(high), counts_(counts) {
+  check_variables(variables_, "bilinear basis");
+  const Index d = static_cast<Index>(variables_.size());
+  if (low.size() != d || high.size() != d || static_cast<Index>(counts.size()) != d)
+    throw ConfigError("lspi.rbf_low, lspi.rbf_high, lspi.rbf_counts: need one entry per variable of lspi.variables (" + std::to_string(d) + ")");
+  long total = 1;
+  for (Index i = 0; i < d; ++i) {
+    require(counts[static_cast<size_t>(i)] >= 2, "lspi.rbf_counts", counts[static_cast<size_t>(i)], ">= 2 (nodes per variable)");
+    require(high(i) > low(i), "lspi.rbf_high", high(i), "> lspi.rbf_low");
+    total *= counts[static_cast<size_t>(i)];
+    require(total <= 10000000, "lspi.rbf_counts", static_cast<double>(total), "a grid of at most 1e7 nodes");
+  }
+  nodes_ = static_cast<int>(total);
+}
+
+Vector MultilinearGridBasis::values(const State& s) const {
+  // Per variable: the cell's lower node j and the weight t of the upper one; then the 2^d corners.
+  const size_t d = variables_.size();
+  std::vector<int> j(d);
+  std::vector<double> t(d);
+  for (size_t i = 0; i < d; ++i) {
+    const int n = counts_[i];
+    const double h = (high_(static_cast<Index>(i)) - low_(static_cast<Index>(i))) / (n - 1);
+    const double x = std::clamp(component(s, variables_[i]), low_(static_cast<Index>(i)), high_(static_cast<Index>(i)));
+    j[i] = std::min(n - 2, static_cast<int>(std::floor((x - low_(static_cast<Index>(i))) / h)));
+    t[i] = (x - low_(static_cast<Index>(i))) / h - j[i];
+  }
+  Vector phi = Vector::Zero(nodes_);
+  for (unsigned corner = 0; corner < (1u << d); ++corner) {
+    Index node = 0;
+    double w = 1.0;
+    for (size_t i = 0; i < d; ++i) {
+      const bool up = (corner >> i) & 1u;
+      node = node * counts_[i] + j[i] + (up ? 1 : 0);
+      w *= up ? t[i] : 1.0 - t[i];
+    }
+    phi(node) += w;
+  }
+  return phi;
+}
+
+std::string MultilinearGridBasis::describe() const {
+  return "multilinear interpolation on a uniform grid over " + std::to_string(variables_.size()) + " variable(s), " +
+         std::to_string(nodes_) + " nodes per action";
+}
+
 LinearBasis::LinearBasis(std::shared_ptr<const StateBasis> state_basis, int num_actions)
     : state_basis_(std::move(state_basis)), num_actions_(num_actions) {
   if (!state_basis_) throw ConfigError("linear basis: no state basis");

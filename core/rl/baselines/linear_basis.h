@@ -4,6 +4,7 @@
 //   PolynomialBasis  φ_S(s) = (1, s_i, s_i², ..., s_i^d for each read variable i): the chain walk's
 //                    1, s, s² (Lagoudakis & Parr's 4- and 8-state chains; s the state number).
 //   GridIndicatorBasis  the one-hot cell of a uniform grid (a tabular discretisation).
+//   MultilinearGridBasis  bilinear (multilinear) interpolation on a uniform grid.
 //   RbfGridBasis     φ_S(s) = (1, exp(−½ Σ_i ((s_i − μ_i) / w_i)²) for each centre μ of a grid):
 //                    the pendulum's constant + 3 × 3 grid on {−π/4, 0, π/4} × {−1, 0, 1} with
 //                    w = σ = 1 (thesis lines 8107-8112), and the grids of the other domains.
@@ -76,6 +77,24 @@ class GridIndicatorBasis final : public StateBasis {
   Vector low_, high_;
   std::vector<int> counts_;
   int cells_ = 1;
+};
+
+// Multilinear interpolation on a uniform grid (Buşoniu et al. 2010's car: bilinear on 13 × 13,
+// thesis line 8423): one function per grid node, φ_j(s) = Π_i max(0, 1 − |x_i − c_ij| / h_i), the
+// state clamped to the box. The functions sum to 1 everywhere, and a linear combination
+// reproduces any function that is multilinear on each cell from its node values.
+class MultilinearGridBasis final : public StateBasis {
+ public:
+  MultilinearGridBasis(std::vector<int> variables, const Vector& low, const Vector& high, const std::vector<int>& counts);
+  int size() const override { return nodes_; }
+  Vector values(const State& s) const override;
+  std::string describe() const override;
+
+ private:
+  std::vector<int> variables_;
+  Vector low_, high_;
+  std::vector<int> counts_;
+  int nodes_ = 1;
 };
 
 // φ(s, a) = e_a ⊗ φ_S(s).

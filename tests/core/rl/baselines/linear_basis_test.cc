@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "core/error.h"
 #include "core/rl/baselines/linear_basis.h"
@@ -54,6 +56,25 @@ TEST(LinearBasis, ActionBlocksAndLinearQ) {
   EXPECT_EQ(q.values(State::Constant(1, 2.0))(1), 6.0);
   EXPECT_EQ(q.greedy_action(State::Constant(1, 0.0)), 0);  // 1 > 0
   EXPECT_THROW(LinearQFunction(b, Vector::Zero(5)), InputError);
+}
+
+// Multilinear interpolation: the functions sum to 1, a node's function is 1 there, and weights
+// equal to a bilinear function's node values reproduce it anywhere in the box.
+TEST(LinearBasis, BilinearGridInterpolatesExactly) {
+  const MultilinearGridBasis g({0, 1}, Vector2(-1, -3), Vector2(1, 3), {13, 13});
+  ASSERT_EQ(g.size(), 169);
+  auto f = [](double p, double v) { return 2.0 + 0.5 * p - 0.25 * v + 0.75 * p * v; };
+  Vector w(169);
+  for (int i = 0; i < 13; ++i)
+    for (int j = 0; j < 13; ++j) w(i * 13 + j) = f(-1 + 2.0 * i / 12, -3 + 6.0 * j / 12);
+  for (const auto& [p, v] : std::vector<std::pair<double, double>>{{0.1, 0.2}, {-0.97, 2.9}, {1.0, -3.0}, {0.33, 1.7}}) {
+    const Vector phi = g.values(Vector2(p, v));
+    EXPECT_NEAR(phi.sum(), 1.0, 1e-12);
+    EXPECT_NEAR(phi.dot(w), f(p, v), 1e-12) << p << ", " << v;
+  }
+  EXPECT_NEAR(g.values(Vector2(-1 + 2.0 * 3 / 12, -3 + 6.0 * 5 / 12))(3 * 13 + 5), 1.0, 1e-12);
+  EXPECT_NEAR(g.values(Vector2(5.0, 0.0)).dot(w), f(1.0, 0.0), 1e-12);  // clamped to the box
+  EXPECT_THROW(MultilinearGridBasis({0}, Vector1(0), Vector1(1), {1}), ConfigError);
 }
 
 TEST(LinearBasis, BadGridsAreRefusedNamingTheKey) {
