@@ -90,21 +90,31 @@ std::string RbfGridBasis::describe() const {
          " variable(s), " + std::to_string(size()) + " functions per action";
 }
 
-GridIndicatorBasis::GridIndicatorBasis(std::vector<int> variables, const Vector& low, const Vector& high, const std::vector<int>& counts)
-    : variables_(std::move(variables)), low_(low), high_(high), counts_(counts) {
-  check_variables(variables_, "grid basis");
-  const Index d = static_cast<Index>(variables_.size());
+namespace {
+
+// The checks of a uniform grid over `variables` (one low, high and count each, at least min_count
+// points per variable, at most 1e7 in all); returns the number of grid points.
+int uniform_grid_size(const std::vector<int>& variables, const Vector& low, const Vector& high, const std::vector<int>& counts,
+                      int min_count, const char* what) {
+  check_variables(variables, what);
+  const Index d = static_cast<Index>(variables.size());
   if (low.size() != d || high.size() != d || static_cast<Index>(counts.size()) != d)
     throw ConfigError("lspi.rbf_low, lspi.rbf_high, lspi.rbf_counts: need one entry per variable of lspi.variables (" + std::to_string(d) + ")");
   long total = 1;
   for (Index i = 0; i < d; ++i) {
-    require(counts[static_cast<size_t>(i)] >= 1, "lspi.rbf_counts", counts[static_cast<size_t>(i)], ">= 1");
+    require(counts[static_cast<size_t>(i)] >= min_count, "lspi.rbf_counts", counts[static_cast<size_t>(i)], ">= " + std::to_string(min_count));
     require(high(i) > low(i), "lspi.rbf_high", high(i), "> lspi.rbf_low");
     total *= counts[static_cast<size_t>(i)];
-    require(total <= 10000000, "lspi.rbf_counts", static_cast<double>(total), "a grid of at most 1e7 cells");
+    require(total <= 10000000, "lspi.rbf_counts", static_cast<double>(total), "a grid of at most 1e7 points");
   }
-  cells_ = static_cast<int>(total);
+  return static_cast<int>(total);
 }
+
+}  // namespace
+
+GridIndicatorBasis::GridIndicatorBasis(std::vector<int> variables, const Vector& low, const Vector& high, const std::vector<int>& counts)
+    : variables_(std::move(variables)), low_(low), high_(high), counts_(counts),
+      cells_(uniform_grid_size(variables_, low, high, counts, 1, "grid basis")) {}
 
 Index GridIndicatorBasis::cell(const State& s) const {
   Index c = 0;
@@ -129,20 +139,8 @@ std::string GridIndicatorBasis::describe() const {
 }
 
 MultilinearGridBasis::MultilinearGridBasis(std::vector<int> variables, const Vector& low, const Vector& high, const std::vector<int>& counts)
-    : variables_(std::move(variables)), low_(low), high_(high), counts_(counts) {
-  check_variables(variables_, "bilinear basis");
-  const Index d = static_cast<Index>(variables_.size());
-  if (low.size() != d || high.size() != d || static_cast<Index>(counts.size()) != d)
-    throw ConfigError("lspi.rbf_low, lspi.rbf_high, lspi.rbf_counts: need one entry per variable of lspi.variables (" + std::to_string(d) + ")");
-  long total = 1;
-  for (Index i = 0; i < d; ++i) {
-    require(counts[static_cast<size_t>(i)] >= 2, "lspi.rbf_counts", counts[static_cast<size_t>(i)], ">= 2 (nodes per variable)");
-    require(high(i) > low(i), "lspi.rbf_high", high(i), "> lspi.rbf_low");
-    total *= counts[static_cast<size_t>(i)];
-    require(total <= 10000000, "lspi.rbf_counts", static_cast<double>(total), "a grid of at most 1e7 nodes");
-  }
-  nodes_ = static_cast<int>(total);
-}
+    : variables_(std::move(variables)), low_(low), high_(high), counts_(counts),
+      nodes_(uniform_grid_size(variables_, low, high, counts, 2, "bilinear basis")) {}
 
 Vector MultilinearGridBasis::values(const State& s) const {
   // Per variable: the cell's lower node j and the weight t of the upper one; then the 2^d corners.
