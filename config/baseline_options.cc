@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <numbers>
-#include <set>
 
 #include "config/option_fields.h"
 #include "core/error.h"
@@ -39,7 +38,15 @@ std::vector<int> indices(const std::vector<double>& v, const std::string& key, i
 
 Vector vec(const std::vector<double>& v) { return Eigen::Map<const Vector>(v.data(), static_cast<Index>(v.size())); }
 
-std::shared_ptr<const StateBasis> rbf_grid(const Config& c, const Domain& domain) {
+// The grid of lspi.variables / lspi.rbf_* where given, else the domain's default; widths default
+// to the spacing. rbf_grid, grid and bilinear are built on it.
+struct GridSpec {
+  std::vector<int> variables;
+  Vector low, high, widths;
+  std::vector<int> counts;
+};
+
+GridSpec grid_spec(const Config& c, const Domain& domain) {
   const bool given = !c.list("lspi.rbf_low").empty() || !c.list("lspi.rbf_high").empty() || !c.list("lspi.rbf_counts").empty();
   GridDefault g;
   if (given) {
@@ -59,7 +66,7 @@ std::shared_ptr<const StateBasis> rbf_grid(const Config& c, const Domain& domain
   if (g.widths.empty())
     for (size_t i = 0; i < counts.size() && i < g.low.size() && i < g.high.size(); ++i)
       g.widths.push_back(counts[i] > 1 ? (g.high[i] - g.low[i]) / (counts[i] - 1) : 1.0);
-  return std::make_shared<RbfGridBasis>(g.variables, vec(g.low), vec(g.high), counts, vec(g.widths));
+  return {g.variables, vec(g.low), vec(g.high), vec(g.widths), counts};
 }
 
 }  // namespace
@@ -109,19 +116,12 @@ LinearBasis linear_basis(const Config& c, const Domain& domain) {
     if (vars.empty()) vars = {0};
     return LinearBasis(std::make_shared<PolynomialBasis>(vars, static_cast<int>(c.integer("lspi.degree"))), domain.num_actions());
   }
-  if (kind == "rbf_grid") return LinearBasis(rbf_grid(c, domain), domain.num_actions());
-  if (kind == "grid" || kind == "bilinear") {
-    const auto g = std::dynamic_pointer_cast<const RbfGridBasis>(rbf_grid(c, domain));
-    Vector low(g->centres().cols()), high(g->centres().cols());
-    std::vector<int> counts;
-    for (Index i = 0; i < low.size(); ++i) {
-      low(i) = g->centres().col(i).minCoeff();
-      high(i) = g->centres().col(i).maxCoeff();
-      counts.push_back(static_cast<int>(std::set<double>(g->centres().col(i).data(), g->centres().col(i).data() + g->centres().rows()).size()));
-    }
-    if (kind == "bilinear")
-      return LinearBasis(std::make_shared<MultilinearGridBasis>(g->variables(), low, high, counts), domain.num_actions());
-    return LinearBasis(std::make_shared<GridIndicatorBasis>(g->variables(), low, high, counts), domain.num_actions());
+  const int na = domain.num_actions();
+  if (kind == "rbf_grid" || kind == "grid" || kind == "bilinear") {
+    const GridSpec g = grid_spec(c, domain);
+    if (kind == "rbf_grid") return LinearBasis(std::make_shared<RbfGridBasis>(g.variables, g.low, g.high, g.counts, g.widths), na);
+    if (kind == "bilinear") return LinearBasis(std::make_shared<MultilinearGridBasis>(g.variables, g.low, g.high, g.counts), na);
+    return LinearBasis(std::make_shared<GridIndicatorBasis>(g.variables, g.low, g.high, g.counts), na);
   }
   throw ConfigError("lspi.basis = \"" + kind + "\": must be \"auto\", \"polynomial\", \"rbf_grid\", \"grid\" or \"bilinear\"");
 }

@@ -41,6 +41,12 @@ BySeed column(const fs::path& file, const std::string& statistic, const std::str
   return out;
 }
 
+std::vector<double> values_of(const BySeed& m) {
+  std::vector<double> v;
+  for (const auto& [seed, x] : m) v.push_back(x);
+  return v;
+}
+
 ReadingVerdict paired(const std::string& reading, const BySeed& ours, const BySeed& theirs, const Comparative& p) {
   std::vector<double> d, a, b;
   for (const auto& [seed, x] : ours)
@@ -63,7 +69,7 @@ Claim comparative_claim(const LedgerContext& ctx, const Comparative& p) {
   Claim c{p.id, p.statement, p.where,
           "API-BRMε (readings matrix of `" + p.config + "`) against " + p.baseline + " (apibrm compare, " + table.filename().string() +
               "), " + p.label + " paired by seed, 95 % t interval of the difference" + (p.higher_is_better ? "" : " (lower is better)"),
-          "", "", {}, p.baseline + " " + estimate_of([&] { std::vector<double> v; for (auto& [s, x] : theirs) v.push_back(x); return v; }()).text()};
+          "", "", {}, p.baseline + " " + estimate_of(values_of(theirs)).text()};
   if (theirs.empty()) {
     c.verdict = "not checkable";
     c.numbers = "no recorded comparison at " + table.string() + " (apibrm compare, docs/RESULTS.md §6)";
