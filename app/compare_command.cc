@@ -18,8 +18,9 @@ int compare(const Args& args) {
   const std::filesystem::path target =
       args.given("--out") ? std::filesystem::path(args.text("--out"))
                           : experiments::RunFolder::first_free(std::filesystem::path("runs") / ("compare-" + q.config.string("experiment.name")));
-  const experiments::RunOutput out = experiments::run_comparison(q, [](const std::string& line) { std::cerr << line << "\n"; });
+  // The folder first: an existing --out is refused before any run, not after all of them.
   experiments::RunFolder folder(target, args.on("--overwrite"));
+  const experiments::RunOutput out = experiments::run_comparison(q, [](const std::string& line) { std::cerr << line << "\n"; });
   for (const auto& [name, content] : out.files) folder.write(name, content);
   folder.commit();
   std::cout << out.summary << "\nwrote " << target.string() << "/ (comparison.csv, summary.md, manifest.json, data/, runs/)\n";

@@ -25,6 +25,8 @@ check "summary names the learned policy" 'grep -q "learned policy" out.txt'
 check "compare exits 0 with one progress line per run" '[ $rc -eq 0 ] && [ $(grep -c "^compare: \[" cmperr.txt) -eq 4 ]'
 check "compare writes its table, summary and runs" '[ $(wc -l < cmp/comparison.csv) -eq 5 ] && [ -s cmp/summary.md ] && [ -s cmp/runs/lspi-seed2/q_values.csv ] && [ -s cmp/data/seed-1.transitions.csv ]'
 check "compare prints the summary table" 'grep -q "| lspi | offline | 2/2" cmp.txt'
+"$bin" compare --algorithms api_brm --seeds 1 --out cmp > /dev/null 2> cmperr.txt; rc=$?
+check "compare into an existing folder: exit 2 before any run, the folder kept" '[ $rc -eq 2 ] && [ $(wc -l < cmperr.txt) -eq 1 ] && ! grep -q "^compare: \[" cmperr.txt && [ -s cmp/comparison.csv ]'
 check "shipped config runs" '"$bin" run "$src/experiments/configs/chain_walk_8.toml" --out shipped > /dev/null'
 check "--set per_transition runs" '"$bin" run --set api.formulation=per_transition --out per > /dev/null'
 
