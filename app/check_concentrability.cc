@@ -7,7 +7,7 @@
 #include "app/check_common.h"
 #include "app/command.h"
 #include "app/config_flags.h"
-#include "experiments/model_file.h"
+#include "experiments/saved_q.h"
 #include "config/learner_options.h"
 #include "config/setup.h"
 #include "core/error.h"
@@ -75,9 +75,9 @@ int check_concentrability(const Args& args) {
   const Config config = config_of(args, true);
   Setup setup = make_setup(config);
   const Domain& domain = *setup.domain;
-  std::optional<experiments::SavedModel> model;  // --model: π = greedy(saved Q̂) instead of re-learning it
+  std::optional<experiments::SavedQ> model;  // --model: π = greedy(saved Q̂) instead of re-learning it
   if (args.given("--model")) {
-    model = experiments::read_model(args.text("--model"));
+    model = experiments::read_saved_q(args.text("--model"));
     if (model->config.string("domain.name") != config.string("domain.name") ||
         model->config.domain_params() != config.domain_params())
       throw ConfigError("--model " + args.text("--model") + ": a model of " + model->config.string("domain.name") +

@@ -1,5 +1,6 @@
-// `apibrm compare [CONFIG.toml]`: API-BRMε and the baselines on one config, seed by seed, on the
-// same data, scored the same way (experiments/comparison.h), written atomically into one folder.
+// `apibrm compare [CONFIG.toml]`: API-BRMε and the baselines on one config, the seeds side by side
+// on --threads threads, on the same data, scored the same way (experiments/comparison.h), written
+// atomically into one folder.
 #include <filesystem>
 #include <iostream>
 
@@ -40,7 +41,8 @@ const RegisterCommand registered({
     "Every offline learner of a seed learns from the same data (Method-1's episodes of that seed, or sampling.transitions); "
     "on an online config lspi and q_learning run online, lsbrm and fqi_extra_trees offline on its sampling.* data; api_brm runs the config's method. Writes "
     "comparison.csv (one row per run; learning_s is the only column that changes between identical runs), summary.md (means "
-    "with 95 % intervals), data/seed-S.transitions.csv and every run's files under runs/ALGORITHM-seedS/.",
+    "with 95 % intervals), data/seed-S.transitions.csv and every run's files under runs/ALGORITHM-seedS/. The seeds run "
+    "side by side, one per thread; the files do not depend on --threads.",
     compare,
 });
 

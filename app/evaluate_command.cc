@@ -1,4 +1,5 @@
-// `apibrm evaluate MODEL`: re-scores a saved model (model.json) on the evaluation grid, by default
+// `apibrm evaluate MODEL`: re-scores a saved model (model.json, linear_model.json or fqi_model.json,
+// experiments/saved_q.h) on the evaluation grid, by default
 // with the run's own evaluation settings, seed and evaluation point, so that it reproduces the run's
 // evaluation.csv byte for byte.
 #include <filesystem>
@@ -13,7 +14,7 @@
 #include "core/rl/policy.h"
 #include "core/text.h"
 #include "experiments/continuous_outputs.h"
-#include "experiments/model_file.h"
+#include "experiments/saved_q.h"
 #include "experiments/run_folder.h"
 
 namespace apibrm::app {
@@ -21,8 +22,8 @@ namespace apibrm::app {
 namespace {
 
 int evaluate(const Args& args) {
-  if (args.positional().empty()) throw ConfigError("evaluate: missing MODEL (a model.json that apibrm run wrote)");
-  experiments::SavedModel model = experiments::read_model(args.positional());
+  if (args.positional().empty()) throw ConfigError("evaluate: missing MODEL (a model.json, linear_model.json or fqi_model.json that apibrm run wrote)");
+  experiments::SavedQ model = experiments::read_saved_q(args.positional());
   for (const std::string& kv : args.all("--set")) {
     if (kv.rfind("evaluation.", 0) != 0) throw ConfigError("--set " + kv + ": apibrm evaluate changes evaluation.* keys only");
     model.config.set(kv);
@@ -37,6 +38,7 @@ int evaluate(const Args& args) {
   manifest["apibrm_version"] = APIBRM_VERSION;
   manifest["command"] = "evaluate";
   manifest["model"] = args.positional();
+  manifest["algorithm"] = model.algorithm;
   manifest["config"] = model.config.to_json();
   manifest["config_hash"] = model.config.hash();
   manifest["seed"] = seed;
@@ -61,7 +63,7 @@ int evaluate(const Args& args) {
 
 const RegisterCommand registered({
     "evaluate",
-    "re-score a saved model (model.json) on the evaluation grid; by default it reproduces the run's evaluation.csv",
+    "re-score a saved model (model.json, linear_model.json, fqi_model.json) on the evaluation grid; by default it reproduces the run's evaluation.csv",
     "MODEL",
     {{"--set", "evaluation.KEY=VALUE", "", "change the evaluation (grid, runs, cap)", true},
      {"--seed", "N", "the run's", "the seed of the evaluation episodes"},
@@ -70,8 +72,9 @@ const RegisterCommand registered({
      threads_flag()},
     "Every evaluation episode draws from its own stream, derived from the seed, the evaluation point recorded in the "
     "model, the initial state and the run index, so the same model and settings give the same evaluation.csv. A model "
-    "of another format version, or whose config hash does not match its config, is refused. Writes evaluation.csv "
-    "and manifest.json.",
+    "of another format version, or whose config hash does not match its config, is refused. A linear_model.json's basis is "
+    "rebuilt from its config; an fqi_model.json's trees are re-grown from the transitions.csv beside it (they must have the "
+    "recorded number of nodes). Writes evaluation.csv and manifest.json.",
     evaluate,
 });
 

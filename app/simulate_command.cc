@@ -9,7 +9,7 @@
 
 #include "core/domains/registry.h"
 #include "core/rl/policy.h"
-#include "experiments/model_file.h"
+#include "experiments/saved_q.h"
 #include "core/error.h"
 #include "config/config.h"
 #include "core/text.h"
@@ -35,7 +35,7 @@ std::vector<double> parse_list(const std::string& flag, const std::string& text)
 // The actions to apply: the --actions list, or (--model) the greedy policy of a saved Q̂ for --steps steps.
 struct ActionSource {
   std::vector<double> list;
-  std::optional<experiments::SavedModel> model;
+  std::optional<experiments::SavedQ> model;
   std::unique_ptr<GreedyPolicy> greedy;
   size_t steps = 0;
   Action at(size_t k, const Domain& d, const State& s) const {
@@ -58,7 +58,7 @@ ActionSource action_source(const Args& args, const Domain& domain) {
   const long steps = args.integer("--steps");
   require(steps >= 1, "--steps", static_cast<double>(steps), ">= 1");
   src.steps = static_cast<size_t>(steps);
-  src.model = experiments::read_model(args.text("--model"));
+  src.model = experiments::read_saved_q(args.text("--model"));
   if (src.model->config.string("domain.name") != domain.name())
     throw ConfigError("--model " + args.text("--model") + ": a model of " + src.model->config.string("domain.name") + ", not " + domain.name());
   src.greedy = std::make_unique<GreedyPolicy>(src.model->q, domain.num_actions());

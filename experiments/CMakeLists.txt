@@ -3,6 +3,7 @@ add_library(apibrm_experiments STATIC
   run_folder.cc
   run_output.cc
   model_file.cc
+  saved_q.cc
   transitions_csv.cc
   offline_data.cc
   offline_experiment.cc

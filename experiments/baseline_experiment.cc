@@ -37,7 +37,7 @@ BaselineFit fit_linear(const Config& config, Algorithm algorithm, const Domain& 
   csv << "iteration,weight_change,policy_changes\n";
   for (const LspiIteration& it : r.iterations) csv << it.iteration << "," << fmt(it.weight_change) << "," << it.policy_changes << "\n";
   fit.files["iterations.csv"] = csv.str();
-  fit.files["linear_model.json"] = linear_model_json(config, to_string(algorithm), *r.q, seed);
+  fit.files["linear_model.json"] = linear_model_json(config, to_string(algorithm), *r.q, seed, 0);
   lines << "  basis: " << basis.state_basis().describe() << ", " << basis.num_actions() << " actions (" << basis.size()
         << " weights); lambda = " << settings.lambda << ", gamma = " << domain.discount() << "\n";
   lines << "  " << r.iterations.size() << " policy iterations, stopped on: " << r.stop << " (last weight change "
@@ -55,9 +55,9 @@ BaselineFit fit_trees(const Config& config, const Domain& domain, const Dataset&
   csv << "iteration,max_change,nodes\n";
   for (const FqiIteration& it : r.iterations) csv << it.iteration << "," << fmt(it.max_change) << "," << it.nodes << "\n";
   fit.files["iterations.csv"] = csv.str();
-  const nlohmann::json m = {{"format", "apibrm-extra-trees-summary"}, {"algorithm", "fqi_extra_trees"}, {"domain", domain.name()},
-                            {"config", config.to_json()}, {"config_hash", config.hash()}, {"seed", seed},
-                            {"inputs", trees.inputs()}, {"trees", trees.num_trees()}, {"nodes", trees.num_nodes()},
+  const nlohmann::json m = {{"format", "apibrm-fqi-model"}, {"format_version", kModelFormatVersion}, {"algorithm", "fqi_extra_trees"}, {"domain", domain.name()},
+                            {"config", config.to_json()}, {"config_hash", config.hash()}, {"seed", seed}, {"evaluation_point", 0},
+                            {"trees_from", "transitions.csv"}, {"inputs", trees.inputs()}, {"trees", trees.num_trees()}, {"nodes", trees.num_nodes()},
                             {"k", settings.trees.k}, {"n_min", settings.trees.n_min}, {"iterations", settings.iterations}};
   fit.files["fqi_model.json"] = m.dump(1) + "\n";
   lines << "  extra trees: M = " << settings.trees.trees << ", K = " << (settings.trees.k == 0 ? domain.state_dim() + 1 : settings.trees.k)

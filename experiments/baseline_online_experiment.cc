@@ -122,7 +122,7 @@ RunOutput run_baseline_online_experiment(const Config& config) {
   }
   const auto& lq = dynamic_cast<const LinearQFunction&>(*q);
   out.files["learning_curve.csv"] = rec.curve.str();
-  out.files["linear_model.json"] = linear_model_json(config, to_string(algorithm), lq, setup.seed);
+  out.files["linear_model.json"] = linear_model_json(config, to_string(algorithm), lq, setup.seed, options.steps);
   results["algorithm"] = to_string(algorithm);
   results["transitions"] = options.steps;
   results["episodes"] = episodes;

@@ -3,11 +3,13 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <set>
 #include <sstream>
 
 #include "config/baseline_options.h"
 #include "core/error.h"
+#include "core/parallel.h"
 #include "core/text.h"
 #include "experiments/baseline_experiment.h"
 #include "experiments/baseline_online_experiment.h"
@@ -121,6 +123,37 @@ std::string summary_md(const ComparisonRequest& q, const std::vector<Row>& rows,
   return out.str();
 }
 
+// Every algorithm of one seed, in the order of the request: its rows and its files (runs/ and data/).
+struct SeedRuns {
+  std::vector<Row> rows;
+  std::map<std::string, std::string> files;
+};
+
+SeedRuns run_seed(const ComparisonRequest& q, long seed, const std::function<void(const std::string&)>& finished) {
+  SeedRuns out;
+  std::string data;  // the seed's transitions.csv, from its first offline run
+  for (const std::string& a : q.algorithms) {
+    const Config c = run_config(q.config, a, seed);
+    const auto t0 = std::chrono::steady_clock::now();
+    RunOutput run = run_one(c);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    Row row{a, c.string("experiment.method"), seed, run.results, 0.0};
+    const nlohmann::json manifest = nlohmann::json::parse(run.files.at("manifest.json"));
+    row.learning_s = manifest["timings"].value("learning_s", wall);
+    if (run.files.count("transitions.csv")) {
+      if (data.empty()) data = run.files.at("transitions.csv");
+      else if (data != run.files.at("transitions.csv"))
+        throw std::logic_error("compare: " + a + " seed " + std::to_string(seed) + " learned from other data than the first offline run");
+    }
+    const std::string folder = "runs/" + a + "-seed" + std::to_string(seed) + "/";
+    for (auto& [name, content] : run.files) out.files[folder + name] = std::move(content);
+    out.rows.push_back(std::move(row));
+    finished(a + " seed " + std::to_string(seed) + ", " + fmt(std::round(wall * 100) / 100) + " s");
+  }
+  if (!data.empty()) out.files["data/seed-" + std::to_string(seed) + ".transitions.csv"] = data;
+  return out;
+}
+
 }  // namespace
 
 RunOutput run_comparison(const ComparisonRequest& q, const std::function<void(const std::string&)>& progress) {
@@ -130,33 +163,27 @@ RunOutput run_comparison(const ComparisonRequest& q, const std::function<void(co
     if (!seen.insert(a).second) throw ConfigError("--algorithms: " + a + " twice");
     run_config(q.config, a, q.seeds.front());
   }
+  // One slot per seed, run on the --threads threads (a run inside runs on one thread); the slots
+  // are merged in seed order, so every file but the learning times is the same on any thread count.
+  std::vector<SeedRuns> slots(q.seeds.size());
+  std::mutex progress_mutex;
+  std::size_t finished = 0;
+  const std::size_t total = q.algorithms.size() * q.seeds.size();
+  parallel_for(static_cast<long>(q.seeds.size()), [&](long i) {
+    slots[static_cast<size_t>(i)] = run_seed(q, q.seeds[static_cast<size_t>(i)], [&](const std::string& what) {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      progress("compare: [" + std::to_string(++finished) + "/" + std::to_string(total) + "] " + what);
+    });
+  });
   RunOutput out;
   std::vector<Row> rows;
   bool finite = false;
-  const size_t total = q.algorithms.size() * q.seeds.size();
-  for (long seed : q.seeds) {
-    std::string data;  // the seed's transitions.csv, from its first offline run
-    for (const std::string& a : q.algorithms) {
-      const Config c = run_config(q.config, a, seed);
-      const auto t0 = std::chrono::steady_clock::now();
-      RunOutput run = run_one(c);
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      Row row{a, c.string("experiment.method"), seed, run.results, 0.0};
-      const nlohmann::json manifest = nlohmann::json::parse(run.files.at("manifest.json"));
-      row.learning_s = manifest["timings"].value("learning_s", wall);
-      finite = finite || run.results.contains("learned_policy");
-      if (run.files.count("transitions.csv")) {
-        if (data.empty()) data = run.files.at("transitions.csv");
-        else if (data != run.files.at("transitions.csv"))
-          throw std::logic_error("compare: " + a + " seed " + std::to_string(seed) + " learned from other data than the first offline run");
-      }
-      const std::string folder = "runs/" + a + "-seed" + std::to_string(seed) + "/";
-      for (auto& [name, content] : run.files) out.files[folder + name] = std::move(content);
+  for (SeedRuns& slot : slots) {
+    for (Row& row : slot.rows) {
+      finite = finite || row.results.contains("learned_policy");
       rows.push_back(std::move(row));
-      progress("compare: [" + std::to_string(rows.size()) + "/" + std::to_string(total) + "] " + a + " seed " + std::to_string(seed) +
-               ", " + fmt(std::round(wall * 100) / 100) + " s");
     }
-    if (!data.empty()) out.files["data/seed-" + std::to_string(seed) + ".transitions.csv"] = data;
+    for (auto& [name, content] : slot.files) out.files[name] = std::move(content);
   }
   out.files["comparison.csv"] = comparison_csv(rows);
   out.summary = summary_md(q, rows, finite);

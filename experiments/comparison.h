@@ -1,5 +1,6 @@
-// `apibrm compare`: several learners on one config, seed by seed, on the same data and scored the
-// same way (docs/REFERENCE.md, "Baselines").
+// `apibrm compare`: several learners on one config, on the same data and scored the same way
+// (docs/REFERENCE.md, "Baselines"). The seeds run side by side on threads() threads (parallel.h),
+// every run inside one seed on one thread; the outputs do not depend on the thread count.
 //   - For each seed, every offline learner (lspi, lsbrm, fqi_extra_trees, and api_brm when the
 //     config is offline) learns from the same data: Method-1's episodes of that seed, or the
 //     config's sampling.transitions. The comparison checks that every offline run wrote the same
@@ -31,7 +32,7 @@ struct ComparisonRequest {
 // "1-10", "3", "1,4,7-9" → seeds; ConfigError naming --seeds otherwise.
 std::vector<long> parse_seeds(const std::string& text);
 
-// progress(line) is called once per finished run.
+// progress(line) is called once per finished run (from one thread at a time).
 RunOutput run_comparison(const ComparisonRequest& request, const std::function<void(const std::string&)>& progress);
 
 }  // namespace apibrm::experiments

@@ -29,14 +29,17 @@ std::string model_json(const Config& config, const KernelQFunction& q, long seed
   return m.dump(1) + "\n";
 }
 
-std::string linear_model_json(const Config& config, const std::string& algorithm, const LinearQFunction& q, long seed) {
+std::string linear_model_json(const Config& config, const std::string& algorithm, const LinearQFunction& q, long seed,
+                              long evaluation_point) {
   nlohmann::json m;
   m["format"] = "apibrm-linear-model";
+  m["format_version"] = kModelFormatVersion;
   m["algorithm"] = algorithm;
   m["domain"] = config.string("domain.name");
   m["config"] = config.to_json();
   m["config_hash"] = config.hash();
   m["seed"] = seed;
+  m["evaluation_point"] = evaluation_point;
   const StateBasis& b = q.basis().state_basis();
   m["basis"] = b.describe();
   if (const auto* p = dynamic_cast<const PolynomialBasis*>(&b)) {

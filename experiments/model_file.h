@@ -20,8 +20,10 @@ constexpr int kModelFormatVersion = 1;
 
 std::string model_json(const Config& config, const KernelQFunction& q, long seed, long evaluation_point);
 // linear_model.json of LSPI, LSBRM and Q-learning: the architecture (polynomial degrees, RBF centres
-// and widths) and the weights, enough to rebuild Q = φᵀw (docs/REFERENCE.md, "Output files").
-std::string linear_model_json(const Config& config, const std::string& algorithm, const LinearQFunction& q, long seed);
+// and widths) and the weights, enough to rebuild Q = φᵀw (docs/REFERENCE.md, "Output files");
+// read back by read_saved_q (saved_q.h), which rebuilds the basis from the config.
+std::string linear_model_json(const Config& config, const std::string& algorithm, const LinearQFunction& q, long seed,
+                              long evaluation_point);
 
 struct SavedModel {
   Config config;

@@ -123,6 +123,11 @@ check "offline car config (i.i.d. one-step data): scored per iteration" '[ $rc -
 check "evaluate reproduces an offline run's evaluation.csv" 'cmp -s offpend/evaluation.csv offpend_eval/evaluation.csv && [ ! -s err.txt ]'
 "$bin" evaluate pend/model.json --out pend_eval > /dev/null 2> err.txt
 check "evaluate reproduces an online run's evaluation.csv" 'cmp -s pend/evaluation.csv pend_eval/evaluation.csv'
+"$bin" run "$src/experiments/configs/offline/inverted_pendulum_lagoudakis_parr.toml" --set experiment.algorithm=fqi_extra_trees --set sampling.episodes=40 --set fqi.trees=5 --set fqi.iterations=5 --set evaluation.runs=1 --set evaluation.max_steps=30 --set output.trajectory_steps=30 --out lpfqi > /dev/null 2>&1
+"$bin" evaluate lpfqi/fqi_model.json --out lpfqi_eval > /dev/null 2> err.txt
+check "evaluate re-grows fqi_model.json's trees and reproduces the run's evaluation.csv" 'cmp -s lpfqi/evaluation.csv lpfqi_eval/evaluation.csv && grep -q "\"algorithm\": \"fqi_extra_trees\"" lpfqi_eval/manifest.json'
+rm lpfqi/transitions.csv
+bad "evaluate fqi_model.json without its transitions.csv" "transitions.csv" evaluate lpfqi/fqi_model.json --out badrun
 "$bin" reference "$src/experiments/configs/car_on_hill_online_local.toml" --nodes 41,41 --out ref_car > ref_out.txt 2> err.txt; rc=$?
 check "reference: the car's grid VI is scored" '[ $rc -eq 0 ] && [ -s ref_car/evaluation.csv ] && [ -s ref_car/trajectory.csv ] && grep -q "result: score" ref_out.txt && grep -q grid_vi ref_car/manifest.json'
 "$bin" reference "$src/experiments/configs/car_on_hill_online_local.toml" --nodes 41,41 --out ref_car2 > /dev/null 2>&1

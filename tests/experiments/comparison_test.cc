@@ -49,6 +49,12 @@ TEST(Comparison, SameDataSameRowsForEveryThreadCount) {
   EXPECT_EQ(a.files.at("data/seed-1.transitions.csv"), a.files.at("runs/lspi-seed1/transitions.csv"));
   EXPECT_NE(a.files.at("data/seed-1.transitions.csv"), a.files.at("data/seed-2.transitions.csv"));
   EXPECT_EQ(without_times(a.files.at("comparison.csv")), without_times(b.files.at("comparison.csv")));
+  ASSERT_EQ(a.files.size(), b.files.size());
+  for (const auto& [name, content] : a.files) {  // the seeds ran side by side on 2 threads
+    if (name.find("manifest.json") == std::string::npos && name != "comparison.csv" && name != "summary.md") {
+      EXPECT_EQ(content, b.files.at(name)) << name;
+    }
+  }
   EXPECT_NE(a.files.at("comparison.csv").find("\nlsbrm,offline,1,1000,"), std::string::npos) << a.files.at("comparison.csv");
   EXPECT_NE(a.summary.find("| lspi | offline | 2/2"), std::string::npos) << a.summary;
 }
