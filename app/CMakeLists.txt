@@ -8,6 +8,8 @@ add_library(apibrm_cli OBJECT
   config_flags.cc
   check_common.cc
   run_command.cc
+  config_command.cc
+  figures_command.cc
   compare_command.cc
   svr_command.cc
   simulate_command.cc
@@ -24,3 +26,12 @@ target_link_libraries(apibrm_cli PUBLIC apibrm::experiments Boost::program_optio
 add_executable(apibrm main.cc)
 target_link_libraries(apibrm PRIVATE apibrm_cli apibrm_warnings)
 set_target_properties(apibrm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})  # build/release/apibrm
+
+# `apibrm figures` hands over to paper_figures/figures.py in this source tree, with Debian's Python
+# (the one python3-matplotlib installs into) unless another is found first.
+find_program(APIBRM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT APIBRM_PYTHON)
+  set(APIBRM_PYTHON python3)
+endif()
+set_source_files_properties(figures_command.cc PROPERTIES COMPILE_DEFINITIONS
+  "APIBRM_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";APIBRM_PYTHON=\"${APIBRM_PYTHON}\"")

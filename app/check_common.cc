@@ -13,7 +13,10 @@ nlohmann::json check_manifest(const std::string& name, const Config* config) {
   nlohmann::json manifest;
   manifest["apibrm_version"] = APIBRM_VERSION;
   manifest["command"] = "check " + name;
-  if (config) manifest["config"] = config->to_json();
+  if (config) {
+    manifest["config"] = config->to_json();
+    manifest["config_hash"] = config->hash();
+  }
   return manifest;
 }
 

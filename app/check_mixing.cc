@@ -78,11 +78,21 @@ int check_mixing(const Args& args) {
   return 0;
 }
 
+// One path per (process, n): the estimate at every lag against the exact β(a); the stdout table is
+// the largest error over the lags.
+struct CalibrationCell {
+  theory::MixingEstimate estimate;
+  Vector exact;
+};
+
 int check_mixing_calibration(const Args& args) {
-  const long max_n = args.integer("--max-n");
+  const long max_n = args.integer("--max-n"), bootstrap = args.integer("--bootstrap");
   const std::uint64_t seed = static_cast<std::uint64_t>(args.integer("--seed"));
   require(max_n >= 1000, "--max-n", static_cast<double>(max_n), ">= 1000");
+  require(bootstrap >= 0 && bootstrap <= 10000, "--bootstrap", static_cast<double>(bootstrap), "in [0, 10000]");
   const std::vector<theory::CalibrationProcess> procs = theory::calibration_processes();
+  std::ostringstream csv;
+  csv << "process,n,lag,beta_exact,beta_hat,ci_low,ci_high,estimator\n";
   std::cout << "max over a = 1..10 of |beta_hat(a) - beta(a)| (plug-in on the chains, histogram on AR(1)), seed " << seed << "\n\n| n |";
   for (const auto& p : procs) std::cout << " " << p.name << " |";
   std::cout << "\n|---|";
@@ -94,14 +104,24 @@ int check_mixing_calibration(const Args& args) {
       Rng rng(seed * 1000003ULL + k);
       const Matrix path = theory::simulate_path(procs[k], n, rng);
       theory::MixingOptions o;
-      o.bootstrap = 0;
-      const theory::MixingEstimate e = theory::estimate_mixing(path, o);
+      o.bootstrap = static_cast<int>(bootstrap);
+      o.seed = seed;
+      const CalibrationCell c{theory::estimate_mixing(path, o), theory::exact_beta(procs[k], 10)};
+      for (Index a = 0; a < c.exact.size(); ++a)
+        csv << procs[k].name << "," << n << "," << a + 1 << "," << fmt(c.exact(a)) << "," << fmt(c.estimate.beta(a)) << ","
+            << (bootstrap > 0 ? fmt(c.estimate.ci_low(a)) + "," + fmt(c.estimate.ci_high(a)) : std::string(",")) << ","
+            << (c.estimate.finite ? "plug_in" : "histogram") << "\n";
       char buf[32];
-      std::snprintf(buf, sizeof buf, " %.4f |", (e.beta - theory::exact_beta(procs[k], 10)).cwiseAbs().maxCoeff());
+      std::snprintf(buf, sizeof buf, " %.4f |", (c.estimate.beta - c.exact).cwiseAbs().maxCoeff());
       std::cout << buf << std::flush;
     }
     std::cout << "\n";
   }
+  nlohmann::json manifest = check_manifest("mixing-calibration", nullptr);
+  manifest["seed"] = seed;
+  manifest["max_n"] = max_n;
+  manifest["bootstrap"] = bootstrap;
+  std::cout << "  wrote " << write_check_folder(args, "mixing-calibration", {{"calibration.csv", csv.str()}}, manifest) << "\n";
   return 0;
 }
 
@@ -127,8 +147,13 @@ const RegisterCommand registered_calibration({
     "check mixing-calibration",
     "the mixing estimators against the exact beta(a) on three finite chains and two Gaussian AR(1) processes",
     "",
-    {{"--max-n", "N", "1000000", "the longest path, n = 10^3 .. N"}, {"--seed", "N", "1", "the seed of the simulated paths"}},
-    "Prints a Markdown table of max over a = 1..10 of |beta_hat(a) - beta(a)| for n = 10^3, 10^4, ... on stdout.",
+    {{"--max-n", "N", "1000000", "the longest path, n = 10^3 .. N"},
+     {"--seed", "N", "1", "the seed of the simulated paths and of the bootstrap"},
+     {"--bootstrap", "B", "0", "bootstrap replicates of each estimate's interval (0: none, the columns left empty)"},
+     out_flag("runs/mixing-calibration"), overwrite_flag()},
+    "Prints a Markdown table of max over a = 1..10 of |beta_hat(a) - beta(a)| for n = 10^3, 10^4, ... on stdout, and writes "
+    "calibration.csv (process, n, lag, beta_exact, beta_hat, ci_low, ci_high, estimator: one row per lag of every path) "
+    "and manifest.json.",
     check_mixing_calibration,
 });
 

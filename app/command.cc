@@ -85,7 +85,7 @@ std::string overview_help(const std::string& group) {
     label.resize(std::max<size_t>(label.size() + 2, 28), ' ');
     out << label << wrap(c.summary, 28, 100) << "\n";
   }
-  out << "\n'apibrm help COMMAND' or 'apibrm COMMAND --help' shows a command's flags and defaults.\n";
+  out << "\n'apibrm help COMMAND' or 'apibrm COMMAND --help' shows a command's flags and defaults; 'apibrm --version' the version.\n";
   if (group.empty()) out << "'apibrm run' with no config runs the default experiment: offline API-BRMe on the 8-state chain walk.\n";
   return out.str();
 }

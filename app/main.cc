@@ -1,5 +1,6 @@
 // The `apibrm` command line: dispatches to the command table (app/command.h).
-//   apibrm COMMAND [arguments]; apibrm check NAME [arguments]; apibrm help [COMMAND]; apibrm --help
+//   apibrm COMMAND [arguments]; apibrm check NAME [arguments]; apibrm help [COMMAND]; apibrm --help;
+//   apibrm --version
 // Exit codes: 0 ok, 2 bad input (one line on stderr naming what is wrong), 1 internal failure.
 #include <exception>
 #include <iostream>
@@ -61,6 +62,10 @@ int dispatch(std::vector<std::string> args) {
     return 2;
   }
   if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") return help(args);
+  if (args[0] == "--version" && args.size() == 1) {
+    std::cout << "apibrm " << APIBRM_VERSION << "\n";
+    return 0;
+  }
   const Command& c = take_command(args);
   if (c.raw_flags) return c.run(Args(args));
   const Args parsed(c.name, c.flags, c.positional, args);

@@ -63,7 +63,7 @@ nlohmann::json manifest_of(const Config& config, const theory::ReferenceControll
   m["results"] = {{"score", ev.score}, {"balancing_steps", ev.mean_steps}, {"survived_fraction", ev.survived_fraction},
                   {"goal_fraction", ev.goal_fraction}, {"trajectory_steps", traj.steps}, {"trajectory_terminal", traj.terminal},
                   {"trajectory_goal", traj.goal}};
-  m["files"] = {"evaluation.csv", "trajectory.csv"};
+  m["files"] = {"evaluation.csv", "trajectory.csv", "policy_grid.csv"};
   return m;
 }
 
@@ -87,6 +87,7 @@ int reference(const Args& args) {
   experiments::RunFolder folder(target, args.on("--overwrite"));
   folder.write("evaluation.csv", experiments::evaluation_csv(*domain, ev));
   folder.write("trajectory.csv", traj.csv);
+  folder.write("policy_grid.csv", experiments::policy_grid_csv(*domain, *ref.q, cs.slice));
   folder.write("manifest.json", manifest_of(config, ref, ev, traj, build_s).dump(2) + "\n");
   folder.commit();
   std::cout << "apibrm reference: " << domain->name() << " — " << ref.description << " (" << ref.iterations << " iterations, "
@@ -95,7 +96,7 @@ int reference(const Args& args) {
             << (traj.goal ? ", reached the goal" : traj.terminal ? ", ended in a terminal state" : ", no terminal state within the cap")
             << "\n  result: score " << fmt(ev.score) << ", balancing steps " << fmt(ev.mean_steps) << "/" << cs.eval.max_steps
             << ", survived " << fmt(ev.survived_fraction) << ", goal " << fmt(ev.goal_fraction) << "\n  wrote " << target.string()
-            << "/ (evaluation.csv, trajectory.csv, manifest.json)\n";
+            << "/ (evaluation.csv, trajectory.csv, policy_grid.csv, manifest.json)\n";
   return 0;
 }
 
@@ -118,7 +119,7 @@ const RegisterCommand registered({
     "linearisation at the zero state (cart-pole: theta, theta-dot, x, x-dot; bicycle: omega, omega-dot, theta, "
     "theta-dot, and psi when riding, with its setpoint kept within 0.2 rad of the current heading), cost "
     "diag(1/scale^2), projected onto the domain's actions by a one-step lookahead on the noise-free model. The evaluation uses the config's grid, runs, caps and seed, with the episode streams of a run's final "
-    "evaluation, so the numbers stand beside a run's. Writes evaluation.csv, trajectory.csv and manifest.json.",
+    "evaluation, so the numbers stand beside a run's. Writes evaluation.csv, trajectory.csv, policy_grid.csv (the greedy action and V on the slice grid, as a run writes it) and manifest.json.",
     reference,
 });
 

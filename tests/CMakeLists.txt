@@ -101,3 +101,9 @@ add_test(NAME docs_stand_alone COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/docs_
 add_test(NAME results_tables COMMAND python3 ${PROJECT_SOURCE_DIR}/experiments/scripts/readings_tables.py
          --results ${PROJECT_SOURCE_DIR}/docs/results/readings --check ${PROJECT_SOURCE_DIR}/docs/RESULTS.md)
 set_tests_properties(reference_docs docs_stand_alone results_tables PROPERTIES LABELS unit)
+
+# apibrm figures --quick: every figure drawn, valid, traced to its runs (tests/paper_figures_test.py);
+# with the Python that `apibrm figures` itself uses (the one with matplotlib, app/CMakeLists.txt).
+add_test(NAME paper_figures_quick
+  COMMAND ${APIBRM_PYTHON} ${PROJECT_SOURCE_DIR}/tests/paper_figures_test.py --bin $<TARGET_FILE:apibrm> --src ${PROJECT_SOURCE_DIR})
+set_tests_properties(paper_figures_quick PROPERTIES LABELS smoke TIMEOUT 600)

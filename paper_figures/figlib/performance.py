@@ -1,0 +1,31 @@
+"""Figs. 5.7, 5.12, 5.18 (left), 5.22 and 5.24: the score and the balancing time of the greedy policy
+along online learning (learning_curve.csv's scored rows), mean and 95 % band over the seeds, for
+API-BRMε under each reading and for the online baselines of the same comparison."""
+from . import panels
+from .online import seeds
+from .style import new_figure
+
+BASELINE_NAMES = {"lspi": "online LSPI", "q_learning": "Q-learning with experience replay"}
+
+
+def draw(runs, figure, second="balancing_steps", second_label="balancing steps (of the evaluation cap)", dt=0.1,
+         baselines=("lspi", "q_learning")):
+    fig, axes = new_figure(figure, 1, 2)
+    series = {}
+    groups = [("defaults", "api_brm", "API-BRMε, default readings"), ("bias_absorbing", "api_brm", "API-BRMε, bias absorbing")]
+    for reading, algorithm, name in groups + [("defaults", b, BASELINE_NAMES[b]) for b in baselines]:
+        folders = seeds(runs[reading], algorithm)
+        if not folders:
+            continue
+        style_key = reading if algorithm == "api_brm" else algorithm
+        for k, column in enumerate(["score", second]):
+            xs, mean = panels.curves(axes[0][k], folders, "sim_time_s", column, reading=style_key,
+                                     label=name)
+            series[f"{style_key}/{column}"] = mean
+            series[f"{style_key}/{column}/time"] = xs
+    axes[0][0].set_ylabel("score: mean discounted return over the grid of initial states")
+    axes[0][1].set_ylabel(second_label)
+    for ax in axes[0]:
+        ax.set_xlabel("simulated time of online learning (s)")
+        ax.legend(fontsize=8)
+    return fig, series
