@@ -12,5 +12,4 @@ FIGURE = Figure(
           "Q-learning with experience replay on the same seeds (docs/RESULTS.md §5-6).",
     runs=lambda quick: online.runs("cart_pole_online", quick),
     draw=lambda runs, f: performance.draw(runs, f),
-    headline=True,
 )

@@ -37,7 +37,8 @@ def draw(runs, figure):
     panels.grid_map(axes[0][1], table, "greedy", "p", "p_dot", discrete_actions=2)
     panels.action_legend(axes[0][1], ["−4 (a = −a_m)", "+4 (a = +a_m)"])
     m = runs["reference"].manifest()
-    axes[0][1].set_title(f"near-optimal policy: {m['controller']['description']}", fontsize=8)
+    nodes = "×".join(str(int(round(len(set(table[c]))))) for c in ("p", "p_dot"))
+    axes[0][1].set_title(f"near-optimal policy: {m['controller']['kind']} (apibrm reference), drawn on a {nodes} grid", fontsize=10)
     return fig, {"hill": hs, "reference_policy": table["greedy"]}
 
 

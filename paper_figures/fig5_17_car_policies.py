@@ -11,5 +11,4 @@ FIGURE = Figure(
           "bias form (bottom); compare with Fig. 5.14's near-optimal policy and Fig. 5.15's LSPI.",
     runs=lambda quick: online.runs("car_on_hill_online", quick),
     draw=lambda runs, f: policies.draw(runs, f, "p", "p_dot", ["−a_m", "+a_m"]),
-    headline=True,
 )

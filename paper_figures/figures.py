@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Every Chapter 5 figure and the theory figures, redrawn from this project's own runs.
 
-usage: figures.py --bin build/release/apibrm [--quick] [--only 5.6,rate] [--out DIR] [--list]
+usage: figures.py --bin build/release/apibrm [--quick] [--only 5.6,rate] [--out DIR] [--list | --publish]
 (`apibrm figures` runs this with itself as --bin.)
 
 The runs each figure needs (figlib/runs.py) are made when missing or stale, one progress line each;
@@ -32,6 +32,8 @@ def parse():
     p.add_argument("--only", default="", help="figure numbers or theory names, comma-separated")
     p.add_argument("--threads", type=int, default=0)
     p.add_argument("--list", action="store_true", help="the figures, their runs and whether each is current")
+    p.add_argument("--publish", action="store_true",
+                   help="after a full run: headline figures to docs/figures/, thumbnails, paper_figures/README.md")
     return p.parse_args()
 
 
@@ -59,6 +61,13 @@ def main():
     except ValueError as e:
         fail(str(e))
     mode = "quick" if args.quick else "full"
+    if args.publish:
+        from figlib import publish
+
+        missing = publish.publish(figures, args.out, SOURCE)
+        print(f"figures: published {len(figures) - len(missing)} thumbnails and paper_figures/README.md; "
+              f"not drawn in {args.out}: {', '.join(missing) or 'none'}")
+        return 0
     os.makedirs(args.out, exist_ok=True)
     try:
         store = runlib.RunStore(os.path.abspath(args.bin), SOURCE, os.path.join(args.out, "runs", mode), args.threads)
@@ -87,7 +96,7 @@ def main():
         sidecar.write_sidecar(os.path.join(args.out, f.stem + ".json"), f, runs, series, args.out)
         print(f"figures: wrote {os.path.join(args.out, f.stem)}.png (.pdf, .json)", file=sys.stderr, flush=True)
     print(f"figures: {len(figures)} figures from {len(specs)} runs ({len(store.made)} made, "
-          f"{len(specs) - len(store.made)} current) in {time.time() - t0:.0f} s, in {args.out}/")
+          f"{len(specs) - len(store.made)} current) in {time.time() - t0:.0f} s, in {args.out}/", flush=True)
     return 0
 
 

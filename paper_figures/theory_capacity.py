@@ -1,4 +1,6 @@
 """Theory figure: the eigenvalue decay of the Gram matrices and the fitted capacity α (`apibrm check capacity`)."""
+import math
+
 from figlib.registry import Figure
 from figlib.runs import RunSpec
 from figlib.style import new_figure
@@ -23,10 +25,12 @@ def draw(runs, figure):
         ax.loglog([a for a, _ in keep], [b for _, b in keep], ".", color="#1f4e96", label="eigenvalues of K/n")
         f = fits.where(kernel=kernel)[0]
         first, last, b = int(fits["window_first"][f]), int(fits["window_last"][f]), fits["b"][f]
-        anchor = dict(keep).get(first)
-        if anchor:
-            xs = list(range(first, last + 1))
-            ax.loglog(xs, [anchor * (x / first) ** (-b) for x in xs], "-", color="#c8443a", lw=2,
+        window = [(a, v) for a, v in keep if first <= a <= last]
+        if window:
+            # the line of slope −b through the window's points in the least-squares sense (its intercept)
+            c = sum(math.log(v) + b * math.log(a) for a, v in window) / len(window)
+            xs = [a for a, _ in window]
+            ax.loglog(xs, [math.exp(c) * x ** (-b) for x in xs], "-", color="#c8443a", lw=2,
                       label=f"fit λ_i ~ i^−{b:.2f} on i = {first}..{last}: α = 1/b = {fits['alpha'][f]:.3f} "
                             f"[{fits['alpha_ci_low'][f]:.3f}, {fits['alpha_ci_high'][f]:.3f}]")
         ax.set_xlabel("index i")

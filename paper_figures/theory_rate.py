@@ -53,4 +53,5 @@ FIGURE = Figure(
           "α = 0.5), the log-log slope fitted by `apibrm check rate` with its bootstrap interval, and the bound's exponent.",
     runs=runs,
     draw=draw,
+    headline=True,
 )

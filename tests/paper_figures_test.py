@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""`apibrm figures --quick` end to end: every figure of the registry is drawn as a PNG of at least
+"""`apibrm figures --quick` end to end, and the committed paper_figures/README.md, thumbnails and
+headline figures against the figure table. Every figure of the registry is drawn as a PNG of at least
 600 × 400 pixels, a PDF and a sidecar whose checksums match the run files it names; a second call
 keeps every run (they are current) and redraws the same series; a changed request or config hash
 makes a run stale; an unknown figure is one line on stderr and exit 2.
@@ -29,7 +30,7 @@ def main():
     p.add_argument("--src", required=True)
     args = p.parse_args()
     sys.path.insert(0, os.path.join(args.src, "paper_figures"))
-    from figlib import registry, sidecar
+    from figlib import publish, registry, sidecar
 
     failures = []
 
@@ -42,6 +43,12 @@ def main():
     first = subprocess.run([args.bin, "figures", "--quick", "--out", out], capture_output=True, text=True)
     check(first.returncode == 0, f"apibrm figures --quick exits 0 (got {first.returncode}: {first.stderr[-2000:]})")
     figures = registry.all_figures()
+    committed = open(os.path.join(args.src, "paper_figures", "README.md")).read()
+    check(committed == publish.readme_text(figures),
+          "paper_figures/README.md is what the figure table writes (figures.py --publish after a full run)")
+    for f in figures:
+        if f.headline:
+            check(os.path.exists(os.path.join(args.src, "docs", "figures", f.stem + ".png")), f"docs/figures/{f.stem}.png")
     expected = [f"5.{k}" for k in list(range(2, 9)) + list(range(10, 21)) + list(range(22, 26))] + \
         ["mixing", "rate", "concentrability", "capacity", "bound"]
     check(sorted(f.number for f in figures) == sorted(expected), f"the registry has every figure: {[f.number for f in figures]}")
