@@ -74,6 +74,7 @@ int check_bound(const Args& args) {
   summary << "  result: the bound " << (all_fms ? "holds" : "FAILS") << " (FMS 2010 form) and " << (all_thesis ? "holds" : "FAILS")
           << " (thesis form) for K = 1.." << qs.size() << "\n";
   nlohmann::json manifest = check_manifest("bound", &config);
+  manifest["request_config_hash"] = config_of(args, true).hash();  // before --max-k set api.iterations (apibrm config's hash)
   manifest["seed"] = setup.seed;
   manifest["results"] = {{"rows", rows}, {"holds_fms", all_fms}, {"holds_thesis", all_thesis}, {"r_max", r_max}};
   const std::string written = write_check_folder(args, "bound-seed" + std::to_string(setup.seed), {{"bound.csv", csv.str()}}, manifest);

@@ -7,7 +7,7 @@ FIGURE = Figure(
     caption="(The caption is not in the thesis' text; line 8129:) \"fig. 5.6 shows a subsequence of policies found during "
             "representative run taken after simulation times t = 10s,50s,200s,1000s.\"",
     thesis_line=8129,
-    shows="the greedy action over (θ, θ̇) of online API-BRMε's seed 1 after 10, 50 and 200 s and at the end (1000 s; "
+    shows="the greedy action over (θ, dθ/dt) of online API-BRMε's seed 1 after 10, 50 and 200 s and at the end (1000 s; "
           "--quick: 210 s), under the default readings (top) and the thesis' bias form (bottom).",
     runs=lambda quick: online.runs("inverted_pendulum_online", quick),
     draw=lambda runs, f: policies.draw(runs, f, "theta", "theta_dot", ["−50 N", "0 N", "+50 N"]),

@@ -16,7 +16,7 @@ FIGURE = Figure(
             "Method-3 (online growth) with a fixed initial state S0 = (0,0) an optimal local approximation can be found in "
             "less then 30s of simulation time.\"",
     thesis_line=8143,
-    shows="θ, θ̇ and the force of every learning transition of experiments/configs/inverted_pendulum_growth.toml, seed 1, "
+    shows="θ, dθ/dt and the force of every learning transition of experiments/configs/inverted_pendulum_growth.toml, seed 1, "
           "over the first 120 s (trials of at most 30 s from (0, 0), the data grown every 30 s).",
     runs=runs,
     draw=lambda runs, f: trials.draw(runs, f, "growth", ["theta", "theta_dot"], ["−50 N", "0 N", "+50 N"], 120,

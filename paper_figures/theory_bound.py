@@ -13,9 +13,10 @@ def draw(runs, figure):
     t = runs["bound"].table("bound.csv")
     fig, axes = new_figure(figure, 1, 2)
     ax = axes[0][0]
-    ax.semilogy(t["K"], t["loss"], "o-", color="#1f4e96", label="measured loss ‖Q* − Q^π_K‖₁,ρ (exact)")
-    ax.semilogy(t["K"], t["rhs_fms"], "s--", color="#c8443a", label="bound, Farahmand-Munos-Szepesvári form")
-    ax.semilogy(t["K"], t["rhs_thesis"], "^:", color="#2a8a4a", label="bound, the thesis' printed form")
+    ax.plot(t["K"], t["loss"], "o-", color="#1f4e96", label="measured loss ‖Q* − Q^π_K‖₁,ρ (exact; 0 is drawn at 0)")
+    ax.plot(t["K"], t["rhs_fms"], "s--", color="#c8443a", label="bound, Farahmand-Munos-Szepesvári form")
+    ax.plot(t["K"], t["rhs_thesis"], "^:", color="#2a8a4a", label="bound, the thesis' printed form")
+    ax.set_yscale("symlog", linthresh=1e-3)  # the loss reaches exactly 0 once the optimal policy is found
     ax.set_xlabel("policy iterations K")
     ax.set_ylabel("loss and bound (return units)")
     ax.legend(fontsize=8)

@@ -28,12 +28,15 @@ def draw(runs, figure):
         slope, lo, hi = fits["slope"][fit], fits["ci_low"][fit], fits["ci_high"][fit]
         positive = [(n, m) for n, m in zip(ns, means) if m > 0]
         if positive:
-            n0, m0 = positive[0]
-            line = [m0 * (n / n0) ** slope for n in ns]
-            ax.plot(ns, line, "-", color="#c8443a", label=f"fitted slope {slope:.3f} [{lo:.3f}, {hi:.3f}]")
+            # lines of the fitted slope and of the bound's exponent through the means (least squares in log-log)
+            def through(exponent):
+                c = sum(math.log(m) - exponent * math.log(n) for n, m in positive) / len(positive)
+                return [math.exp(c) * n ** exponent for n in ns]
+
+            ax.plot(ns, through(slope), "-", color="#c8443a", label=f"fitted slope {slope:.3f} [{lo:.3f}, {hi:.3f}]")
             bound = fits["bound_exponent"][fit]
             if not math.isnan(bound):
-                ax.plot(ns, [m0 * (n / n0) ** bound for n in ns], "--", color="#2a8a4a", label=f"the bound's exponent {bound:.3f}")
+                ax.plot(ns, through(bound), "--", color="#2a8a4a", label=f"the bound's exponent {bound:.3f}")
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("samples n")

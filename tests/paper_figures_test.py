@@ -76,13 +76,14 @@ def main():
     r = json.load(open(request))
     r["flags"] = r["flags"] + ["--changed"]
     json.dump(r, open(request, "w"))
-    manifest = os.path.join(runs, "chain_walk_bound", "manifest.json")
+    manifest = os.path.join(runs, "pendulum_capacity.quick", "manifest.json")
     m = json.load(open(manifest))
     m["config_hash"] = "0000000000000000"
     json.dump(m, open(manifest, "w"))
     listing = subprocess.run([args.bin, "figures", "--quick", "--out", out, "--list"], capture_output=True, text=True)
     check("chain_walk_8.compare: made by another request" in listing.stdout, f"a changed request is stale: {listing.stdout}")
-    check("chain_walk_bound: config hash 0000000000000000" in listing.stdout, "a changed config hash is stale")
+    check("pendulum_capacity.quick: config hash 0000000000000000" in listing.stdout, f"a changed config hash is stale: {listing.stdout}")
+    check("chain_walk_bound: current" in listing.stdout, "check bound's run is current (its request_config_hash)")
     bad = subprocess.run([args.bin, "figures", "--quick", "--out", out, "--only", "9.9"], capture_output=True, text=True)
     check(bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1 and "9.9" in bad.stderr,
           f"an unknown figure: exit 2 and one line ({bad.returncode}: {bad.stderr})")

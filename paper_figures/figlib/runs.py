@@ -85,8 +85,11 @@ class RunStore:
         if m.get("apibrm_version") != self.version:
             return f"made by apibrm {m.get('apibrm_version')}, this is {self.version}"
         want = self.expected_hash(spec)
-        if want is not None and m.get("config_hash") != want:
-            return f"config hash {m.get('config_hash')}, the request resolves to {want}"
+        # A command that changes the config it was given (check bound sets api.iterations from --max-k)
+        # records the given config's hash as request_config_hash.
+        have = m.get("request_config_hash", m.get("config_hash"))
+        if want is not None and have != want:
+            return f"config hash {have}, the request resolves to {want}"
         try:
             with open(folder + ".request.json") as f:
                 if json.load(f) != spec.request():

@@ -39,7 +39,8 @@ def finish(fig, figure, runs, out_dir, version):
     text = f"{label} (line {figure.thesis_line}): {figure.caption}\nThis figure: {figure.shows}"
     wrapped = "\n".join(textwrap.fill(part, 170) for part in text.split("\n"))
     lines = wrapped.count("\n") + 1
-    footer = f"apibrm {version} · runs: {', '.join(sorted(runs))} · sidecar {figure.stem}.json"
+    names = ", ".join(sorted(runs))
+    footer = f"apibrm {version} · runs: {names if len(names) < 120 else f'{len(runs)} (named in the sidecar)'} · sidecar {figure.stem}.json"
     bottom = 0.04 + 0.022 * (lines + 1)
     bars = getattr(fig, "_apibrm_colorbars", [])
     fig.tight_layout(rect=(0, bottom, 0.9 if bars else 1, 0.95))
