@@ -26,12 +26,12 @@ def draw(runs, figure):
     shots = snapshots(lspi)
     fig, axes = new_figure(figure, 2, max(len(shots), 2))
     series = {}
-    for k, (basis, name) in enumerate((("rbf_grid", "13 × 13 Gaussians"), ("bilinear", "13 × 13 bilinear"))):
+    for k, (basis, name) in enumerate((("rbf_grid", "Gaussians"), ("bilinear", "bilinear"))):
         run = runs[f"offline_{basis}"]
         grid = [n for n in run.names("policy_grid_")][0]
         panels.grid_map(axes[0][k], run.table(grid), "greedy", "p", "p_dot", discrete_actions=2)
         score = run.manifest()["results"]["score"]
-        axes[0][k].set_title(f"offline LSPI, {name}, final policy (score {score:.3f})", fontsize=9)
+        axes[0][k].set_title(f"offline LSPI, 13 × 13 {name}: score {score:.3f}", fontsize=9)
         series[f"offline/{basis}"] = run.table(grid)["greedy"]
     for k in range(2, axes.shape[1]):
         axes[0][k].axis("off")
