@@ -118,10 +118,16 @@ void judge_by_reading(Claim& claim, const std::string& recorded,
   const ReadingVerdict& d = claim.by_reading.front();  // the defaults come first
   claim.verdict = d.verdict;
   std::string differ;
-  for (const ReadingVerdict& r : claim.by_reading)
-    if (r.verdict != d.verdict && r.verdict != "not run") differ += (differ.empty() ? "" : ", ") + r.reading + " " + r.verdict;
-  claim.numbers = d.reading + ": " + d.numbers + "; reference controller: " + claim.reference + "; " +
-                  (differ.empty() ? "no other reading changes the verdict" : "other verdicts: " + differ);
+  size_t others_run = 0;
+  for (const ReadingVerdict& r : claim.by_reading) {
+    if (&r == &d || r.verdict == "not run") continue;
+    ++others_run;
+    if (r.verdict != d.verdict) differ += (differ.empty() ? "" : ", ") + r.reading + " " + r.verdict;
+  }
+  const std::string others = others_run == 0 ? "no other reading was run"
+                             : differ.empty() ? "no other reading changes the verdict"
+                                              : "other verdicts: " + differ;
+  claim.numbers = d.reading + ": " + d.numbers + "; reference controller: " + claim.reference + "; " + others;
 }
 
 }  // namespace apibrm::theory
