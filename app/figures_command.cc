@@ -46,7 +46,7 @@ const RegisterCommand registered({
     "figures",
     "redraw every Chapter 5 figure and the theory figures from this project's own runs (PNG and PDF)",
     "",
-    {{"--quick", "", "", "small runs (about 3 minutes in all), for the test suite and a first look"},
+    {{"--quick", "", "", "small runs (under a minute here), for the test suite and a first look"},
      {"--only", "LIST", "", "the figures to draw (default: all), by thesis number like 5.6,5.7 or theory name like rate,mixing"},
      {"--out", "DIR", "", "where the figures, their sidecars and the runs they need go (default: paper_figures/out of the source tree)"},
      {"--list", "", "", "print the figures with their runs and whether each run is current, then stop"},

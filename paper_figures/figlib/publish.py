@@ -13,7 +13,7 @@ each reading only the CSV and JSON files that runs write; the shared parts are i
 
 ```sh
 ./build/release/apibrm figures            # every figure, making the runs it needs (about 2 hours on 2 cores)
-./build/release/apibrm figures --quick    # small runs, about 2 minutes: what the test suite draws
+./build/release/apibrm figures --quick    # small runs, under a minute: what the test suite draws
 ./build/release/apibrm figures --only 5.6,5.7 --out /tmp/figs
 ./build/release/apibrm figures --list     # the figures, their runs, and whether each run is current
 ```
