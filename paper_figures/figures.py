@@ -55,6 +55,7 @@ def main():
     except ImportError:
         fail(f"{sys.executable} has no matplotlib (Debian: apt-get install python3-matplotlib)")
     from figlib import registry, runs as runlib, sidecar, style
+    from figlib.tables import RunFolder
 
     try:
         figures = registry.select(registry.all_figures(), args.only)
@@ -88,8 +89,6 @@ def main():
     except runlib.RunError as e:
         fail(str(e))
     for f in figures:
-        from figlib.tables import RunFolder
-
         runs = {name: RunFolder(spec.key, folders[spec.key].path) for name, spec in f.runs(args.quick).items()}
         fig, series = f.draw(runs, f)
         style.finish(fig, f, [spec.key for spec in f.runs(args.quick).values()], args.out, store.version)

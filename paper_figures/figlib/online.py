@@ -4,6 +4,8 @@ readings, and one of API-BRMε under the thesis' own bias form (svr.bias_coeffic
 the reading that changes the pendulum's and the cart-pole's verdicts, docs/RESULTS.md §5). Seed 1
 is the representative run; the bands use the seeds of docs/RESULTS.md (10 under the defaults, 5
 under the other reading, as the readings matrix)."""
+import os
+
 from .runs import RunSpec
 
 # The small versions (--quick): a short online budget and a light evaluation, per config.
@@ -44,11 +46,8 @@ def runs(config, quick):
 
 def seeds(folder, algorithm="api_brm"):
     """The run folders of one algorithm inside a comparison, in seed order."""
-    names = [n for n in folder.names("") if n == "runs"]
-    if not names:
+    runs = os.path.join(folder.path, "runs")
+    if not os.path.isdir(runs):
         raise FileNotFoundError(f"{folder.path}: not a comparison folder (no runs/)")
-    import os
-
-    subs = sorted((n for n in os.listdir(os.path.join(folder.path, "runs")) if n.startswith(algorithm + "-seed")),
-                  key=lambda n: int(n.split("seed")[1]))
+    subs = sorted((n for n in os.listdir(runs) if n.startswith(algorithm + "-seed")), key=lambda n: int(n.split("seed")[1]))
     return [folder.sub(f"runs/{n}") for n in subs]

@@ -63,10 +63,6 @@ class RunFolder:
     def table(self, name):
         return Table(self.file(name))
 
-    def json(self, name="manifest.json"):
-        with open(self.file(name)) as f:
-            return json.load(f)
-
     def has(self, name):
         return os.path.exists(os.path.join(self.path, name))
 
