@@ -134,6 +134,8 @@ check "reference: the car's grid VI is scored" '[ $rc -eq 0 ] && [ -s ref_car/ev
 check "reference: same seed, same evaluation.csv" 'cmp -s ref_car/evaluation.csv ref_car2/evaluation.csv'
 bad "reference: unknown controller" "--controller pid" reference "$src/experiments/configs/car_on_hill_online_local.toml" --controller pid --out badrun
 bad "reference: lqr has no car equilibrium" "--controller lqr" reference "$src/experiments/configs/car_on_hill_online_local.toml" --controller lqr --out badrun
+bad "mixing-calibration: bootstrap out of range" "--bootstrap" check mixing-calibration --max-n 1000 --bootstrap -1 --out badrun
+bad "config: unknown key" "svr.CC" config --set svr.CC=1
 bad "evaluate: only evaluation keys" "--set svr.C=2" evaluate offpend/model.json --set svr.C=2 --out badrun
 printf '{"format": "apibrm-model", "format_version": 7}' > old.json
 bad "evaluate: another format version" "format version 7" evaluate old.json --out badrun
