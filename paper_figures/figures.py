@@ -48,6 +48,19 @@ def collect_runs(figures, quick):
     return specs
 
 
+def list_figures(figures, specs, store, quick):
+    """Each figure's runs, whether each is current and how long it took to make; the total."""
+    for f in figures:
+        print(f"{f.number:16} {f.stem}")
+        for name, spec in f.runs(quick).items():
+            made = store.making_time(spec)
+            took = f" (made in {made['seconds']:.0f} s, --threads {made['threads']})" if made else ""
+            print(f"    {name:14} {spec.key}: {store.staleness(spec) or 'current'}{took}")
+    times = [store.making_time(spec) for spec in specs.values()]
+    known = [t["seconds"] for t in times if t]
+    print(f"{len(specs)} runs; the {len(known)} with a making record took {sum(known) / 60:.1f} min to make")
+
+
 def main():
     args = parse()
     try:
@@ -76,10 +89,7 @@ def main():
         fail(str(e))
     specs = collect_runs(figures, args.quick)
     if args.list:
-        for f in figures:
-            print(f"{f.number:16} {f.stem}")
-            for name, spec in f.runs(args.quick).items():
-                print(f"    {name:14} {spec.key}: {store.staleness(spec) or 'current'}")
+        list_figures(figures, specs, store, args.quick)
         return 0
     t0 = time.time()
     folders = {}

@@ -83,7 +83,11 @@ def main():
     listing = subprocess.run([args.bin, "figures", "--quick", "--out", out, "--list"], capture_output=True, text=True)
     check("chain_walk_8.compare: made by another request" in listing.stdout, f"a changed request is stale: {listing.stdout}")
     check("pendulum_capacity.quick: config hash 0000000000000000" in listing.stdout, f"a changed config hash is stale: {listing.stdout}")
-    check("chain_walk_bound: current" in listing.stdout, "check bound's run is current (its request_config_hash)")
+    check("chain_walk_bound: current (made in" in listing.stdout, "check bound's run is current (its request_config_hash)")
+    made = [n for n in os.listdir(runs) if n.endswith(".made.json")]
+    check(len(made) == len([n for n in os.listdir(runs) if n.endswith(".request.json")]) and
+          all(json.load(open(os.path.join(runs, n)))["seconds"] >= 0 for n in made), f"every made run records its time: {made}")
+    check(f"{len(made)} runs; the {len(made)} with a making record took" in listing.stdout, f"--list sums the times: {listing.stdout}")
     bad = subprocess.run([args.bin, "figures", "--quick", "--out", out, "--only", "9.9"], capture_output=True, text=True)
     check(bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1 and "9.9" in bad.stderr,
           f"an unknown figure: exit 2 and one line ({bad.returncode}: {bad.stderr})")

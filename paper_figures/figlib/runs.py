@@ -2,7 +2,8 @@
 
 A RunSpec is one apibrm command with its config (a path in the source tree), its --set overrides, its
 seed and its own flags. The store keeps each run in OUT/runs/<mode>/<key>/ with the request that made
-it beside it (<key>.request.json). A run is stale, and made again, when
+it beside it (<key>.request.json) and how long it took to make (<key>.made.json: wall seconds, the
+--threads given and the machine's cores; not part of the run, so it never makes a run stale). A run is stale, and made again, when
   - its folder or manifest.json is missing,
   - the manifest's apibrm_version is not this binary's (apibrm --version),
   - the manifest's config_hash is not the hash the request's config resolves to now (apibrm config),
@@ -98,6 +99,14 @@ class RunStore:
             return "no request record"
         return None
 
+    def making_time(self, spec):
+        """The recorded making time of the run ({"seconds", "threads", "cores"}), or None."""
+        try:
+            with open(self.folder(spec) + ".made.json") as f:
+                return json.load(f)
+        except (FileNotFoundError, json.JSONDecodeError):
+            return None
+
     def ensure(self, spec, index, total):
         """The run's folder, made first if it is missing or stale; one progress line either way."""
         why = self.staleness(spec)
@@ -118,10 +127,13 @@ class RunStore:
             with open(log) as f:
                 lines = f.read().strip().splitlines() or ["(no output)"]
             raise RunError(f"{spec.key}: apibrm {' '.join(spec.command)} exited {p.returncode}: {lines[-1]} (log: {log})")
+        seconds = time.time() - t0
         with open(self.folder(spec) + ".request.json", "w") as f:
             json.dump(spec.request(), f, indent=1)
+        with open(self.folder(spec) + ".made.json", "w") as f:
+            json.dump({"seconds": round(seconds, 1), "threads": self.threads, "cores": os.cpu_count()}, f)
         self.made.append(spec.key)
-        print(f"{label}: made in {time.time() - t0:.1f} s", file=sys.stderr, flush=True)
+        print(f"{label}: made in {seconds:.1f} s", file=sys.stderr, flush=True)
         return RunFolder(spec.key, self.folder(spec))
 
 
