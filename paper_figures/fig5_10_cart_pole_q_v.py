@@ -8,7 +8,7 @@ FIGURE = Figure(
     thesis_line=8230,
     shows="Q̂ for the two forces and V̂ over (θ, dθ/dt) at x = dx/dt = 0 at the end of online learning "
           "(experiments/configs/cart_pole_online.toml, seed 1); top row under the default readings, bottom row under the "
-          "thesis' bias form (svr.bias_coefficient = absorbing).",
+          "absorbing bias form (svr.bias_coefficient = absorbing).",
     runs=lambda quick: online.runs("cart_pole_online", quick),
     draw=lambda runs, f: surfaces.draw(runs, f, "theta", "theta_dot"),
 )

@@ -8,8 +8,9 @@ FIGURE = Figure(
             "(right) average balancing time over the same grid of initial states using Method-2",
     thesis_line=8286,
     shows="the score and the balancing steps (cap 3000 = 60 s) of the greedy policy along online learning, mean and 95 % "
-          "band over 10 seeds under the default readings and 5 under the thesis' bias form, with online LSPI and "
-          "Q-learning with experience replay on the same seeds (docs/RESULTS.md §5-6).",
-    runs=lambda quick: online.runs("cart_pole_online", quick),
+          "band over 10 seeds under the default readings and 5 under each other reading (the absorbing bias form, the "
+          "bootstrapped terminal), with online LSPI and Q-learning with experience replay on the same seeds "
+          "(docs/RESULTS.md §5-6).",
+    runs=lambda quick: online.runs("cart_pole_online", quick, performance.PERFORMANCE_READINGS),
     draw=lambda runs, f: performance.draw(runs, f),
 )

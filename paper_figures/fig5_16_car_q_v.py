@@ -8,7 +8,7 @@ FIGURE = Figure(
     thesis_line=8407,
     shows="Q̂ for the two accelerations and V̂ over (p, dp/dt) at the end of online learning "
           "(experiments/configs/car_on_hill_online.toml, seed 1); top row under the default readings, bottom row under "
-          "the thesis' bias form.",
+          "the absorbing bias form.",
     runs=lambda quick: online.runs("car_on_hill_online", quick),
     draw=lambda runs, f: surfaces.draw(runs, f, "p", "p_dot"),
 )

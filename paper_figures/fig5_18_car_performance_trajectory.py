@@ -4,17 +4,14 @@ from figlib import online, panels
 from figlib.online import seeds
 from figlib.registry import Figure
 from figlib.style import READING_STYLES, new_figure
-from figlib.performance import BASELINE_NAMES
+from figlib.performance import BASELINE_NAMES, PERFORMANCE_READINGS, READING_NAMES, api_brm_groups
 
 
 def draw(runs, figure):
     fig, axes = new_figure(figure, 1, 2)
     series = {}
     ax = axes[0][0]
-    for reading, algorithm, name in (("defaults", "api_brm", "API-BRMε, default readings"),
-                                     ("bias_absorbing", "api_brm", "API-BRMε, bias absorbing"),
-                                     ("defaults", "lspi", BASELINE_NAMES["lspi"]),
-                                     ("defaults", "q_learning", BASELINE_NAMES["q_learning"])):
+    for reading, algorithm, name in api_brm_groups(runs) + [("defaults", b, BASELINE_NAMES[b]) for b in ("lspi", "q_learning")]:
         key = reading if algorithm == "api_brm" else algorithm
         xs, mean = panels.curves(ax, seeds(runs[reading], algorithm), "sim_time_s", "score", reading=key, label=name)
         series[f"{key}/score"] = mean
@@ -22,16 +19,17 @@ def draw(runs, figure):
     ax.set_ylabel("score: mean discounted return over Ernst's 289 initial states")
     ax.legend(fontsize=8)
     ax = axes[0][1]
-    for reading in ("defaults", "bias_absorbing"):
+    for reading in ("defaults",) + PERFORMANCE_READINGS:
         t = seeds(runs[reading])[0].table("trajectory.csv")
         style = READING_STYLES[reading]
-        ax.plot(t["sim_time_s"], t["p"], label=f"{reading}: p (m)", **style)
-        ax.plot(t["sim_time_s"], t["p_dot"], label=f"{reading}: dp/dt (m/s)", alpha=0.6, color=style["color"], ls=":")
-        series[f"{reading}/trajectory_p"] = t["p"]
-    ax.axhline(1.0, color="#2a8a4a", lw=0.8, label="goal: p = 1")
-    ax.set_xlabel("time from (−0.5, 0) (s)")
-    ax.set_ylabel("state of the car")
-    ax.set_title("the final greedy policy (seed 1) from (−0.5, 0)", fontsize=10)
+        ax.plot(t["p"], t["p_dot"], lw=1, label=f"{READING_NAMES[reading]}: {t.rows - 1} steps", **style)
+        ax.plot(t["p"][-1:], t["p_dot"][-1:], "x", color=style["color"])
+        series[f"{reading}/trajectory_p"], series[f"{reading}/trajectory_p_dot"] = t["p"], t["p_dot"]
+    ax.plot([-0.5], [0.0], "o", color="#333333", label="start (−0.5, 0)")
+    ax.axvline(1.0, color="#2a8a4a", lw=0.8, label="goal: p = 1")
+    ax.set_xlabel("position p (m)")
+    ax.set_ylabel("speed dp/dt (m/s)")
+    ax.set_title("seed 1's final policy from (−0.5, 0) (x: where it ends)", fontsize=10)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     return fig, series
@@ -43,8 +41,9 @@ FIGURE = Figure(
             "obtained when starting from s0 and using the found policy π̂ to control the system. In the left side of fig. "
             "5.18 we show the performance of the final policy found by online API−BRMε along the online learning process.\"",
     thesis_line=8480,
-    shows="left: the score every 100 s (mean and 95 % band over the seeds, both readings, with online LSPI and Q-learning); "
-          "right: the position and speed of the car under seed 1's final policy from (−0.5, 0).",
-    runs=lambda quick: online.runs("car_on_hill_online", quick),
+    shows="left: the score every 100 s (mean and 95 % band over the seeds, under the defaults, the other bias form and the "
+          "bootstrapped terminal, with online LSPI and Q-learning); right: the path in the (p, dp/dt) plane of seed 1's "
+          "final policy under each reading from (−0.5, 0), until a terminal state or the trajectory's cap.",
+    runs=lambda quick: online.runs("car_on_hill_online", quick, PERFORMANCE_READINGS),
     draw=draw,
 )

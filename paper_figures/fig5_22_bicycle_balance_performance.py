@@ -8,7 +8,8 @@ FIGURE = Figure(
     thesis_line=8675,
     shows="the score and the balancing steps (cap 5000 = 50 s) of the greedy policy every 10 s over the first 50 s of the "
           "thesis' 500 s (the full runs do not fit this machine: docs/REFERENCE.md), mean and 95 % band over 10 seeds "
-          "(defaults) and 5 (bias absorbing), with online LSPI and Q-learning on the same seeds.",
-    runs=lambda quick: online.runs("bicycle_balance_online", quick),
+          "(defaults) and 5 under each other reading (bias absorbing, terminal bootstrapped), with online LSPI and "
+          "Q-learning on the same seeds.",
+    runs=lambda quick: online.runs("bicycle_balance_online", quick, performance.PERFORMANCE_READINGS),
     draw=lambda runs, f: performance.draw(runs, f, second_label="balancing steps (cap 5000 = 50 s)"),
 )

@@ -8,7 +8,7 @@ FIGURE = Figure(
     thesis_line=8124,
     shows="Q̂(θ, dθ/dt, a) for the three forces and V̂ = max_a Q̂ on the state grid at the end of online learning (1000 s; --quick: 210 s) "
           "(experiments/configs/inverted_pendulum_online.toml, seed 1), as maps instead of the thesis' surfaces; top row "
-          "under the default readings, bottom row under the thesis' bias form (svr.bias_coefficient = absorbing).",
+          "under the default readings, bottom row under the absorbing bias form (svr.bias_coefficient = absorbing).",
     runs=lambda quick: online.runs("inverted_pendulum_online", quick),
     draw=lambda runs, f: surfaces.draw(runs, f, "theta", "theta_dot"),
 )

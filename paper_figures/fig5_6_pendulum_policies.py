@@ -8,7 +8,7 @@ FIGURE = Figure(
             "representative run taken after simulation times t = 10s,50s,200s,1000s.\"",
     thesis_line=8129,
     shows="the greedy action over (θ, dθ/dt) of online API-BRMε's seed 1 after 10, 50 and 200 s and at the end (1000 s; "
-          "--quick: 210 s), under the default readings (top) and the thesis' bias form (bottom).",
+          "--quick: 210 s), under the default readings (top) and the absorbing bias form (bottom).",
     runs=lambda quick: online.runs("inverted_pendulum_online", quick),
     draw=lambda runs, f: policies.draw(runs, f, "theta", "theta_dot", ["−50 N", "0 N", "+50 N"]),
     headline=True,

@@ -1,9 +1,11 @@
 """The online (Method-2) comparisons behind the performance, policy, value and trial figures of a
 continuous domain: one `apibrm compare` of API-BRMε and the online baselines under the default
-readings, and one of API-BRMε under the thesis' own bias form (svr.bias_coefficient = absorbing,
-the reading that changes the pendulum's and the cart-pole's verdicts, docs/RESULTS.md §5). Seed 1
-is the representative run; the bands use the seeds of docs/RESULTS.md (10 under the defaults, 5
-under the other reading, as the readings matrix)."""
+readings, one of API-BRMε under the other bias form (svr.bias_coefficient = absorbing, the reading
+that changes the pendulum's and the cart-pole's verdicts, docs/RESULTS.md §5) and, for the
+performance figures, one under the other terminal treatment (api.terminal = bootstrap, the reading
+that breaks the balancing tasks and the car's trajectory, RESULTS §5). Seed 1 is the representative
+run; the bands use the seeds of docs/RESULTS.md (10 under the defaults, 5 under another reading, as
+the readings matrix)."""
 import os
 
 from .runs import RunSpec
@@ -30,18 +32,23 @@ FULL = {
 BASELINES = {"bicycle_ride_online": "api_brm,lspi"}  # linear Q-learning diverges there (RESULTS §6)
 
 
-def runs(config, quick):
+# The readings other than the defaults that a figure may draw: the --set that selects each.
+READINGS = {"bias_absorbing": "svr.bias_coefficient=absorbing", "terminal_bootstrap": "api.terminal=bootstrap"}
+
+
+def runs(config, quick, readings=("bias_absorbing",)):
+    """{"defaults": the comparison with the baselines, and one API-BRMε comparison per reading}."""
     sets = QUICK[config] if quick else FULL.get(config, ())
     path = f"experiments/configs/{config}.toml"
     algorithms = BASELINES.get(config, "api_brm,lspi,q_learning")
     seeds, other_seeds = ("1-2", "1-2") if quick else ("1-10", "1-5")
-    return {
-        "defaults": RunSpec(f"{config}.compare", ("compare",), path, sets, flags=("--algorithms", algorithms, "--seeds", seeds),
-                            describe=f"apibrm compare {config}.toml --algorithms {algorithms} --seeds {seeds}"),
-        "bias_absorbing": RunSpec(f"{config}.bias_absorbing.compare", ("compare",), path, sets + ("svr.bias_coefficient=absorbing",),
-                                  flags=("--algorithms", "api_brm", "--seeds", other_seeds),
-                                  describe=f"apibrm compare {config}.toml --set svr.bias_coefficient=absorbing --seeds {other_seeds}"),
-    }
+    out = {"defaults": RunSpec(f"{config}.compare", ("compare",), path, sets, flags=("--algorithms", algorithms, "--seeds", seeds),
+                               describe=f"apibrm compare {config}.toml --algorithms {algorithms} --seeds {seeds}")}
+    for reading in readings:
+        out[reading] = RunSpec(f"{config}.{reading}.compare", ("compare",), path, sets + (READINGS[reading],),
+                               flags=("--algorithms", "api_brm", "--seeds", other_seeds),
+                               describe=f"apibrm compare {config}.toml --set {READINGS[reading]} --seeds {other_seeds}")
+    return out
 
 
 def seeds(folder, algorithm="api_brm"):
