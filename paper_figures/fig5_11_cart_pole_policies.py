@@ -7,7 +7,7 @@ FIGURE = Figure(
     caption="Cart pole: slices of representative subsequences of policy found by online API−BRMε using Method-2",
     thesis_line=8261,
     shows="the greedy force over (θ, dθ/dt) at x = dx/dt = 0 of online API-BRMε's seed 1 at the snapshot times of "
-          "experiments/configs/cart_pole_online.toml and at the end, under the default readings (top) and the thesis' "
+          "experiments/configs/cart_pole_online.toml and at the end, under the default readings (top) and the absorbing "
           "bias form (bottom).",
     runs=lambda quick: online.runs("cart_pole_online", quick),
     draw=lambda runs, f: policies.draw(runs, f, "theta", "theta_dot", ["−10 N", "+10 N"]),

@@ -7,7 +7,7 @@ FIGURE = Figure(
     caption="Car on the Hill: representative subsequences of policy found by online API−BRMε using Method-2",
     thesis_line=8436,
     shows="the greedy acceleration over (p, dp/dt) of online API-BRMε's seed 1 at the snapshot times of "
-          "experiments/configs/car_on_hill_online.toml and at the end, under the default readings (top) and the thesis' "
+          "experiments/configs/car_on_hill_online.toml and at the end, under the default readings (top) and the absorbing "
           "bias form (bottom); compare with Fig. 5.14's near-optimal policy and Fig. 5.15's LSPI.",
     runs=lambda quick: online.runs("car_on_hill_online", quick),
     draw=lambda runs, f: policies.draw(runs, f, "p", "p_dot", ["−a_m", "+a_m"]),
