@@ -45,7 +45,7 @@ def draw(runs, figure):
     for algorithm, name in (("q_learning", "Q-learning with experience replay"), ("lspi", "online LSPI"),
                             ("api_brm", "online API-BRMε, default readings")):
         xs, mean = panels.curves(axes[0][1], seeds(runs["online"], algorithm), "sim_time_s", "balancing_steps",
-                                 reading={"api_brm": "defaults"}.get(algorithm, algorithm), label=name)
+                                 reading={"api_brm": "defaults"}.get(algorithm, algorithm), label=name, floor=0.0)
         series[f"online/{algorithm}/balancing_steps"] = mean
     axes[0][1].set_xlabel("simulated time of online learning (s)")
     axes[0][1].set_ylabel("balancing steps (cap 3000 = 300 s)")

@@ -74,8 +74,9 @@ def grid_map(ax, table, value, xname, yname, cmap="viridis", discrete_actions=0)
     return im, grid.flatten().tolist()
 
 
-def curves(ax, folders, x_column, y_column, file="learning_curve.csv", reading="defaults", label=None, scale=1.0):
-    """The mean of y over the seeds' runs (rows where y is a number) with its 95 % band."""
+def curves(ax, folders, x_column, y_column, file="learning_curve.csv", reading="defaults", label=None, scale=1.0, floor=None):
+    """The mean of y over the seeds' runs (rows where y is a number) with its 95 % band, the band cut
+    at floor when y cannot go below it (a count of steps)."""
     per_seed, xs = [], None
     for folder in folders:
         t = folder.table(file)
@@ -88,7 +89,8 @@ def curves(ax, folders, x_column, y_column, file="learning_curve.csv", reading="
     mean, half = stats.curves_interval(per_seed)
     style = READING_STYLES.get(reading, {})
     ax.plot(xs, mean, label=f"{label or reading} (mean of {len(per_seed)} seeds)", **style)
-    ax.fill_between(xs, [m - h for m, h in zip(mean, half)], [m + h for m, h in zip(mean, half)], alpha=0.18,
+    low = [m - h if floor is None else max(floor, m - h) for m, h in zip(mean, half)]
+    ax.fill_between(xs, low, [m + h for m, h in zip(mean, half)], alpha=0.18,
                     color=style.get("color"))
     ax.grid(alpha=0.3)
     return xs, mean

@@ -27,7 +27,7 @@ def draw(runs, figure, second="balancing_steps", second_label="balancing steps (
             continue
         style_key = reading if algorithm == "api_brm" else algorithm
         for k, column in enumerate(["score", second]):
-            xs, mean = panels.curves(axes[0][k], folders, "sim_time_s", column, reading=style_key,
+            xs, mean = panels.curves(axes[0][k], folders, "sim_time_s", column, reading=style_key, floor=0.0 if k else None,
                                      label=name)
             series[f"{style_key}/{column}"] = mean
             series[f"{style_key}/{column}/time"] = xs
