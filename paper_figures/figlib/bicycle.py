@@ -7,7 +7,11 @@ from .runs import seed1_run
 from .style import new_figure
 
 STATES = ["omega", "omega_dot", "theta", "theta_dot"]
-ACTIONS = [f"T{t}/d{d}" for t in (-2, 0, 2) for d in (-1, 0, 1)]
+def signed(v):
+    return f"{v:+d}".replace("-", "−") if v else "0"
+
+
+ACTIONS = [f"T {signed(t)} N·m, d {signed(d)} cm" for t in (-2, 0, 2) for d in (-2, 0, 2)]  # a = 3(T/2 + 1) + (d/2 + 1)
 
 
 def growth_run(config, quick):
@@ -24,7 +28,8 @@ def draw(runs, figure, goal=None):
     series, _ = panels.trials(axes[0][0], axes[0][1], table, STATES, ACTIONS, until)
     axes[0][0].set_title("A: Method-3 (seed 1), the states of the learning trials over the first 50 s", fontsize=9)
     axes[0][0].set_xlabel("simulated time of learning (s)")
-    axes[0][1].set_title("A: the actions (torque T, displacement d)", fontsize=9)
+    axes[0][0].set_ylabel("state (rad, rad/s)")
+    axes[0][1].set_title("A: the actions (torque T on the handlebar, displacement d of the rider)", fontsize=9)
     axes[0][1].set_xlabel("simulated time of learning (s)")
     path = seeds(runs["online"])[0].table("trajectory.csv")
     for k, (ax, until_s, name) in enumerate(((axes[1][0], 50.0, "B: the first 50 s"), (axes[1][1], None, "C: the whole trajectory"))):

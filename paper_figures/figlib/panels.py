@@ -109,7 +109,10 @@ def trials(ax_states, ax_actions, table, state_columns, action_labels, until_s=N
     for s in starts:
         ax_states.axvline(s, color="#999999", lw=0.5, ls=":")
     acts = [table["action"][i] for i in rows]
-    ax_actions.step(t, acts, where="post", lw=0.7, color="#444444")
+    if len(rows) > 1000:  # a step line over thousands of switches is a solid block: one dot per step
+        ax_actions.plot(t, acts, ".", ms=1.5, color="#444444")
+    else:
+        ax_actions.step(t, acts, where="post", lw=0.7, color="#444444")
     ax_actions.set_yticks(range(len(action_labels)))
     ax_actions.set_yticklabels(action_labels, fontsize=7)
     ax_states.legend(fontsize=7, loc="upper right", ncol=len(state_columns))
