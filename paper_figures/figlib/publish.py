@@ -23,7 +23,9 @@ folders read, their config hashes, the SHA-256 of every file read and of every p
 is made again when its folder is missing or stale: another `config_hash` than its request resolves
 to (`apibrm config`), another apibrm version, or another request. The representative run is seed 1;
 bands and intervals are over the seeds of docs/RESULTS.md. Where a reading of the thesis changes a
-result (the bias form), the figure shows both readings. After a full run,
+result, the figure shows both: the value and policy maps under the default and the absorbing bias
+form side by side, the performance curves also under the bootstrapped terminal (docs/DEVIATIONS.md
+F5). Each run's making time is in `runs/full/KEY.made.json`, summed by `--list`. After a full run,
 `/usr/bin/python3 paper_figures/figures.py --bin build/release/apibrm --publish` copies the headline
 figures to docs/figures/, refreshes the thumbnails below and rewrites this file.
 
