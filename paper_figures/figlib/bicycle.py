@@ -7,7 +7,10 @@ from .runs import seed1_run
 from .style import new_figure
 
 STATES = ["omega", "omega_dot", "theta", "theta_dot"]
+
+
 def signed(v):
+    """An integer with its sign, a typographic minus, and no sign on 0 (action labels)."""
     return f"{v:+d}".replace("-", "−") if v else "0"
 
 

@@ -17,7 +17,7 @@ def api_brm_groups(runs):
     return [(r, "api_brm", READING_NAMES[r]) for r in READING_NAMES if r in runs]
 
 
-def draw(runs, figure, second="balancing_steps", second_label="balancing steps (of the evaluation cap)", dt=0.1,
+def draw(runs, figure, second="balancing_steps", second_label="balancing steps (of the evaluation cap)",
          baselines=("lspi", "q_learning")):
     fig, axes = new_figure(figure, 1, 2)
     series = {}

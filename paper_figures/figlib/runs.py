@@ -3,7 +3,8 @@
 A RunSpec is one apibrm command with its config (a path in the source tree), its --set overrides, its
 seed and its own flags. The store keeps each run in OUT/runs/<mode>/<key>/ with the request that made
 it beside it (<key>.request.json) and how long it took to make (<key>.made.json: wall seconds, the
---threads given and the machine's cores; not part of the run, so it never makes a run stale). A run is stale, and made again, when
+--threads given and the machine's cores; not part of the run, so it never makes a run stale). A run
+is stale, and made again, when
   - its folder or manifest.json is missing,
   - the manifest's apibrm_version is not this binary's (apibrm --version),
   - the manifest's config_hash is not the hash the request's config resolves to now (apibrm config),
