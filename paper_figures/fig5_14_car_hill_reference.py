@@ -2,18 +2,13 @@
 controller: value iteration on a grid of the car's state, `apibrm reference`)."""
 import math
 
-from figlib import panels
+from figlib import panels, reference
 from figlib.registry import Figure
-from figlib.runs import RunSpec
 from figlib.style import new_figure
-
-CONFIG = "experiments/configs/car_on_hill_online.toml"
 
 
 def runs(quick):
-    nodes = "41,41" if quick else "201,201"
-    return {"reference": RunSpec(f"car_on_hill.reference_{nodes.replace(',', 'x')}", ("reference",), CONFIG, seed=1,
-                                 flags=("--nodes", nodes), describe=f"apibrm reference car_on_hill_online.toml --nodes {nodes}")}
+    return {"reference": reference.run("car_on_hill_online", quick)}
 
 
 def hill(p):
@@ -36,9 +31,9 @@ def draw(runs, figure):
     table = runs["reference"].table("policy_grid.csv")
     panels.grid_map(axes[0][1], table, "greedy", "p", "p_dot", discrete_actions=2)
     panels.action_legend(axes[0][1], ["−4 (a = −a_m)", "+4 (a = +a_m)"])
-    m = runs["reference"].manifest()
     nodes = "×".join(str(int(round(len(set(table[c]))))) for c in ("p", "p_dot"))
-    axes[0][1].set_title(f"near-optimal policy: {m['controller']['kind']} (apibrm reference), drawn on a {nodes} grid", fontsize=10)
+    kind = reference.controller_name(runs["reference"])
+    axes[0][1].set_title(f"near-optimal policy: {kind} (apibrm reference), drawn on a {nodes} grid", fontsize=10)
     return fig, {"hill": hs, "reference_policy": table["greedy"]}
 
 

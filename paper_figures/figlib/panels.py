@@ -121,10 +121,10 @@ def trials(ax_states, ax_actions, table, state_columns, action_labels, until_s=N
     return series, t
 
 
-def action_legend(ax, action_labels):
+def action_legend(ax, action_labels, loc="upper right"):
     """A legend of the action colours of grid_map(discrete_actions=...), in the axes ax."""
     import matplotlib.patches as mpatches
 
     colours = ACTION_COLOURS if len(action_labels) == 3 else [ACTION_COLOURS[0], ACTION_COLOURS[2]]
     handles = [mpatches.Patch(color=c, label=l) for c, l in zip(colours, action_labels)]
-    ax.legend(handles=handles, loc="upper right", title="greedy action", fontsize=7, title_fontsize=7, framealpha=0.85)
+    ax.legend(handles=handles, loc=loc, title="greedy action", fontsize=7, title_fontsize=7, framealpha=0.85)

@@ -1,6 +1,7 @@
 """Figs. 5.6, 5.11 and 5.17: the greedy policy of the representative run at the snapshot times
-(policy_grid_T.csv) and at the end (v_grid.csv's greedy column), one row per reading."""
-from . import panels
+(policy_grid_T.csv) and at the end (v_grid.csv's greedy column), one row per reading; with a
+"reference" run, the reference controller's policy on the same grid in a last column."""
+from . import panels, reference
 from .online import seeds
 from .style import new_figure
 
@@ -12,7 +13,8 @@ def snapshots(run):
 
 def draw(runs, figure, x, y, action_labels, readings=("defaults", "bias_absorbing")):
     shots = snapshots(seeds(runs[readings[0]])[0])
-    fig, axes = new_figure(figure, len(readings), len(shots))
+    with_reference = "reference" in runs
+    fig, axes = new_figure(figure, len(readings), len(shots) + with_reference)
     series = {}
     for row, reading in enumerate(readings):
         run = seeds(runs[reading])[0]
@@ -21,5 +23,14 @@ def draw(runs, figure, x, y, action_labels, readings=("defaults", "bias_absorbin
             panels.grid_map(ax, run.table(name), "greedy", x, y, discrete_actions=len(action_labels))
             ax.set_title(f"{reading}: t = {t:g} s", fontsize=9)
             series[f"{reading}/{t:g}s"] = run.table(name)["greedy"]
-    panels.action_legend(axes[0][-1], action_labels)
+    if with_reference:
+        table = runs["reference"].table("policy_grid.csv")
+        panels.grid_map(axes[0][-1], table, "greedy", x, y, discrete_actions=len(action_labels))
+        axes[0][-1].set_title(f"reference: {reference.controller_name(runs['reference'])}", fontsize=9)
+        series["reference"] = table["greedy"]
+        for row in range(1, len(readings)):
+            axes[row][-1].axis("off")
+        panels.action_legend(axes[-1][-1], action_labels, loc="center")  # in the empty panel below the reference
+    else:
+        panels.action_legend(axes[0][-1], action_labels)
     return fig, series

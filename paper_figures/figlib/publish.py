@@ -12,7 +12,7 @@ project's own runs. One small script per figure (`fig5_6_pendulum_policies.py`, 
 each reading only the CSV and JSON files that runs write; the shared parts are in `figlib/`.
 
 ```sh
-./build/release/apibrm figures            # every figure, making its 33 runs (63 min on 2 cores, measured)
+./build/release/apibrm figures            # every figure, making its 35 runs (63 min on 2 cores, measured)
 ./build/release/apibrm figures --quick    # small runs, 51 s: what the test suite draws
 ./build/release/apibrm figures --only 5.6,5.7 --out /tmp/figs
 ./build/release/apibrm figures --list     # the figures, their runs, and whether each run is current
@@ -20,7 +20,8 @@ each reading only the CSV and JSON files that runs write; the shared parts are i
 
 Measured in a clean clone on the 2-core machine, `time ./build/release/apibrm figures`: the 28 runs of
 commit 07f8768 took 52.6 min (89 CPU min); the 5 bootstrapped-terminal runs added after it took 10.0
-min more in the same clone, which kept the 28 as current. The longest runs are the cart-pole under
+min more in the same clone, which kept the 28 as current; the reference controllers of Figs. 5.6 and
+5.11, added last, take 11 s and 2 s. The longest runs are the cart-pole under
 the absorbing bias form (555 s), the riding bicycle's comparison with online LSPI (516 s) and the
 balancing bicycle's (375 s).
 
