@@ -13,7 +13,7 @@ each reading only the CSV and JSON files that runs write; the shared parts are i
 
 ```sh
 ./build/release/apibrm figures            # every figure, making its 35 runs (63 min on 2 cores, measured)
-./build/release/apibrm figures --quick    # small runs, 51 s: what the test suite draws
+./build/release/apibrm figures --quick    # small runs, 53 s: what the test suite draws
 ./build/release/apibrm figures --only 5.6,5.7 --out /tmp/figs
 ./build/release/apibrm figures --list     # the figures, their runs, and whether each run is current
 ```
