@@ -1,23 +1,16 @@
 """Fig. 5.18: the car on the hill's score along online API-BRMε (left) and a trajectory of the final
 policy from (−0.5, 0) (right)."""
-from figlib import online, panels
+from figlib import online, performance
 from figlib.online import seeds
+from figlib.performance import PERFORMANCE_READINGS, READING_NAMES
 from figlib.registry import Figure
 from figlib.style import READING_STYLES, new_figure
-from figlib.performance import BASELINE_NAMES, PERFORMANCE_READINGS, READING_NAMES, api_brm_groups
 
 
 def draw(runs, figure):
     fig, axes = new_figure(figure, 1, 2)
-    series = {}
-    ax = axes[0][0]
-    for reading, algorithm, name in api_brm_groups(runs) + [("defaults", b, BASELINE_NAMES[b]) for b in ("lspi", "q_learning")]:
-        key = reading if algorithm == "api_brm" else algorithm
-        xs, mean = panels.curves(ax, seeds(runs[reading], algorithm), "sim_time_s", "score", reading=key, label=name)
-        series[f"{key}/score"] = mean
-    ax.set_xlabel("simulated time of online learning (s)")
-    ax.set_ylabel("score: mean discounted return over Ernst's 289 initial states")
-    ax.legend(fontsize=8)
+    series = performance.curves([axes[0][0]], runs, ["score"])
+    axes[0][0].set_ylabel("score: mean discounted return over Ernst's 289 initial states")
     ax = axes[0][1]
     for reading in ("defaults",) + PERFORMANCE_READINGS:
         t = seeds(runs[reading])[0].table("trajectory.csv")

@@ -36,9 +36,14 @@ BASELINES = {"bicycle_ride_online": "api_brm,lspi"}  # linear Q-learning diverge
 READINGS = {"bias_absorbing": "svr.bias_coefficient=absorbing", "terminal_bootstrap": "api.terminal=bootstrap"}
 
 
+def budget(config, quick):
+    """The --set overrides of a config's runs: QUICK under --quick, else FULL (mostly none)."""
+    return QUICK[config] if quick else FULL.get(config, ())
+
+
 def runs(config, quick, readings=("bias_absorbing",)):
     """{"defaults": the comparison with the baselines, and one API-BRMε comparison per reading}."""
-    sets = QUICK[config] if quick else FULL.get(config, ())
+    sets = budget(config, quick)
     path = f"experiments/configs/{config}.toml"
     algorithms = BASELINES.get(config, "api_brm,lspi,q_learning")
     seeds, other_seeds = ("1-2", "1-2") if quick else ("1-10", "1-5")

@@ -1,7 +1,7 @@
 """The reference controller's run of a domain (`apibrm reference`: grid value iteration on the
 pendulum and the car, LQR on the cart-pole), read by Fig. 5.14 and by the policy figures 5.6 and
 5.11 beside the learned policies: policy_grid.csv is the greedy action on the same slice grid."""
-from .online import FULL, QUICK
+from .online import budget
 from .runs import RunSpec
 
 # Nodes per state variable of grid value iteration (--quick, full); LQR takes none.
@@ -13,8 +13,7 @@ def run(config, quick):
     nodes = NODES.get(config, (None, None))[0 if quick else 1]
     flags = ("--nodes", nodes) if nodes else ()
     key = config.replace("_online", "") + ".reference" + (f"_{nodes.replace(',', 'x')}" if nodes else "")
-    sets = QUICK[config] if quick else FULL.get(config, ())
-    return RunSpec(key, ("reference",), f"experiments/configs/{config}.toml", sets, seed=1, flags=flags,
+    return RunSpec(key, ("reference",), f"experiments/configs/{config}.toml", budget(config, quick), seed=1, flags=flags,
                    describe=f"apibrm reference {config}.toml" + (f" --nodes {nodes}" if nodes else ""))
 
 
