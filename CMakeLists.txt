@@ -20,6 +20,16 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenMP REQUIRED)  # core/parallel.cc (GCC's libgomp)
+# Optional: `apibrm sweep` under mpirun (Boost.MPI over OpenMPI: libboost-mpi-dev, openmpi-bin).
+find_package(Boost 1.74 QUIET COMPONENTS mpi serialization)
+find_program(APIBRM_MPIRUN NAMES mpirun)
+if(TARGET Boost::mpi AND APIBRM_MPIRUN)
+  set(APIBRM_HAVE_MPI ON)
+  message(STATUS "apibrm sweep: MPI with Boost.MPI (${APIBRM_MPIRUN})")
+else()
+  set(APIBRM_HAVE_MPI OFF)
+  message(STATUS "apibrm sweep: no Boost.MPI found, local pool only")
+endif()
 
 # Warnings for our own targets only (never leaks into consumers of the installed package).
 add_library(apibrm_warnings INTERFACE)

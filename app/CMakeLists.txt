@@ -11,6 +11,7 @@ add_library(apibrm_cli OBJECT
   config_command.cc
   figures_command.cc
   compare_command.cc
+  sweep_command.cc
   svr_command.cc
   simulate_command.cc
   evaluate_command.cc

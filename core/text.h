@@ -1,4 +1,4 @@
-// Text helpers every output writer shares: numbers as CSV cells, comma lists.
+// Text helpers every output writer shares: numbers and texts as CSV cells, comma lists.
 #pragma once
 
 #include <string>
@@ -12,5 +12,9 @@ std::string fmt(double v);
 std::string csv_number(double v);
 // "a,b,,c" → {"a", "b", "", "c"}; a trailing separator gives a trailing empty item.
 std::vector<std::string> split(const std::string& text, char sep);
+// A text CSV cell (RFC 4180): quoted when it holds a comma, a quote or a line break.
+std::string csv_text(const std::string& s);
+// One CSV line into its cells, quoted cells unquoted (the inverse of csv_text).
+std::vector<std::string> split_csv_line(const std::string& line);
 
 }  // namespace apibrm

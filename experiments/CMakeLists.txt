@@ -13,6 +13,17 @@ add_library(apibrm_experiments STATIC
   online_experiment.cc
   continuous_outputs.cc
   final_outputs.cc
-  progress.cc)
+  progress.cc
+  sweep_plan.cc
+  sweep_table.cc
+  sweep_selection.cc
+  sweep_launch.cc
+  sweep_mpi.cc
+  sweep.cc)
 add_library(apibrm::experiments ALIAS apibrm_experiments)
 target_link_libraries(apibrm_experiments PUBLIC apibrm::config apibrm::theory PRIVATE apibrm_warnings)
+# `apibrm sweep` under mpirun (experiments/sweep_mpi.cc) when Boost.MPI is found (Debian libboost-mpi-dev).
+if(APIBRM_HAVE_MPI)
+  target_link_libraries(apibrm_experiments PRIVATE Boost::mpi)
+  set_source_files_properties(sweep_mpi.cc PROPERTIES COMPILE_DEFINITIONS APIBRM_HAVE_MPI=1)
+endif()

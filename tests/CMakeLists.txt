@@ -50,10 +50,20 @@ apibrm_test(model_file_test experiments/model_file_test.cc unit apibrm::experime
 apibrm_test(saved_q_test experiments/saved_q_test.cc integration apibrm::experiments)
 apibrm_test(baseline_experiment_test experiments/baseline_experiment_test.cc integration apibrm::experiments)
 apibrm_test(comparison_test experiments/comparison_test.cc integration apibrm::experiments)
+apibrm_test(sweep_test experiments/sweep_test.cc unit apibrm::experiments)
 apibrm_test(flags_test app/flags_test.cc unit apibrm_cli)
 apibrm_test(command_table_test app/command_table_test.cc unit apibrm_cli)
 apibrm_test(check_commands_test app/check_commands_test.cc integration apibrm_cli)
 
+# apibrm sweep end to end; under mpirun too when Boost.MPI was found.
+add_test(NAME sweep_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/sweep_test.sh $<TARGET_FILE:apibrm> ${PROJECT_SOURCE_DIR}
+         ${CMAKE_CURRENT_BINARY_DIR}/sweep_cli_test)
+set_tests_properties(sweep_cli_test PROPERTIES LABELS integration)
+if(APIBRM_HAVE_MPI)
+  add_test(NAME sweep_mpi_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/sweep_test.sh $<TARGET_FILE:apibrm> ${PROJECT_SOURCE_DIR}
+           ${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi_test mpi)
+  set_tests_properties(sweep_mpi_test PROPERTIES LABELS integration)
+endif()
 add_test(NAME cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/cli_test.sh $<TARGET_FILE:apibrm> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_test PROPERTIES LABELS integration)
 

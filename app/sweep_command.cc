@@ -1,0 +1,107 @@
+// `apibrm sweep [CONFIG.toml] --grid KEY=V1,V2,... --seeds LIST`: a parameter search of normal runs
+// on a local pool of processes or MPI ranks, resumable, with held-out confirmation
+// (experiments/sweep.h).
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "app/command.h"
+#include "app/config_flags.h"
+#include "core/error.h"
+#include "experiments/comparison.h"
+#include "experiments/sweep.h"
+
+namespace apibrm::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace experiments;
+
+int cores() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
+
+SweepSettings settings_of(const Args& args, int slots) {
+  SweepSettings s;
+  SweepRequest& q = s.request;
+  q.config_path = args.positional().empty() ? "" : fs::absolute(args.positional()).string();
+  if (!q.config_path.empty() && !fs::exists(q.config_path)) throw InputError(args.positional() + ": no such config file");
+  q.base_sets = args.all("--set");
+  q.screen_sets = args.all("--screen-set");
+  for (const std::string& g : args.all("--grid")) s.axes.push_back(parse_grid(g));
+  q.cells = grid_cells(s.axes);
+  q.seeds = parse_seeds(args.text("--seeds"));
+  if (args.given("--confirm-seeds")) q.confirm_seeds = parse_seeds(args.text("--confirm-seeds"));
+  for (const std::string& sel : args.all("--select")) s.selections.push_back(parse_selection(sel));
+  const Config base = resolved_config(q.config_path, q.base_sets, 0);
+  s.out = args.given("--out") ? fs::path(args.text("--out")) : fs::path("runs") / ("sweep-" + base.string("experiment.name"));
+  s.out = fs::absolute(s.out);
+  const long threads = args.integer("--threads");
+  if (threads < 0 || threads > 1024) throw ConfigError("--threads " + std::to_string(threads) + ": must be between 0 (cores / jobs) and 1024");
+  s.threads_per_run = threads > 0 ? static_cast<int>(threads) : std::max(1, cores() / std::max(1, slots));
+  s.timeout_s = args.number("--timeout");
+  if (!(s.timeout_s >= 0)) throw ConfigError("--timeout: must be >= 0 seconds (0: none)");
+  s.retry_failed = args.on("--retry-failed");
+  s.binary = self_binary();
+  return s;
+}
+
+std::unique_ptr<Executor> executor_of(const Args& args) {
+  if (mpi_rank() == 0) return mpi_executor();
+  const long jobs = args.integer("--jobs");
+  if (jobs < 0 || jobs > 1024) throw ConfigError("--jobs " + std::to_string(jobs) + ": must be between 0 (every core) and 1024");
+  return local_executor(jobs > 0 ? static_cast<int>(jobs) : cores());
+}
+
+int sweep(const Args& args) {
+  if (mpi_rank() > 0) {
+    serve_mpi_worker();
+    return 0;
+  }
+  if (mpi_rank() < 0 && std::getenv("OMPI_COMM_WORLD_SIZE") && std::string(std::getenv("OMPI_COMM_WORLD_SIZE")) != "1")
+    throw ConfigError("apibrm sweep under mpirun: this apibrm was built without Boost.MPI (install libboost-mpi-dev and rebuild)");
+  // The executor first: when rank 0 stops on an error, its destructor releases the workers.
+  const std::unique_ptr<Executor> ex = executor_of(args);
+  SweepSettings s = settings_of(args, ex->slots());
+  s.command_line = "apibrm sweep";
+  for (const std::string& a : args.raw()) s.command_line += " " + a;
+  std::cout << "apibrm sweep: " << s.request.cells.size() << (s.request.cells.size() == 1 ? " cell" : " cells") << " x "
+            << s.request.seeds.size() << " screening seeds" << (s.request.confirm_seeds.empty() ? "" : ", ")
+            << (s.request.confirm_seeds.empty() ? "" : std::to_string(s.request.confirm_seeds.size()) + " confirmation seeds") << " on "
+            << ex->describe() << ", " << s.threads_per_run << (s.threads_per_run == 1 ? " thread" : " threads") << " per run\n";
+  std::cout.flush();
+  const SweepResult r = run_sweep(s, *ex);
+  std::cout << sweep_report(r.tables, r.chosen) << "  made " << r.made << " runs now (" << r.failed << " failed); wrote " << s.out.string()
+            << "/ (sweep.json, sweep.csv, summary.csv" << (s.selections.empty() ? "" : ", selection.csv") << ", screen/"
+            << (s.selections.empty() ? "" : ", confirm/") << ")\n";
+  return 0;
+}
+
+const RegisterCommand registered({
+    "sweep",
+    "a parameter search: every cell of a grid of config keys x seeds as normal runs, on a local pool or MPI ranks, resumable, "
+    "with selection on screening seeds and confirmation on others",
+    "[CONFIG.toml]",
+    {{"--grid", "KEY=V1,V2,...", "", "one axis of the grid: a config key and its values in TOML (a value with a comma in quotes); several --grid make a cartesian product", true},
+     {"--seeds", "LIST", "1-3", "the screening seeds (ranges and lists like 1-3 or 1,4,7-9); every cell runs every seed"},
+     {"--select", "SPEC", "", "METRIC[:max|:min][/TIE...][,METRIC<BOUND ...]: the cell with the best screening mean of a result (default :max; equal means go to TIE, then to the first cell) among those whose constraint means hold, e.g. 'survived_fraction,support_fraction_last<0.05'", true},
+     {"--confirm-seeds", "LIST", "", "the seeds that judge each selected cell (none of the screening seeds)"},
+     {"--screen-set", "KEY=VALUE", "", "a --set for the screening runs only (e.g. evaluation.every=0: the final policy scored only)", true},
+     config_set_flag(),
+     {"--jobs", "N", "0", "runs at a time on this machine (0: every core); under mpirun every rank but 0 makes one run at a time"},
+     {"--threads", "N", "0", "threads of each run (0: the cores divided by the runs at a time)"},
+     {"--timeout", "SECONDS", "0", "kill a run after this wall time and record it as a timeout (0: no limit)"},
+     {"--retry-failed", "", "", "make the failed and timed-out runs again instead of keeping their records"},
+     {"--out", "DIR", "runs/sweep-<experiment.name>", "the sweep folder; run the same command on it again to resume"}},
+    "Each cell x seed is the run folder `apibrm run CONFIG --set ... --seed S` writes, under DIR/screen/CELL/seed-S (and "
+    "DIR/confirm/ for the confirmation), its log beside it. Every run's config is checked before any run starts. sweep.csv "
+    "(a row per run: the grid's keys, seed, status, error, every result of its manifest, wall time) and summary.csv (per cell: "
+    "mean and 95 % interval of each result) are rewritten atomically after every run; selection.csv gives each --select's cell "
+    "with its screening mean and its confirmation interval. Running the same command on the same DIR makes only the missing "
+    "runs (a row of DIR/sweep.csv with status ok counts as made, so a recorded table resumes on another machine). Under "
+    "`mpirun -np N apibrm sweep ...` rank 0 schedules and the other N - 1 ranks run.",
+    sweep,
+});
+
+}  // namespace
+
+}  // namespace apibrm::app

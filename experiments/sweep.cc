@@ -1,0 +1,153 @@
+#include "experiments/sweep.h"
+
+#include <algorithm>
+#include <chrono>
+#include <set>
+
+#include "core/error.h"
+#include "core/text.h"
+#include "experiments/progress.h"
+#include "experiments/run_folder.h"
+
+namespace apibrm::experiments {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+class LocalExecutor : public Executor {
+ public:
+  explicit LocalExecutor(int jobs) : jobs_(std::max(1, jobs)) {}
+  void run(const std::vector<std::pair<size_t, Launch>>& todo, const Done& done, const std::function<void(size_t)>& tick) override {
+    ChildPool pool;
+    size_t next = 0;
+    while (next < todo.size() || pool.running() > 0) {
+      while (next < todo.size() && pool.running() < static_cast<size_t>(jobs_)) {
+        pool.start(next, todo[next].second);
+        ++next;
+      }
+      for (const ChildPool::Done& d : pool.poll(500)) {
+        const Launch& l = todo[d.id].second;
+        done(todo[d.id].first, d.result, d.result.status == "ok" ? read_text(fs::path(l.folder) / "manifest.json") : "");
+      }
+      tick(pool.running());
+    }
+  }
+  int slots() const override { return jobs_; }
+  std::string describe() const override { return std::to_string(jobs_) + (jobs_ == 1 ? " local job" : " local jobs"); }
+
+ private:
+  int jobs_;
+};
+
+// The sweep's state while it runs: the tables, what is left, and the progress line.
+struct Running {
+  const SweepSettings& s;
+  SweepTables tables;
+  std::map<std::string, std::pair<std::string, RunRecord>> recorded;
+  int made = 0, failed = 0;
+
+  void write_tables() const {
+    write_file_atomic(s.out / "sweep.csv", tables.sweep_csv());
+    write_file_atomic(s.out / "summary.csv", tables.summary_csv());
+  }
+
+  // The runs of `runs` without a current record are appended to the tables and returned as launches.
+  std::vector<std::pair<size_t, Launch>> add(const std::vector<RunSpec>& runs) {
+    std::vector<std::pair<size_t, Launch>> todo;
+    for (const RunSpec& r : runs) {
+      RunRecord record;
+      if (auto rec = read_record(s.out, r); rec && (rec->status == "ok" || !s.retry_failed)) record = *rec;
+      else if (auto it = recorded.find(r.folder); it != recorded.end() && it->second.first == r.config_hash) record = it->second.second;
+      tables.runs.push_back(r);
+      tables.records.push_back(record);
+      if (record.status == "pending")
+        todo.emplace_back(tables.runs.size() - 1, launch_of(s.binary, s.request, r, s.out, s.threads_per_run, s.timeout_s));
+    }
+    return todo;
+  }
+
+  void execute(const std::vector<std::pair<size_t, Launch>>& todo, Executor& ex, const std::string& phase) {
+    write_tables();
+    if (todo.empty()) return;
+    ProgressBar bar(static_cast<long>(todo.size()));
+    const auto t0 = std::chrono::steady_clock::now();
+    size_t done = 0, bad = 0;
+    const auto line = [&](size_t running) {
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::string eta = "";
+      if (done > 0) {
+        const double left = elapsed / static_cast<double>(done) * static_cast<double>(todo.size() - done);
+        eta = ", about " + fmt(std::round(left / 60.0)) + " min left";
+      }
+      bar.update(static_cast<long>(done), "sweep " + phase + ": " + std::to_string(done) + "/" + std::to_string(todo.size()) + " done, " +
+                                              std::to_string(running) + " running, " + std::to_string(bad) + " failed" + eta);
+    };
+    ex.run(todo, [&](size_t i, const LaunchResult& lr, const std::string& manifest) {
+      RunRecord r;
+      if (lr.status == "ok") {
+        if (auto rec = record_of_manifest(manifest, tables.runs[i].config_hash)) r = *rec;
+        else r = RunRecord{"failed", "the run's manifest.json does not have the planned config_hash"};
+      } else {
+        r.status = lr.status;
+        r.error = lr.error;
+        r.wall_s = lr.wall_s;
+      }
+      tables.records[i] = r;
+      write_failure(s.out, tables.runs[i], r);
+      ++done;
+      ++made;
+      if (r.status != "ok") ++bad, ++failed;
+      write_tables();
+    }, line);
+    bar.finish();
+  }
+};
+
+void write_request(const SweepSettings& s, const Executor& ex) {
+  nlohmann::json axes = nlohmann::json::array();
+  for (const GridAxis& a : s.axes) axes.push_back({{"key", a.key}, {"values", a.values}});
+  nlohmann::json sel = nlohmann::json::array();
+  for (const Selection& x : s.selections) sel.push_back(x.spec);
+  const nlohmann::json j = {{"apibrm_version", APIBRM_VERSION}, {"command", s.command_line}, {"config", s.request.config_path},
+                            {"set", s.request.base_sets}, {"screen_set", s.request.screen_sets}, {"grid", axes},
+                            {"seeds", s.request.seeds}, {"confirm_seeds", s.request.confirm_seeds}, {"select", sel},
+                            {"timeout_s", s.timeout_s}, {"threads_per_run", s.threads_per_run}, {"executor", ex.describe()}};
+  write_file_atomic(s.out / "sweep.json", j.dump(2) + "\n");
+}
+
+}  // namespace
+
+std::unique_ptr<Executor> local_executor(int jobs) { return std::make_unique<LocalExecutor>(jobs); }
+
+SweepResult run_sweep(const SweepSettings& s, Executor& executor) {
+  for (const long seed : s.request.confirm_seeds)
+    if (std::find(s.request.seeds.begin(), s.request.seeds.end(), seed) != s.request.seeds.end())
+      throw ConfigError("--confirm-seeds: seed " + std::to_string(seed) + " is also a screening seed (a selection is confirmed on other seeds)");
+  if (!s.selections.empty() && s.request.confirm_seeds.empty()) throw ConfigError("--select needs --confirm-seeds (the seeds that judge the chosen cell)");
+  const std::vector<RunSpec> screening = screening_runs(s.request);  // validates every run's config first
+  fs::create_directories(s.out);
+  Running st{s, SweepTables{&s.request, {}, {}, {}}, recorded_rows(s.out / "sweep.csv")};
+  for (const GridAxis& a : s.axes) st.tables.axis_keys.push_back(a.key);
+  write_request(s, executor);
+  st.execute(st.add(screening), executor, "screening");
+  SweepResult out;
+  std::vector<size_t> cells;
+  for (const Selection& sel : s.selections) {
+    out.chosen.push_back(choose(st.tables, sel));
+    if (out.chosen.back().cell && std::find(cells.begin(), cells.end(), *out.chosen.back().cell) == cells.end())
+      cells.push_back(*out.chosen.back().cell);
+  }
+  std::vector<RunSpec> confirm;
+  for (const size_t c : cells)
+    for (const long seed : s.request.confirm_seeds) confirm.push_back(make_run(s.request, Phase::confirm, c, seed));
+  st.execute(st.add(confirm), executor, "confirmation");
+  for (size_t i = 0; i < out.chosen.size(); ++i) out.chosen[i].selection = &s.selections[i];
+  if (!s.selections.empty()) write_file_atomic(s.out / "selection.csv", selection_csv(st.tables, out.chosen));
+  out.tables = std::move(st.tables);
+  out.made = st.made;
+  out.failed = st.failed;
+  return out;
+}
+
+}  // namespace apibrm::experiments

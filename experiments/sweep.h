@@ -1,0 +1,68 @@
+// `apibrm sweep`: a parameter search over any config keys, run as normal run folders on a local
+// pool of processes or on MPI ranks, resumable, with selection on screening seeds and the verdict
+// on separate confirmation seeds (docs/REFERENCE.md, "apibrm sweep").
+//   1. plan: every cell × screening seed; every run's config is resolved and validated first, so a
+//      bad key or value stops the sweep (exit 2) before anything runs;
+//   2. the runs without a current record are made (a failed one is recorded with its error and
+//      the others go on; --retry-failed makes the failed ones again); sweep.csv and summary.csv
+//      are rewritten atomically after every run, so a killed sweep keeps what finished;
+//   3. each --select picks its cell on the screening runs (sweep_table.h); the chosen cells run on
+//      the confirmation seeds; selection.csv holds both, and the confirmation is the result.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "experiments/sweep_launch.h"
+#include "experiments/sweep_plan.h"
+#include "experiments/sweep_table.h"
+
+namespace apibrm::experiments {
+
+struct SweepSettings {
+  SweepRequest request;
+  std::vector<GridAxis> axes;
+  std::vector<Selection> selections;
+  std::filesystem::path out;
+  int threads_per_run = 1;
+  double timeout_s = 0.0;     // per run; 0: none
+  bool retry_failed = false;
+  std::string binary;         // the apibrm that makes each run
+  std::string command_line;   // as typed, for sweep.json
+};
+
+// Makes launches: the local pool (--jobs) or the MPI ranks. done(id, result, manifest text) is
+// called on the calling thread, once per launch, in completion order.
+class Executor {
+ public:
+  virtual ~Executor() = default;
+  using Done = std::function<void(size_t, const LaunchResult&, const std::string&)>;
+  virtual void run(const std::vector<std::pair<size_t, Launch>>& todo, const Done& done, const std::function<void(size_t)>& tick) = 0;
+  virtual int slots() const = 0;
+  virtual std::string describe() const = 0;  // "2 local jobs", "3 MPI ranks (2 workers)"
+};
+
+std::unique_ptr<Executor> local_executor(int jobs);
+
+struct SweepResult {
+  SweepTables tables;
+  std::vector<Chosen> chosen;
+  int made = 0, failed = 0;  // runs made by this invocation, of which failed
+};
+
+// Plans, runs what is missing and writes sweep.json, sweep.csv, summary.csv and selection.csv
+// under settings.out; progress(text) reports on a TTY.
+SweepResult run_sweep(const SweepSettings& settings, Executor& executor);
+
+// Under mpirun (built with Boost.MPI): rank 0 returns an executor over the other ranks, which
+// serve launches until it is destroyed; on the other ranks serve_mpi_worker() runs and returns.
+// mpi_rank() is -1 when not started by mpirun or built without MPI.
+int mpi_rank();
+std::unique_ptr<Executor> mpi_executor();
+void serve_mpi_worker();
+
+}  // namespace apibrm::experiments

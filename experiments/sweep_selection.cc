@@ -1,0 +1,136 @@
+// The selection of `apibrm sweep` (sweep_table.h): the best cell on the screening seeds, judged on
+// seeds that took no part in choosing it.
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/text.h"
+#include "experiments/sweep_table.h"
+#include "theory_checks/claims/reading_study.h"
+
+namespace apibrm::experiments {
+
+namespace {
+
+double mean_of(const std::vector<double>& v) {
+  if (v.empty()) return std::nan("");
+  double s = 0;
+  for (const double x : v) s += x;
+  return s / static_cast<double>(v.size());
+}
+
+// The cell's screening mean of metric when every screening run of the cell finished with it.
+double screened_mean(const SweepTables& t, size_t cell, const std::string& metric) {
+  size_t planned = 0;
+  for (const RunSpec& r : t.runs) planned += r.phase == Phase::screen && r.cell == cell;
+  const std::vector<double> v = cell_values(t, Phase::screen, cell, metric);
+  return v.size() == planned && planned > 0 ? mean_of(v) : std::nan("");
+}
+
+std::string cell_label(const Cell& c) {
+  std::string out;
+  for (const auto& [key, value] : c.assignment) out += (out.empty() ? "" : " ") + key + "=" + value;
+  return out.empty() ? "(the config as given)" : out;
+}
+
+std::string interval_text(const theory::Estimate& e) {
+  if (e.seeds == 0) return "no finished run";
+  std::ostringstream out;
+  out << fmt(e.mean);
+  if (e.seeds > 1) out << " [" << fmt(e.low) << ", " << fmt(e.high) << "]";
+  out << " (" << e.seeds << (e.seeds == 1 ? " seed)" : " seeds)");
+  return out.str();
+}
+
+}  // namespace
+
+namespace {
+
+// Whether cell a's screening means beat cell b's: the metric, then the tie-breakers in order.
+bool better(const SweepTables& t, const Selection& s, size_t a, size_t b) {
+  std::vector<std::pair<std::string, bool>> keys = {{s.metric, s.maximize}};
+  keys.insert(keys.end(), s.ties.begin(), s.ties.end());
+  for (const auto& [metric, maximize] : keys) {
+    const double x = screened_mean(t, a, metric), y = screened_mean(t, b, metric);
+    if (x == y || (std::isnan(x) && std::isnan(y))) continue;
+    if (std::isnan(y)) return true;
+    if (std::isnan(x)) return false;
+    return maximize ? x > y : x < y;
+  }
+  return false;
+}
+
+}  // namespace
+
+Chosen choose(const SweepTables& t, const Selection& s) {
+  Chosen c;
+  c.selection = &s;
+  for (size_t cell = 0; cell < t.request->cells.size(); ++cell) {
+    if (std::isnan(screened_mean(t, cell, s.metric))) continue;
+    bool ok = true;
+    for (const Constraint& k : s.constraints) ok = ok && k.holds(screened_mean(t, cell, k.metric));
+    if (!ok) continue;
+    ++c.eligible;
+    if (!c.cell || better(t, s, cell, *c.cell)) c.cell = cell;
+  }
+  if (!c.cell) c.why = "no cell has every screening run finished with " + s.metric + (s.constraints.empty() ? "" : " and its constraints met");
+  return c;
+}
+
+std::string selection_csv(const SweepTables& t, const std::vector<Chosen>& chosen) {
+  std::ostringstream out;
+  out << "selection,role,quantity,cell,eligible_cells,screen_n,screen_mean,confirm_n,confirm_mean,confirm_low,confirm_high,confirm_holds\n";
+  for (const Chosen& c : chosen) {
+    std::vector<std::pair<std::string, const Constraint*>> rows = {{c.selection->metric, nullptr}};
+    for (const Constraint& k : c.selection->constraints) rows.emplace_back(k.metric, &k);
+    for (const auto& [metric, constraint] : rows) {
+      out << csv_text(c.selection->spec) << "," << (constraint ? "constraint" : "metric") << "," << csv_text(constraint ? constraint->text() : metric)
+          << "," << (c.cell ? csv_text(t.request->cells[*c.cell].name) : "") << "," << c.eligible << ",";
+      if (!c.cell) {
+        out << ",,,,,,\n";
+        continue;
+      }
+      const std::vector<double> screen = cell_values(t, Phase::screen, *c.cell, metric);
+      const theory::Estimate e = theory::estimate_of(cell_values(t, Phase::confirm, *c.cell, metric));
+      out << screen.size() << "," << csv_number(mean_of(screen)) << "," << e.seeds << ",";
+      if (e.seeds == 0) out << ",,,";
+      else out << fmt(e.mean) << "," << (e.seeds > 1 ? fmt(e.low) : "") << "," << (e.seeds > 1 ? fmt(e.high) : "") << ",";
+      out << (constraint && e.seeds > 0 ? (constraint->holds(e.mean) ? "1" : "0") : "") << "\n";
+    }
+  }
+  return out.str();
+}
+
+std::string sweep_report(const SweepTables& t, const std::vector<Chosen>& chosen) {
+  std::ostringstream out;
+  for (const Phase phase : {Phase::screen, Phase::confirm}) {
+    int n = 0, ok = 0, failed = 0;
+    for (size_t i = 0; i < t.runs.size(); ++i)
+      if (t.runs[i].phase == phase) {
+        ++n;
+        ok += t.records[i].status == "ok";
+        failed += t.records[i].status == "failed" || t.records[i].status == "timeout";
+      }
+    if (n > 0) out << "  " << (phase == Phase::screen ? "screening" : "confirmation") << ": " << n << " runs, " << ok << " finished, " << failed << " failed\n";
+  }
+  for (const Chosen& c : chosen) {
+    const Selection& s = *c.selection;
+    out << "  select " << s.metric << (s.maximize ? " (max)" : " (min)");
+    for (const auto& [metric, maximize] : s.ties) out << ", ties by " << metric << (maximize ? " (max)" : " (min)");
+    for (const Constraint& k : s.constraints) out << ", " << k.text();
+    if (!c.cell) {
+      out << ": " << c.why << "\n";
+      continue;
+    }
+    const Cell& cell = t.request->cells[*c.cell];
+    out << ": " << c.eligible << " of " << t.request->cells.size() << " cells eligible; best " << cell_label(cell) << "\n    " << s.metric
+        << ": screening " << fmt(mean_of(cell_values(t, Phase::screen, *c.cell, s.metric))) << ", confirmation "
+        << interval_text(theory::estimate_of(cell_values(t, Phase::confirm, *c.cell, s.metric))) << "\n";
+    for (const Constraint& k : s.constraints)
+      out << "    " << k.metric << ": screening " << fmt(mean_of(cell_values(t, Phase::screen, *c.cell, k.metric))) << ", confirmation "
+          << interval_text(theory::estimate_of(cell_values(t, Phase::confirm, *c.cell, k.metric))) << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace apibrm::experiments
