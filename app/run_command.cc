@@ -11,6 +11,7 @@
 #include "experiments/baseline_online_experiment.h"
 #include "experiments/offline_experiment.h"
 #include "experiments/online_experiment.h"
+#include "experiments/run_checkpoint.h"
 #include "experiments/run_folder.h"
 
 namespace apibrm::app {
@@ -25,22 +26,44 @@ std::filesystem::path run_target(const Args& args, const Config& config) {
   return experiments::RunFolder::first_free(std::filesystem::path("runs") / name);
 }
 
-int run(const Args& args) {
-  Config config = config_of(args, true);
-  // Validate and compute everything first: bad input leaves nothing behind.
+RunOutput compute(const Config& config, const experiments::RunControl& control) {
   const std::string method = config.string("experiment.method");
   if (method != "offline" && method != "online" && method != "growth")
     throw ConfigError("experiment.method = \"" + method +
                       "\": must be \"offline\" (Method-1), \"online\" (Method-2) or \"growth\" (Method-3)");
   const bool baseline = algorithm_of(config) != Algorithm::api_brm;
-  const RunOutput output = baseline ? (method == "offline" ? experiments::run_baseline_experiment(config)
-                                                           : experiments::run_baseline_online_experiment(config))
-                           : method == "offline" ? experiments::run_offline_experiment(config)
-                                                 : experiments::run_online_experiment(config);
-  const std::filesystem::path target = run_target(args, config);
-  experiments::RunFolder folder(target, args.on("--overwrite"));
+  if (baseline) return method == "offline" ? experiments::run_baseline_experiment(config) : experiments::run_baseline_online_experiment(config);
+  return method == "offline" ? experiments::run_offline_experiment(config) : experiments::run_online_experiment(config, control);
+}
+
+// --resume DIR: the config and the state come from DIR.checkpoint; the run ends where it would have.
+experiments::RunCheckpoint resumed(const Args& args, Config& config) {
+  if (!args.positional().empty() || args.given("--set") || args.given("--seed"))
+    throw ConfigError("--resume: the config comes from the checkpoint; give no CONFIG.toml, --set or --seed");
+  const std::filesystem::path dir = args.text("--resume");
+  if (std::filesystem::exists(dir / "manifest.json")) throw InputError("--resume " + dir.string() + ": the run has finished (manifest.json exists)");
+  experiments::RunCheckpoint c = experiments::read_checkpoint(dir);
+  config = Config::from_json(c.config, experiments::checkpoint_path(dir).string());
+  if (config.hash() != c.config_hash) throw InputError(experiments::checkpoint_path(dir).string() + ": its config does not match its config_hash");
+  return c;
+}
+
+int run(const Args& args) {
+  const bool resume = args.given("--resume");
+  if (resume && args.given("--out")) throw ConfigError("--resume DIR writes DIR: give no --out");
+  Config config = resume ? Config::defaults() : config_of(args, true);
+  const experiments::RunCheckpoint checkpoint = resume ? resumed(args, config) : experiments::RunCheckpoint{};
+  const std::filesystem::path target = resume ? std::filesystem::path(args.text("--resume")) : run_target(args, config);
+  // An existing folder is refused before the run, not after it.
+  if (!resume && std::filesystem::exists(target) && !args.on("--overwrite"))
+    throw InputError("--out " + target.string() + ": already exists (choose another folder or pass --overwrite)");
+  // Validate and compute everything first: bad input leaves nothing behind.
+  const RunOutput output = compute(config, {target, resume ? &checkpoint : nullptr});
+  experiments::RunFolder folder(target, resume || args.on("--overwrite"));
   for (const auto& [name, content] : output.files) folder.write(name, content);
   folder.commit();
+  std::error_code ec;
+  std::filesystem::remove(experiments::checkpoint_path(target), ec);
   std::cout << output.summary << "  wrote " << target.string() << "/ (";
   bool first = true;
   for (const auto& [name, content] : output.files) {
@@ -59,11 +82,13 @@ const RegisterCommand registered({
      seed_flag(),
      out_flag("runs/<experiment.name>-seed<N>"),
      overwrite_flag(),
+     {"--resume", "DIR", "", "continue the run whose --out was DIR from DIR.checkpoint (checkpoint.every_steps or checkpoint.every_s); its files are the uninterrupted run's"},
      threads_flag()},
     "experiment.algorithm chooses the learner (api_brm, or the baselines lspi, lsbrm, fqi_extra_trees, q_learning); experiment.method chooses the data regime: offline (Method-1: Algorithm 1 on random episodes), online "
     "(Method-2: Algorithm 3) or growth (Method-3). Writes q_values.csv and iterations.csv or learning_curve.csv on "
     "finite domains, the evaluation tables on continuous ones, and manifest.json; the folder appears at once when the "
-    "run has finished (docs/REFERENCE.md, 'Output files').",
+    "run has finished (docs/REFERENCE.md, 'Output files'). With checkpoint.every_steps or checkpoint.every_s an online run "
+    "saves its whole state to OUT.checkpoint as it goes; `apibrm run --resume OUT` continues a killed run from it.",
     run,
 });
 

@@ -70,7 +70,8 @@ int sweep(const Args& args) {
             << ex->describe() << ", " << s.threads_per_run << (s.threads_per_run == 1 ? " thread" : " threads") << " per run\n";
   std::cout.flush();
   const SweepResult r = run_sweep(s, *ex);
-  std::cout << sweep_report(r.tables, r.chosen) << "  made " << r.made << " runs now (" << r.failed << " failed); wrote " << s.out.string()
+  std::cout << sweep_report(r.tables, r.chosen) << "  made " << r.made << " runs now (" << r.failed << " failed"
+            << (r.resumed > 0 ? ", " + std::to_string(r.resumed) + " resumed from checkpoints" : "") << "); wrote " << s.out.string()
             << "/ (sweep.json, sweep.csv, summary.csv" << (s.selections.empty() ? "" : ", selection.csv") << ", screen/"
             << (s.selections.empty() ? "" : ", confirm/") << ")\n";
   return 0;

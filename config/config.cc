@@ -176,7 +176,10 @@ Config Config::from_json(const nlohmann::json& j, const std::string& where) {
 
 std::string Config::hash() const {
   std::uint64_t h = 1469598103934665603ULL;
-  for (const unsigned char ch : to_json().dump()) {
+  // [checkpoint] changes no result: a run with checkpoints is the same run as one without.
+  nlohmann::json j = to_json();
+  j.erase("checkpoint");
+  for (const unsigned char ch : j.dump()) {
     h ^= ch;
     h *= 1099511628211ULL;
   }

@@ -38,7 +38,8 @@ class Config {
   nlohmann::json to_json() const;  // {"section": {"key": value}}
   // The inverse of to_json (a saved model's config); unknown keys and wrong types are ConfigErrors.
   static Config from_json(const nlohmann::json& j, const std::string& where);
-  // FNV-1a 64 of to_json().dump(), as 16 hex digits: the same resolved config, the same hash.
+  // FNV-1a 64 of to_json().dump() without the [checkpoint] section (it changes no result), as 16
+  // hex digits: the same resolved config, the same hash.
   std::string hash() const;
 
  private:

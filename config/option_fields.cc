@@ -214,6 +214,10 @@ std::vector<KeySpec> run_keys() {
       {"output.trajectory_start", KeyType::list, V{}, "trajectory.csv's initial state (empty: the domain's)"},
       {"output.trajectory_steps", KeyType::integer, 0.0, "trajectory.csv's length cap (0: the domain's)"},
       {"output.trials", KeyType::boolean, true, "write trials.csv (every learning transition)"},
+      {"checkpoint.every_steps", KeyType::integer, 0.0,
+       "online API-BRMe: save the whole run to OUT.checkpoint at the first policy refresh this many transitions after the last (0: never); apibrm run --resume OUT continues it. Not part of config_hash"},
+      {"checkpoint.every_s", KeyType::number, 0.0,
+       "the same every this many seconds of wall time (0: never); other runs ignore both keys"},
   };
 }
 

@@ -1,6 +1,7 @@
 add_library(apibrm_core
   error.cc
   text.cc
+  checkpoint.cc
   parallel.cc
   mdp/domain.cc
   mdp/tabular_mdp.cc
@@ -21,6 +22,7 @@ add_library(apibrm_core
   svr/libsvm_format.cc
   svr/incremental.cc
   svr/decomposition.cc
+  svr/solver_checkpoints.cc
   rl/q_function.cc
   rl/certified_greedy.cc
   rl/policy.cc

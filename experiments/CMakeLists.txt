@@ -14,6 +14,7 @@ add_library(apibrm_experiments STATIC
   continuous_outputs.cc
   final_outputs.cc
   progress.cc
+  run_checkpoint.cc
   sweep_plan.cc
   sweep_table.cc
   sweep_selection.cc

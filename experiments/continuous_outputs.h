@@ -41,6 +41,11 @@ class TrialsTable {
   explicit TrialsTable(const Domain& domain);
   void add(const OnlineTransition& t);
   std::string str() const { return out_.str(); }
+  // A checkpoint's rows (str() of the saved table) to continue from.
+  void restore(const std::string& rows) {
+    out_.str(rows);
+    out_.seekp(0, std::ios_base::end);
+  }
 
  private:
   const Domain& domain_;

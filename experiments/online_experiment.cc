@@ -8,6 +8,7 @@
 #include "config/evaluation_settings.h"
 #include "config/learner_options.h"
 #include "config/setup.h"
+#include "core/checkpoint.h"
 #include "core/error.h"
 #include "core/rl/evaluation.h"
 #include "core/rl/online_api_brm.h"
@@ -48,6 +49,11 @@ class OnlineRecorder {
     if (write_trials_) trials_.add(t);
   }
   void finish() { progress_.finish(); }
+  // Checkpoints: what has been recorded so far (the rows, the snapshots, the positions), and the
+  // wall time spent before a resumed run started.
+  std::string save() const;
+  void restore(const std::string& bytes);
+  double wall_before_s = 0.0;
 
 
  private:
@@ -59,6 +65,7 @@ class OnlineRecorder {
   ProgressBar progress_;
   long eval_every_ = 0, total_steps_ = 0, online_steps_ = 0;
   size_t next_snapshot_ = 0;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 
  public:  // what the final tables read
   TrialsTable trials_;
@@ -70,6 +77,39 @@ class OnlineRecorder {
   std::ostringstream curve_;
   bool write_trials_ = false;
 };
+
+std::string OnlineRecorder::save() const {
+  ArchiveWriter a;
+  a.put(curve_.str());
+  a.put(static_cast<std::uint64_t>(out.files.size()));
+  for (const auto& [name, content] : out.files) {
+    a.put(name);
+    a.put(content);
+  }
+  a.put(trials_.str());
+  for (const long v : {static_cast<long>(next_snapshot_), online_steps_, last_eval_point_}) a.put(v);
+  a.put(last_eval.score);
+  a.put(wall_before_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
+  return a.bytes();
+}
+
+void OnlineRecorder::restore(const std::string& bytes) {
+  ArchiveReader a(bytes, "checkpoint (recorded outputs)");
+  curve_.str(a.get_string());
+  curve_.seekp(0, std::ios_base::end);
+  const auto n = a.get<std::uint64_t>();
+  for (std::uint64_t i = 0; i < n; ++i) {
+    std::string name = a.get_string();
+    out.files[name] = a.get_string();
+  }
+  trials_.restore(a.get_string());
+  next_snapshot_ = static_cast<size_t>(a.get<long>());
+  online_steps_ = a.get<long>();
+  last_eval_point_ = a.get<long>();
+  last_eval.score = a.get<double>();
+  wall_before_s = a.get<double>();
+  a.finish();
+}
 
 void OnlineRecorder::report(const OnlineReport& r) {
   double score = std::nan(""), loss = std::nan(""), steps = std::nan("");
@@ -167,17 +207,36 @@ nlohmann::json online_results(const OnlineResult& result, const OnlineOptions& o
 
 }  // namespace
 
-RunOutput run_online_experiment(const Config& config) {
+namespace {
+
+// checkpoint.*: the learner's state and the recorder's, together in OUT.checkpoint.
+OnlineCheckpoints checkpoints_of(const Config& config, const RunControl& control, OnlineRecorder& rec) {
+  const CheckpointSettings cs = checkpoint_settings(config);
+  OnlineCheckpoints ck;
+  ck.every_steps = cs.every_steps;
+  ck.every_s = cs.every_s;
+  if (cs.on() && !control.out.empty())
+    ck.save = [&config, &rec, out = control.out](const std::string& state, long step) {
+      write_checkpoint(out, {config.to_json(), config.hash(), step, state, rec.save()});
+    };
+  if (control.resume) ck.resume = &control.resume->learner;
+  return ck;
+}
+
+}  // namespace
+
+RunOutput run_online_experiment(const Config& config, const RunControl& control) {
   const auto wall0 = std::chrono::steady_clock::now();
   Setup setup = make_setup(config);
   const Domain& domain = *setup.domain;
   const std::optional<TabularMdp> mdp = domain.tabular();
   const OnlineOptions options = online_options(config, mdp.has_value());
   OnlineRecorder rec(config, domain, mdp, options, setup.seed);
+  if (control.resume) rec.restore(control.resume->recorder);
   Rng rng(static_cast<std::uint64_t>(setup.seed));
   const OnlineResult result = online_api_brm(
       domain, *setup.map, *setup.kernel, options, rng, [&](const OnlineReport& r) { rec.report(r); },
-      [&](const OnlineTransition& t) { rec.transition(t); });
+      [&](const OnlineTransition& t) { rec.transition(t); }, checkpoints_of(config, control, rec));
   rec.finish();
   const OnlineReport& last = result.reports.back();
   RunOutput& out = rec.out;
@@ -197,7 +256,7 @@ RunOutput run_online_experiment(const Config& config) {
   const std::string headline =
       mdp ? finite_final(domain, *mdp, result, rec, results, summary)
           : continuous_final(domain, result, rec, setup.seed, results["support_fraction_last"].get<double>(), results, summary);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double wall = rec.wall_before_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   summary << "  wall time " << fmt(std::round(wall * 1e4) / 1e4) << " s\n";
   summary << "  result: " << headline << "\n";
   add_manifest(out, config, setup.seed, results, {{"wall_s", wall}});

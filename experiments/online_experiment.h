@@ -4,9 +4,12 @@
 #pragma once
 
 #include "experiments/offline_experiment.h"
+#include "experiments/run_checkpoint.h"
 
 namespace apibrm::experiments {
 
-RunOutput run_online_experiment(const Config& config);
+// With control.out and checkpoint.* set, the run saves OUT.checkpoint as it goes
+// (experiments/run_checkpoint.h); with control.resume it continues from one.
+RunOutput run_online_experiment(const Config& config, const RunControl& control = {});
 
 }  // namespace apibrm::experiments

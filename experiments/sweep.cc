@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/text.h"
 #include "experiments/progress.h"
+#include "experiments/run_checkpoint.h"
 #include "experiments/run_folder.h"
 
 namespace apibrm::experiments {
@@ -45,7 +46,7 @@ struct Running {
   const SweepSettings& s;
   SweepTables tables;
   std::map<std::string, std::pair<std::string, RunRecord>> recorded;
-  int made = 0, failed = 0;
+  int made = 0, failed = 0, resumed = 0;
 
   void write_tables() const {
     write_file_atomic(s.out / "sweep.csv", tables.sweep_csv());
@@ -61,8 +62,11 @@ struct Running {
       else if (auto it = recorded.find(r.folder); it != recorded.end() && it->second.first == r.config_hash) record = it->second.second;
       tables.runs.push_back(r);
       tables.records.push_back(record);
-      if (record.status == "pending")
-        todo.emplace_back(tables.runs.size() - 1, launch_of(s.binary, s.request, r, s.out, s.threads_per_run, s.timeout_s));
+      if (record.status != "pending") continue;
+      // A run killed after a checkpoint (checkpoint.* among the sets) continues from it.
+      const bool resume = checkpoint_config_hash(s.out / r.folder) == r.config_hash;
+      resumed += resume;
+      todo.emplace_back(tables.runs.size() - 1, launch_of(s.binary, s.request, r, s.out, s.threads_per_run, s.timeout_s, resume));
     }
     return todo;
   }
@@ -147,6 +151,7 @@ SweepResult run_sweep(const SweepSettings& s, Executor& executor) {
   out.tables = std::move(st.tables);
   out.made = st.made;
   out.failed = st.failed;
+  out.resumed = st.resumed;
   return out;
 }
 

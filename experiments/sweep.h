@@ -51,7 +51,7 @@ std::unique_ptr<Executor> local_executor(int jobs);
 struct SweepResult {
   SweepTables tables;
   std::vector<Chosen> chosen;
-  int made = 0, failed = 0;  // runs made by this invocation, of which failed
+  int made = 0, failed = 0, resumed = 0;  // runs made by this invocation, of which failed, and resumed from checkpoints
 };
 
 // Plans, runs what is missing and writes sweep.json, sweep.csv, summary.csv and selection.csv

@@ -92,19 +92,24 @@ pid_t spawn(const Launch& l) {
 
 std::string self_binary() { return fs::read_symlink("/proc/self/exe").string(); }
 
-Launch launch_of(const std::string& binary, const SweepRequest& q, const RunSpec& r, const fs::path& out, int threads, double timeout_s) {
+Launch launch_of(const std::string& binary, const SweepRequest& q, const RunSpec& r, const fs::path& out, int threads, double timeout_s,
+                 bool resume) {
   Launch l;
+  l.timeout_s = timeout_s;
+  l.folder = (out / r.folder).string();
+  if (resume) {
+    l.argv = {binary, "run", "--resume", l.folder, "--threads", std::to_string(threads)};
+    return l;
+  }
   l.argv = {binary, "run"};
   if (!q.config_path.empty()) l.argv.push_back(q.config_path);
   for (const std::string& s : r.sets) {
     l.argv.push_back("--set");
     l.argv.push_back(s);
   }
-  l.folder = (out / r.folder).string();
   for (const std::string& a : {std::string("--seed"), std::to_string(r.seed), std::string("--out"), l.folder, std::string("--overwrite"),
                                std::string("--threads"), std::to_string(threads)})
     l.argv.push_back(a);
-  l.timeout_s = timeout_s;
   return l;
 }
 

@@ -29,9 +29,10 @@ struct LaunchResult {
   double wall_s = 0.0;
 };
 
-// The launch of a planned run under the sweep folder out, each run on `threads` threads.
+// The launch of a planned run under the sweep folder out, each run on `threads` threads; with
+// resume, `apibrm run --resume FOLDER` continues it from FOLDER.checkpoint.
 Launch launch_of(const std::string& binary, const SweepRequest& q, const RunSpec& r, const std::filesystem::path& out, int threads,
-                 double timeout_s);
+                 double timeout_s, bool resume = false);
 // This executable (/proc/self/exe).
 std::string self_binary();
 

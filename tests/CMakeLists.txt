@@ -28,6 +28,7 @@ endforeach()
 apibrm_test(libsvm_agreement_test core/svr/libsvm_agreement_test.cc integration apibrm::core)
 apibrm_test(api_brm_test core/rl/api_brm_test.cc integration apibrm::core)
 apibrm_test(online_api_brm_test core/rl/online_api_brm_test.cc integration apibrm::core)
+apibrm_test(online_checkpoint_test core/rl/online_checkpoint_test.cc integration apibrm::core)
 # dlib (Debian libdlib-dev; its config links BLAS and LAPACK) is the peer LSPI is checked against.
 find_package(dlib REQUIRED)
 apibrm_test(lspi_test core/rl/baselines/lspi_test.cc unit apibrm::core)
@@ -59,6 +60,9 @@ apibrm_test(check_commands_test app/check_commands_test.cc integration apibrm_cl
 add_test(NAME sweep_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/sweep_test.sh $<TARGET_FILE:apibrm> ${PROJECT_SOURCE_DIR}
          ${CMAKE_CURRENT_BINARY_DIR}/sweep_cli_test)
 set_tests_properties(sweep_cli_test PROPERTIES LABELS integration)
+add_test(NAME checkpoint_cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/checkpoint_test.sh $<TARGET_FILE:apibrm>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/checkpoint_cli_test)
+set_tests_properties(checkpoint_cli_test PROPERTIES LABELS integration)
 if(APIBRM_HAVE_MPI)
   add_test(NAME sweep_mpi_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/sweep_test.sh $<TARGET_FILE:apibrm> ${PROJECT_SOURCE_DIR}
            ${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi_test mpi)

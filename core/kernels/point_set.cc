@@ -22,4 +22,20 @@ Index PointSet::index(const Eigen::Ref<const Vector>& z) {
   return it->second;
 }
 
+void PointSet::save(ArchiveWriter& a) const {
+  a.put(points_);
+  a.put(static_cast<std::int64_t>(size_));
+}
+
+void PointSet::restore(ArchiveReader& a) {
+  points_ = a.get_matrix();
+  size_ = a.get<std::int64_t>();
+  if (points_.cols() != dim_ || size_ < 0 || size_ > points_.rows()) throw InputError("checkpoint: a point set of another dimension");
+  index_.clear();
+  for (Index u = 0; u < size_; ++u) {
+    const Vector z = points_.row(u).transpose();
+    index_.emplace(std::string(reinterpret_cast<const char*>(z.data()), sizeof(double) * static_cast<size_t>(dim_)), u);
+  }
+}
+
 }  // namespace apibrm

@@ -8,6 +8,7 @@
 #include <string>
 #include <unordered_map>
 
+#include "core/checkpoint.h"
 #include "core/types.h"
 
 namespace apibrm {
@@ -21,6 +22,9 @@ class PointSet {
   int dim() const { return dim_; }
   // Rows 0..size()−1 are the points; the matrix has spare rows (capacity grows geometrically).
   const Matrix& storage() const { return points_; }
+  // Checkpoints: the storage with its capacity; restore requires a set of the same dimension.
+  void save(ArchiveWriter& a) const;
+  void restore(ArchiveReader& a);
 
  private:
   int dim_;

@@ -26,6 +26,41 @@ svr::SampleId BellmanSampleStore::insert(const std::vector<std::pair<Vector, dou
 
 void BellmanSampleStore::erase(svr::SampleId id) { terms_.erase(id); }
 
+void BellmanSampleStore::save(ArchiveWriter& a) const {
+  points_.save(a);
+  std::vector<svr::SampleId> ids;
+  for (const auto& e : terms_) ids.push_back(e.first);
+  std::sort(ids.begin(), ids.end());  // the file does not depend on the hash order
+  a.put(static_cast<std::uint64_t>(ids.size()));
+  for (const svr::SampleId id : ids) {
+    a.put(id);
+    std::vector<Index> points;
+    std::vector<double> coefs;
+    for (const auto& [u, c] : terms_.at(id)) {
+      points.push_back(u);
+      coefs.push_back(c);
+    }
+    a.put(points);
+    a.put(coefs);
+  }
+  a.put(next_id_);
+}
+
+void BellmanSampleStore::restore(ArchiveReader& a) {
+  points_.restore(a);
+  terms_.clear();
+  const auto n = a.get<std::uint64_t>();
+  for (std::uint64_t i = 0; i < n; ++i) {
+    const auto id = a.get<svr::SampleId>();
+    const std::vector<Index> points = a.get_vector<Index>();
+    const std::vector<double> coefs = a.get_vector<double>();
+    if (points.size() != coefs.size()) throw InputError("checkpoint: a damaged Bellman sample");
+    auto& t = terms_[id];
+    for (size_t k = 0; k < points.size(); ++k) t.emplace_back(points[k], coefs[k]);
+  }
+  next_id_ = a.get<svr::SampleId>();
+}
+
 double BellmanSampleStore::bias_coefficient(svr::SampleId id) const {
   double c = 0.0;
   for (const auto& [u, coef] : terms_.at(id)) c += coef;

@@ -43,6 +43,10 @@ class BellmanSampleStore final : public svr::SampleKernel {
   Index num_points() const { return points_.size(); }
   const StateActionRbf& base() const { return base_; }
   std::size_t size() const { return terms_.size(); }
+  // Checkpoints: the points, every sample's terms and the next id; restore requires a store just
+  // constructed on the same base kernel.
+  void save(ArchiveWriter& a) const;
+  void restore(ArchiveReader& a);
 
  private:
   using Terms = std::vector<std::pair<Index, double>>;

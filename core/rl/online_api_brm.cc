@@ -1,11 +1,13 @@
 #include "core/rl/online_api_brm.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <map>
 #include <unordered_map>
 
+#include "core/checkpoint.h"
 #include "core/error.h"
 #include "core/kernels/kernel_matrix.h"
 #include "core/rl/policy.h"
@@ -144,6 +146,52 @@ class OnlineSamples {
 
   const svr::OnlineSvr& svr() const { return *svr_; }
 
+  // Checkpoints: the groups (sorted by key, so the file does not depend on the hash order), the
+  // store and the solvers.
+  void save(ArchiveWriter& a) const {
+    std::vector<const std::pair<const std::string, Group>*> sorted;
+    for (const auto& e : groups_) sorted.push_back(&e);
+    std::sort(sorted.begin(), sorted.end(), [](auto* x, auto* y) { return x->first < y->first; });
+    a.put(static_cast<std::uint64_t>(sorted.size()));
+    for (const auto* e : sorted) {
+      const Group& g = e->second;
+      a.put(e->first);
+      a.put(g.z);
+      a.put(g.count);
+      a.put(g.bootstrapped);
+      a.put(g.reward_sum);
+      a.put(static_cast<std::uint64_t>(g.next.size()));
+      for (const auto& [zb, coef] : g.next) {
+        a.put(zb);
+        a.put(coef);
+      }
+      a.put(g.id);
+    }
+    store_.save(a);
+    svr_->save(a);
+    if (exact_) exact_->save(a);
+  }
+  void restore(ArchiveReader& a) {
+    groups_.clear();
+    const auto n = a.get<std::uint64_t>();
+    for (std::uint64_t i = 0; i < n; ++i) {
+      Group& g = groups_[a.get_string()];
+      g.z = a.get_vector_xd();
+      g.count = a.get<long>();
+      g.bootstrapped = a.get<long>();
+      g.reward_sum = a.get<double>();
+      const auto m = a.get<std::uint64_t>();
+      for (std::uint64_t j = 0; j < m; ++j) {
+        std::string zb = a.get_string();
+        g.next[zb] = a.get<double>();
+      }
+      g.id = a.get<svr::SampleId>();
+    }
+    store_.restore(a);
+    svr_->restore(a);
+    if (exact_) exact_->restore(a);
+  }
+
  private:
   struct Group {
     Vector z;
@@ -211,84 +259,178 @@ class OnlineSamples {
 
 }  // namespace
 
+namespace {
+
+void save_report(ArchiveWriter& a, const OnlineReport& r) {
+  a.put(r.step);
+  a.put(r.samples);
+  a.put(r.svr);
+  a.put(r.exploration);
+  a.put(r.wall_s);
+  a.put(r.exact_q_gap);
+}
+
+OnlineReport restore_report(ArchiveReader& a) {
+  OnlineReport r;
+  r.step = a.get<long>();
+  r.samples = a.get<Index>();
+  r.svr = a.get<svr::Info>();
+  r.exploration = a.get<double>();
+  r.wall_s = a.get<double>();
+  r.exact_q_gap = a.get<double>();
+  return r;
+}
+
+// Algorithm 3's loop with its whole state: the samples and solvers, the behaviour's position
+// (step, current state, steps into the episode), the random stream, the reports so far.
+class OnlineLoop {
+ public:
+  OnlineLoop(const Domain& domain, const StateActionMap& map, const StateActionRbf& kernel, const OnlineOptions& options, Rng& rng)
+      : domain_(domain), o_(options), rng_(rng), na_(domain.num_actions()), samples_(map, kernel, options, domain.discount()),
+        current_(std::make_shared<ZeroQFunction>(na_)), uniform_(na_), t0_(std::chrono::steady_clock::now()) {}
+
+  // D₀: random episodes, next-state policy from Q̂₀ ≡ 0, solved in batch; then the first state.
+  void initial_data() {
+    Dataset d0;
+    std::vector<Vector> d0_pi;
+    for (long e = 0; e < o_.initial_episodes; ++e) {
+      State s = domain_.initial_state(rng_);
+      for (long k = 0; k < o_.episode_length; ++k) {
+        const Action a = uniform_.sample(s, rng_);
+        StepResult r = domain_.step(s, a, rng_);
+        d0.push_back({s, a, r.reward, r.next_state, r.terminal});
+        d0_pi.push_back(next_dist(r.next_state));
+        ++step_;
+        if (r.terminal) break;
+        s = std::move(r.next_state);
+      }
+    }
+    samples_.add_batch(d0, d0_pi, domain_.discount());
+    if (o_.initial_episodes > 0) {
+      samples_.settle();
+      current_ = samples_.q();
+    }
+    s_ = domain_.initial_state(rng_);
+  }
+
+  // One online transition k; true when it ends a policy period (a report was made).
+  bool transition(const std::function<void(const OnlineReport&)>& on_report, const std::function<void(const OnlineTransition&)>& on_transition) {
+    const long k = k_++;
+    const double explore = behaviour_epsilon(o_, k);
+    const GreedyPolicy greedy(current_, na_);
+    const Action a = u01_(rng_) < explore ? uniform_.sample(s_, rng_) : greedy.action(domain_.acting_state(s_));
+    StepResult r = domain_.step(s_, a, rng_);
+    const BellmanReadings& readings = o_.evaluation.readings;
+    const Vector pi = readings.next_state == NextStatePolicy::greedy ? greedy.distribution(r.next_state) : next_dist(r.next_state);
+    samples_.add({s_, a, r.reward, r.next_state, r.terminal}, pi, domain_.discount());
+    ++step_;
+    ++in_episode_;
+    if (on_transition) on_transition({step_, result_.episodes, &s_, a, r.reward, r.terminal, explore});
+    if (o_.repair_every > 0 && step_ % o_.repair_every == 0) samples_.repair();
+    if (r.terminal || in_episode_ >= o_.episode_length) {
+      s_ = domain_.initial_state(rng_);
+      in_episode_ = 0;
+      ++result_.episodes;
+    } else {
+      s_ = std::move(r.next_state);
+    }
+    if ((k + 1) % o_.policy_period != 0 && k + 1 != o_.steps) return false;
+    report(explore, on_report);
+    return true;
+  }
+
+  bool done() const { return k_ >= o_.steps; }
+  long step() const { return step_; }
+  OnlineResult& result() { return result_; }
+
+  std::string save() const {
+    ArchiveWriter a;
+    a.put(std::string("online_api_brm 1"));
+    for (const long v : {k_, step_, in_episode_, result_.episodes}) a.put(v);
+    a.put(s_);
+    a.put(rng_);
+    a.put(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count());
+    a.put(static_cast<std::uint64_t>(result_.reports.size()));
+    for (const OnlineReport& r : result_.reports) save_report(a, r);
+    samples_.save(a);
+    return a.bytes();
+  }
+
+  void restore(const std::string& bytes) {
+    ArchiveReader a(bytes, "checkpoint");
+    if (a.get_string() != "online_api_brm 1") throw InputError("checkpoint: not an online API-BRM state of this apibrm");
+    for (long* v : {&k_, &step_, &in_episode_, &result_.episodes}) *v = a.get<long>();
+    s_ = a.get_vector_xd();
+    a.get(rng_);
+    t0_ = std::chrono::steady_clock::now() - std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(a.get<double>()));
+    const auto n = a.get<std::uint64_t>();
+    for (std::uint64_t i = 0; i < n; ++i) result_.reports.push_back(restore_report(a));
+    samples_.restore(a);
+    a.finish();
+    // The policy in force is the one refreshed at the checkpoint (a policy period's end).
+    if (k_ > 0 || o_.initial_episodes > 0) current_ = result_.q = samples_.q();
+  }
+
+ private:
+  Vector next_dist(const State& s) const { return o_.evaluation.readings.next_policy(current_, na_)->distribution(s); }
+
+  void report(double explore, const std::function<void(const OnlineReport&)>& on_report) {
+    samples_.settle();
+    auto q = samples_.q();
+    current_ = q;
+    OnlineReport rep;
+    rep.step = step_;
+    rep.samples = samples_.svr().size();
+    rep.svr = samples_.svr().info();
+    rep.exploration = explore;
+    rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    rep.exact_q_gap = samples_.exact_q_gap();
+    rep.q = q;
+    result_.q = q;
+    if (on_report) on_report(rep);
+    rep.q.reset();
+    result_.reports.push_back(std::move(rep));
+  }
+
+  const Domain& domain_;
+  const OnlineOptions& o_;
+  Rng& rng_;
+  int na_;
+  OnlineSamples samples_;
+  std::shared_ptr<const QFunction> current_;
+  const UniformPolicy uniform_;
+  std::uniform_real_distribution<double> u01_{0.0, 1.0};
+  std::chrono::steady_clock::time_point t0_;
+  OnlineResult result_;
+  State s_;
+  long k_ = 0, step_ = 0, in_episode_ = 0;
+};
+
+}  // namespace
+
 OnlineResult online_api_brm(const Domain& domain, const StateActionMap& map, const StateActionRbf& kernel,
                             const OnlineOptions& options, Rng& rng,
                             const std::function<void(const OnlineReport&)>& on_report,
-                            const std::function<void(const OnlineTransition&)>& on_transition) {
+                            const std::function<void(const OnlineTransition&)>& on_transition,
+                            const OnlineCheckpoints& checkpoints) {
   options.validate();
   if (kernel.dim() != map.dim()) throw ConfigError("kernel.weights: wrong number of components for z = (phi(s), psi(a))");
-  const auto t0 = std::chrono::steady_clock::now();
-  const double gamma = domain.discount();
-  const int na = domain.num_actions();
-  OnlineSamples samples(map, kernel, options, domain.discount());
-  OnlineResult result;
-  std::shared_ptr<const QFunction> current = std::make_shared<ZeroQFunction>(na);
-  const BellmanReadings& readings = options.evaluation.readings;
-  auto next_dist = [&](const State& s) { return readings.next_policy(current, na)->distribution(s); };
-
-  // D₀: random episodes, next-state policy from Q̂₀ ≡ 0, solved in batch.
-  const UniformPolicy uniform(na);
-  long step = 0;
-  Dataset d0;
-  std::vector<Vector> d0_pi;
-  for (long e = 0; e < options.initial_episodes; ++e) {
-    State s = domain.initial_state(rng);
-    for (long k = 0; k < options.episode_length; ++k) {
-      const Action a = uniform.sample(s, rng);
-      StepResult r = domain.step(s, a, rng);
-      d0.push_back({s, a, r.reward, r.next_state, r.terminal});
-      d0_pi.push_back(next_dist(r.next_state));
-      ++step;
-      if (r.terminal) break;
-      s = std::move(r.next_state);
-    }
+  OnlineLoop loop(domain, map, kernel, options, rng);
+  if (checkpoints.resume) loop.restore(*checkpoints.resume);
+  else loop.initial_data();
+  long last_step = loop.step();
+  auto last_time = std::chrono::steady_clock::now();
+  while (!loop.done()) {
+    if (!loop.transition(on_report, on_transition) || loop.done() || !checkpoints.save) continue;
+    const auto now = std::chrono::steady_clock::now();
+    const bool by_steps = checkpoints.every_steps > 0 && loop.step() - last_step >= checkpoints.every_steps;
+    const bool by_time = checkpoints.every_s > 0 && std::chrono::duration<double>(now - last_time).count() >= checkpoints.every_s;
+    if (!by_steps && !by_time) continue;
+    checkpoints.save(loop.save(), loop.step());
+    last_step = loop.step();
+    last_time = std::chrono::steady_clock::now();
   }
-  samples.add_batch(d0, d0_pi, gamma);
-  if (options.initial_episodes > 0) {
-    samples.settle();
-    current = samples.q();
-  }
-
-  State s = domain.initial_state(rng);
-  long in_episode = 0;
-  std::uniform_real_distribution<double> u01(0.0, 1.0);
-  for (long k = 0; k < options.steps; ++k) {
-    const double explore = behaviour_epsilon(options, k);
-    const GreedyPolicy greedy(current, na);
-    const Action a = u01(rng) < explore ? uniform.sample(s, rng) : greedy.action(domain.acting_state(s));
-    StepResult r = domain.step(s, a, rng);
-    const Vector pi = readings.next_state == NextStatePolicy::greedy ? greedy.distribution(r.next_state) : next_dist(r.next_state);
-    samples.add({s, a, r.reward, r.next_state, r.terminal}, pi, gamma);
-    ++step;
-    ++in_episode;
-    if (on_transition) on_transition({step, result.episodes, &s, a, r.reward, r.terminal, explore});
-    if (options.repair_every > 0 && step % options.repair_every == 0) samples.repair();
-    if (r.terminal || in_episode >= options.episode_length) {
-      s = domain.initial_state(rng);
-      in_episode = 0;
-      ++result.episodes;
-    } else {
-      s = std::move(r.next_state);
-    }
-    if ((k + 1) % options.policy_period == 0 || k + 1 == options.steps) {
-      samples.settle();
-      auto q = samples.q();
-      current = q;
-      OnlineReport rep;
-      rep.step = step;
-      rep.samples = samples.svr().size();
-      rep.svr = samples.svr().info();
-      rep.exploration = explore;
-      rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      rep.exact_q_gap = samples.exact_q_gap();
-      rep.q = q;
-      result.q = q;
-      if (on_report) on_report(rep);
-      rep.q.reset();
-      result.reports.push_back(std::move(rep));
-    }
-  }
-  return result;
+  return std::move(loop.result());
 }
 
 }  // namespace apibrm

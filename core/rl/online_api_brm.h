@@ -89,11 +89,26 @@ struct OnlineResult {
   long episodes = 0;
 };
 
+// Checkpoints (checkpoint.every_steps, checkpoint.every_s): at the end of a policy period, when
+// that many transitions or seconds have passed since the last one, save(state, step) receives the
+// learner's whole state: the samples, the solvers bit for bit, the random stream, the behaviour's
+// position and the reports so far (never at the last step). With resume, the learner continues
+// from such a state instead of starting (rng is overwritten with the saved stream), and computes
+// exactly what the uninterrupted run computes from there.
+struct OnlineCheckpoints {
+  long every_steps = 0;   // 0: not by transitions
+  double every_s = 0.0;   // 0: not by wall time
+  std::function<void(const std::string& state, long step)> save;
+  const std::string* resume = nullptr;
+};
+
 // Reports (observer) after every K_P steps and, optionally, every online transition; returns the
 // final Q̂. The behaviour policy acts on domain.acting_state(s); Bellman samples use the true state.
+// A resumed run reports only the periods after its checkpoint (result.reports holds them all).
 OnlineResult online_api_brm(const Domain& domain, const StateActionMap& map, const StateActionRbf& kernel,
                             const OnlineOptions& options, Rng& rng,
                             const std::function<void(const OnlineReport&)>& on_report = {},
-                            const std::function<void(const OnlineTransition&)>& on_transition = {});
+                            const std::function<void(const OnlineTransition&)>& on_transition = {},
+                            const OnlineCheckpoints& checkpoints = {});
 
 }  // namespace apibrm

@@ -46,6 +46,8 @@ class DecompositionSvr final : public OnlineSvr {
   Info info() const override;  // from the maintained f; iterations: working sets solved so far
   Index size() const override { return static_cast<Index>(id_.size()); }
   std::size_t memory_bytes() const override;
+  void save(ArchiveWriter& a) const override;
+  void restore(ArchiveReader& a) override;
   double margin(SampleId id) const;  // h_t = f_t + c_t b − r_t (3.62), as maintained (after settle())
 
  private:

@@ -54,6 +54,8 @@ class IncrementalSvr final : public OnlineSvr {
             const Vector& beta, double b) override;
   // Bytes held by the solver's own arrays (S columns with their capacity, R, per-sample data).
   std::size_t memory_bytes() const override;
+  void save(ArchiveWriter& a) const override;
+  void restore(ArchiveReader& a) override;
 
   Index size() const override { return static_cast<Index>(id_.size()); }
   bool contains(SampleId id) const { return pos_.count(id) > 0; }

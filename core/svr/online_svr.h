@@ -10,6 +10,7 @@
 
 #include <vector>
 
+#include "core/checkpoint.h"
 #include "core/kernels/kernel_matrix.h"
 #include "core/svr/solution.h"
 
@@ -36,6 +37,11 @@ class OnlineSvr {
   virtual Info info() const = 0;
   virtual Index size() const = 0;
   virtual std::size_t memory_bytes() const = 0;
+  // Checkpoints: every member that a later operation reads, bit for bit (caches included, their
+  // order too), so that a restored solver continues exactly as the saved one would have. restore
+  // requires a solver just constructed on the same kernel store (restored first) and settings.
+  virtual void save(ArchiveWriter& a) const = 0;
+  virtual void restore(ArchiveReader& a) = 0;
 };
 
 }  // namespace apibrm::svr

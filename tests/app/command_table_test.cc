@@ -12,7 +12,7 @@ namespace apibrm::app {
 namespace {
 
 TEST(CommandTable, EveryCommandOnceWithHelp) {
-  const std::set<std::string> expected = {"run", "compare", "config", "figures", "evaluate", "reference", "simulate", "svr", "check mixing", "check mixing-calibration", "check bound",
+  const std::set<std::string> expected = {"run", "compare", "config", "figures", "evaluate", "reference", "simulate", "svr", "sweep", "check mixing", "check mixing-calibration", "check bound",
                                           "check rate", "check capacity", "check concentrability", "check claims"};
   std::set<std::string> names;
   for (const Command& c : commands()) {

@@ -1,0 +1,132 @@
+#!/usr/bin/python3
+"""The thesis' grid search rerun (docs/RESULTS.md §7): one `apibrm sweep` per Chapter 5 set-up.
+
+The thesis chose (Σ, C, ε) "using a grid search ... looking at the resulting performance" (line
+7919) and prints one cell per set-up. Each sweep here is a grid around the printed cell: σ at ½, 1,
+2 and 4 times the printed σ, C in {1, 10, 100}, ε in {0.001, 0.01, 0.1}; screening on seeds 1-3
+with the final policy scored only (evaluation.every = 0), two selections (the claim's metric alone,
+and under the thesis' sparsity claim), each chosen cell confirmed on seeds 11-20 with the
+set-up's full evaluation. The confirmation is the result; the screening only chooses.
+
+Every sweep is resumable: run the same command again and only the missing runs are made. When the
+work folder has no sweep.csv but the recorded one under --results exists, the recorded table is
+copied in first, so a study continues on a fresh machine from what was committed. After each
+sweep (and with --record, from whatever a running sweep has written so far) its tables are
+copied to RESULTS/SETUP/ (sweep.json, sweep.csv, summary.csv, selection.csv).
+
+usage: parameter_study.py --bin build/release/apibrm [--setups pendulum,cart_pole,...] [--jobs 2]
+                          [--work /tmp/parameter_study] [--results docs/results/sweeps]
+                          [--print] [--record]
+"""
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+CONFIGS = os.path.join(ROOT, "experiments", "configs")
+
+C_VALUES = "1,10,100"
+EPSILON_VALUES = "0.001,0.01,0.1"
+SIGMA_FACTORS = [0.5, 1, 2, 4]
+SCREEN_SEEDS = "1-3"
+CONFIRM_SEEDS = "11-20"
+# The bicycle at 50 s of its 500 s (docs/RESULTS.md §3), as in the readings matrix.
+SHORT_BICYCLE = ["online.steps=5000", "online.explore_end_step=2000", "evaluation.every=0"]
+ABSORBING = ["svr.bias_coefficient=\"absorbing\""]
+
+# The absorbing bias form makes about half of the samples support vectors and a run 6-12 times as
+# long as under the defaults (docs/results/readings/bias_absorbing: 366 s for the pendulum, 343 s
+# for the cart-pole); its grid drops the widest σ and the extremes of C and ε to fit the budget.
+COARSE = {"sigma_factors": [0.5, 1, 2], "C": "1,10", "epsilon": "0.01,0.1"}
+
+
+def setup(config, sigma, metric, sparsity, sets=(), screen_sets=("evaluation.every=0",), timeout=900, grid=None):
+    """A set-up: its config, printed σ, the claim's metric (with tie-breakers), the sparsity bound,
+    the --set of every run and --screen-set of the screening, the per-run timeout (s) that bounds
+    a dense cell, and its grid (the full one unless given)."""
+    g = {"sigma_factors": SIGMA_FACTORS, "C": C_VALUES, "epsilon": EPSILON_VALUES}
+    g.update(grid or {})
+    return {"config": config, "sigma": sigma, "metric": metric, "sparsity": sparsity, "sets": list(sets),
+            "screen_sets": list(screen_sets), "timeout": timeout, "grid": g}
+
+
+BALANCE = "survived_fraction/score"
+GOAL = "trajectory_goal/goal_fraction/score"
+SETUPS = {
+    "pendulum": setup("inverted_pendulum_online", 0.5, BALANCE, 0.05),
+    "lagoudakis_parr": setup("offline/inverted_pendulum_lagoudakis_parr", 0.5, "score", 0.05,
+                             screen_sets=["evaluation.every_iteration=false"]),
+    "car_on_hill": setup("car_on_hill_online", 2.0, GOAL, 0.10),
+    "cart_pole": setup("cart_pole_online", 1.0, BALANCE, 0.10, timeout=1200),
+    "bicycle_balance": setup("bicycle_balance_online", 1.5, "survived_fraction/balancing_steps", 0.05, sets=SHORT_BICYCLE,
+                             screen_sets=[], timeout=1200),
+    "bicycle_ride": setup("bicycle_ride_online", 1.5, GOAL, 0.05, sets=SHORT_BICYCLE, screen_sets=[], timeout=1200),
+    "pendulum_absorbing": setup("inverted_pendulum_online", 0.5, BALANCE, 0.05, sets=ABSORBING, timeout=1800, grid=COARSE),
+    "cart_pole_absorbing": setup("cart_pole_online", 1.0, BALANCE, 0.10, sets=ABSORBING, timeout=1800, grid=COARSE),
+}
+TABLES = ["sweep.json", "sweep.csv", "summary.csv", "selection.csv"]
+
+
+def sweep_command(binary, name, jobs, work):
+    u = SETUPS[name]
+    g = u["grid"]
+    sigmas = ",".join(f"{f * u['sigma']:g}" for f in g["sigma_factors"])
+    cmd = [binary, "sweep", os.path.join(CONFIGS, u["config"] + ".toml")]
+    for s in u["sets"]:
+        cmd += ["--set", s]
+    cmd += ["--grid", f"kernel.sigma={sigmas}", "--grid", f"svr.C={g['C']}", "--grid", f"svr.epsilon={g['epsilon']}",
+            "--seeds", SCREEN_SEEDS]
+    for s in u["screen_sets"]:
+        cmd += ["--screen-set", s]
+    metric = u["metric"]
+    cmd += ["--select", metric, "--select", f"{metric},support_fraction_last<{u['sparsity']:g}", "--confirm-seeds", CONFIRM_SEEDS,
+            "--timeout", str(u["timeout"]), "--jobs", str(jobs), "--out", os.path.join(work, name)]
+    return cmd
+
+
+def record(name, work, results):
+    src, dst = os.path.join(work, name), os.path.join(results, name)
+    os.makedirs(dst, exist_ok=True)
+    for t in TABLES:
+        if os.path.exists(os.path.join(src, t)):
+            shutil.copyfile(os.path.join(src, t), os.path.join(dst, t))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--bin", required=True)
+    ap.add_argument("--setups", default=",".join(SETUPS))
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--work", default="/tmp/parameter_study")
+    ap.add_argument("--results", default=os.path.join(ROOT, "docs", "results", "sweeps"))
+    ap.add_argument("--print", action="store_true", help="print each sweep's command and run nothing")
+    ap.add_argument("--record", action="store_true", help="copy the tables written so far to --results and run nothing")
+    args = ap.parse_args()
+    names = args.setups.split(",")
+    for n in names:
+        if n not in SETUPS:
+            sys.exit(f"parameter_study.py: --setups {n}: must be one of {', '.join(SETUPS)}")
+    for n in names:
+        cmd = sweep_command(os.path.abspath(args.bin), n, args.jobs, args.work)
+        if args.print:
+            print(" ".join(f"'{c}'" if any(ch in c for ch in "<>\"/ ") else c for c in cmd))
+            continue
+        if args.record:
+            record(n, args.work, args.results)
+            continue
+        os.makedirs(os.path.join(args.work, n), exist_ok=True)
+        recorded = os.path.join(args.results, n, "sweep.csv")
+        if not os.path.exists(os.path.join(args.work, n, "sweep.csv")) and os.path.exists(recorded):
+            shutil.copyfile(recorded, os.path.join(args.work, n, "sweep.csv"))
+        print(f"== {n}", flush=True)
+        rc = subprocess.run(cmd).returncode
+        record(n, args.work, args.results)
+        if rc != 0:
+            sys.exit(f"parameter_study.py: the sweep of {n} exited {rc}")
+
+
+if __name__ == "__main__":
+    main()
