@@ -101,6 +101,22 @@ std::string selection_csv(const SweepTables& t, const std::vector<Chosen>& chose
   return out.str();
 }
 
+// The best screening cells (at most five) in the order of a selection (the last one given: in the
+// study, the one with the sparsity constraint), with the means of its metric and constraints.
+void best_cells(std::ostringstream& out, const SweepTables& t, const Selection& s) {
+  std::vector<size_t> cells;
+  for (size_t c = 0; c < t.request->cells.size(); ++c)
+    if (!std::isnan(screened_mean(t, c, s.metric))) cells.push_back(c);
+  std::stable_sort(cells.begin(), cells.end(), [&](size_t a, size_t b) { return better(t, s, a, b); });
+  if (cells.size() < 2) return;
+  out << "  best screening cells by " << s.metric << ":\n";
+  for (size_t i = 0; i < std::min<size_t>(5, cells.size()); ++i) {
+    out << "    " << fmt(screened_mean(t, cells[i], s.metric));
+    for (const Constraint& k : s.constraints) out << "  " << k.metric << " " << fmt(screened_mean(t, cells[i], k.metric));
+    out << "  " << cell_label(t.request->cells[cells[i]]) << "\n";
+  }
+}
+
 std::string sweep_report(const SweepTables& t, const std::vector<Chosen>& chosen) {
   std::ostringstream out;
   for (const Phase phase : {Phase::screen, Phase::confirm}) {
@@ -113,6 +129,7 @@ std::string sweep_report(const SweepTables& t, const std::vector<Chosen>& chosen
       }
     if (n > 0) out << "  " << (phase == Phase::screen ? "screening" : "confirmation") << ": " << n << " runs, " << ok << " finished, " << failed << " failed\n";
   }
+  if (!chosen.empty()) best_cells(out, t, *chosen.back().selection);
   for (const Chosen& c : chosen) {
     const Selection& s = *c.selection;
     out << "  select " << s.metric << (s.maximize ? " (max)" : " (min)");

@@ -1,15 +1,15 @@
 #!/usr/bin/python3
 """Seed study of offline API-BRMe on the thesis' 8-state chain walk (docs/RESULTS.md §1).
 
-Runs `apibrm run` for every seed and both formulations (merged_sa, per_transition), then prints
-and writes (seeds.csv, summary.md) how many seeds give exactly RRRRLLLL, the distribution of the
-loss max_s V*(s) - V^pi(s), and of max |Q^ - Q^pi^|.
+Runs one `apibrm sweep` of the default config over both formulations (--grid api.formulation=
+merged_sa,per_transition) and every seed, then prints and writes (seeds.csv, summary.md) how many
+seeds give exactly RRRRLLLL, the distribution of the loss max_s V*(s) - V^pi(s), and of
+max |Q^ - Q^pi^|. The sweep resumes: an interrupted study made again makes only the missing runs.
 
-usage: chain_walk_seeds.py --bin build/release/apibrm [--seeds 1-20] [--out DIR] [--set k=v ...]
+usage: chain_walk_seeds.py --bin build/release/apibrm [--seeds 1-20] [--out DIR] [--set k=v ...] [--jobs N]
 """
 import argparse
 import csv
-import json
 import os
 import statistics
 import subprocess
@@ -28,24 +28,25 @@ def main():
     ap.add_argument("--seeds", default="1-20")
     ap.add_argument("--out", default=None)
     ap.add_argument("--set", action="append", default=[], help="extra --set key=value for every run")
+    ap.add_argument("--jobs", type=int, default=0, help="runs at a time (0: every core)")
     args = ap.parse_args()
     seeds = parse_seeds(args.seeds)
     out = args.out or tempfile.mkdtemp(prefix="chain_walk_seeds_")
     os.makedirs(out, exist_ok=True)
-    rows = []
-    for form in ("merged_sa", "per_transition"):
-        for seed in seeds:
-            run_dir = os.path.join(out, f"{form}-seed{seed}")
-            cmd = [args.bin, "run", "--seed", str(seed), "--set", f"api.formulation={form}", "--out", run_dir, "--overwrite"]
-            for s in args.set:
-                cmd += ["--set", s]
-            subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
-            with open(os.path.join(run_dir, "manifest.json")) as f:
-                r = json.load(f)["results"]
-            rows.append({"formulation": form, "seed": seed, "policy": r["learned_policy"],
-                         "optimal": r["optimal_policy"], "loss": max(0.0, r["loss"]),
-                         "max_abs_q_error": r["max_abs_q_error"], "n_support": r["n_support_last"],
-                         "samples": r["samples_last"]})
+    cmd = [args.bin, "sweep", "--grid", "api.formulation=merged_sa,per_transition", "--seeds", args.seeds,
+           "--jobs", str(args.jobs), "--out", out]
+    for s in args.set:
+        cmd += ["--set", s]
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    with open(os.path.join(out, "sweep.csv")) as f:
+        runs = list(csv.DictReader(f))
+    bad = [r for r in runs if r["status"] != "ok"]
+    if bad:
+        sys.exit(f"chain_walk_seeds.py: {bad[0]['folder']}: {bad[0]['status']}: {bad[0]['error']}")
+    rows = [{"formulation": r["api.formulation"], "seed": int(r["seed"]), "policy": r["learned_policy"],
+             "optimal": r["optimal_policy"], "loss": max(0.0, float(r["loss"])),
+             "max_abs_q_error": float(r["max_abs_q_error"]), "n_support": int(float(r["n_support_last"])),
+             "samples": int(float(r["samples_last"]))} for r in runs]
     with open(os.path.join(out, "seeds.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         w.writeheader()

@@ -1,13 +1,15 @@
 #!/usr/bin/python3
 """Seed study of an online API-BRMe run on a continuous domain (thesis §5.6-5.9 claims).
 
-Runs `apibrm run CONFIG --seed S` for every seed (in parallel with --jobs), reads each run's
-manifest.json, and prints and writes (seeds.csv, summary.md) mean ± 95 % confidence half-width
+Runs `apibrm sweep CONFIG --seeds LIST` (a sweep without a grid: every seed is the run folder of
+`apibrm run CONFIG --seed S`, --jobs at a time, resumable: an interrupted study made again makes
+only the missing seeds), reads its sweep.csv, and prints and writes (seeds.csv, summary.md) mean ±
+95 % confidence half-width
 (Student t over the seeds) of: the final score, balancing steps, survived and goal fractions over
 the evaluation grid, the support-vector fraction |S ∪ E| / n and margin fraction |S| / n, whether
 the final trajectory reached the goal, wall time and peak memory.
 
-With --command reference it runs `apibrm reference CONFIG --seed S` instead: the reference
+With --command reference it runs `apibrm reference CONFIG --seed S` for each seed instead: the reference
 controller (grid value iteration or LQR) scored with the same grid, runs, caps and streams; the
 quantities a reference does not have (support vectors, samples) are left empty.
 
@@ -52,7 +54,31 @@ def mean_ci(values):
     return m, t * statistics.stdev(values) / math.sqrt(n)
 
 
-def run_one(args, seed):
+def sweep_rows(args):
+    """Every seed as one sweep without a grid; its sweep.csv rows as seeds.csv rows."""
+    cmd = [args.bin, "sweep", args.config, "--seeds", args.seeds, "--jobs", str(max(1, args.jobs)), "--out", args.out]
+    for s in args.set:
+        cmd += ["--set", s]
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=dict(os.environ, APIBRM_NO_PROGRESS="1"))
+    with open(os.path.join(args.out, "sweep.csv")) as f:
+        runs = list(csv.DictReader(f))
+    bad = [r for r in runs if r["status"] != "ok"]
+    if bad:
+        sys.exit(f"continuous_seeds.py: {bad[0]['folder']}: {bad[0]['status']}: {bad[0]['error']}")
+    rows = []
+    for r in runs:
+        row = {"seed": int(r["seed"])}
+        for key, _ in FIELDS:
+            if key == "peak_memory_mb":
+                row[key] = float(r["peak_memory_kb"]) / 1024.0 if r.get("peak_memory_kb") else ""
+            else:
+                row[key] = float(r[key]) if r.get(key, "") != "" else ""
+        rows.append(row)
+    return rows
+
+
+def reference_one(args, seed):
+    """`apibrm reference CONFIG --seed S` (not a learning run: the sweep does not make it)."""
     run_dir = os.path.join(args.out, f"seed{seed}")
     if not (args.reuse and os.path.exists(os.path.join(run_dir, "manifest.json"))):
         cmd = [args.bin, args.command, args.config, "--seed", str(seed), "--out", run_dir, "--overwrite"]
@@ -87,15 +113,19 @@ def main():
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--out", default=None)
     ap.add_argument("--set", action="append", default=[], help="extra --set key=value for every run")
-    ap.add_argument("--reuse", action="store_true", help="keep the runs whose manifest.json already exists in --out")
+    ap.add_argument("--reuse", action="store_true",
+                    help="reference: keep the runs whose manifest.json already exists in --out (the sweep of --command run always resumes)")
     ap.add_argument("--command", choices=["run", "reference"], default="run",
                     help="reference: score the reference controller instead of learning")
     args = ap.parse_args()
     seeds = parse_seeds(args.seeds)
     args.out = args.out or tempfile.mkdtemp(prefix="continuous_seeds_")
     os.makedirs(args.out, exist_ok=True)
-    with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-        rows = list(pool.map(lambda s: run_one(args, s), seeds))
+    if args.command == "run":
+        rows = sweep_rows(args)
+    else:
+        with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+            rows = list(pool.map(lambda s: reference_one(args, s), seeds))
     with open(os.path.join(args.out, "seeds.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         w.writeheader()

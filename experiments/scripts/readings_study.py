@@ -14,7 +14,8 @@ all-deviation combinations (docs/DEVIATIONS.md K1, K8, K9, K10, I6):
   api.next_state_policy   greedy (Algorithms 1, 3)    epsilon_greedy (0.1, averaged)
 
 The defaults are the printed form where it is well-defined and `absorbing` for terminal states.
-For each (reading, config) it runs continuous_seeds.py and copies its seeds.csv and summary.md to
+For each (reading, config) it runs continuous_seeds.py (one `apibrm sweep` of the seeds, with the
+reading's switches as --set) and copies its seeds.csv and summary.md to
 RESULTS/READING/CONFIG.{seeds.csv,summary.md}; the run folders stay under --work. The name
 `reference` instead scores the reference controllers (apibrm reference) into RESULTS/reference/. A pair whose
 seeds.csv already exists is skipped unless --redo, so an interrupted study resumes.

@@ -1,0 +1,194 @@
+#!/usr/bin/python3
+"""The tables and plots of the grid search (docs/RESULTS.md §7) from the recorded sweeps.
+
+For each set-up of parameter_study.py it reads the recorded tables docs/results/sweeps/SETUP/
+(sweep.json, sweep.csv, summary.csv, selection.csv), and beside them the printed cell under the
+same reading (the readings matrix, docs/results/readings/READING/CONFIG.seeds.csv, seeds 1-10),
+the reference controller (readings/reference/) and the best baseline on the same seeds by score
+(docs/results/comparisons/CONFIG.comparison.csv). It prints one Markdown section per set-up and
+draws its plot (the claim's metric over the grid, screening means) into docs/figures/sweeps/SETUP.png.
+
+usage: sweep_tables.py [--setups pendulum,...] [--results docs/results] [--figures docs/figures/sweeps] [--no-plots]
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import statistics
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, HERE)
+from parameter_study import SETUPS  # noqa: E402
+
+# Two-sided 95 % quantiles t_{0.975, df}, df = 1..30 (as continuous_seeds.py).
+T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145,
+        2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048,
+        2.045, 2.042]
+
+
+def mean_ci(values):
+    values = [v for v in values if v is not None]
+    if not values:
+        return None
+    m = statistics.fmean(values)
+    if len(values) < 2:
+        return m, float("nan"), len(values)
+    return m, T975[len(values) - 2] * statistics.stdev(values) / math.sqrt(len(values)), len(values)
+
+
+def text(est, digits=3):
+    if est is None:
+        return "-"
+    m, h, n = est
+    if math.isnan(h):
+        return f"{m:.{digits}g} (n = {n})"
+    return f"{m:.{digits}g} ± {h:.2g} (n = {n})"
+
+
+def number(row, key):
+    v = row.get(key, "")
+    return float(v) if v not in ("", None) else None
+
+
+def read_csv(path):
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def reading_of(name):
+    """The readings-matrix reading with the set-up's switches (the printed cell's runs)."""
+    return "bias_absorbing" if name.endswith("_absorbing") else "defaults"
+
+
+def base_metric(u):
+    return u["metric"].split("/")[0]
+
+
+def cell_label(row, keys):
+    return ", ".join(f"{k.split('.')[-1]} = {row[k]}" for k in keys)
+
+
+def section(name, results):
+    u = SETUPS[name]
+    folder = os.path.join(results, "sweeps", name)
+    request = json.load(open(os.path.join(folder, "sweep.json")))
+    runs = read_csv(os.path.join(folder, "sweep.csv"))
+    keys = [a["key"] for a in request["grid"]]
+    metric = base_metric(u)
+    config = os.path.basename(u["config"])
+    screen = [r for r in runs if r["phase"] == "screen"]
+    done = [r for r in screen if r["status"] == "ok"]
+    timeouts = [r for r in screen if r["status"] == "timeout"]
+    wall = sum(float(r["wall_s"]) for r in runs if r["wall_s"])
+    cells = {tuple(r[k] for k in keys) for r in screen}
+    out = [f"### {name}: `{u['config']}`" + (f" with {' '.join(u['sets'])}" if u["sets"] else ""), "",
+           f"Grid: " + "; ".join(f"{a['key']} ∈ {{{', '.join(a['values'])}}}" for a in request["grid"]) +
+           f" ({len(cells)} cells); screening seeds {request['seeds'][0]}-{request['seeds'][-1]}, "
+           f"{len(done)} of {len(screen)} runs finished ({len(timeouts)} timed out at {u['timeout']} s); "
+           f"{wall / 3600:.1f} CPU hours so far. Metric: {u['metric']} (ties in that order); sparsity: "
+           f"support_fraction_last < {u['sparsity']:g}.", ""]
+    out += ["| selection | cell | " + metric + ", screening | " + metric + ", confirmation | score, confirmation | support fraction, confirmation |",
+            "|---|---|---|---|---|---|"]
+    for sel in read_csv(os.path.join(folder, "selection.csv")):
+        if sel["role"] != "metric":
+            continue
+        label = "the claim's metric" if "," not in sel["selection"] else "under the sparsity claim"
+        if not sel["cell"]:
+            out.append(f"| {label} | no eligible cell | | | | |")
+            continue
+        conf = [r for r in runs if r["phase"] == "confirm" and r["folder"].split("/")[1] == sel["cell"] and r["status"] == "ok"]
+        row = next(r for r in runs if r["folder"].split("/")[1] == sel["cell"])
+        scr = [number(r, metric) for r in screen if r["folder"].split("/")[1] == sel["cell"]]
+        out.append(f"| {label} | {cell_label(row, keys)} | {statistics.fmean(scr):.3g} | "
+                   f"{text(mean_ci([number(r, metric) for r in conf]))} | {text(mean_ci([number(r, 'score') for r in conf]))} | "
+                   f"{text(mean_ci([number(r, 'support_fraction_last') for r in conf]))} |")
+    printed = read_csv(os.path.join(results, "readings", reading_of(name), config + ".seeds.csv"))
+    out.append(f"| printed cell, {reading_of(name)} (seeds 1-10) | σ = {u['sigma']:g}, printed C, ε | | "
+               f"{text(mean_ci([number(r, metric) for r in printed]))} | {text(mean_ci([number(r, 'score') for r in printed]))} | "
+               f"{text(mean_ci([number(r, 'support_fraction_last') for r in printed]))} |")
+    ref = read_csv(os.path.join(results, "readings", "reference", config + ".seeds.csv"))
+    out.append(f"| reference controller (seeds 1-10) | | | {text(mean_ci([number(r, metric) for r in ref]))} | "
+               f"{text(mean_ci([number(r, 'score') for r in ref]))} | |")
+    comp = read_csv(os.path.join(results, "comparisons", config + ".comparison.csv"))
+    best = None
+    for a in sorted({r["algorithm"] for r in comp} - {"api_brm"}):
+        est = mean_ci([number(r, "score") for r in comp if r["algorithm"] == a])
+        if est and (best is None or est[0] > best[1][0]):
+            best = (a, est)
+    if best:
+        out.append(f"| best baseline by score: {best[0]} | | | | {text(best[1])} | |")
+    return "\n".join(out) + "\n", (name, folder, keys, metric)
+
+
+def plot(name, folder, keys, metric, figures):
+    """The screening mean of the metric against σ, one panel per ε, one line per C; a hollow marker
+    is a cell above the sparsity bound, a star the printed cell, a ring each selected cell."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    u = SETUPS[name]
+    rows = [r for r in read_csv(os.path.join(folder, "summary.csv")) if r["phase"] == "screen"]
+    chosen = {s["cell"] for s in read_csv(os.path.join(folder, "selection.csv")) if s["cell"]}
+    sigma_key, c_key, eps_key = keys
+    eps_values = sorted({float(r[eps_key]) for r in rows})
+    c_values = sorted({float(r[c_key]) for r in rows})
+    styles = [("o", "-"), ("s", "--"), ("^", ":")]
+    fig, axes = plt.subplots(1, len(eps_values), figsize=(3.7 * len(eps_values), 3.4), sharey=True, squeeze=False)
+    for ax, eps in zip(axes[0], eps_values):
+        for (marker, line), c in zip(styles, c_values):
+            pts = sorted((float(r[sigma_key]), number(r, metric + "_mean"), number(r, "support_fraction_last_mean"), r)
+                         for r in rows if float(r[eps_key]) == eps and float(r[c_key]) == c and number(r, metric + "_mean") is not None)
+            if not pts:
+                continue
+            h = ax.plot([p[0] for p in pts], [p[1] for p in pts], line, label=f"C = {c:g}", alpha=0.8)[0]
+            for x, y, sv, r in pts:
+                sparse = sv is not None and sv < u["sparsity"]
+                ax.plot([x], [y], marker, color=h.get_color(), markerfacecolor=h.get_color() if sparse else "white", markersize=6)
+                cell = "+".join(f"{k}={r[k]}" for k in keys)
+                if cell in chosen:
+                    ax.plot([x], [y], "o", markersize=14, markerfacecolor="none", markeredgecolor="black")
+                if abs(x - u["sigma"]) < 1e-12 and c == 10 and abs(eps - 0.01) < 1e-12:
+                    ax.plot([x], [y], "*", color="black", markersize=11)
+        ax.set_xscale("log", base=2)
+        xs = sorted({float(r[sigma_key]) for r in rows})
+        ax.set_xticks(xs, [f"{x:g}" for x in xs])
+        ax.set_title(f"ε = {eps:g}", fontsize=10)
+        ax.set_xlabel("σ")
+        ax.grid(alpha=0.3)
+    axes[0][0].set_ylabel(f"{metric}\n(screening mean, seeds 1-3)")
+    axes[0][-1].legend(fontsize=8)
+    fig.suptitle(f"Grid search, {name}: {metric}. Hollow: support fraction ≥ {u['sparsity']:g}; "
+                 f"star: printed cell; ring: selected", fontsize=9)
+    fig.tight_layout()
+    os.makedirs(figures, exist_ok=True)
+    path = os.path.join(figures, f"{name}.png")
+    fig.savefig(path + ".tmp.png", dpi=110)
+    os.replace(path + ".tmp.png", path)
+    plt.close(fig)
+    return path
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--setups", default=",".join(SETUPS))
+    ap.add_argument("--results", default=os.path.join(ROOT, "docs", "results"))
+    ap.add_argument("--figures", default=os.path.join(ROOT, "docs", "figures", "sweeps"))
+    ap.add_argument("--no-plots", action="store_true")
+    args = ap.parse_args()
+    for name in args.setups.split(","):
+        if not os.path.exists(os.path.join(args.results, "sweeps", name, "sweep.json")):
+            print(f"### {name}: not recorded yet\n")
+            continue
+        md, spec = section(name, args.results)
+        print(md)
+        if not args.no_plots:
+            print(f"![{name}]({os.path.relpath(plot(*spec, args.figures), os.path.join(ROOT, 'docs'))})\n")
+
+
+if __name__ == "__main__":
+    main()
