@@ -114,7 +114,9 @@ add_test(NAME docs_stand_alone COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/docs_
 # docs/RESULTS.md's readings tables are the recorded readings matrix (regenerate: readings_tables.py --update).
 add_test(NAME results_tables COMMAND python3 ${PROJECT_SOURCE_DIR}/experiments/scripts/readings_tables.py
          --results ${PROJECT_SOURCE_DIR}/docs/results/readings --check ${PROJECT_SOURCE_DIR}/docs/RESULTS.md)
-set_tests_properties(reference_docs docs_stand_alone results_tables PROPERTIES LABELS unit)
+add_test(NAME sweep_tables COMMAND python3 ${PROJECT_SOURCE_DIR}/experiments/scripts/sweep_tables.py
+         --results ${PROJECT_SOURCE_DIR}/docs/results --check ${PROJECT_SOURCE_DIR}/docs/RESULTS.md)
+set_tests_properties(reference_docs docs_stand_alone results_tables sweep_tables PROPERTIES LABELS unit)
 
 # apibrm figures --quick: every figure drawn, valid, traced to its runs (tests/paper_figures_test.py);
 # with the Python that `apibrm figures` itself uses (the one with matplotlib, app/CMakeLists.txt).

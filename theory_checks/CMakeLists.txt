@@ -16,6 +16,7 @@ add_library(apibrm_theory
   finite_run.cc
   rate_sweep.cc
   claims/ledger.cc
+  claims/tuned.cc
   claims/recorded.cc
   claims/bellman_gram_spectra.cc
   claims/thm_2_1.cc

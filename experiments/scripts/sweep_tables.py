@@ -9,6 +9,7 @@ the reference controller (readings/reference/) and the best baseline on the same
 draws its plot (the claim's metric over the grid, screening means) into docs/figures/sweeps/SETUP.png.
 
 usage: sweep_tables.py [--setups pendulum,...] [--results docs/results] [--figures docs/figures/sweeps] [--no-plots]
+                       [--update docs/RESULTS.md | --check docs/RESULTS.md]
 """
 import argparse
 import csv
@@ -69,8 +70,19 @@ def base_metric(u):
     return u["metric"].split("/")[0]
 
 
+SYMBOL = {"kernel.sigma": "σ", "svr.C": "C", "svr.epsilon": "ε"}
+
+
 def cell_label(row, keys):
-    return ", ".join(f"{k.split('.')[-1]} = {row[k]}" for k in keys)
+    return ", ".join(f"{SYMBOL.get(k, k)} = {row[k]}" for k in keys)
+
+
+def printed_cell(u):
+    """The config's own σ, C and ε (the thesis' printed cell)."""
+    import tomllib
+    with open(os.path.join(ROOT, "experiments", "configs", u["config"] + ".toml"), "rb") as f:
+        c = tomllib.load(f)
+    return f"σ = {c['kernel']['sigma']:g}, C = {c['svr']['C']:g}, ε = {c['svr']['epsilon']:g}"
 
 
 def section(name, results):
@@ -92,28 +104,29 @@ def section(name, results):
            f"{len(done)} of {len(screen)} runs finished ({len(timeouts)} timed out at {u['timeout']} s); "
            f"{wall / 3600:.1f} CPU hours so far. Metric: {u['metric']} (ties in that order); sparsity: "
            f"support_fraction_last < {u['sparsity']:g}.", ""]
-    out += ["| selection | cell | " + metric + ", screening | " + metric + ", confirmation | score, confirmation | support fraction, confirmation |",
-            "|---|---|---|---|---|---|"]
+    score = metric != "score"  # a score column beside another metric
+    out += ["| selection | cell | " + metric + ", screening | " + metric + ", confirmation | " + ("score, confirmation | " if score else "") +
+            "support fraction, confirmation |", "|---|---|---|---|" + ("---|" if score else "") + "---|"]
     for sel in read_csv(os.path.join(folder, "selection.csv")):
         if sel["role"] != "metric":
             continue
         label = "the claim's metric" if "," not in sel["selection"] else "under the sparsity claim"
         if not sel["cell"]:
-            out.append(f"| {label} | no eligible cell | | | | |")
+            out.append(f"| {label} | no eligible cell | | | " + ("| " if score else "") + "|")
             continue
         conf = [r for r in runs if r["phase"] == "confirm" and r["folder"].split("/")[1] == sel["cell"] and r["status"] == "ok"]
         row = next(r for r in runs if r["folder"].split("/")[1] == sel["cell"])
         scr = [number(r, metric) for r in screen if r["folder"].split("/")[1] == sel["cell"]]
-        out.append(f"| {label} | {cell_label(row, keys)} | {statistics.fmean(scr):.3g} | "
-                   f"{text(mean_ci([number(r, metric) for r in conf]))} | {text(mean_ci([number(r, 'score') for r in conf]))} | "
-                   f"{text(mean_ci([number(r, 'support_fraction_last') for r in conf]))} |")
+        out.append(f"| {label} | {cell_label(row, keys)} | {statistics.fmean(scr):.3g} | {text(mean_ci([number(r, metric) for r in conf]))} | "
+                   + (f"{text(mean_ci([number(r, 'score') for r in conf]))} | " if score else "")
+                   + f"{text(mean_ci([number(r, 'support_fraction_last') for r in conf]))} |")
     printed = read_csv(os.path.join(results, "readings", reading_of(name), config + ".seeds.csv"))
-    out.append(f"| printed cell, {reading_of(name)} (seeds 1-10) | σ = {u['sigma']:g}, printed C, ε | | "
-               f"{text(mean_ci([number(r, metric) for r in printed]))} | {text(mean_ci([number(r, 'score') for r in printed]))} | "
-               f"{text(mean_ci([number(r, 'support_fraction_last') for r in printed]))} |")
+    out.append(f"| printed cell, {reading_of(name)} (seeds 1-10) | {printed_cell(u)} | | {text(mean_ci([number(r, metric) for r in printed]))} | "
+               + (f"{text(mean_ci([number(r, 'score') for r in printed]))} | " if score else "")
+               + f"{text(mean_ci([number(r, 'support_fraction_last') for r in printed]))} |")
     ref = read_csv(os.path.join(results, "readings", "reference", config + ".seeds.csv"))
     out.append(f"| reference controller (seeds 1-10) | | | {text(mean_ci([number(r, metric) for r in ref]))} | "
-               f"{text(mean_ci([number(r, 'score') for r in ref]))} | |")
+               + (f"{text(mean_ci([number(r, 'score') for r in ref]))} | " if score else "") + " |")
     comp = read_csv(os.path.join(results, "comparisons", config + ".comparison.csv"))
     best = None
     for a in sorted({r["algorithm"] for r in comp} - {"api_brm"}):
@@ -121,7 +134,7 @@ def section(name, results):
         if est and (best is None or est[0] > best[1][0]):
             best = (a, est)
     if best:
-        out.append(f"| best baseline by score: {best[0]} | | | | {text(best[1])} | |")
+        out.append(f"| best baseline by score: {best[0]} | | | " + (f"| {text(best[1])} | |" if score else f"{text(best[1])} | |"))
     return "\n".join(out) + "\n", (name, folder, keys, metric)
 
 
@@ -140,15 +153,16 @@ def plot(name, folder, keys, metric, figures):
     styles = [("o", "-"), ("s", "--"), ("^", ":")]
     fig, axes = plt.subplots(1, len(eps_values), figsize=(3.7 * len(eps_values), 3.4), sharey=True, squeeze=False)
     for ax, eps in zip(axes[0], eps_values):
-        for (marker, line), c in zip(styles, c_values):
+        for i, ((marker, line), c) in enumerate(zip(styles, c_values)):
             pts = sorted((float(r[sigma_key]), number(r, metric + "_mean"), number(r, "support_fraction_last_mean"), r)
                          for r in rows if float(r[eps_key]) == eps and float(r[c_key]) == c and number(r, metric + "_mean") is not None)
             if not pts:
                 continue
-            h = ax.plot([p[0] for p in pts], [p[1] for p in pts], line, label=f"C = {c:g}", alpha=0.8)[0]
+            color = f"C{i}"  # the same colour for a C in every panel
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], line, color=color, label=f"C = {c:g}", alpha=0.8)
             for x, y, sv, r in pts:
                 sparse = sv is not None and sv < u["sparsity"]
-                ax.plot([x], [y], marker, color=h.get_color(), markerfacecolor=h.get_color() if sparse else "white", markersize=6)
+                ax.plot([x], [y], marker, color=color, markerfacecolor=color if sparse else "white", markersize=6)
                 cell = "+".join(f"{k}={r[k]}" for k in keys)
                 if cell in chosen:
                     ax.plot([x], [y], "o", markersize=14, markerfacecolor="none", markeredgecolor="black")
@@ -173,21 +187,50 @@ def plot(name, folder, keys, metric, figures):
     return path
 
 
+BEGIN, END = "<!-- sweep-tables:begin -->", "<!-- sweep-tables:end -->"
+
+
+def tables(args, draw):
+    parts = []
+    for name in args.setups.split(","):
+        if not os.path.exists(os.path.join(args.results, "sweeps", name, "sweep.json")):
+            parts.append(f"### {name}: not recorded yet\n")
+            continue
+        md, spec = section(name, args.results)
+        parts.append(md)
+        if draw:
+            plot(*spec, args.figures)
+        parts.append(f"![{name}: the claim's metric over the grid](figures/sweeps/{name}.png)\n")
+    return "\n".join(parts)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--setups", default=",".join(SETUPS))
     ap.add_argument("--results", default=os.path.join(ROOT, "docs", "results"))
     ap.add_argument("--figures", default=os.path.join(ROOT, "docs", "figures", "sweeps"))
     ap.add_argument("--no-plots", action="store_true")
+    ap.add_argument("--update", metavar="RESULTS.md", help="write the tables between the sweep-tables markers")
+    ap.add_argument("--check", metavar="RESULTS.md", help="exit 1 unless the tables between the markers are the recorded data's")
     args = ap.parse_args()
-    for name in args.setups.split(","):
-        if not os.path.exists(os.path.join(args.results, "sweeps", name, "sweep.json")):
-            print(f"### {name}: not recorded yet\n")
-            continue
-        md, spec = section(name, args.results)
-        print(md)
-        if not args.no_plots:
-            print(f"![{name}]({os.path.relpath(plot(*spec, args.figures), os.path.join(ROOT, 'docs'))})\n")
+    text = tables(args, draw=not (args.no_plots or args.check))
+    target = args.update or args.check
+    if not target:
+        print(text)
+        return
+    doc = open(target).read()
+    if BEGIN not in doc or END not in doc:
+        sys.exit(f"sweep_tables.py: {target} has no {BEGIN} ... {END} block")
+    head, rest = doc.split(BEGIN, 1)
+    body, tail = rest.split(END, 1)
+    if args.check:
+        if body.strip() != text.strip():
+            sys.exit(f"sweep_tables.py: {target}: the grid-search tables are not the recorded data's (run with --update)")
+        print(f"sweep_tables.py: {target} matches the recorded sweeps")
+        return
+    with open(target + ".tmp", "w") as f:
+        f.write(head + BEGIN + "\n" + text.strip() + "\n" + END + tail)
+    os.replace(target + ".tmp", target)
 
 
 if __name__ == "__main__":

@@ -80,7 +80,37 @@ TEST(Claims, ChapterFiveFromAPlantedReadingsMatrix) {
   EXPECT_NE(md.find("| claim | reference controller or baseline | defaults | bias_absorbing |"), std::string::npos);
   EXPECT_NE(md.find("\\|S\\|/n"), std::string::npos);  // pipes inside a cell are escaped
   const std::string csv = ledger_readings_csv(rows);
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 3);  // header, then reference + 2 readings per claim
+  // header, then per claim the reference, 2 readings and the 2 grid-search columns (not run)
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 5);
+  ASSERT_EQ(balance.tuned.size(), 2u);
+  EXPECT_EQ(balance.tuned[0].verdict, "not run");
+  // A planted grid search: the claim's metric chose cell A, the sparsity constraint cell B.
+  std::filesystem::create_directories(dir / "sweeps" / "pendulum");
+  std::ofstream(dir / "sweeps" / "pendulum" / "selection.csv")
+      << "selection,role,quantity,cell\nsurvived_fraction,metric,survived_fraction,kernel.sigma=1+svr.C=10\n"
+      << "\"survived_fraction,support_fraction_last<0.05\",metric,survived_fraction,kernel.sigma=0.5+svr.C=10\n"
+      << "\"survived_fraction,support_fraction_last<0.05\",constraint,support_fraction_last<0.05,kernel.sigma=0.5+svr.C=10\n";
+  std::ofstream(dir / "sweeps" / "pendulum" / "sweep.csv")
+      << "phase,seed,status,folder,survived_fraction,support_fraction_last,margin_fraction_last\n"
+      << "screen,1,ok,screen/kernel.sigma=1+svr.C=10/seed-1,1,0.5,0.1\n"
+      << "confirm,11,ok,confirm/kernel.sigma=1+svr.C=10/seed-11,0.95,0.5,0.1\nconfirm,12,ok,confirm/kernel.sigma=1+svr.C=10/seed-12,0.97,0.6,0.1\n"
+      << "confirm,13,ok,confirm/kernel.sigma=1+svr.C=10/seed-13,0.99,0.6,0.1\nconfirm,14,failed,confirm/kernel.sigma=1+svr.C=10/seed-14,,,\n"
+      << "confirm,11,ok,confirm/kernel.sigma=0.5+svr.C=10/seed-11,0.2,0.01,0.01\nconfirm,12,ok,confirm/kernel.sigma=0.5+svr.C=10/seed-12,0.4,0.02,0.01\n"
+      << "confirm,13,ok,confirm/kernel.sigma=0.5+svr.C=10/seed-13,0.3,0.015,0.01\n";
+  const Claim tuned_balance = claim_pendulum_balancing(context);
+  // 0.97 ± 0.05 ≥ 0.9 on the 3 finished seeds; the sparse cell 0.3 ± 0.25 < 0.9.
+  EXPECT_EQ(tuned_balance.tuned[0].verdict, "holds") << tuned_balance.tuned[0].numbers;
+  EXPECT_NE(tuned_balance.tuned[0].numbers.find("at σ 1, C 10: survived 0.97 ± 0.05 (n = 3)"), std::string::npos) << tuned_balance.tuned[0].numbers;
+  EXPECT_NE(tuned_balance.tuned[0].numbers.find("under the sparsity claim, at σ 0.5, C 10: fails"), std::string::npos) << tuned_balance.tuned[0].numbers;
+  EXPECT_EQ(tuned_balance.tuned[1].verdict, "not run");  // no absorbing sweep recorded
+  const Claim tuned_sparse = claim_sparsity_pendulum(context);
+  // The sparse cell: |S ∪ E|/n 0.015 ± 0.012 lies below 5 %.
+  EXPECT_EQ(tuned_sparse.tuned[0].verdict, "holds") << tuned_sparse.tuned[0].numbers;
+  std::ofstream(dir / "sweeps" / "pendulum" / "selection.csv")
+      << "selection,role,quantity,cell\nsurvived_fraction,metric,survived_fraction,kernel.sigma=1+svr.C=10\n"
+      << "\"survived_fraction,support_fraction_last<0.05\",metric,survived_fraction,\n";
+  EXPECT_EQ(claim_sparsity_pendulum(context).tuned[0].verdict, "fails");  // no eligible cell
+  EXPECT_EQ(claim_pendulum_balancing(context).tuned[0].verdict, "holds");
   // The exact rows are recomputed under each recorded reading (its switches applied to chain walk).
   std::ofstream(m / "readings.csv") << "reading,switches\ndefaults,api.formulation=auto\nper,api.formulation=per_transition\n";
   std::vector<Claim> all = run_ledger(context);

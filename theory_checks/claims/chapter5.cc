@@ -10,6 +10,7 @@
 // the survived fraction, Clopper-Pearson for the 0/1 goal outcome of each seed).
 #include "theory_checks/claims/ledger.h"
 #include "theory_checks/claims/reading_study.h"
+#include "theory_checks/claims/tuned.h"
 
 namespace apibrm::theory {
 
@@ -21,6 +22,21 @@ struct Performance {
   double level;
   bool binary;       // the statistic is a 0/1 outcome per seed (Clopper-Pearson)
 };
+
+// The verdict at the cell the grid search chose for the claim's metric, confirmed on its own seeds
+// (and, when the sparsity-constrained selection chose another cell, that cell's verdict beside it).
+ReadingVerdict tuned_performance(const LedgerContext& ctx, const Performance& p, const TunedSetup& t, double threshold) {
+  const auto alone = tuned_cell(ctx.recorded, t.setup, false, p.statistic);
+  if (!alone || alone->cell.empty()) return {t.column, "not run", ""};
+  const Estimate e = estimate_of(alone->values, p.binary);
+  std::string numbers = "at " + cell_text(alone->cell) + ": " + p.label + " " + e.text();
+  const auto sparse = tuned_cell(ctx.recorded, t.setup, true, p.statistic);
+  if (sparse && !sparse->cell.empty() && sparse->cell != alone->cell) {
+    const Estimate s = estimate_of(sparse->values, p.binary);
+    numbers += "; under the sparsity claim, at " + cell_text(sparse->cell) + ": " + threshold_verdict(s, threshold, true) + ", " + p.label + " " + s.text();
+  }
+  return {t.column, threshold_verdict(e, threshold, true), numbers};
+}
 
 Claim performance_claim(const LedgerContext& ctx, const Performance& p) {
   const bool binary = p.binary;
@@ -40,6 +56,7 @@ Claim performance_claim(const LedgerContext& ctx, const Performance& p) {
     const Estimate e = recorded_estimate(ctx.recorded, reading, p.config, p.statistic, binary);
     return ReadingVerdict{reading, threshold_verdict(e, threshold, true), e.seeds ? p.label + " " + e.text() : e.text()};
   });
+  for (const TunedSetup& t : tuned_setups(p.config)) c.tuned.push_back(tuned_performance(ctx, p, t, threshold));
   return c;
 }
 

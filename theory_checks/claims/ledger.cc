@@ -1,5 +1,6 @@
 #include "theory_checks/claims/ledger.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -132,6 +133,27 @@ std::string cell(const std::string& text) {
   return out;
 }
 
+// The grid-search columns of the second table, in the order the claims name them.
+std::vector<std::string> tuned_columns(const std::vector<Claim>& claims) {
+  std::vector<std::string> out;
+  for (const Claim& c : claims)
+    for (const ReadingVerdict& t : c.tuned)
+      if (std::find(out.begin(), out.end(), t.reading) == out.end()) out.push_back(t.reading);
+  return out;
+}
+
+// A row's readings, then its verdict in each grid-search column ("not run" where it has none).
+std::vector<ReadingVerdict> with_tuned(const Claim& c, const std::vector<std::string>& columns) {
+  std::vector<ReadingVerdict> out = c.by_reading;
+  for (const std::string& col : columns) {
+    ReadingVerdict v{col, "not run", ""};
+    for (const ReadingVerdict& t : c.tuned)
+      if (t.reading == col) v = t;
+    out.push_back(v);
+  }
+  return out;
+}
+
 // The second table of claims.md: every Chapter 5 claim under every reading, side by side.
 std::string readings_markdown(const std::vector<Claim>& claims, const std::string& recorded) {
   const Claim* first = nullptr;
@@ -145,15 +167,20 @@ std::string readings_markdown(const std::vector<Claim>& claims, const std::strin
      << "from the defaults, plus all-thesis and all-deviation; their switches are listed in `" << recorded
      << "/readings/readings.csv` and docs/RESULTS.md §5. The reference column is the reference controller of `apibrm "
      << "reference` on the same grids, runs and caps; for a comparative row (§5.6 vs, §5.8 vs, §6) it is the baseline "
-     << "of `apibrm compare` on the same seeds.\n\n| claim | reference controller or baseline |";
+     << "of `apibrm compare` on the same seeds. The `tuned` columns give the verdict at the cell of the grid search over (σ, C, ε) "
+     << "(experiments/scripts/parameter_study.py, docs/RESULTS.md §7) chosen on seeds 1-3 and confirmed on seeds 11-20: for a "
+     << "performance claim the cell chosen by its metric, for a sparsity claim the one chosen under the sparsity constraint.\n\n"
+     << "| claim | reference controller or baseline |";
+  const std::vector<std::string> tuned = tuned_columns(claims);
   for (const ReadingVerdict& r : first->by_reading) md << " " << r.reading << " |";
+  for (const std::string& t : tuned) md << " " << t << " |";
   md << "\n|---|---|";
-  for (size_t i = 0; i < first->by_reading.size(); ++i) md << "---|";
+  for (size_t i = 0; i < first->by_reading.size() + tuned.size(); ++i) md << "---|";
   md << "\n";
   for (const Claim& c : claims) {
     if (c.by_reading.empty()) continue;
     md << "| " << cell(c.id + ": " + c.statement) << " (line " << c.where << ") | " << (c.reference.empty() ? "-" : cell(c.reference)) << " |";
-    for (const ReadingVerdict& r : c.by_reading) {
+    for (const ReadingVerdict& r : with_tuned(c, tuned)) {
       if (r.verdict == "not run") {
         md << " not run |";
         continue;
@@ -200,7 +227,9 @@ std::string ledger_readings_csv(const std::vector<Claim>& claims) {
   for (const Claim& c : claims) {
     if (c.by_reading.empty()) continue;
     csv << csv_field(c.id) << "," << csv_field(c.statement) << ",reference,," << csv_field(c.reference) << "\n";
-    for (const ReadingVerdict& r : c.by_reading)
+    std::vector<ReadingVerdict> rows = c.by_reading;
+    rows.insert(rows.end(), c.tuned.begin(), c.tuned.end());
+    for (const ReadingVerdict& r : rows)
       csv << csv_field(c.id) << "," << csv_field(c.statement) << "," << csv_field(r.reading) << "," << csv_field(r.verdict) << ","
           << csv_field(r.numbers) << "\n";
   }

@@ -24,6 +24,7 @@ struct Claim {
   std::string id, statement, where, computation, verdict, numbers;  // where: thesis line numbers
   std::vector<ReadingVerdict> by_reading{};  // Chapter 5 rows: one verdict per reading
   std::string reference{};                   // Chapter 5 rows: the reference controller's numbers
+  std::vector<ReadingVerdict> tuned{};       // Chapter 5 rows: the verdict at the grid search's confirmed cell(s)
 };
 
 // What every row reads: the defaults, the chain-walk run with K = 10, Q*, the recorded studies.

@@ -4,6 +4,7 @@
 // (β ≠ 0); where only the margin vectors |S| satisfy the claim the verdict says so (DEVIATIONS E7).
 #include "theory_checks/claims/ledger.h"
 #include "theory_checks/claims/reading_study.h"
+#include "theory_checks/claims/tuned.h"
 
 namespace apibrm::theory {
 
@@ -21,6 +22,18 @@ ReadingVerdict sparsity_verdict(const LedgerContext& ctx, const Sparsity& st, co
   return {reading, verdict, sv.seeds == 0 ? "not run" : sv.text() + ", |S|/n " + num(margin.mean, 3)};
 }
 
+// At the cell the grid search chose under the sparsity constraint, on its confirmation seeds.
+ReadingVerdict tuned_sparsity(const LedgerContext& ctx, const Sparsity& st, const TunedSetup& t) {
+  const auto sv = tuned_cell(ctx.recorded, t.setup, true, "support_fraction_last");
+  if (!sv) return {t.column, "not run", ""};
+  if (sv->cell.empty()) return {t.column, "fails", "no cell of the grid is below " + num(100 * st.claim) + " % on the screening seeds"};
+  const Estimate e = estimate_of(sv->values);
+  const Estimate margin = estimate_of(tuned_cell(ctx.recorded, t.setup, true, "margin_fraction_last")->values);
+  std::string verdict = threshold_verdict(e, st.claim, false);
+  if (verdict != "holds" && threshold_verdict(margin, st.claim, false) == "holds") verdict = "holds for |S| only";
+  return {t.column, verdict, "at " + cell_text(sv->cell) + ": " + e.text() + ", |S|/n " + num(margin.mean, 3)};
+}
+
 Claim sparsity_claim(const LedgerContext& ctx, const Sparsity& st) {
   Claim c{"§5 sparsity", "the support vectors stay below " + num(100 * st.claim) + " % of the samples (" + st.domain + ")", st.where,
           "the readings matrix of `" + st.config +
@@ -28,6 +41,7 @@ Claim sparsity_claim(const LedgerContext& ctx, const Sparsity& st) {
               "(margin vectors only, DEVIATIONS E7)",
           "", "", {}, "no support vectors (a controller)"};
   judge_by_reading(c, ctx.recorded, [&](const std::string& reading) { return sparsity_verdict(ctx, st, reading); });
+  for (const TunedSetup& t : tuned_setups(st.config)) c.tuned.push_back(tuned_sparsity(ctx, st, t));
   return c;
 }
 }  // namespace

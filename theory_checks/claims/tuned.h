@@ -1,0 +1,34 @@
+// The grid search's confirmed cells (experiments/scripts/parameter_study.py, docs/RESULTS.md §7):
+// for a Chapter 5 config, the cell each selection chose on the screening seeds and its results on
+// the confirmation seeds, read from the recorded sweep tables RECORDED/sweeps/SETUP/
+// (selection.csv, sweep.csv). The ledger's "tuned" columns judge each Chapter 5 claim there.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace apibrm::theory {
+
+struct TunedSetup {
+  std::string setup;   // "pendulum", "pendulum_absorbing"
+  std::string column;  // "tuned", "tuned, absorbing bias"
+};
+
+// The sweeps of a config: the defaults' grid and, where the study ran it, the absorbing bias form's.
+std::vector<TunedSetup> tuned_setups(const std::string& config);
+
+struct TunedCell {
+  std::string cell;            // "kernel.sigma=1+svr.C=10+svr.epsilon=0.1"
+  std::vector<double> values;  // the statistic on each finished confirmation run
+};
+
+// The cell chosen by the selection of the claim's metric alone (sparse = false) or under the
+// sparsity constraint (sparse = true), with the statistic's confirmation values; an empty cell
+// when no cell was eligible; none when the selection is not recorded.
+std::optional<TunedCell> tuned_cell(const std::string& recorded, const std::string& setup, bool sparse, const std::string& statistic);
+
+// "σ 1, C 10, ε 0.1" from a cell name.
+std::string cell_text(const std::string& cell);
+
+}  // namespace apibrm::theory
