@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <set>
 
 #include "core/error.h"
@@ -82,7 +83,7 @@ struct Running {
       std::string eta = "";
       if (done > 0) {
         const double left = elapsed / static_cast<double>(done) * static_cast<double>(todo.size() - done);
-        eta = ", about " + fmt(std::round(left / 60.0)) + " min left";
+        eta = ", about " + (left < 90 ? fmt(std::round(left)) + " s" : left < 5400 ? fmt(std::round(left / 60)) + " min" : fmt(std::round(left / 360) / 10) + " h") + " left";
       }
       bar.update(static_cast<long>(done), "sweep " + phase + ": " + std::to_string(done) + "/" + std::to_string(todo.size()) + " done, " +
                                               std::to_string(running) + " running, " + std::to_string(bad) + " failed" + eta);

@@ -12,7 +12,9 @@ Every sweep is resumable: run the same command again and only the missing runs a
 work folder has no sweep.csv but the recorded one under --results exists, the recorded table is
 copied in first, so a study continues on a fresh machine from what was committed. After each
 sweep (and with --record, from whatever a running sweep has written so far) its tables are
-copied to RESULTS/SETUP/ (sweep.json, sweep.csv, summary.csv, selection.csv).
+copied to RESULTS/SETUP/ (sweep.json, sweep.csv, summary.csv, selection.csv). Then the set-up's
+baselines run on the confirmation seeds (apibrm compare: RESULTS/SETUP/baselines.comparison.csv),
+so that the ledger compares them with the confirmed cell on the same seeds.
 
 usage: parameter_study.py --bin build/release/apibrm [--setups pendulum,cart_pole,...] [--jobs 2]
                           [--work /tmp/parameter_study] [--results docs/results/sweeps]
@@ -22,6 +24,7 @@ import argparse
 import os
 import shutil
 import subprocess
+import tempfile
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -43,14 +46,18 @@ ABSORBING = ["svr.bias_coefficient=\"absorbing\""]
 COARSE = {"sigma_factors": [0.5, 1, 2], "C": "1,10", "epsilon": "0.01,0.1"}
 
 
-def setup(config, sigma, metric, sparsity, sets=(), screen_sets=("evaluation.every=0",), timeout=900, grid=None):
+ONLINE_BASELINES = "lspi,q_learning"
+
+
+def setup(config, sigma, metric, sparsity, sets=(), screen_sets=("evaluation.every=0",), timeout=900, grid=None,
+          baselines=ONLINE_BASELINES):
     """A set-up: its config, printed σ, the claim's metric (with tie-breakers), the sparsity bound,
     the --set of every run and --screen-set of the screening, the per-run timeout (s) that bounds
     a dense cell, and its grid (the full one unless given)."""
     g = {"sigma_factors": SIGMA_FACTORS, "C": C_VALUES, "epsilon": EPSILON_VALUES}
     g.update(grid or {})
     return {"config": config, "sigma": sigma, "metric": metric, "sparsity": sparsity, "sets": list(sets),
-            "screen_sets": list(screen_sets), "timeout": timeout, "grid": g}
+            "screen_sets": list(screen_sets), "timeout": timeout, "grid": g, "baselines": baselines}
 
 
 BALANCE = "survived_fraction/score"
@@ -58,14 +65,17 @@ GOAL = "trajectory_goal/goal_fraction/score"
 SETUPS = {
     "pendulum": setup("inverted_pendulum_online", 0.5, BALANCE, 0.05),
     "lagoudakis_parr": setup("offline/inverted_pendulum_lagoudakis_parr", 0.5, "score", 0.05,
-                             screen_sets=["evaluation.every_iteration=false"]),
+                             screen_sets=["evaluation.every_iteration=false"], baselines="lspi,fqi_extra_trees"),
     "car_on_hill": setup("car_on_hill_online", 2.0, GOAL, 0.10),
     "cart_pole": setup("cart_pole_online", 1.0, BALANCE, 0.10, timeout=1200),
     "bicycle_balance": setup("bicycle_balance_online", 1.5, "survived_fraction/balancing_steps", 0.05, sets=SHORT_BICYCLE,
                              screen_sets=[], timeout=1200),
     "bicycle_ride": setup("bicycle_ride_online", 1.5, GOAL, 0.05, sets=SHORT_BICYCLE, screen_sets=[], timeout=1200),
-    "pendulum_absorbing": setup("inverted_pendulum_online", 0.5, BALANCE, 0.05, sets=ABSORBING, timeout=1800, grid=COARSE),
-    "cart_pole_absorbing": setup("cart_pole_online", 1.0, BALANCE, 0.10, sets=ABSORBING, timeout=1800, grid=COARSE),
+    # A baseline does not depend on API-BRMε's bias form: the absorbing set-ups share the defaults'.
+    "pendulum_absorbing": setup("inverted_pendulum_online", 0.5, BALANCE, 0.05, sets=ABSORBING, timeout=1800, grid=COARSE,
+                                baselines=""),
+    "cart_pole_absorbing": setup("cart_pole_online", 1.0, BALANCE, 0.10, sets=ABSORBING, timeout=1800, grid=COARSE,
+                                 baselines=""),
 }
 TABLES = ["sweep.json", "sweep.csv", "summary.csv", "selection.csv"]
 
@@ -87,12 +97,44 @@ def sweep_command(binary, name, jobs, work):
     return cmd
 
 
+def baselines(binary, name, jobs, work, results):
+    """The set-up's baselines on the confirmation seeds (apibrm compare, the same data and scoring),
+    so that the ledger pairs them by seed with the confirmed cell: RESULTS/SETUP/baselines.comparison.csv."""
+    u = SETUPS[name]
+    dst = os.path.join(results, name, "baselines.comparison.csv")
+    if not u["baselines"] or os.path.exists(dst):
+        return
+    out = os.path.join(work, name + ".baselines")
+    cmd = [binary, "compare", os.path.join(CONFIGS, u["config"] + ".toml"), "--algorithms", u["baselines"], "--seeds", CONFIRM_SEEDS,
+           "--out", out, "--overwrite", "--threads", str(jobs)]
+    for s in u["sets"]:
+        cmd += ["--set", s]
+    print(f"== {name}: baselines {u['baselines']} on seeds {CONFIRM_SEEDS}", flush=True)
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=dict(os.environ, APIBRM_NO_PROGRESS="1"))
+    os.makedirs(os.path.dirname(dst), exist_ok=True)
+    shutil.copyfile(os.path.join(out, "comparison.csv"), dst + ".tmp")
+    os.replace(dst + ".tmp", dst)
+
+
 def record(name, work, results):
     src, dst = os.path.join(work, name), os.path.join(results, name)
     os.makedirs(dst, exist_ok=True)
     for t in TABLES:
         if os.path.exists(os.path.join(src, t)):
             shutil.copyfile(os.path.join(src, t), os.path.join(dst, t))
+
+
+def regenerate(binary, results):
+    """RESULTS §7 (tables and plots, with Debian's Python and its matplotlib) and docs/CLAIMS.md from
+    the recorded tables, so that the documents and the records cannot drift apart."""
+    docs = os.path.join(ROOT, "docs")
+    subprocess.run(["/usr/bin/python3", os.path.join(HERE, "sweep_tables.py"), "--results", os.path.dirname(results),
+                    "--update", os.path.join(docs, "RESULTS.md")], check=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        # From the source folder with a relative --recorded, as docs/CLAIMS.md names it (cli_test compares).
+        subprocess.run([binary, "check", "claims", "--recorded", os.path.relpath(os.path.dirname(results), ROOT), "--out",
+                        os.path.join(tmp, "claims")], check=True, stdout=subprocess.DEVNULL, cwd=ROOT)
+        shutil.copyfile(os.path.join(tmp, "claims", "claims.md"), os.path.join(docs, "CLAIMS.md"))
 
 
 def main():
@@ -103,7 +145,9 @@ def main():
     ap.add_argument("--work", default="/tmp/parameter_study")
     ap.add_argument("--results", default=os.path.join(ROOT, "docs", "results", "sweeps"))
     ap.add_argument("--print", action="store_true", help="print each sweep's command and run nothing")
-    ap.add_argument("--record", action="store_true", help="copy the tables written so far to --results and run nothing")
+    ap.add_argument("--record", action="store_true",
+                    help="copy the tables written so far to --results, regenerate RESULTS §7 and docs/CLAIMS.md, and run nothing")
+    ap.add_argument("--baselines-only", action="store_true", help="run only the baselines on the confirmation seeds")
     args = ap.parse_args()
     names = args.setups.split(",")
     for n in names:
@@ -117,6 +161,9 @@ def main():
         if args.record:
             record(n, args.work, args.results)
             continue
+        if args.baselines_only:
+            baselines(os.path.abspath(args.bin), n, args.jobs, args.work, args.results)
+            continue
         os.makedirs(os.path.join(args.work, n), exist_ok=True)
         recorded = os.path.join(args.results, n, "sweep.csv")
         if not os.path.exists(os.path.join(args.work, n, "sweep.csv")) and os.path.exists(recorded):
@@ -126,6 +173,9 @@ def main():
         record(n, args.work, args.results)
         if rc != 0:
             sys.exit(f"parameter_study.py: the sweep of {n} exited {rc}")
+        baselines(os.path.abspath(args.bin), n, args.jobs, args.work, args.results)
+    if args.record or not args.print:
+        regenerate(os.path.abspath(args.bin), args.results)
 
 
 if __name__ == "__main__":

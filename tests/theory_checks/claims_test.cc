@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "theory_checks/claims/ledger.h"
+#include "theory_checks/claims/tuned.h"
 
 namespace apibrm::theory {
 namespace {
@@ -91,12 +92,12 @@ TEST(Claims, ChapterFiveFromAPlantedReadingsMatrix) {
       << "\"survived_fraction,support_fraction_last<0.05\",metric,survived_fraction,kernel.sigma=0.5+svr.C=10\n"
       << "\"survived_fraction,support_fraction_last<0.05\",constraint,support_fraction_last<0.05,kernel.sigma=0.5+svr.C=10\n";
   std::ofstream(dir / "sweeps" / "pendulum" / "sweep.csv")
-      << "phase,seed,status,folder,survived_fraction,support_fraction_last,margin_fraction_last\n"
-      << "screen,1,ok,screen/kernel.sigma=1+svr.C=10/seed-1,1,0.5,0.1\n"
-      << "confirm,11,ok,confirm/kernel.sigma=1+svr.C=10/seed-11,0.95,0.5,0.1\nconfirm,12,ok,confirm/kernel.sigma=1+svr.C=10/seed-12,0.97,0.6,0.1\n"
-      << "confirm,13,ok,confirm/kernel.sigma=1+svr.C=10/seed-13,0.99,0.6,0.1\nconfirm,14,failed,confirm/kernel.sigma=1+svr.C=10/seed-14,,,\n"
-      << "confirm,11,ok,confirm/kernel.sigma=0.5+svr.C=10/seed-11,0.2,0.01,0.01\nconfirm,12,ok,confirm/kernel.sigma=0.5+svr.C=10/seed-12,0.4,0.02,0.01\n"
-      << "confirm,13,ok,confirm/kernel.sigma=0.5+svr.C=10/seed-13,0.3,0.015,0.01\n";
+      << "phase,seed,status,folder,survived_fraction,support_fraction_last,margin_fraction_last,score\n"
+      << "screen,1,ok,screen/kernel.sigma=1+svr.C=10/seed-1,1,0.5,0.1,0\n"
+      << "confirm,11,ok,confirm/kernel.sigma=1+svr.C=10/seed-11,0.95,0.5,0.1,-0.2\nconfirm,12,ok,confirm/kernel.sigma=1+svr.C=10/seed-12,0.97,0.6,0.1,-0.25\n"
+      << "confirm,13,ok,confirm/kernel.sigma=1+svr.C=10/seed-13,0.99,0.6,0.1,-0.15\nconfirm,14,failed,confirm/kernel.sigma=1+svr.C=10/seed-14,,,,\n"
+      << "confirm,11,ok,confirm/kernel.sigma=0.5+svr.C=10/seed-11,0.2,0.01,0.01,-0.9\nconfirm,12,ok,confirm/kernel.sigma=0.5+svr.C=10/seed-12,0.4,0.02,0.01,-0.9\n"
+      << "confirm,13,ok,confirm/kernel.sigma=0.5+svr.C=10/seed-13,0.3,0.015,0.01,-0.9\n";
   const Claim tuned_balance = claim_pendulum_balancing(context);
   // 0.97 ± 0.05 ≥ 0.9 on the 3 finished seeds; the sparse cell 0.3 ± 0.25 < 0.9.
   EXPECT_EQ(tuned_balance.tuned[0].verdict, "holds") << tuned_balance.tuned[0].numbers;
@@ -106,6 +107,15 @@ TEST(Claims, ChapterFiveFromAPlantedReadingsMatrix) {
   const Claim tuned_sparse = claim_sparsity_pendulum(context);
   // The sparse cell: |S ∪ E|/n 0.015 ± 0.012 lies below 5 %.
   EXPECT_EQ(tuned_sparse.tuned[0].verdict, "holds") << tuned_sparse.tuned[0].numbers;
+  // The comparative claim at the tuned cell pairs its confirmation seeds with the baselines' run on
+  // the same seeds (differences 0.3, 0.35, 0.25), the absorbing set-up sharing the defaults' file.
+  EXPECT_EQ(claim_cmp_pendulum_q_learning(context).tuned[0].verdict, "not run");  // no baselines on seeds 11-20
+  std::ofstream(dir / "sweeps" / "pendulum" / "baselines.comparison.csv")
+      << "algorithm,method,seed,score\nq_learning,online,11,-0.5\nq_learning,online,12,-0.6\nq_learning,online,13,-0.4\n";
+  const Claim tuned_q = claim_cmp_pendulum_q_learning(context);
+  EXPECT_EQ(tuned_q.tuned[0].verdict, "holds") << tuned_q.tuned[0].numbers;
+  EXPECT_NE(tuned_q.tuned[0].numbers.find("at σ 1, C 10: score API-BRMε"), std::string::npos) << tuned_q.tuned[0].numbers;
+  EXPECT_EQ(tuned_baselines_file("R", "pendulum_absorbing"), "R/sweeps/pendulum/baselines.comparison.csv");
   std::ofstream(dir / "sweeps" / "pendulum" / "selection.csv")
       << "selection,role,quantity,cell\nsurvived_fraction,metric,survived_fraction,kernel.sigma=1+svr.C=10\n"
       << "\"survived_fraction,support_fraction_last<0.05\",metric,survived_fraction,\n";

@@ -15,6 +15,7 @@
 #include "theory_checks/claims/ledger.h"
 #include "theory_checks/claims/reading_study.h"
 #include "theory_checks/claims/recorded.h"
+#include "theory_checks/claims/tuned.h"
 
 namespace apibrm::theory {
 
@@ -63,6 +64,19 @@ ReadingVerdict paired(const std::string& reading, const BySeed& ours, const BySe
               e.text()};
 }
 
+// API-BRMε at the grid search's cell, on its confirmation seeds, against the baseline run on the
+// same seeds (parameter_study.py's apibrm compare), paired by seed.
+ReadingVerdict tuned_comparison(const LedgerContext& ctx, const Comparative& p, const TunedSetup& t) {
+  if (p.defaults_only) return {t.column, "not run", ""};
+  const auto cell = tuned_cell(ctx.recorded, t.setup, false, p.statistic);
+  if (!cell || cell->cell.empty()) return {t.column, "not run", ""};
+  BySeed ours;
+  for (size_t i = 0; i < cell->values.size(); ++i) ours[cell->seeds[i]] = cell->values[i];
+  ReadingVerdict v = paired(t.column, ours, column(tuned_baselines_file(ctx.recorded, t.setup), p.statistic, p.baseline), p);
+  if (v.verdict != "not run") v.numbers = "at " + cell_text(cell->cell) + ": " + v.numbers;
+  return v;
+}
+
 Claim comparative_claim(const LedgerContext& ctx, const Comparative& p) {
   const fs::path table = fs::path(ctx.recorded) / "comparisons" / (p.config + ".comparison.csv");
   const BySeed theirs = column(table, p.statistic, p.baseline);
@@ -81,6 +95,7 @@ Claim comparative_claim(const LedgerContext& ctx, const Comparative& p) {
     if (ours.empty() && reading == "defaults") ours = column(table, p.statistic, "api_brm");
     return paired(reading, ours, theirs, p);
   });
+  for (const TunedSetup& t : tuned_setups(p.config)) c.tuned.push_back(tuned_comparison(ctx, p, t));
   if (c.verdict == "not run") {
     c.verdict = "not checkable";
     c.numbers = "no API-BRMε rows recorded for " + p.config + " under the defaults (readings matrix or comparison); " + c.numbers;

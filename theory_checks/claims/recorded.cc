@@ -11,10 +11,10 @@ std::vector<std::map<std::string, std::string>> read_table(const std::filesystem
   std::vector<std::map<std::string, std::string>> rows;
   std::string line;
   if (!in || !std::getline(in, line)) return rows;
-  const std::vector<std::string> header = split(line, ',');
+  const std::vector<std::string> header = split_csv_line(line);
   while (std::getline(in, line)) {
     if (line.empty()) continue;
-    const std::vector<std::string> cells = split(line, ',');
+    const std::vector<std::string> cells = split_csv_line(line);  // quoted cells (a sweep's selection) stay whole
     std::map<std::string, std::string> row;
     for (size_t c = 0; c < header.size() && c < cells.size(); ++c) row[header[c]] = cells[c];
     rows.push_back(std::move(row));

@@ -1,32 +1,19 @@
 #include "theory_checks/claims/tuned.h"
 
 #include <algorithm>
-#include <fstream>
 #include <map>
 
 #include "core/text.h"
+#include "theory_checks/claims/recorded.h"
 
 namespace apibrm::theory {
 
+
 namespace {
-
-// The rows of a CSV file as maps from its header; empty when the file is missing.
-std::vector<std::map<std::string, std::string>> csv_rows(const std::string& path) {
-  std::vector<std::map<std::string, std::string>> rows;
-  std::ifstream in(path);
-  std::string line;
-  if (!std::getline(in, line)) return rows;
-  const std::vector<std::string> head = split_csv_line(line);
-  while (std::getline(in, line)) {
-    const std::vector<std::string> cells = split_csv_line(line);
-    if (cells.size() != head.size()) continue;
-    std::map<std::string, std::string> r;
-    for (size_t i = 0; i < head.size(); ++i) r[head[i]] = cells[i];
-    rows.push_back(std::move(r));
-  }
-  return rows;
+std::string field(const std::map<std::string, std::string>& row, const std::string& key) {
+  const auto it = row.find(key);
+  return it == row.end() ? "" : it->second;
 }
-
 }  // namespace
 
 std::vector<TunedSetup> tuned_setups(const std::string& config) {
@@ -45,18 +32,28 @@ std::vector<TunedSetup> tuned_setups(const std::string& config) {
 std::optional<TunedCell> tuned_cell(const std::string& recorded, const std::string& setup, bool sparse, const std::string& statistic) {
   const std::string folder = recorded + "/sweeps/" + setup;
   std::optional<std::string> cell;
-  for (const auto& s : csv_rows(folder + "/selection.csv"))
-    if (s.at("role") == "metric" && (s.at("selection").find(',') != std::string::npos) == sparse) cell = s.at("cell");
+  for (const auto& s : read_table(folder + "/selection.csv"))
+    if (field(s, "role") == "metric" && (field(s, "selection").find(',') != std::string::npos) == sparse) cell = field(s, "cell");
   if (!cell) return std::nullopt;
   TunedCell t{*cell, {}};
   if (cell->empty()) return t;
   const std::string prefix = "confirm/" + *cell + "/";
-  for (const auto& r : csv_rows(folder + "/sweep.csv")) {
-    if (r.at("phase") != "confirm" || r.at("status") != "ok" || r.at("folder").rfind(prefix, 0) != 0) continue;
+  for (const auto& r : read_table(folder + "/sweep.csv")) {
+    if (field(r, "phase") != "confirm" || field(r, "status") != "ok" || field(r, "folder").rfind(prefix, 0) != 0) continue;
     const auto v = r.find(statistic);
-    if (v != r.end() && !v->second.empty()) t.values.push_back(std::stod(v->second));
+    if (v == r.end() || v->second.empty()) continue;
+    t.values.push_back(std::stod(v->second));
+    t.seeds.push_back(std::stol(field(r, "seed")));
   }
   return t;
+}
+
+std::string tuned_baselines_file(const std::string& recorded, const std::string& setup) {
+  const std::string suffix = "_absorbing";
+  std::string base = setup;
+  if (base.size() > suffix.size() && base.compare(base.size() - suffix.size(), suffix.size(), suffix) == 0)
+    base.resize(base.size() - suffix.size());
+  return recorded + "/sweeps/" + base + "/baselines.comparison.csv";
 }
 
 std::string cell_text(const std::string& cell) {

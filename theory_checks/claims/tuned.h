@@ -21,7 +21,13 @@ std::vector<TunedSetup> tuned_setups(const std::string& config);
 struct TunedCell {
   std::string cell;            // "kernel.sigma=1+svr.C=10+svr.epsilon=0.1"
   std::vector<double> values;  // the statistic on each finished confirmation run
+  std::vector<long> seeds;     // their seeds
 };
+
+// The baselines of a set-up run on the confirmation seeds (apibrm compare, parameter_study.py):
+// RECORDED/sweeps/SETUP/baselines.comparison.csv, the absorbing set-ups sharing the defaults' (a
+// baseline does not depend on API-BRMε's bias form).
+std::string tuned_baselines_file(const std::string& recorded, const std::string& setup);
 
 // The cell chosen by the selection of the claim's metric alone (sparse = false) or under the
 // sparsity constraint (sparse = true), with the statistic's confirmation values; an empty cell
