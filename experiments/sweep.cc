@@ -1,5 +1,9 @@
 #include "experiments/sweep.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -109,6 +113,25 @@ struct Running {
   }
 };
 
+// One sweep at a time on a folder: an flock on OUT/.sweep.lock, released when the sweep ends
+// (or dies: the kernel drops the lock with the process).
+class FolderLock {
+ public:
+  explicit FolderLock(const fs::path& out) : fd_(::open((out / ".sweep.lock").c_str(), O_RDWR | O_CREAT, 0644)) {
+    if (fd_ < 0) throw InputError("--out " + out.string() + ": cannot create its lock file");
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw InputError("--out " + out.string() + ": another apibrm sweep is running on this folder");
+    }
+  }
+  ~FolderLock() { ::close(fd_); }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_;
+};
+
 void write_request(const SweepSettings& s, const Executor& ex) {
   nlohmann::json axes = nlohmann::json::array();
   for (const GridAxis& a : s.axes) axes.push_back({{"key", a.key}, {"values", a.values}});
@@ -132,6 +155,7 @@ SweepResult run_sweep(const SweepSettings& s, Executor& executor) {
   if (!s.selections.empty() && s.request.confirm_seeds.empty()) throw ConfigError("--select needs --confirm-seeds (the seeds that judge the chosen cell)");
   const std::vector<RunSpec> screening = screening_runs(s.request);  // validates every run's config first
   fs::create_directories(s.out);
+  const FolderLock lock(s.out);
   Running st{s, SweepTables{&s.request, {}, {}, {}}, recorded_rows(s.out / "sweep.csv")};
   for (const GridAxis& a : s.axes) st.tables.axis_keys.push_back(a.key);
   write_request(s, executor);

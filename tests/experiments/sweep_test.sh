@@ -98,6 +98,14 @@ check "a constraint no cell meets is said so" 'grep -q "support_fraction_last<0.
 check "confirmation runs on seeds 3-4 only" '[ -n "$(ls -d a/confirm/*/seed-3 a/confirm/*/seed-4)" ] && [ -z "$(ls -d a/confirm/*/seed-1 2>/dev/null)" ]'
 check "the report gives the confirmation" 'grep -q "confirmation .*(2 seeds)" s.txt'
 
+# Two sweeps on one folder: the second is refused while the first runs.
+"$bin" sweep "$src/experiments/configs/chain_walk_8_online.toml" "${slow[@]}" --jobs 1 --out busy > /dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 200); do [ -e busy/.sweep.lock ] && break; sleep 0.02; done
+"$bin" sweep "$src/experiments/configs/chain_walk_8_online.toml" "${slow[@]}" --jobs 1 --out busy > /dev/null 2> busy.err; rc=$?
+kill -9 $pid; wait $pid 2>/dev/null
+check "a second sweep on a running sweep's folder exits 2" '[ $rc -eq 2 ] && grep -q "another apibrm sweep is running" busy.err'
+
 # Bad input: one line on stderr, exit 2, nothing written.
 bad() {
   "$bin" sweep "$cfg" "$@" --out bad > /dev/null 2> bad.err; rc=$?
