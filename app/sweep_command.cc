@@ -41,6 +41,7 @@ SweepSettings settings_of(const Args& args, int slots) {
   s.timeout_s = args.number("--timeout");
   if (!(s.timeout_s >= 0)) throw ConfigError("--timeout: must be >= 0 seconds (0: none)");
   s.retry_failed = args.on("--retry-failed");
+  s.status_only = args.on("--status");
   s.binary = self_binary();
   return s;
 }
@@ -70,6 +71,10 @@ int sweep(const Args& args) {
             << ex->describe() << ", " << s.threads_per_run << (s.threads_per_run == 1 ? " thread" : " threads") << " per run\n";
   std::cout.flush();
   const SweepResult r = run_sweep(s, *ex);
+  if (s.status_only) {
+    std::cout << sweep_report(r.tables, r.chosen) << "  status of " << s.out.string() << "/ (nothing run or written)\n";
+    return 0;
+  }
   std::cout << sweep_report(r.tables, r.chosen) << "  made " << r.made << " runs now (" << r.failed << " failed"
             << (r.resumed > 0 ? ", " + std::to_string(r.resumed) + " resumed from checkpoints" : "") << "); wrote " << s.out.string()
             << "/ (sweep.json, sweep.csv, summary.csv" << (s.selections.empty() ? "" : ", selection.csv") << ", screen/"
@@ -92,6 +97,7 @@ const RegisterCommand registered({
      {"--threads", "N", "0", "threads of each run (0: the cores divided by the runs at a time)"},
      {"--timeout", "SECONDS", "0", "kill a run after this wall time and record it as a timeout (0: no limit)"},
      {"--retry-failed", "", "", "make the failed and timed-out runs again instead of keeping their records"},
+     {"--status", "", "", "report what the folder holds (finished, failed, still to make; the selections so far) and run and write nothing"},
      {"--out", "DIR", "runs/sweep-<experiment.name>", "the sweep folder; run the same command on it again to resume"}},
     "Each cell x seed is the run folder `apibrm run CONFIG --set ... --seed S` writes, under DIR/screen/CELL/seed-S (and "
     "DIR/confirm/ for the confirmation), its log beside it. Every run's config is checked before any run starts. sweep.csv "

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <cmath>
 #include <set>
 
@@ -77,6 +78,7 @@ struct Running {
   }
 
   void execute(const std::vector<std::pair<size_t, Launch>>& todo, Executor& ex, const std::string& phase) {
+    if (s.status_only) return;
     write_tables();
     if (todo.empty()) return;
     ProgressBar bar(static_cast<long>(todo.size()));
@@ -154,11 +156,14 @@ SweepResult run_sweep(const SweepSettings& s, Executor& executor) {
       throw ConfigError("--confirm-seeds: seed " + std::to_string(seed) + " is also a screening seed (a selection is confirmed on other seeds)");
   if (!s.selections.empty() && s.request.confirm_seeds.empty()) throw ConfigError("--select needs --confirm-seeds (the seeds that judge the chosen cell)");
   const std::vector<RunSpec> screening = screening_runs(s.request);  // validates every run's config first
-  fs::create_directories(s.out);
-  const FolderLock lock(s.out);
+  std::optional<FolderLock> lock;
+  if (!s.status_only) {
+    fs::create_directories(s.out);
+    lock.emplace(s.out);
+    write_request(s, executor);
+  }
   Running st{s, SweepTables{&s.request, {}, {}, {}}, recorded_rows(s.out / "sweep.csv")};
   for (const GridAxis& a : s.axes) st.tables.axis_keys.push_back(a.key);
-  write_request(s, executor);
   st.execute(st.add(screening), executor, "screening");
   SweepResult out;
   std::vector<size_t> cells;
@@ -172,7 +177,7 @@ SweepResult run_sweep(const SweepSettings& s, Executor& executor) {
     for (const long seed : s.request.confirm_seeds) confirm.push_back(make_run(s.request, Phase::confirm, c, seed));
   st.execute(st.add(confirm), executor, "confirmation");
   for (size_t i = 0; i < out.chosen.size(); ++i) out.chosen[i].selection = &s.selections[i];
-  if (!s.selections.empty()) write_file_atomic(s.out / "selection.csv", selection_csv(st.tables, out.chosen));
+  if (!s.selections.empty() && !s.status_only) write_file_atomic(s.out / "selection.csv", selection_csv(st.tables, out.chosen));
   out.tables = std::move(st.tables);
   out.made = st.made;
   out.failed = st.failed;

@@ -31,6 +31,7 @@ struct SweepSettings {
   int threads_per_run = 1;
   double timeout_s = 0.0;     // per run; 0: none
   bool retry_failed = false;
+  bool status_only = false;   // --status: read the records, report, run and write nothing
   std::string binary;         // the apibrm that makes each run
   std::string command_line;   // as typed, for sweep.json
 };

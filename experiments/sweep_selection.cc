@@ -127,7 +127,9 @@ std::string sweep_report(const SweepTables& t, const std::vector<Chosen>& chosen
         ok += t.records[i].status == "ok";
         failed += t.records[i].status == "failed" || t.records[i].status == "timeout";
       }
-    if (n > 0) out << "  " << (phase == Phase::screen ? "screening" : "confirmation") << ": " << n << " runs, " << ok << " finished, " << failed << " failed\n";
+    if (n > 0)
+      out << "  " << (phase == Phase::screen ? "screening" : "confirmation") << ": " << n << " runs, " << ok << " finished, " << failed
+          << " failed" << (n - ok - failed > 0 ? ", " + std::to_string(n - ok - failed) + " to make" : "") << "\n";
   }
   if (!chosen.empty()) best_cells(out, t, *chosen.back().selection);
   for (const Chosen& c : chosen) {

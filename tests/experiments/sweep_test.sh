@@ -56,6 +56,11 @@ EOF
 done
 check "a run folder is byte for byte apibrm run's (manifest timings aside)" '[ $same -eq 1 ] && [ $(ls direct | wc -l) -eq $(ls "a/screen/svr.C=10/seed-2" | wc -l) ]'
 
+"$bin" sweep "$cfg" "${grid[@]}" --out fresh-status --status > status.txt 2>&1
+check "--status on a new folder: every run to make, nothing written" 'grep -q "screening: 6 runs, 0 finished, 0 failed, 6 to make" status.txt && [ ! -e fresh-status ]'
+cp a/sweep.csv status-before.csv
+"$bin" sweep "$cfg" "${grid[@]}" --out a --status > status.txt 2>&1
+check "--status on a finished sweep: all made, the tables untouched" 'grep -q "screening: 6 runs, 6 finished, 0 failed$" status.txt && cmp -s a/sweep.csv status-before.csv'
 "$bin" sweep "$cfg" "${grid[@]}" --out a > again.txt 2>&1
 check "the same command again makes nothing" 'grep -q "made 0 runs now" again.txt && cmp -s <(untimed a/sweep.csv) <(untimed b/sweep.csv)'
 rm -rf "a/screen/svr.C=100"
