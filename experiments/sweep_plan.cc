@@ -10,6 +10,7 @@
 #include "config/learner_options.h"
 #include "config/setup.h"
 #include "core/error.h"
+#include "experiments/run_checkpoint.h"
 #include "core/text.h"
 
 namespace apibrm::experiments {
@@ -141,6 +142,7 @@ Config checked_config(const std::string& config_path, const std::vector<std::str
     if (method == "offline") (void)api_options(c, finite);
     else (void)online_options(c, finite);
   }
+  (void)checkpoint_settings(c);
   return c;
 }
 

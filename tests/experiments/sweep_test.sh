@@ -120,6 +120,7 @@ check "an unknown grid key" 'bad --grid "svr.nope=1,2" && grep -q "svr.nope" bad
 check "a value out of range" 'bad --grid "svr.C=1,-1" && grep -q "svr.C" bad.err'
 check "a wrong type" 'bad --grid "svr.C=1,\"ten\"" && grep -q "svr.C" bad.err'
 check "a malformed grid" 'bad --grid "svr.C" && grep -q -- "--grid" bad.err'
+check "a checkpoint setting out of range" 'bad --grid "svr.C=1" --set checkpoint.every_s=-5 && grep -q "checkpoint.every_s" bad.err'
 check "confirmation seeds among the screening seeds" 'bad --grid "svr.C=1" --seeds 1-2 --select loss:min --confirm-seeds 2-3 && grep -q -- "--confirm-seeds" bad.err'
 check "a selection without confirmation seeds" 'bad --grid "svr.C=1" --select loss:min && grep -q -- "--select" bad.err'
 check "a malformed selection" 'bad --grid "svr.C=1" --select "loss:up" --confirm-seeds 5 && grep -q -- "--select" bad.err'
