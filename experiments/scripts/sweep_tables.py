@@ -140,7 +140,8 @@ def section(name, results):
 
 def plot(name, folder, keys, metric, figures):
     """The screening mean of the metric against σ, one panel per ε, one line per C; a hollow marker
-    is a cell above the sparsity bound, a star the printed cell, a ring each selected cell."""
+    is a cell above the sparsity bound, a star the printed cell, a ring each selected cell; a cell with
+    a failed, timed-out or unmade screening run is left out (it cannot be selected either)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -155,7 +156,8 @@ def plot(name, folder, keys, metric, figures):
     for ax, eps in zip(axes[0], eps_values):
         for i, ((marker, line), c) in enumerate(zip(styles, c_values)):
             pts = sorted((float(r[sigma_key]), number(r, metric + "_mean"), number(r, "support_fraction_last_mean"), r)
-                         for r in rows if float(r[eps_key]) == eps and float(r[c_key]) == c and number(r, metric + "_mean") is not None)
+                         for r in rows if float(r[eps_key]) == eps and float(r[c_key]) == c and number(r, metric + "_mean") is not None
+                         and r["ok"] == r["runs"])  # cells with every screening run finished
             if not pts:
                 continue
             color = f"C{i}"  # the same colour for a C in every panel
@@ -174,7 +176,7 @@ def plot(name, folder, keys, metric, figures):
         ax.set_title(f"ε = {eps:g}", fontsize=10)
         ax.set_xlabel("σ")
         ax.grid(alpha=0.3)
-    axes[0][0].set_ylabel(f"{metric}\n(screening mean, seeds 1-3)")
+    axes[0][0].set_ylabel(f"{metric}\n(screening mean, seeds 1-3;\ncells with every run finished)")
     axes[0][-1].legend(fontsize=8)
     fig.suptitle(f"Grid search, {name}: {metric}. Hollow: support fraction ≥ {u['sparsity']:g}; "
                  f"star: printed cell; ring: selected", fontsize=9)
