@@ -7,6 +7,7 @@
 #include "app/config_flags.h"
 #include "core/error.h"
 #include "config/baseline_options.h"
+#include "config/learner_options.h"
 #include "experiments/baseline_experiment.h"
 #include "experiments/baseline_online_experiment.h"
 #include "experiments/offline_experiment.h"
@@ -27,10 +28,7 @@ std::filesystem::path run_target(const Args& args, const Config& config) {
 }
 
 RunOutput compute(const Config& config, const experiments::RunControl& control) {
-  const std::string method = config.string("experiment.method");
-  if (method != "offline" && method != "online" && method != "growth")
-    throw ConfigError("experiment.method = \"" + method +
-                      "\": must be \"offline\" (Method-1), \"online\" (Method-2) or \"growth\" (Method-3)");
+  const std::string& method = experiment_method(config);
   const bool baseline = algorithm_of(config) != Algorithm::api_brm;
   if (baseline) return method == "offline" ? experiments::run_baseline_experiment(config) : experiments::run_baseline_online_experiment(config);
   return method == "offline" ? experiments::run_offline_experiment(config) : experiments::run_online_experiment(config, control);

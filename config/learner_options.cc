@@ -6,6 +6,14 @@
 
 namespace apibrm {
 
+const std::string& experiment_method(const Config& c) {
+  const std::string& method = c.string("experiment.method");
+  if (method != "offline" && method != "online" && method != "growth")
+    throw ConfigError("experiment.method = \"" + method +
+                      "\": must be \"offline\" (Method-1), \"online\" (Method-2) or \"growth\" (Method-3)");
+  return method;
+}
+
 ApiBrmOptions api_options(const Config& c, bool finite) {
   ApiBrmOptions o;
   for (const auto& f : api_fields()) f.read(c, o);

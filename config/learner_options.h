@@ -8,6 +8,8 @@
 
 namespace apibrm {
 
+// experiment.method: "offline" (Method-1), "online" (Method-2) or "growth" (Method-3); ConfigError otherwise.
+const std::string& experiment_method(const Config& c);
 ApiBrmOptions api_options(const Config& c, bool finite);
 OnlineOptions online_options(const Config& c, bool finite);
 

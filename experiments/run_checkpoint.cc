@@ -45,11 +45,8 @@ void write_checkpoint(const fs::path& out, const RunCheckpoint& c) {
 
 RunCheckpoint read_checkpoint(const fs::path& out) {
   const fs::path p = checkpoint_path(out);
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw InputError(p.string() + ": no checkpoint (was the run started with checkpoint.every_steps or checkpoint.every_s?)");
-  std::ostringstream s;
-  s << in.rdbuf();
-  const std::string bytes = s.str();
+  if (!fs::exists(p)) throw InputError(p.string() + ": no checkpoint (was the run started with checkpoint.every_steps or checkpoint.every_s?)");
+  const std::string bytes = read_file(p);
   ArchiveReader a(bytes, p.string());
   if (a.get_string() != kMagic) throw InputError(p.string() + ": not an apibrm run checkpoint");
   const nlohmann::json header = nlohmann::json::parse(a.get_string(), nullptr, false);

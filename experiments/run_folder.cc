@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <system_error>
 
 #include "core/error.h"
@@ -53,6 +54,13 @@ void write_file_atomic(const fs::path& path, const std::string& content) {
     fs::remove(temp, ec);
     throw;
   }
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 RunFolder::RunFolder(fs::path target, bool overwrite) : target_(std::move(target)), overwrite_(overwrite) {

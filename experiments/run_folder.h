@@ -12,6 +12,8 @@
 namespace apibrm::experiments {
 
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
+// The whole file as bytes; "" when it cannot be opened.
+std::string read_file(const std::filesystem::path& path);
 
 class RunFolder {
  public:

@@ -35,7 +35,7 @@ class LocalExecutor : public Executor {
       }
       for (const ChildPool::Done& d : pool.poll(500)) {
         const Launch& l = todo[d.id].second;
-        done(todo[d.id].first, d.result, d.result.status == "ok" ? read_text(fs::path(l.folder) / "manifest.json") : "");
+        done(todo[d.id].first, d.result, d.result.status == "ok" ? read_file(fs::path(l.folder) / "manifest.json") : "");
       }
       tick(pool.running());
     }

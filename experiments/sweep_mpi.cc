@@ -6,6 +6,7 @@
 // Built when CMake finds Boost.MPI (APIBRM_HAVE_MPI); otherwise mpi_rank() is -1.
 #include <cstdlib>
 
+#include "experiments/run_folder.h"
 #include "experiments/sweep.h"
 
 #ifdef APIBRM_HAVE_MPI
@@ -104,7 +105,7 @@ void serve_mpi_worker() {
     const nlohmann::json j = nlohmann::json::parse(text);
     Launch l{j["argv"].get<std::vector<std::string>>(), j["folder"], j["timeout_s"]};
     const LaunchResult r = run_launch(l);
-    const std::string manifest = r.status == "ok" ? read_text(std::filesystem::path(l.folder) / "manifest.json") : "";
+    const std::string manifest = r.status == "ok" ? read_file(std::filesystem::path(l.folder) / "manifest.json") : "";
     w.comm.send(0, result, nlohmann::json{{"status", r.status}, {"error", r.error}, {"wall_s", r.wall_s}, {"manifest", manifest}}.dump());
   }
 }

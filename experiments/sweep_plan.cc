@@ -134,9 +134,7 @@ Config checked_config(const std::string& config_path, const std::vector<std::str
   Config c = resolved_config(config_path, sets, seed);
   const Setup setup = make_setup(c);
   const bool finite = setup.domain->tabular().has_value();
-  const std::string method = c.string("experiment.method");
-  if (method != "offline" && method != "online" && method != "growth")
-    throw ConfigError("experiment.method = \"" + method + "\": must be \"offline\", \"online\" or \"growth\"");
+  const std::string& method = experiment_method(c);
   if (algorithm_of(c) == Algorithm::api_brm) {
     // Building the options validates them (ConfigError naming the key).
     if (method == "offline") (void)api_options(c, finite);

@@ -80,17 +80,10 @@ std::optional<RunRecord> record_of_manifest(const std::string& manifest, const s
   return r;
 }
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::optional<RunRecord> read_record(const fs::path& out, const RunSpec& run) {
   const fs::path folder = out / run.folder;
   if (fs::exists(folder / "manifest.json"))
-    if (auto r = record_of_manifest(read_text(folder / "manifest.json"), run.config_hash)) return r;
+    if (auto r = record_of_manifest(read_file(folder / "manifest.json"), run.config_hash)) return r;
   const fs::path failed = folder.string() + ".failed.json";
   if (fs::exists(failed)) {
     const nlohmann::json f = read_json(failed);

@@ -35,7 +35,6 @@ struct RunRecord {
 
 // The record of a finished run from its manifest.json text, if it is the planned config's.
 std::optional<RunRecord> record_of_manifest(const std::string& manifest, const std::string& config_hash);
-std::string read_text(const std::filesystem::path& p);  // "" when missing
 // The run's record under out (its manifest or failure file), if it is the planned config's.
 std::optional<RunRecord> read_record(const std::filesystem::path& out, const RunSpec& run);
 // Writes FOLDER.failed.json (atomically) or removes it when the run finished.

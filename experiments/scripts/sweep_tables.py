@@ -24,10 +24,7 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 from parameter_study import SETUPS  # noqa: E402
 
-# Two-sided 95 % quantiles t_{0.975, df}, df = 1..30 (as continuous_seeds.py).
-T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145,
-        2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048,
-        2.045, 2.042]
+from continuous_seeds import T975  # noqa: E402  (Student t quantiles, one table for the studies)
 
 
 def mean_ci(values):
