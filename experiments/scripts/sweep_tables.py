@@ -95,7 +95,9 @@ def section(name, results):
     timeouts = [r for r in screen if r["status"] == "timeout"]
     wall = sum(float(r["wall_s"]) for r in runs if r["wall_s"])
     cells = {tuple(r[k] for k in keys) for r in screen}
-    out = [f"### {name}: `{u['config']}`" + (f" with {' '.join(u['sets'])}" if u["sets"] else ""), "",
+    reading = "the absorbing bias form (svr.bias_coefficient = absorbing), the other readings at their defaults" \
+        if reading_of(name) == "bias_absorbing" else "the default readings (DEVIATIONS: bias (1 − γ)b, terminal absorbing, σ a weight, per-transition samples, greedy next state)"
+    out = [f"### {name}: `{u['config']}`" + (f" with {' '.join(u['sets'])}" if u["sets"] else ""), "", f"Reading: {reading}.", "",
            f"Grid: " + "; ".join(f"{a['key']} ∈ {{{', '.join(a['values'])}}}" for a in request["grid"]) +
            f" ({len(cells)} cells); screening seeds {request['seeds'][0]}-{request['seeds'][-1]}, "
            f"{len(done)} of {len(screen)} runs finished ({len(timeouts)} timed out at {u['timeout']} s); "

@@ -18,12 +18,12 @@ std::string field(const std::map<std::string, std::string>& row, const std::stri
 
 std::vector<TunedSetup> tuned_setups(const std::string& config) {
   static const std::map<std::string, std::vector<TunedSetup>> table = {
-      {"inverted_pendulum_online", {{"pendulum", "tuned"}, {"pendulum_absorbing", "tuned, absorbing bias"}}},
-      {"cart_pole_online", {{"cart_pole", "tuned"}, {"cart_pole_absorbing", "tuned, absorbing bias"}}},
-      {"car_on_hill_online", {{"car_on_hill", "tuned"}}},
-      {"bicycle_balance_online", {{"bicycle_balance", "tuned"}}},
-      {"bicycle_ride_online", {{"bicycle_ride", "tuned"}}},
-      {"inverted_pendulum_lagoudakis_parr", {{"lagoudakis_parr", "tuned"}}},
+      {"inverted_pendulum_online", {{"pendulum", "tuned, defaults"}, {"pendulum_absorbing", "tuned, absorbing bias"}}},
+      {"cart_pole_online", {{"cart_pole", "tuned, defaults"}, {"cart_pole_absorbing", "tuned, absorbing bias"}}},
+      {"car_on_hill_online", {{"car_on_hill", "tuned, defaults"}}},
+      {"bicycle_balance_online", {{"bicycle_balance", "tuned, defaults"}}},
+      {"bicycle_ride_online", {{"bicycle_ride", "tuned, defaults"}}},
+      {"inverted_pendulum_lagoudakis_parr", {{"lagoudakis_parr", "tuned, defaults"}}},
   };
   const auto it = table.find(config);
   return it == table.end() ? std::vector<TunedSetup>{} : it->second;

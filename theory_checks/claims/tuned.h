@@ -12,7 +12,7 @@ namespace apibrm::theory {
 
 struct TunedSetup {
   std::string setup;   // "pendulum", "pendulum_absorbing"
-  std::string column;  // "tuned", "tuned, absorbing bias"
+  std::string column;  // "tuned, defaults", "tuned, absorbing bias": the grid search and its reading
 };
 
 // The sweeps of a config: the defaults' grid and, where the study ran it, the absorbing bias form's.
