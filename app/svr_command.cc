@@ -4,10 +4,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
+#include <optional>
 
 #include "core/error.h"
 #include "core/kernels/feature_kernel.h"
 #include "core/svr/libsvm_format.h"
+#include "core/svr/primal_newton.h"
 #include "core/svr/smo.h"
 #include "experiments/run_folder.h"
 
@@ -25,17 +28,27 @@ double number_arg(const std::vector<std::string>& a, size_t& i, const std::strin
   return x;
 }
 
-// LIBSVM's flags, with its defaults.
+// Δ of --delta: a number > ε, or inf (the quadratic-insensitive loss).
+double delta_arg(const std::vector<std::string>& a, size_t& i) {
+  if (i + 1 < a.size() && (a[i + 1] == "inf" || a[i + 1] == "Inf")) {
+    ++i;
+    return std::numeric_limits<double>::infinity();
+  }
+  return number_arg(a, i, "--delta");
+}
+
+// LIBSVM's flags, with its defaults, and the primal solver's (--primal, --delta).
 struct SvrFlags {
   std::string file, model_path;
   int svm_type = 3, kernel_type = 2;
-  double C = 1.0, eps_tube = 0.1, gamma = -1.0, tol = 1e-3, cache_mb = 100.0;
-  bool shrinking = true;
+  double C = 1.0, eps_tube = 0.1, gamma = -1.0, tol = -1.0, cache_mb = 100.0;  // tol < 0: the solver's default
+  bool shrinking = true, primal = false;
+  std::optional<double> delta;
 };
 
 SvrFlags parse_svr_flags(const std::vector<std::string>& args) {
   SvrFlags f;
-  auto& [file, model_path, svm_type, kernel_type, C, eps_tube, gamma, tol, cache_mb, shrinking] = f;
+  auto& [file, model_path, svm_type, kernel_type, C, eps_tube, gamma, tol, cache_mb, shrinking, primal, delta] = f;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "-s") svm_type = static_cast<int>(number_arg(args, i, a));
@@ -49,11 +62,15 @@ SvrFlags parse_svr_flags(const std::vector<std::string>& args) {
       const double h = number_arg(args, i, a);
       if (h != 0 && h != 1) throw ConfigError("-h " + args[i] + ": must be 0 or 1");
       shrinking = h == 1;
+    } else if (a == "--primal") {
+      primal = true;
+    } else if (a == "--delta") {
+      delta = delta_arg(args, i);
     } else if (a == "--model") {
       if (i + 1 >= args.size()) throw ConfigError("--model: missing file name");
       model_path = args[++i];
     } else if (!a.empty() && a[0] == '-') {
-      throw ConfigError(a + ": unknown option (known: -s 3, -t 0|2|4, -c, -p, -g, -e, -h, -m, --model; see apibrm help svr)");
+      throw ConfigError(a + ": unknown option (known: -s 3, -t 0|2|4, -c, -p, -g, -e, -h, -m, --primal, --delta, --model; see apibrm help svr)");
     } else if (file.empty()) {
       file = a;
     } else {
@@ -66,10 +83,29 @@ SvrFlags parse_svr_flags(const std::vector<std::string>& args) {
     throw ConfigError("-t " + std::to_string(kernel_type) + ": must be 0 (linear), 2 (RBF) or 4 (precomputed)");
   require(C > 0, "-c", C, "> 0");
   require(eps_tube >= 0, "-p", eps_tube, ">= 0");
-  require(tol > 0, "-e", tol, "> 0");
+  if (tol != -1.0) require(tol > 0, "-e", tol, "> 0");
+  if (delta && !primal) throw ConfigError("--delta: only with --primal (the dual solver has no Delta)");
+  if (delta) require(*delta > eps_tube, "--delta", *delta, "> -p (epsilon), or inf");
   require(cache_mb > 0, "-m", cache_mb, "> 0");
   if (model_path.empty()) model_path = std::filesystem::path(file).filename().string() + ".model";
   return f;
+}
+
+svr::Solution solve(const KernelMatrix& kernel, const svr::Problem& problem, const SvrFlags& f) {
+  const auto cache = static_cast<std::size_t>(f.cache_mb * 1024 * 1024);
+  if (f.primal) {
+    svr::PrimalSettings opt;
+    opt.delta = f.delta;
+    if (f.tol > 0) opt.tolerance = f.tol;
+    opt.cache_bytes = cache;
+    return svr::solve_primal_newton(kernel, problem, opt);
+  }
+  svr::SmoSettings opt;
+  if (f.tol > 0) opt.tolerance = f.tol;
+  opt.shrinking = f.shrinking;
+  opt.cache_bytes = cache;
+  opt.float_rows = true;  // LIBSVM's choice for computed rows: twice the rows in the same -m
+  return svr::solve_smo(kernel, problem, opt);
 }
 
 int svr_command(const Args& parsed) {
@@ -90,12 +126,7 @@ int svr_command(const Args& parsed) {
                                                    kernel_type == 0 ? FeatureKernelMatrix::Type::linear : FeatureKernelMatrix::Type::rbf,
                                                    gamma);
   const svr::Problem problem = svr::Problem::uniform(data.target, C, f.eps_tube, true);
-  svr::SmoSettings opt;
-  opt.tolerance = f.tol;
-  opt.shrinking = f.shrinking;
-  opt.cache_bytes = static_cast<std::size_t>(f.cache_mb * 1024 * 1024);
-  opt.float_rows = true;  // LIBSVM's choice for computed rows: twice the rows in the same -m
-  const svr::Solution sol = svr::solve_smo(*kernel, problem, opt);
+  const svr::Solution sol = solve(*kernel, problem, f);
 
   svr::LibsvmModel model;
   model.kernel_type = kernel_type == 0 ? "linear" : kernel_type == 2 ? "rbf" : "precomputed";
@@ -119,6 +150,11 @@ int svr_command(const Args& parsed) {
   std::printf("nSV = %zu, nBSV = %ld\n", model.coef.size(), n_bsv);
   std::printf("kkt_violation = %.3g, dual_gap = %.3g, status = %s, solve_s = %.4f\n", sol.info.kkt_violation,
               sol.info.dual_gap, svr::to_string(sol.info.status).c_str(), sol.info.solve_seconds);
+  if (f.primal) {
+    const svr::EpsDeltaLoss loss = svr::primal_loss(problem, svr::PrimalSettings{f.delta});
+    std::printf("primal: delta = %g, loss scale 2(delta - epsilon) = %g, newton_steps = %ld (dual_gap: of the smoothed problem)\n",
+                loss.delta, loss.scale(), sol.info.iterations);
+  }
   std::printf("model written to %s\n", f.model_path.c_str());
   return sol.info.status == svr::Status::numerical_failure ? 1 : 0;
 }
@@ -134,11 +170,15 @@ const RegisterCommand registered({
      {"-c", "C", "1", "the box bound C"},
      {"-p", "EPS", "0.1", "the width epsilon of the insensitive tube"},
      {"-g", "GAMMA", "1/#features", "the RBF's gamma"},
-     {"-e", "TOL", "0.001", "stopping tolerance on the maximal violating pair"},
+     {"-e", "TOL", "0.001", "stopping tolerance on the maximal violating pair (--primal: on the gradient, default 1e-9)"},
      {"-h", "0|1", "1", "shrinking (LIBSVM's -h: here it is not help)"},
      {"-m", "MB", "100", "kernel row cache in MB"},
+     {"--primal", "", "", "solve the primal by finite Newton with the loss l_{eps,Delta}/(2(Delta - eps)) (thesis §3.13)"},
+     {"--delta", "D", "eps + 0.001", "Delta of the primal's loss: > eps; inf for the quadratic-insensitive loss"},
      {"--model", "OUT", "FILE.model", "the model file, in the working folder by default"}},
     "Prints LIBSVM's summary (#iter, nu, obj, rho, nSV, nBSV), then the largest KKT violation and the dual gap. "
+    "With --primal, #iter counts Newton steps, obj is the dual objective at the primal's beta (comparable with SMO's), "
+    "nBSV counts samples on the loss' linear part, and as Delta -> eps the model approaches SMO's. "
     "Its help is 'apibrm help svr' only: -h is LIBSVM's shrinking flag.",
     svr_command,
     true,

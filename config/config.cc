@@ -179,6 +179,17 @@ std::string Config::hash() const {
   // [checkpoint] changes no result: a run with checkpoints is the same run as one without.
   nlohmann::json j = to_json();
   j.erase("checkpoint");
+  // A key that only one choice of another key reads is left out unless that choice is made, so
+  // that adding a solver's key leaves every other run's hash (and a sweep's resume) as it was.
+  struct Conditional {
+    const char *section, *name, *when_section, *when_name, *when_value;
+  };
+  static constexpr Conditional kConditional[] = {{"svr", "delta", "api", "solver", "primal"}};
+  for (const Conditional& c : kConditional) {
+    const auto when = j.find(c.when_section);
+    const bool chosen = when != j.end() && when->contains(c.when_name) && (*when)[c.when_name] == c.when_value;
+    if (!chosen && j.contains(c.section)) j[c.section].erase(c.name);
+  }
   for (const unsigned char ch : j.dump()) {
     h ^= ch;
     h *= 1099511628211ULL;

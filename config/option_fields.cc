@@ -43,7 +43,17 @@ const std::vector<Field<ApiBrmOptions>>& api_fields() {
       field<O, int>("api.iterations", KeyType::integer, [](O& o) -> int& { return o.iterations; },
                     "K, the number of policy iterations of offline API-BRMe (Algorithm 1)"),
       choice<O, PolicyEvaluationSolver>("api.solver", [](O& o) -> PolicyEvaluationSolver& { return o.solver; }, parse_solver,
-                                        to_string, "offline policy evaluation: batch (SMO from scratch) or incremental (exact path)"),
+                                        to_string,
+                                        "offline policy evaluation: batch (SMO from scratch), incremental (exact path) or primal "
+                                        "(finite Newton on the loss l_{eps,Delta}, §3.13)"),
+      {{"svr.delta", KeyType::number, 0.0,
+        "Delta of the primal solver's loss l_{eps,Delta} (api.solver = primal): > svr.epsilon and finite "
+        "(apibrm svr --delta inf gives the quadratic-insensitive loss); 0: svr.epsilon + 0.001"},
+       [](const Config& c, O& o) {
+         const double d = c.number("svr.delta");
+         if (d == 0.0) o.primal.delta.reset();
+         else o.primal.delta = d;
+       }},
       field<O, double>("svr.tolerance", KeyType::number, [](O& o) -> double& { return o.smo.tolerance; },
                        "SMO's stopping tolerance on the max-violating pair (LIBSVM's -e)"),
       field<O, bool>("svr.shrinking", KeyType::boolean, [](O& o) -> bool& { return o.smo.shrinking; },
@@ -54,6 +64,7 @@ const std::vector<Field<ApiBrmOptions>>& api_fields() {
          const double mb = c.number("svr.cache_mb");
          require(mb >= 1.0 && mb <= 1.0e6, "svr.cache_mb", mb, "in [1, 1e6]");
          o.smo.cache_bytes = static_cast<std::size_t>(mb * kMb);
+         o.primal.cache_bytes = o.smo.cache_bytes;
        }},
       field<O, long>("svr.max_iterations", KeyType::integer, [](O& o) -> long& { return o.smo.max_iterations; },
                      "SMO's iteration cap (0: max(10^7, 200 n), as LIBSVM)"),

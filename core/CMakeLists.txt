@@ -22,6 +22,7 @@ add_library(apibrm_core
   svr/libsvm_format.cc
   svr/incremental.cc
   svr/decomposition.cc
+  svr/primal_newton.cc
   svr/solver_checkpoints.cc
   rl/q_function.cc
   rl/certified_greedy.cc

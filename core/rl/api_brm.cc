@@ -13,10 +13,18 @@ namespace apibrm {
 PolicyEvaluationSolver parse_solver(const std::string& name) {
   if (name == "batch") return PolicyEvaluationSolver::batch;
   if (name == "incremental") return PolicyEvaluationSolver::incremental;
-  throw ConfigError("api.solver = \"" + name + "\": must be \"batch\" or \"incremental\"");
+  if (name == "primal") return PolicyEvaluationSolver::primal;
+  throw ConfigError("api.solver = \"" + name + "\": must be \"batch\", \"incremental\" or \"primal\"");
 }
 
-std::string to_string(PolicyEvaluationSolver s) { return s == PolicyEvaluationSolver::batch ? "batch" : "incremental"; }
+std::string to_string(PolicyEvaluationSolver s) {
+  switch (s) {
+    case PolicyEvaluationSolver::batch: return "batch";
+    case PolicyEvaluationSolver::incremental: return "incremental";
+    case PolicyEvaluationSolver::primal: return "primal";
+  }
+  return "unknown";
+}
 
 void PolicyEvaluationSettings::validate() const {
   incremental.validate();
@@ -30,6 +38,7 @@ void ApiBrmOptions::validate() const {
   require(iterations >= 1 && iterations <= 10000, "api.iterations", iterations, "an integer in [1, 10000]");
   evaluation.validate();
   smo.validate();
+  if (solver == PolicyEvaluationSolver::primal) primal.validate(evaluation.problem.epsilon);
 }
 
 namespace {
@@ -118,7 +127,10 @@ ApiBrmResult offline_api_brm(const Dataset& data, const StateActionMap& map, con
     std::unique_ptr<DenseKernelMatrix> dense;
     if (n * n * 8 <= static_cast<Index>(options.smo.cache_bytes)) dense = std::make_unique<DenseKernelMatrix>(bk.to_dense());
     const auto t1 = std::chrono::steady_clock::now();
-    const svr::Solution sol = solve_smo(dense ? static_cast<const KernelMatrix&>(*dense) : bk, problem, options.smo);
+    const KernelMatrix& gram = dense ? static_cast<const KernelMatrix&>(*dense) : bk;
+    const svr::Solution sol = options.solver == PolicyEvaluationSolver::primal
+                                  ? svr::solve_primal_newton(gram, problem, options.primal)
+                                  : solve_smo(gram, problem, options.smo);
 
     PolicyIterationRecord rec;
     rec.iteration = k;

@@ -16,6 +16,7 @@
 #include "core/rl/bellman_samples.h"
 #include "core/rl/policy_evaluation_settings.h"
 #include "core/rl/q_function.h"
+#include "core/svr/primal_newton.h"
 #include "core/svr/smo.h"
 
 namespace apibrm {
@@ -23,14 +24,17 @@ namespace apibrm {
 // batch: every policy iteration re-solves the dual from scratch with SMO.
 // incremental: the exact incremental solver keeps the previous solution and replaces only the
 //              samples whose Bellman feature changed (their next-state action changed).
-enum class PolicyEvaluationSolver { batch, incremental };
-PolicyEvaluationSolver parse_solver(const std::string& name);  // "batch" | "incremental"
+// primal: the primal (3.103) with ℓ_{ε,Δ} by finite Newton (core/svr/primal_newton.h), from
+//         scratch every iteration, on the same Bellman kernel as batch; svr.delta sets Δ.
+enum class PolicyEvaluationSolver { batch, incremental, primal };
+PolicyEvaluationSolver parse_solver(const std::string& name);  // "batch" | "incremental" | "primal"
 std::string to_string(PolicyEvaluationSolver s);
 
 struct ApiBrmOptions {
   int iterations = 4;                     // K policy iterations
   PolicyEvaluationSettings evaluation;    // C, ε, bias, formulation, incremental solver
   svr::SmoSettings smo;                   // the batch solver
+  svr::PrimalSettings primal;             // the primal solver (api.solver = primal)
   PolicyEvaluationSolver solver = PolicyEvaluationSolver::batch;
   void validate() const;  // throws ConfigError naming the field
 };

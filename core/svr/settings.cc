@@ -26,4 +26,11 @@ void DecompositionSettings::validate() const {
   require(max_rounds >= 1, "online.max_rounds", static_cast<double>(max_rounds), ">= 1");
 }
 
+void PrimalSettings::validate(double epsilon) const {
+  const double d = delta_for(epsilon);
+  require(d > epsilon && !std::isnan(d), "svr.delta", d, "> svr.epsilon (may be inf)");
+  require(tolerance > 0.0 && std::isfinite(tolerance), "svr.tolerance", tolerance, "> 0");
+  require(max_iterations >= 1, "svr.max_iterations", static_cast<double>(max_iterations), ">= 1");
+}
+
 }  // namespace apibrm::svr

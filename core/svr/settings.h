@@ -4,13 +4,16 @@
 //                         by both solvers: the tube width ε and whether there is a bias term b;
 //   SmoSettings         — how the batch solver (smo.h) solves it: tolerance, shrinking, row cache, limit;
 //   IncrementalSettings — how the exact incremental solver (incremental.h) keeps it solved;
-//   DecompositionSettings — how the tolerance solver (decomposition.h) re-solves it.
+//   DecompositionSettings — how the tolerance solver (decomposition.h) re-solves it;
+//   PrimalSettings      — the primal finite-Newton solver (primal_newton.h): its loss ℓ_{ε,Δ}'s Δ
+//                         (a different problem from (3.52) for finite Δ − ε) and its stopping rule.
 // The per-sample data (r_t, c_t, C_t) is in svr::Problem for the batch solver and in each add()
 // for the incremental one. Every default here is the only place that default is written: the
 // config schema reads it (config/option_fields.cc).
 #pragma once
 
 #include <cstddef>
+#include <optional>
 
 namespace apibrm::svr {
 
@@ -42,6 +45,17 @@ struct DecompositionSettings {
   long max_working = 1000;                 // the largest working set solved at once (a dense block)
   long max_rounds = 10000;                 // working sets per solve before giving up (status max_iter)
   void validate() const;
+};
+
+struct PrimalSettings {
+  // Δ of ℓ_{ε,Δ} (Appendix 3B), > ε, may be +∞ (the quadratic-insensitive loss). Unset: ε + 10⁻³.
+  std::optional<double> delta;
+  double tolerance = 1e-9;        // stop when the stationarity of the primal, in units of z, is below
+  long max_iterations = 500;      // Newton steps per solve, over all continuation stages
+  bool continuation = true;       // from a cold start, solve at Δ − ε = 0.1·max|r|, 10× smaller, … first
+  std::size_t cache_bytes = 100u << 20;  // kernel rows of the support samples (KernelRowCache)
+  double delta_for(double epsilon) const { return delta ? *delta : epsilon + 1e-3; }
+  void validate(double epsilon) const;   // ConfigError naming svr.delta or svr.tolerance
 };
 
 }  // namespace apibrm::svr

@@ -78,5 +78,23 @@ TEST(Config, ShippedConfigParsesToTheDefaults) {
   EXPECT_EQ(c.integer("sampling.episodes"), Config::defaults().integer("sampling.episodes"));
 }
 
+// config_hash names the computation: a key only one solver reads (svr.delta: api.solver = primal)
+// is left out for the others, so the hashes recorded by the grid-search study (docs/results/sweeps)
+// still name their runs and a sweep resumes across versions that only added such keys.
+TEST(Config, HashLeavesOutKeysTheChosenSolverDoesNotRead) {
+  Config c = Config::from_file(APIBRM_SOURCE_DIR "/experiments/configs/inverted_pendulum_online.toml");
+  for (const char* kv : {"kernel.sigma=0.25", "svr.C=1", "svr.epsilon=0.001", "evaluation.every=0", "experiment.seed=1"})
+    c.set(kv);
+  EXPECT_EQ(c.hash(), "33afd20193958ccb") << "docs/results/sweeps/pendulum/sweep.csv, its first row";
+  const std::string before = c.hash();
+  c.set("svr.delta=0.5");
+  EXPECT_EQ(c.hash(), before) << "svr.delta is not read by the batch solver";
+  Config p = Config::defaults();
+  p.set("api.solver=primal");
+  const std::string primal = p.hash();
+  p.set("svr.delta=0.5");
+  EXPECT_NE(p.hash(), primal) << "the primal solver reads svr.delta";
+}
+
 }  // namespace
 }  // namespace apibrm

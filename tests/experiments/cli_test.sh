@@ -257,6 +257,17 @@ check "svr writes a model" 'grep -q "^svm_type epsilon_svr" train.model && grep 
 if command -v svm-predict > /dev/null; then
   check "svm-predict reads our model" 'svm-predict train.txt train.model pred.txt > /dev/null && [ $(wc -l < pred.txt) -eq 4 ]'
 fi
+# the primal finite-Newton solver (§3.13): Δ → ε meets SMO's objective; Δ = inf is kernel ridge regression
+"$bin" svr train.txt -c 10 -p 0.01 -g 0.5 --primal --delta 0.010001 --model primal.model > primal.txt 2> err.txt; rc=$?
+check "svr --primal exits 0" '[ $rc -eq 0 ] && grep -q "^primal: delta = 0.010001" primal.txt && grep -q "status = converged" primal.txt'
+obj_of() { awk '/^obj = /{sub(",", "", $3); print $3}' "$1"; }
+check "svr --primal: obj meets SMO's as Delta -> eps" 'awk -v a="$(obj_of svr.txt)" -v b="$(obj_of primal.txt)" "BEGIN { d = a - b; exit !(d * d < 1e-6 * a * a) }"'
+check "svr --primal --delta inf converges" '"$bin" svr train.txt -p 0 --primal --delta inf --model ridge.model | grep -q "status = converged"'
+if command -v svm-predict > /dev/null; then
+  check "svm-predict reads the primal model" 'svm-predict train.txt primal.model pred2.txt > /dev/null && [ $(wc -l < pred2.txt) -eq 4 ]'
+fi
+bad "svr --delta <= eps" "--delta" svr train.txt -p 0.1 --primal --delta 0.05 --model badrun
+bad "svr --delta without --primal" "--delta" svr train.txt --delta 0.5 --model badrun
 printf '1 1:0.5\n2 1:oops\n' > badsvr.txt
 bad "svr malformed line" "badsvr.txt:2" svr badsvr.txt --model badrun
 check "svr malformed: no model" '[ ! -e badsvr.txt.model ]'

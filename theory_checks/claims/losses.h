@@ -4,17 +4,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/svr/eps_delta_loss.h"
+
 namespace apibrm::theory {
 
 inline double eps_loss(double z, double eps) { return std::max(0.0, std::abs(z) - eps); }
 
-// ℓ_{ε,Δ}: 0 in the tube, (|z| − ε)² up to Δ, (Δ − ε)(2|z| − Δ − ε) beyond.
-inline double eps_delta_loss(double z, double eps, double delta) {
-  const double a = std::abs(z);
-  if (a <= eps) return 0.0;
-  if (a < delta) return (a - eps) * (a - eps);
-  return (delta - eps) * (2 * a - delta - eps);
-}
+// ℓ_{ε,Δ} (line 5505) and its rescaled form are the solver's own (core/svr/eps_delta_loss.h).
+using svr::eps_delta_loss;
+using svr::EpsDeltaLoss;
 
 // sup over z ∈ [−5, 5] (20 001 points) of |f(z) − g(z)|.
 template <class F, class G>

@@ -52,16 +52,27 @@ TEST(BellmanSamples, BadDataIsRejected) {
   EXPECT_THROW(build_bellman_samples(ok, map, uniform, 1.0, Formulation::merged_sa), ConfigError);
 }
 
+// The first policy evaluation on chain-walk data (greedy on Q̂ ≡ 0, C = 1, ε = 0.01, σ = 1).
+struct ChainWalkProblem {
+  svr::Problem problem;
+  BellmanKernel kernel;
+};
+ChainWalkProblem first_evaluation(const StateActionMap& map, unsigned seed, int episodes, Formulation f) {
+  Rng rng(seed);
+  const Dataset d = collect_episodes(ChainWalk(), UniformPolicy(2), episodes, 20, rng);
+  const GreedyPolicy greedy(std::make_shared<ZeroQFunction>(2), 2);
+  BellmanSamples bs = build_bellman_samples(d, map, greedy, 0.9, f);
+  svr::Problem p = bs.problem(1.0, svr::ProblemSettings{0.01, true});
+  return {std::move(p), BellmanKernel(StateActionRbf::isotropic(map.dim(), 1.0), std::move(bs.expansion))};
+}
+
 TEST(ApiBrm, QReconstructionIsBetaTimesHatKernelPlusBias) {
   const ChainWalk cw;
   const StateActionMap map(cw);
-  Rng rng(3);
-  const Dataset d = collect_episodes(cw, UniformPolicy(2), 10, 20, rng);
-  const GreedyPolicy greedy(std::make_shared<ZeroQFunction>(2), 2);
-  BellmanSamples bs = build_bellman_samples(d, map, greedy, 0.9, Formulation::per_transition);
-  const svr::Problem p = bs.problem(1.0, svr::ProblemSettings{0.01, true});
+  const ChainWalkProblem cp = first_evaluation(map, 3, 10, Formulation::per_transition);
+  const svr::Problem& p = cp.problem;
   const StateActionRbf rbf = StateActionRbf::isotropic(map.dim(), 1.0);
-  const BellmanKernel k(rbf, std::move(bs.expansion));
+  const BellmanKernel& k = cp.kernel;
   const svr::Solution sol = svr::solve_smo(k, p);
   const KernelQFunction q(map, rbf, k.expansion().points, k.expansion().point_weights(sol.beta), sol.bias);
   for (int s = 1; s <= 8; ++s)
@@ -69,13 +80,15 @@ TEST(ApiBrm, QReconstructionIsBetaTimesHatKernelPlusBias) {
       EXPECT_NEAR(q.value(st(s), a), sol.beta.dot(k.hat(map(st(s), a))) + sol.bias, 1e-12);  // eq. (3.69)
 }
 
-std::string learn(unsigned seed, Formulation f, double* loss = nullptr) {
+std::string learn(unsigned seed, Formulation f, double* loss = nullptr,
+                  PolicyEvaluationSolver solver = PolicyEvaluationSolver::batch) {
   const ChainWalk cw;
   const StateActionMap map(cw);
   Rng rng(seed);
   const Dataset d = collect_episodes(cw, UniformPolicy(2), 50, 20, rng);
   ApiBrmOptions o;
   o.evaluation.formulation = f;
+  o.solver = solver;
   const ApiBrmResult r = offline_api_brm(d, map, StateActionRbf::isotropic(map.dim(), 1.0), 0.9, o);
   EXPECT_EQ(r.iterations.size(), 4u);
   const TabularMdp mdp = *cw.tabular();
@@ -135,6 +148,37 @@ TEST(ApiBrm, EpsilonGreedyNextStatePolicyAveragesOverActions) {
   for (const auto& rec : r.iterations) EXPECT_EQ(rec.svr.status, svr::Status::converged);
 }
 
+// The primal solver (Δ = ε + 10⁻³) learns the batch solver's policy, and on a Bellman kernel (merged
+// samples: per-sample c_t and C_t, a singular K̃) it equals SMO on K̃ + diag((Δ − ε)/C_t).
+TEST(ApiBrm, PrimalSolverLearnsTheBatchPolicy) {
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    double batch_loss = 0.0, primal_loss = 0.0;
+    const std::string batch = learn(seed, Formulation::merged_sa, &batch_loss);
+    const std::string primal = learn(seed, Formulation::merged_sa, &primal_loss, PolicyEvaluationSolver::primal);
+    EXPECT_EQ(primal, batch) << "seed " << seed;
+    EXPECT_NEAR(primal_loss, batch_loss, 1e-9) << "seed " << seed;
+  }
+}
+
+TEST(ApiBrm, PrimalOnTheBellmanKernelIsSmoOnTheShiftedKernel) {
+  const ChainWalk cw;
+  const StateActionMap map(cw);
+  const ChainWalkProblem cp = first_evaluation(map, 5, 30, Formulation::merged_sa);
+  const svr::Problem& p = cp.problem;
+  const BellmanKernel& k = cp.kernel;
+  svr::PrimalSettings ps;
+  ps.delta = 0.01 + 1e-3;
+  const svr::Solution primal = svr::solve_primal_newton(k, p, ps);
+  ASSERT_EQ(primal.info.status, svr::Status::converged);
+  Matrix shifted = k.to_dense();
+  for (Index t = 0; t < shifted.rows(); ++t) shifted(t, t) += 1e-3 / p.box(t);
+  svr::SmoSettings ss;
+  ss.tolerance = 1e-10;
+  const svr::Solution dual = svr::solve_smo(DenseKernelMatrix(shifted), p, ss);
+  EXPECT_LT((primal.beta - dual.beta).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_NEAR(primal.bias, dual.bias, 1e-6);
+}
+
 TEST(ApiBrm, OptionsAreValidated) {
   ApiBrmOptions o;
   o.evaluation.C = 0.0;
@@ -145,6 +189,12 @@ TEST(ApiBrm, OptionsAreValidated) {
   o = ApiBrmOptions();
   o.iterations = 0;
   EXPECT_THROW(o.validate(), ConfigError);
+  o = ApiBrmOptions();
+  o.solver = PolicyEvaluationSolver::primal;
+  o.primal.delta = o.evaluation.problem.epsilon;
+  EXPECT_THROW(o.validate(), ConfigError) << "Δ must exceed ε";
+  EXPECT_EQ(parse_solver("primal"), PolicyEvaluationSolver::primal);
+  EXPECT_EQ(to_string(PolicyEvaluationSolver::primal), "primal");
 }
 
 }  // namespace
