@@ -151,10 +151,13 @@ class Newton {
 // The Newton step's end point β' (and b'), eq. (3.110) in Chapelle's form (primal_newton.h).
 Vector Newton::newton_target(const EpsDeltaLoss& loss, const Vector& z, double& bias_target) {
   Vector target = Vector::Zero(n_);
-  std::vector<Index> q;
+  std::vector<Index> q, l;
   for (Index t = 0; t < n_; ++t) {
     const LossPart part = loss.part(z(t));
-    if (part == LossPart::linear) target(t) = -p_.box(t) * sign(z(t));
+    if (part == LossPart::linear) {
+      target(t) = -p_.box(t) * sign(z(t));
+      l.push_back(t);
+    }
     if (part == LossPart::quadratic) q.push_back(t);
   }
   if (q.empty()) return target;  // b' = b: the bias search moves b
@@ -167,8 +170,7 @@ Vector Newton::newton_target(const EpsDeltaLoss& loss, const Vector& z, double& 
     for (Index j = 0; j < m; ++j) a(i, j) = row[q[static_cast<size_t>(j)]];
     a(i, i) += 1.0 / (p_.box(t) * loss.curvature(z(t)));  // 1/D_t
     double k_l = 0.0;                                     // (K̃_QL β'_L)_t
-    for (Index l = 0; l < n_; ++l)
-      if (target(l) != 0.0) k_l += row[l] * target(l);
+    for (const Index j : l) k_l += row[j] * target(j);
     rhs(i) = p_.target(t) + loss.epsilon * sign(z(t)) - k_l;
     cq(i) = p_.bias_coef(t);
   }
@@ -182,7 +184,7 @@ Vector Newton::newton_target(const EpsDeltaLoss& loss, const Vector& z, double& 
   if (p_.settings.use_bias) {
     const Vector y = solve(cq);
     double c_l = 0.0;  // Σ_L c_t β'_t
-    for (Index t = 0; t < n_; ++t) c_l += p_.bias_coef(t) * target(t);
+    for (const Index j : l) c_l += p_.bias_coef(j) * target(j);
     bias_target = (cq.dot(x) + c_l) / cq.dot(y);
     beta_q -= bias_target * y;
   }
