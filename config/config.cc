@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <string_view>
 #include <toml++/toml.h>
 
 #include "core/error.h"
@@ -184,11 +185,20 @@ std::string Config::hash() const {
   struct Conditional {
     const char *section, *name, *when_section, *when_name, *when_value;
   };
-  static constexpr Conditional kConditional[] = {{"svr", "delta", "api", "solver", "primal"}};
-  for (const Conditional& c : kConditional) {
+  // Rows with the same key: the key is kept when any of their choices is made.
+  static constexpr Conditional kConditional[] = {{"svr", "delta", "api", "solver", "primal"},
+                                                 {"svr", "delta", "online", "solver", "low_rank"},
+                                                 {"online", "rank", "online", "solver", "low_rank"},
+                                                 {"online", "rank_tolerance", "online", "solver", "low_rank"}};
+  auto chosen = [&](const Conditional& c) {
     const auto when = j.find(c.when_section);
-    const bool chosen = when != j.end() && when->contains(c.when_name) && (*when)[c.when_name] == c.when_value;
-    if (!chosen && j.contains(c.section)) j[c.section].erase(c.name);
+    return when != j.end() && when->contains(c.when_name) && (*when)[c.when_name] == c.when_value;
+  };
+  for (const Conditional& c : kConditional) {
+    bool keep = false;
+    for (const Conditional& d : kConditional)
+      if (std::string_view(d.section) == c.section && std::string_view(d.name) == c.name) keep = keep || chosen(d);
+    if (!keep && j.contains(c.section)) j[c.section].erase(c.name);
   }
   for (const unsigned char ch : j.dump()) {
     h ^= ch;

@@ -28,6 +28,8 @@ OnlineOptions online_options(const Config& c, bool finite) {
   o.method = c.string("experiment.method") == "growth" ? OnlineMethod::growth : OnlineMethod::online;
   for (const auto& f : online_fields()) f.read(c, o);
   for (const auto& f : evaluation_fields()) f.read(c, o.evaluation);
+  // svr.delta is an api field (the offline primal's); the low-rank solver reads the same Δ.
+  if (const double d = c.number("svr.delta"); d != 0.0) o.low_rank.primal.delta = d;
   o.evaluation.formulation = formulation_of(c, finite);
   o.validate();
   return o;

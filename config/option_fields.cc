@@ -47,7 +47,7 @@ const std::vector<Field<ApiBrmOptions>>& api_fields() {
                                         "offline policy evaluation: batch (SMO from scratch), incremental (exact path) or primal "
                                         "(finite Newton on the loss l_{eps,Delta}, §3.13)"),
       {{"svr.delta", KeyType::number, 0.0,
-        "Delta of the primal solver's loss l_{eps,Delta} (api.solver = primal): > svr.epsilon and finite "
+        "Delta of the primal solvers' loss l_{eps,Delta} (api.solver = primal, online.solver = low_rank): > svr.epsilon and finite "
         "(apibrm svr --delta inf gives the quadratic-insensitive loss); 0: svr.epsilon + 0.001"},
        [](const Config& c, O& o) {
          const double d = c.number("svr.delta");
@@ -119,14 +119,21 @@ const std::vector<Field<OnlineOptions>>& online_fields() {
       field<O, long>("online.repair_every", KeyType::integer, [](O& o) -> long& { return o.repair_every; },
                      "recompute every margin exactly every this many steps (0: never)"),
       choice<O, OnlineSolver>("online.solver", [](O& o) -> OnlineSolver& { return o.solver; }, parse_online_solver, to_string,
-                              "exact (the incremental solver, the batch solution after every sample) or tolerance "
-                              "(re-solved to online.tolerance at every policy period)"),
+                              "exact (the incremental solver, the batch solution after every sample), tolerance "
+                              "(re-solved to online.tolerance at every policy period) or low_rank (Q on at most "
+                              "online.rank landmarks, the primal with l_{eps,Delta} by warm-started Newton steps)"),
+      field<O, long>("online.rank", KeyType::integer, [](O& o) -> long& { return o.low_rank.rank; },
+                     "low_rank: the most landmarks m (pivoted Cholesky over the points as they arrive)"),
+      field<O, double>("online.rank_tolerance", KeyType::number, [](O& o) -> double& { return o.low_rank.pivot_tolerance; },
+                       "low_rank: a point becomes a landmark while its squared feature-space distance from the "
+                       "landmarks' span exceeds this (and fewer than online.rank are taken)"),
       field<O, double>("online.tolerance", KeyType::number, [](O& o) -> double& { return o.decomposition.tolerance; },
                        "the tolerance solver's max-violating-pair gap at every policy period (LIBSVM's -e)"),
       field<O, long>("online.max_working", KeyType::integer, [](O& o) -> long& { return o.decomposition.max_working; },
                      "the tolerance solver's largest working set (solved as one dense block)"),
       field<O, bool>("online.check_exact", KeyType::boolean, [](O& o) -> bool& { return o.check_exact; },
-                     "tolerance solver: run the exact one on the same samples too; learning_curve.csv's exact_q_gap"),
+                     "tolerance or low_rank solver: run the exact one on the same samples too; learning_curve.csv's "
+                     "exact_q_gap, the manifest's exact_agreement_last (greedy actions on the evaluation states)"),
   };
   return t;
 }

@@ -15,6 +15,7 @@ add_library(apibrm_core
   kernels/feature_kernel.cc
   kernels/fast_exp.cc
   kernels/sample_stores.cc
+  kernels/nystrom_basis.cc
   svr/settings.cc
   svr/problem.cc
   svr/kkt.cc
@@ -23,6 +24,9 @@ add_library(apibrm_core
   svr/incremental.cc
   svr/decomposition.cc
   svr/primal_newton.cc
+  svr/line_search.cc
+  svr/low_rank_primal.cc
+  svr/low_rank_svr.cc
   svr/solver_checkpoints.cc
   rl/q_function.cc
   rl/certified_greedy.cc

@@ -47,8 +47,13 @@ class OnlineRecorder {
   void transition(const OnlineTransition& t) {
     online_steps_ += 1;
     if (write_trials_) trials_.add(t);
+    if (options_.check_exact) visited_.push_back(*t.state);
   }
   void finish() { progress_.finish(); }
+  // check_exact, at the last report: the fraction of the evaluation states (S₀ and the policy
+  // slice; a finite domain's states) and of the states the learner visited where the solver's
+  // greedy action is the exact solver's (NaN without).
+  double exact_agreement = std::nan(""), exact_agreement_visited = std::nan("");
   // Checkpoints: what has been recorded so far (the rows, the snapshots, the positions), and the
   // wall time spent before a resumed run started.
   std::string save() const;
@@ -58,6 +63,9 @@ class OnlineRecorder {
 
  private:
   void progress_text(const OnlineReport& r, double sim_time);
+  double agreement(const KernelQFunction& q, const std::shared_ptr<const KernelQFunction>& q_exact,
+                   const std::vector<State>& states) const;
+  std::vector<State> visited_;  // check_exact: every state the learner acted in
   const Domain& domain_;
   const std::optional<TabularMdp>& mdp_;
   const OnlineOptions& options_;
@@ -90,6 +98,8 @@ std::string OnlineRecorder::save() const {
   for (const long v : {static_cast<long>(next_snapshot_), online_steps_, last_eval_point_}) a.put(v);
   a.put(last_eval.score);
   a.put(wall_before_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
+  a.put(static_cast<std::uint64_t>(visited_.size()));
+  for (const State& s : visited_) a.put(s);
   return a.bytes();
 }
 
@@ -108,6 +118,8 @@ void OnlineRecorder::restore(const std::string& bytes) {
   last_eval_point_ = a.get<long>();
   last_eval.score = a.get<double>();
   wall_before_s = a.get<double>();
+  const auto visited = a.get<std::uint64_t>();
+  for (std::uint64_t i = 0; i < visited; ++i) visited_.push_back(a.get_vector_xd());
   a.finish();
 }
 
@@ -138,7 +150,27 @@ void OnlineRecorder::report(const OnlineReport& r) {
          << r.step << "," << r.svr.n_margin << "," << r.svr.n_error << "," << fmt(r.svr.kkt_violation) << ","
          << fmt(r.exploration) << "," << (mdp_ ? fmt(loss) : "") << ","
          << (std::isnan(r.exact_q_gap) ? "" : fmt(r.exact_q_gap)) << "\n";
+  if (r.q_exact && final_report) {
+    std::vector<State> states;
+    if (mdp_) {
+      for (Index s = 0; s < mdp_->num_states(); ++s) states.push_back(domain_.state_of_index(s));
+    } else {
+      states = cs_.eval.initial_states;
+      states.insert(states.end(), cs_.slice.begin(), cs_.slice.end());
+    }
+    exact_agreement = agreement(*r.q, r.q_exact, states);
+    exact_agreement_visited = agreement(*r.q, r.q_exact, visited_);
+  }
   progress_text(r, sim_time);
+}
+
+double OnlineRecorder::agreement(const KernelQFunction& q, const std::shared_ptr<const KernelQFunction>& q_exact,
+                                 const std::vector<State>& states) const {
+  const int na = domain_.num_actions();
+  const GreedyPolicy mine(std::make_shared<KernelQFunction>(q), na), exact(q_exact, na);
+  long same = 0;
+  for (const State& s : states) same += mine.action(domain_.acting_state(s)) == exact.action(domain_.acting_state(s)) ? 1 : 0;
+  return states.empty() ? std::nan("") : static_cast<double>(same) / static_cast<double>(states.size());
 }
 
 void OnlineRecorder::progress_text(const OnlineReport& r, double sim_time) {
@@ -182,11 +214,14 @@ std::string finite_final(const Domain& domain, const TabularMdp& mdp, const Onli
   return "policy " + policy_string(g.policy, names) + ", loss " + fmt(g.loss);
 }
 
-std::string solver_text(const OnlineOptions& o) {
-  return o.solver == OnlineSolver::exact ? "solver" : "tolerance solver (gap < " + fmt(o.decomposition.tolerance) + ")";
+std::string solver_text(const OnlineOptions& o, const OnlineReport& last) {
+  if (o.solver == OnlineSolver::exact) return "solver";
+  if (o.solver == OnlineSolver::tolerance) return "tolerance solver (gap < " + fmt(o.decomposition.tolerance) + ")";
+  return "low-rank solver (" + std::to_string(last.rank) + " landmarks of at most " + std::to_string(o.low_rank.rank) +
+         ", Delta - eps = " + fmt(o.low_rank.primal.delta_for(o.evaluation.problem.epsilon) - o.evaluation.problem.epsilon) + ")";
 }
 
-nlohmann::json online_results(const OnlineResult& result, const OnlineOptions& options) {
+nlohmann::json online_results(const OnlineResult& result, const OnlineOptions& options, const OnlineRecorder& rec) {
   const OnlineReport& last = result.reports.back();
   const double n = static_cast<double>(last.samples);
   nlohmann::json results;
@@ -201,6 +236,12 @@ nlohmann::json online_results(const OnlineResult& result, const OnlineOptions& o
   results["kkt_violation_last"] = last.svr.kkt_violation;
   results["solver_status"] = svr::to_string(last.svr.status);
   results["online_solver"] = to_string(options.solver);
+  if (options.solver == OnlineSolver::low_rank) results["rank_last"] = last.rank;
+  if (options.check_exact) {
+    results["exact_q_gap_last"] = last.exact_q_gap;
+    results["exact_agreement_last"] = rec.exact_agreement;
+    results["exact_agreement_visited_last"] = rec.exact_agreement_visited;
+  }
   results["formulation"] = to_string(options.evaluation.formulation);
   return results;
 }
@@ -250,9 +291,9 @@ RunOutput run_online_experiment(const Config& config, const RunControl& control)
   summary << "  " << last.step << " transitions in " << result.episodes << " episodes, policy refreshed every "
           << options.policy_period << " steps; " << last.samples << " SVR samples (" << to_string(options.evaluation.formulation) << ")\n";
   summary << "  final: |S| = " << last.svr.n_margin << ", |E| = " << last.svr.n_error << ", |R| = " << last.svr.n_remaining
-          << ", KKT violation " << fmt(last.svr.kkt_violation) << ", " << solver_text(options) << " "
+          << ", KKT violation " << fmt(last.svr.kkt_violation) << ", " << solver_text(options, last) << " "
           << svr::to_string(last.svr.status) << "\n";
-  nlohmann::json results = online_results(result, options);
+  nlohmann::json results = online_results(result, options, rec);
   const std::string headline =
       mdp ? finite_final(domain, *mdp, result, rec, results, summary)
           : continuous_final(domain, result, rec, setup.seed, results["support_fraction_last"].get<double>(), results, summary);

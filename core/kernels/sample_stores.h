@@ -25,6 +25,8 @@ class BellmanSampleStore final : public svr::SampleKernel {
   svr::SampleId insert(const std::vector<std::pair<Vector, double>>& terms);
   void erase(svr::SampleId id);
   double bias_coefficient(svr::SampleId id) const;  // c = Σ_k coef_k
+  // The sample's expansion: (row of points(), coef_k).
+  const std::vector<std::pair<Index, double>>& terms(svr::SampleId id) const { return terms_.at(id); }
   void column(svr::SampleId c, const std::vector<svr::SampleId>& ids, double* out) const override;
   double entry(svr::SampleId a, svr::SampleId b) const override;
   // The decomposition solver's products (kernel_matrix.h), over the distinct points involved only,

@@ -18,10 +18,18 @@ namespace apibrm {
 OnlineSolver parse_online_solver(const std::string& name) {
   if (name == "exact") return OnlineSolver::exact;
   if (name == "tolerance") return OnlineSolver::tolerance;
-  throw ConfigError("online.solver = \"" + name + "\": must be \"exact\" or \"tolerance\"");
+  if (name == "low_rank") return OnlineSolver::low_rank;
+  throw ConfigError("online.solver = \"" + name + "\": must be \"exact\", \"tolerance\" or \"low_rank\"");
 }
 
-std::string to_string(OnlineSolver s) { return s == OnlineSolver::exact ? "exact" : "tolerance"; }
+std::string to_string(OnlineSolver s) {
+  switch (s) {
+    case OnlineSolver::exact: return "exact";
+    case OnlineSolver::tolerance: return "tolerance";
+    case OnlineSolver::low_rank: return "low_rank";
+  }
+  return "?";
+}
 
 void OnlineOptions::validate() const {
   require(steps >= 1, "online.steps", static_cast<double>(steps), ">= 1");
@@ -35,8 +43,9 @@ void OnlineOptions::validate() const {
   evaluation.validate();
   require(repair_every >= 0, "online.repair_every", static_cast<double>(repair_every), ">= 0");
   decomposition.validate();
-  if (check_exact && solver != OnlineSolver::tolerance)
-    throw ConfigError("online.check_exact = true: needs online.solver = \"tolerance\"");
+  if (solver == OnlineSolver::low_rank) low_rank.validate(evaluation.problem.epsilon);
+  if (check_exact && solver == OnlineSolver::exact)
+    throw ConfigError("online.check_exact = true: needs online.solver = \"tolerance\" or \"low_rank\"");
 }
 
 double behaviour_epsilon(const OnlineOptions& options, long k) {
@@ -59,12 +68,10 @@ class OnlineSamples {
   OnlineSamples(const StateActionMap& map, const StateActionRbf& kernel, const OnlineOptions& o, double gamma)
       : map_(map), store_(kernel), o_(o.evaluation), gamma_(gamma) {
     auto exact = [&] { return std::make_unique<svr::IncrementalSvr>(store_, o.evaluation.problem, o.evaluation.incremental); };
-    if (o.solver == OnlineSolver::exact) {
-      svr_ = exact();
-    } else {
-      svr_ = std::make_unique<svr::DecompositionSvr>(store_, o.evaluation.problem, o.decomposition);
-      if (o.check_exact) exact_ = exact();
-    }
+    if (o.solver == OnlineSolver::exact) svr_ = exact();
+    else if (o.solver == OnlineSolver::tolerance) svr_ = std::make_unique<svr::DecompositionSvr>(store_, o.evaluation.problem, o.decomposition);
+    else svr_ = std::make_unique<svr::LowRankSvr>(store_, o.evaluation.problem, o.low_rank);
+    if (o.check_exact) exact_ = exact();
   }
 
   // Adds a transition whose next-state policy is pi (frozen now), exactly, to the solver.
@@ -89,7 +96,7 @@ class OnlineSamples {
   void repair() { for_each_solver([](svr::OnlineSvr& s) { s.repair(); }); }
 
   // D₀ solved in batch (SMO at tolerance 1e-10 on its Bellman Gram matrix), then loaded as the
-  // incremental solver's warm start. The solver must be empty.
+  // online solver's warm start. The solver must be empty.
   void add_batch(const Dataset& d0, const std::vector<Vector>& pis, double gamma) {
     std::vector<Group*> order;
     for (size_t i = 0; i < d0.size(); ++i) {
@@ -124,27 +131,25 @@ class OnlineSamples {
   // check_exact: max over the store's points of |Q̂ − Q̂_exact| (NaN without the exact solver).
   double exact_q_gap() const {
     if (!exact_) return std::numeric_limits<double>::quiet_NaN();
-    const Vector d = store_.point_weights(svr_->ids(), svr_->betas()) - store_.point_weights(exact_->ids(), exact_->betas());
-    const Vector dq = store_.point_values(d).array() + (svr_->bias() - exact_->bias());
+    Matrix pts;
+    Vector alpha;
+    const Vector dq = svr_->expansion(pts, alpha)
+                          ? Vector(point_q(*svr_) - point_q(*exact_))
+                          : Vector(store_.point_values(store_.point_weights(svr_->ids(), svr_->betas()) -
+                                                       store_.point_weights(exact_->ids(), exact_->betas()))
+                                       .array() +
+                                   (svr_->bias() - exact_->bias()));
     return dq.size() > 0 ? dq.cwiseAbs().maxCoeff() : 0.0;
   }
 
-  std::shared_ptr<const KernelQFunction> q() const {
-    const Vector alpha = store_.point_weights(svr_->ids(), svr_->betas());
-    // Keep only the points that carry weight.
-    std::vector<Index> keep;
-    for (Index u = 0; u < alpha.size(); ++u)
-      if (alpha(u) != 0.0) keep.push_back(u);
-    Matrix pts(static_cast<Index>(keep.size()), map_.dim());
-    Vector a(static_cast<Index>(keep.size()));
-    for (size_t k = 0; k < keep.size(); ++k) {
-      pts.row(static_cast<Index>(k)) = store_.points().row(keep[k]);
-      a(static_cast<Index>(k)) = alpha(keep[k]);
-    }
-    return std::make_shared<KernelQFunction>(map_, store_.base(), std::move(pts), std::move(a), svr_->bias());
-  }
+  std::shared_ptr<const KernelQFunction> q() const { return q_of(*svr_); }
+  std::shared_ptr<const KernelQFunction> q_exact() const { return exact_ ? q_of(*exact_) : nullptr; }
 
   const svr::OnlineSvr& svr() const { return *svr_; }
+  Index rank() const {
+    const auto* low = dynamic_cast<const svr::LowRankSvr*>(svr_.get());
+    return low ? low->rank() : 0;
+  }
 
   // Checkpoints: the groups (sorted by key, so the file does not depend on the hash order), the
   // store and the solvers.
@@ -205,6 +210,38 @@ class OnlineSamples {
     svr::SampleId id;
     double r, c, C;
   };
+
+  // Q̂ at every point of the store (bias included).
+  Vector point_q(const svr::OnlineSvr& s) const {
+    Matrix pts;
+    Vector alpha;
+    if (!s.expansion(pts, alpha)) return store_.point_values(store_.point_weights(s.ids(), s.betas())).array() + s.bias();
+    Vector q(store_.num_points()), k(pts.rows());
+    for (Index u = 0; u < q.size(); ++u) {
+      store_.base().row(store_.points().row(u).transpose(), pts, k);
+      q(u) = alpha.dot(k) + s.bias();
+    }
+    return q;
+  }
+
+  // The solver's Q̂ as a kernel expansion over the points that carry weight.
+  std::shared_ptr<const KernelQFunction> q_of(const svr::OnlineSvr& s) const {
+    Matrix all;
+    Vector alpha;
+    const bool own = s.expansion(all, alpha);
+    if (!own) alpha = store_.point_weights(s.ids(), s.betas());
+    const Matrix& from = own ? all : store_.points();
+    std::vector<Index> keep;
+    for (Index u = 0; u < alpha.size(); ++u)
+      if (alpha(u) != 0.0) keep.push_back(u);
+    Matrix pts(static_cast<Index>(keep.size()), map_.dim());
+    Vector a(static_cast<Index>(keep.size()));
+    for (size_t k = 0; k < keep.size(); ++k) {
+      pts.row(static_cast<Index>(k)) = from.row(keep[k]);
+      a(static_cast<Index>(k)) = alpha(keep[k]);
+    }
+    return std::make_shared<KernelQFunction>(map_, store_.base(), std::move(pts), std::move(a), s.bias());
+  }
 
   // Book-keeping of a transition in its group (by (s, a) or by the whole transition).
   Group& record(const Transition& tr, const Vector& pi, double gamma) {
@@ -268,6 +305,7 @@ void save_report(ArchiveWriter& a, const OnlineReport& r) {
   a.put(r.exploration);
   a.put(r.wall_s);
   a.put(r.exact_q_gap);
+  a.put(r.rank);
 }
 
 OnlineReport restore_report(ArchiveReader& a) {
@@ -278,6 +316,7 @@ OnlineReport restore_report(ArchiveReader& a) {
   r.exploration = a.get<double>();
   r.wall_s = a.get<double>();
   r.exact_q_gap = a.get<double>();
+  r.rank = a.get<Index>();
   return r;
 }
 
@@ -345,7 +384,7 @@ class OnlineLoop {
 
   std::string save() const {
     ArchiveWriter a;
-    a.put(std::string("online_api_brm 1"));
+    a.put(std::string("online_api_brm 2"));
     for (const long v : {k_, step_, in_episode_, result_.episodes}) a.put(v);
     a.put(s_);
     a.put(rng_);
@@ -358,7 +397,7 @@ class OnlineLoop {
 
   void restore(const std::string& bytes) {
     ArchiveReader a(bytes, "checkpoint");
-    if (a.get_string() != "online_api_brm 1") throw InputError("checkpoint: not an online API-BRM state of this apibrm");
+    if (a.get_string() != "online_api_brm 2") throw InputError("checkpoint: not an online API-BRM state of this apibrm");
     for (long* v : {&k_, &step_, &in_episode_, &result_.episodes}) *v = a.get<long>();
     s_ = a.get_vector_xd();
     a.get(rng_);
@@ -385,10 +424,13 @@ class OnlineLoop {
     rep.exploration = explore;
     rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
     rep.exact_q_gap = samples_.exact_q_gap();
+    rep.q_exact = samples_.q_exact();
+    rep.rank = samples_.rank();
     rep.q = q;
     result_.q = q;
     if (on_report) on_report(rep);
     rep.q.reset();
+    rep.q_exact.reset();
     result_.reports.push_back(std::move(rep));
   }
 

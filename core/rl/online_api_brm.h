@@ -13,8 +13,10 @@
 // The solver (online.solver): exact, the incremental solver that keeps the batch solution after
 // every sample (the reference), or tolerance, the decomposition solver that re-solves the same
 // dual, warm-started, to a stated max-violating-pair gap at every policy period
-// (core/svr/decomposition.h); check_exact runs the exact one beside it on the same samples and
-// reports how far apart their Q̂ are.
+// (core/svr/decomposition.h), or low_rank, Q̂ on at most online.rank landmarks chosen by pivoted
+// Cholesky, its primal (ℓ̃, svr.delta) re-solved by warm-started Newton steps at every policy period
+// (core/svr/low_rank_svr.h); check_exact runs the exact one beside the tolerance or low-rank solver
+// on the same samples and reports how far apart their Q̂ are.
 // Finite domains can merge by (s, a) (§3.11): a new transition of a known (s, a) replaces that
 // sample by the updated average (eq. 3.74) with C_i = n_i·C.
 #pragma once
@@ -31,12 +33,13 @@
 #include "core/rl/q_function.h"
 #include "core/svr/decomposition.h"
 #include "core/svr/incremental.h"
+#include "core/svr/low_rank_svr.h"
 
 namespace apibrm {
 
 enum class OnlineMethod { online, growth };  // Method-2, Method-3
-enum class OnlineSolver { exact, tolerance };
-OnlineSolver parse_online_solver(const std::string& name);  // "exact" | "tolerance"
+enum class OnlineSolver { exact, tolerance, low_rank };
+OnlineSolver parse_online_solver(const std::string& name);  // "exact" | "tolerance" | "low_rank"
 std::string to_string(OnlineSolver s);
 
 struct OnlineOptions {
@@ -53,7 +56,8 @@ struct OnlineOptions {
   long repair_every = 0;          // exact margin recomputation every this many steps (0: never)
   OnlineSolver solver = OnlineSolver::exact;
   svr::DecompositionSettings decomposition;  // the tolerance solver's tolerance and working sets
-  bool check_exact = false;       // tolerance: also run the exact solver and report the Q̂ gap
+  svr::LowRankSettings low_rank;  // the low-rank solver's landmarks, Δ and Newton stopping rule
+  bool check_exact = false;       // tolerance, low_rank: also run the exact solver and report the Q̂ gap
   void validate() const;
 };
 
@@ -66,6 +70,8 @@ struct OnlineReport {
   // check_exact: max over the state-action points of the samples of |Q̂ − Q̂_exact|, else NaN.
   double exact_q_gap = std::numeric_limits<double>::quiet_NaN();
   std::shared_ptr<const KernelQFunction> q;  // the greedy policy's Q̂ just refreshed
+  std::shared_ptr<const KernelQFunction> q_exact;  // check_exact: the exact solver's Q̂ on the same samples
+  Index rank = 0;                 // low_rank: the landmarks so far
 };
 
 // One transition of the learning trials (for trials.csv).

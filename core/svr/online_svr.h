@@ -4,7 +4,9 @@
 //                                      samples held (the reference);
 //   DecompositionSvr (decomposition.h) to a tolerance: operations only record the samples, and
 //                                      settle() re-solves the same dual, warm-started, until the
-//                                      max-violating-pair gap is below the stated tolerance.
+//                                      max-violating-pair gap is below the stated tolerance;
+//   LowRankSvr       (low_rank_svr.h)  on a Nyström basis: the primal with ℓ̃ on m landmarks,
+//                                      re-solved by Newton steps, warm-started, at settle().
 // The learner calls settle() before it reads the solution (at every policy period).
 #pragma once
 
@@ -33,6 +35,9 @@ class OnlineSvr {
   virtual void settle() {}
   virtual const std::vector<SampleId>& ids() const = 0;
   virtual Vector betas() const = 0;  // in the order of ids()
+  // A solver whose Q̂ is not Σ_t β_t Ψ̂_t (the low-rank one: Q̂ lives on its landmarks) gives it as a
+  // kernel expansion Q̂(z) = Σ_j alpha_j κ(z, points_j) + bias() and returns true.
+  virtual bool expansion(Matrix& /*points*/, Vector& /*alpha*/) const { return false; }
   virtual double bias() const = 0;
   virtual Info info() const = 0;
   virtual Index size() const = 0;

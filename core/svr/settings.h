@@ -6,7 +6,9 @@
 //   IncrementalSettings — how the exact incremental solver (incremental.h) keeps it solved;
 //   DecompositionSettings — how the tolerance solver (decomposition.h) re-solves it;
 //   PrimalSettings      — the primal finite-Newton solver (primal_newton.h): its loss ℓ_{ε,Δ}'s Δ
-//                         (a different problem from (3.52) for finite Δ − ε) and its stopping rule.
+//                         (a different problem from (3.52) for finite Δ − ε) and its stopping rule;
+//   LowRankSettings     — the low-rank solver (low_rank_svr.h): its landmark rule (the most
+//                         landmarks m and the pivot tolerance) and the primal's Δ and stopping rule.
 // The per-sample data (r_t, c_t, C_t) is in svr::Problem for the batch solver and in each add()
 // for the incremental one. Every default here is the only place that default is written: the
 // config schema reads it (config/option_fields.cc).
@@ -56,6 +58,21 @@ struct PrimalSettings {
   std::size_t cache_bytes = 100u << 20;  // kernel rows of the support samples (KernelRowCache)
   double delta_for(double epsilon) const { return delta ? *delta : epsilon + 1e-3; }
   void validate(double epsilon) const;   // ConfigError naming svr.delta or svr.tolerance
+};
+
+struct LowRankSettings {
+  long rank = 1000;                // m: the most landmarks (online.rank)
+  // A candidate point z becomes a landmark while its pivoted-Cholesky residual
+  // κ(z, z) − κ_L(z)ᵀ K_LL⁻¹ κ_L(z) (the squared distance of Φ(z) from the landmarks' span) exceeds
+  // this (online.rank_tolerance).
+  double pivot_tolerance = 1e-3;
+  PrimalSettings primal = [] {     // Δ (svr.delta), the Newton steps' stopping rule
+    PrimalSettings p;
+    p.tolerance = 1e-8;            // in units of z: the largest change a full Newton step would make
+    p.max_iterations = 200;        // Newton steps per policy period
+    return p;
+  }();
+  void validate(double epsilon) const;  // ConfigError naming online.rank, online.rank_tolerance, svr.delta
 };
 
 }  // namespace apibrm::svr

@@ -94,6 +94,18 @@ TEST(Config, HashLeavesOutKeysTheChosenSolverDoesNotRead) {
   const std::string primal = p.hash();
   p.set("svr.delta=0.5");
   EXPECT_NE(p.hash(), primal) << "the primal solver reads svr.delta";
+  // The low-rank online solver reads svr.delta, online.rank and online.rank_tolerance; no other does.
+  for (const char* key : {"svr.delta=0.5", "online.rank=50", "online.rank_tolerance=0.01"}) {
+    Config exact = Config::from_file(APIBRM_SOURCE_DIR "/experiments/configs/inverted_pendulum_online.toml");
+    const std::string plain = exact.hash();
+    exact.set(key);
+    EXPECT_EQ(exact.hash(), plain) << key << " is not read by the exact online solver";
+    Config low = Config::from_file(APIBRM_SOURCE_DIR "/experiments/configs/inverted_pendulum_online.toml");
+    low.set("online.solver=\"low_rank\"");
+    const std::string chosen = low.hash();
+    low.set(key);
+    EXPECT_NE(low.hash(), chosen) << key << " is read by the low-rank solver";
+  }
 }
 
 }  // namespace

@@ -37,6 +37,10 @@ check "learning_curve.csv: a row every K_P = 10 steps" '[ $(($(wc -l < online/le
 check "tolerance solver with check_exact: the Q-hat gap in every row" '"$bin" run "$src/experiments/configs/chain_walk_8_online.toml" --set online.solver=tolerance --set online.check_exact=true --out tol > /dev/null && [ $(cut -d, -f14 tol/learning_curve.csv | grep -c "[0-9]") -eq 100 ]'
 check "growth config runs" '"$bin" run "$src/experiments/configs/chain_walk_8_growth.toml" --out growth > /dev/null && [ -s growth/q_values.csv ]'
 check "offline on the incremental solver runs" '"$bin" run --set api.solver=incremental --out offinc > /dev/null && grep -q resolved_samples offinc/iterations.csv'
+# the low-rank solver (DEVIATIONS I7): named in the summary and the manifest, beside the exact one
+"$bin" run "$src/experiments/configs/chain_walk_8_online.toml" --set online.solver=low_rank --set online.check_exact=true --out lowrank > lowrank.txt
+check "low-rank solver: the summary names it" 'grep -q "low-rank solver (16 landmarks of at most 1000" lowrank.txt'
+check "low-rank solver: the manifest's solver, rank and agreement" 'grep -q "\"online_solver\": \"low_rank\"" lowrank/manifest.json && grep -q "\"rank_last\": 16" lowrank/manifest.json && grep -q "\"exact_agreement_last\": 1.0" lowrank/manifest.json'
 "$bin" run "$src/experiments/configs/chain_walk_8_online.toml" --seed 3 --out on3a > /dev/null
 "$bin" run "$src/experiments/configs/chain_walk_8_online.toml" --seed 3 --out on3b > /dev/null
 check "online, same seed: identical q_values.csv" 'cmp -s on3a/q_values.csv on3b/q_values.csv'
@@ -68,6 +72,8 @@ bad() {  # name, expected text, args...
   check "$name: one line naming '$text'" '[ $(wc -l < err.txt) -eq 1 ] && grep -qF -- "$text" err.txt'
   check "$name: no run folder" '[ ! -e badrun ] && [ -z "$(ls -A | grep tmp-)" ]'
 }
+bad "online.rank out of range" "online.rank" run "$src/experiments/configs/chain_walk_8_online.toml" --set online.solver=low_rank --set online.rank=0 --out badrun
+bad "online.rank_tolerance out of range" "online.rank_tolerance" run "$src/experiments/configs/chain_walk_8_online.toml" --set online.solver=low_rank --set online.rank_tolerance=1.5 --out badrun
 bad "unknown key" "svr.CC" run --set svr.CC=1 --out badrun
 bad "wrong type" "svr.C: must be a number" run --set svr.C=abc --out badrun
 bad "C <= 0" "svr.C" run --set svr.C=0 --out badrun

@@ -150,6 +150,35 @@ TEST(OnlineApiBrm, ToleranceSolverMatchesTheExactQAtEveryPolicyPeriod) {
   expect_tolerance_run_matches_exact(*make_domain("bicycle_balance", {{"random_psi", 1.0}}), 1.5, o);
 }
 
+// The low-rank solver with every point a landmark (tolerance 1e-9) and Δ − ε = 1e-5 beside the exact
+// solver on the same samples: the primal on the full basis is the smoothed dual, so Q̂ agrees to the
+// smoothing's scale and the greedy actions agree.
+void expect_low_rank_run_matches_exact(const Domain& d, double sigma, OnlineOptions o, double bound) {
+  const StateActionMap map(d);
+  o.solver = OnlineSolver::low_rank;
+  o.low_rank.rank = 100000;
+  o.low_rank.pivot_tolerance = 1e-9;
+  o.low_rank.primal.delta = o.evaluation.problem.epsilon + 1e-5;
+  o.check_exact = true;
+  Rng rng(3);
+  double worst = 0.0;
+  online_api_brm(d, map, StateActionRbf::isotropic(map.dim(), sigma), o, rng, [&](const OnlineReport& rep) {
+    EXPECT_EQ(rep.svr.status, svr::Status::converged) << d.name() << " step " << rep.step << " kkt " << rep.svr.kkt_violation << " it " << rep.svr.iterations << " n " << rep.samples << " S " << rep.svr.n_margin << " E " << rep.svr.n_error;
+    EXPECT_GT(rep.rank, 0);
+    worst = std::max(worst, rep.exact_q_gap);
+  });
+  EXPECT_LT(worst, bound) << d.name();
+}
+
+TEST(OnlineApiBrm, LowRankSolverOnEveryPointMatchesTheExactQ) {
+  OnlineOptions o;
+  expect_low_rank_run_matches_exact(ChainWalk(), 1.0, o, 1e-3);  // merged by (s, a): replace()
+  o.steps = 600;
+  o.episode_length = 3000;
+  o.explore_end_step = 500;
+  expect_low_rank_run_matches_exact(*make_domain("inverted_pendulum"), 1.0, o, 1e-3);
+}
+
 TEST(OfflineApiBrm, IncrementalSolverEqualsBatch) {
   for (unsigned seed : {5u, 1u, 2u, 3u}) incremental_equals_batch(seed);
 }

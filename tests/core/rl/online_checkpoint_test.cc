@@ -1,7 +1,8 @@
 // Checkpoints of online API-BRMε (core/rl/online_api_brm.h, OnlineCheckpoints): a run resumed from
 // any saved state computes bit for bit what the uninterrupted run computes from there (the same
 // reports, episodes and final Q̂), for the exact solver (merged samples with replacements, D₀ and
-// repairs; per-transition samples), the tolerance solver with the exact one beside it, and growth;
+// repairs; per-transition samples), the tolerance and low-rank solvers with the exact one beside
+// them, and growth;
 // a damaged state is refused with InputError.
 #include <gtest/gtest.h>
 
@@ -85,6 +86,25 @@ TEST(OnlineCheckpoints, BicycleToleranceSolverWithTheExactOneBeside) {
   o.decomposition.tolerance = 1e-3;
   o.check_exact = true;
   expect_resumes_exactly(*make_domain("bicycle_balance", {{"random_psi", 1.0}}), 1.5, o);
+}
+
+TEST(OnlineCheckpoints, BicycleLowRankSolverWithTheExactOneBeside) {
+  OnlineOptions o;
+  o.steps = 400;
+  o.episode_length = 100;
+  o.explore_end_step = 200;
+  o.solver = OnlineSolver::low_rank;
+  o.low_rank.rank = 60;  // full before the end: both the growing and the full basis are resumed
+  o.check_exact = true;
+  expect_resumes_exactly(*make_domain("bicycle_balance", {{"random_psi", 1.0}}), 1.5, o);
+}
+
+TEST(OnlineCheckpoints, ChainWalkLowRankSolverWithInitialData) {
+  OnlineOptions o;
+  o.steps = 600;
+  o.initial_episodes = 3;
+  o.solver = OnlineSolver::low_rank;
+  expect_resumes_exactly(ChainWalk(), 1.0, o);
 }
 
 TEST(OnlineCheckpoints, GrowthMethod) {
