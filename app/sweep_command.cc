@@ -104,7 +104,8 @@ const RegisterCommand registered({
     "(a row per run: the grid's keys, seed, status, error, every result of its manifest, wall time) and summary.csv (per cell: "
     "mean and 95 % interval of each result) are rewritten atomically after every run; selection.csv gives each --select's cell "
     "with its screening mean and its confirmation interval. Running the same command on the same DIR makes only the missing "
-    "runs (a row of DIR/sweep.csv with status ok counts as made, so a recorded table resumes on another machine). Under "
+    "runs: a row of DIR/sweep.csv with the planned config_hash counts as made (a failed or timed-out one too, unless "
+    "--retry-failed), so a recorded table resumes on another machine with the same records. Under "
     "`mpirun -np N apibrm sweep ...` rank 0 schedules and the other N - 1 ranks run.",
     sweep,
 });

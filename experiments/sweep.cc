@@ -65,7 +65,9 @@ struct Running {
     for (const RunSpec& r : runs) {
       RunRecord record;
       if (auto rec = read_record(s.out, r); rec && (rec->status == "ok" || !s.retry_failed)) record = *rec;
-      else if (auto it = recorded.find(r.folder); it != recorded.end() && it->second.first == r.config_hash) record = it->second.second;
+      else if (auto it = recorded.find(r.folder);
+               it != recorded.end() && it->second.first == r.config_hash && (it->second.second.status == "ok" || !s.retry_failed))
+        record = it->second.second;
       tables.runs.push_back(r);
       tables.records.push_back(record);
       if (record.status != "pending") continue;

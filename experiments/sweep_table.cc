@@ -118,13 +118,15 @@ std::map<std::string, std::pair<std::string, RunRecord>> recorded_rows(const fs:
   if (!std::getline(in, line)) return rows;
   const std::vector<std::string> head = split_csv_line(line);
   const auto col = [&](const std::string& name) { return static_cast<size_t>(std::find(head.begin(), head.end(), name) - head.begin()); };
-  const size_t status = col("status"), folder = col("folder"), hash = col("config_hash"), wall = col("wall_s"), peak = col("peak_memory_kb");
-  if (std::max({status, folder, hash, wall, peak}) >= head.size() || hash > wall) return rows;
+  const size_t status = col("status"), error = col("error"), folder = col("folder"), hash = col("config_hash"), wall = col("wall_s"),
+               peak = col("peak_memory_kb");
+  if (std::max({status, error, folder, hash, wall, peak}) >= head.size() || hash > wall) return rows;
   while (std::getline(in, line)) {
     const std::vector<std::string> cells = split_csv_line(line);
-    if (cells.size() != head.size() || cells[status] != "ok") continue;
+    if (cells.size() != head.size() || (cells[status] != "ok" && cells[status] != "failed" && cells[status] != "timeout")) continue;
     RunRecord r;
-    r.status = "ok";
+    r.status = cells[status];
+    r.error = cells[error];
     for (size_t c = hash + 1; c < wall; ++c) {
       if (cells[c].empty()) continue;
       char* end = nullptr;

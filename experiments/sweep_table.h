@@ -39,7 +39,8 @@ std::optional<RunRecord> record_of_manifest(const std::string& manifest, const s
 std::optional<RunRecord> read_record(const std::filesystem::path& out, const RunSpec& run);
 // Writes FOLDER.failed.json (atomically) or removes it when the run finished.
 void write_failure(const std::filesystem::path& out, const RunSpec& run, const RunRecord& record);
-// The ok rows of an earlier OUT/sweep.csv, by folder, with their config_hash checked by the caller.
+// The finished rows (ok, failed, timeout) of an earlier OUT/sweep.csv, by folder, with their config_hash checked by the
+// caller: a recorded timeout is kept on another machine, as it is on this one, unless --retry-failed.
 std::map<std::string, std::pair<std::string, RunRecord>> recorded_rows(const std::filesystem::path& sweep_csv);
 
 struct SweepTables {

@@ -16,7 +16,7 @@ copied to RESULTS/SETUP/ (sweep.json, sweep.csv, summary.csv, selection.csv). Th
 baselines run on the confirmation seeds (apibrm compare: RESULTS/SETUP/baselines.comparison.csv),
 so that the ledger compares them with the confirmed cell on the same seeds.
 
-usage: parameter_study.py --bin build/release/apibrm [--setups pendulum,cart_pole,...] [--jobs 2]
+usage: parameter_study.py --bin build/release/apibrm [--setups pendulum,cart_pole,...] [--jobs 2] [--threads 0]
                           [--work /tmp/parameter_study] [--results docs/results/sweeps]
                           [--print] [--record]
 """
@@ -85,7 +85,7 @@ SETUPS = {
 TABLES = ["sweep.json", "sweep.csv", "summary.csv", "selection.csv"]
 
 
-def sweep_command(binary, name, jobs, work):
+def sweep_command(binary, name, jobs, work, threads=0):
     u = SETUPS[name]
     g = u["grid"]
     sigmas = ",".join(f"{f * u['sigma']:g}" for f in g["sigma_factors"])
@@ -98,7 +98,7 @@ def sweep_command(binary, name, jobs, work):
         cmd += ["--screen-set", s]
     metric = u["metric"]
     cmd += ["--select", metric, "--select", f"{metric},support_fraction_last<{u['sparsity']:g}", "--confirm-seeds", CONFIRM_SEEDS,
-            "--timeout", str(u["timeout"]), "--jobs", str(jobs), "--out", os.path.join(work, name)]
+            "--timeout", str(u["timeout"]), "--jobs", str(jobs), "--threads", str(threads), "--out", os.path.join(work, name)]
     return cmd
 
 
@@ -147,6 +147,8 @@ def main():
     ap.add_argument("--bin", required=True)
     ap.add_argument("--setups", default=",".join(SETUPS))
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--threads", type=int, default=0,
+                    help="threads of each run (0: the cores divided by --jobs); 1 with --jobs 1 leaves a core free")
     ap.add_argument("--work", default="/tmp/parameter_study")
     ap.add_argument("--results", default=os.path.join(ROOT, "docs", "results", "sweeps"))
     ap.add_argument("--print", action="store_true", help="print each sweep's command and run nothing")
@@ -159,7 +161,7 @@ def main():
         if n not in SETUPS:
             sys.exit(f"parameter_study.py: --setups {n}: must be one of {', '.join(SETUPS)}")
     for n in names:
-        cmd = sweep_command(os.path.abspath(args.bin), n, args.jobs, args.work)
+        cmd = sweep_command(os.path.abspath(args.bin), n, args.jobs, args.work, args.threads)
         if args.print:
             print(" ".join(f"'{c}'" if any(ch in c for ch in "<>\"/ ") else c for c in cmd))
             continue

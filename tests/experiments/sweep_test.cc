@@ -158,6 +158,9 @@ TEST(SweepTables, SummaryHasTheMeanAndStudentInterval) {
 
 TEST(SweepTables, RecordedRowsRoundTripTheirResults) {
   Fixture f;
+  // A timed-out run is a record too: on another machine it is kept, not made again (unless --retry-failed).
+  f.t.records[5] = RunRecord{"timeout", "timeout: killed after 900 s"};
+  f.t.records[5].wall_s = 900.5;
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "apibrm_sweep_test";
   std::filesystem::create_directories(dir);
   { std::ofstream(dir / "sweep.csv") << f.t.sweep_csv(); }
@@ -167,6 +170,10 @@ TEST(SweepTables, RecordedRowsRoundTripTheirResults) {
   EXPECT_EQ(hash, "h11");
   EXPECT_EQ(rec.results, f.t.records[3].results);
   EXPECT_EQ(rec.wall_s, 1.5);
+  const RunRecord& timeout = rows.at("screen/svr.C=100/seed-2").second;
+  EXPECT_EQ(timeout.status, "timeout");
+  EXPECT_EQ(timeout.error, "timeout: killed after 900 s");
+  EXPECT_TRUE(timeout.results.empty());
   // Rebuilt from the recorded rows, the table is the same text.
   SweepTables again = f.t;
   for (size_t i = 0; i < again.runs.size(); ++i) again.records[i] = rows.at(again.runs[i].folder).second;

@@ -92,6 +92,11 @@ check "sweep.csv records its status and error" 'grep -q "^screen,bogus,1,failed,
 check "a failed run is kept, not retried" 'grep -q "made 0 runs now" f2.txt'
 "$bin" sweep "$cfg" --set 'experiment.algorithm="lspi"' --grid 'lspi.basis=auto,bogus' --seeds 1 --out f --retry-failed > f3.txt 2>&1
 check "--retry-failed makes it again" 'grep -q "made 1 runs now (1 failed)" f3.txt'
+mkdir -p f-fresh && cp f/sweep.csv f-fresh/
+"$bin" sweep "$cfg" --set 'experiment.algorithm="lspi"' --grid 'lspi.basis=auto,bogus' --seeds 1 --out f-fresh > f4.txt 2>&1
+check "a recorded failure is kept on a machine without the run folders" 'grep -q "made 0 runs now" f4.txt && cmp -s <(untimed f/sweep.csv) <(untimed f-fresh/sweep.csv)'
+"$bin" sweep "$cfg" --set 'experiment.algorithm="lspi"' --grid 'lspi.basis=auto,bogus' --seeds 1 --out f-fresh --retry-failed > f5.txt 2>&1
+check "and --retry-failed makes it there too" 'grep -q "made 1 runs now (1 failed)" f5.txt'
 "$bin" sweep "$src/experiments/configs/inverted_pendulum_online.toml" --seeds 1 --timeout 1 --out t > t.txt 2>&1
 check "a run past --timeout is killed and recorded" 'grep -q "^screen,1,timeout,timeout: killed after 1 s" t/sweep.csv'
 
