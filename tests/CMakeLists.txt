@@ -7,11 +7,15 @@ find_library(LIBSVM_LIBRARY svm REQUIRED)
 add_library(apibrm_libsvm_peer STATIC support/libsvm_peer.cc)
 target_include_directories(apibrm_libsvm_peer PUBLIC ${LIBSVM_INCLUDE_DIR})
 target_link_libraries(apibrm_libsvm_peer PUBLIC apibrm::core ${LIBSVM_LIBRARY} PRIVATE apibrm_warnings)
+# The reference second-order SMO without shrinking that the batch solver's iteration counts are checked against.
+add_library(apibrm_reference_smo STATIC support/reference_smo.cc)
+target_include_directories(apibrm_reference_smo PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(apibrm_reference_smo PUBLIC apibrm::core PRIVATE apibrm_warnings)
 
 # One test file per unit, linked against its own layer only (core tests see apibrm::core alone).
 function(apibrm_test name source label library)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ${library} apibrm_libsvm_peer GTest::gtest_main apibrm_warnings)
+  target_link_libraries(${name} PRIVATE ${library} apibrm_libsvm_peer apibrm_reference_smo GTest::gtest_main apibrm_warnings)
   target_compile_definitions(${name} PRIVATE APIBRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -102,6 +106,10 @@ set_tests_properties(golden_outputs PROPERTIES LABELS integration)
 add_test(NAME perf_table_smoke COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/perf_table.py --bin $<TARGET_FILE:apibrm>
          --src ${PROJECT_SOURCE_DIR} --repeat 1 --repeat-online 1 --svr-n 300 --online-steps 100 --tolerances 1e-2 --eval-steps 200)
 set_tests_properties(perf_table_smoke PROPERTIES LABELS smoke)
+
+# The primal-against-SMO table of REFERENCE.md (Δ − ε → 0): it runs and its gaps shrink monotonically.
+add_test(NAME primal_delta_table COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/primal_delta_table.py --bin $<TARGET_FILE:apibrm>)
+set_tests_properties(primal_delta_table PROPERTIES LABELS smoke)
 
 # No function in the library or the tool longer than 80 lines.
 add_test(NAME function_length COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/function_length.py --max 80 core config theory_checks experiments app

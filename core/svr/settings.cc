@@ -13,6 +13,7 @@ void ProblemSettings::validate() const {
 void SmoSettings::validate() const {
   require(tolerance > 0.0 && std::isfinite(tolerance), "svr.tolerance", tolerance, "> 0");
   require(max_iterations >= 0, "svr.max_iterations", static_cast<double>(max_iterations), ">= 0");
+  require(polish_every >= 0, "polish_every", static_cast<double>(polish_every), ">= 0");
 }
 
 void IncrementalSettings::validate() const {

@@ -32,6 +32,7 @@ struct SmoSettings {
   bool float_rows = false;                 // cache computed rows in float (LIBSVM's Qfloat; `apibrm svr`);
                                            // stored matrices and the Bellman kernels keep double rows
   long max_iterations = 0;                 // 0: max(10^7, 100·2n), as LIBSVM
+  long polish_every = 100000;              // pair steps between active-set polishes (smo.h); 0: never
   void validate() const;
 };
 

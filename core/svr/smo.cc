@@ -6,7 +6,10 @@
 #include <limits>
 #include <memory>
 #include <type_traits>
+#include <utility>
 #include <vector>
+
+#include <Eigen/QR>
 
 #include "core/error.h"
 #include "core/svr/kkt.h"
@@ -17,6 +20,7 @@ namespace {
 
 constexpr double kTau = 1e-12;  // LIBSVM's TAU: floor of the curvature along the working pair
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr Index kPolishMaxFree = 2000;  // a polish factorises a (|F| + 1)² matrix: skipped above this
 
 // The solver state. Variable (t, +) is α_t with y = +1, (t, −) is α*_t with y = −1.
 // In the rescaled variables x̄ = c_t x the constraint is Σ y x̄ = 0 and the "value of b" that a
@@ -39,6 +43,8 @@ class Smo {
     active_.resize(static_cast<size_t>(n_));
     for (Index t = 0; t < n_; ++t) active_[static_cast<size_t>(t)] = t;
     max_iter_ = o_.max_iterations > 0 ? o_.max_iterations : std::max<long>(10000000L, 200L * static_cast<long>(n_));
+    polish_every_ = o_.polish_every;
+    equality_ = p_.bias_coef.dot(alpha_ - alpha_star_);  // SMO keeps Σ c β of its start (a warm start's may not be 0)
   }
 
   Solution run() {
@@ -109,6 +115,7 @@ class Smo {
         counter = std::min<long>(static_cast<long>(n_), 1000);
         if (o_.shrinking) shrink(unshrunk);
       }
+      if (polish_every_ > 0 && iter_ > 0 && iter_ % polish_every_ == 0) polish_face();
       Extremes e = extremes();
       if (e.i < 0 || e.m - e.M < o_.tolerance) {
         // Optimal on the active set: reconstruct f on the whole set and look again.
@@ -116,6 +123,12 @@ class Smo {
           unshrink();
           e = extremes();
           counter = 1;
+        }
+        // After a polish f is recomputed from β, so that the rounding of the updates is not the gap.
+        if (polished_ && (e.i < 0 || e.m - e.M < o_.tolerance)) {
+          polished_ = false;
+          recompute_f();
+          e = extremes();
         }
         if (e.i < 0 || e.m - e.M < o_.tolerance) return Status::converged;
       }
@@ -165,6 +178,123 @@ class Smo {
     if (i == j) return;  // α_t and α*_t moved together: β_t and f unchanged
     axpy_row(i, lambda / ci);
     axpy_row(j, -lambda / cj);
+  }
+
+  // Active-set polishing. F: the free variables (0 < α_t < C_t with α*_t = 0, or the mirror;
+  // s_t = ±1 their side). With every other variable held at its bound, β_F solves the
+  // equality-constrained QP of (3.52) on that face exactly,
+  //   K_FF β_F + c_F b = r_F − s_F ε − K_FB β_B,   c_Fᵀ β_F = −c_Bᵀ β_B,
+  // and moves toward that point as far as the box allows (a descent step of the convex dual, kept
+  // only when the objective falls); a variable that reaches its bound leaves F and the smaller face
+  // is solved again, until a step reaches its face's optimum. SMO converges linearly on an
+  // ill-conditioned K_FF (the Bellman kernels of §5.6); the polish ends that once SMO has found
+  // which variables are bounded, and SMO frees the ones the face's optimum leaves violating.
+  struct Face {
+    std::vector<Index> t;     // the samples of F
+    std::vector<double> s;    // their sides
+    Matrix k;                 // K_FF
+    Vector beta, beta0, f;    // β_F now and at the start, f on F
+    std::vector<char> free;   // still free
+    double total = 0.0;       // Σ_t c_t β_t over every sample minus its value at the start (zero up to rounding)
+  };
+
+  void polish_face() {
+    Face face;
+    for (Index t : active_) {
+      const bool fa = alpha_(t) > 0.0 && alpha_(t) < p_.box(t), fs = alpha_star_(t) > 0.0 && alpha_star_(t) < p_.box(t);
+      if ((fa && alpha_star_(t) > 0.0) || (fs && alpha_(t) > 0.0)) return;
+      if (fa || fs) { face.t.push_back(t); face.s.push_back(fa ? 1.0 : -1.0); }
+    }
+    const Index m = static_cast<Index>(face.t.size());
+    if (m == 0 || m > kPolishMaxFree) return;
+    face.k.resize(m, m);
+    face.beta.resize(m);
+    face.f.resize(m);
+    for (Index i = 0; i < m; ++i) {
+      const Index t = face.t[static_cast<size_t>(i)];
+      const R* r = row(t);
+      for (Index j = 0; j < m; ++j) face.k(i, j) = static_cast<double>(r[face.t[static_cast<size_t>(j)]]);
+      face.beta(i) = alpha_(t) - alpha_star_(t);
+      face.f(i) = f_(t);
+    }
+    face.beta0 = face.beta;
+    face.free.assign(static_cast<size_t>(m), 1);
+    face.total = p_.bias_coef.dot(alpha_ - alpha_star_) - equality_;
+    bool moved = false;
+    for (Index round = 0; round <= m; ++round) {
+      const double theta = polish_round(face);
+      moved |= theta > 0.0;
+      if (!(theta > 0.0 && theta < 1.0)) break;
+    }
+    if (!moved) return;
+    polished_ = true;
+    for (Index i = 0; i < m; ++i) {
+      const Index t = face.t[static_cast<size_t>(i)];
+      alpha_(t) = std::max(face.beta(i), 0.0);
+      alpha_star_(t) = std::max(-face.beta(i), 0.0);
+      if (face.beta(i) != face.beta0(i)) axpy_row(t, face.beta(i) - face.beta0(i));
+    }
+  }
+
+  // One step on the face's free variables; returns its length θ (0: no step was taken).
+  double polish_round(Face& face) const {
+    std::vector<Index> idx;
+    for (Index i = 0; i < static_cast<Index>(face.t.size()); ++i)
+      if (face.free[static_cast<size_t>(i)]) idx.push_back(i);
+    const Index m = static_cast<Index>(idx.size());
+    if (m == 0) return 0.0;
+    Matrix a = Matrix::Zero(m + 1, m + 1);
+    Vector rhs(m + 1), grad(m), beta(m);
+    double c_free = 0.0;
+    for (Index i = 0; i < m; ++i) {
+      const Index fi = idx[static_cast<size_t>(i)], t = face.t[static_cast<size_t>(fi)];
+      for (Index j = 0; j < m; ++j) a(i, j) = face.k(fi, idx[static_cast<size_t>(j)]);
+      a(i, m) = a(m, i) = p_.bias_coef(t);
+      beta(i) = face.beta(fi);
+      c_free += p_.bias_coef(t) * beta(i);
+      const double s_eps = face.s[static_cast<size_t>(fi)] * p_.settings.epsilon;
+      grad(i) = face.f(fi) + s_eps - p_.target(t);
+    }
+    // r_F − s ε − K_FB β_B, with K_FB β_B = f_F − K_FF β_F; and c_Fᵀ β_F less the drift of Σ c β.
+    rhs.head(m) = a.topLeftCorner(m, m) * beta - grad;
+    rhs(m) = c_free - face.total;
+    const Vector target = a.completeOrthogonalDecomposition().solve(rhs);
+    if (!target.allFinite() || (a * target - rhs).lpNorm<Eigen::Infinity>() > 1e-9 * (1.0 + rhs.lpNorm<Eigen::Infinity>()))
+      return 0.0;
+    const Vector d = target.head(m) - beta;
+    double theta = 1.0;
+    Index limiting = -1;
+    for (Index i = 0; i < m; ++i) {
+      const Index fi = idx[static_cast<size_t>(i)];
+      const double s = face.s[static_cast<size_t>(fi)], x = s * beta(i), dx = s * d(i), c = p_.box(face.t[static_cast<size_t>(fi)]);
+      const double room = dx > 0.0 ? (c - x) / dx : (dx < 0.0 ? x / -dx : kInf);
+      if (room < theta) { theta = room; limiting = i; }
+    }
+    const double change = theta * grad.dot(d) + 0.5 * theta * theta * d.dot(a.topLeftCorner(m, m) * d);
+    if (!(theta > 0.0) || !(change < 0.0)) return 0.0;
+    Vector step = theta * d;
+    for (Index i = 0; i < m; ++i) {
+      const Index fi = idx[static_cast<size_t>(i)];
+      const double s = face.s[static_cast<size_t>(fi)], c = p_.box(face.t[static_cast<size_t>(fi)]);
+      double b = i == limiting ? (s * d(i) > 0.0 ? s * c : 0.0) : beta(i) + step(i);
+      b = s > 0.0 ? std::clamp(b, 0.0, c) : std::clamp(b, -c, 0.0);
+      step(i) = b - beta(i);
+      face.beta(fi) = b;
+      face.total += p_.bias_coef(face.t[static_cast<size_t>(fi)]) * step(i);
+      if (b == 0.0 || std::abs(b) == c) face.free[static_cast<size_t>(fi)] = 0;
+    }
+    for (Index i = 0; i < m; ++i) face.f += face.k.col(idx[static_cast<size_t>(i)]) * step(i);
+    return theta;
+  }
+
+  // f = K̃β on every sample from the support vectors, and every sample active.
+  void recompute_f() {
+    inactive_.clear();
+    active_.resize(static_cast<size_t>(n_));
+    for (Index t = 0; t < n_; ++t) active_[static_cast<size_t>(t)] = t;
+    f_.setZero();
+    for (Index q = 0; q < n_; ++q)
+      if (const double b = alpha_(q) - alpha_star_(q); b != 0.0) axpy_row(q, b);
   }
 
   // No equality constraint: pick the single most violating variable and minimise exactly along it.
@@ -288,7 +418,9 @@ class Smo {
   Vector alpha_, alpha_star_, f_, cinv_, diag_;
   std::unique_ptr<BasicKernelRowCache<R>> cache_;
   std::vector<Index> active_, inactive_;
-  long iter_ = 0, max_iter_ = 0;
+  long iter_ = 0, max_iter_ = 0, polish_every_ = 0;
+  double equality_ = 0.0;
+  bool polished_ = false;
 };
 
 void check_start(const Problem& p, const WarmStart& w) {

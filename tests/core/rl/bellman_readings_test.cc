@@ -70,7 +70,8 @@ std::pair<Index, Index> pendulum_counts(BiasCoefficient bias, bool use_bias) {
 }
 
 TEST(BellmanReadings, OfflinePendulumTable) {
-  EXPECT_EQ(pendulum_counts(BiasCoefficient::absorbing, true), (std::pair<Index, Index>{60, 259}));
+  // 60 and 259 before the batch solver's active-set polish: this solve takes over 10^5 pair steps.
+  EXPECT_EQ(pendulum_counts(BiasCoefficient::absorbing, true), (std::pair<Index, Index>{59, 259}));
   EXPECT_EQ(pendulum_counts(BiasCoefficient::absorbing, false), (std::pair<Index, Index>{74, 249}));
   EXPECT_EQ(pendulum_counts(BiasCoefficient::thesis, true), (std::pair<Index, Index>{43, 0}));  // no error vectors
 }

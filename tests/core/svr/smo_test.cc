@@ -9,6 +9,7 @@
 #include "core/kernels/feature_kernel.h"
 #include "core/svr/kkt.h"
 #include "core/svr/smo.h"
+#include "tests/support/reference_smo.h"
 
 namespace apibrm {
 namespace {
@@ -159,6 +160,116 @@ TEST(Smo, MaxIterationIsAStatusNotAnException) {
   const svr::Solution sol = svr::solve_smo(DenseKernelMatrix(FeatureKernelMatrix(r.x, FeatureKernelMatrix::Type::rbf, 1.0).to_dense()), r.problem, opt);
   EXPECT_EQ(sol.info.status, svr::Status::max_iter);
   EXPECT_EQ(sol.info.iterations, 5);
+}
+
+// A hard Bellman problem of the §5.6 kind: K̃ = A G Aᵀ over points z_t and next points z'_t close
+// to them (A = [I, −γ D], D = 1 − d_t), rewards −1 at the terminal transitions, the absorbing bias
+// form c_t = 1 − γ(1 − d_t), C = 10, ε = 0.01, γ = 0.95: K̃ is ill-conditioned and SMO converges
+// slowly on its free variables.
+struct Bellman {
+  Matrix k;
+  svr::Problem problem;
+};
+
+Bellman hard_bellman(int n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double gamma = 0.95;
+  Matrix z(2 * n, 2);
+  Vector reward(n), alive(n);
+  for (int t = 0; t < n; ++t) {
+    z(t, 0) = 0.3 * normal(rng);
+    z(t, 1) = 0.3 * normal(rng);
+    z(n + t, 0) = z(t, 0) + 0.05 * normal(rng);
+    z(n + t, 1) = z(t, 1) + 0.05 * normal(rng);
+    alive(t) = std::abs(z(n + t, 0)) > 0.45 ? 0.0 : 1.0;
+    reward(t) = alive(t) > 0.0 ? 0.0 : -1.0;
+  }
+  const Matrix g = FeatureKernelMatrix(z, FeatureKernelMatrix::Type::rbf, 1.0 / (2 * 0.5 * 0.5)).to_dense();
+  Matrix a = Matrix::Zero(n, 2 * n);
+  for (int t = 0; t < n; ++t) {
+    a(t, t) = 1.0;
+    a(t, n + t) = -gamma * alive(t);
+  }
+  Bellman b{a * g * a.transpose(), svr::Problem::uniform(reward, 10.0, 0.01)};
+  b.k = 0.5 * (b.k + b.k.transpose());
+  for (int t = 0; t < n; ++t) b.problem.bias_coef(t) = 1.0 - gamma * alive(t);
+  return b;
+}
+
+// The reference SMO (tests/support/reference_smo.h) and the batch solver reach the same optimum
+// of a mixed-c problem, each with its KKT conditions at the tolerance.
+TEST(Smo, AgreesWithTheReferenceSecondOrderSmo) {
+  const Random r = make(300, 4, true);
+  const Matrix k = FeatureKernelMatrix(r.x, FeatureKernelMatrix::Type::rbf, 0.7).to_dense();
+  svr::SmoSettings opt;
+  opt.tolerance = 1e-9;
+  const svr::Solution sol = svr::solve_smo(DenseKernelMatrix(k), r.problem, opt);
+  const testing::ReferenceSmoResult ref = testing::reference_smo(k, r.problem, 1e-9, 10000000);
+  ASSERT_EQ(sol.info.status, svr::Status::converged);
+  ASSERT_TRUE(ref.converged);
+  EXPECT_NEAR(sol.info.objective, ref.objective, 1e-9 * std::abs(ref.objective));
+  EXPECT_LT((k * (sol.beta - ref.beta)).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT(svr::check_kkt(DenseKernelMatrix(k), r.problem, ref.beta, ref.bias).dual_gap, 1e-9 * 1.0001);
+}
+
+// On the hard Bellman problem the active-set polish reaches tolerance 1e-9 in fewer pair steps than
+// the reference SMO without shrinking, at the same optimum; without the polish the batch solver
+// does not reach it within the same number of steps.
+TEST(Smo, PolishConvergesOnAHardBellmanProblem) {
+  const Bellman b = hard_bellman(400, 7);
+  const DenseKernelMatrix k(b.k);
+  const testing::ReferenceSmoResult ref = testing::reference_smo(b.k, b.problem, 1e-9, 10000000);
+  ASSERT_TRUE(ref.converged);
+  svr::SmoSettings opt;
+  opt.tolerance = 1e-9;
+  opt.polish_every = 2000;  // the problem is small: the reference needs about 36 000 steps
+  const svr::Solution sol = svr::solve_smo(k, b.problem, opt);
+  ASSERT_EQ(sol.info.status, svr::Status::converged);
+  EXPECT_LT(sol.info.iterations, ref.iterations);
+  EXPECT_NEAR(sol.info.objective, ref.objective, 1e-9 * std::abs(ref.objective));
+  const svr::KktReport rep = svr::check_kkt(k, b.problem, sol.beta, sol.bias);
+  EXPECT_LT(rep.dual_gap, 1e-9 * 1.0001);
+  EXPECT_LT(rep.equality, 1e-10);
+  EXPECT_LE(rep.box, 0.0);
+  opt.polish_every = 0;
+  opt.max_iterations = sol.info.iterations;
+  EXPECT_EQ(svr::solve_smo(k, b.problem, opt).info.status, svr::Status::max_iter);
+}
+
+// From a warm start whose Σ c_t β_t is not zero (a decomposition subproblem's), the polished solve
+// keeps that sum, as SMO's pair steps do, and reaches the unpolished solve's optimum.
+TEST(Smo, PolishKeepsAWarmStartsEqualitySum) {
+  const Bellman b = hard_bellman(300, 9);
+  const DenseKernelMatrix k(b.k);
+  svr::WarmStart start{Vector::Zero(300), Vector::Zero(300)};
+  start.beta(0) = 0.5 * b.problem.box(0);
+  start.beta(1) = -0.25 * b.problem.box(1);
+  start.f = b.k * start.beta;
+  const double sum = b.problem.bias_coef.dot(start.beta);
+  svr::SmoSettings opt;
+  opt.tolerance = 1e-9;
+  opt.polish_every = 500;
+  const svr::Solution polished = svr::solve_smo(k, b.problem, opt, &start);
+  opt.polish_every = 0;
+  const svr::Solution plain = svr::solve_smo(k, b.problem, opt, &start);
+  ASSERT_EQ(polished.info.status, svr::Status::converged);
+  ASSERT_EQ(plain.info.status, svr::Status::converged);
+  EXPECT_NEAR(b.problem.bias_coef.dot(polished.beta), sum, 1e-10);
+  EXPECT_NEAR(polished.info.objective, plain.info.objective, 1e-8 * std::abs(plain.info.objective));
+}
+
+// A solve that converges before its first polish is the plain SMO, bit for bit.
+TEST(Smo, ShortSolvesAreUntouchedByThePolish) {
+  const Random r = make(300, 8, true);
+  const DenseKernelMatrix k(FeatureKernelMatrix(r.x, FeatureKernelMatrix::Type::rbf, 0.7).to_dense());
+  svr::SmoSettings with, without;
+  without.polish_every = 0;
+  const svr::Solution a = svr::solve_smo(k, r.problem, with), b = svr::solve_smo(k, r.problem, without);
+  ASSERT_LT(a.info.iterations, with.polish_every);
+  EXPECT_EQ(a.beta, b.beta);
+  EXPECT_EQ(a.bias, b.bias);
 }
 
 TEST(Smo, BadProblemsAreConfigErrors) {
