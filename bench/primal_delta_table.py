@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The primal against SMO as Delta -> epsilon (issue 25; docs/REFERENCE.md, "apibrm svr in detail").
+"""The primal against SMO as Delta -> epsilon (docs/REFERENCE.md, "apibrm svr in detail").
 
 On the 5-D regression file of bench/perf_table.py (n samples, seed 1), `apibrm svr` solves the dual
 by SMO at -e 1e-9 and the primal with the rescaled loss l_{eps,Delta}/(2(Delta - eps)) at each

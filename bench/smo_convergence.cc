@@ -1,4 +1,4 @@
-// The batch SMO at tight tolerances on the hard Bellman problems of offline API-BRMε (issue 25):
+// The batch SMO at tight tolerances on the hard Bellman problems of offline API-BRMε:
 // every policy evaluation of a config (default: the offline pendulum of Lagoudakis & Parr, §5.6)
 // solved by core/svr/smo.h (smo: as `apibrm run` solves them; smo_nopolish: without its active-set
 // polish; smo_noshrink: without polish or shrinking) and by the reference second-order SMO
