@@ -13,6 +13,7 @@
 #include "core/kernels/feature_kernel.h"
 #include "core/svr/low_rank_primal.h"
 #include "core/svr/primal_newton.h"
+#include "tests/support/regression_problem.h"
 
 namespace apibrm {
 namespace {
@@ -22,26 +23,14 @@ struct Data {
   svr::Problem problem;
 };
 
+// The shared noisy regression (tests/support/regression_problem.h), per-sample c_t and C_t.
 Data make(int n, unsigned seed, double epsilon = 0.05) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> normal(0.0, 1.0);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  Matrix x(n, 2);
-  Vector y(n);
-  for (int i = 0; i < n; ++i) {
-    x(i, 0) = normal(rng);
-    x(i, 1) = normal(rng);
-    y(i) = std::cos(x(i, 0)) - x(i, 1) + 0.2 * normal(rng);
-  }
+  const testing::RegressionProblem r = testing::regression_problem(n, seed, true, true, epsilon);
   Data d;
-  d.k = FeatureKernelMatrix(x, FeatureKernelMatrix::Type::rbf, 0.7).to_dense();
+  d.k = FeatureKernelMatrix(r.x, FeatureKernelMatrix::Type::rbf, 0.7).to_dense();
   d.k.diagonal().array() += 1e-6;  // well conditioned enough to factor
   d.psi = Eigen::LLT<Matrix>(d.k).matrixL();
-  d.problem = svr::Problem::uniform(y, 2.0, epsilon, true);
-  for (int i = 0; i < n; ++i) {
-    d.problem.bias_coef(i) = u(rng) < 0.2 ? 1.0 : 0.1;
-    d.problem.box(i) = 2.0 * (1 + static_cast<int>(u(rng) * 4));
-  }
+  d.problem = r.problem;
   return d;
 }
 
@@ -114,7 +103,9 @@ TEST(LowRankPrimal, BasisVectorsAddedLaterGiveTheSameSolution) {
   add(grown, d, 0, 50, 0);
   for (Index j = 0; j < 30; ++j) {
     grown.add_basis(d.psi.col(j));
-    if (j % 6 == 5) ASSERT_EQ(grown.solve(it), svr::Status::converged);  // solved on the smaller bases on the way
+    if (j % 6 == 5) {
+      ASSERT_EQ(grown.solve(it), svr::Status::converged);  // solved on the smaller bases on the way
+    }
   }
   ASSERT_EQ(grown.solve(it), svr::Status::converged);
   EXPECT_LT((predictions(grown, d, 50) - predictions(all, d, 50)).cwiseAbs().maxCoeff(), 1e-8);

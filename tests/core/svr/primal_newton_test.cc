@@ -16,6 +16,7 @@
 #include "core/svr/kkt.h"
 #include "core/svr/primal_newton.h"
 #include "core/svr/smo.h"
+#include "tests/support/regression_problem.h"
 
 namespace apibrm {
 namespace {
@@ -27,26 +28,10 @@ struct Data {
   svr::Problem problem;
 };
 
-// A noisy regression with API-BRMε's per-sample c_t (terminal 1, else 1 − γ) and C_t (multiplicity·C).
+// The shared noisy regression (tests/support/regression_problem.h) with its RBF Gram matrix.
 Data make(int n, unsigned seed, bool per_sample, bool bias, double epsilon = 0.05) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> normal(0.0, 1.0);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  Matrix x(n, 2);
-  Vector y(n);
-  for (int i = 0; i < n; ++i) {
-    x(i, 0) = normal(rng);
-    x(i, 1) = normal(rng);
-    y(i) = std::cos(x(i, 0)) - x(i, 1) + 0.2 * normal(rng);
-  }
-  Data d{FeatureKernelMatrix(x, FeatureKernelMatrix::Type::rbf, 0.7).to_dense(),
-         svr::Problem::uniform(y, 2.0, epsilon, bias)};
-  if (per_sample)
-    for (int i = 0; i < n; ++i) {
-      d.problem.bias_coef(i) = u(rng) < 0.2 ? 1.0 : 0.1;
-      d.problem.box(i) = 2.0 * (1 + static_cast<int>(u(rng) * 4));
-    }
-  return d;
+  const testing::RegressionProblem r = testing::regression_problem(n, seed, per_sample, bias, epsilon);
+  return {FeatureKernelMatrix(r.x, FeatureKernelMatrix::Type::rbf, 0.7).to_dense(), r.problem};
 }
 
 svr::Solution primal(const Data& d, double delta, const svr::PrimalStart* start = nullptr) {

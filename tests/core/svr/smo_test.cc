@@ -10,36 +10,14 @@
 #include "core/svr/kkt.h"
 #include "core/svr/smo.h"
 #include "tests/support/reference_smo.h"
+#include "tests/support/regression_problem.h"
 
 namespace apibrm {
 namespace {
 
-struct Random {
-  Matrix x;
-  svr::Problem problem;
-};
+using Random = testing::RegressionProblem;
 
-Random make(int n, unsigned seed, bool per_sample, bool bias = true) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> normal(0.0, 1.0);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  Random r;
-  r.x.resize(n, 2);
-  Vector y(n);
-  for (int i = 0; i < n; ++i) {
-    r.x(i, 0) = normal(rng);
-    r.x(i, 1) = normal(rng);
-    y(i) = std::cos(r.x(i, 0)) - r.x(i, 1) + 0.2 * normal(rng);
-  }
-  r.problem = svr::Problem::uniform(y, 2.0, 0.05, bias);
-  if (per_sample) {
-    for (int i = 0; i < n; ++i) {
-      r.problem.bias_coef(i) = u(rng) < 0.2 ? 1.0 : 0.1;   // terminal (1) or not (1 − γ, γ = 0.9)
-      r.problem.box(i) = 2.0 * (1 + static_cast<int>(u(rng) * 4));  // merged duplicates: multiplicity·C
-    }
-  }
-  return r;
-}
+Random make(int n, unsigned seed, bool per_sample, bool bias = true) { return testing::regression_problem(n, seed, per_sample, bias); }
 
 class SmoKkt : public ::testing::TestWithParam<std::tuple<int, bool, bool, bool>> {};
 
