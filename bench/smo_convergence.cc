@@ -9,7 +9,7 @@
 // exit gap, its objective minus the reference's, and its seconds.
 //   bench_smo_convergence [--config PATH] [--set KEY=VALUE ...] [--seeds 1,2,3] [--bias absorbing,thesis]
 //                         [--iterations K] [--tolerances 1e-6,1e-9] [--solvers smo,smo_nopolish,smo_noshrink,reference]
-//                         [--max-iterations 10000000] [--polish-every N (SmoSettings::polish_every)]
+//                         [--max-iterations 10000000] [--polish-after N] [--polish-every N] (SmoSettings)
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -42,7 +42,7 @@ struct Args {
   std::vector<double> tolerances = {1e-6, 1e-9};
   int iterations = 10;
   long max_iterations = 10000000;
-  long polish_every = svr::SmoSettings{}.polish_every;
+  long polish_after = svr::SmoSettings{}.polish_after, polish_every = svr::SmoSettings{}.polish_every;
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -68,6 +68,7 @@ Args parse(int argc, char** argv) {
     else if (f == "--solvers") a.solvers = split(v);
     else if (f == "--iterations") a.iterations = std::stoi(v);
     else if (f == "--max-iterations") a.max_iterations = std::stol(v);
+    else if (f == "--polish-after") a.polish_after = std::stol(v);
     else if (f == "--polish-every") a.polish_every = std::stol(v);
     else if (f == "--seeds") { a.seeds.clear(); for (const auto& s : split(v)) a.seeds.push_back(std::stol(s)); }
     else if (f == "--tolerances") { a.tolerances.clear(); for (const auto& s : split(v)) a.tolerances.push_back(std::stod(s)); }
@@ -87,7 +88,8 @@ struct Outcome {
   double bias = 0;
 };
 
-Outcome solve(const std::string& solver, const Matrix& k, const svr::Problem& p, double tol, long max_iter, long polish_every) {
+Outcome solve(const std::string& solver, const Matrix& k, const svr::Problem& p, double tol, long max_iter, long polish_after,
+              long polish_every) {
   const auto t0 = std::chrono::steady_clock::now();
   Outcome o;
   if (solver == "reference") {
@@ -97,7 +99,8 @@ Outcome solve(const std::string& solver, const Matrix& k, const svr::Problem& p,
     svr::SmoSettings s;
     s.tolerance = tol;
     s.shrinking = solver != "smo_noshrink";
-    s.polish_every = solver == "smo" ? polish_every : 0;
+    s.polish_after = solver == "smo" ? polish_after : 0;
+    s.polish_every = polish_every;
     s.max_iterations = max_iter;
     const DenseKernelMatrix dense(k);
     const svr::Solution sol = svr::solve_smo(dense, p, s);
@@ -127,7 +130,7 @@ void run_seed(const Args& a, long seed, const std::string& bias) {
     Outcome driver;
     for (double tol : a.tolerances) {
       std::vector<Outcome> out;
-      for (const auto& s : a.solvers) out.push_back(solve(s, km, p, tol, a.max_iterations, a.polish_every));
+      for (const auto& s : a.solvers) out.push_back(solve(s, km, p, tol, a.max_iterations, a.polish_after, a.polish_every));
       const double ref_obj = out.back().objective;
       for (size_t i = 0; i < out.size(); ++i)
         std::printf("%ld,%s,%d,%ld,%g,%s,%ld,%s,%.3g,%.3g,%.2f\n", seed, bias.c_str(), k, p.size(), tol, a.solvers[i].c_str(),

@@ -13,7 +13,8 @@ void ProblemSettings::validate() const {
 void SmoSettings::validate() const {
   require(tolerance > 0.0 && std::isfinite(tolerance), "svr.tolerance", tolerance, "> 0");
   require(max_iterations >= 0, "svr.max_iterations", static_cast<double>(max_iterations), ">= 0");
-  require(polish_every >= 0, "polish_every", static_cast<double>(polish_every), ">= 0");
+  require(polish_after >= 0, "polish_after", static_cast<double>(polish_after), ">= 0");
+  require(polish_every >= 1, "polish_every", static_cast<double>(polish_every), ">= 1");
 }
 
 void IncrementalSettings::validate() const {

@@ -32,7 +32,8 @@ struct SmoSettings {
   bool float_rows = false;                 // cache computed rows in float (LIBSVM's Qfloat; `apibrm svr`);
                                            // stored matrices and the Bellman kernels keep double rows
   long max_iterations = 0;                 // 0: max(10^7, 100·2n), as LIBSVM
-  long polish_every = 100000;              // pair steps between active-set polishes (smo.h); 0: never
+  long polish_after = 100000;              // the first active-set polish (smo.h) after this many pair steps; 0: never
+  long polish_every = 1000;                // and then one every this many
   void validate() const;
 };
 

@@ -43,7 +43,6 @@ class Smo {
     active_.resize(static_cast<size_t>(n_));
     for (Index t = 0; t < n_; ++t) active_[static_cast<size_t>(t)] = t;
     max_iter_ = o_.max_iterations > 0 ? o_.max_iterations : std::max<long>(10000000L, 200L * static_cast<long>(n_));
-    polish_every_ = o_.polish_every;
     equality_ = p_.bias_coef.dot(alpha_ - alpha_star_);  // SMO keeps Σ c β of its start (a warm start's may not be 0)
   }
 
@@ -115,7 +114,7 @@ class Smo {
         counter = std::min<long>(static_cast<long>(n_), 1000);
         if (o_.shrinking) shrink(unshrunk);
       }
-      if (polish_every_ > 0 && iter_ > 0 && iter_ % polish_every_ == 0) polish_face();
+      if (o_.polish_after > 0 && iter_ >= o_.polish_after && (iter_ - o_.polish_after) % o_.polish_every == 0) polish_face();
       Extremes e = extremes();
       if (e.i < 0 || e.m - e.M < o_.tolerance) {
         // Optimal on the active set: reconstruct f on the whole set and look again.
@@ -418,7 +417,7 @@ class Smo {
   Vector alpha_, alpha_star_, f_, cinv_, diag_;
   std::unique_ptr<BasicKernelRowCache<R>> cache_;
   std::vector<Index> active_, inactive_;
-  long iter_ = 0, max_iter_ = 0, polish_every_ = 0;
+  long iter_ = 0, max_iter_ = 0;
   double equality_ = 0.0;
   bool polished_ = false;
 };

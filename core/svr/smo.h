@@ -4,11 +4,11 @@
 //     rescaled by |c_t| so that the equality constraint Σ c_t(α_t − α*_t) = 0 has unit coefficients.
 //   - Stopping: the max-violating-pair gap m(β) − M(β) < tolerance (LIBSVM's -e, same units when c_t = 1).
 //   - Shrinking (LIBSVM's rule, per sample), a kernel-row cache (KernelRowCache) unless rows are stored.
-//   - Active-set polishing every SmoSettings::polish_every pair steps (with a bias): the free variables
-//     solve the equality-constrained QP on their face exactly (a (|F|+1)² system) and move toward it
-//     as far as the box allows, a smaller face when a variable reaches its bound; f is recomputed from
-//     β before a polished solve stops. A solve that converges in fewer steps than polish_every (10^5
-//     by default) is plain SMO, bit for bit.
+//   - Active-set polishing (with a bias) once a solve has made SmoSettings::polish_after pair steps
+//     (10^5), then every polish_every (1000): the free variables solve the equality-constrained QP on
+//     their face exactly (a (|F|+1)² system) and move toward it as far as the box allows, a smaller
+//     face when a variable reaches its bound; f is recomputed from β before a polished solve stops.
+//     A solve that converges in fewer than polish_after steps is plain SMO, bit for bit.
 //   - Without bias (use_bias = false) there is no equality constraint: greedy coordinate descent on
 //     single variables with the same stopping rule.
 // A warm start (β, K̃β) replaces β = 0 (the decomposition solver's subproblems).

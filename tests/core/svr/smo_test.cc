@@ -202,7 +202,7 @@ TEST(Smo, PolishConvergesOnAHardBellmanProblem) {
   ASSERT_TRUE(ref.converged);
   svr::SmoSettings opt;
   opt.tolerance = 1e-9;
-  opt.polish_every = 2000;  // the problem is small: the reference needs about 36 000 steps
+  opt.polish_after = 2000;  // the problem is small: the reference needs about 36 000 steps
   const svr::Solution sol = svr::solve_smo(k, b.problem, opt);
   ASSERT_EQ(sol.info.status, svr::Status::converged);
   EXPECT_LT(sol.info.iterations, ref.iterations);
@@ -211,7 +211,7 @@ TEST(Smo, PolishConvergesOnAHardBellmanProblem) {
   EXPECT_LT(rep.dual_gap, 1e-9 * 1.0001);
   EXPECT_LT(rep.equality, 1e-10);
   EXPECT_LE(rep.box, 0.0);
-  opt.polish_every = 0;
+  opt.polish_after = 0;
   opt.max_iterations = sol.info.iterations;
   EXPECT_EQ(svr::solve_smo(k, b.problem, opt).info.status, svr::Status::max_iter);
 }
@@ -228,9 +228,9 @@ TEST(Smo, PolishKeepsAWarmStartsEqualitySum) {
   const double sum = b.problem.bias_coef.dot(start.beta);
   svr::SmoSettings opt;
   opt.tolerance = 1e-9;
-  opt.polish_every = 500;
+  opt.polish_after = opt.polish_every = 500;
   const svr::Solution polished = svr::solve_smo(k, b.problem, opt, &start);
-  opt.polish_every = 0;
+  opt.polish_after = 0;
   const svr::Solution plain = svr::solve_smo(k, b.problem, opt, &start);
   ASSERT_EQ(polished.info.status, svr::Status::converged);
   ASSERT_EQ(plain.info.status, svr::Status::converged);
@@ -243,9 +243,9 @@ TEST(Smo, ShortSolvesAreUntouchedByThePolish) {
   const Random r = make(300, 8, true);
   const DenseKernelMatrix k(FeatureKernelMatrix(r.x, FeatureKernelMatrix::Type::rbf, 0.7).to_dense());
   svr::SmoSettings with, without;
-  without.polish_every = 0;
+  without.polish_after = 0;
   const svr::Solution a = svr::solve_smo(k, r.problem, with), b = svr::solve_smo(k, r.problem, without);
-  ASSERT_LT(a.info.iterations, with.polish_every);
+  ASSERT_LT(a.info.iterations, with.polish_after);
   EXPECT_EQ(a.beta, b.beta);
   EXPECT_EQ(a.bias, b.bias);
 }
