@@ -21,6 +21,7 @@ usage: parameter_study.py --bin build/release/apibrm [--setups pendulum,cart_pol
                           [--print] [--record]
 """
 import argparse
+import filecmp
 import os
 import shutil
 import subprocess
@@ -122,11 +123,20 @@ def baselines(binary, name, jobs, work, results):
 
 
 def record(name, work, results):
+    """Copies the set-up's tables when its sweep.csv has changed: a resumed sweep that made no run
+    leaves the recorded tables as they are (its summary, rebuilt from the 12-digit CSV, can differ in
+    the last digit, and its sweep.json names this sitting's --jobs)."""
     src, dst = os.path.join(work, name), os.path.join(results, name)
+    if filecmp_same(os.path.join(src, "sweep.csv"), os.path.join(dst, "sweep.csv")):
+        return
     os.makedirs(dst, exist_ok=True)
     for t in TABLES:
         if os.path.exists(os.path.join(src, t)):
             shutil.copyfile(os.path.join(src, t), os.path.join(dst, t))
+
+
+def filecmp_same(a, b):
+    return os.path.exists(a) and os.path.exists(b) and filecmp.cmp(a, b, shallow=False)
 
 
 def regenerate(binary, results):
