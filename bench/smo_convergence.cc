@@ -88,12 +88,12 @@ struct Outcome {
   double bias = 0;
 };
 
-Outcome solve(const std::string& solver, const Matrix& k, const svr::Problem& p, double tol, long max_iter, long polish_after,
-              long polish_every) {
+Outcome solve(const std::string& solver, const DenseKernelMatrix& k, const svr::Problem& p, double tol, long max_iter,
+              long polish_after, long polish_every) {
   const auto t0 = std::chrono::steady_clock::now();
   Outcome o;
   if (solver == "reference") {
-    const auto r = testing::reference_smo(k, p, tol, max_iter);
+    const auto r = testing::reference_smo(k.matrix(), p, tol, max_iter);
     o = {r.iterations, r.converged, r.gap, r.objective, 0, r.beta, r.bias};
   } else {
     svr::SmoSettings s;
@@ -102,8 +102,7 @@ Outcome solve(const std::string& solver, const Matrix& k, const svr::Problem& p,
     s.polish_after = solver == "smo" ? polish_after : 0;
     s.polish_every = polish_every;
     s.max_iterations = max_iter;
-    const DenseKernelMatrix dense(k);
-    const svr::Solution sol = svr::solve_smo(dense, p, s);
+    const svr::Solution sol = svr::solve_smo(k, p, s);
     o = {sol.info.iterations, sol.info.status == svr::Status::converged, sol.info.dual_gap, sol.info.objective, 0, sol.beta,
          sol.bias};
   }
@@ -126,7 +125,7 @@ void run_seed(const Args& a, long seed, const std::string& bias) {
                                                    options.evaluation.formulation, options.evaluation.readings);
     const svr::Problem p = samples.problem(options.evaluation.C, options.evaluation.problem);
     BellmanKernel bk(*setup.kernel, std::move(samples.expansion));
-    const Matrix km = bk.to_dense();
+    const DenseKernelMatrix km(bk.to_dense());  // once per evaluation, shared by every solver and tolerance
     Outcome driver;
     for (double tol : a.tolerances) {
       std::vector<Outcome> out;
