@@ -51,8 +51,9 @@ TEST(BellmanReadings, Parsing) {
 
 // (|S|, |E|) of the one policy evaluation, as `apibrm run --set domain.name=inverted_pendulum
 // --set sampling.episodes=300 --set sampling.steps=3000 --set kernel.sigma=0.5 --set svr.C=10
-// --set svr.epsilon=0.01 --set api.iterations=1 [--set svr.bias_coefficient=thesis | --set svr.bias=false]` prints.
-std::pair<Index, Index> pendulum_counts(BiasCoefficient bias, bool use_bias) {
+// --set svr.epsilon=0.01 --set api.iterations=1 --set svr.bias_coefficient=absorbing|thesis
+// [--set svr.bias=false] [--set svr.tolerance=1e-9]` prints.
+std::pair<Index, Index> pendulum_counts(BiasCoefficient bias, bool use_bias, double tolerance = 1e-3) {
   const auto domain = make_domain("inverted_pendulum");
   const StateActionMap map(*domain);
   Rng rng(1);
@@ -65,13 +66,17 @@ std::pair<Index, Index> pendulum_counts(BiasCoefficient bias, bool use_bias) {
   o.evaluation.problem.use_bias = use_bias;
   o.evaluation.formulation = Formulation::per_transition;
   o.evaluation.readings.bias = bias;
+  o.smo.tolerance = tolerance;
   const ApiBrmResult r = offline_api_brm(data, map, StateActionRbf::isotropic(map.dim(), 0.5), domain->discount(), o);
   return {r.iterations.front().svr.n_margin, r.iterations.front().svr.n_error};
 }
 
 TEST(BellmanReadings, OfflinePendulumTable) {
-  // 60 and 259 before the batch solver's active-set polish: this solve takes over 10^5 pair steps.
-  EXPECT_EQ(pendulum_counts(BiasCoefficient::absorbing, true), (std::pair<Index, Index>{59, 259}));
+  // The absorbing form with a bias is solved to 1e-9, where the counts are the optimum's. At the
+  // default 1e-3 its solve runs past the polish (over 10^5 pair steps) and stops at a point that
+  // depends on the last bits of exp (glibc picks an FMA exp where the CPU has one): |S| = 54, 58
+  // or 59 on the machines tried, |E| = 259-261.
+  EXPECT_EQ(pendulum_counts(BiasCoefficient::absorbing, true, 1e-9), (std::pair<Index, Index>{57, 261}));
   EXPECT_EQ(pendulum_counts(BiasCoefficient::absorbing, false), (std::pair<Index, Index>{74, 249}));
   EXPECT_EQ(pendulum_counts(BiasCoefficient::thesis, true), (std::pair<Index, Index>{43, 0}));  // no error vectors
 }
