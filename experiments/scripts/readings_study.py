@@ -20,6 +20,9 @@ RESULTS/READING/CONFIG.{seeds.csv,summary.md}; the run folders stay under --work
 `reference` instead scores the reference controllers (apibrm reference) into RESULTS/reference/. A pair whose
 seeds.csv already exists is skipped unless --redo, so an interrupted study resumes.
 
+The reading low_rank_500s (online.solver = low_rank, online.rank = 200) runs the bicycle configs
+at their full 500 s, Method-2 and Method-3; the others run the bicycle at 50 s.
+
 usage: readings_study.py --bin build/release/apibrm [--readings defaults,bias_absorbing,...]
                          [--configs inverted_pendulum_online,...] [--seeds 1-5] [--jobs 2]
                          [--results docs/results/readings] [--work /tmp/readings]
@@ -56,6 +59,9 @@ READINGS = {
     "next_state_epsilon_greedy": one_switch("api.next_state_policy", "epsilon_greedy"),
     "all_thesis": THESIS,
     "all_deviation": DEVIATION,
+    # Not a switch of the thesis but an approximation (DEVIATIONS I7): the online policy evaluation on
+    # online.rank landmarks, which makes the bicycle's full 500 s runs fit. Run on the bicycle only.
+    "low_rank_500s": dict(DEFAULTS, **{"online.solver": "low_rank", "online.rank": "200"}),
 }
 
 # The bicycle at 50 s of simulated time until the full runs fit (docs/RESULTS.md §3).
@@ -71,6 +77,18 @@ CONFIGS = {
     "bicycle_ride_online": SHORT_BICYCLE,
     "offline/inverted_pendulum_lagoudakis_parr": [],  # Method-1 on the data of Lagoudakis & Parr (§5.6)
 }
+
+
+# A reading run on some configs only, with its own extra sets in place of CONFIGS': the low-rank
+# reading runs the bicycle at its full 500 s (Method-2 and Method-3).
+READING_CONFIGS = {
+    "low_rank_500s": {"bicycle_balance_online": [], "bicycle_ride_online": [], "bicycle_balance_growth": [],
+                      "bicycle_ride_growth": []},
+}
+
+
+def configs_of(reading):
+    return READING_CONFIGS.get(reading, CONFIGS)
 
 
 def stem(config):
@@ -97,7 +115,7 @@ def run_pair(args, reading, config):
            "--seeds", args.seeds, "--jobs", str(args.jobs), "--out", work, "--reuse"]
     if reading == REFERENCE:
         cmd += ["--command", "reference"]
-    for s in reading_sets(reading) + CONFIGS[config]:
+    for s in reading_sets(reading) + configs_of(reading)[config]:
         cmd += ["--set", s]
     print(f"run {reading}/{config}: seeds {args.seeds}", flush=True)
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
@@ -109,8 +127,10 @@ def run_pair(args, reading, config):
 
 
 def legend():
-    """readings.csv: every reading in the study's order with its switches (the ledger's legend)."""
-    return "reading,switches\n" + "".join(f"{name},{' '.join(reading_sets(name))}\n" for name in READINGS)
+    """readings.csv: every reading in the study's order with its switches and, for a reading run on
+    some configs only, those configs (the ledger's legend; the exact rows skip such a reading)."""
+    return "reading,switches,configs\n" + "".join(
+        f"{name},{' '.join(reading_sets(name))},{' '.join(READING_CONFIGS.get(name, {}))}\n" for name in READINGS)
 
 
 def write_legend(results):
@@ -125,7 +145,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--bin", default=os.path.join(ROOT, "build", "release", "apibrm"))
     ap.add_argument("--readings", default=",".join(READINGS))
-    ap.add_argument("--configs", default=",".join(CONFIGS))
+    ap.add_argument("--configs", default="", help="default: every config of each reading")
     ap.add_argument("--seeds", default="1-5")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--results", default=os.path.join(ROOT, "docs", "results", "readings"))
@@ -141,14 +161,17 @@ def main():
     for name in args.readings.split(","):
         if name not in READINGS and name != REFERENCE:
             sys.exit(f"--readings: unknown reading {name!r} (known: {', '.join(READINGS)})")
-    for name in args.configs.split(","):
-        if name not in CONFIGS:
-            sys.exit(f"--configs: unknown config {name!r} (known: {', '.join(CONFIGS)})")
+    known = set(CONFIGS).union(*READING_CONFIGS.values())
+    for name in filter(None, args.configs.split(",")):
+        if name not in known:
+            sys.exit(f"--configs: unknown config {name!r} (known: {', '.join(sorted(known))})")
     write_legend(args.results)
     args.bin = os.path.abspath(args.bin)
     for reading in args.readings.split(","):
-        for config in args.configs.split(","):
-            run_pair(args, reading, config)
+        configs = configs_of(reading)
+        for config in filter(None, args.configs.split(",")) or configs:
+            if config in configs:
+                run_pair(args, reading, config)
 
 
 if __name__ == "__main__":

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "theory_checks/claims/ledger.h"
+#include "theory_checks/claims/reading_study.h"
 #include "theory_checks/claims/tuned.h"
 
 namespace apibrm::theory {
@@ -128,6 +129,36 @@ TEST(Claims, ChapterFiveFromAPlantedReadingsMatrix) {
   ASSERT_EQ(all[0].by_reading.size(), 2u);  // Thm 2.1
   EXPECT_EQ(all[0].by_reading[0].verdict, all[0].verdict);
   EXPECT_EQ(all[0].by_reading[1].reading, "per");
+  std::filesystem::remove_all(dir);
+}
+
+// The bicycle's claims are judged at 500 s under the low-rank reading once it is recorded; a
+// reading run on some configs only is not applied to the exact rows.
+TEST(Claims, TheBicycleIsJudgedAtItsFullLengthUnderTheLowRankReading) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("claims_bicycle_" + std::to_string(getpid()));
+  const std::filesystem::path m = dir / "readings";
+  for (const char* sub : {"defaults", "low_rank_500s", "reference"}) std::filesystem::create_directories(m / sub);
+  // online.rank as a string would be a type error if it reached a config.
+  std::ofstream(m / "readings.csv") << "reading,switches,configs\ndefaults,api.formulation=auto,\n"
+                                    << "low_rank_500s,online.rank=200,bicycle_balance_online bicycle_ride_online\n";
+  const std::string header = "seed,survived_fraction,trajectory_goal\n";
+  std::ofstream(m / "defaults" / "bicycle_balance_online.seeds.csv") << header << "1,0,0\n2,0,0\n3,0,0\n";
+  std::ofstream(m / "reference" / "bicycle_balance_online.seeds.csv") << "seed,survived_fraction\n1,1\n2,1\n3,1\n";
+  const LedgerContext context(Config::defaults(), dir.string());
+  const Claim at50 = claim_bicycle_balancing(context);
+  EXPECT_EQ(at50.verdict, "fails");  // the low-rank reading is not recorded: the defaults judge
+  ASSERT_EQ(at50.by_reading.size(), 2u);
+  EXPECT_EQ(at50.by_reading[1].verdict, "not run");
+  std::ofstream(m / "low_rank_500s" / "bicycle_balance_online.seeds.csv") << header << "1,0.95,0\n2,0.97,0\n3,0.99,0\n";
+  const Claim at500 = claim_bicycle_balancing(context);
+  EXPECT_EQ(at500.verdict, "holds") << at500.numbers;  // 0.97 ± 0.05 ≥ 0.9 × 1
+  EXPECT_EQ(at500.numbers.rfind("judged at 500 s under the low-rank solver (low_rank_500s): survived 0.97", 0), 0u) << at500.numbers;
+  EXPECT_NE(at500.numbers.find("defaults: survived 0 "), std::string::npos) << at500.numbers;
+  EXPECT_EQ(claim_bicycle_riding(context).verdict, "not run");  // neither reading has the riding file
+  EXPECT_EQ(study_reading_switches(dir.string()).size(), 1u);
+  std::vector<Claim> all = run_ledger(context);
+  judge_exact_rows_by_reading(all, context);
+  ASSERT_EQ(all[0].by_reading.size(), 1u);  // Thm 2.1 under the defaults only
   std::filesystem::remove_all(dir);
 }
 

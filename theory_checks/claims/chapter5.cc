@@ -21,7 +21,12 @@ struct Performance {
   bool relative;     // the threshold is `level` × the reference controller's mean
   double level;
   bool binary;       // the statistic is a 0/1 outcome per seed (Clopper-Pearson)
+  std::string judged_at{};  // a reading that judges the claim in the defaults' place when recorded
 };
+
+// The bicycle's full 500 s runs fit only under the low-rank solver (DEVIATIONS I7); every other
+// reading runs it for 50 s (docs/RESULTS.md §3).
+const std::string kFullBicycle = "low_rank_500s";
 
 // The verdict at the cell the grid search chose for the claim's metric, confirmed on its own seeds
 // (and, when the sparsity-constrained selection chose another cell, that cell's verdict beside it).
@@ -56,6 +61,7 @@ Claim performance_claim(const LedgerContext& ctx, const Performance& p) {
     const Estimate e = recorded_estimate(ctx.recorded, reading, p.config, p.statistic, binary);
     return ReadingVerdict{reading, threshold_verdict(e, threshold, true), e.seeds ? p.label + " " + e.text() : e.text()};
   });
+  if (!p.judged_at.empty()) judge_at_reading(c, p.judged_at, "at 500 s under the low-rank solver");
   for (const TunedSetup& t : tuned_setups(p.config)) c.tuned.push_back(tuned_performance(ctx, p, t, threshold));
   return c;
 }
@@ -78,12 +84,12 @@ Claim claim_car_top(const LedgerContext& c) {
                                "8461, 8480", "car_on_hill_online", "trajectory_goal", kGoal, "goal in", false, 0.5, true});
 }
 Claim claim_bicycle_balancing(const LedgerContext& c) {
-  return performance_claim(c, {"§5.9 balancing", "online API-BRMε balances the bicycle (score over S₀ = {(0, 0, 0, 0, ψ₀)}; 50 s of the thesis' 500 s)",
-                               "8683-8686", "bicycle_balance_online", "survived_fraction", kBalance, "survived", true, 0.9, false});
+  return performance_claim(c, {"§5.9 balancing", "online API-BRMε balances the bicycle (score over S₀ = {(0, 0, 0, 0, ψ₀)}; 500 s under the low-rank solver, 50 s under the other readings)",
+                               "8683-8686", "bicycle_balance_online", "survived_fraction", kBalance, "survived", true, 0.9, false, kFullBicycle});
 }
 Claim claim_bicycle_riding(const LedgerContext& c) {
-  return performance_claim(c, {"§5.9 goal", "the final policy rides the bicycle to the goal at (1000, 0) (Fig. 5.25; 50 s of the thesis' 500 s)",
-                               "8745-8748", "bicycle_ride_online", "trajectory_goal", kGoal, "goal in", false, 0.5, true});
+  return performance_claim(c, {"§5.9 goal", "the final policy rides the bicycle to the goal at (1000, 0) (Fig. 5.25; 500 s under the low-rank solver, 50 s under the other readings)",
+                               "8745-8748", "bicycle_ride_online", "trajectory_goal", kGoal, "goal in", false, 0.5, true, kFullBicycle});
 }
 
 }  // namespace apibrm::theory

@@ -54,8 +54,11 @@ std::vector<std::string> study_readings(const std::string& recorded) {
 
 std::vector<std::pair<std::string, std::string>> study_reading_switches(const std::string& recorded) {
   std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& row : read_table(std::filesystem::path(recorded) / "readings" / "readings.csv"))
+  for (const auto& row : read_table(std::filesystem::path(recorded) / "readings" / "readings.csv")) {
+    const auto configs = row.find("configs");
+    if (configs != row.end() && !configs->second.empty()) continue;  // run on some configs only
     out.emplace_back(row.at("reading"), row.count("switches") ? row.at("switches") : "");
+  }
   return out;
 }
 
@@ -128,6 +131,15 @@ void judge_by_reading(Claim& claim, const std::string& recorded,
                              : differ.empty() ? "no other reading changes the verdict"
                                               : "other verdicts: " + differ;
   claim.numbers = d.reading + ": " + d.numbers + "; reference controller: " + claim.reference + "; " + others;
+}
+
+void judge_at_reading(Claim& claim, const std::string& reading, const std::string& what) {
+  for (const ReadingVerdict& r : claim.by_reading) {
+    if (r.reading != reading || r.verdict == "not run") continue;
+    claim.verdict = r.verdict;
+    claim.numbers = "judged " + what + " (" + r.reading + "): " + r.numbers + "; " + claim.numbers;
+    return;
+  }
 }
 
 }  // namespace apibrm::theory

@@ -23,7 +23,9 @@ struct Estimate {
 
 // The readings in the study's order (readings.csv), empty when the matrix was not recorded.
 std::vector<std::string> study_readings(const std::string& recorded);
-// The same with each reading's switches ("svr.bias_coefficient=thesis api.terminal=absorbing ...").
+// The same with each reading's switches ("svr.bias_coefficient=thesis api.terminal=absorbing ..."),
+// for the readings run on every config: one whose `configs` column names some configs only (the
+// bicycle's low-rank reading at 500 s) is left out.
 std::vector<std::pair<std::string, std::string>> study_reading_switches(const std::string& recorded);
 // The column `statistic` of READING/CONFIG.seeds.csv ("reference" for the reference controllers);
 // binary: the column is a 0/1 outcome per seed (InputError if a value is neither).
@@ -42,5 +44,11 @@ std::string threshold_verdict(const Estimate& e, double threshold, bool at_least
 // defaults' verdict; claim.numbers names the readings whose verdict differs from the defaults'.
 void judge_by_reading(Claim& claim, const std::string& recorded,
                       const std::function<ReadingVerdict(const std::string& reading)>& verdict);
+
+// A claim judged under another reading than the defaults: the bicycle at its full 500 s, which
+// only the low-rank reading runs. When that reading is recorded (claim.by_reading, after
+// judge_by_reading) its verdict becomes the claim's and claim.numbers leads with it, `what` saying
+// how it was judged; otherwise the claim keeps the defaults' verdict.
+void judge_at_reading(Claim& claim, const std::string& reading, const std::string& what);
 
 }  // namespace apibrm::theory

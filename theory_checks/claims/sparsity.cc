@@ -2,6 +2,8 @@
 // 8735-8737): the support vectors stay below 5 % or 10 % of the samples, judged per reading of the
 // recorded readings matrix (experiments/scripts/readings_study.py). Support vectors are |S ∪ E|
 // (β ≠ 0); where only the margin vectors |S| satisfy the claim the verdict says so (DEVIATIONS E7).
+// The bicycle's are judged under the exact readings at 50 s: the low-rank reading's column (500 s)
+// counts the samples off the flat part of a fit on 200 landmarks, not the exact dual's support.
 #include "theory_checks/claims/ledger.h"
 #include "theory_checks/claims/reading_study.h"
 #include "theory_checks/claims/tuned.h"
@@ -56,10 +58,10 @@ Claim claim_sparsity_car(const LedgerContext& c) {
   return sparsity_claim(c, {"car on the hill", "car_on_hill_online", "8520-8522", 0.10});
 }
 Claim claim_sparsity_bicycle_balance(const LedgerContext& c) {
-  return sparsity_claim(c, {"bicycle balancing, 50 s of the thesis' 500 s", "bicycle_balance_online", "8690-8692", 0.05});
+  return sparsity_claim(c, {"bicycle balancing, 50 s of the thesis' 500 s under the exact readings", "bicycle_balance_online", "8690-8692", 0.05});
 }
 Claim claim_sparsity_bicycle_ride(const LedgerContext& c) {
-  return sparsity_claim(c, {"bicycle riding, 50 s of the thesis' 500 s", "bicycle_ride_online", "8735-8737", 0.05});
+  return sparsity_claim(c, {"bicycle riding, 50 s of the thesis' 500 s under the exact readings", "bicycle_ride_online", "8735-8737", 0.05});
 }
 
 }  // namespace apibrm::theory
