@@ -110,6 +110,11 @@ set_tests_properties(perf_table_smoke PROPERTIES LABELS smoke)
 # The primal-against-SMO table of REFERENCE.md (Δ − ε → 0): it runs and its gaps shrink monotonically.
 add_test(NAME primal_delta_table COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/primal_delta_table.py --bin $<TARGET_FILE:apibrm>)
 set_tests_properties(primal_delta_table PROPERTIES LABELS smoke)
+# The low-rank agreement study, small: both set-ups' sweeps, the pendulum's confirmation and exact sweep.
+set(lra_dir ${CMAKE_CURRENT_BINARY_DIR}/low_rank_agreement_smoke)
+add_test(NAME low_rank_agreement_smoke COMMAND sh -c "rm -rf '${lra_dir}' && python3 '${PROJECT_SOURCE_DIR}/experiments/scripts/low_rank_agreement.py' --bin '$<TARGET_FILE:apibrm>' --smoke --work '${lra_dir}/work' --results '${lra_dir}/results'")
+set_tests_properties(low_rank_agreement_smoke PROPERTIES LABELS smoke
+                     PASS_REGULAR_EXPRESSION "\\| pendulum \\| exact \\| confirm \\(1\\) \\|.*\\| bicycle \\| 40 \\| screen \\(1\\) \\|")
 
 # No function in the library or the tool longer than 80 lines.
 add_test(NAME function_length COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/function_length.py --max 80 core config theory_checks experiments app

@@ -1,0 +1,174 @@
+#!/usr/bin/python3
+"""The low-rank solver against the exact one (DEVIATIONS I7): the agreement table against m.
+
+For each set-up one `apibrm sweep` over online.rank with online.check_exact = true, so that every
+run also solves the exact dual on the same samples and its manifest gives the greedy agreement on
+the evaluation states (exact_agreement_last: S0 and the policy slice), on the visited states
+(exact_agreement_visited_last) and max |Q - Q_exact| over the samples (exact_q_gap_last). The
+screening seeds choose m: the smallest m whose mean agreement reaches 0.99
+(`--select rank_last:min,exact_agreement_last>=0.99`). That m is confirmed on seeds that took no
+part in choosing it, and the exact solver alone runs on the same confirmation seeds (a second
+sweep, `NAME_exact`), so that the scores can be compared seed by seed.
+
+The tables go to RESULTS/NAME/ and RESULTS/NAME_exact/ (sweep.json, sweep.csv, summary.csv,
+selection.csv); --table prints README's agreement table from them.
+
+usage: low_rank_agreement.py --bin build/release/apibrm [--setups pendulum,bicycle] [--jobs 1]
+                             [--work /tmp/low_rank_agreement] [--results docs/results/low_rank_agreement]
+                             [--smoke] [--table]
+"""
+import argparse
+import csv
+import math
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+from continuous_seeds import mean_ci  # noqa: E402  (the study scripts' Student t interval)
+
+ROOT = os.path.dirname(os.path.dirname(HERE))
+CONFIGS = os.path.join(ROOT, "experiments", "configs")
+TABLES = ["sweep.json", "sweep.csv", "summary.csv", "selection.csv"]
+LOW_RANK = ["online.solver=low_rank", "online.check_exact=true"]
+AGREEMENT = 0.99
+
+# A small version of every set-up for the test suite (--smoke): 300 samples, two ranks, seeds 1 and
+# 2, and agreement 0.5, so that the confirmation and the exact sweep run too.
+SMOKE = {"agreement": 0.5, "ranks": "10,40", "sets": ["online.steps=300", "online.explore_end_step=100", "evaluation.every=0"],
+         "screen": "1", "confirm": "2"}
+
+# The pendulum at its full 10 000 samples; the bicycle at 10 000 samples (100 s of its 500 s), where
+# the exact solver beside it still fits in a sitting.
+SETUPS = {
+    "pendulum": {"config": "inverted_pendulum_online", "ranks": "25,50,100,200,400", "sets": [],
+                 "screen": "1-3", "confirm": "11-20"},
+    "bicycle": {"config": "bicycle_balance_online", "ranks": "200,800,1600",
+                "sets": ["online.steps=10000", "online.explore_end_step=4000", "evaluation.every=0"],
+                "screen": "1", "confirm": "11-20"},
+}
+
+
+def sweep(binary, config, sets, extra, out, jobs):
+    cmd = [binary, "sweep", os.path.join(CONFIGS, config + ".toml")]
+    for s in sets:
+        cmd += ["--set", s]
+    cmd += extra + ["--jobs", str(jobs), "--out", out]
+    print(" ".join(cmd), flush=True)
+    return subprocess.run(cmd).returncode
+
+
+def record(src, dst):
+    os.makedirs(dst, exist_ok=True)
+    for t in TABLES:
+        if os.path.exists(os.path.join(src, t)):
+            shutil.copyfile(os.path.join(src, t), os.path.join(dst, t) + ".tmp")
+            os.replace(os.path.join(dst, t) + ".tmp", os.path.join(dst, t))
+
+
+def chosen_rank(results, name):
+    """The m the screening chose, or None when no m reached the agreement."""
+    path = os.path.join(results, name, "selection.csv")
+    if not os.path.exists(path):
+        return None
+    for row in csv.DictReader(open(path)):
+        if row["role"] == "metric" and row["cell"]:
+            return row["cell"].split("=", 1)[1]
+    return None
+
+
+def run_setup(args, name):
+    u = SETUPS[name]
+    work, results = os.path.join(args.work, name), os.path.join(args.results, name)
+    os.makedirs(work, exist_ok=True)
+    if not os.path.exists(os.path.join(work, "sweep.csv")) and os.path.exists(os.path.join(results, "sweep.csv")):
+        shutil.copyfile(os.path.join(results, "sweep.csv"), os.path.join(work, "sweep.csv"))
+    select = f"rank_last:min,exact_agreement_last>={u.get('agreement', AGREEMENT):g}"
+    extra = ["--grid", f"online.rank={u['ranks']}", "--seeds", u["screen"], "--select", select,
+             "--confirm-seeds", u["confirm"]]
+    for s in LOW_RANK:
+        extra += ["--set", s]
+    rc = sweep(args.bin, u["config"], u["sets"], extra, work, args.jobs)
+    record(work, results)
+    if rc != 0:
+        sys.exit(f"low_rank_agreement.py: the sweep of {name} exited {rc}")
+    if chosen_rank(args.results, name) is None:
+        print(f"== {name}: no m of {u['ranks']} reached the agreement; no confirmation", flush=True)
+        return
+    exact = name + "_exact"
+    rc = sweep(args.bin, u["config"], u["sets"], ["--seeds", u["confirm"]], os.path.join(args.work, exact), args.jobs)
+    record(os.path.join(args.work, exact), os.path.join(args.results, exact))
+    if rc != 0:
+        sys.exit(f"low_rank_agreement.py: the exact sweep of {name} exited {rc}")
+
+
+def rows_of(results, name, phase):
+    path = os.path.join(results, name, "sweep.csv")
+    if not os.path.exists(path):
+        return []
+    return [r for r in csv.DictReader(open(path)) if r["phase"] == phase and r["status"] == "ok"]
+
+
+def fmt(v, digits=3):
+    return "" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{digits}g}"
+
+
+def table(results):
+    """README's table: per set-up and m, the screening seeds' agreement, then the confirmation."""
+    out = ["| set-up | m | phase (seeds) | greedy agreement, evaluation states (min) | visited states | max \\|Q̂ − Q̂_exact\\| | score | support fraction | wall s |",
+           "|---|---|---|---|---|---|---|---|---|"]
+    for name in SETUPS:
+        for phase in ("screen", "confirm"):
+            by_rank = {}
+            for r in rows_of(results, name, phase):
+                by_rank.setdefault(int(float(r["online.rank"])) if r.get("online.rank") else None, []).append(r)
+            for m in sorted(k for k in by_rank if k is not None):
+                rs = by_rank[m]
+                col = lambda k: [float(r[k]) for r in rs if r.get(k)]
+                agree = col("exact_agreement_last")
+                out.append(f"| {name} | {m} | {phase} ({len(rs)}) | {fmt(statistics.fmean(agree))} ({fmt(min(agree))}) | "
+                           f"{fmt(statistics.fmean(col('exact_agreement_visited_last')))} | {fmt(max(col('exact_q_gap_last')))} | "
+                           f"{fmt(statistics.fmean(col('score')))} | {fmt(statistics.fmean(col('support_fraction_last')))} | "
+                           f"{fmt(statistics.fmean(col('wall_s')))} |")
+        exact = rows_of(results, name + "_exact", "screen")
+        lows = {r["seed"]: float(r["score"]) for r in rows_of(results, name, "confirm")}
+        if exact and lows:
+            e = {r["seed"]: float(r["score"]) for r in exact}
+            seeds = sorted(set(e) & set(lows), key=int)
+            em, eh = mean_ci([e[s] for s in seeds])
+            dm, dh = mean_ci([lows[s] - e[s] for s in seeds])
+            out.append(f"| {name} | exact | confirm ({len(seeds)}) | | | | {fmt(em)} ± {fmt(eh, 2)} (low-rank − exact: "
+                       f"{fmt(dm)} ± {fmt(dh, 2)}) | {fmt(statistics.fmean(float(r['support_fraction_last']) for r in exact))} | "
+                       f"{fmt(statistics.fmean(float(r['wall_s']) for r in exact))} |")
+    return "\n".join(out)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--bin", default=os.path.join(ROOT, "build", "release", "apibrm"))
+    ap.add_argument("--setups", default=",".join(SETUPS))
+    ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--work", default="/tmp/low_rank_agreement")
+    ap.add_argument("--results", default=os.path.join(ROOT, "docs", "results", "low_rank_agreement"))
+    ap.add_argument("--smoke", action="store_true", help="the small version of every set-up (the test suite's)")
+    ap.add_argument("--table", action="store_true", help="print the agreement table from --results and run nothing")
+    args = ap.parse_args()
+    if args.table:
+        print(table(args.results))
+        return
+    args.bin = os.path.abspath(args.bin)
+    if args.smoke:
+        for u in SETUPS.values():
+            u.update(SMOKE)
+    for name in args.setups.split(","):
+        if name not in SETUPS:
+            sys.exit(f"low_rank_agreement.py: --setups {name}: must be one of {', '.join(SETUPS)}")
+        run_setup(args, name)
+    print(table(args.results))
+
+
+if __name__ == "__main__":
+    main()
