@@ -13,7 +13,7 @@ sweep, `NAME_exact`), so that the scores can be compared seed by seed.
 The tables go to RESULTS/NAME/ and RESULTS/NAME_exact/ (sweep.json, sweep.csv, summary.csv,
 selection.csv); --table prints README's agreement table from them.
 
-usage: low_rank_agreement.py --bin build/release/apibrm [--setups pendulum,bicycle] [--jobs 1]
+usage: low_rank_agreement.py --bin build/release/apibrm [--setups pendulum,bicycle] [--jobs 1] [--threads 0]
                              [--work /tmp/low_rank_agreement] [--results docs/results/low_rank_agreement]
                              [--smoke] [--table]
 """
@@ -35,6 +35,7 @@ CONFIGS = os.path.join(ROOT, "experiments", "configs")
 TABLES = ["sweep.json", "sweep.csv", "summary.csv", "selection.csv"]
 LOW_RANK = ["online.solver=low_rank", "online.check_exact=true"]
 AGREEMENT = 0.99
+THREADS = 0  # --threads: each run's (0: the cores divided by --jobs)
 
 # A small version of every set-up for the test suite (--smoke): 300 samples, two ranks, seeds 1 and
 # 2, and agreement 0.5, so that the confirmation and the exact sweep run too.
@@ -56,7 +57,7 @@ def sweep(binary, config, sets, extra, out, jobs):
     cmd = [binary, "sweep", os.path.join(CONFIGS, config + ".toml")]
     for s in sets:
         cmd += ["--set", s]
-    cmd += extra + ["--jobs", str(jobs), "--out", out]
+    cmd += extra + ["--jobs", str(jobs), "--threads", str(THREADS), "--out", out]
     print(" ".join(cmd), flush=True)
     return subprocess.run(cmd).returncode
 
@@ -153,6 +154,7 @@ def main():
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--work", default="/tmp/low_rank_agreement")
     ap.add_argument("--results", default=os.path.join(ROOT, "docs", "results", "low_rank_agreement"))
+    ap.add_argument("--threads", type=int, default=0, help="threads of each run (0: the cores divided by --jobs)")
     ap.add_argument("--smoke", action="store_true", help="the small version of every set-up (the test suite's)")
     ap.add_argument("--table", action="store_true", help="print the agreement table from --results and run nothing")
     args = ap.parse_args()
@@ -160,6 +162,8 @@ def main():
         print(table(args.results))
         return
     args.bin = os.path.abspath(args.bin)
+    global THREADS
+    THREADS = args.threads
     if args.smoke:
         for u in SETUPS.values():
             u.update(SMOKE)
