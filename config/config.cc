@@ -189,7 +189,10 @@ std::string Config::hash() const {
   static constexpr Conditional kConditional[] = {{"svr", "delta", "api", "solver", "primal"},
                                                  {"svr", "delta", "online", "solver", "low_rank"},
                                                  {"online", "rank", "online", "solver", "low_rank"},
-                                                 {"online", "rank_tolerance", "online", "solver", "low_rank"}};
+                                                 {"online", "rank_tolerance", "online", "solver", "low_rank"},
+                                                 {"svr", "delta", "api", "solver", "low_rank"},
+                                                 {"online", "rank", "api", "solver", "low_rank"},
+                                                 {"online", "rank_tolerance", "api", "solver", "low_rank"}};
   auto chosen = [&](const Conditional& c) {
     const auto when = j.find(c.when_section);
     return when != j.end() && when->contains(c.when_name) && (*when)[c.when_name] == c.when_value;

@@ -18,6 +18,10 @@ ApiBrmOptions api_options(const Config& c, bool finite) {
   ApiBrmOptions o;
   for (const auto& f : api_fields()) f.read(c, o);
   for (const auto& f : evaluation_fields()) f.read(c, o.evaluation);
+  // api.solver = low_rank reads the online learner's landmark keys and the primal's Δ.
+  o.low_rank.rank = c.integer("online.rank");
+  o.low_rank.pivot_tolerance = c.number("online.rank_tolerance");
+  if (const double d = c.number("svr.delta"); d != 0.0) o.low_rank.primal.delta = d;
   o.evaluation.formulation = formulation_of(c, finite);
   o.validate();
   return o;

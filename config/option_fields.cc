@@ -44,10 +44,11 @@ const std::vector<Field<ApiBrmOptions>>& api_fields() {
                     "K, the number of policy iterations of offline API-BRMe (Algorithm 1)"),
       choice<O, PolicyEvaluationSolver>("api.solver", [](O& o) -> PolicyEvaluationSolver& { return o.solver; }, parse_solver,
                                         to_string,
-                                        "offline policy evaluation: batch (SMO from scratch), incremental (exact path) or primal "
-                                        "(finite Newton on the loss l_{eps,Delta}, §3.13)"),
+                                        "offline policy evaluation: batch (SMO from scratch), incremental (exact path), primal "
+                                        "(finite Newton on the loss l_{eps,Delta}, §3.13) or low_rank (the primal on at most "
+                                        "online.rank landmarks, kept across iterations)"),
       {{"svr.delta", KeyType::number, 0.0,
-        "Delta of the primal solvers' loss l_{eps,Delta} (api.solver = primal, online.solver = low_rank): > svr.epsilon and finite "
+        "Delta of the primal solvers' loss l_{eps,Delta} (api.solver = primal or low_rank, online.solver = low_rank): > svr.epsilon and finite "
         "(apibrm svr --delta inf gives the quadratic-insensitive loss); 0: svr.epsilon + 0.001"},
        [](const Config& c, O& o) {
          const double d = c.number("svr.delta");
@@ -123,7 +124,7 @@ const std::vector<Field<OnlineOptions>>& online_fields() {
                               "(re-solved to online.tolerance at every policy period) or low_rank (Q on at most "
                               "online.rank landmarks, the primal with l_{eps,Delta} by warm-started Newton steps)"),
       field<O, long>("online.rank", KeyType::integer, [](O& o) -> long& { return o.low_rank.rank; },
-                     "low_rank: the most landmarks m (pivoted Cholesky over the points as they arrive)"),
+                     "low_rank (online.solver or api.solver): the most landmarks m (pivoted Cholesky over the points as they arrive)"),
       field<O, double>("online.rank_tolerance", KeyType::number, [](O& o) -> double& { return o.low_rank.pivot_tolerance; },
                        "low_rank: a point becomes a landmark while its squared feature-space distance from the "
                        "landmarks' span exceeds this (and fewer than online.rank are taken)"),

@@ -35,6 +35,15 @@ void summary_head(std::ostringstream& summary, const Config& config, const Domai
   summary << "  data: " << describe(d) << " -> " << result.iterations.front().samples << " SVR samples (" << to_string(options.evaluation.formulation) << ")\n";
   summary << "  kernel: RBF, sigma " << config.number("kernel.sigma") << "; C = " << options.evaluation.C << ", epsilon = "
           << options.evaluation.problem.epsilon << ", gamma = " << domain.discount() << ", " << options.iterations << " policy iterations\n";
+  if (options.solver == PolicyEvaluationSolver::low_rank)
+    summary << "  solver: low-rank (" << result.iterations.back().rank << " landmarks of at most " << options.low_rank.rank
+            << ", Delta - eps = " << options.low_rank.primal.delta_for(options.evaluation.problem.epsilon) - options.evaluation.problem.epsilon
+            << "), Q on the landmarks\n";
+}
+
+// The solvers kept across iterations re-solve only the samples whose Bellman feature changed.
+bool kept_solver(const ApiBrmOptions& o) {
+  return o.solver == PolicyEvaluationSolver::incremental || o.solver == PolicyEvaluationSolver::low_rank;
 }
 
 // iterations.csv's rows and the summary's iteration table on a finite domain: each Q̂_k against exact quantities.
@@ -55,7 +64,7 @@ void finite_iterations(const Domain& domain, const TabularMdp& mdp, const ApiBrm
              << rec.svr.n_support() << "," << rec.svr.n_margin << "," << rec.svr.n_error << "," << fmt(rec.svr.objective)
              << "," << fmt(rec.svr.kkt_violation) << "," << fmt(rec.svr.dual_gap) << "," << rec.svr.iterations << ","
              << svr::to_string(rec.svr.status) << "," << fmt(res.sup) << "," << fmt(loss_k) << ","
-             << (options.solver == PolicyEvaluationSolver::incremental ? rec.replaced : rec.samples) << ",,,,\n";
+             << (kept_solver(options) ? rec.replaced : rec.samples) << ",,,,\n";
     char line[200];
     std::snprintf(line, sizeof line, "  %3d   %-20s %4ld %4ld %4ld  %12.6g  %10.3g  %10.4g\n", rec.iteration,
                   pol.substr(0, 20).c_str(), static_cast<long>(rec.svr.n_margin), static_cast<long>(rec.svr.n_error),
@@ -75,7 +84,7 @@ void continuous_iterations(const Domain& domain, const ContinuousSettings& cs, l
              << rec.points << "," << rec.svr.n_support() << "," << rec.svr.n_margin << "," << rec.svr.n_error << ","
              << fmt(rec.svr.objective) << "," << fmt(rec.svr.kkt_violation) << "," << fmt(rec.svr.dual_gap) << ","
              << rec.svr.iterations << "," << svr::to_string(rec.svr.status) << ",,,"
-             << (options.solver == PolicyEvaluationSolver::incremental ? rec.replaced : rec.samples);
+             << (kept_solver(options) ? rec.replaced : rec.samples);
     if (every_iteration) {
       const EvaluationResult ev =
           evaluate_policy(domain, GreedyPolicy(rec.q, domain.num_actions()), cs.eval, {static_cast<std::uint64_t>(seed), 0});
@@ -142,6 +151,10 @@ RunOutput run_offline_experiment(const Config& config) {
   results["samples_last"] = last.samples;
   results["transitions"] = d.data.size();
   results["formulation"] = to_string(options.evaluation.formulation);
+  if (options.solver == PolicyEvaluationSolver::low_rank) {
+    results["api_solver"] = "low_rank";
+    results["rank_last"] = last.rank;
+  }
   out.files["iterations.csv"] = iter_csv.str();
   out.files["transitions.csv"] = transitions_csv(domain, d.data);
   out.files["model.json"] = model_json(config, *result.q, seed, 0);

@@ -14,7 +14,8 @@ PolicyEvaluationSolver parse_solver(const std::string& name) {
   if (name == "batch") return PolicyEvaluationSolver::batch;
   if (name == "incremental") return PolicyEvaluationSolver::incremental;
   if (name == "primal") return PolicyEvaluationSolver::primal;
-  throw ConfigError("api.solver = \"" + name + "\": must be \"batch\", \"incremental\" or \"primal\"");
+  if (name == "low_rank") return PolicyEvaluationSolver::low_rank;
+  throw ConfigError("api.solver = \"" + name + "\": must be \"batch\", \"incremental\", \"primal\" or \"low_rank\"");
 }
 
 std::string to_string(PolicyEvaluationSolver s) {
@@ -22,6 +23,7 @@ std::string to_string(PolicyEvaluationSolver s) {
     case PolicyEvaluationSolver::batch: return "batch";
     case PolicyEvaluationSolver::incremental: return "incremental";
     case PolicyEvaluationSolver::primal: return "primal";
+    case PolicyEvaluationSolver::low_rank: return "low_rank";
   }
   return "unknown";
 }
@@ -39,17 +41,21 @@ void ApiBrmOptions::validate() const {
   evaluation.validate();
   smo.validate();
   if (solver == PolicyEvaluationSolver::primal) primal.validate(evaluation.problem.epsilon);
+  if (solver == PolicyEvaluationSolver::low_rank) low_rank.validate(evaluation.problem.epsilon);
 }
 
 namespace {
 
-// Policy evaluation on the exact incremental solver: sample g of every iteration is the same
-// (s, a) group (build_bellman_samples keeps the data's order), so only groups whose expansion
-// changed are replaced.
+// Policy evaluation on a solver kept across iterations (the exact incremental one, or the low-rank
+// one): sample g of every iteration is the same (s, a) group (build_bellman_samples keeps the
+// data's order), so only groups whose expansion changed are replaced.
 class IncrementalEvaluation {
  public:
   IncrementalEvaluation(const StateActionMap& map, const StateActionRbf& kernel, const ApiBrmOptions& o)
-      : map_(map), store_(kernel), svr_(store_, o.evaluation.problem, o.evaluation.incremental) {}
+      : map_(map), store_(kernel) {
+    if (o.solver == PolicyEvaluationSolver::low_rank) svr_ = std::make_unique<svr::LowRankSvr>(store_, o.evaluation.problem, o.low_rank);
+    else svr_ = std::make_unique<svr::IncrementalSvr>(store_, o.evaluation.problem, o.evaluation.incremental);
+  }
 
   PolicyIterationRecord evaluate(const BellmanSamples& s, const ApiBrmOptions& o, int k, Index transitions) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -67,30 +73,41 @@ class IncrementalEvaluation {
       if (static_cast<size_t>(t) < ids_.size()) {
         if (terms == terms_[static_cast<size_t>(t)]) continue;  // next-state action unchanged
         const svr::SampleId id = store_.insert(terms);
-        svr_.replace(ids_[static_cast<size_t>(t)], id, s.target(t), s.bias_coef(t), C);
+        svr_->replace(ids_[static_cast<size_t>(t)], id, s.target(t), s.bias_coef(t), C);
         store_.erase(ids_[static_cast<size_t>(t)]);
         ids_[static_cast<size_t>(t)] = id;
         terms_[static_cast<size_t>(t)] = std::move(terms);
       } else {
         const svr::SampleId id = store_.insert(terms);
-        svr_.add(id, s.target(t), s.bias_coef(t), C);
+        svr_->add(id, s.target(t), s.bias_coef(t), C);
         ids_.push_back(id);
         terms_.push_back(std::move(terms));
       }
       ++rec.replaced;
     }
-    rec.svr = svr_.info();
+    svr_->settle();
+    rec.svr = svr_->info();
     rec.svr.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const Vector alpha = store_.point_weights(svr_.ids(), svr_.betas());
-    rec.q = std::make_shared<KernelQFunction>(map_, store_.base(), store_.points().topRows(store_.num_points()), alpha,
-                                              svr_.bias());
+    rec.q = q_function();
+    rec.rank = svr_->rank();
     return rec;
+  }
+
+  // Q̂ = Σ α κ + b: on the landmarks for the low-rank solver, else on the store's points.
+  std::shared_ptr<const KernelQFunction> q_function() const {
+    Matrix points;
+    Vector alpha;
+    if (!svr_->expansion(points, alpha)) {
+      alpha = store_.point_weights(svr_->ids(), svr_->betas());
+      points = store_.points().topRows(store_.num_points());
+    }
+    return std::make_shared<KernelQFunction>(map_, store_.base(), points, alpha, svr_->bias());
   }
 
  private:
   const StateActionMap& map_;
   BellmanSampleStore store_;
-  svr::IncrementalSvr svr_;
+  std::unique_ptr<svr::OnlineSvr> svr_;
   std::vector<svr::SampleId> ids_;
   std::vector<std::vector<std::pair<Vector, double>>> terms_;
 };
@@ -111,7 +128,7 @@ ApiBrmResult offline_api_brm(const Dataset& data, const StateActionMap& map, con
     const auto t0 = std::chrono::steady_clock::now();
     const std::unique_ptr<Policy> next = options.evaluation.readings.next_policy(previous, map.num_actions());
     BellmanSamples samples = build_bellman_samples(data, map, *next, gamma, options.evaluation.formulation, options.evaluation.readings);
-    if (options.solver == PolicyEvaluationSolver::incremental) {
+    if (options.solver == PolicyEvaluationSolver::incremental || options.solver == PolicyEvaluationSolver::low_rank) {
       PolicyIterationRecord rec = incremental.evaluate(samples, options, k, static_cast<Index>(data.size()));
       rec.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - rec.svr.solve_seconds;
       previous = rec.q;

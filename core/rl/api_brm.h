@@ -16,6 +16,7 @@
 #include "core/rl/bellman_samples.h"
 #include "core/rl/policy_evaluation_settings.h"
 #include "core/rl/q_function.h"
+#include "core/svr/low_rank_svr.h"
 #include "core/svr/primal_newton.h"
 #include "core/svr/smo.h"
 
@@ -26,8 +27,12 @@ namespace apibrm {
 //              samples whose Bellman feature changed (their next-state action changed).
 // primal: the primal (3.103) with ℓ_{ε,Δ} by finite Newton (core/svr/primal_newton.h), from
 //         scratch every iteration, on the same Bellman kernel as batch; svr.delta sets Δ.
-enum class PolicyEvaluationSolver { batch, incremental, primal };
-PolicyEvaluationSolver parse_solver(const std::string& name);  // "batch" | "incremental" | "primal"
+// low_rank: the primal with ℓ_{ε,Δ} on at most online.rank landmarks (core/svr/low_rank_svr.h),
+//           kept across iterations as the incremental solver is: the changed samples are
+//           replaced and the Newton steps start from the previous solution; Q̂_k is a kernel
+//           expansion on the landmarks (a reading, DEVIATIONS I7).
+enum class PolicyEvaluationSolver { batch, incremental, primal, low_rank };
+PolicyEvaluationSolver parse_solver(const std::string& name);  // "batch" | "incremental" | "primal" | "low_rank"
 std::string to_string(PolicyEvaluationSolver s);
 
 struct ApiBrmOptions {
@@ -35,6 +40,7 @@ struct ApiBrmOptions {
   PolicyEvaluationSettings evaluation;    // C, ε, bias, formulation, incremental solver
   svr::SmoSettings smo;                   // the batch solver
   svr::PrimalSettings primal;             // the primal solver (api.solver = primal)
+  svr::LowRankSettings low_rank;          // the low-rank solver (api.solver = low_rank)
   PolicyEvaluationSolver solver = PolicyEvaluationSolver::batch;
   void validate() const;  // throws ConfigError naming the field
 };
@@ -46,7 +52,8 @@ struct PolicyIterationRecord {
   Index points = 0;                        // unique state-action points of the expansion
   svr::Info svr;                           // solver status, |S|, |E|, |R|, objective, KKT violation
   double build_seconds = 0.0;              // Bellman samples + kernel
-  Index replaced = 0;                      // incremental solver: samples re-solved this iteration
+  Index replaced = 0;                      // incremental, low_rank: samples re-solved this iteration
+  Index rank = 0;                          // low_rank: the landmarks
   std::shared_ptr<const KernelQFunction> q;  // Q̂_k
 };
 

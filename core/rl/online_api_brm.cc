@@ -146,10 +146,7 @@ class OnlineSamples {
   std::shared_ptr<const KernelQFunction> q_exact() const { return exact_ ? q_of(*exact_) : nullptr; }
 
   const svr::OnlineSvr& svr() const { return *svr_; }
-  Index rank() const {
-    const auto* low = dynamic_cast<const svr::LowRankSvr*>(svr_.get());
-    return low ? low->rank() : 0;
-  }
+  Index rank() const { return svr_->rank(); }
 
   // Checkpoints: the groups (sorted by key, so the file does not depend on the hash order), the
   // store and the solvers.

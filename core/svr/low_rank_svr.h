@@ -43,7 +43,7 @@ class LowRankSvr final : public OnlineSvr {
   Index size() const override;
   std::size_t memory_bytes() const override { return primal_.memory_bytes() + basis_.memory_bytes(); }
   bool expansion(Matrix& points, Vector& alpha) const override;
-  Index rank() const { return basis_.rank(); }
+  Index rank() const override { return basis_.rank(); }
   void save(ArchiveWriter& a) const override;
   void restore(ArchiveReader& a) override;
 

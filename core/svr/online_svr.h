@@ -38,6 +38,8 @@ class OnlineSvr {
   // A solver whose Q̂ is not Σ_t β_t Ψ̂_t (the low-rank one: Q̂ lives on its landmarks) gives it as a
   // kernel expansion Q̂(z) = Σ_j alpha_j κ(z, points_j) + bias() and returns true.
   virtual bool expansion(Matrix& /*points*/, Vector& /*alpha*/) const { return false; }
+  // The landmarks such an expansion is on (0 for the solvers whose Q̂ is on the samples).
+  virtual Index rank() const { return 0; }
   virtual double bias() const = 0;
   virtual Info info() const = 0;
   virtual Index size() const = 0;

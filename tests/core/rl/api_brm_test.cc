@@ -179,6 +179,54 @@ TEST(ApiBrm, PrimalOnTheBellmanKernelIsSmoOnTheShiftedKernel) {
   EXPECT_NEAR(primal.bias, dual.bias, 1e-6);
 }
 
+// The low-rank solver with every point a landmark (16 (s, a) points, rank 1000, tolerance 10⁻¹²)
+// solves the primal's problem: the same Q̂_k at every iteration as the primal from scratch, though it
+// keeps its solution across iterations and re-solves only the changed samples.
+ApiBrmResult chain_walk_api(unsigned seed, const ApiBrmOptions& o) {
+  const ChainWalk cw;
+  const StateActionMap map(cw);
+  Rng rng(seed);
+  const Dataset d = collect_episodes(cw, UniformPolicy(2), 50, 20, rng);
+  return offline_api_brm(d, map, StateActionRbf::isotropic(map.dim(), 1.0), 0.9, o);
+}
+
+TEST(ApiBrm, LowRankWithEveryPointALandmarkIsThePrimal) {
+  ApiBrmOptions primal, low;
+  primal.solver = PolicyEvaluationSolver::primal;
+  low.solver = PolicyEvaluationSolver::low_rank;
+  low.low_rank.pivot_tolerance = 1e-12;
+  low.low_rank.primal.tolerance = 1e-12;
+  primal.primal.tolerance = 1e-12;
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const ApiBrmResult a = chain_walk_api(seed, primal), b = chain_walk_api(seed, low);
+    ASSERT_EQ(a.iterations.size(), b.iterations.size());
+    for (size_t k = 0; k < a.iterations.size(); ++k) {
+      EXPECT_EQ(b.iterations[k].rank, 16) << "seed " << seed << " iteration " << k;
+      EXPECT_EQ(b.iterations[k].q->num_points(), 16);
+      for (int s = 1; s <= 8; ++s)
+        for (int act = 0; act < 2; ++act)
+          EXPECT_NEAR(b.iterations[k].q->value(st(s), act), a.iterations[k].q->value(st(s), act), 1e-6)
+              << "seed " << seed << " iteration " << k << " s " << s << " a " << act;
+    }
+  }
+}
+
+// With fewer landmarks than points Q̂ lives on the landmarks (at most online.rank of them), and
+// the kept solver re-solves only the samples whose next-state action changed.
+TEST(ApiBrm, LowRankQLivesOnAtMostRankLandmarks) {
+  ApiBrmOptions o;
+  o.solver = PolicyEvaluationSolver::low_rank;
+  o.low_rank.rank = 5;
+  const ApiBrmResult r = chain_walk_api(1, o);
+  for (const auto& rec : r.iterations) {
+    EXPECT_EQ(rec.rank, 5);
+    EXPECT_EQ(rec.q->num_points(), 5);
+    EXPECT_EQ(rec.svr.status, svr::Status::converged);
+  }
+  EXPECT_EQ(r.iterations.front().replaced, r.iterations.front().samples);
+  for (size_t k = 1; k < r.iterations.size(); ++k) EXPECT_LE(r.iterations[k].replaced, r.iterations[k].samples);
+}
+
 TEST(ApiBrm, OptionsAreValidated) {
   ApiBrmOptions o;
   o.evaluation.C = 0.0;
@@ -195,6 +243,13 @@ TEST(ApiBrm, OptionsAreValidated) {
   EXPECT_THROW(o.validate(), ConfigError) << "Δ must exceed ε";
   EXPECT_EQ(parse_solver("primal"), PolicyEvaluationSolver::primal);
   EXPECT_EQ(to_string(PolicyEvaluationSolver::primal), "primal");
+  o = ApiBrmOptions();
+  o.solver = PolicyEvaluationSolver::low_rank;
+  o.low_rank.rank = 0;
+  EXPECT_THROW(o.validate(), ConfigError) << "online.rank >= 1";
+  EXPECT_EQ(parse_solver("low_rank"), PolicyEvaluationSolver::low_rank);
+  EXPECT_EQ(to_string(PolicyEvaluationSolver::low_rank), "low_rank");
+  EXPECT_THROW(parse_solver("lowrank"), ConfigError);
 }
 
 }  // namespace
