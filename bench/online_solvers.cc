@@ -1,16 +1,19 @@
-// The online solvers on one stream of Bellman samples, as online API-BRMε feeds them: bicycle
-// balancing transitions (random heading ψ₀, episodes of 100 steps) under a uniformly random
+// The policy-evaluation solvers on one stream of Bellman samples, as online API-BRMε feeds them:
+// bicycle balancing transitions (random heading ψ₀, episodes of 100 steps) under a uniformly random
 // behaviour, each next state paired with a uniformly random next action (frozen at arrival, as
 // the learner's next-state policy is), C = 10, ε = 0.01, σ = 1.5 on the state-action point, the
-// default bias form c_t = 1 − γ(1 − d_t). Every solver gets the same samples in the same order
-// and settles every 10 (K_P). Printed: milliseconds per sample over each window of the stream
-// ending at a size of --sizes, and the ratio to the exact solver's in the same window; a solver
-// whose cumulative time passes --max-seconds stops there ("-" after). Peak memory is the whole
-// process's (run one solver per process to read one solver's).
+// default bias form c_t = 1 − γ(1 − d_t). The solvers kept across samples (exact, tolerance,
+// low_rank:M) get the samples in order and settle every 10 (K_P); the batch ones (batch: SMO at
+// 10⁻³, primal: finite Newton at Δ − ε = 10⁻³) solve the first n samples from scratch at each size
+// n of --sizes. Printed per size n: the seconds to hold the solution at n (cumulative for the kept
+// solvers, one solve for the batch ones), its ratio to the batch SMO's at the same n, and for the
+// kept solvers the milliseconds per sample over the window ending at n. A solver whose time passes
+// --max-seconds stops there ("-" after). Peak memory is the whole process's (run one solver per
+// process to read one solver's).
 // With --landmarks TOLS it instead counts the landmarks the low-rank solver's rule (pivoted
 // Cholesky over the points in batches of 10, no cap) takes on the stream's state-action points at
 // each tolerance: how far from low rank the kernel is on this data.
-//   bench_online_solvers [--sizes 1000,5000,10000] [--solvers exact,tolerance,low_rank:200,low_rank:400]
+//   bench_online_solvers [--sizes 1000,5000,10000] [--solvers batch,exact,primal,low_rank:200]
 //                        [--max-seconds 600] [--seed 1] [--sigma 1.5] [--landmarks 0.1,0.01,0.001]
 #include <chrono>
 #include <cstdio>
@@ -22,12 +25,15 @@
 #include <vector>
 
 #include "core/domains/registry.h"
+#include "core/kernels/bellman_kernel.h"
 #include "core/kernels/nystrom_basis.h"
 #include "core/kernels/sample_stores.h"
 #include "core/rl/q_function.h"
 #include "core/svr/decomposition.h"
 #include "core/svr/incremental.h"
 #include "core/svr/low_rank_svr.h"
+#include "core/svr/primal_newton.h"
+#include "core/svr/smo.h"
 
 namespace {
 
@@ -65,8 +71,10 @@ std::vector<Sample> bicycle_stream(long n, unsigned seed) {
 struct Run {
   std::string name;
   std::unique_ptr<BellmanSampleStore> store;
-  std::unique_ptr<svr::OnlineSvr> svr;
+  std::unique_ptr<svr::OnlineSvr> svr;  // null for the batch solvers
   double total_s = 0.0;
+  Index n_support = 0;
+  svr::Status status = svr::Status::converged;
   bool stopped = false;
 };
 
@@ -76,7 +84,9 @@ Run make_run(const std::string& spec, int dim) {
   svr::ProblemSettings p;
   p.epsilon = 0.01;
   Run r{spec, std::make_unique<BellmanSampleStore>(StateActionRbf::isotropic(dim, g_sigma)), nullptr};
-  if (spec == "exact") {
+  if (spec == "batch" || spec == "primal") {
+    r.store.reset();
+  } else if (spec == "exact") {
     r.svr = std::make_unique<svr::IncrementalSvr>(*r.store, p);
   } else if (spec == "tolerance") {
     r.svr = std::make_unique<svr::DecompositionSvr>(*r.store, p);
@@ -85,7 +95,7 @@ Run make_run(const std::string& spec, int dim) {
     ls.rank = std::atol(spec.c_str() + 9);
     r.svr = std::make_unique<svr::LowRankSvr>(*r.store, p, ls);
   } else {
-    std::fprintf(stderr, "--solvers: %s: must be exact, tolerance or low_rank:M\n", spec.c_str());
+    std::fprintf(stderr, "--solvers: %s: must be batch, exact, tolerance, primal or low_rank:M\n", spec.c_str());
     std::exit(2);
   }
   return r;
@@ -114,6 +124,43 @@ double feed(Run& run, const std::vector<Sample>& stream, long from, long to) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// The first n samples as one batch problem: their Bellman kernel and targets.
+svr::Solution solve_batch(const std::string& name, const std::vector<Sample>& stream, long n) {
+  const int dim = static_cast<int>(stream.front().terms.front().first.size());
+  BellmanExpansionBuilder builder(dim);
+  svr::Problem p;
+  p.target.resize(n);
+  p.box = Vector::Constant(n, 10.0);
+  for (long k = 0; k < n; ++k) {
+    const Sample& s = stream[static_cast<size_t>(k)];
+    std::vector<std::pair<Index, double>> terms;
+    for (const auto& [z, coef] : s.terms) terms.emplace_back(builder.point(z), coef);
+    builder.add_sample(terms);
+    p.target(k) = s.r;
+  }
+  const BellmanKernel kernel(StateActionRbf::isotropic(dim, g_sigma), std::move(builder).build());
+  p.bias_coef = kernel.expansion().bias_coefficients();
+  if (name == "batch") return svr::solve_smo(kernel, p);
+  return svr::solve_primal_newton(kernel, p);
+}
+
+// Brings the run to the solution at n = to: the kept solvers are fed [from, to), the batch ones
+// solve [0, to); returns the seconds taken.
+double advance(Run& run, const std::vector<Sample>& stream, long from, long to) {
+  if (run.svr) {
+    const double s = feed(run, stream, from, to);
+    const svr::Info info = run.svr->info();
+    run.n_support = info.n_support();
+    run.status = info.status;
+    return s;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const svr::Solution sol = solve_batch(run.name, stream, to);
+  run.n_support = sol.info.n_support();
+  run.status = sol.info.status;
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 void count_landmarks(const std::vector<Sample>& stream, const std::vector<std::string>& tolerances) {
   const Index dim = stream.front().terms.front().first.size();
   Matrix pts(static_cast<Index>(stream.size()), dim);
@@ -129,7 +176,7 @@ void count_landmarks(const std::vector<Sample>& stream, const std::vector<std::s
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string sizes = "1000,5000,10000", solvers = "exact,tolerance,low_rank:200,low_rank:400";
+  std::string sizes = "1000,5000,10000", solvers = "batch,exact,primal,low_rank:200";
   std::string landmarks;
   double max_seconds = 600.0;
   unsigned seed = 1;
@@ -155,23 +202,23 @@ int main(int argc, char** argv) {
   std::vector<Run> runs;
   const int dim = static_cast<int>(stream.front().terms.front().first.size());
   for (const std::string& s : split(solvers)) runs.push_back(make_run(s, dim));
-  std::printf("| window | solver | ms per sample | ratio to exact | |S ∪ E| | status |\n|---|---|---|---|---|---|\n");
+  std::printf("| n | solver | s to the solution at n | ratio to batch SMO | ms per sample, window | |S ∪ E| | status |\n"
+              "|---|---|---|---|---|---|---|\n");
   long from = 0;
   for (const long to : ns) {
-    double exact_ms = 0.0;
+    double batch_s = 0.0;
     for (Run& run : runs) {
       if (run.stopped) {
-        std::printf("| %ld-%ld | %s | - | - | - | stopped after %.0f s |\n", from, to, run.name.c_str(), run.total_s);
+        std::printf("| %ld | %s | - | - | - | - | stopped after %.0f s |\n", to, run.name.c_str(), run.total_s);
         continue;
       }
-      const double s = feed(run, stream, from, to);
-      run.total_s += s;
-      const double ms = 1e3 * s / static_cast<double>(to - from);
-      if (run.name == "exact") exact_ms = ms;
-      const svr::Info info = run.svr->info();
-      std::printf("| %ld-%ld | %s | %.3g | %s | %ld | %s |\n", from, to, run.name.c_str(), ms,
-                  exact_ms > 0 ? std::to_string(ms / exact_ms).substr(0, 5).c_str() : "-", static_cast<long>(info.n_support()),
-                  svr::to_string(info.status).c_str());
+      const double s = advance(run, stream, from, to);
+      run.total_s = run.svr ? run.total_s + s : s;
+      if (run.name == "batch") batch_s = s;
+      const std::string window = run.svr ? std::to_string(1e3 * s / static_cast<double>(to - from)).substr(0, 6) : "";
+      std::printf("| %ld | %s | %.4g | %s | %s | %ld | %s |\n", to, run.name.c_str(), run.total_s,
+                  batch_s > 0 ? std::to_string(run.total_s / batch_s).substr(0, 6).c_str() : "-", window.c_str(),
+                  static_cast<long>(run.n_support), svr::to_string(run.status).c_str());
       std::fflush(stdout);
       run.stopped = run.total_s > max_seconds;
     }

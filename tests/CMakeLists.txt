@@ -116,6 +116,12 @@ add_test(NAME low_rank_agreement_smoke COMMAND sh -c "rm -rf '${lra_dir}' && pyt
 set_tests_properties(low_rank_agreement_smoke PROPERTIES LABELS smoke
                      PASS_REGULAR_EXPRESSION "\\| pendulum \\| exact \\| confirm \\(1\\) \\|.*\\| bicycle \\| 40 \\| screen \\(1\\) \\|")
 
+# The solver study, small: the chain walk's 30 runs, the offline pendulum on 50 trials (batch, primal).
+set(ss_dir ${CMAKE_CURRENT_BINARY_DIR}/solver_study_smoke)
+add_test(NAME solver_study_smoke COMMAND sh -c "rm -rf '${ss_dir}' && python3 '${PROJECT_SOURCE_DIR}/experiments/scripts/solver_study.py' --bin '$<TARGET_FILE:apibrm>' --smoke --threads 1 --work '${ss_dir}/work' --results '${ss_dir}/results'")
+set_tests_properties(solver_study_smoke PROPERTIES LABELS smoke
+                     PASS_REGULAR_EXPRESSION "\\| chain_walk_8 \\| low_rank \\| 10 \\| loss: [0-9.e-]+ ± [0-9.e-]+ \\| same policy on 10 of 10 seeds \\|.*\\| lagoudakis_parr \\| primal \\| 2 \\|")
+
 # No function in the library or the tool longer than 80 lines.
 add_test(NAME function_length COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/function_length.py --max 80 core config theory_checks experiments app
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -33,7 +33,10 @@ from continuous_seeds import mean_ci  # noqa: E402  (the study scripts' Student 
 ROOT = os.path.dirname(os.path.dirname(HERE))
 CONFIGS = os.path.join(ROOT, "experiments", "configs")
 TABLES = ["sweep.json", "sweep.csv", "summary.csv", "selection.csv"]
-LOW_RANK = ["online.solver=low_rank", "online.check_exact=true"]
+# online.rank_tolerance = 1e-6, so that m binds: at the default 1e-3 the rule stops at 66 landmarks
+# on the pendulum's 10 000 samples whatever online.rank is (0.97-0.98 greedy agreement on the
+# screening seeds), and the sweep over m would repeat one run.
+LOW_RANK = ["online.solver=low_rank", "online.check_exact=true", "online.rank_tolerance=1e-6"]
 AGREEMENT = 0.99
 THREADS = 0  # --threads: each run's (0: the cores divided by --jobs)
 
