@@ -17,11 +17,9 @@ usage: low_rank_agreement.py --bin build/release/apibrm [--setups pendulum,bicyc
                              [--work /tmp/low_rank_agreement] [--results docs/results/low_rank_agreement]
                              [--smoke] [--table]
 """
-import argparse
 import csv
 import math
 import os
-import shutil
 import statistics
 import subprocess
 import sys
@@ -29,6 +27,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 from continuous_seeds import mean_ci  # noqa: E402  (the study scripts' Student t interval)
+from study_common import continue_from, record, run_setups, study_parser  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(HERE))
 CONFIGS = os.path.join(ROOT, "experiments", "configs")
@@ -65,14 +64,6 @@ def sweep(binary, config, sets, extra, out, jobs):
     return subprocess.run(cmd).returncode
 
 
-def record(src, dst):
-    os.makedirs(dst, exist_ok=True)
-    for t in TABLES:
-        if os.path.exists(os.path.join(src, t)):
-            shutil.copyfile(os.path.join(src, t), os.path.join(dst, t) + ".tmp")
-            os.replace(os.path.join(dst, t) + ".tmp", os.path.join(dst, t))
-
-
 def chosen_rank(results, name):
     """The m the screening chose, or None when no m reached the agreement."""
     path = os.path.join(results, name, "selection.csv")
@@ -87,16 +78,14 @@ def chosen_rank(results, name):
 def run_setup(args, name):
     u = SETUPS[name]
     work, results = os.path.join(args.work, name), os.path.join(args.results, name)
-    os.makedirs(work, exist_ok=True)
-    if not os.path.exists(os.path.join(work, "sweep.csv")) and os.path.exists(os.path.join(results, "sweep.csv")):
-        shutil.copyfile(os.path.join(results, "sweep.csv"), os.path.join(work, "sweep.csv"))
+    continue_from(work, results)
     select = f"rank_last:min,exact_agreement_last>={u.get('agreement', AGREEMENT):g}"
     extra = ["--grid", f"online.rank={u['ranks']}", "--seeds", u["screen"], "--select", select,
              "--confirm-seeds", u["confirm"]]
     for s in LOW_RANK:
         extra += ["--set", s]
     rc = sweep(args.bin, u["config"], u["sets"], extra, work, args.jobs)
-    record(work, results)
+    record(work, results, TABLES)
     if rc != 0:
         sys.exit(f"low_rank_agreement.py: the sweep of {name} exited {rc}")
     if chosen_rank(args.results, name) is None:
@@ -104,7 +93,7 @@ def run_setup(args, name):
         return
     exact = name + "_exact"
     rc = sweep(args.bin, u["config"], u["sets"], ["--seeds", u["confirm"]], os.path.join(args.work, exact), args.jobs)
-    record(os.path.join(args.work, exact), os.path.join(args.results, exact))
+    record(os.path.join(args.work, exact), os.path.join(args.results, exact), TABLES)
     if rc != 0:
         sys.exit(f"low_rank_agreement.py: the exact sweep of {name} exited {rc}")
 
@@ -151,15 +140,8 @@ def table(results):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--bin", default=os.path.join(ROOT, "build", "release", "apibrm"))
-    ap.add_argument("--setups", default=",".join(SETUPS))
-    ap.add_argument("--jobs", type=int, default=1)
-    ap.add_argument("--work", default="/tmp/low_rank_agreement")
-    ap.add_argument("--results", default=os.path.join(ROOT, "docs", "results", "low_rank_agreement"))
-    ap.add_argument("--threads", type=int, default=0, help="threads of each run (0: the cores divided by --jobs)")
-    ap.add_argument("--smoke", action="store_true", help="the small version of every set-up (the test suite's)")
-    ap.add_argument("--table", action="store_true", help="print the agreement table from --results and run nothing")
+    ap = study_parser(__doc__, SETUPS, "/tmp/low_rank_agreement", "low_rank_agreement",
+                      "print the agreement table from --results and run nothing")
     args = ap.parse_args()
     if args.table:
         print(table(args.results))
@@ -170,10 +152,7 @@ def main():
     if args.smoke:
         for u in SETUPS.values():
             u.update(SMOKE)
-    for name in args.setups.split(","):
-        if name not in SETUPS:
-            sys.exit(f"low_rank_agreement.py: --setups {name}: must be one of {', '.join(SETUPS)}")
-        run_setup(args, name)
+    run_setups("low_rank_agreement.py", args.setups, SETUPS, lambda name: run_setup(args, name))
     print(table(args.results))
 
 

@@ -19,10 +19,8 @@ the batch solver's.
 usage: solver_study.py --bin build/release/apibrm [--setups chain_walk_8,lagoudakis_parr] [--jobs 1]
                        [--threads 0] [--work /tmp/solver_study] [--results docs/results/solvers] [--table] [--smoke]
 """
-import argparse
 import csv
 import os
-import shutil
 import statistics
 import subprocess
 import sys
@@ -30,6 +28,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 from continuous_seeds import mean_ci  # noqa: E402  (the study scripts' Student t interval)
+from study_common import continue_from, record, run_setups, study_parser  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(HERE))
 CONFIGS = os.path.join(ROOT, "experiments", "configs")
@@ -51,9 +50,7 @@ SETUPS = {
 def run_setup(args, name):
     u = SETUPS[name]
     work, results = os.path.join(args.work, name), os.path.join(args.results, name)
-    os.makedirs(work, exist_ok=True)
-    if not os.path.exists(os.path.join(work, "sweep.csv")) and os.path.exists(os.path.join(results, "sweep.csv")):
-        shutil.copyfile(os.path.join(results, "sweep.csv"), os.path.join(work, "sweep.csv"))
+    continue_from(work, results)
     grid = "api.solver=" + ",".join(f'"{s}"' for s in u["solvers"])
     cmd = [args.bin, "sweep", os.path.join(CONFIGS, u["config"] + ".toml"), "--grid", grid, "--seeds", u["seeds"]]
     for s in u["sets"]:
@@ -61,11 +58,7 @@ def run_setup(args, name):
     cmd += ["--jobs", str(args.jobs), "--threads", str(args.threads), "--out", work]
     print(" ".join(cmd), flush=True)
     rc = subprocess.run(cmd).returncode
-    os.makedirs(results, exist_ok=True)
-    for t in TABLES:
-        if os.path.exists(os.path.join(work, t)):
-            shutil.copyfile(os.path.join(work, t), os.path.join(results, t) + ".tmp")
-            os.replace(os.path.join(results, t) + ".tmp", os.path.join(results, t))
+    record(work, results, TABLES)
     if rc != 0:
         sys.exit(f"solver_study.py: the sweep of {name} exited {rc}")
 
@@ -108,15 +101,7 @@ def table(results):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--bin", default=os.path.join(ROOT, "build", "release", "apibrm"))
-    ap.add_argument("--setups", default=",".join(SETUPS))
-    ap.add_argument("--jobs", type=int, default=1)
-    ap.add_argument("--threads", type=int, default=0, help="threads of each run (0: the cores divided by --jobs)")
-    ap.add_argument("--work", default="/tmp/solver_study")
-    ap.add_argument("--results", default=os.path.join(ROOT, "docs", "results", "solvers"))
-    ap.add_argument("--table", action="store_true", help="print §8's table from --results and run nothing")
-    ap.add_argument("--smoke", action="store_true", help="the small version of every set-up (the test suite's)")
+    ap = study_parser(__doc__, SETUPS, "/tmp/solver_study", "solvers", "print §8's table from --results and run nothing")
     args = ap.parse_args()
     if args.smoke:
         for name, small in SMOKE.items():
@@ -124,10 +109,7 @@ def main():
             SETUPS[name]["sets"] = SETUPS[name]["sets"] + small["extra"]
     if not args.table:
         args.bin = os.path.abspath(args.bin)
-        for name in args.setups.split(","):
-            if name not in SETUPS:
-                sys.exit(f"solver_study.py: --setups {name}: must be one of {', '.join(SETUPS)}")
-            run_setup(args, name)
+        run_setups("solver_study.py", args.setups, SETUPS, lambda name: run_setup(args, name))
     print(table(args.results))
 
 

@@ -1,0 +1,46 @@
+"""What the solver studies share (low_rank_agreement.py, solver_study.py): their command line, and
+the recorded tables that a study continues from and copies back."""
+import argparse
+import os
+import shutil
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def study_parser(doc, setups, work, results, table_help):
+    """--bin, --setups, --jobs, --threads, --work, --results, --table, --smoke."""
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--bin", default=os.path.join(ROOT, "build", "release", "apibrm"))
+    ap.add_argument("--setups", default=",".join(setups))
+    ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--threads", type=int, default=0, help="threads of each run (0: the cores divided by --jobs)")
+    ap.add_argument("--work", default=work)
+    ap.add_argument("--results", default=os.path.join(ROOT, "docs", "results", results))
+    ap.add_argument("--table", action="store_true", help=table_help)
+    ap.add_argument("--smoke", action="store_true", help="the small version of every set-up (the test suite's)")
+    return ap
+
+
+def continue_from(work, results):
+    """A fresh work folder starts from the recorded sweep.csv, so that the sweep makes only the missing runs."""
+    os.makedirs(work, exist_ok=True)
+    if not os.path.exists(os.path.join(work, "sweep.csv")) and os.path.exists(os.path.join(results, "sweep.csv")):
+        shutil.copyfile(os.path.join(results, "sweep.csv"), os.path.join(work, "sweep.csv"))
+
+
+def record(src, dst, tables):
+    """Copies the tables from a sweep's folder to the recorded one, each atomically."""
+    os.makedirs(dst, exist_ok=True)
+    for t in tables:
+        if os.path.exists(os.path.join(src, t)):
+            shutil.copyfile(os.path.join(src, t), os.path.join(dst, t) + ".tmp")
+            os.replace(os.path.join(dst, t) + ".tmp", os.path.join(dst, t))
+
+
+def run_setups(script, names, setups, run):
+    """run(name) for each of the comma-separated names, each checked against setups first."""
+    for name in names.split(","):
+        if name not in setups:
+            raise SystemExit(f"{script}: --setups {name}: must be one of {', '.join(setups)}")
+    for name in names.split(","):
+        run(name)
