@@ -114,7 +114,7 @@ set_tests_properties(primal_delta_table PROPERTIES LABELS smoke)
 set(lra_dir ${CMAKE_CURRENT_BINARY_DIR}/low_rank_agreement_smoke)
 add_test(NAME low_rank_agreement_smoke COMMAND sh -c "rm -rf '${lra_dir}' && python3 '${PROJECT_SOURCE_DIR}/experiments/scripts/low_rank_agreement.py' --bin '$<TARGET_FILE:apibrm>' --smoke --work '${lra_dir}/work' --results '${lra_dir}/results'")
 set_tests_properties(low_rank_agreement_smoke PROPERTIES LABELS smoke
-                     PASS_REGULAR_EXPRESSION "\\| pendulum \\| exact \\| confirm \\(1\\) \\|.*\\| bicycle \\| 40 \\| screen \\(1\\) \\|")
+                     PASS_REGULAR_EXPRESSION "\\| pendulum \\| exact solver \\| confirm \\(1\\) \\|.*\\| bicycle \\| rank 40: 40 \\| screen \\(1\\) \\|")
 
 # The solver study, small: the chain walk's 30 runs, the offline pendulum on 50 trials (batch, primal).
 set(ss_dir ${CMAKE_CURRENT_BINARY_DIR}/solver_study_smoke)

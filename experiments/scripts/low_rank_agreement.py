@@ -1,12 +1,14 @@
 #!/usr/bin/python3
 """The low-rank solver against the exact one (DEVIATIONS I7): the agreement table against m.
 
-For each set-up one `apibrm sweep` over online.rank with online.check_exact = true, so that every
+For each set-up one `apibrm sweep` over the landmark rule (online.rank_tolerance with m uncapped on
+the pendulum, online.rank on the bicycle, whose kernel is so near full rank that the cap binds at
+every tolerance) with online.check_exact = true, so that every
 run also solves the exact dual on the same samples and its manifest gives the greedy agreement on
 the evaluation states (exact_agreement_last: S0 and the policy slice), on the visited states
 (exact_agreement_visited_last) and max |Q - Q_exact| over the samples (exact_q_gap_last). The
-screening seeds choose m: the smallest m whose mean agreement reaches 0.99
-(`--select rank_last:min,exact_agreement_last>=0.99`). That m is confirmed on seeds that took no
+screening seeds choose the cell with the fewest landmarks m (rank_last) whose mean agreement reaches
+0.99 (`--select rank_last:min,exact_agreement_last>=0.99`). That cell is confirmed on seeds that took no
 part in choosing it, and the exact solver alone runs on the same confirmation seeds (a second
 sweep, `NAME_exact`), so that the scores can be compared seed by seed.
 
@@ -32,24 +34,25 @@ from study_common import continue_from, record, run_setups, study_parser  # noqa
 ROOT = os.path.dirname(os.path.dirname(HERE))
 CONFIGS = os.path.join(ROOT, "experiments", "configs")
 TABLES = ["sweep.json", "sweep.csv", "summary.csv", "selection.csv"]
-# online.rank_tolerance = 1e-6, so that m binds: at the default 1e-3 the rule stops at 66 landmarks
-# on the pendulum's 10 000 samples whatever online.rank is (0.97-0.98 greedy agreement on the
-# screening seeds), and the sweep over m would repeat one run.
-LOW_RANK = ["online.solver=low_rank", "online.check_exact=true", "online.rank_tolerance=1e-6"]
+LOW_RANK = ["online.solver=low_rank", "online.check_exact=true"]
 AGREEMENT = 0.99
 THREADS = 0  # --threads: each run's (0: the cores divided by --jobs)
 
-# A small version of every set-up for the test suite (--smoke): 300 samples, two ranks, seeds 1 and
+# A small version of every set-up for the test suite (--smoke): 300 samples, two cells, seeds 1 and
 # 2, and agreement 0.5, so that the confirmation and the exact sweep run too.
-SMOKE = {"agreement": 0.5, "ranks": "10,40", "sets": ["online.steps=300", "online.explore_end_step=100", "evaluation.every=0"],
+SMOKE = {"agreement": 0.5, "grid": "online.rank=10,40", "sets": ["online.steps=300", "online.explore_end_step=100", "evaluation.every=0"],
          "screen": "1", "confirm": "2"}
 
 # The pendulum at its full 10 000 samples; the bicycle at 10 000 samples (100 s of its 500 s), where
 # the exact solver beside it still fits in a sitting.
 SETUPS = {
-    "pendulum": {"config": "inverted_pendulum_online", "ranks": "25,50,100,200,400", "sets": [],
+# The pendulum's m is set by the tolerance: a cap fills the basis with the first points to arrive
+# (at online.rank_tolerance = 1e-6, m = 50 agrees on 0.47-0.74 of the states; at 1e-3 the rule
+# stops at 66 landmarks spread over the data, which agree on 0.97-0.98).
+    "pendulum": {"config": "inverted_pendulum_online", "grid": "online.rank_tolerance=1e-2,1e-3,1e-4,1e-5",
+                 "sets": ["online.rank=5000"],
                  "screen": "1-3", "confirm": "11-20"},
-    "bicycle": {"config": "bicycle_balance_online", "ranks": "200,800,1600",
+    "bicycle": {"config": "bicycle_balance_online", "grid": "online.rank=200,800,1600",
                 "sets": ["online.steps=10000", "online.explore_end_step=4000", "evaluation.every=0"],
                 "screen": "1", "confirm": "11-20"},
 }
@@ -65,13 +68,13 @@ def sweep(binary, config, sets, extra, out, jobs):
 
 
 def chosen_rank(results, name):
-    """The m the screening chose, or None when no m reached the agreement."""
+    """The cell the screening chose, or None when no cell reached the agreement."""
     path = os.path.join(results, name, "selection.csv")
     if not os.path.exists(path):
         return None
     for row in csv.DictReader(open(path)):
         if row["role"] == "metric" and row["cell"]:
-            return row["cell"].split("=", 1)[1]
+            return row["cell"]
     return None
 
 
@@ -80,7 +83,7 @@ def run_setup(args, name):
     work, results = os.path.join(args.work, name), os.path.join(args.results, name)
     continue_from(work, results)
     select = f"rank_last:min,exact_agreement_last>={u.get('agreement', AGREEMENT):g}"
-    extra = ["--grid", f"online.rank={u['ranks']}", "--seeds", u["screen"], "--select", select,
+    extra = ["--grid", u["grid"], "--seeds", u["screen"], "--select", select,
              "--confirm-seeds", u["confirm"]]
     for s in LOW_RANK:
         extra += ["--set", s]
@@ -89,7 +92,7 @@ def run_setup(args, name):
     if rc != 0:
         sys.exit(f"low_rank_agreement.py: the sweep of {name} exited {rc}")
     if chosen_rank(args.results, name) is None:
-        print(f"== {name}: no m of {u['ranks']} reached the agreement; no confirmation", flush=True)
+        print(f"== {name}: no cell of {u['grid']} reached the agreement; no confirmation", flush=True)
         return
     exact = name + "_exact"
     rc = sweep(args.bin, u["config"], u["sets"], ["--seeds", u["confirm"]], os.path.join(args.work, exact), args.jobs)
@@ -110,19 +113,21 @@ def fmt(v, digits=3):
 
 
 def table(results):
-    """README's table: per set-up and m, the screening seeds' agreement, then the confirmation."""
-    out = ["| set-up | m | phase (seeds) | greedy agreement, evaluation states (min) | visited states | max \\|Q̂ − Q̂_exact\\| | score | support fraction | wall s |",
+    """README's table: per set-up and cell (its mean m), the screening seeds' agreement, then the confirmation."""
+    out = ["| set-up | cell: m | phase (seeds) | greedy agreement, evaluation states (min) | visited states | max \\|Q̂ − Q̂_exact\\| | score | support fraction | wall s |",
            "|---|---|---|---|---|---|---|---|---|"]
-    for name in SETUPS:
+    for name, u in SETUPS.items():
+        key = u["grid"].split("=", 1)[0]
         for phase in ("screen", "confirm"):
-            by_rank = {}
+            by_cell = {}
             for r in rows_of(results, name, phase):
-                by_rank.setdefault(int(float(r["online.rank"])) if r.get("online.rank") else None, []).append(r)
-            for m in sorted(k for k in by_rank if k is not None):
-                rs = by_rank[m]
+                if r.get(key):
+                    by_cell.setdefault(float(r[key]), []).append(r)
+            for v in sorted(by_cell, reverse=key.endswith("tolerance")):
+                rs = by_cell[v]
                 col = lambda k: [float(r[k]) for r in rs if r.get(k)]
                 agree = col("exact_agreement_last")
-                out.append(f"| {name} | {m} | {phase} ({len(rs)}) | {fmt(statistics.fmean(agree))} ({fmt(min(agree))}) | "
+                out.append(f"| {name} | {key.split('.')[-1]} {v:g}: {fmt(statistics.fmean(col('rank_last')))} | {phase} ({len(rs)}) | {fmt(statistics.fmean(agree))} ({fmt(min(agree))}) | "
                            f"{fmt(statistics.fmean(col('exact_agreement_visited_last')))} | {fmt(max(col('exact_q_gap_last')))} | "
                            f"{fmt(statistics.fmean(col('score')))} | {fmt(statistics.fmean(col('support_fraction_last')))} | "
                            f"{fmt(statistics.fmean(col('wall_s')))} |")
@@ -133,7 +138,7 @@ def table(results):
             seeds = sorted(set(e) & set(lows), key=int)
             em, eh = mean_ci([e[s] for s in seeds])
             dm, dh = mean_ci([lows[s] - e[s] for s in seeds])
-            out.append(f"| {name} | exact | confirm ({len(seeds)}) | | | | {fmt(em)} ± {fmt(eh, 2)} (low-rank − exact: "
+            out.append(f"| {name} | exact solver | confirm ({len(seeds)}) | | | | {fmt(em)} ± {fmt(eh, 2)} (low-rank − exact: "
                        f"{fmt(dm)} ± {fmt(dh, 2)}) | {fmt(statistics.fmean(float(r['support_fraction_last']) for r in exact))} | "
                        f"{fmt(statistics.fmean(float(r['wall_s']) for r in exact))} |")
     return "\n".join(out)
