@@ -46,6 +46,7 @@ class Newton {
 
   // Minimises P for `loss` from the current point, counting Newton steps in `iterations`.
   Status minimise(const EpsDeltaLoss& loss, long& iterations) {
+    bool restarted = false;
     for (;;) {
       const Vector z = residual();
       if (stationarity(loss, z) <= s_.tolerance) return Status::converged;
@@ -62,7 +63,13 @@ class Newton {
       b_ += rho * hb;
       const bool moved_b = search_bias(loss);
       if (rho == 1.0 && same_parts(loss, z, residual())) return Status::converged;  // finite termination
-      if (rho == 0.0 && !moved_b) return Status::numerical_failure;                              // no descent left
+      if (rho > 0.0 || moved_b) {
+        restarted = false;
+      } else if (restarted || !representer_restart(loss)) {
+        return Status::numerical_failure;  // no descent left, in β nor in its representer form
+      } else {
+        restarted = true;
+      }
     }
   }
 
@@ -70,6 +77,13 @@ class Newton {
 
  private:
   Vector residual() const { return f_ + b_ * p_.bias_coef - p_.target; }
+  double objective(const EpsDeltaLoss& loss) const {  // P(β, b) from the kept f = K̃β
+    const Vector z = residual();
+    double value = 0.5 * beta_.dot(f_);
+    for (Index t = 0; t < n_; ++t) value += p_.box(t) * loss.value(z(t));
+    return value;
+  }
+  bool representer_restart(const EpsDeltaLoss& loss);
   Vector newton_target(const EpsDeltaLoss& loss, const Vector& z, double& bias_target);
   bool search_bias(const EpsDeltaLoss& loss);
   double stationarity(const EpsDeltaLoss& loss, const Vector& z) const;
@@ -137,6 +151,26 @@ Vector Newton::newton_target(const EpsDeltaLoss& loss, const Vector& z, double& 
   }
   for (Index i = 0; i < m; ++i) target(q[static_cast<size_t>(i)]) = beta_q(i);
   return target;
+}
+
+// When K̃ is singular (nearly so on the Bellman kernels of §5.6) the premultiplied step can stall at
+// a β that is not the representer of its own f: the step's directional derivative (β + Cℓ̃')ᵀK̃h
+// rounds to zero while β_t ≠ −C_t ℓ̃'(z_t) (the stationarity measure stays near 2ε). Then β is
+// replaced by that representer, −C_t ℓ̃'(z_t) at the current z, kept unless P rises; true when
+// kept, so that the Newton steps go on from it.
+bool Newton::representer_restart(const EpsDeltaLoss& loss) {
+  const double before = objective(loss);
+  const Vector z = residual();
+  Vector beta(n_);
+  for (Index t = 0; t < n_; ++t) beta(t) = -p_.box(t) * loss.derivative(z(t));
+  if (beta == beta_) return false;
+  Vector old_beta = beta_, old_f = f_;
+  beta_ = beta;
+  f_ = times_k(beta_);
+  if (objective(loss) <= before) return true;
+  beta_ = std::move(old_beta);
+  f_ = std::move(old_f);
+  return false;
 }
 
 // The exact minimisation of P over b alone; true when b moved.

@@ -20,7 +20,10 @@ namespace {
 
 constexpr double kTau = 1e-12;  // LIBSVM's TAU: floor of the curvature along the working pair
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr Index kPolishMaxFree = 2000;  // a polish factorises a (|F| + 1)² matrix: skipped above this
+// A polish factorises a (|F| + 1)² matrix once per round, up to |F| rounds: skipped above this. At
+// |F| = 2000 (the bicycle's Bellman problems, n = 5000) one polish costs minutes and SMO spends its
+// time there; the pendulum's hard problems have |F| well below 500.
+constexpr Index kPolishMaxFree = 500;
 
 // The solver state. Variable (t, +) is α_t with y = +1, (t, −) is α*_t with y = −1.
 // In the rescaled variables x̄ = c_t x the constraint is Σ y x̄ = 0 and the "value of b" that a

@@ -142,6 +142,35 @@ TEST(PrimalNewton, WarmStartAtTheAnswerStays) {
   EXPECT_LT((again.beta - p.beta).cwiseAbs().maxCoeff(), 1e-12);
 }
 
+// A singular K̃ (sample 0 repeated) leaves P flat along β_0 − β_n: a start there that is not the
+// representer of its own f has the optimal f, but the Newton step toward the representer changes
+// neither f nor P, so the step cannot be taken. The solver then replaces β by the representer
+// −C_t ℓ̃'(z_t) at the current z and stops at the answer (the 1000-episode pendulum of §5.6 stalled
+// that way, at a stationarity of 2ε).
+TEST(PrimalNewton, ASingularKernelStallsNotTheSolver) {
+  Data d = make(80, 4, true, true);
+  const Index n = d.k.rows();
+  Matrix k(n + 1, n + 1);
+  k.topLeftCorner(n, n) = d.k;
+  k.row(n).head(n) = d.k.row(0);
+  k.col(n).head(n) = d.k.col(0);
+  k(n, n) = d.k(0, 0);
+  d.k = k;
+  for (Vector* v : {&d.problem.target, &d.problem.bias_coef, &d.problem.box}) {
+    v->conservativeResize(n + 1);
+    (*v)(n) = (*v)(0);
+  }
+  const double delta = d.problem.settings.epsilon + 0.01;
+  const svr::Solution p = primal(d, delta);
+  EXPECT_NEAR(p.beta(0), p.beta(n), 1e-9);
+  svr::PrimalStart start{p.beta, p.bias};
+  start.beta(0) += 0.5 * d.problem.box(0);
+  start.beta(n) -= 0.5 * d.problem.box(0);
+  const svr::Solution again = primal(d, delta, &start);
+  EXPECT_LE(again.info.kkt_violation, 1e-11);
+  EXPECT_LT((again.beta - p.beta).cwiseAbs().maxCoeff(), 1e-9);
+}
+
 TEST(PrimalNewton, WithoutContinuationTheSameAnswer) {
   const Data d = make(80, 3, true, true);
   svr::PrimalSettings s;
