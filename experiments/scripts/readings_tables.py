@@ -24,7 +24,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 from continuous_seeds import mean_ci  # noqa: E402
-from readings_study import CONFIGS, legend, stem  # noqa: E402
+from readings_study import CONFIGS, READING_CONFIGS, configs_of, legend, stem  # noqa: E402
 
 BEGIN, END = "<!-- readings-tables:begin -->", "<!-- readings-tables:end -->"
 TITLES = {
@@ -33,8 +33,10 @@ TITLES = {
     "car_on_hill_online": "Car on the hill, Method-2, 500 s (cap 300 steps, Ernst's 289 states; trajectory from (−0.5, 0))",
     "car_on_hill_online_local": "Car on the hill, Method-2, local, 100 s",
     "car_on_hill_growth": "Car on the hill, Method-3, 100 s",
-    "bicycle_balance_online": "Bicycle balancing, Method-2, 50 s of the thesis' 500 s (cap 5000 steps, 8 headings)",
-    "bicycle_ride_online": "Bicycle riding, Method-2, 50 s of the thesis' 500 s (cap 5000 steps; trajectory ≤ 50 000 steps)",
+    "bicycle_balance_online": "Bicycle balancing, Method-2, 50 s of the thesis' 500 s, the full 500 s under low_rank_500s (cap 5000 steps, 8 headings)",
+    "bicycle_ride_online": "Bicycle riding, Method-2, 50 s of the thesis' 500 s, the full 500 s under low_rank_500s (cap 5000 steps; trajectory ≤ 50 000 steps)",
+    "bicycle_balance_growth": "Bicycle balancing, Method-3, 500 s (cap 5000 steps, 8 headings)",
+    "bicycle_ride_growth": "Bicycle riding, Method-3, 500 s (cap 5000 steps; trajectory ≤ 50 000 steps)",
     "inverted_pendulum_lagoudakis_parr": "Pendulum, Method-1 (offline, K = 10) on the data of Lagoudakis & Parr (1000 trials ≤ 10 steps; 5 × 5 grid)",
 }
 COLUMNS = [("balancing_steps", "balancing steps"), ("survived_fraction", "survived"), ("goal_fraction", "goal (grid)"),
@@ -71,8 +73,14 @@ def table(results, config):
              "| reading | seeds | " + " | ".join(label for _, label in COLUMNS) + " |",
              "|---" * (len(COLUMNS) + 2) + "|"]
     for name in ["reference"] + readings(results):
+        if name != "reference" and config not in map(stem, configs_of(name)):
+            continue  # a reading run on other configs only
         rows = read_rows(os.path.join(results, name, config + ".seeds.csv"))
         label = "reference controller" if name == "reference" else name
+        if name in READING_CONFIGS:
+            label += " (the config's full length)"
+        if not rows and name == "reference" and config not in map(stem, CONFIGS):
+            continue  # no reference row for a config only such a reading runs
         if not rows:
             lines.append(f"| {label} | not run |" + " |" * len(COLUMNS))
             continue
@@ -81,7 +89,12 @@ def table(results, config):
 
 
 def block(results):
-    return "\n".join(table(results, stem(c)) for c in CONFIGS)
+    """A table per config of the matrix, then one per config only a reading with its own configs
+    runs (the bicycle's growth configs at 500 s), once that reading has recorded it."""
+    extra = [c for r in READING_CONFIGS.values() for c in r if c not in map(stem, CONFIGS)]
+    recorded = [c for c in dict.fromkeys(extra)
+                if any(os.path.exists(os.path.join(results, name, c + ".seeds.csv")) for name in READING_CONFIGS)]
+    return "\n".join(table(results, stem(c)) for c in list(CONFIGS) + recorded)
 
 
 def main():
