@@ -52,6 +52,11 @@ SETUPS = {
     "pendulum": {"config": "inverted_pendulum_online", "grid": "online.rank_tolerance=1e-2,1e-3,1e-4,1e-5",
                  "sets": ["online.rank=5000"],
                  "screen": "1-3", "confirm": "11-20"},
+    # The pendulum's chosen cell (1e-4, m = 88) screened at 0.994 and confirmed at 0.989 ± 0.003, below
+    # 0.99; the next denser cell (1e-5, m = 114, screened at 0.994) is screened and confirmed on seeds
+    # that took no part in either choice.
+    "pendulum_1e-5": {"config": "inverted_pendulum_online", "grid": "online.rank_tolerance=1e-5",
+                      "sets": ["online.rank=5000"], "screen": "21-30", "confirm": "31-40"},
     "bicycle": {"config": "bicycle_balance_online", "grid": "online.rank=200,800,1600",
                 "sets": ["online.steps=10000", "online.explore_end_step=4000", "evaluation.every=0"],
                 "screen": "1", "confirm": "11-20"},
