@@ -29,7 +29,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 from continuous_seeds import mean_ci  # noqa: E402  (the study scripts' Student t interval)
-from study_common import continue_from, record, run_setups, study_parser  # noqa: E402
+from study_common import continue_from, record, run_setups, study_parser, tables_block  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(HERE))
 CONFIGS = os.path.join(ROOT, "experiments", "configs")
@@ -153,6 +153,8 @@ def main():
     ap = study_parser(__doc__, SETUPS, "/tmp/low_rank_agreement", "low_rank_agreement",
                       "print the agreement table from --results and run nothing")
     args = ap.parse_args()
+    if tables_block(args, "low-rank-agreement", lambda: table(args.results)):
+        return
     if args.table:
         print(table(args.results))
         return

@@ -25,8 +25,8 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 from continuous_seeds import mean_ci  # noqa: E402
 from readings_study import CONFIGS, READING_CONFIGS, configs_of, legend, stem  # noqa: E402
+from study_common import write_block  # noqa: E402
 
-BEGIN, END = "<!-- readings-tables:begin -->", "<!-- readings-tables:end -->"
 TITLES = {
     "inverted_pendulum_online": "Pendulum, Method-2, 1000 s (cap 3000 steps, 5 × 5 grid)",
     "cart_pole_online": "Cart-pole, Method-2, 500 s (cap 3000 steps, 9 states)",
@@ -108,26 +108,11 @@ def main():
     if not target:
         sys.stdout.write(text)
         return
-    with open(target) as f:
-        doc = f.read()
-    if BEGIN not in doc or END not in doc:
-        sys.exit(f"{target}: no {BEGIN} ... {END} block")
-    head, rest = doc.split(BEGIN, 1)
-    _, tail = rest.split(END, 1)
-    new = head + BEGIN + "\n" + text + END + tail
     if args.check:
         with open(os.path.join(args.results, "readings.csv")) as f:
             if f.read() != legend():
                 sys.exit(f"readings_tables: {args.results}/readings.csv is not readings_study.py's list of readings")
-        if new != doc:
-            sys.exit(f"readings_tables: {target}'s tables are not the recorded data (regenerate: readings_tables.py --update {target})")
-        print(f"readings_tables: {target} agrees with {args.results}")
-        return
-    with open(target + ".tmp", "w") as f:
-        f.write(new)
-    os.replace(target + ".tmp", target)
-    print(f"readings_tables: {target} updated")
-
+    write_block(target, "readings-tables", text, check=bool(args.check))
 
 if __name__ == "__main__":
     main()

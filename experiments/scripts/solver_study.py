@@ -28,7 +28,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 from continuous_seeds import mean_ci  # noqa: E402  (the study scripts' Student t interval)
-from study_common import continue_from, record, run_setups, study_parser  # noqa: E402
+from study_common import continue_from, record, run_setups, study_parser, tables_block  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(HERE))
 CONFIGS = os.path.join(ROOT, "experiments", "configs")
@@ -103,6 +103,8 @@ def table(results):
 def main():
     ap = study_parser(__doc__, SETUPS, "/tmp/solver_study", "solvers", "print §8's table from --results and run nothing")
     args = ap.parse_args()
+    if tables_block(args, "solver-study", lambda: table(args.results)):
+        return
     if args.smoke:
         for name, small in SMOKE.items():
             SETUPS[name]["seeds"] = small["seeds"]

@@ -8,7 +8,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 
 
 def study_parser(doc, setups, work, results, table_help):
-    """--bin, --setups, --jobs, --threads, --work, --results, --table, --smoke."""
+    """--bin, --setups, --jobs, --threads, --work, --results, --table, --smoke, --update, --check."""
     ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--bin", default=os.path.join(ROOT, "build", "release", "apibrm"))
     ap.add_argument("--setups", default=",".join(setups))
@@ -18,7 +18,17 @@ def study_parser(doc, setups, work, results, table_help):
     ap.add_argument("--results", default=os.path.join(ROOT, "docs", "results", results))
     ap.add_argument("--table", action="store_true", help=table_help)
     ap.add_argument("--smoke", action="store_true", help="the small version of every set-up (the test suite's)")
+    ap.add_argument("--update", metavar="RESULTS.md", help="write the table into its block of RESULTS.md and run nothing")
+    ap.add_argument("--check", metavar="RESULTS.md", help="exit 1 when that block is not the recorded tables'")
     return ap
+
+
+def tables_block(args, name, table):
+    """--update / --check: the block NAME of the file from table(); true when one of them was given."""
+    if not (args.update or args.check):
+        return False
+    write_block(args.update or args.check, name, table(), check=bool(args.check))
+    return True
 
 
 def continue_from(work, results):
@@ -44,3 +54,24 @@ def run_setups(script, names, setups, run):
             raise SystemExit(f"{script}: --setups {name}: must be one of {', '.join(setups)}")
     for name in names.split(","):
         run(name)
+
+
+def write_block(path, name, text, check=False):
+    """Replaces the lines between <!-- NAME:begin --> and <!-- NAME:end --> in path by text (written
+    atomically); with check, exits 1 when they are not text already."""
+    begin, end = f"<!-- {name}:begin -->", f"<!-- {name}:end -->"
+    with open(path) as f:
+        doc = f.read()
+    if begin not in doc or end not in doc:
+        raise SystemExit(f"{path}: no {begin} ... {end} block")
+    head, rest = doc.split(begin, 1)
+    new = head + begin + "\n" + text.rstrip("\n") + "\n" + end + rest.split(end, 1)[1]
+    if check:
+        if new != doc:
+            raise SystemExit(f"{path}: the {name} block is not the recorded tables' (regenerate with --update {path})")
+        print(f"{path}: the {name} block agrees with the recorded tables")
+        return
+    with open(path + ".tmp", "w") as f:
+        f.write(new)
+    os.replace(path + ".tmp", path)
+    print(f"{path}: {name} block updated")
