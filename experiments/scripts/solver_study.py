@@ -9,7 +9,7 @@ set-up with the solver as its grid, so that every solver sees the same data (com
   the quantity is the loss max_s V*(s) - V^pi(s) of the learned policy.
 - lagoudakis_parr: the offline pendulum on the data of Lagoudakis & Parr at the grid search's
   confirmed cell (sigma 1, C 1, eps 0.01: the set-up in which the dual learns to balance,
-  docs/RESULTS.md §7), on its confirmation seeds 11-20, batch and primal; the quantity is the
+  docs/RESULTS.md §7), on its confirmation seeds 11-20, all three solvers; the quantity is the
   score of the final policy (evaluation.every_iteration = false: the final policy scored only).
 
 The tables go to RESULTS/SETUP/ (sweep.json, sweep.csv, summary.csv); --table prints §8's table
@@ -41,7 +41,7 @@ SMOKE = {"lagoudakis_parr": {"seeds": "11-12", "extra": ["sampling.episodes=50",
 SETUPS = {
     "chain_walk_8": {"config": "chain_walk_8", "solvers": ["batch", "primal", "low_rank"], "seeds": "1-10",
                      "sets": [], "metric": "loss"},
-    "lagoudakis_parr": {"config": "offline/inverted_pendulum_lagoudakis_parr", "solvers": ["batch", "primal"],
+    "lagoudakis_parr": {"config": "offline/inverted_pendulum_lagoudakis_parr", "solvers": ["batch", "primal", "low_rank"],
                         "seeds": "11-20", "metric": "score",
                         "sets": ["kernel.sigma=1", "svr.C=1", "svr.epsilon=0.01", "evaluation.every_iteration=false"]},
 }
