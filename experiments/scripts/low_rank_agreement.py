@@ -57,6 +57,12 @@ SETUPS = {
     # that took no part in either choice.
     "pendulum_1e-5": {"config": "inverted_pendulum_online", "grid": "online.rank_tolerance=1e-5",
                       "sets": ["online.rank=5000"], "screen": "21-30", "confirm": "31-40"},
+    # That cell screened at 0.989 (min 0.975) on seeds 21-30: no confirmation. The low-rank solver
+    # solves the smoothed primal (l_{eps,Delta}, Delta - eps = 1e-3 by default) and the exact one
+    # the eps-insensitive dual, so near-ties of Q flip whatever m is; Delta - eps = 1e-4 and 1e-5 at
+    # tolerance 1e-4, on seeds that took no part in any choice before.
+    "pendulum_delta": {"config": "inverted_pendulum_online", "grid": "svr.delta=0.0101,0.01001",
+                       "sets": ["online.rank=5000", "online.rank_tolerance=1e-4"], "screen": "41-43", "confirm": "51-60"},
     "bicycle": {"config": "bicycle_balance_online", "grid": "online.rank=200,800,1600",
                 "sets": ["online.steps=10000", "online.explore_end_step=4000", "evaluation.every=0"],
                 "screen": "1", "confirm": "11-20"},
