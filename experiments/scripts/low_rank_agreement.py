@@ -63,8 +63,9 @@ SETUPS = {
     # tolerance 1e-4, on seeds that took no part in any choice before.
     "pendulum_delta": {"config": "inverted_pendulum_online", "grid": "svr.delta=0.0101,0.01001",
                        "sets": ["online.rank=5000", "online.rank_tolerance=1e-4"], "screen": "41-43", "confirm": "51-60"},
+    # The bicycle at the pendulum's confirmed Delta - eps = 1e-5 (svr.delta = 0.01001).
     "bicycle": {"config": "bicycle_balance_online", "grid": "online.rank=200,800,1600",
-                "sets": ["online.steps=10000", "online.explore_end_step=4000", "evaluation.every=0"],
+                "sets": ["online.steps=10000", "online.explore_end_step=4000", "evaluation.every=0", "svr.delta=0.01001"],
                 "screen": "1", "confirm": "11-20"},
 }
 
