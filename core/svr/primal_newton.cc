@@ -257,16 +257,16 @@ Solution solve_primal_newton(const KernelMatrix& kernel, const Problem& problem,
   Newton newton(kernel, problem, settings);
   if (start) newton.start_at(*start);
   long iterations = 0;
-  Status status = Status::converged;
   if (!start && settings.continuation && !loss.quadratic_only()) {
     // Δ − ε from a tenth of the largest target down by factors of 10: each stage starts the next
     // where few samples change part (a cold start at a tiny Δ − ε puts every sample on the box).
+    // A stage is only a starting point: one that stalls hands its point on, and the status is the
+    // last stage's (the step budget is shared: once spent, every later stage stops at once).
     const double target_gap = loss.delta - loss.epsilon;
-    for (double gap = 0.1 * problem.target.cwiseAbs().maxCoeff(); gap > 10.0 * target_gap && status == Status::converged;
-         gap /= 10.0)
-      status = newton.minimise(EpsDeltaLoss{loss.epsilon, loss.epsilon + gap}, iterations);
+    for (double gap = 0.1 * problem.target.cwiseAbs().maxCoeff(); gap > 10.0 * target_gap; gap /= 10.0)
+      newton.minimise(EpsDeltaLoss{loss.epsilon, loss.epsilon + gap}, iterations);
   }
-  if (status == Status::converged) status = newton.minimise(loss, iterations);
+  const Status status = newton.minimise(loss, iterations);
   Solution sol = newton.solution(loss, status, iterations);
   sol.info.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();
   return sol;
