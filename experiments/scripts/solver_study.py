@@ -41,7 +41,7 @@ SMOKE = {"lagoudakis_parr": {"seeds": "11-12", "extra": ["sampling.episodes=50",
 SETUPS = {
     "chain_walk_8": {"config": "chain_walk_8", "solvers": ["batch", "primal", "low_rank"], "seeds": "1-10",
                      "sets": [], "metric": "loss"},
-    "lagoudakis_parr": {"config": "offline/inverted_pendulum_lagoudakis_parr", "solvers": ["batch", "primal", "low_rank"],
+    "lagoudakis_parr": {"config": "offline/inverted_pendulum_lagoudakis_parr", "solvers": ["batch", "low_rank", "primal"],
                         "seeds": "11-20", "metric": "score",
                         "sets": ["kernel.sigma=1", "svr.C=1", "svr.epsilon=0.01", "evaluation.every_iteration=false"]},
 }
