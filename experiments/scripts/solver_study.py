@@ -67,6 +67,11 @@ def fmt(v, digits=3):
     return f"{v:.{digits}g}"
 
 
+def pm(m, h):
+    """m ± h, or m alone when one seed leaves no interval."""
+    return fmt(m) if h != h else f"{fmt(m)} ± {fmt(h, 2)}"
+
+
 def table(results):
     out = ["| set-up | solver | seeds | quantity: mean ± 95 % | against batch, seed by seed | support fraction | wall s (mean) |",
            "|---|---|---|---|---|---|---|"]
@@ -92,10 +97,10 @@ def table(results):
                 vs = f"same policy on {sum(1 for s in common if rs[s][key] == batch[s][key])} of {len(common)} seeds"
             else:
                 dm, dh = mean_ci([float(rs[s][key]) - float(batch[s][key]) for s in common])
-                vs = f"{solver} − batch: {fmt(dm)} ± {fmt(dh, 2)} ({len(common)} seeds)"
+                vs = f"{solver} − batch: {pm(dm, dh)} ({len(common)} seed{'s' if len(common) > 1 else ''})"
             sf = [float(r["support_fraction_last"]) for r in rs.values() if r.get("support_fraction_last")]
             sup = fmt(statistics.fmean(sf)) if sf else ""
-            out.append(f"| {name} | {solver} | {len(rs)} | {u['metric']}: {fmt(m)} ± {fmt(h, 2)} | {vs} | {sup} | "
+            out.append(f"| {name} | {solver} | {len(rs)} | {u['metric']}: {pm(m, h)} | {vs} | {sup} | "
                        f"{fmt(statistics.fmean(float(r['wall_s']) for r in rs.values()))} |")
     return "\n".join(out)
 
