@@ -14,14 +14,21 @@ const std::string& experiment_method(const Config& c) {
   return method;
 }
 
+// The low-rank solver's keys, read for online.solver and api.solver alike: online.rank and
+// online.rank_tolerance, and Δ from svr.delta (an api field, the offline primal's; 0: ε + 10⁻³).
+namespace {
+void read_low_rank(const Config& c, svr::LowRankSettings& s) {
+  s.rank = c.integer("online.rank");
+  s.pivot_tolerance = c.number("online.rank_tolerance");
+  if (const double d = c.number("svr.delta"); d != 0.0) s.primal.delta = d;
+}
+}  // namespace
+
 ApiBrmOptions api_options(const Config& c, bool finite) {
   ApiBrmOptions o;
   for (const auto& f : api_fields()) f.read(c, o);
   for (const auto& f : evaluation_fields()) f.read(c, o.evaluation);
-  // api.solver = low_rank reads the online learner's landmark keys and the primal's Δ.
-  o.low_rank.rank = c.integer("online.rank");
-  o.low_rank.pivot_tolerance = c.number("online.rank_tolerance");
-  if (const double d = c.number("svr.delta"); d != 0.0) o.low_rank.primal.delta = d;
+  read_low_rank(c, o.low_rank);
   o.evaluation.formulation = formulation_of(c, finite);
   o.validate();
   return o;
@@ -32,8 +39,7 @@ OnlineOptions online_options(const Config& c, bool finite) {
   o.method = c.string("experiment.method") == "growth" ? OnlineMethod::growth : OnlineMethod::online;
   for (const auto& f : online_fields()) f.read(c, o);
   for (const auto& f : evaluation_fields()) f.read(c, o.evaluation);
-  // svr.delta is an api field (the offline primal's); the low-rank solver reads the same Δ.
-  if (const double d = c.number("svr.delta"); d != 0.0) o.low_rank.primal.delta = d;
+  read_low_rank(c, o.low_rank);
   o.evaluation.formulation = formulation_of(c, finite);
   o.validate();
   return o;
