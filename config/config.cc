@@ -203,6 +203,11 @@ std::string Config::hash() const {
       if (std::string_view(d.section) == c.section && std::string_view(d.name) == c.name) keep = keep || chosen(d);
     if (!keep && j.contains(c.section)) j[c.section].erase(c.name);
   }
+  // online.landmarks: its default (arrival, the rule before the key existed) leaves every hash as it
+  // was; the other choice counts where the low-rank solver reads it (where online.rank is left above).
+  if (j.contains("online") && j["online"].contains("landmarks") &&
+      (j["online"]["landmarks"] == "arrival" || !j["online"].contains("rank")))
+    j["online"].erase("landmarks");
   for (const unsigned char ch : j.dump()) {
     h ^= ch;
     h *= 1099511628211ULL;

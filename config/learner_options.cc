@@ -20,6 +20,7 @@ namespace {
 void read_low_rank(const Config& c, svr::LowRankSettings& s) {
   s.rank = c.integer("online.rank");
   s.pivot_tolerance = c.number("online.rank_tolerance");
+  s.landmarks = svr::parse_landmark_rule(c.string("online.landmarks"));
   if (const double d = c.number("svr.delta"); d != 0.0) s.primal.delta = d;
 }
 }  // namespace

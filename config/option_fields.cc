@@ -128,6 +128,11 @@ const std::vector<Field<OnlineOptions>>& online_fields() {
       field<O, double>("online.rank_tolerance", KeyType::number, [](O& o) -> double& { return o.low_rank.pivot_tolerance; },
                        "low_rank: a point becomes a landmark while its squared feature-space distance from the "
                        "landmarks' span exceeds this (and fewer than online.rank are taken)"),
+      choice<O, svr::LandmarkRule>("online.landmarks", [](O& o) -> svr::LandmarkRule& { return o.low_rank.landmarks; },
+                                   svr::parse_landmark_rule, svr::to_string,
+                                   "low_rank: once there are online.rank landmarks, arrival keeps them (a basis of the "
+                                   "earliest data) and reselect chooses them again by pivoted Cholesky over all the "
+                                   "samples' points each time the arrivals since the last choice double"),
       field<O, double>("online.tolerance", KeyType::number, [](O& o) -> double& { return o.decomposition.tolerance; },
                        "the tolerance solver's max-violating-pair gap at every policy period (LIBSVM's -e)"),
       field<O, long>("online.max_working", KeyType::integer, [](O& o) -> long& { return o.decomposition.max_working; },

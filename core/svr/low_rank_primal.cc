@@ -81,6 +81,16 @@ void LowRankPrimal::set_point(const Eigen::Ref<const Vector>& theta, double bias
   b_ = use_bias_ ? bias : 0.0;
 }
 
+void LowRankPrimal::reset_basis(const Matrix& psi, const Vector& theta) {
+  if (psi.rows() != n_ || psi.cols() != theta.size()) throw std::logic_error("low-rank primal: the new basis does not match");
+  m_ = 0;  // nothing of the old basis is kept
+  ensure_capacity(n_, psi.cols());
+  m_ = psi.cols();
+  psi_.topLeftCorner(n_, m_) = psi;
+  theta_.head(m_) = theta;
+  rebuild();
+}
+
 // The new basis vector's row of H's θ-block appended to the factor: L's last row l solves L l = u
 // (u the new column of H above the diagonal) and its diagonal is √(h − ‖l‖²).
 void LowRankPrimal::add_basis(const Eigen::Ref<const Vector>& column) {

@@ -45,6 +45,9 @@ class LowRankPrimal {
   // function (and P) are unchanged.
   void add_basis(const Eigen::Ref<const Vector>& column);
   void set_point(const Eigen::Ref<const Vector>& theta, double bias);
+  // A new basis altogether: psi the samples' coordinates on it (one row each), theta the point in
+  // it; H is rebuilt from the kept D_t (O(|Q| m²)) and refactorised.
+  void reset_basis(const Matrix& psi, const Vector& theta);
   // Newton steps from the current point until converged or settings.max_iterations; the number
   // taken is added to `iterations`. Info: objective = the dual objective (3.52) at β_t = −C_t ℓ̃'(z_t)
   // on the kernel ΨΨᵀ; kkt_violation = the largest change of a residual that a full Newton step

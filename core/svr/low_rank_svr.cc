@@ -1,6 +1,7 @@
 // The low-rank online solver: Nyström basis + warm-started primal Newton (low_rank_svr.h).
 #include "core/svr/low_rank_svr.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace apibrm::svr {
@@ -22,6 +23,7 @@ LowRankSvr::Pending* LowRankSvr::pending(SampleId id) {
 
 void LowRankSvr::add(SampleId id, double target, double bias_coef, double box) {
   pending_.push_back({id, target, bias_coef, box, -1});
+  ++arrivals_;
 }
 
 void LowRankSvr::update_bound(SampleId id, double box) {
@@ -33,6 +35,7 @@ void LowRankSvr::update_bound(SampleId id, double box) {
 }
 
 void LowRankSvr::replace(SampleId old_id, SampleId new_id, double target, double bias_coef, double box) {
+  ++arrivals_;
   if (Pending* p = pending(old_id)) {
     *p = {new_id, target, bias_coef, box, p->slot};
     if (p->slot >= 0) ids_[static_cast<size_t>(p->slot)] = new_id;
@@ -92,9 +95,44 @@ void LowRankSvr::grow_basis() {
   for (Index j = 0; j < k; ++j) primal_.add_basis(columns.col(j));
 }
 
+// The samples' points, each once, as candidates; the new basis's coordinates of Q̂ (α on the old
+// landmarks) and of every sample.
+void LowRankSvr::reselect() {
+  std::vector<Index> used;
+  for (const SampleId id : ids_)
+    for (const auto& [u, coef] : store_.terms(id)) used.push_back(u);
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  Matrix candidates(static_cast<Index>(used.size()), store_.points().cols());
+  for (size_t i = 0; i < used.size(); ++i) candidates.row(static_cast<Index>(i)) = store_.points().row(used[i]);
+  NystromBasis fresh(store_.base(), settings_.rank, settings_.pivot_tolerance);
+  fresh.select(candidates);
+  const Vector alpha = basis_.point_weights(primal_.theta());
+  std::vector<std::pair<Index, double>> q_terms;
+  for (Index j = 0; j < alpha.size(); ++j) q_terms.emplace_back(j, alpha(j));
+  Vector theta;
+  fresh.extend_coordinates(basis_.landmarks(), q_terms, 0, theta);
+  Matrix psi(primal_.size(), fresh.rank());
+  Vector coords;
+  for (Index t = 0; t < psi.rows(); ++t) {
+    fresh.extend_coordinates(store_.points(), store_.terms(ids_[static_cast<size_t>(t)]), 0, coords);
+    psi.row(t) = coords.transpose();
+  }
+  basis_ = std::move(fresh);
+  primal_.reset_basis(psi, theta);
+}
+
 void LowRankSvr::settle() {
   take_pending();
   grow_basis();
+  if (settings_.landmarks == LandmarkRule::reselect && basis_.rank() >= settings_.rank) {
+    if (reselect_at_ == 0) {
+      reselect_at_ = 2 * arrivals_;
+    } else if (arrivals_ >= reselect_at_) {
+      reselect();
+      reselect_at_ = 2 * arrivals_;
+    }
+  }
   primal_.solve(iterations_);
 }
 
@@ -131,6 +169,8 @@ void LowRankSvr::save(ArchiveWriter& a) const {
   }
   a.put(seen_points_);
   a.put(iterations_);
+  a.put(arrivals_);
+  a.put(reselect_at_);
 }
 
 void LowRankSvr::restore(ArchiveReader& a) {
@@ -152,6 +192,8 @@ void LowRankSvr::restore(ArchiveReader& a) {
   }
   seen_points_ = a.get<Index>();
   iterations_ = a.get<long>();
+  arrivals_ = a.get<long>();
+  reselect_at_ = a.get<long>();
 }
 
 }  // namespace apibrm::svr

@@ -8,7 +8,13 @@
 //      Cholesky, at most online.rank landmarks, residual above online.rank_tolerance),
 //   3. extends every sample by its coordinates on the new landmarks (O(n·m) per landmark; the old
 //      coordinates stay: the basis only grows) and the kept Hessian factor by one row each,
-//   4. takes Newton steps from the previous period's (θ, b) until the stopping rule.
+//   4. with LandmarkRule::reselect (online.landmarks = "reselect"), once m has reached online.rank, each
+//      time the arrivals since the last choice have doubled: chooses the m landmarks again by
+//      pivoted Cholesky over all the samples' points (O(N·m·(m + d)) for N points), recomputes every
+//      sample's coordinates (O(n·m²)), projects Q̂ on the new span for θ and rebuilds H (O(|Q|·m²)),
+//      so O(m²) per sample amortised; without it the first m landmarks stay, a basis of the
+//      earliest data only,
+//   5. takes Newton steps from the previous period's (θ, b) until the stopping rule.
 // The samples' dual variables are β_t = −C_t ℓ̃'(z_t) (the error and margin sets from ℓ̃'s parts);
 // Q̂'s kernel expansion lives on the landmarks (expansion()), not on the samples.
 // As Δ → ε and m → the number of distinct points (tolerance → 0) it tends to the exact dual's
@@ -56,6 +62,7 @@ class LowRankSvr final : public OnlineSvr {
   Pending* pending(SampleId id);
   void take_pending();       // step 1
   void grow_basis();         // steps 2-3
+  void reselect();           // step 4
   Vector coordinates(SampleId id) const;
 
   const BellmanSampleStore& store_;
@@ -67,6 +74,8 @@ class LowRankSvr final : public OnlineSvr {
   std::vector<Pending> pending_;
   Index seen_points_ = 0;                          // store points already offered to the landmark rule
   long iterations_ = 0;                            // Newton steps over the run
+  long arrivals_ = 0;                              // samples added or replaced over the run
+  long reselect_at_ = 0;                           // step 4 when arrivals_ reaches this (0: m below the cap)
 };
 
 }  // namespace apibrm::svr

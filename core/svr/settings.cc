@@ -35,6 +35,14 @@ void PrimalSettings::validate(double epsilon) const {
   require(max_iterations >= 1, "svr.max_iterations", static_cast<double>(max_iterations), ">= 1");
 }
 
+LandmarkRule parse_landmark_rule(const std::string& name) {
+  if (name == "arrival") return LandmarkRule::arrival;
+  if (name == "reselect") return LandmarkRule::reselect;
+  throw ConfigError("online.landmarks = \"" + name + "\": must be \"arrival\" or \"reselect\"");
+}
+
+std::string to_string(LandmarkRule r) { return r == LandmarkRule::reselect ? "reselect" : "arrival"; }
+
 void LowRankSettings::validate(double epsilon) const {
   require(rank >= 1 && rank <= 100000, "online.rank", static_cast<double>(rank), "in [1, 100000]");
   require(pivot_tolerance > 0.0 && pivot_tolerance < 1.0, "online.rank_tolerance", pivot_tolerance, "in (0, 1)");

@@ -16,6 +16,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
 
 namespace apibrm::svr {
 
@@ -62,12 +63,21 @@ struct PrimalSettings {
   void validate(double epsilon) const;   // ConfigError naming svr.delta or svr.tolerance
 };
 
+// How the low-rank solver's landmarks follow the data once there are `rank` of them (online.landmarks):
+// arrival: they stay (the first m points of enough residual, a basis of the earliest data);
+// reselect: chosen again by pivoted Cholesky over all the samples' points each time the arrivals
+// since the last choice have doubled.
+enum class LandmarkRule { arrival, reselect };
+LandmarkRule parse_landmark_rule(const std::string& name);  // ConfigError naming online.landmarks
+std::string to_string(LandmarkRule r);
+
 struct LowRankSettings {
   long rank = 1000;                // m: the most landmarks (online.rank)
   // A candidate point z becomes a landmark while its pivoted-Cholesky residual
   // κ(z, z) − κ_L(z)ᵀ K_LL⁻¹ κ_L(z) (the squared distance of Φ(z) from the landmarks' span) exceeds
   // this (online.rank_tolerance).
   double pivot_tolerance = 1e-3;
+  LandmarkRule landmarks = LandmarkRule::arrival;  // online.landmarks
   PrimalSettings primal = [] {     // Δ (svr.delta), the Newton steps' stopping rule
     PrimalSettings p;
     p.tolerance = 1e-8;            // in units of z: the largest change a full Newton step would make

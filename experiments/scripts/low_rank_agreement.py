@@ -63,10 +63,21 @@ SETUPS = {
     # tolerance 1e-4, on seeds that took no part in any choice before.
     "pendulum_delta": {"config": "inverted_pendulum_online", "grid": "svr.delta=0.0101,0.01001",
                        "sets": ["online.rank=5000", "online.rank_tolerance=1e-4"], "screen": "41-43", "confirm": "51-60"},
-    # The bicycle at the pendulum's confirmed Delta - eps = 1e-5 (svr.delta = 0.01001).
-    "bicycle": {"config": "bicycle_balance_online", "grid": "online.rank=200,800,1600",
-                "sets": ["online.steps=10000", "online.explore_end_step=4000", "evaluation.every=0", "svr.delta=0.01001"],
+    # The bicycle at the pendulum's confirmed Delta - eps = 1e-5 (svr.delta = 0.01001). Its runs take
+    # 20-90 minutes with the exact solver beside them: a checkpoint every 10 minutes (not part of the
+    # config hash) lets a killed study resume them.
+    # m = 1600 was dropped: m = 800 already costs 13-37 ms a sample (docs/bench/online_solvers.md),
+    # more than a 15-minute 500 s run allows, and agreed on 0.02.
+    "bicycle": {"config": "bicycle_balance_online", "grid": "online.rank=200,800",
+                "sets": ["online.steps=10000", "online.explore_end_step=4000", "evaluation.every=0", "svr.delta=0.01001",
+                         "checkpoint.every_s=600"],
                 "screen": "1", "confirm": "11-20"},
+    # What would change it: a kernel of lower effective rank. At sigma x 1/4 (0.375, the weight
+    # reading) the tolerance rule, uncapped, takes a few hundred landmarks.
+    "bicycle_sigma_quarter": {"config": "bicycle_balance_online", "grid": "online.rank_tolerance=1e-3,1e-4,1e-5",
+                              "sets": ["online.steps=10000", "online.explore_end_step=4000", "evaluation.every=0",
+                                       "svr.delta=0.01001", "online.rank=5000", "kernel.sigma=0.375", "checkpoint.every_s=600"],
+                              "screen": "1-3", "confirm": "11-20"},
 }
 
 

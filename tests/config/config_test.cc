@@ -95,7 +95,7 @@ TEST(Config, HashLeavesOutKeysTheChosenSolverDoesNotRead) {
   p.set("svr.delta=0.5");
   EXPECT_NE(p.hash(), primal) << "the primal solver reads svr.delta";
   // The low-rank online solver reads svr.delta, online.rank and online.rank_tolerance; no other does.
-  for (const char* key : {"svr.delta=0.5", "online.rank=50", "online.rank_tolerance=0.01"}) {
+  for (const char* key : {"svr.delta=0.5", "online.rank=50", "online.rank_tolerance=0.01", "online.landmarks=\"reselect\""}) {
     Config exact = Config::from_file(APIBRM_SOURCE_DIR "/experiments/configs/inverted_pendulum_online.toml");
     const std::string plain = exact.hash();
     exact.set(key);
@@ -106,6 +106,12 @@ TEST(Config, HashLeavesOutKeysTheChosenSolverDoesNotRead) {
     low.set(key);
     EXPECT_NE(low.hash(), chosen) << key << " is read by the low-rank solver";
   }
+  // The default landmark rule is the rule of the runs recorded before online.landmarks existed.
+  Config low = Config::from_file(APIBRM_SOURCE_DIR "/experiments/configs/inverted_pendulum_online.toml");
+  low.set("online.solver=\"low_rank\"");
+  const std::string before_key = low.hash();
+  low.set("online.landmarks=\"arrival\"");
+  EXPECT_EQ(low.hash(), before_key);
 }
 
 }  // namespace

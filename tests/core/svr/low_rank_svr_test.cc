@@ -4,7 +4,8 @@
 //     period at a time with replaced samples and changed boxes on the way;
 //   - with fewer landmarks its predictions approach the exact ones as m grows;
 //   - its kernel expansion on the landmarks is the function its coordinates give;
-//   - a solver restored from a checkpoint continues bit for bit.
+//   - a solver restored from a checkpoint continues bit for bit;
+//   - with online.landmarks = "reselect" a basis capped on early data follows the data that come later.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -43,6 +44,15 @@ Stream stream(int n, unsigned seed) {
   return s;
 }
 
+// The stream with its first n_early samples' s in [−1, −0.5] and the others' in [0.5, 1] (the
+// next points moved alike): data that move on after the cap binds.
+Stream drifting(int n, int n_early, unsigned seed) {
+  Stream s = stream(n, seed);
+  for (size_t t = 0; t < s.terms.size(); ++t)
+    for (auto& [z, coef] : s.terms[t]) z(0) = (static_cast<int>(t) < n_early ? -0.75 : 0.75) + 0.25 * z(0);
+  return s;
+}
+
 svr::LowRankSettings settings(long rank, double tol, double delta) {
   svr::LowRankSettings s;
   s.rank = rank;
@@ -68,6 +78,26 @@ std::vector<svr::SampleId> feed(svr::LowRankSvr& solver, BellmanSampleStore& sto
   }
   solver.settle();
   return ids;
+}
+
+// Samples [from, to) of the stream fed to the solver, settling after every tenth.
+void feed_range(svr::LowRankSvr& solver, BellmanSampleStore& store, const Stream& s, Index from, Index to) {
+  for (Index t = from; t < to; ++t) {
+    solver.add(store.insert(s.terms[static_cast<size_t>(t)]), s.r(t), s.c(t), s.C(t));
+    if (t % 10 == 9) solver.settle();
+  }
+}
+
+// b (constructed on the empty store_b) restored from a checkpoint of a and its store.
+void restore_into(const svr::LowRankSvr& a, const BellmanSampleStore& store_a, svr::LowRankSvr& b, BellmanSampleStore& store_b) {
+  ArchiveWriter w;
+  store_a.save(w);
+  a.save(w);
+  const std::string bytes = w.bytes();
+  ArchiveReader r(bytes, "test");
+  store_b.restore(r);
+  b.restore(r);
+  r.finish();
 }
 
 // Q̂ at z from the solver's own expansion.
@@ -167,33 +197,67 @@ TEST(LowRankSvr, ARestoredSolverContinuesBitForBit) {
   const StateActionRbf k = StateActionRbf::isotropic(2, 1.5);
   const Stream s = stream(60, 4);
   BellmanSampleStore store_a(k), store_b(k);
-  svr::LowRankSvr a(store_a, problem(), settings(30, 1e-4, 0.03));
-  Stream first = s;
-  first.terms.resize(30);
-  first.r.conservativeResize(30);
-  first.c.conservativeResize(30);
-  first.C.conservativeResize(30);
-  feed(a, store_a, first);
-  ArchiveWriter w;
-  store_a.save(w);
-  a.save(w);
-  const std::string bytes = w.bytes();
-  ArchiveReader r(bytes, "test");
-  store_b.restore(r);
-  svr::LowRankSvr b(store_b, problem(), settings(30, 1e-4, 0.03));
-  b.restore(r);
-  r.finish();
-  for (auto [solver, store] : {std::pair{&a, &store_a}, std::pair{&b, &store_b}}) {
-    for (Index t = 30; t < 60; ++t) {
-      solver->add(store->insert(s.terms[static_cast<size_t>(t)]), s.r(t), s.c(t), s.C(t));
-      if (t % 10 == 9) solver->settle();
-    }
-  }
+  svr::LowRankSvr a(store_a, problem(), settings(30, 1e-4, 0.03)), b(store_b, problem(), settings(30, 1e-4, 0.03));
+  feed_range(a, store_a, s, 0, 30);
+  a.settle();
+  restore_into(a, store_a, b, store_b);
+  feed_range(a, store_a, s, 30, 60);
+  feed_range(b, store_b, s, 30, 60);
   const Vector ba = a.betas(), bb = b.betas();
   ASSERT_EQ(ba.size(), bb.size());
   for (Index t = 0; t < ba.size(); ++t) EXPECT_EQ(ba(t), bb(t));
   EXPECT_EQ(a.bias(), b.bias());
   EXPECT_EQ(q_at(a, k, test_points().row(3).transpose()), q_at(b, k, test_points().row(3).transpose()));
+}
+
+// The largest landmark s, and max |Q̂ − Q̂_exact| at the test points with s ≥ 0.5.
+std::pair<double, double> late_fit(svr::LandmarkRule rule, const Stream& s, const StateActionRbf& k) {
+  BellmanSampleStore store(k);
+  svr::LowRankSettings ls = settings(12, 1e-9, 0.03);
+  ls.landmarks = rule;
+  svr::LowRankSvr solver(store, problem(), ls);
+  const auto ids = feed(solver, store, s);
+  EXPECT_EQ(solver.info().status, svr::Status::converged);
+  EXPECT_EQ(solver.rank(), 12);
+  Matrix pts;
+  Vector alpha;
+  solver.expansion(pts, alpha);
+  const Matrix x = test_points().bottomRows(6);  // s = 0.5 … 1
+  const Vector ref = exact_q(store, ids, s, 0.03, x);
+  double err = 0;
+  for (Index i = 0; i < x.rows(); ++i) err = std::max(err, std::abs(q_at(solver, k, x.row(i).transpose()) - ref(i)));
+  return {pts.col(0).maxCoeff(), err};
+}
+
+TEST(LowRankSvr, ReselectedLandmarksFollowDataThatMoveOn) {
+  const StateActionRbf k = StateActionRbf::isotropic(2, 0.5);
+  const Stream s = drifting(300, 60, 5);  // the cap of 12 binds within the first 60 samples
+  const auto [arrival_max, arrival_err] = late_fit(svr::LandmarkRule::arrival, s, k);
+  const auto [reselect_max, reselect_err] = late_fit(svr::LandmarkRule::reselect, s, k);
+  EXPECT_LT(arrival_max, -0.4);   // every landmark from the early data
+  EXPECT_GT(reselect_max, 0.4);   // reselected over all the samples' points
+  EXPECT_LT(reselect_err, 0.25 * arrival_err) << arrival_err;
+}
+
+TEST(LowRankSvr, AReselectingSolverRestoredContinuesBitForBit) {
+  const StateActionRbf k = StateActionRbf::isotropic(2, 0.5);
+  const Stream s = drifting(200, 40, 6);
+  svr::LowRankSettings ls = settings(10, 1e-9, 0.03);
+  ls.landmarks = svr::LandmarkRule::reselect;
+  BellmanSampleStore store_a(k), store_b(k);
+  svr::LowRankSvr a(store_a, problem(), ls), b(store_b, problem(), ls);
+  feed_range(a, store_a, s, 0, 50);  // the cap binds; the first reselection is due at twice the arrivals then
+  restore_into(a, store_a, b, store_b);
+  feed_range(a, store_a, s, 50, 200);
+  feed_range(b, store_b, s, 50, 200);
+  Matrix pa, pb;
+  Vector aa, ab;
+  a.expansion(pa, aa);
+  b.expansion(pb, ab);
+  EXPECT_GT(pa.col(0).maxCoeff(), 0.4);  // a reselection happened after the checkpoint
+  EXPECT_EQ(pa, pb);
+  EXPECT_EQ(aa, ab);
+  EXPECT_EQ(a.bias(), b.bias());
 }
 
 }  // namespace
