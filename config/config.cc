@@ -203,11 +203,16 @@ std::string Config::hash() const {
       if (std::string_view(d.section) == c.section && std::string_view(d.name) == c.name) keep = keep || chosen(d);
     if (!keep && j.contains(c.section)) j[c.section].erase(c.name);
   }
-  // online.landmarks: its default (arrival, the rule before the key existed) leaves every hash as it
-  // was; the other choice counts where the low-rank solver reads it (where online.rank is left above).
-  if (j.contains("online") && j["online"].contains("landmarks") &&
-      (j["online"]["landmarks"] == "arrival" || !j["online"].contains("rank")))
-    j["online"].erase("landmarks");
+  // A key added after runs were recorded counts only away from its default (the behaviour before it
+  // existed), and only where the key it refines is left above.
+  struct Added {
+    const char *section, *name, *fallback, *refines;
+  };
+  static constexpr Added kAdded[] = {{"online", "landmarks", "arrival", "rank"}};
+  for (const Added& a : kAdded)
+    if (j.contains(a.section) && j[a.section].contains(a.name) &&
+        (j[a.section][a.name] == a.fallback || !j[a.section].contains(a.refines)))
+      j[a.section].erase(a.name);
   for (const unsigned char ch : j.dump()) {
     h ^= ch;
     h *= 1099511628211ULL;
