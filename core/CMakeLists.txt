@@ -29,6 +29,7 @@ add_library(apibrm_core
   svr/low_rank_svr.cc
   svr/solver_checkpoints.cc
   rl/q_function.cc
+  rl/solver_q_function.cc
   rl/certified_greedy.cc
   rl/policy.cc
   rl/sampling.cc

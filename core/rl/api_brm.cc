@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "core/kernels/bellman_kernel.h"
 #include "core/kernels/sample_stores.h"
+#include "core/rl/solver_q_function.h"
 #include "core/svr/incremental.h"
 
 namespace apibrm {
@@ -93,16 +94,7 @@ class IncrementalEvaluation {
     return rec;
   }
 
-  // Q̂ = Σ α κ + b: on the landmarks for the low-rank solver, else on the store's points.
-  std::shared_ptr<const KernelQFunction> q_function() const {
-    Matrix points;
-    Vector alpha;
-    if (!svr_->expansion(points, alpha)) {
-      alpha = store_.point_weights(svr_->ids(), svr_->betas());
-      points = store_.points().topRows(store_.num_points());
-    }
-    return std::make_shared<KernelQFunction>(map_, store_.base(), points, alpha, svr_->bias());
-  }
+  std::shared_ptr<const KernelQFunction> q_function() const { return kernel_q_of(*svr_, store_, map_); }
 
  private:
   const StateActionMap& map_;

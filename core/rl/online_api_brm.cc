@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/kernels/kernel_matrix.h"
 #include "core/rl/policy.h"
+#include "core/rl/solver_q_function.h"
 #include "core/svr/smo.h"
 
 namespace apibrm {
@@ -142,8 +143,8 @@ class OnlineSamples {
     return dq.size() > 0 ? dq.cwiseAbs().maxCoeff() : 0.0;
   }
 
-  std::shared_ptr<const KernelQFunction> q() const { return q_of(*svr_); }
-  std::shared_ptr<const KernelQFunction> q_exact() const { return exact_ ? q_of(*exact_) : nullptr; }
+  std::shared_ptr<const KernelQFunction> q() const { return kernel_q_of(*svr_, store_, map_); }
+  std::shared_ptr<const KernelQFunction> q_exact() const { return exact_ ? kernel_q_of(*exact_, store_, map_) : nullptr; }
 
   const svr::OnlineSvr& svr() const { return *svr_; }
   Index rank() const { return svr_->rank(); }
@@ -219,25 +220,6 @@ class OnlineSamples {
       q(u) = alpha.dot(k) + s.bias();
     }
     return q;
-  }
-
-  // The solver's Q̂ as a kernel expansion over the points that carry weight.
-  std::shared_ptr<const KernelQFunction> q_of(const svr::OnlineSvr& s) const {
-    Matrix all;
-    Vector alpha;
-    const bool own = s.expansion(all, alpha);
-    if (!own) alpha = store_.point_weights(s.ids(), s.betas());
-    const Matrix& from = own ? all : store_.points();
-    std::vector<Index> keep;
-    for (Index u = 0; u < alpha.size(); ++u)
-      if (alpha(u) != 0.0) keep.push_back(u);
-    Matrix pts(static_cast<Index>(keep.size()), map_.dim());
-    Vector a(static_cast<Index>(keep.size()));
-    for (size_t k = 0; k < keep.size(); ++k) {
-      pts.row(static_cast<Index>(k)) = from.row(keep[k]);
-      a(static_cast<Index>(k)) = alpha(keep[k]);
-    }
-    return std::make_shared<KernelQFunction>(map_, store_.base(), std::move(pts), std::move(a), s.bias());
   }
 
   // Book-keeping of a transition in its group (by (s, a) or by the whole transition).

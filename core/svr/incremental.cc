@@ -184,12 +184,13 @@ void IncrementalSvr::drive(Index pc, Mode mode, const Vector& kc) {
   status_ = Status::max_iter;
 }
 
-void IncrementalSvr::NextEvent::offer(double l, Event k, Index w) {
+void IncrementalSvr::NextEvent::offer(double l, Event k, Index w, Index position) {
   l = std::max(0.0, l);
-  if (l < lambda) {
+  if (l < lambda || (l == lambda && position < rank)) {
     lambda = l;
     kind = k;
     who = w;
+    rank = position;
   }
 }
 
@@ -225,15 +226,15 @@ IncrementalSvr::NextEvent IncrementalSvr::next_event(const Path& path) const {
   const double eps = p_.epsilon, q = path.q;
   NextEvent e;
   if (path.mode == Mode::add && path.gamma(path.pc) > kFlat * path.scale)
-    e.offer((std::abs(h_[P]) - eps) / path.gamma(path.pc), Event::c_margin, path.pc);
+    e.offer((std::abs(h_[P]) - eps) / path.gamma(path.pc), Event::c_margin, path.pc, -1);
   if (!path.b_only) {
-    if (path.mode == Mode::add) e.offer(C_[P] - q * beta_[P], Event::c_bound, path.pc);
-    else e.offer(std::abs(beta_[P]), Event::c_zero, path.pc);
+    if (path.mode == Mode::add) e.offer(C_[P] - q * beta_[P], Event::c_bound, path.pc, -1);
+    else e.offer(std::abs(beta_[P]), Event::c_zero, path.pc, -1);
     for (Index j = 0; j < static_cast<Index>(s_pos_.size()); ++j) {
       const auto p = static_cast<size_t>(s_pos_[static_cast<size_t>(j)]);
       const double d = q * path.bh(off_ + j), side = side_[p];  // side: the allowed sign of β_p
-      if (d * side > 0) e.offer((C_[p] - side * beta_[p]) / std::abs(d), Event::s_to_e, j);
-      else if (d * side < 0) e.offer(side * beta_[p] / std::abs(d), Event::s_to_r, j);
+      if (d * side > 0) e.offer((C_[p] - side * beta_[p]) / std::abs(d), Event::s_to_e, j, static_cast<Index>(p));
+      else if (d * side < 0) e.offer(side * beta_[p] / std::abs(d), Event::s_to_r, j, static_cast<Index>(p));
     }
   }
   for (Index i = 0; i < size(); ++i) {
@@ -243,10 +244,10 @@ IncrementalSvr::NextEvent IncrementalSvr::next_event(const Path& path) const {
     if (std::abs(g) <= kFlat * path.scale) continue;
     const double hi = h_[I];
     if (set_[I] == kError) {
-      if (beta_[I] > 0 && g > 0) e.offer((-eps - hi) / g, Event::to_s, i);
-      else if (beta_[I] < 0 && g < 0) e.offer((hi - eps) / -g, Event::to_s, i);
+      if (beta_[I] > 0 && g > 0) e.offer((-eps - hi) / g, Event::to_s, i, i);
+      else if (beta_[I] < 0 && g < 0) e.offer((hi - eps) / -g, Event::to_s, i, i);
     } else {
-      e.offer(g > 0 ? (eps - hi) / g : (hi + eps) / -g, Event::to_s, i);
+      e.offer(g > 0 ? (eps - hi) / g : (hi + eps) / -g, Event::to_s, i, i);
     }
   }
   return e;

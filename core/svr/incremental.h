@@ -89,12 +89,16 @@ class IncrementalSvr final : public OnlineSvr {
     bool b_only = false;  // S is empty and there is a bias: only b can move
   };
   // The first event along the segment: its kind, step length λ ≥ 0 and the sample concerned.
+  // Ties in λ go to the event of the lowest sample position (the moving sample's first), Bland's
+  // rule: at a degenerate point, where several margins sit on the tube's edge with β = 0, choosing
+  // by S's order cycled through zero-length steps without end (the bicycle at σ = 0.375, seed 13).
   enum class Event { none, c_margin, c_bound, c_zero, s_to_e, s_to_r, to_s };
   struct NextEvent {
     Event kind = Event::none;
     double lambda = std::numeric_limits<double>::infinity();
     Index who = -1;
-    void offer(double l, Event k, Index w);
+    Index rank = std::numeric_limits<Index>::max();  // the tie-break: the sample's position (−1: the moving one)
+    void offer(double l, Event k, Index w, Index position);
   };
   Index append(SampleId id, double target, double bias_coef, double box);
   void drive(Index pc, Mode mode, const Vector& kc);

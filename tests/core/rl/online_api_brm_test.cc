@@ -179,6 +179,40 @@ TEST(OnlineApiBrm, LowRankSolverOnEveryPointMatchesTheExactQ) {
   expect_low_rank_run_matches_exact(*make_domain("inverted_pendulum"), 1.0, o, 1e-3);
 }
 
+// The exact solver on the bicycle's first 100 steps at σ = 0.375, seed 13 (the config
+// bicycle_balance_online with kernel.sigma = 0.375, online.explore_end_step = 4000): before any
+// support vector the reward-0 samples share one margin c·b, so the terminal sample's add passes
+// through a point where many margins tie at ±ε with β = 0. Choosing among tied events by S's order
+// cycled there until the iteration cap (max_iter, KKT violation 49, 4 support vectors where the
+// low-rank solver on every point finds 23); with Bland's rule every report converges and the
+// low-rank solver beside it gives the same Q̂.
+TEST(OnlineApiBrm, ExactSolverPassesTiedMarginsOnTheBicycle) {
+  const auto d = make_domain("bicycle_balance", {{"random_psi", 1.0}});
+  const StateActionMap map(*d);
+  OnlineOptions o;
+  o.steps = 100;
+  o.episode_length = 100;
+  o.explore_end_step = 4000;
+  o.evaluation.C = 10.0;
+  o.evaluation.problem.epsilon = 0.01;
+  o.evaluation.formulation = Formulation::per_transition;
+  o.solver = OnlineSolver::low_rank;
+  o.low_rank.rank = 100000;
+  o.low_rank.pivot_tolerance = 1e-9;
+  o.low_rank.primal.delta = 0.01 + 1e-5;
+  o.check_exact = true;
+  Rng rng(13);
+  long support = 0;
+  double worst = 0.0;
+  online_api_brm(*d, map, StateActionRbf::isotropic(map.dim(), 0.375), o, rng, [&](const OnlineReport& rep) {
+    EXPECT_EQ(rep.svr.status, svr::Status::converged) << "step " << rep.step;
+    support = rep.svr.n_margin + rep.svr.n_error;
+    worst = std::max(worst, rep.exact_q_gap);
+  });
+  EXPECT_GT(support, 10);
+  EXPECT_LT(worst, 1e-3) << "the exact solver's Q̂ against the low-rank one on every point";
+}
+
 TEST(OfflineApiBrm, IncrementalSolverEqualsBatch) {
   for (unsigned seed : {5u, 1u, 2u, 3u}) incremental_equals_batch(seed);
 }
