@@ -153,21 +153,25 @@ TEST(OnlineApiBrm, ToleranceSolverMatchesTheExactQAtEveryPolicyPeriod) {
 // The low-rank solver with every point a landmark (tolerance 1e-9) and Δ − ε = 1e-5 beside the exact
 // solver on the same samples: the primal on the full basis is the smoothed dual, so Q̂ agrees to the
 // smoothing's scale and the greedy actions agree.
-void expect_low_rank_run_matches_exact(const Domain& d, double sigma, OnlineOptions o, double bound) {
+// Returns the support vectors |S ∪ E| of the last report.
+Index expect_low_rank_run_matches_exact(const Domain& d, double sigma, OnlineOptions o, double bound, unsigned seed = 3) {
   const StateActionMap map(d);
   o.solver = OnlineSolver::low_rank;
   o.low_rank.rank = 100000;
   o.low_rank.pivot_tolerance = 1e-9;
   o.low_rank.primal.delta = o.evaluation.problem.epsilon + 1e-5;
   o.check_exact = true;
-  Rng rng(3);
+  Rng rng(seed);
   double worst = 0.0;
+  Index support = 0;
   online_api_brm(d, map, StateActionRbf::isotropic(map.dim(), sigma), o, rng, [&](const OnlineReport& rep) {
     EXPECT_EQ(rep.svr.status, svr::Status::converged) << d.name() << " step " << rep.step << " kkt " << rep.svr.kkt_violation << " it " << rep.svr.iterations << " n " << rep.samples << " S " << rep.svr.n_margin << " E " << rep.svr.n_error;
     EXPECT_GT(rep.rank, 0);
     worst = std::max(worst, rep.exact_q_gap);
+    support = rep.svr.n_margin + rep.svr.n_error;
   });
-  EXPECT_LT(worst, bound) << d.name();
+  EXPECT_LT(worst, bound) << d.name() << ": the exact solver's Q̂ against the low-rank one on every point";
+  return support;
 }
 
 TEST(OnlineApiBrm, LowRankSolverOnEveryPointMatchesTheExactQ) {
@@ -187,8 +191,6 @@ TEST(OnlineApiBrm, LowRankSolverOnEveryPointMatchesTheExactQ) {
 // low-rank solver on every point finds 23); with Bland's rule every report converges and the
 // low-rank solver beside it gives the same Q̂.
 TEST(OnlineApiBrm, ExactSolverPassesTiedMarginsOnTheBicycle) {
-  const auto d = make_domain("bicycle_balance", {{"random_psi", 1.0}});
-  const StateActionMap map(*d);
   OnlineOptions o;
   o.steps = 100;
   o.episode_length = 100;
@@ -196,21 +198,7 @@ TEST(OnlineApiBrm, ExactSolverPassesTiedMarginsOnTheBicycle) {
   o.evaluation.C = 10.0;
   o.evaluation.problem.epsilon = 0.01;
   o.evaluation.formulation = Formulation::per_transition;
-  o.solver = OnlineSolver::low_rank;
-  o.low_rank.rank = 100000;
-  o.low_rank.pivot_tolerance = 1e-9;
-  o.low_rank.primal.delta = 0.01 + 1e-5;
-  o.check_exact = true;
-  Rng rng(13);
-  long support = 0;
-  double worst = 0.0;
-  online_api_brm(*d, map, StateActionRbf::isotropic(map.dim(), 0.375), o, rng, [&](const OnlineReport& rep) {
-    EXPECT_EQ(rep.svr.status, svr::Status::converged) << "step " << rep.step;
-    support = rep.svr.n_margin + rep.svr.n_error;
-    worst = std::max(worst, rep.exact_q_gap);
-  });
-  EXPECT_GT(support, 10);
-  EXPECT_LT(worst, 1e-3) << "the exact solver's Q̂ against the low-rank one on every point";
+  EXPECT_GT(expect_low_rank_run_matches_exact(*make_domain("bicycle_balance", {{"random_psi", 1.0}}), 0.375, o, 1e-3, 13), 10);
 }
 
 TEST(OfflineApiBrm, IncrementalSolverEqualsBatch) {
