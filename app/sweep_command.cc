@@ -41,6 +41,7 @@ SweepSettings settings_of(const Args& args, int slots) {
   s.timeout_s = args.number("--timeout");
   if (!(s.timeout_s >= 0)) throw ConfigError("--timeout: must be >= 0 seconds (0: none)");
   s.retry_failed = args.on("--retry-failed");
+  s.skip_failed_cells = args.on("--skip-failed-cells");
   s.status_only = args.on("--status");
   s.binary = self_binary();
   return s;
@@ -76,7 +77,8 @@ int sweep(const Args& args) {
     return 0;
   }
   std::cout << sweep_report(r.tables, r.chosen) << "  made " << r.made << " runs now (" << r.failed << " failed"
-            << (r.resumed > 0 ? ", " + std::to_string(r.resumed) + " resumed from checkpoints" : "") << "); wrote " << s.out.string()
+            << (r.resumed > 0 ? ", " + std::to_string(r.resumed) + " resumed from checkpoints" : "")
+            << (r.skipped > 0 ? "; " + std::to_string(r.skipped) + " skipped" : "") << "); wrote " << s.out.string()
             << "/ (sweep.json, sweep.csv, summary.csv" << (s.selections.empty() ? "" : ", selection.csv") << ", screen/"
             << (s.selections.empty() ? "" : ", confirm/") << ")\n";
   return 0;
@@ -97,6 +99,7 @@ const RegisterCommand registered({
      {"--threads", "N", "0", "threads of each run (0: the cores divided by the runs at a time)"},
      {"--timeout", "SECONDS", "0", "kill a run after this wall time and record it as a timeout (0: no limit)"},
      {"--retry-failed", "", "", "make the failed and timed-out runs again instead of keeping their records"},
+     {"--skip-failed-cells", "", "", "once a screening run of a cell fails or times out, make no more of that cell's screening runs (a cell is selected only when all of them finished) and record them as skipped; the screening runs then go seed by seed across the cells, one run of a cell at a time"},
      {"--status", "", "", "report what the folder holds (finished, failed, still to make; the selections so far) and run and write nothing"},
      {"--out", "DIR", "runs/sweep-<experiment.name>", "the sweep folder; run the same command on it again to resume"}},
     "Each cell x seed is the run folder `apibrm run CONFIG --set ... --seed S` writes, under DIR/screen/CELL/seed-S (and "

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <optional>
 #include <cmath>
+#include <numeric>
 #include <set>
 
 #include "core/error.h"
@@ -25,13 +26,16 @@ namespace {
 class LocalExecutor : public Executor {
  public:
   explicit LocalExecutor(int jobs) : jobs_(std::max(1, jobs)) {}
-  void run(const std::vector<std::pair<size_t, Launch>>& todo, const Done& done, const std::function<void(size_t)>& tick) override {
+  void run(const std::vector<std::pair<size_t, Launch>>& todo, const Wanted& wanted, const Done& done,
+           const std::function<void(size_t)>& tick) override {
     ChildPool pool;
-    size_t next = 0;
-    while (next < todo.size() || pool.running() > 0) {
-      while (next < todo.size() && pool.running() < static_cast<size_t>(jobs_)) {
-        pool.start(next, todo[next].second);
-        ++next;
+    std::vector<size_t> left(todo.size());
+    std::iota(left.begin(), left.end(), size_t{0});
+    while (!left.empty() || pool.running() > 0) {
+      while (pool.running() < static_cast<size_t>(jobs_)) {
+        const std::optional<size_t> next = next_launch(left, todo, wanted);
+        if (!next) break;
+        pool.start(*next, todo[*next].second);
       }
       for (const ChildPool::Done& d : pool.poll(500)) {
         const Launch& l = todo[d.id].second;
@@ -52,7 +56,8 @@ struct Running {
   const SweepSettings& s;
   SweepTables tables;
   std::map<std::string, std::pair<std::string, RunRecord>> recorded;
-  int made = 0, failed = 0, resumed = 0;
+  int made = 0, failed = 0, resumed = 0, skipped = 0;
+  std::set<size_t> in_flight;  // --skip-failed-cells: the screening runs started and not done
 
   void write_tables() const {
     write_file_atomic(s.out / "sweep.csv", tables.sweep_csv());
@@ -79,10 +84,47 @@ struct Running {
     return todo;
   }
 
-  void execute(const std::vector<std::pair<size_t, Launch>>& todo, Executor& ex, const std::string& phase) {
+  // --skip-failed-cells: a cell with a failed or timed-out screening run cannot be selected (choose()
+  // needs every screening run of a cell finished), so its screening runs not yet started are recorded
+  // as skipped instead of made, and a run waits while another of its cell is in flight. Without the
+  // flag, and for the confirmation, every run starts in its turn.
+  Turn turn(size_t i) {
+    const RunSpec& run = tables.runs[i];
+    if (!s.skip_failed_cells || run.phase != Phase::screen) return Turn::start;
+    for (size_t j = 0; j < tables.runs.size(); ++j) {
+      const RunSpec& other = tables.runs[j];
+      const std::string& status = tables.records[j].status;
+      if (other.phase != Phase::screen || other.cell != run.cell) continue;
+      if (in_flight.count(j) > 0) return Turn::wait;
+      if (status != "failed" && status != "timeout") continue;
+      tables.records[i] = RunRecord{"skipped", "not made: seed " + std::to_string(other.seed) + " of this cell " +
+                                                   (status == "timeout" ? "timed out" : "failed") + " (--skip-failed-cells)"};
+      ++skipped;
+      write_tables();
+      return Turn::skip;
+    }
+    in_flight.insert(i);
+    return Turn::start;
+  }
+
+  // With --skip-failed-cells the screening runs are launched seed by seed across the cells, so that a
+  // cell that fails shows it at its first seed and makes no more.
+  void order_by_seed(std::vector<std::pair<size_t, Launch>>& todo) const {
+    if (!s.skip_failed_cells) return;
+    std::map<long, size_t> position;
+    for (const long seed : s.request.seeds) position.emplace(seed, position.size());
+    const auto key = [&](const std::pair<size_t, Launch>& p) {
+      const RunSpec& r = tables.runs[p.first];
+      return std::make_pair(r.phase == Phase::screen ? position.at(r.seed) : 0, p.first);
+    };
+    std::sort(todo.begin(), todo.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
+  }
+
+  void execute(std::vector<std::pair<size_t, Launch>> todo, Executor& ex, const std::string& phase) {
     if (s.status_only) return;
     write_tables();
     if (todo.empty()) return;
+    order_by_seed(todo);
     ProgressBar bar(static_cast<long>(todo.size()));
     const auto t0 = std::chrono::steady_clock::now();
     size_t done = 0, bad = 0;
@@ -96,7 +138,12 @@ struct Running {
       bar.update(static_cast<long>(done), "sweep " + phase + ": " + std::to_string(done) + "/" + std::to_string(todo.size()) + " done, " +
                                               std::to_string(running) + " running, " + std::to_string(bad) + " failed" + eta);
     };
-    ex.run(todo, [&](size_t i, const LaunchResult& lr, const std::string& manifest) {
+    const auto want = [&](size_t i) {
+      const Turn t = turn(i);
+      done += t == Turn::skip;
+      return t;
+    };
+    ex.run(todo, want, [&](size_t i, const LaunchResult& lr, const std::string& manifest) {
       RunRecord r;
       if (lr.status == "ok") {
         if (auto rec = record_of_manifest(manifest, tables.runs[i].config_hash)) r = *rec;
@@ -107,6 +154,7 @@ struct Running {
         r.wall_s = lr.wall_s;
       }
       tables.records[i] = r;
+      in_flight.erase(i);
       write_failure(s.out, tables.runs[i], r);
       ++done;
       ++made;
@@ -144,13 +192,28 @@ void write_request(const SweepSettings& s, const Executor& ex) {
   const nlohmann::json j = {{"apibrm_version", APIBRM_VERSION}, {"command", s.command_line}, {"config", s.request.config_path},
                             {"set", s.request.base_sets}, {"screen_set", s.request.screen_sets}, {"grid", axes},
                             {"seeds", s.request.seeds}, {"confirm_seeds", s.request.confirm_seeds}, {"select", sel},
-                            {"timeout_s", s.timeout_s}, {"threads_per_run", s.threads_per_run}, {"executor", ex.describe()}};
+                            {"timeout_s", s.timeout_s}, {"skip_failed_cells", s.skip_failed_cells}, {"threads_per_run", s.threads_per_run}, {"executor", ex.describe()}};
   write_file_atomic(s.out / "sweep.json", j.dump(2) + "\n");
 }
 
 }  // namespace
 
 std::unique_ptr<Executor> local_executor(int jobs) { return std::make_unique<LocalExecutor>(jobs); }
+
+std::optional<size_t> next_launch(std::vector<size_t>& left, const std::vector<std::pair<size_t, Launch>>& todo,
+                                  const Executor::Wanted& wanted) {
+  for (auto it = left.begin(); it != left.end();) {
+    const Turn t = wanted(todo[*it].first);
+    if (t == Turn::wait) {
+      ++it;
+      continue;
+    }
+    const size_t pos = *it;
+    it = left.erase(it);
+    if (t == Turn::start) return pos;
+  }
+  return std::nullopt;
+}
 
 SweepResult run_sweep(const SweepSettings& s, Executor& executor) {
   for (const long seed : s.request.confirm_seeds)
@@ -184,6 +247,7 @@ SweepResult run_sweep(const SweepSettings& s, Executor& executor) {
   out.made = st.made;
   out.failed = st.failed;
   out.resumed = st.resumed;
+  out.skipped = st.skipped;
   return out;
 }
 

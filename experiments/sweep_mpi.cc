@@ -11,6 +11,7 @@
 
 #ifdef APIBRM_HAVE_MPI
 #include <chrono>
+#include <numeric>
 #include <thread>
 
 #include <boost/mpi.hpp>
@@ -52,15 +53,20 @@ class MpiExecutor : public Executor {
   ~MpiExecutor() override {
     for (int r = 1; r < w_.comm.size(); ++r) w_.comm.send(r, stop, std::string());
   }
-  void run(const std::vector<std::pair<size_t, Launch>>& todo, const Done& done, const std::function<void(size_t)>& tick) override {
+  void run(const std::vector<std::pair<size_t, Launch>>& todo, const Wanted& wanted, const Done& done,
+           const std::function<void(size_t)>& tick) override {
     std::vector<long> busy(static_cast<size_t>(w_.comm.size()), -1);  // the todo index on each rank
-    size_t next = 0, running = 0;
-    while (next < todo.size() || running > 0) {
-      for (int r = 1; r < w_.comm.size() && next < todo.size(); ++r)
+    std::vector<size_t> left(todo.size());
+    std::iota(left.begin(), left.end(), size_t{0});
+    size_t running = 0;
+    while (!left.empty() || running > 0) {
+      for (int r = 1; r < w_.comm.size() && !left.empty(); ++r)
         if (busy[static_cast<size_t>(r)] < 0) {
-          const Launch& l = todo[next].second;
+          const std::optional<size_t> next = next_launch(left, todo, wanted);
+          if (!next) break;
+          const Launch& l = todo[*next].second;
           w_.comm.send(r, task, nlohmann::json{{"argv", l.argv}, {"folder", l.folder}, {"timeout_s", l.timeout_s}}.dump());
-          busy[static_cast<size_t>(r)] = static_cast<long>(next++);
+          busy[static_cast<size_t>(r)] = static_cast<long>(*next);
           ++running;
         }
       if (auto st = w_.comm.iprobe(mpi::any_source, result)) {

@@ -120,16 +120,19 @@ void best_cells(std::ostringstream& out, const SweepTables& t, const Selection& 
 std::string sweep_report(const SweepTables& t, const std::vector<Chosen>& chosen) {
   std::ostringstream out;
   for (const Phase phase : {Phase::screen, Phase::confirm}) {
-    int n = 0, ok = 0, failed = 0;
+    int n = 0, ok = 0, failed = 0, skipped = 0;
     for (size_t i = 0; i < t.runs.size(); ++i)
       if (t.runs[i].phase == phase) {
         ++n;
         ok += t.records[i].status == "ok";
         failed += t.records[i].status == "failed" || t.records[i].status == "timeout";
+        skipped += t.records[i].status == "skipped";
       }
+    const int left = n - ok - failed - skipped;
     if (n > 0)
       out << "  " << (phase == Phase::screen ? "screening" : "confirmation") << ": " << n << " runs, " << ok << " finished, " << failed
-          << " failed" << (n - ok - failed > 0 ? ", " + std::to_string(n - ok - failed) + " to make" : "") << "\n";
+          << " failed" << (skipped > 0 ? ", " + std::to_string(skipped) + " skipped (their cell had failed)" : "")
+          << (left > 0 ? ", " + std::to_string(left) + " to make" : "") << "\n";
   }
   if (!chosen.empty()) best_cells(out, t, *chosen.back().selection);
   for (const Chosen& c : chosen) {

@@ -26,7 +26,7 @@
 namespace apibrm::experiments {
 
 struct RunRecord {
-  std::string status = "pending";  // ok | failed | timeout | pending
+  std::string status = "pending";  // ok | failed | timeout | skipped (--skip-failed-cells) | pending
   std::string error;
   nlohmann::json results = nlohmann::json::object();  // scalars of the manifest's results
   double wall_s = std::nan("");

@@ -6,7 +6,10 @@ The thesis chose (Σ, C, ε) "using a grid search ... looking at the resulting p
 2 and 4 times the printed σ, C in {1, 10, 100}, ε in {0.001, 0.01, 0.1}; screening on seeds 1-3
 with the final policy scored only (evaluation.every = 0), two selections (the claim's metric alone,
 and under the thesis' sparsity claim), each chosen cell confirmed on seeds 11-20 with the
-set-up's full evaluation. The confirmation is the result; the screening only chooses.
+set-up's full evaluation. The confirmation is the result; the screening only chooses. A cell
+whose screening run times out cannot be selected; --skip-failed-cells makes none of its other
+screening seeds (recorded as skipped; the car on the hill's, the pendulum's and the Lagoudakis &
+Parr sweeps, recorded before the flag, ran them all).
 
 Every sweep is resumable: run the same command again and only the missing runs are made. When the
 work folder has no sweep.csv but the recorded one under --results exists, the recorded table is
@@ -99,7 +102,7 @@ def sweep_command(binary, name, jobs, work, threads=0):
         cmd += ["--screen-set", s]
     metric = u["metric"]
     cmd += ["--select", metric, "--select", f"{metric},support_fraction_last<{u['sparsity']:g}", "--confirm-seeds", CONFIRM_SEEDS,
-            "--timeout", str(u["timeout"]), "--jobs", str(jobs), "--threads", str(threads), "--out", os.path.join(work, name)]
+            "--timeout", str(u["timeout"]), "--skip-failed-cells", "--jobs", str(jobs), "--threads", str(threads), "--out", os.path.join(work, name)]
     return cmd
 
 

@@ -93,6 +93,8 @@ def section(name, results):
     screen = [r for r in runs if r["phase"] == "screen"]
     done = [r for r in screen if r["status"] == "ok"]
     timeouts = [r for r in screen if r["status"] == "timeout"]
+    skipped = [r for r in screen if r["status"] == "skipped"]
+    lost = f", {len(skipped)} not made: their cell had timed out (--skip-failed-cells)" if skipped else ""
     wall = sum(float(r["wall_s"]) for r in runs if r["wall_s"])
     cells = {tuple(r[k] for k in keys) for r in screen}
     reading = "the absorbing bias form (svr.bias_coefficient = absorbing), the other readings at their defaults" \
@@ -100,7 +102,7 @@ def section(name, results):
     out = [f"### {name}: `{u['config']}`" + (f" with {' '.join(u['sets'])}" if u["sets"] else ""), "", f"Reading: {reading}.", "",
            f"Grid: " + "; ".join(f"{a['key']} ∈ {{{', '.join(a['values'])}}}" for a in request["grid"]) +
            f" ({len(cells)} cells); screening seeds {request['seeds'][0]}-{request['seeds'][-1]}, "
-           f"{len(done)} of {len(screen)} runs finished ({len(timeouts)} timed out at {u['timeout']} s); "
+           f"{len(done)} of {len(screen)} runs finished ({len(timeouts)} timed out at {u['timeout']} s{lost}); "
            f"{wall / 3600:.1f} CPU hours so far. Metric: {u['metric']} (ties in that order); sparsity: "
            f"support_fraction_last < {u['sparsity']:g}.", ""]
     score = metric != "score"  # a score column beside another metric

@@ -24,6 +24,9 @@ if [ "$mode" = mpi ]; then
   check "mpirun -np 3 gives the sweep.csv of --jobs 1" 'cmp -s <(untimed a/sweep.csv) <(untimed m/sweep.csv)'
   mpirun --oversubscribe --allow-run-as-root -np 3 "$bin" sweep "$cfg" "${grid[@]}" --out m > m2.txt 2>&1
   check "mpirun re-run makes nothing" 'grep -q "made 0 runs now" m2.txt'
+  mpirun --oversubscribe --allow-run-as-root -np 2 "$bin" sweep "$cfg" --set 'experiment.algorithm="lspi"' --grid 'lspi.basis=auto,bogus' \
+    --seeds 1-3 --skip-failed-cells --out l > l.txt 2>&1
+  check "mpirun: --skip-failed-cells skips the failed cell's other seeds" 'grep -q "made 4 runs now (1 failed; 2 skipped)" l.txt'
   mpirun --oversubscribe --allow-run-as-root -np 2 "$bin" sweep "$cfg" --grid 'svr.C=-1' --out bad > bad.txt 2>&1; rc=$?
   check "mpirun: a bad value stops every rank with exit 2" '[ $rc -eq 2 ] && [ ! -e bad ]'
   exit $fail
@@ -92,6 +95,21 @@ check "sweep.csv records its status and error" 'grep -q "^screen,bogus,1,failed,
 check "a failed run is kept, not retried" 'grep -q "made 0 runs now" f2.txt'
 "$bin" sweep "$cfg" --set 'experiment.algorithm="lspi"' --grid 'lspi.basis=auto,bogus' --seeds 1 --out f --retry-failed > f3.txt 2>&1
 check "--retry-failed makes it again" 'grep -q "made 1 runs now (1 failed)" f3.txt'
+# --skip-failed-cells: a cell with a failed screening run makes no more (it cannot be selected).
+lost=(--set 'experiment.algorithm="lspi"' --grid 'lspi.basis=auto,bogus' --seeds 1-3 --skip-failed-cells --jobs 1)
+"$bin" sweep "$cfg" "${lost[@]}" --out l > l.txt 2>&1; rc=$?
+check "--skip-failed-cells: the failed cell's other seeds are skipped" '[ $rc -eq 0 ] && grep -q "screening: 6 runs, 3 finished, 1 failed, 2 skipped (their cell had failed)" l.txt && grep -q "made 4 runs now (1 failed; 2 skipped)" l.txt'
+check "--skip-failed-cells: sweep.csv says why" '[ $(grep -c "^screen,bogus,[23],skipped,not made: seed 1 of this cell failed (--skip-failed-cells)," l/sweep.csv) -eq 2 ] && [ ! -e l/screen/lspi.basis=bogus/seed-2 ] && [ ! -e l/screen/lspi.basis=bogus/seed-2.failed.json ]'
+# With two jobs a cell's second seed waits for its first: the same runs are skipped.
+"$bin" sweep "$cfg" "${lost[@]}" --jobs 2 --out l-two > l-two.txt 2>&1
+check "--skip-failed-cells with --jobs 2: a cell's runs one at a time, the same sweep.csv" 'grep -q "made 4 runs now (1 failed; 2 skipped)" l-two.txt && cmp -s <(untimed l/sweep.csv) <(untimed l-two/sweep.csv)'
+cp l/sweep.csv l-before.csv
+"$bin" sweep "$cfg" "${lost[@]}" --out l > l2.txt 2>&1
+check "--skip-failed-cells: re-run makes nothing and skips them again" 'grep -q "made 0 runs now (0 failed; 2 skipped)" l2.txt && cmp -s <(untimed l-before.csv) <(untimed l/sweep.csv)'
+"$bin" sweep "$cfg" --set 'experiment.algorithm="lspi"' --grid 'lspi.basis=auto,bogus' --seeds 1-3 --jobs 1 --out l > l3.txt 2>&1
+check "without the flag a re-run makes the skipped runs" 'grep -q "made 2 runs now (2 failed)" l3.txt && [ $(grep -c ",skipped," l/sweep.csv) -eq 0 ]'
+"$bin" sweep "$cfg" "${grid[@]}" --skip-failed-cells --jobs 2 --out nofail > /dev/null 2>&1
+check "--skip-failed-cells changes nothing when no run fails" 'cmp -s <(untimed a/sweep.csv) <(untimed nofail/sweep.csv)'
 mkdir -p f-fresh && cp f/sweep.csv f-fresh/
 "$bin" sweep "$cfg" --set 'experiment.algorithm="lspi"' --grid 'lspi.basis=auto,bogus' --seeds 1 --out f-fresh > f4.txt 2>&1
 check "a recorded failure is kept on a machine without the run folders" 'grep -q "made 0 runs now" f4.txt && cmp -s <(untimed f/sweep.csv) <(untimed f-fresh/sweep.csv)'
