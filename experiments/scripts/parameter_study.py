@@ -49,9 +49,12 @@ ABSORBING = ["svr.bias_coefficient=\"absorbing\""]
 # for the cart-pole); its grid drops the widest σ and the extremes of C and ε to fit the budget.
 COARSE = {"sigma_factors": [0.5, 1, 2], "C": "1,10", "epsilon": "0.01,0.1"}
 # The bicycle keeps a quarter of its samples as support vectors at 50 s (docs/results/readings:
-# 70 s and 95 s a run at the printed cell) and its dense cells run 5-10 times as long, as the car
-# on the hill's did (σ 4-8 at ε = 0.001: 500-900 s, timeouts); its full grid alone would take about
-# 12 CPU hours, so it gets the absorbing set-ups' coarser grid.
+# 70 s and 95 s a run at the printed cell), and denser cells run longer, as the car on the hill's
+# did (σ 4-8 at ε = 0.001: 500-900 s, timeouts). Its grid keeps every σ, since the balancing steps
+# grow with σ (screening: about 80, 110 and 135 steps at σ ×½, 1, 2), and drops C = 100 and
+# ε = 0.001: over σ ×½-2, C 1 and 10, ε 0.01 and 0.1 change the steps by less than their seed
+# spread (docs/results/sweeps/bicycle_balance/summary.csv).
+BICYCLE = {"sigma_factors": SIGMA_FACTORS, "C": "1,10", "epsilon": "0.01,0.1"}
 
 
 ONLINE_BASELINES = "lspi,q_learning"
@@ -77,9 +80,9 @@ SETUPS = {
     "car_on_hill": setup("car_on_hill_online", 2.0, GOAL, 0.10),
     "cart_pole": setup("cart_pole_online", 1.0, BALANCE, 0.10, timeout=1200),
     "bicycle_balance": setup("bicycle_balance_online", 1.5, "survived_fraction/balancing_steps", 0.05, sets=SHORT_BICYCLE,
-                             screen_sets=[], timeout=1200, grid=COARSE),
+                             screen_sets=[], timeout=1200, grid=BICYCLE),
     "bicycle_ride": setup("bicycle_ride_online", 1.5, GOAL, 0.05, sets=SHORT_BICYCLE, screen_sets=[], timeout=1200,
-                          grid=COARSE),
+                          grid=BICYCLE),
     # A baseline does not depend on API-BRMε's bias form: the absorbing set-ups share the defaults'.
     "pendulum_absorbing": setup("inverted_pendulum_online", 0.5, BALANCE, 0.05, sets=ABSORBING, timeout=1800, grid=COARSE,
                                 baselines=""),
