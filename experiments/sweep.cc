@@ -127,20 +127,22 @@ struct Running {
     order_by_seed(todo);
     ProgressBar bar(static_cast<long>(todo.size()));
     const auto t0 = std::chrono::steady_clock::now();
-    size_t done = 0, bad = 0;
+    size_t done = 0, bad = 0, passed = 0;  // done: made or skipped; passed: skipped
     const auto line = [&](size_t running) {
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::string eta = "";
-      if (done > 0) {
-        const double left = elapsed / static_cast<double>(done) * static_cast<double>(todo.size() - done);
+      if (done > passed) {  // the time per run made, times the runs left
+        const double left = elapsed / static_cast<double>(done - passed) * static_cast<double>(todo.size() - done);
         eta = ", about " + (left < 90 ? fmt(std::round(left)) + " s" : left < 5400 ? fmt(std::round(left / 60)) + " min" : fmt(std::round(left / 360) / 10) + " h") + " left";
       }
       bar.update(static_cast<long>(done), "sweep " + phase + ": " + std::to_string(done) + "/" + std::to_string(todo.size()) + " done, " +
-                                              std::to_string(running) + " running, " + std::to_string(bad) + " failed" + eta);
+                                              std::to_string(running) + " running, " + std::to_string(bad) + " failed" +
+                                              (passed > 0 ? ", " + std::to_string(passed) + " skipped" : "") + eta);
     };
     const auto want = [&](size_t i) {
       const Turn t = turn(i);
       done += t == Turn::skip;
+      passed += t == Turn::skip;
       return t;
     };
     ex.run(todo, want, [&](size_t i, const LaunchResult& lr, const std::string& manifest) {
