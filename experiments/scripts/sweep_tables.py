@@ -67,6 +67,12 @@ def base_metric(u):
     return u["metric"].split("/")[0]
 
 
+def tie_metric(u):
+    """The first tie-breaker when it is not the score (which has its own column), else None."""
+    parts = u["metric"].split("/")
+    return parts[1] if len(parts) > 1 and parts[1] != "score" else None
+
+
 SYMBOL = {"kernel.sigma": "σ", "svr.C": "C", "svr.epsilon": "ε"}
 
 
@@ -106,28 +112,32 @@ def section(name, results):
            f"{wall / 3600:.1f} CPU hours so far. Metric: {u['metric']} (ties in that order); sparsity: "
            f"support_fraction_last < {u['sparsity']:g}.", ""]
     score = metric != "score"  # a score column beside another metric
-    out += ["| selection | cell | " + metric + ", screening | " + metric + ", confirmation | " + ("score, confirmation | " if score else "") +
-            "support fraction, confirmation |", "|---|---|---|---|" + ("---|" if score else "") + "---|"]
+    tie = tie_metric(u)  # and one for the first tie-breaker (what chose the cell when the metric ties)
+
+    def extra(rs):
+        return (f"{text(mean_ci([number(r, tie) for r in rs]))} | " if tie else "") + \
+            (f"{text(mean_ci([number(r, 'score') for r in rs]))} | " if score else "")
+    blank = ("| " if tie else "") + ("| " if score else "")
+    out += ["| selection | cell | " + metric + ", screening | " + metric + ", confirmation | " + (f"{tie}, confirmation | " if tie else "") +
+            ("score, confirmation | " if score else "") + "support fraction, confirmation |",
+            "|---|---|---|---|" + ("---|" if tie else "") + ("---|" if score else "") + "---|"]
     for sel in read_csv(os.path.join(folder, "selection.csv")):
         if sel["role"] != "metric":
             continue
         label = "the claim's metric" if "," not in sel["selection"] else "under the sparsity claim"
         if not sel["cell"]:
-            out.append(f"| {label} | no eligible cell | | | " + ("| " if score else "") + "|")
+            out.append(f"| {label} | no eligible cell | | | " + blank + "|")
             continue
         conf = [r for r in runs if r["phase"] == "confirm" and r["folder"].split("/")[1] == sel["cell"] and r["status"] == "ok"]
         row = next(r for r in runs if r["folder"].split("/")[1] == sel["cell"])
         scr = [number(r, metric) for r in screen if r["folder"].split("/")[1] == sel["cell"]]
         out.append(f"| {label} | {cell_label(row, keys)} | {statistics.fmean(scr):.3g} | {text(mean_ci([number(r, metric) for r in conf]))} | "
-                   + (f"{text(mean_ci([number(r, 'score') for r in conf]))} | " if score else "")
-                   + f"{text(mean_ci([number(r, 'support_fraction_last') for r in conf]))} |")
+                   + extra(conf) + f"{text(mean_ci([number(r, 'support_fraction_last') for r in conf]))} |")
     printed = read_csv(os.path.join(results, "readings", reading_of(name), config + ".seeds.csv"))
     out.append(f"| printed cell, {reading_of(name)} (seeds 1-10) | {printed_cell(u)} | | {text(mean_ci([number(r, metric) for r in printed]))} | "
-               + (f"{text(mean_ci([number(r, 'score') for r in printed]))} | " if score else "")
-               + f"{text(mean_ci([number(r, 'support_fraction_last') for r in printed]))} |")
+               + extra(printed) + f"{text(mean_ci([number(r, 'support_fraction_last') for r in printed]))} |")
     ref = read_csv(os.path.join(results, "readings", "reference", config + ".seeds.csv"))
-    out.append(f"| reference controller (seeds 1-10) | | | {text(mean_ci([number(r, metric) for r in ref]))} | "
-               + (f"{text(mean_ci([number(r, 'score') for r in ref]))} | " if score else "") + " |")
+    out.append(f"| reference controller (seeds 1-10) | | | {text(mean_ci([number(r, metric) for r in ref]))} | " + extra(ref) + " |")
     comp = read_csv(os.path.join(results, "comparisons", config + ".comparison.csv"))
     best = None
     for a in sorted({r["algorithm"] for r in comp} - {"api_brm"}):
@@ -135,11 +145,22 @@ def section(name, results):
         if est and (best is None or est[0] > best[1][0]):
             best = (a, est)
     if best:
-        out.append(f"| best baseline by score: {best[0]} | | | " + (f"| {text(best[1])} | |" if score else f"{text(best[1])} | |"))
-    return "\n".join(out) + "\n", (name, folder, keys, metric)
+        out.append(f"| best baseline by score: {best[0]} | | | " + ("| " if tie else "") + (f"| {text(best[1])} | |" if score else f"{text(best[1])} | |"))
+    return "\n".join(out) + "\n", (name, folder, keys, plotted_metric(u, folder))
 
 
-def plot(name, folder, keys, metric, figures):
+def plotted_metric(u, folder):
+    """The claim's metric, or its first tie-breaker when the metric has one value over every
+    finished cell of the screening (the bicycle: survived 0 everywhere), with the plot's label."""
+    metric, tie = base_metric(u), tie_metric(u)
+    rows = [r for r in read_csv(os.path.join(folder, "summary.csv")) if r["phase"] == "screen" and r["ok"] == r["runs"]]
+    values = {number(r, metric + "_mean") for r in rows} - {None}
+    if tie and len(values) == 1:
+        return tie, f"{tie} ({metric} is {values.pop():g} in every cell)"
+    return metric, metric
+
+
+def plot(name, folder, keys, plotted, figures):
     """The screening mean of the metric against σ, one panel per ε, one line per C; a hollow marker
     is a cell above the sparsity bound, a star the printed cell, a ring each selected cell; a cell with
     a failed, timed-out or unmade screening run is left out (it cannot be selected either)."""
@@ -147,6 +168,7 @@ def plot(name, folder, keys, metric, figures):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     u = SETUPS[name]
+    metric, label = plotted
     rows = [r for r in read_csv(os.path.join(folder, "summary.csv")) if r["phase"] == "screen"]
     chosen = {s["cell"] for s in read_csv(os.path.join(folder, "selection.csv")) if s["cell"]}
     sigma_key, c_key, eps_key = keys
@@ -179,7 +201,7 @@ def plot(name, folder, keys, metric, figures):
         ax.grid(alpha=0.3)
     axes[0][0].set_ylabel(f"{metric}\n(screening mean, seeds 1-3;\ncells with every run finished)")
     axes[0][-1].legend(fontsize=8)
-    fig.suptitle(f"Grid search, {name}: {metric}. Hollow: support fraction ≥ {u['sparsity']:g}; "
+    fig.suptitle(f"Grid search, {name}: {label}.\nHollow: support fraction ≥ {u['sparsity']:g}; "
                  f"star: printed cell; ring: selected", fontsize=9)
     fig.tight_layout()
     os.makedirs(figures, exist_ok=True)
