@@ -150,14 +150,18 @@ def section(name, results):
 
 
 def plotted_metric(u, folder):
-    """The claim's metric, or its first tie-breaker when the metric has one value over every
-    finished cell of the screening (the bicycle: survived 0 everywhere), with the plot's label."""
-    metric, tie = base_metric(u), tie_metric(u)
+    """The claim's metric, or the first of its tie-breakers (in the selection's order) that varies
+    over the finished cells of the screening when those before it have one value everywhere (the
+    bicycle: survived 0 in every cell), with the plot's label."""
+    chain = u["metric"].split("/")
     rows = [r for r in read_csv(os.path.join(folder, "summary.csv")) if r["phase"] == "screen" and r["ok"] == r["runs"]]
-    values = {number(r, metric + "_mean") for r in rows} - {None}
-    if tie and len(values) == 1:
-        return tie, f"{tie} ({metric} is {values.pop():g} in every cell)"
-    return metric, metric
+    constant = []
+    for m in chain:
+        values = {number(r, m + "_mean") for r in rows} - {None}
+        if len(values) != 1 or m == chain[-1]:
+            same = ", ".join(f"{c} is {v:g}" for c, v in constant)
+            return m, m + (f" ({same} in every cell)" if same else "")
+        constant.append((m, values.pop()))
 
 
 def plot(name, folder, keys, plotted, figures):
