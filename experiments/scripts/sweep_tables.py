@@ -80,12 +80,17 @@ def cell_label(row, keys):
     return ", ".join(f"{SYMBOL.get(k, k)} = {row[k]}" for k in keys)
 
 
-def printed_cell(u):
+def printed_values(u):
     """The config's own σ, C and ε (the thesis' printed cell)."""
     import tomllib
     with open(os.path.join(ROOT, "experiments", "configs", u["config"] + ".toml"), "rb") as f:
         c = tomllib.load(f)
-    return f"σ = {c['kernel']['sigma']:g}, C = {c['svr']['C']:g}, ε = {c['svr']['epsilon']:g}"
+    return float(c["kernel"]["sigma"]), float(c["svr"]["C"]), float(c["svr"]["epsilon"])
+
+
+def printed_cell(u):
+    sigma, c, eps = printed_values(u)
+    return f"σ = {sigma:g}, C = {c:g}, ε = {eps:g}"
 
 
 def section(name, results):
@@ -100,7 +105,7 @@ def section(name, results):
     done = [r for r in screen if r["status"] == "ok"]
     timeouts = [r for r in screen if r["status"] == "timeout"]
     skipped = [r for r in screen if r["status"] == "skipped"]
-    lost = f", {len(skipped)} not made: their cell had timed out (--skip-failed-cells)" if skipped else ""
+    lost = f"; {len(skipped)} not made, a run of their cell having timed out: --skip-failed-cells" if skipped else ""
     wall = sum(float(r["wall_s"]) for r in runs if r["wall_s"])
     cells = {tuple(r[k] for k in keys) for r in screen}
     reading = "the absorbing bias form (svr.bias_coefficient = absorbing), the other readings at their defaults" \
@@ -173,6 +178,7 @@ def plot(name, folder, keys, plotted, figures):
     import matplotlib.pyplot as plt
     u = SETUPS[name]
     metric, label = plotted
+    printed, starred = printed_values(u), False
     rows = [r for r in read_csv(os.path.join(folder, "summary.csv")) if r["phase"] == "screen"]
     chosen = {s["cell"] for s in read_csv(os.path.join(folder, "selection.csv")) if s["cell"]}
     sigma_key, c_key, eps_key = keys
@@ -195,8 +201,9 @@ def plot(name, folder, keys, plotted, figures):
                 cell = "+".join(f"{k}={r[k]}" for k in keys)
                 if cell in chosen:
                     ax.plot([x], [y], "o", markersize=14, markerfacecolor="none", markeredgecolor="black")
-                if abs(x - u["sigma"]) < 1e-12 and c == 10 and abs(eps - 0.01) < 1e-12:
+                if all(abs(a - b) < 1e-12 for a, b in zip((x, c, eps), printed)):
                     ax.plot([x], [y], "*", color="black", markersize=11)
+                    starred = True
         ax.set_xscale("log", base=2)
         xs = sorted({float(r[sigma_key]) for r in rows})
         ax.set_xticks(xs, [f"{x:g}" for x in xs])
@@ -206,7 +213,8 @@ def plot(name, folder, keys, plotted, figures):
     axes[0][0].set_ylabel(f"{metric}\n(screening mean, seeds 1-3;\ncells with every run finished)")
     axes[0][-1].legend(fontsize=8)
     fig.suptitle(f"Grid search, {name}: {label}.\nHollow: support fraction ≥ {u['sparsity']:g}; "
-                 f"star: printed cell; ring: selected", fontsize=9)
+                 + ("star: printed cell" if starred else f"the printed cell ({printed_cell(u)}) is not on the grid")
+                 + "; ring: selected", fontsize=9)
     fig.tight_layout()
     os.makedirs(figures, exist_ok=True)
     path = os.path.join(figures, f"{name}.png")
