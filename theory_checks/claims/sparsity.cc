@@ -33,7 +33,11 @@ ReadingVerdict tuned_sparsity(const LedgerContext& ctx, const Sparsity& st, cons
   const Estimate margin = estimate_of(tuned_cell(ctx.recorded, t.setup, true, "margin_fraction_last")->values);
   std::string verdict = threshold_verdict(e, st.claim, false);
   if (verdict != "holds" && threshold_verdict(margin, st.claim, false) == "holds") verdict = "holds for |S| only";
-  return {t.column, verdict, "at " + cell_text(sv->cell) + ": " + e.text() + ", |S|/n " + num(margin.mean, 3)};
+  // What the sparse cell learns beside its sparsity: a cell with no support vector is sparse and
+  // learns nothing (the absorbing pendulum at ε = 0.1).
+  const Estimate learned = estimate_of(tuned_cell(ctx.recorded, t.setup, true, sv->metric)->values);
+  return {t.column, verdict,
+          "at " + cell_text(sv->cell) + ": " + e.text() + ", |S|/n " + num(margin.mean, 3) + "; there " + sv->metric + " " + learned.text()};
 }
 
 Claim sparsity_claim(const LedgerContext& ctx, const Sparsity& st) {

@@ -32,10 +32,14 @@ std::vector<TunedSetup> tuned_setups(const std::string& config) {
 std::optional<TunedCell> tuned_cell(const std::string& recorded, const std::string& setup, bool sparse, const std::string& statistic) {
   const std::string folder = recorded + "/sweeps/" + setup;
   std::optional<std::string> cell;
+  std::string metric;
   for (const auto& s : read_table(folder + "/selection.csv"))
-    if (field(s, "role") == "metric" && (field(s, "selection").find(',') != std::string::npos) == sparse) cell = field(s, "cell");
+    if (field(s, "role") == "metric" && (field(s, "selection").find(',') != std::string::npos) == sparse) {
+      cell = field(s, "cell");
+      metric = field(s, "quantity");
+    }
   if (!cell) return std::nullopt;
-  TunedCell t{*cell, {}};
+  TunedCell t{*cell, metric, {}, {}};
   if (cell->empty()) return t;
   const std::string prefix = "confirm/" + *cell + "/";
   for (const auto& r : read_table(folder + "/sweep.csv")) {

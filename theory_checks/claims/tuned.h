@@ -20,6 +20,7 @@ std::vector<TunedSetup> tuned_setups(const std::string& config);
 
 struct TunedCell {
   std::string cell;            // "kernel.sigma=1+svr.C=10+svr.epsilon=0.1"
+  std::string metric;          // the metric the selection maximised ("survived_fraction")
   std::vector<double> values;  // the statistic on each finished confirmation run
   std::vector<long> seeds;     // their seeds
 };
