@@ -57,7 +57,7 @@ struct Running {
   SweepTables tables;
   std::map<std::string, std::pair<std::string, RunRecord>> recorded;
   int made = 0, failed = 0, resumed = 0, skipped = 0;
-  std::set<size_t> in_flight;  // --skip-failed-cells: the screening runs started and not done
+  std::set<size_t> in_flight{};  // --skip-failed-cells: the screening runs started and not done
 
   void write_tables() const {
     write_file_atomic(s.out / "sweep.csv", tables.sweep_csv());

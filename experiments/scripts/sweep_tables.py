@@ -114,7 +114,8 @@ def section(name, results):
            f"Grid: " + "; ".join(f"{a['key']} ∈ {{{', '.join(a['values'])}}}" for a in request["grid"]) +
            f" ({len(cells)} cells); screening seeds {request['seeds'][0]}-{request['seeds'][-1]}, "
            f"{len(done)} of {len(screen)} runs finished ({len(timeouts)} timed out at {u['timeout']} s{lost}); "
-           f"{wall / 3600:.1f} CPU hours so far. Metric: {u['metric']} (ties in that order); sparsity: "
+           f"{wall / 3600:.1f} CPU hours" + (" so far" if any(r["status"] == "pending" for r in runs) else ", confirmation included") +
+           f". Metric: {u['metric']} (ties in that order); sparsity: "
            f"support_fraction_last < {u['sparsity']:g}.", ""]
     score = metric != "score"  # a score column beside another metric
     tie = tie_metric(u)  # and one for the first tie-breaker (what chose the cell when the metric ties)
@@ -133,10 +134,14 @@ def section(name, results):
         if not sel["cell"]:
             out.append(f"| {label} | no eligible cell | | | " + blank + "|")
             continue
-        conf = [r for r in runs if r["phase"] == "confirm" and r["folder"].split("/")[1] == sel["cell"] and r["status"] == "ok"]
+        cell_conf = [r for r in runs if r["phase"] == "confirm" and r["folder"].split("/")[1] == sel["cell"]]
+        conf = [r for r in cell_conf if r["status"] == "ok"]
+        lost_conf = [r for r in cell_conf if r["status"] in ("failed", "timeout")]
+        note = f" ({len(lost_conf)} of {len(cell_conf)} seeds timed out or failed: seed " + \
+            ", ".join(r["seed"] for r in lost_conf) + ")" if lost_conf else ""
         row = next(r for r in runs if r["folder"].split("/")[1] == sel["cell"])
         scr = [number(r, metric) for r in screen if r["folder"].split("/")[1] == sel["cell"]]
-        out.append(f"| {label} | {cell_label(row, keys)} | {statistics.fmean(scr):.3g} | {text(mean_ci([number(r, metric) for r in conf]))} | "
+        out.append(f"| {label} | {cell_label(row, keys)} | {statistics.fmean(scr):.3g} | {text(mean_ci([number(r, metric) for r in conf]))}{note} | "
                    + extra(conf) + f"{text(mean_ci([number(r, 'support_fraction_last') for r in conf]))} |")
     printed = read_csv(os.path.join(results, "readings", reading_of(name), config + ".seeds.csv"))
     out.append(f"| printed cell, {reading_of(name)} (seeds 1-10) | {printed_cell(u)} | | {text(mean_ci([number(r, metric) for r in printed]))} | "
