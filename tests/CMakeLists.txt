@@ -136,12 +136,13 @@ add_test(NAME results_tables COMMAND python3 ${PROJECT_SOURCE_DIR}/experiments/s
          --results ${PROJECT_SOURCE_DIR}/docs/results/readings --check ${PROJECT_SOURCE_DIR}/docs/RESULTS.md)
 add_test(NAME sweep_tables COMMAND python3 ${PROJECT_SOURCE_DIR}/experiments/scripts/sweep_tables.py
          --results ${PROJECT_SOURCE_DIR}/docs/results --check ${PROJECT_SOURCE_DIR}/docs/RESULTS.md)
+add_test(NAME sweep_tables_cases COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/experiments/sweep_tables_test.py)
 # RESULTS §8's tables are the recorded solver studies' (regenerate: solver_study.py / low_rank_agreement.py --update).
 add_test(NAME solver_tables COMMAND python3 ${PROJECT_SOURCE_DIR}/experiments/scripts/solver_study.py
          --results ${PROJECT_SOURCE_DIR}/docs/results/solvers --check ${PROJECT_SOURCE_DIR}/docs/RESULTS.md)
 add_test(NAME low_rank_agreement_tables COMMAND python3 ${PROJECT_SOURCE_DIR}/experiments/scripts/low_rank_agreement.py
          --results ${PROJECT_SOURCE_DIR}/docs/results/low_rank_agreement --check ${PROJECT_SOURCE_DIR}/docs/RESULTS.md)
-set_tests_properties(reference_docs docs_stand_alone results_tables sweep_tables solver_tables low_rank_agreement_tables
+set_tests_properties(reference_docs docs_stand_alone results_tables sweep_tables sweep_tables_cases solver_tables low_rank_agreement_tables
                      PROPERTIES LABELS unit)
 
 # apibrm figures --quick: every figure drawn, valid, traced to its runs (tests/paper_figures_test.py);
