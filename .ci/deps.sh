@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what apibrm needs on Debian 12 (as root): compiler, CMake, libraries, the LIBSVM and dlib
-# peers, matplotlib for `apibrm figures`, and Boost.MPI over OpenMPI for `apibrm sweep` under mpirun.
+# peers, matplotlib for `apibrm figures`, Boost.MPI over OpenMPI for `apibrm sweep` under mpirun, and
+# Universal Ctags for the function-length gate (tests/function_length.py).
 set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -q
@@ -8,4 +9,4 @@ apt-get install -y -q --no-install-recommends \
   build-essential cmake libeigen3-dev libboost-program-options-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libtomlplusplus-dev nlohmann-json3-dev \
   libsvm-dev libsvm-tools python3 libdlib-dev libblas-dev liblapack-dev libjpeg-dev python3-matplotlib \
-  libboost-mpi-dev openmpi-bin
+  libboost-mpi-dev openmpi-bin universal-ctags

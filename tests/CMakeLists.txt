@@ -126,6 +126,8 @@ set_tests_properties(solver_study_smoke PROPERTIES LABELS smoke
 add_test(NAME function_length COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/function_length.py --max 80 core config theory_checks experiments app
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(function_length PROPERTIES LABELS unit)
+add_test(NAME function_length_gate COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/function_length_test.py)
+set_tests_properties(function_length_gate PROPERTIES LABELS unit)
 
 # docs/REFERENCE.md and README against the command, key and domain tables; the docs stand alone.
 add_test(NAME reference_docs COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/reference_test.py --bin $<TARGET_FILE:apibrm>

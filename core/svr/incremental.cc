@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "core/error.h"
@@ -88,7 +89,7 @@ Index IncrementalSvr::append(SampleId id, double target, double bias_coef, doubl
   require(std::isfinite(target), "svr target", target, "finite");
   require(box > 0.0 && std::isfinite(box), "svr.C", box, "> 0 and finite");
   require(bias_coef > 0.0 && std::isfinite(bias_coef), "svr bias coefficient", bias_coef, "> 0");
-  if (pos_.count(id)) throw ConfigError("incremental svr: sample id " + std::to_string(id) + " is already present");
+  if (pos_.count(id)) throw std::logic_error("IncrementalSvr::add: sample id " + std::to_string(id) + " is already present");
   const Index p = size();
   id_.push_back(id);
   r_.push_back(target);
@@ -120,9 +121,7 @@ void IncrementalSvr::add(SampleId id, double target, double bias_coef, double bo
 }
 
 void IncrementalSvr::remove(SampleId id) {
-  auto it = pos_.find(id);
-  if (it == pos_.end()) throw ConfigError("incremental svr: no sample with id " + std::to_string(id));
-  const Index pc = it->second;
+  const Index pc = position(id, "remove");
   ++operations_;
   Vector kc;
   if (set_[static_cast<size_t>(pc)] == kMargin) {
@@ -138,14 +137,14 @@ void IncrementalSvr::remove(SampleId id) {
 }
 
 void IncrementalSvr::update_target(SampleId id, double target) {
-  const Index p = pos_.at(id);
+  const Index p = position(id, "update_target");
   const double c = c_[static_cast<size_t>(p)], C = C_[static_cast<size_t>(p)];
   remove(id);
   add(id, target, c, C);
 }
 
 void IncrementalSvr::update_bound(SampleId id, double box) {
-  const Index p = pos_.at(id);
+  const Index p = position(id, "update_bound");
   const double r = r_[static_cast<size_t>(p)], c = c_[static_cast<size_t>(p)];
   remove(id);
   add(id, r, c, box);
@@ -168,12 +167,13 @@ void IncrementalSvr::drive(Index pc, Mode mode, const Vector& kc) {
   const double q = mode == Mode::add ? (h_[P] > 0 ? -1.0 : 1.0) : (beta_[P] > 0 ? -1.0 : 1.0);
   Path path{pc, mode, q, std::max(1.0, std::abs(kc(pc))), kc, Vector(size()), Vector(),
             std::vector<char>(static_cast<size_t>(size()), 0)};
-  for (int guard = 0; guard < 100000 + 20 * static_cast<int>(size()); ++guard) {
+  const long limit = o_.max_path_steps > 0 ? o_.max_path_steps : 100000 + 20 * static_cast<long>(size());
+  for (long guard = 0; guard < limit; ++guard) {
     sensitivities(path);
     const NextEvent e = next_event(path);
     if (e.kind == Event::none || !std::isfinite(e.lambda)) {
       status_ = Status::numerical_failure;
-      if (mode == Mode::add) set_[P] = beta_[P] == 0.0 ? kRemaining : kError;
+      settle(P, mode);
       return;
     }
     ++steps_;
@@ -182,6 +182,20 @@ void IncrementalSvr::drive(Index pc, Mode mode, const Vector& kc) {
     if (migrate(path, e)) return;
   }
   status_ = Status::max_iter;
+  settle(P, mode);
+}
+
+// An operation stopped before its end (numerical failure or the iteration limit): an added sample
+// leaves the transient moving state for R (β = 0) or E; a removed one is erased by remove().
+void IncrementalSvr::settle(std::size_t p, Mode mode) {
+  if (mode == Mode::add) set_[p] = beta_[p] == 0.0 ? kRemaining : kError;
+}
+
+Index IncrementalSvr::position(SampleId id, const char* operation) const {
+  const auto it = pos_.find(id);
+  if (it == pos_.end())
+    throw std::out_of_range(std::string("IncrementalSvr::") + operation + ": no sample with id " + std::to_string(id));
+  return it->second;
 }
 
 void IncrementalSvr::NextEvent::offer(double l, Event k, Index w, Index position) {
@@ -517,7 +531,7 @@ Index IncrementalSvr::repair() {
   for (Index t = 0; t < n; ++t)
     if (violation(t) > o_.kkt_tolerance) drifted.push_back(id_[static_cast<size_t>(t)]);
   for (SampleId id : drifted) {
-    const Index p = pos_.at(id);
+    const Index p = position(id, "repair");
     const double r = r_[static_cast<size_t>(p)], c = c_[static_cast<size_t>(p)], C = C_[static_cast<size_t>(p)];
     remove(id);
     add(id, r, c, C);
@@ -527,10 +541,10 @@ Index IncrementalSvr::repair() {
 
 void IncrementalSvr::load(const std::vector<SampleId>& ids, const Vector& target, const Vector& bias_coef,
                           const Vector& box, const Vector& beta, double b) {
-  if (size() != 0) throw ConfigError("incremental svr: load() needs an empty solver");
+  if (size() != 0) throw std::logic_error("IncrementalSvr::load: the solver must be empty");
   const Index n = static_cast<Index>(ids.size());
   if (target.size() != n || bias_coef.size() != n || box.size() != n || beta.size() != n)
-    throw ConfigError("incremental svr: load() needs one target, c, C and beta per id");
+    throw std::logic_error("IncrementalSvr::load: needs one target, c, C and beta per id");
   for (Index t = 0; t < n; ++t) append(ids[static_cast<size_t>(t)], target(t), bias_coef(t), box(t));
   b_ = p_.use_bias ? b : 0.0;
   // Sets from β (bounds within a relative 1e-9), S columns for the margin set.
@@ -576,11 +590,11 @@ std::size_t IncrementalSvr::memory_bytes() const {
   return static_cast<std::size_t>(scol_.size() + Rbuf_.size()) * sizeof(double) + id_.capacity() * per_sample + cached_bytes;
 }
 
-double IncrementalSvr::beta(SampleId id) const { return beta_[static_cast<size_t>(pos_.at(id))]; }
-double IncrementalSvr::margin(SampleId id) const { return h_[static_cast<size_t>(pos_.at(id))]; }
+double IncrementalSvr::beta(SampleId id) const { return beta_[static_cast<size_t>(position(id, "beta"))]; }
+double IncrementalSvr::margin(SampleId id) const { return h_[static_cast<size_t>(position(id, "margin"))]; }
 
 SvSet IncrementalSvr::set(SampleId id) const {
-  switch (set_[static_cast<size_t>(pos_.at(id))]) {
+  switch (set_[static_cast<size_t>(position(id, "set"))]) {
     case kMargin: return SvSet::margin;
     case kError: return SvSet::error;
     default: return SvSet::remaining;

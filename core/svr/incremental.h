@@ -38,7 +38,12 @@ class IncrementalSvr final : public OnlineSvr {
  public:
   IncrementalSvr(const SampleKernel& kernel, ProblemSettings problem, IncrementalSettings settings = {});
 
-  // The sample must be known to the kernel store. Throws ConfigError on bad values or a known id.
+  // Requires: the sample known to the kernel store and not to the solver (std::logic_error
+  // otherwise); a finite target, c > 0, 0 < C < ∞ (ConfigError otherwise, naming the value).
+  // Every method below that takes an id requires it to be in the solver: std::out_of_range otherwise.
+  // Ensures: status() converged and every sample at its KKT conditions, or, when the path stopped
+  // (numerical_failure, or max_iter after IncrementalSettings::max_path_steps segments), the moving
+  // sample settled in R (β = 0) or E (β held) for repair() to re-add.
   void add(SampleId id, double target, double bias_coef, double box) override;
   void remove(SampleId id);
   void update_target(SampleId id, double target);
@@ -101,7 +106,9 @@ class IncrementalSvr final : public OnlineSvr {
     void offer(double l, Event k, Index w, Index position);
   };
   Index append(SampleId id, double target, double bias_coef, double box);
+  Index position(SampleId id, const char* operation) const;  // std::out_of_range for an unknown id
   void drive(Index pc, Mode mode, const Vector& kc);
+  void settle(std::size_t p, Mode mode);
   void sensitivities(Path& path);
   NextEvent next_event(const Path& path) const;
   void apply_step(const Path& path, double step);

@@ -20,6 +20,7 @@ void SmoSettings::validate() const {
 void IncrementalSettings::validate() const {
   require(refactor_every >= 1, "svr.refactor_every", static_cast<double>(refactor_every), ">= 1");
   require(kkt_tolerance > 0.0, "svr.kkt_tolerance", kkt_tolerance, "> 0");
+  require(max_path_steps >= 0, "max_path_steps", static_cast<double>(max_path_steps), ">= 0");
 }
 
 void DecompositionSettings::validate() const {

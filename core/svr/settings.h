@@ -42,6 +42,7 @@ struct IncrementalSettings {
   long refactor_every = 200;               // check R against B every this many changes of S
   double kkt_tolerance = 1e-8;             // repair() re-adds samples violating KKT by more (scaled by c_t)
   std::size_t cache_bytes = 100u << 20;    // LRU cache of kernel columns of samples outside S
+  long max_path_steps = 0;                 // path segments per operation before status max_iter (0: 100000 + 20 n)
   void validate() const;
 };
 

@@ -282,9 +282,55 @@ TEST(IncrementalSvr, FirstSampleAndRepair) {
   EXPECT_EQ(inc.beta(a), 0.0);
   EXPECT_NEAR(std::abs(inc.margin(a)), 0.1, 1e-15);
   EXPECT_EQ(inc.repair(), 0);
-  EXPECT_THROW(inc.add(a, 1.0, 1.0, 1.0), ConfigError);
-  EXPECT_THROW(inc.add(points.insert(x), 1.0, 1.0, 0.0), ConfigError);
-  EXPECT_THROW(inc.remove(12345), ConfigError);
+  EXPECT_THROW(inc.add(a, 1.0, 1.0, 1.0), std::logic_error);       // a known id: misuse of the API
+  EXPECT_THROW(inc.add(points.insert(x), 1.0, 1.0, 0.0), ConfigError);  // C = 0: a bad value
+}
+
+// An unknown id is the same misuse of the API for every method that takes one: std::out_of_range
+// (a std::logic_error, exit 1 "internal error"), never ConfigError (exit 2, the user's input).
+TEST(IncrementalSvr, UnknownIdIsOneExceptionType) {
+  PointSampleStore points(1.0);
+  svr::IncrementalSvr inc(points, svr::ProblemSettings{});
+  Vector x(1);
+  x << 0.3;
+  inc.add(points.insert(x), 1.0, 1.0, 1.0);
+  const SampleId unknown = 12345;
+  EXPECT_THROW(inc.remove(unknown), std::out_of_range);
+  EXPECT_THROW(inc.update_target(unknown, 1.0), std::out_of_range);
+  EXPECT_THROW(inc.update_bound(unknown, 1.0), std::out_of_range);
+  EXPECT_THROW(inc.replace(unknown, points.insert(x), 1.0, 1.0, 1.0), std::out_of_range);
+  EXPECT_THROW((void)inc.beta(unknown), std::out_of_range);
+  EXPECT_THROW((void)inc.margin(unknown), std::out_of_range);
+  EXPECT_THROW((void)inc.set(unknown), std::out_of_range);
+  EXPECT_EQ(inc.size(), 1);  // nothing changed
+}
+
+// An operation stopped by the path-step limit reports max_iter and leaves every sample in a settled
+// set, as the numerical-failure branch does: R holds exactly the samples with β = 0 (a sample left
+// in the transient moving state is reported as R whatever its β). Checked after every operation.
+TEST(IncrementalSvr, IterationLimitLeavesEverySampleSettled) {
+  PointSampleStore points(0.5);
+  svr::ProblemSettings o;
+  o.epsilon = 0.01;
+  svr::IncrementalSettings limited;
+  limited.max_path_steps = 1;
+  svr::IncrementalSvr inc(points, o, limited);
+  Rng rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int stopped = 0;
+  for (int t = 0; t < 30; ++t) {
+    Vector x(1);
+    x << u(rng);
+    const double target = 3.0 * x(0) * x(0) + u(rng);
+    const long steps = inc.steps();
+    inc.add(points.insert(x), target, 1.0, 10.0);
+    stopped += inc.steps() - steps == 1 && inc.status() == svr::Status::max_iter;
+    for (const SampleId id : inc.ids())
+      if (inc.set(id) == svr::SvSet::remaining) {
+        EXPECT_EQ(inc.beta(id), 0.0) << "sample " << id << " after add " << t;
+      }
+  }
+  EXPECT_GT(stopped, 0) << "one path segment per operation should not always have been enough";
 }
 
 }  // namespace
