@@ -8,6 +8,7 @@
 #include "app/check_common.h"
 #include "app/command.h"
 #include "app/config_flags.h"
+#include "config/learner_options.h"
 #include "core/error.h"
 #include "core/text.h"
 #include "theory_checks/bounds.h"
@@ -23,7 +24,7 @@ Config bound_config(const Args& args) {
   require(max_k >= 1 && max_k <= 50, "--max-k", static_cast<double>(max_k), "in [1, 50]");
   Config config = config_of(args, true);
   config.set("api.iterations=" + std::to_string(max_k));
-  if (config.string("experiment.method") != "offline")
+  if (experiment_method(config) != Method::offline)
     throw ConfigError("experiment.method: 'apibrm check bound' runs offline API-BRMe (\"offline\")");
   if (config.string("api.next_state_policy") != "greedy")
     throw ConfigError("api.next_state_policy: the bound check needs \"greedy\" next-state policies");

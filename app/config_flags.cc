@@ -1,5 +1,7 @@
 #include "app/config_flags.h"
 
+#include "config/choices.h"
+
 namespace apibrm::app {
 
 Flag config_set_flag() {
@@ -18,6 +20,7 @@ Config config_of(const Args& args, bool with_seed) {
   Config config = args.positional().empty() ? Config::defaults() : Config::from_file(args.positional());
   for (const std::string& s : args.all("--set")) config.set(s);
   if (with_seed && args.given("--seed")) config.set("experiment.seed=" + args.text("--seed"));
+  check_choices(config);
   return config;
 }
 

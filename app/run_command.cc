@@ -28,10 +28,10 @@ std::filesystem::path run_target(const Args& args, const Config& config) {
 }
 
 RunOutput compute(const Config& config, const experiments::RunControl& control) {
-  const std::string& method = experiment_method(config);
+  const Method method = experiment_method(config);
   const bool baseline = algorithm_of(config) != Algorithm::api_brm;
-  if (baseline) return method == "offline" ? experiments::run_baseline_experiment(config) : experiments::run_baseline_online_experiment(config);
-  return method == "offline" ? experiments::run_offline_experiment(config) : experiments::run_online_experiment(config, control);
+  if (baseline) return method == Method::offline ? experiments::run_baseline_experiment(config) : experiments::run_baseline_online_experiment(config);
+  return method == Method::offline ? experiments::run_offline_experiment(config) : experiments::run_online_experiment(config, control);
 }
 
 // --resume DIR: the config and the state come from DIR.checkpoint; the run ends where it would have.

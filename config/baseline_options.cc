@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "config/learner_options.h"
 #include "config/option_fields.h"
 #include "core/error.h"
 
@@ -85,17 +86,20 @@ std::string to_string(Algorithm a) {
 bool runs_offline(Algorithm a) { return a != Algorithm::q_learning; }
 bool runs_online(Algorithm a) { return a == Algorithm::api_brm || a == Algorithm::lspi || a == Algorithm::q_learning; }
 
-Algorithm algorithm_of(const Config& c) {
-  const std::string name = c.string("experiment.algorithm"), method = c.string("experiment.method");
-  Algorithm a = Algorithm::api_brm;
+Algorithm parse_algorithm(const std::string& name) {
   for (Algorithm x : {Algorithm::api_brm, Algorithm::lspi, Algorithm::lsbrm, Algorithm::fqi_extra_trees, Algorithm::q_learning})
-    if (name == to_string(x)) a = x;
-  if (to_string(a) != name)
-    throw ConfigError("experiment.algorithm = \"" + name + "\": must be \"api_brm\", \"lspi\", \"lsbrm\", \"fqi_extra_trees\" or \"q_learning\"");
+    if (name == to_string(x)) return x;
+  throw ConfigError("experiment.algorithm = \"" + name + "\": must be \"api_brm\", \"lspi\", \"lsbrm\", \"fqi_extra_trees\" or \"q_learning\"");
+}
+
+Algorithm algorithm_of(const Config& c) {
+  const std::string name = c.string("experiment.algorithm");
+  const Method method = experiment_method(c);
+  const Algorithm a = parse_algorithm(name);
   if (a == Algorithm::api_brm) return a;
-  const bool ok = method == "offline" ? runs_offline(a) : method == "online" && runs_online(a);
+  const bool ok = method == Method::offline ? runs_offline(a) : method == Method::online && runs_online(a);
   if (!ok)
-    throw ConfigError("experiment.algorithm = \"" + name + "\" with experiment.method = \"" + method + "\": " + name + " runs " +
+    throw ConfigError("experiment.algorithm = \"" + name + "\" with experiment.method = \"" + to_string(method) + "\": " + name + " runs " +
                       (runs_offline(a) && runs_online(a) ? "offline or online" : runs_offline(a) ? "offline only" : "online only"));
   return a;
 }

@@ -31,6 +31,7 @@ enum class Algorithm { api_brm, lspi, lsbrm, fqi_extra_trees, q_learning };
 bool runs_offline(Algorithm a);
 bool runs_online(Algorithm a);
 std::string to_string(Algorithm a);
+Algorithm parse_algorithm(const std::string& name);  // ConfigError naming experiment.algorithm otherwise
 // experiment.algorithm, checked against experiment.method (ConfigError naming both).
 Algorithm algorithm_of(const Config& c);
 LspiSettings lspi_settings(const Config& c, Algorithm a);

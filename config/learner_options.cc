@@ -6,13 +6,23 @@
 
 namespace apibrm {
 
-const std::string& experiment_method(const Config& c) {
-  const std::string& method = c.string("experiment.method");
-  if (method != "offline" && method != "online" && method != "growth")
-    throw ConfigError("experiment.method = \"" + method +
-                      "\": must be \"offline\" (Method-1), \"online\" (Method-2) or \"growth\" (Method-3)");
-  return method;
+Method parse_method(const std::string& name) {
+  for (Method m : {Method::offline, Method::online, Method::growth})
+    if (name == to_string(m)) return m;
+  throw ConfigError("experiment.method = \"" + name +
+                    "\": must be \"offline\" (Method-1), \"online\" (Method-2) or \"growth\" (Method-3)");
 }
+
+std::string to_string(Method m) {
+  switch (m) {
+    case Method::offline: return "offline";
+    case Method::online: return "online";
+    case Method::growth: return "growth";
+  }
+  return "?";
+}
+
+Method experiment_method(const Config& c) { return parse_method(c.string("experiment.method")); }
 
 // The low-rank solver's keys, read for online.solver and api.solver alike: online.rank and
 // online.rank_tolerance, and Δ from svr.delta (an api field, the offline primal's; 0: ε + 10⁻³).
@@ -37,7 +47,7 @@ ApiBrmOptions api_options(const Config& c, bool finite) {
 
 OnlineOptions online_options(const Config& c, bool finite) {
   OnlineOptions o;
-  o.method = c.string("experiment.method") == "growth" ? OnlineMethod::growth : OnlineMethod::online;
+  o.method = experiment_method(c) == Method::growth ? OnlineMethod::growth : OnlineMethod::online;
   for (const auto& f : online_fields()) f.read(c, o);
   for (const auto& f : evaluation_fields()) f.read(c, o.evaluation);
   read_low_rank(c, o.low_rank);

@@ -8,8 +8,12 @@
 
 namespace apibrm {
 
-// experiment.method: "offline" (Method-1), "online" (Method-2) or "growth" (Method-3); ConfigError otherwise.
-const std::string& experiment_method(const Config& c);
+// experiment.method, the data regime of §5.4: "offline" (Method-1), "online" (Method-2) or
+// "growth" (Method-3). Parsed here once; every layer switches on the enum.
+enum class Method { offline, online, growth };
+Method parse_method(const std::string& name);  // ConfigError naming experiment.method otherwise
+std::string to_string(Method m);
+Method experiment_method(const Config& c);
 ApiBrmOptions api_options(const Config& c, bool finite);
 OnlineOptions online_options(const Config& c, bool finite);
 

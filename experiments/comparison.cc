@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "config/baseline_options.h"
+#include "config/learner_options.h"
 #include "core/error.h"
 #include "core/parallel.h"
 #include "core/text.h"
@@ -53,11 +54,11 @@ Config run_config(const Config& base, const std::string& algorithm, long seed) {
   Config c = base;
   c.set("experiment.algorithm=\"" + algorithm + "\"");
   c.set("experiment.seed=" + std::to_string(seed));
-  const std::string method = base.string("experiment.method");
-  std::string run_method = method;
-  if (algorithm == "q_learning") run_method = "online";
-  else if (algorithm != "api_brm" && !(algorithm == "lspi" && method == "online")) run_method = "offline";
-  c.set("experiment.method=\"" + run_method + "\"");
+  const Method method = experiment_method(base);  // a misspelt method is refused here (ConfigError)
+  Method run_method = method;
+  if (algorithm == "q_learning") run_method = Method::online;
+  else if (algorithm != "api_brm" && !(algorithm == "lspi" && method == Method::online)) run_method = Method::offline;
+  c.set("experiment.method=\"" + to_string(run_method) + "\"");
   algorithm_of(c);  // refuses an unknown name or combination before any run
   return c;
 }
@@ -65,8 +66,8 @@ Config run_config(const Config& base, const std::string& algorithm, long seed) {
 RunOutput run_one(const Config& c) {
   const Algorithm a = algorithm_of(c);
   if (a != Algorithm::api_brm)
-    return c.string("experiment.method") == "online" ? run_baseline_online_experiment(c) : run_baseline_experiment(c);
-  return c.string("experiment.method") == "offline" ? run_offline_experiment(c) : run_online_experiment(c);
+    return experiment_method(c) == Method::online ? run_baseline_online_experiment(c) : run_baseline_experiment(c);
+  return experiment_method(c) == Method::offline ? run_offline_experiment(c) : run_online_experiment(c);
 }
 
 double number(const nlohmann::json& r, const char* key) {

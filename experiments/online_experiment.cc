@@ -284,9 +284,8 @@ RunOutput run_online_experiment(const Config& config, const RunControl& control)
   out.files["learning_curve.csv"] = rec.curve_.str();
   out.files["model.json"] = model_json(config, *result.q, setup.seed, rec.last_eval_point_);
   std::ostringstream summary;
-  const std::string method = config.string("experiment.method");
   summary << "apibrm run: " << config.string("experiment.name") << " — " << domain.name() << ", "
-          << (method == "growth" ? "online-growth API-BRMε (Method-3)" : "online API-BRMε (Method-2)") << ", seed " << setup.seed
+          << (options.method == OnlineMethod::growth ? "online-growth API-BRMε (Method-3)" : "online API-BRMε (Method-2)") << ", seed " << setup.seed
           << "\n";
   summary << "  " << last.step << " transitions in " << result.episodes << " episodes, policy refreshed every "
           << options.policy_period << " steps; " << last.samples << " SVR samples (" << to_string(options.evaluation.formulation) << ")\n";

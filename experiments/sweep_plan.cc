@@ -134,10 +134,10 @@ Config checked_config(const std::string& config_path, const std::vector<std::str
   Config c = resolved_config(config_path, sets, seed);
   const Setup setup = make_setup(c);
   const bool finite = setup.domain->tabular().has_value();
-  const std::string& method = experiment_method(c);
+  const Method method = experiment_method(c);
   if (algorithm_of(c) == Algorithm::api_brm) {
     // Building the options validates them (ConfigError naming the key).
-    if (method == "offline") (void)api_options(c, finite);
+    if (method == Method::offline) (void)api_options(c, finite);
     else (void)online_options(c, finite);
   }
   (void)checkpoint_settings(c);

@@ -88,6 +88,12 @@ bad "rbf grid of the wrong size" "lspi.rbf_low" run "$src/experiments/configs/of
 bad "fqi n_min < 2" "fqi.n_min" run --set experiment.algorithm=fqi_extra_trees --set fqi.n_min=1 --out badrun
 bad "compare: bad seeds" "--seeds" compare --seeds 3-1 --out badrun
 bad "compare: unknown algorithm" "experiment.algorithm" compare --algorithms api_brm,sarsa --seeds 1 --out badrun
+# A misspelt method is refused by every command that reads a config (config/choices.h), not run as Method-2.
+bad "run: misspelt method" 'experiment.method = "onlin"' run --set 'experiment.method="onlin"' --out badrun
+bad "compare: misspelt method" 'experiment.method = "onlin"' compare --set 'experiment.method="onlin"' --algorithms api_brm,lspi --seeds 1 --out badrun
+bad "sweep: misspelt method" 'experiment.method = "onlin"' sweep --set 'experiment.method="onlin"' --grid svr.C=1,10 --seeds 1 --out badrun
+bad "config: misspelt method" 'experiment.method = "onlin"' config --set 'experiment.method="onlin"'
+bad "config: unknown bias form" "svr.bias_coefficient" config --set 'svr.bias_coefficient="absorbin"'
 bad "basis variable out of range" "lspi.variables" run --set experiment.algorithm=lspi --set "lspi.variables=[4]" --out badrun
 bad "unknown online solver" "online.solver" run "$src/experiments/configs/chain_walk_8_online.toml" --set online.solver=fast --out badrun
 bad "online tolerance <= 0" "online.tolerance" run "$src/experiments/configs/chain_walk_8_online.toml" --set online.solver=tolerance --set online.tolerance=0 --out badrun
