@@ -125,17 +125,20 @@ int check_mixing_calibration(const Args& args) {
   return 0;
 }
 
+const theory::MixingOptions kMixing{};
+
 const RegisterCommand registered_mixing({
     "check mixing",
     "beta-mixing coefficients of a trajectory, with bootstrap intervals and an exponential rate fit",
     "",
     {{"--input", "PATH.csv", "", "the trajectory: a header row, one row per time step, one column per state variable (required)"},
      {"--columns", "A,B,...", "", "the columns to use (default: all), e.g. the state columns of trials.csv"},
-     {"--max-lag", "L", "10", "the largest lag a"},
-     {"--memory", "D", "1", "the block length d of the estimator"},
-     {"--bins", "K", "0", "histogram bins per variable (0: the rule of theory_checks/mixing.h)"},
-     {"--bootstrap", "B", "200", "bootstrap replicates of the intervals (0: none)"},
-     {"--seed", "N", "1", "the bootstrap's seed"},
+     // The defaults are MixingOptions' (tests/app/check_commands_test.cc compares them).
+     {"--max-lag", "L", std::to_string(kMixing.max_lag), "the largest lag a"},
+     {"--memory", "D", std::to_string(kMixing.memory), "the block length d of the estimator"},
+     {"--bins", "K", std::to_string(kMixing.bins), "histogram bins per variable (0: the rule of theory_checks/mixing.h)"},
+     {"--bootstrap", "B", std::to_string(kMixing.bootstrap), "bootstrap replicates of the intervals (0: none)"},
+     {"--seed", "N", std::to_string(kMixing.seed), "the bootstrap's seed"},
      out_flag("runs/mixing-<input name>"), overwrite_flag(),
      threads_flag()},
     "A path with at most 64 values per column uses the plug-in estimator, otherwise the histogram estimator. Writes "

@@ -132,26 +132,29 @@ int check_rate(const Args& args) {
   return 0;
 }
 
+const theory::RateSweepOptions kRate{};
+
 const RegisterCommand registered({
     "check rate",
     "Theorems 4.2 / 4.4: the Bellman residual and the loss against n, with bootstrap log-log slopes",
     "[CONFIG.toml]",
     {config_set_flag(),
-     {"--n-min", "N", "100", "the smallest data size n (n doubles up to --n-max)"},
-     {"--n-max", "N", "6400", "the largest data size n"},
-     {"--reps", "R", "10", "independent data sets per n"},
-     {"--bootstrap", "B", "1000", "bootstrap replicates of the slope intervals (0: none)"},
-     {"--n0", "N", "0", "the fits use n >= N"},
-     {"--c-rule", "fixed|lambda", "fixed", "C fixed at svr.C, or from Theorem 4.2's lambda_n = (1/(n h))^(1/(1+2 alpha))"},
+     // The defaults are RateSweepOptions' (tests/app/check_commands_test.cc compares them).
+     {"--n-min", "N", std::to_string(kRate.n_min), "the smallest data size n (n doubles up to --n-max)"},
+     {"--n-max", "N", std::to_string(kRate.n_max), "the largest data size n"},
+     {"--reps", "R", std::to_string(kRate.reps), "independent data sets per n"},
+     {"--bootstrap", "B", std::to_string(kRate.bootstrap), "bootstrap replicates of the slope intervals (0: none)"},
+     {"--n0", "N", std::to_string(static_cast<long>(kRate.n0)), "the fits use n >= N"},
+     {"--c-rule", "fixed|lambda", kRate.c_rule, "C fixed at svr.C, or from Theorem 4.2's lambda_n = (1/(n h))^(1/(1+2 alpha))"},
      {"--alpha", "A", "", "the capacity exponent of the lambda rule, in (0, 1); also prints the bounds' exponents"},
      {"--h-norm2", "H", "", "||Q^pi0||_H^2 of the lambda rule (finite domains: the interpolant's, computed)"},
-     {"--points", "P", "2000", "continuous: held-out state-action points from nu for the residual"},
-     {"--draws", "D", "4", "continuous: next-state draws per point (>= 2: the unbiased U-statistic)"},
+     {"--points", "P", std::to_string(kRate.points), "continuous: held-out state-action points from nu for the residual"},
+     {"--draws", "D", std::to_string(kRate.draws), "continuous: next-state draws per point (>= 2: the unbiased U-statistic)"},
      {"--reference-box", "LO:HI,...", "", "continuous: the reference grid's box, lo:hi per state variable"},
      {"--reference-nodes", "N", "0", "continuous: nodes per variable of the grid Q* that makes the loss measurable (0: none)"},
-     {"--reference-draws", "D", "10", "next-state draws per grid node and action"},
-     {"--loss-states", "S", "100", "initial states of rho for the loss"},
-     {"--loss-rollouts", "R", "10", "Monte-Carlo rollouts per state and action for Q^pi_K"},
+     {"--reference-draws", "D", std::to_string(kRate.reference_draws), "next-state draws per grid node and action"},
+     {"--loss-states", "S", std::to_string(kRate.loss_states), "initial states of rho for the loss"},
+     {"--loss-rollouts", "R", std::to_string(kRate.loss_rollouts), "Monte-Carlo rollouts per state and action for Q^pi_K"},
      out_flag("runs/rate"),
      overwrite_flag(),
      threads_flag()},

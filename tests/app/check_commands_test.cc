@@ -14,6 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/command.h"
+#include "theory_checks/mixing.h"
+#include "theory_checks/rate_sweep.h"
 #include "core/parallel.h"
 #include "core/types.h"
 
@@ -61,6 +63,34 @@ Ran run(const std::string& command, std::vector<std::string> args, const std::st
 }
 
 const std::string kPendulum = std::string(APIBRM_SOURCE_DIR) + "/experiments/configs/checks/inverted_pendulum_rate.toml";
+
+// The defaults that `apibrm help check mixing` and `help check rate` print are the option structs'
+// (a default written again as text beside its struct could drift from it).
+std::string printed_default(const std::string& command, const std::string& flag) {
+  const Command* c = find_command(command);
+  if (!c) return "no command " + command;
+  for (const Flag& f : c->flags)
+    if (f.name == flag) return f.fallback;
+  return "no flag " + flag;
+}
+
+TEST(CheckCommands, PrintedDefaultsAreTheOptionStructs) {
+  const theory::MixingOptions m;
+  const std::vector<std::pair<std::string, std::string>> mixing = {
+      {"--max-lag", std::to_string(m.max_lag)}, {"--memory", std::to_string(m.memory)}, {"--bins", std::to_string(m.bins)},
+      {"--bootstrap", std::to_string(m.bootstrap)}, {"--seed", std::to_string(m.seed)}};
+  for (const auto& [flag, value] : mixing) EXPECT_EQ(printed_default("check mixing", flag), value) << flag;
+  EXPECT_EQ(printed_default("check mixing", "--max-lag"), "10");  // and they are the documented ones
+  const theory::RateSweepOptions r;
+  const std::vector<std::pair<std::string, std::string>> rate = {
+      {"--n-min", std::to_string(r.n_min)}, {"--n-max", std::to_string(r.n_max)}, {"--reps", std::to_string(r.reps)},
+      {"--bootstrap", std::to_string(r.bootstrap)}, {"--n0", std::to_string(static_cast<long>(r.n0))},
+      {"--c-rule", r.c_rule}, {"--points", std::to_string(r.points)}, {"--draws", std::to_string(r.draws)},
+      {"--reference-draws", std::to_string(r.reference_draws)}, {"--loss-states", std::to_string(r.loss_states)},
+      {"--loss-rollouts", std::to_string(r.loss_rollouts)}};
+  for (const auto& [flag, value] : rate) EXPECT_EQ(printed_default("check rate", flag), value) << flag;
+  EXPECT_EQ(printed_default("check rate", "--n-max"), "6400");
+}
 
 TEST(CheckCommands, Bound) {
   const Ran r = run("check bound", {"--max-k", "3"}, "bound");
