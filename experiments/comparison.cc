@@ -55,11 +55,12 @@ Config run_config(const Config& base, const std::string& algorithm, long seed) {
   c.set("experiment.algorithm=\"" + algorithm + "\"");
   c.set("experiment.seed=" + std::to_string(seed));
   const Method method = experiment_method(base);  // a misspelt method is refused here (ConfigError)
+  const Algorithm a = parse_algorithm(algorithm);  // and an unknown algorithm
   Method run_method = method;
-  if (algorithm == "q_learning") run_method = Method::online;
-  else if (algorithm != "api_brm" && !(algorithm == "lspi" && method == Method::online)) run_method = Method::offline;
+  if (a == Algorithm::q_learning) run_method = Method::online;
+  else if (a != Algorithm::api_brm && !(a == Algorithm::lspi && method == Method::online)) run_method = Method::offline;
   c.set("experiment.method=\"" + to_string(run_method) + "\"");
-  algorithm_of(c);  // refuses an unknown name or combination before any run
+  algorithm_of(c);  // refuses a combination the algorithm does not run, before any run
   return c;
 }
 
