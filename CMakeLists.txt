@@ -11,6 +11,7 @@ endif()
 
 option(APIBRM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(APIBRM_BUILD_BENCH "Build the benchmarks in bench/ (needs Google Benchmark and libsvm)" OFF)
+option(APIBRM_BUILD_FUZZ "Build the libFuzzer targets in tests/fuzz/ (needs clang: the fuzz preset)" OFF)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
@@ -48,6 +49,9 @@ if(APIBRM_BUILD_TESTS)
 endif()
 if(APIBRM_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(APIBRM_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Installable, exported CMake package: find_package(apibrm) gives apibrm::core, apibrm::config and apibrm::theory.

@@ -1,7 +1,8 @@
 // The `apibrm` command line: dispatches to the command table (app/command.h).
 //   apibrm COMMAND [arguments]; apibrm check NAME [arguments]; apibrm help [COMMAND]; apibrm --help;
 //   apibrm --version
-// Exit codes: 0 ok, 2 bad input (one line on stderr naming what is wrong), 1 internal failure.
+// Exit codes: 0 ok, 2 bad input (one line on stderr naming what is wrong), 1 a numerical failure (a
+// non-finite value, core/error.h) or an internal error.
 #include <exception>
 #include <iostream>
 #include <string>
@@ -88,6 +89,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cerr << "apibrm: " << e.what() << "\n";
     return 2;
+  } catch (const NumericalError& e) {
+    std::cerr << "apibrm: numerical failure: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "apibrm: internal error: " << e.what() << "\n";
     return 1;

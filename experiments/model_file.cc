@@ -1,5 +1,6 @@
 #include "experiments/model_file.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -78,24 +79,40 @@ nlohmann::json parse_model(const std::string& path) {
 }
 }  // namespace
 
-SavedModel read_model(const std::string& path) {
-  const nlohmann::json m = parse_model(path);
+namespace {
+
+std::vector<double> finite_numbers(const nlohmann::json& m, const char* key, const std::string& path) {
+  auto v = m.at(key).get<std::vector<double>>();
+  for (double x : v)
+    if (!std::isfinite(x)) throw InputError(path + ": " + key + " holds a value that is not a finite number");
+  return v;
+}
+
+double finite_bias(const nlohmann::json& m, const std::string& path) {
+  const double b = m.at("bias").get<double>();
+  if (!std::isfinite(b)) throw InputError(path + ": bias is not a finite number");
+  return b;
+}
+
+SavedModel model_fields(const std::string& path, const nlohmann::json& m) {
   SavedModel s{Config::from_json(m.at("config"), path), {}, nullptr, m.value("seed", 0L), m.value("evaluation_point", 0L)};
   if (s.config.hash() != m.value("config_hash", std::string()))
     throw InputError(path + ": the config hash does not match its config (edited or corrupt)");
   if (m.value("domain", std::string()) != s.config.string("domain.name"))
     throw InputError(path + ": the model's domain is not its config's domain.name");
   s.setup = make_setup(s.config);
-  const auto weights = m.at("kernel_weights").get<std::vector<double>>();
+  const auto weights = finite_numbers(m, "kernel_weights", path);
   const Vector w = Eigen::Map<const Vector>(weights.data(), static_cast<Index>(weights.size()));
   if (w.size() != s.setup.kernel->dim() || !(w.array() == s.setup.kernel->weights().array()).all())
     throw InputError(path + ": the kernel weights are not those of its config");
   const auto& pts = m.at("points");
-  const auto alpha = m.at("alpha").get<std::vector<double>>();
+  const auto alpha = finite_numbers(m, "alpha", path);
   if (pts.size() != alpha.size()) throw InputError(path + ": points and alpha differ in length");
   Matrix points(static_cast<Index>(pts.size()), s.setup.map->dim());
   for (size_t u = 0; u < pts.size(); ++u) {
     const auto z = pts[u].get<std::vector<double>>();
+    for (double x : z)
+      if (!std::isfinite(x)) throw InputError(path + ": point " + std::to_string(u) + " has a component that is not a finite number");
     if (static_cast<int>(z.size()) != s.setup.map->dim())
       throw InputError(path + ": point " + std::to_string(u) + " has " + std::to_string(z.size()) + " components, the domain's z has " +
                        std::to_string(s.setup.map->dim()));
@@ -103,8 +120,18 @@ SavedModel read_model(const std::string& path) {
   }
   s.q = std::make_shared<KernelQFunction>(*s.setup.map, *s.setup.kernel, std::move(points),
                                           Eigen::Map<const Vector>(alpha.data(), static_cast<Index>(alpha.size())),
-                                          m.at("bias").get<double>());
+                                          finite_bias(m, path));
   return s;
+}
+
+}  // namespace
+
+SavedModel read_model(const std::string& path) {
+  try {
+    return model_fields(path, parse_model(path));
+  } catch (const nlohmann::json::exception& e) {  // a missing field or one of the wrong type
+    throw InputError(path + ": not a model this apibrm wrote (" + std::string(e.what()) + ")");
+  }
 }
 
 }  // namespace apibrm::experiments

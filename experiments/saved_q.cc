@@ -1,5 +1,6 @@
 #include "experiments/saved_q.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -49,6 +50,8 @@ SavedQ linear(const std::string& path, const nlohmann::json& m) {
   if (basis.state_basis().describe() != m.value("basis", std::string()))
     throw InputError(path + ": the basis of its config is " + basis.state_basis().describe() + ", the file records " + m.value("basis", std::string()));
   const auto w = m.at("weights").get<std::vector<double>>();
+  for (double x : w)
+    if (!std::isfinite(x)) throw InputError(path + ": weights hold a value that is not a finite number");
   if (static_cast<Index>(w.size()) != basis.size())
     throw InputError(path + ": " + std::to_string(w.size()) + " weights for a basis of " + std::to_string(basis.size()));
   s.q = std::make_shared<LinearQFunction>(std::move(basis), Eigen::Map<const Vector>(w.data(), static_cast<Index>(w.size())));
@@ -71,9 +74,7 @@ SavedQ trees(const std::string& path, const nlohmann::json& m) {
   return s;
 }
 
-}  // namespace
-
-SavedQ read_saved_q(const std::string& path) {
+SavedQ saved_q(const std::string& path) {
   const nlohmann::json m = parse(path);
   const std::string format = m.value("format", std::string());
   if (format == "apibrm-model") {
@@ -83,6 +84,16 @@ SavedQ read_saved_q(const std::string& path) {
   if (format == "apibrm-linear-model") return linear(path, m);
   if (format == "apibrm-fqi-model") return trees(path, m);
   throw InputError(path + ": not an apibrm model (format \"" + format + "\"; model.json, linear_model.json or fqi_model.json)");
+}
+
+}  // namespace
+
+SavedQ read_saved_q(const std::string& path) {
+  try {
+    return saved_q(path);
+  } catch (const nlohmann::json::exception& e) {  // a missing field or one of the wrong type
+    throw InputError(path + ": not a model this apibrm wrote (" + std::string(e.what()) + ")");
+  }
 }
 
 }  // namespace apibrm::experiments

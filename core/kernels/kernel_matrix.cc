@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <cmath>
 #include <type_traits>
+
+#include "core/error.h"
+#include "core/text.h"
 
 namespace apibrm {
 
@@ -64,8 +68,12 @@ const Scalar* BasicKernelRowCache<Scalar>::row(Index i) {
     lru_.splice(lru_.begin(), lru_, where_[slot]);
   }
   slot_of_row_[ii] = static_cast<long>(slot);
-  fill(i, slots_[slot].get());
-  return slots_[slot].get();
+  Scalar* out = slots_[slot].get();
+  fill(i, out);
+  for (Index j = 0; j < kernel_.size(); ++j)  // once per computed row: a non-finite entry stops the solve where it starts
+    if (!std::isfinite(out[j]))
+      throw NumericalError("kernel row " + std::to_string(i + 1) + ": entry " + std::to_string(j + 1) + " = " + fmt(out[j]) + " is not finite");
+  return out;
 }
 
 template class BasicKernelRowCache<double>;

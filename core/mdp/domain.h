@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "core/mdp/tabular_mdp.h"
 #include "core/types.h"
 
@@ -36,8 +37,13 @@ class Domain {
   virtual std::vector<std::string> action_names() const;
   // A draw from the configured initial-state distribution.
   virtual State initial_state(Rng& rng) const = 0;
-  // One step of the generative model from (s, a).
-  virtual StepResult step(const State& s, Action a, Rng& rng) const = 0;
+  // One step of the generative model from (s, a): transition(), then a check of what it returned.
+  // requires: s and a as the domain's transition() checks them (InputError otherwise).
+  // ensures:  a finite reward and next state, or a NumericalError naming the domain, s, a and the
+  //           values (the callers' loops prefix the step: step_at below).
+  // Test hook: with APIBRM_TEST_NAN_AT_STEP=K in the environment, the K-th step of the process
+  // returns a NaN first next-state variable (tests/experiments/cli_test.sh; docs/ARCHITECTURE.md).
+  StepResult step(const State& s, Action a, Rng& rng) const;
   // φ(s): the state part of the kernel input z = (φ(s), ψ(a)); the raw state unless overridden.
   virtual Vector features(const State& s) const { return s; }
   // Dimension of φ(s).
@@ -52,10 +58,23 @@ class Domain {
   virtual Index tabular_index(const State& s) const;
 
  protected:
+  // The domain's dynamics: one draw of (r, s') given (s, a).
+  virtual StepResult transition(const State& s, Action a, Rng& rng) const = 0;
   // The checks every step() starts with: throws InputError unless s has state_dim() finite entries
   // and a is an action index.
   void check_step_input(const State& s, Action a) const;
 };
+
+// domain.step(s, a, rng), with a NumericalError prefixed by where() (e.g. "online step 41"), so that
+// the message names the step of the run as well as the values.
+template <class Where>
+StepResult step_at(const Domain& domain, const State& s, Action a, Rng& rng, Where&& where) {
+  try {
+    return domain.step(s, a, rng);
+  } catch (const NumericalError& e) {
+    throw NumericalError(where() + ": " + e.what());
+  }
+}
 
 // A terminal state absorbs: stepping from it returns it, terminal, with reward 0.
 StepResult absorbing(const State& s);

@@ -35,7 +35,8 @@ Episode run_episode(const Domain& domain, const Policy& policy, const State& s0,
   State s = s0;
   double discount = 1.0;
   for (; e.steps < max_steps; ++e.steps) {
-    const StepResult r = domain.step(s, policy.sample(domain.acting_state(s), rng), rng);
+    const Action a = policy.sample(domain.acting_state(s), rng);
+    const StepResult r = step_at(domain, s, a, rng, [&] { return "evaluation episode step " + std::to_string(e.steps + 1); });
     e.ret += discount * r.reward;
     discount *= gamma;
     if (r.terminal) {

@@ -315,7 +315,7 @@ class OnlineLoop {
       State s = domain_.initial_state(rng_);
       for (long k = 0; k < o_.episode_length; ++k) {
         const Action a = uniform_.sample(s, rng_);
-        StepResult r = domain_.step(s, a, rng_);
+        StepResult r = step_at(domain_, s, a, rng_, [&] { return "initial episode " + std::to_string(e + 1) + " step " + std::to_string(k + 1); });
         d0.push_back({s, a, r.reward, r.next_state, r.terminal});
         d0_pi.push_back(next_dist(r.next_state));
         ++step_;
@@ -337,7 +337,9 @@ class OnlineLoop {
     const double explore = behaviour_epsilon(o_, k);
     const GreedyPolicy greedy(current_, na_);
     const Action a = u01_(rng_) < explore ? uniform_.sample(s_, rng_) : greedy.action(domain_.acting_state(s_));
-    StepResult r = domain_.step(s_, a, rng_);
+    StepResult r = step_at(domain_, s_, a, rng_, [&] {
+      return "online step " + std::to_string(k + 1) + " (sample " + std::to_string(samples_.svr().size() + 1) + ")";
+    });
     const BellmanReadings& readings = o_.evaluation.readings;
     const Vector pi = readings.next_state == NextStatePolicy::greedy ? greedy.distribution(r.next_state) : next_dist(r.next_state);
     samples_.add({s_, a, r.reward, r.next_state, r.terminal}, pi, domain_.discount());

@@ -4,15 +4,28 @@
 #include <string>
 #include <unordered_map>
 
+#include "core/error.h"
+#include "core/text.h"
+
 namespace apibrm {
 
 StateActionMap::StateActionMap(const Domain& domain, ActionEncoding encoding)
     : domain_(&domain),
       encoder_(domain.feature_dim(), domain.num_actions(), encoding) {}
 
+// Once per solve (every Q̂ a solver's solution becomes): a non-finite weight stops the run where it starts.
+void KernelQFunction::check_finite_weights() const {
+  if (!std::isfinite(bias_)) throw NumericalError("Q-hat: the solve gave the bias b = " + fmt(bias_));
+  for (Index u = 0; u < alpha_.size(); ++u)
+    if (!std::isfinite(alpha_(u)))
+      throw NumericalError("Q-hat: the solve gave the weight alpha = " + fmt(alpha_(u)) + " to sample " + std::to_string(u + 1) + " of " +
+                           std::to_string(alpha_.size()));
+}
+
 KernelQFunction::KernelQFunction(StateActionMap map, StateActionRbf kernel, Matrix points, Vector alpha, double bias)
     : map_(std::move(map)), kernel_(std::move(kernel)), points_(std::move(points)), alpha_(std::move(alpha)),
       bias_(bias) {
+  check_finite_weights();
   const int na = map_.num_actions(), fd = map_.state_dim(), d = map_.dim();
   if (points_.cols() != d || kernel_.dim() != d) return;
   std::vector<Vector> psi;

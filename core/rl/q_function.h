@@ -72,6 +72,7 @@ class KernelQFunction final : public QFunction {
   double rkhs_norm2() const;
 
  private:
+  void check_finite_weights() const;  // NumericalError naming the first non-finite α_u or b
   StateActionMap map_;
   StateActionRbf kernel_;
   Matrix points_;

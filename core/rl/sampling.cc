@@ -11,7 +11,7 @@ void append_episode(const Domain& domain, const Policy& behaviour, int steps, si
   State s = domain.initial_state(rng);
   for (int k = 0; k < steps && data.size() < cap; ++k) {
     const Action a = behaviour.sample(s, rng);
-    StepResult r = domain.step(s, a, rng);
+    StepResult r = step_at(domain, s, a, rng, [&] { return "sampling: transition " + std::to_string(data.size() + 1); });
     data.push_back(Transition{s, a, r.reward, r.next_state, r.terminal});
     if (r.terminal) break;
     s = std::move(r.next_state);

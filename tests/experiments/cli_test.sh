@@ -287,5 +287,18 @@ bad "svr missing file" "missing.txt" svr missing.txt
 bad "svr C <= 0" "-c" svr train.txt -c 0 --model badrun
 bad "svr bad kernel" "-t 1" svr train.txt -t 1 --model badrun
 
+# --- a NaN where it starts (core/mdp/domain.h's test hook): exit 1 naming the step, nothing written
+nan() {  # name, expected text, args...
+  local name=$1 text=$2; shift 2
+  rm -rf nanrun; APIBRM_TEST_NAN_AT_STEP=${NAN_STEP:-57} "$bin" "$@" --out nanrun > /dev/null 2> err.txt; local rc=$?
+  check "$name: exit 1" '[ $rc -eq 1 ]'
+  check "$name: one line naming '$text' and the NaN" '[ $(wc -l < err.txt) -eq 1 ] && grep -qF -- "$text" err.txt && grep -q "numerical failure: .*next state (nan" err.txt'
+  check "$name: no run folder" '[ ! -e nanrun ] && [ -z "$(ls -A | grep tmp-)" ]'
+}
+nan "NaN in an online step" "online step 57 (sample" run "$src/experiments/configs/inverted_pendulum_online.toml" --set online.steps=200
+nan "NaN in offline sampling" "sampling: transition 57" run
+NAN_STEP=300 nan "NaN in an evaluation episode" "evaluation episode step" run "$src/experiments/configs/inverted_pendulum_online.toml" --set online.steps=200 --set evaluation.runs=1
+nan "NaN in a baseline's online step" "online step 57" run "$src/experiments/configs/inverted_pendulum_online.toml" --set experiment.algorithm=q_learning --set online.steps=200
+
 if [ $fail -ne 0 ]; then echo "cli_test: FAILED"; exit 1; fi
 echo "cli_test: all checks passed"

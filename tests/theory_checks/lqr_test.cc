@@ -21,7 +21,7 @@ class LinearToy final : public Domain {
   double discount() const override { return 0.95; }
   std::vector<std::string> state_names() const override { return {"p", "v"}; }
   State initial_state(Rng&) const override { return State::Zero(2); }
-  StepResult step(const State& s, Action a, Rng&) const override {
+  StepResult transition(const State& s, Action a, Rng&) const override {
     StepResult r;
     r.next_state = A() * s + b() * static_cast<double>(a - 1);
     r.reward = 0;

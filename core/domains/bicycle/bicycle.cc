@@ -122,7 +122,7 @@ std::pair<double, double> Bicycle::accelerations(const State& s, double T, doubl
   return {omega_acc, theta_acc};
 }
 
-StepResult Bicycle::step(const State& s, Action a, Rng& rng) const {
+StepResult Bicycle::transition(const State& s, Action a, Rng& rng) const {
   check_step_input(s, a);
   const double goal_dist = std::hypot(o_.goal_x - s(5), o_.goal_y - s(6));
   if (fallen(s) || (o_.ride && goal_dist <= o_.goal_radius)) return absorbing(s);

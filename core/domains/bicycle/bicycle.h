@@ -51,7 +51,7 @@ class Bicycle final : public Domain {
   std::vector<std::string> state_names() const override { return {"omega", "omega_dot", "theta", "theta_dot", "psi", "x_b", "y_b"}; }
   std::vector<std::string> action_names() const override;
   State initial_state(Rng& rng) const override;
-  StepResult step(const State& s, Action a, Rng& rng) const override;
+  StepResult transition(const State& s, Action a, Rng& rng) const override;
   Vector features(const State& s) const override;
 
   static double torque(Action a) { return 2.0 * (a / 3 - 1); }

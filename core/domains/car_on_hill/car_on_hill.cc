@@ -76,7 +76,7 @@ State CarOnHill::initial_state(Rng& rng) const {
   return s;
 }
 
-StepResult CarOnHill::step(const State& s, Action a, Rng& rng) const {
+StepResult CarOnHill::transition(const State& s, Action a, Rng& rng) const {
   check_step_input(s, a);
   if (is_terminal(s)) return absorbing(s);
   StepResult out;

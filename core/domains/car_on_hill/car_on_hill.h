@@ -37,7 +37,7 @@ class CarOnHill final : public Domain {
   std::vector<std::string> state_names() const override { return {"p", "p_dot"}; }
   std::vector<std::string> action_names() const override { return {"-4", "+4"}; }
   State initial_state(Rng& rng) const override;
-  StepResult step(const State& s, Action a, Rng& rng) const override;
+  StepResult transition(const State& s, Action a, Rng& rng) const override;
   static double hill(double p);
   static double hill_d1(double p);
   static double hill_d2(double p);

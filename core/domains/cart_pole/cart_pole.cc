@@ -81,7 +81,7 @@ State CartPole::initial_state(Rng& rng) const {
   return s;
 }
 
-StepResult CartPole::step(const State& s, Action a, Rng& rng) const {
+StepResult CartPole::transition(const State& s, Action a, Rng& rng) const {
   check_step_input(s, a);
   if (is_terminal(s)) return absorbing(s);
   StepResult out;

@@ -42,7 +42,7 @@ class CartPole final : public Domain {
   std::vector<std::string> state_names() const override { return {"theta", "theta_dot", "x", "x_dot"}; }
   std::vector<std::string> action_names() const override { return {"-10N", "+10N"}; }
   State initial_state(Rng& rng) const override;
-  StepResult step(const State& s, Action a, Rng& rng) const override;
+  StepResult transition(const State& s, Action a, Rng& rng) const override;
   // (θ̈, ẍ) at a state under force F.
   std::pair<double, double> accelerations(double theta, double theta_dot, double x_dot, double force) const;
   bool is_terminal(const State& s) const;

@@ -99,7 +99,7 @@ State ChainWalk::state_of_index(Index i) const {
   return s;
 }
 
-StepResult ChainWalk::step(const State& s, Action a, Rng& rng) const {
+StepResult ChainWalk::transition(const State& s, Action a, Rng& rng) const {
   const int current = static_cast<int>(tabular_index(s)) + 1;
   if (a != 0 && a != 1) throw InputError("chain_walk: action " + std::to_string(a) + " is not 0 (L) or 1 (R)");
   std::uniform_real_distribution<double> u01(0.0, 1.0);

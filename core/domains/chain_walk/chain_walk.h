@@ -44,7 +44,7 @@ class ChainWalk final : public Domain {
   std::vector<std::string> state_names() const override { return {"state"}; }
   std::vector<std::string> action_names() const override { return {"L", "R"}; }
   State initial_state(Rng& rng) const override;
-  StepResult step(const State& s, Action a, Rng& rng) const override;
+  StepResult transition(const State& s, Action a, Rng& rng) const override;
   Vector features(const State& s) const override;
   int feature_dim() const override { return options_.states; }
   std::optional<TabularMdp> tabular() const override;

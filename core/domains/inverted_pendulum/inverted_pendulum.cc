@@ -81,7 +81,7 @@ State InvertedPendulum::initial_state(Rng& rng) const {
   return s;
 }
 
-StepResult InvertedPendulum::step(const State& s, Action a, Rng& rng) const {
+StepResult InvertedPendulum::transition(const State& s, Action a, Rng& rng) const {
   check_step_input(s, a);
   if (std::abs(s(0)) > o_.theta_max) return absorbing(s);
   StepResult out;

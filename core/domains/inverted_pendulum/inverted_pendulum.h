@@ -39,7 +39,7 @@ class InvertedPendulum final : public Domain {
   std::vector<std::string> state_names() const override { return {"theta", "theta_dot"}; }
   std::vector<std::string> action_names() const override;  // "-50N", "0N", "+50N" at force = 50
   State initial_state(Rng& rng) const override;
-  StepResult step(const State& s, Action a, Rng& rng) const override;
+  StepResult transition(const State& s, Action a, Rng& rng) const override;
   // θ̈ at (θ, θ̇) under force u (eq. 5.1).
   double angular_acceleration(double theta, double theta_dot, double u) const;
   const Options& options() const { return o_; }

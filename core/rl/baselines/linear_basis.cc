@@ -188,6 +188,10 @@ Vector LinearBasis::features(const State& s, Action a) const {
 LinearQFunction::LinearQFunction(LinearBasis basis, Vector weights) : basis_(std::move(basis)), weights_(std::move(weights)) {
   if (weights_.size() != basis_.size())
     throw InputError("linear Q: " + std::to_string(weights_.size()) + " weights for " + std::to_string(basis_.size()) + " basis functions");
+  for (Index k = 0; k < weights_.size(); ++k)
+    if (!std::isfinite(weights_(k)))
+      throw NumericalError("linear Q: the solve gave the weight w = " + fmt(weights_(k)) + " to basis function " + std::to_string(k + 1) +
+                           " of " + std::to_string(weights_.size()));
 }
 
 Vector LinearQFunction::values(const State& s) const {

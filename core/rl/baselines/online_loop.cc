@@ -21,7 +21,7 @@ long run_online_loop(const Domain& domain, OnlineLearner& learner, const OnlineO
   for (long k = 0; k < options.steps; ++k) {
     const double explore = behaviour_epsilon(options, k);
     const Action a = u01(rng) < explore ? uniform.sample(s, rng) : current->greedy_action(domain.acting_state(s));
-    StepResult r = domain.step(s, a, rng);
+    StepResult r = step_at(domain, s, a, rng, [&] { return "online step " + std::to_string(k + 1); });
     learner.observe({s, a, r.reward, r.next_state, r.terminal}, rng);
     if (on_transition) on_transition({k + 1, episodes, &s, a, r.reward, r.terminal, explore});
     if (r.terminal || ++in_episode >= options.episode_length) {

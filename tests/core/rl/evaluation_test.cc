@@ -133,7 +133,7 @@ class Mirrored final : public Domain {
   std::vector<std::string> state_names() const override { return {"x"}; }
   State initial_state(Rng&) const override { return State::Constant(1, 1.0); }
   State acting_state(const State& s) const override { return -s; }
-  StepResult step(const State& s, Action a, Rng&) const override {
+  StepResult transition(const State& s, Action a, Rng&) const override {
     StepResult r;
     r.next_state = s;
     r.terminal = true;
