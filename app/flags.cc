@@ -1,5 +1,7 @@
 #include "app/flags.h"
 
+#include "core/limits.h"
+
 #include <cmath>
 #include <cstdlib>
 
@@ -97,6 +99,8 @@ long parse_integer(const std::string& flag, const std::string& text) {
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size() || v != std::floor(v) || !std::isfinite(v))
     throw ConfigError(flag + " " + text + ": must be an integer");
+  if (std::abs(v) > static_cast<double>(limits::kMaxInteger))
+    throw ConfigError(flag + " " + text + ": must be at most 1e9 in magnitude (README \"Limits\")");
   return static_cast<long>(v);
 }
 

@@ -7,6 +7,7 @@
 #include <toml++/toml.h>
 
 #include "core/error.h"
+#include "core/limits.h"
 
 namespace apibrm {
 
@@ -72,7 +73,9 @@ void Config::assign(const std::string& key, ConfigValue value, const std::string
   if (!ok) throw ConfigError(key + ": must be " + type_name(t) + at);
   if (t == KeyType::integer) {
     const double v = std::get<double>(value);
-    if (v != std::floor(v) || std::abs(v) > 9.0e15) throw ConfigError(key + ": must be an integer" + at);
+    if (v != std::floor(v)) throw ConfigError(key + ": must be an integer" + at);
+    if (std::abs(v) > static_cast<double>(limits::kMaxInteger))
+      throw ConfigError(key + ": must be at most 1e9 in magnitude" + at + " (README \"Limits\")");
   }
   if (t == KeyType::number && !std::isfinite(std::get<double>(value)))
     throw ConfigError(key + ": must be a finite number" + at);

@@ -1,6 +1,7 @@
 #include "experiments/offline_data.h"
 
 #include "core/error.h"
+#include "core/limits.h"
 #include "core/rl/policy.h"
 #include "core/rl/sampling.h"
 #include "experiments/transitions_csv.h"
@@ -13,6 +14,8 @@ OfflineData collect_offline_data(const Config& config, const Domain& domain, lon
   d.steps = config.integer("sampling.steps");
   require(d.episodes >= 1 && d.episodes <= 10000000, "sampling.episodes", static_cast<double>(d.episodes), "in [1, 1e7]");
   require(d.steps >= 1 && d.steps <= 10000000, "sampling.steps", static_cast<double>(d.steps), "in [1, 1e7]");
+  require(static_cast<double>(d.episodes) * static_cast<double>(d.steps) <= static_cast<double>(limits::kMaxSamples),
+          "sampling.episodes x sampling.steps", static_cast<double>(d.episodes) * static_cast<double>(d.steps), "at most 1e8 transitions (README \"Limits\")");
   if (config.string("sampling.behaviour") != "uniform")
     throw ConfigError("sampling.behaviour = \"" + config.string("sampling.behaviour") + "\": must be \"uniform\"");
   d.file = config.string("sampling.transitions");

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/limits.h"
 #include "core/text.h"
 
 namespace apibrm::experiments {
@@ -73,8 +74,11 @@ Dataset read_transitions_csv(const std::string& path, const Domain& domain) {
   if (!std::getline(in, line) || line != header(domain))
     throw InputError(path + ":1: the header must be " + header(domain) + " (a transitions.csv of " + domain.name() + ")");
   Dataset data;
-  for (long n = 2; std::getline(in, line); ++n)
+  for (long n = 2; std::getline(in, line); ++n) {
+    if (static_cast<long>(data.size()) >= limits::kMaxSamples)
+      throw InputError(path + ":" + std::to_string(n) + ": more than 1e8 transitions (README \"Limits\")");
     if (!line.empty()) data.push_back(parse_row(split(line, ','), domain, path + ":" + std::to_string(n)));
+  }
   if (data.empty()) throw InputError(path + ": no transitions (sampling.transitions)");
   return data;
 }

@@ -30,6 +30,7 @@ foreach(t text_test parallel_test mdp/tabular_mdp_test domains/chain_walk_test d
   get_filename_component(n ${t} NAME)
   apibrm_test(${n} core/${t}.cc unit apibrm::core)
 endforeach()
+apibrm_test(limits_test core/limits_test.cc unit apibrm::config)
 apibrm_test(libsvm_agreement_test core/svr/libsvm_agreement_test.cc integration apibrm::core)
 apibrm_test(api_brm_test core/rl/api_brm_test.cc integration apibrm::core)
 apibrm_test(online_api_brm_test core/rl/online_api_brm_test.cc integration apibrm::core)

@@ -9,6 +9,7 @@
 
 #include "core/checkpoint.h"
 #include "core/error.h"
+#include "core/limits.h"
 #include "core/kernels/kernel_matrix.h"
 #include "core/rl/policy.h"
 #include "core/rl/solver_q_function.h"
@@ -33,7 +34,7 @@ std::string to_string(OnlineSolver s) {
 }
 
 void OnlineOptions::validate() const {
-  require(steps >= 1, "online.steps", static_cast<double>(steps), ">= 1");
+  require(steps >= 1 && steps <= limits::kMaxSamples, "online.steps", static_cast<double>(steps), "in [1, 1e8] (README \"Limits\")");
   require(episode_length >= 1, "online.episode_length", static_cast<double>(episode_length), ">= 1");
   require(policy_period >= 1, "online.policy_period", static_cast<double>(policy_period), ">= 1");
   require(explore_start >= 0 && explore_start <= 1, "online.explore_start", explore_start, "in [0, 1]");

@@ -32,10 +32,8 @@ DecompositionSvr::DecompositionSvr(const SampleKernel& kernel, ProblemSettings p
 }
 
 Index DecompositionSvr::append(SampleId id, double target, double bias_coef, double box) {
-  if (pos_.count(id)) throw ConfigError("svr: sample id " + std::to_string(id) + " is already in the solver");
-  if (!std::isfinite(target)) throw InputError("svr: a sample's target is NaN or infinite");
-  require(bias_coef > 0.0 && std::isfinite(bias_coef), "svr.bias_coefficient", bias_coef, "> 0");
-  require(box > 0.0 && std::isfinite(box), "svr.C", box, "> 0");
+  if (pos_.count(id)) throw std::logic_error("svr: sample id " + std::to_string(id) + " is already in the solver");
+  check_sample_data(target, bias_coef, box);
   const Index p = size();
   id_.push_back(id);
   r_.push_back(target);
@@ -103,7 +101,7 @@ void DecompositionSvr::absorb(double rho) {
 
 Index DecompositionSvr::position(SampleId id) const {
   const auto it = pos_.find(id);
-  if (it == pos_.end()) throw ConfigError("svr: unknown sample id " + std::to_string(id));
+  if (it == pos_.end()) throw std::out_of_range("svr: unknown sample id " + std::to_string(id));
   return it->second;
 }
 
@@ -267,12 +265,12 @@ Index DecompositionSvr::repair() {
 
 void DecompositionSvr::load(const std::vector<SampleId>& ids, const Vector& target, const Vector& bias_coef,
                             const Vector& box, const Vector& beta, double b) {
-  if (size() != 0) throw ConfigError("svr: load() needs an empty solver");
+  if (size() != 0) throw std::logic_error("svr: load() needs an empty solver");
   const Index n = static_cast<Index>(ids.size());
   if (target.size() != n || bias_coef.size() != n || box.size() != n || beta.size() != n)
-    throw ConfigError("svr: load() got vectors of different sizes");
+    throw std::logic_error("svr: load() got vectors of different sizes");
   for (Index t = 0; t < n; ++t) {
-    if (!(std::abs(beta(t)) <= box(t))) throw ConfigError("svr: load() got a multiplier outside its box");
+    if (!(std::abs(beta(t)) <= box(t))) throw std::logic_error("svr: load() got a multiplier outside its box");
     beta_[append(ids[static_cast<size_t>(t)], target(t), bias_coef(t), box(t))] = beta(t);
   }
   b_ = b;

@@ -43,7 +43,9 @@ class DecompositionSvr final : public OnlineSvr {
   const std::vector<SampleId>& ids() const override { return id_; }
   Vector betas() const override;
   double bias() const override { return b_; }
-  Info info() const override;  // from the maintained f; iterations: working sets solved so far
+  // From the maintained f: iterations = working sets solved so far, dual_gap = the max-violating-pair
+  // gap m − M, kkt_violation = the largest violation of (3.64) at the returned b.
+  Info info() const override;
   Index size() const override { return static_cast<Index>(id_.size()); }
   std::size_t memory_bytes() const override;
   void save(ArchiveWriter& a) const override;
@@ -56,7 +58,7 @@ class DecompositionSvr final : public OnlineSvr {
   };
   Index append(SampleId id, double target, double bias_coef, double box);
   void erase_position(Index p);
-  Index position(SampleId id) const;  // ConfigError for an unknown id
+  Index position(SampleId id) const;  // std::out_of_range for an unknown id
   double take_out(Index p);           // β_p → 0 (f updated), p erased; returns c_p β_p to absorb
   double va(Index t) const { return (r_[t] - f_[t] - p_.epsilon) / c_[t]; }
   double vs(Index t) const { return (r_[t] - f_[t] + p_.epsilon) / c_[t]; }

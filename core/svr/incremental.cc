@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/svr/kkt.h"
 #include "core/parallel.h"
 
 namespace apibrm::svr {
@@ -86,9 +87,7 @@ void IncrementalSvr::cache_put(SampleId id, const Eigen::Ref<const Vector>& col)
 }
 
 Index IncrementalSvr::append(SampleId id, double target, double bias_coef, double box) {
-  require(std::isfinite(target), "svr target", target, "finite");
-  require(box > 0.0 && std::isfinite(box), "svr.C", box, "> 0 and finite");
-  require(bias_coef > 0.0 && std::isfinite(bias_coef), "svr bias coefficient", bias_coef, "> 0");
+  check_sample_data(target, bias_coef, box);
   if (pos_.count(id)) throw std::logic_error("IncrementalSvr::add: sample id " + std::to_string(id) + " is already present");
   const Index p = size();
   id_.push_back(id);
@@ -577,7 +576,7 @@ void IncrementalSvr::load(const std::vector<SampleId>& ids, const Vector& target
     while (size() > 0) erase_position(size() - 1);
     s_pos_.clear();
     b_ = 0.0;
-    throw ConfigError("incremental svr: load(): the batch solution violates KKT by " + std::to_string(worst) +
+    throw std::logic_error("incremental svr: load(): the batch solution violates KKT by " + std::to_string(worst) +
                       "; solve it to a tolerance of 1e-8 or less");
   }
   repair();
@@ -616,19 +615,21 @@ Solution IncrementalSvr::solution() const {
 Info IncrementalSvr::info() const {
   Info inf;
   inf.status = status_;
-  inf.iterations = operations_;
+  inf.iterations = steps_;  // the path segments (set migrations) taken: the solver's iterations
   double obj = 0.0;
+  PairGap pair;
   for (Index t = 0; t < size(); ++t) {
     const auto T = static_cast<size_t>(t);
     const double f = h_[T] - (p_.use_bias ? c_[T] * b_ : 0.0) + r_[T];  // (K̃β)_t
     obj += 0.5 * beta_[T] * f + p_.epsilon * std::abs(beta_[T]) - r_[T] * beta_[T];
+    pair.add(r_[T], f, c_[T], C_[T], beta_[T], p_.epsilon);
     inf.kkt_violation = std::max(inf.kkt_violation, violation(t));
     if (set_[T] == kMargin) ++inf.n_margin;
     else if (set_[T] == kError) ++inf.n_error;
     else ++inf.n_remaining;
   }
   inf.objective = obj;
-  inf.dual_gap = inf.kkt_violation;
+  inf.dual_gap = p_.use_bias ? pair.gap() : inf.kkt_violation;  // as check_kkt's dual_gap
   return inf;
 }
 

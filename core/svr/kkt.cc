@@ -33,6 +33,17 @@ Vector kernel_times(const KernelMatrix& k, const Eigen::Ref<const Vector>& beta)
 }
 }  // namespace
 
+void PairGap::add(double r, double f, double c, double C, double beta, double epsilon) {
+  const double bt = std::clamp(beta, -C, C);
+  const double alpha = std::max(bt, 0.0), alpha_star = std::max(-bt, 0.0);
+  const double va = (r - f - epsilon) / c;  // α_t's value of b
+  const double vs = (r - f + epsilon) / c;  // α*_t's value of b
+  if (alpha < C) m_up_ = std::max(m_up_, va);
+  if (alpha_star > 0) m_up_ = std::max(m_up_, vs);
+  if (alpha > 0) m_low_ = std::min(m_low_, va);
+  if (alpha_star < C) m_low_ = std::min(m_low_, vs);
+}
+
 Vector margin(const KernelMatrix& k, const Problem& p, const Eigen::Ref<const Vector>& beta, double b) {
   return kernel_times(k, beta) + b * p.bias_coef - p.target;
 }
@@ -63,8 +74,7 @@ KktReport check_kkt(const KernelMatrix& k, const Problem& p, const Eigen::Ref<co
   rep.objective = 0.5 * beta.dot(f) + p.settings.epsilon * beta.cwiseAbs().sum() - p.target.dot(beta);
   // In units of b: v_t^± = (r_t − f_t ∓ ε) / c_t. Stationarity of α_t (resp. α*_t) says
   // b = v_t^- (resp. v_t^+) when free, b ≥ v^- at α_t = 0 ... (eq. 3.64 rewritten).
-  double m_up = -std::numeric_limits<double>::infinity();   // max over I_up of v
-  double m_low = std::numeric_limits<double>::infinity();   // min over I_low of v
+  PairGap pair;
   for (Index t = 0; t < n; ++t) {
     const double c = p.bias_coef(t), C = p.box(t);
     const double bt = std::clamp(beta(t), -C, C);
@@ -79,14 +89,11 @@ KktReport check_kkt(const KernelMatrix& k, const Problem& p, const Eigen::Ref<co
       return std::abs(g);
     };
     rep.max_violation = std::max({rep.max_violation, viol(alpha, bb - va), viol(alpha_star, vs - bb)});
-    if (alpha < C) m_up = std::max(m_up, va);
-    if (alpha_star > 0) m_up = std::max(m_up, vs);
-    if (alpha > 0) m_low = std::min(m_low, va);
-    if (alpha_star < C) m_low = std::min(m_low, vs);
+    pair.add(p.target(t), f(t), c, C, beta(t), p.settings.epsilon);
     rep.box = std::max(rep.box, std::abs(beta(t)) - C);
   }
   if (p.settings.use_bias) {
-    rep.dual_gap = std::max(0.0, m_up - m_low);
+    rep.dual_gap = pair.gap();
     rep.equality = std::abs(p.bias_coef.dot(beta));
   } else {
     rep.dual_gap = rep.max_violation;

@@ -4,6 +4,7 @@
 //   (the max-violating-pair gap, LIBSVM's stopping quantity), and the constraint violations.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "core/kernels/kernel_matrix.h"
@@ -18,6 +19,20 @@ struct KktReport {
   double equality = 0.0;       // |Σ c_t β_t| (0 without bias)
   double box = 0.0;            // max_t (|β_t| − C_t)_+
   double objective = 0.0;
+};
+
+// The max-violating-pair gap m(β) − M(β) of (3.64), in units of b, gathered one sample at a time:
+// sample t with target r_t, (K̃β)_t = f_t, bias coefficient c_t, box C_t and multiplier β_t.
+// gap() is 0 at an optimum and the violation for the best b otherwise (check_kkt's dual_gap, the
+// incremental solver's Info::dual_gap).
+class PairGap {
+ public:
+  void add(double r, double f, double c, double C, double beta, double epsilon);
+  double gap() const { return m_up_ > m_low_ ? m_up_ - m_low_ : 0.0; }
+
+ private:
+  double m_up_ = -std::numeric_limits<double>::infinity();  // max over I_up of the b a variable asks for
+  double m_low_ = std::numeric_limits<double>::infinity();  // min over I_low
 };
 
 // Margin function h_t = (K̃β)_t + c_t b − r_t (thesis eq. 3.62).

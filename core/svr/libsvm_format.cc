@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/limits.h"
 
 namespace apibrm::svr {
 
@@ -35,7 +36,7 @@ LibsvmData read_libsvm(const std::string& path) {
   std::string text;
   long line_no = 0;
   while (std::getline(in, text)) {
-    ++line_no;
+    if (++line_no > limits::kMaxSamples) bad(path, line_no, "more than 1e8 samples (README \"Limits\")");
     if (!text.empty() && text.back() == '\r') text.pop_back();
     std::istringstream ls(text);
     std::string tok;
@@ -50,8 +51,8 @@ LibsvmData read_libsvm(const std::string& path) {
       char* end = nullptr;
       errno = 0;
       const long idx = std::strtol(idx_s.c_str(), &end, 10);
-      if (end != idx_s.c_str() + idx_s.size() || errno == ERANGE || idx < 0 || idx > 100000000)
-        bad(path, line_no, "invalid feature index '" + idx_s + "'");
+      if (end != idx_s.c_str() + idx_s.size() || errno == ERANGE || idx < 0 || idx > limits::kMaxDimension)
+        bad(path, line_no, "invalid feature index '" + idx_s + "' (0 to 1e6, README \"Limits\")");
       if (idx <= last) bad(path, line_no, "feature indices must be increasing ('" + tok + "')");
       last = static_cast<int>(idx);
       row.emplace_back(static_cast<int>(idx), parse_double(tok.substr(colon + 1), path, line_no, "feature value"));
@@ -65,6 +66,9 @@ LibsvmData read_libsvm(const std::string& path) {
 }
 
 Matrix dense_features(const LibsvmData& data) {
+  if (static_cast<double>(data.rows.size()) * data.max_index > static_cast<double>(limits::kMaxDenseEntries))
+    throw InputError("LIBSVM data: " + std::to_string(data.rows.size()) + " samples of " + std::to_string(data.max_index) +
+                     " features exceed 1e9 dense entries (README \"Limits\")");
   Matrix x = Matrix::Zero(static_cast<Index>(data.rows.size()), data.max_index);
   for (size_t i = 0; i < data.rows.size(); ++i)
     for (const auto& [k, v] : data.rows[i])
@@ -74,8 +78,7 @@ Matrix dense_features(const LibsvmData& data) {
 
 Matrix precomputed_kernel(const LibsvmData& data, const std::string& path) {
   const Index n = static_cast<Index>(data.rows.size());
-  Matrix k(n, n);
-  for (Index i = 0; i < n; ++i) {
+  for (Index i = 0; i < n; ++i) {  // every line's shape first: the n × n matrix is as large as the file
     const auto& row = data.rows[static_cast<size_t>(i)];
     const long line = static_cast<long>(i) + 1;
     if (row.empty() || row[0].first != 0) bad(path, line, "precomputed kernel needs '0:<serial>' first");
@@ -84,6 +87,11 @@ Matrix precomputed_kernel(const LibsvmData& data, const std::string& path) {
     if (static_cast<Index>(row.size()) != n + 1)
       bad(path, line, "precomputed kernel needs " + std::to_string(n) + " kernel values, got " +
                           std::to_string(row.size() - 1));
+  }
+  Matrix k(n, n);
+  for (Index i = 0; i < n; ++i) {
+    const auto& row = data.rows[static_cast<size_t>(i)];
+    const long line = static_cast<long>(i) + 1;
     for (Index j = 0; j < n; ++j) {
       if (row[static_cast<size_t>(j + 1)].first != j + 1) bad(path, line, "precomputed kernel columns must be 1..n");
       k(i, j) = row[static_cast<size_t>(j + 1)].second;

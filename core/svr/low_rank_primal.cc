@@ -188,7 +188,7 @@ void LowRankPrimal::rebuild() {
 
 void LowRankPrimal::refactor() {
   Eigen::LLT<Matrix> llt(h_.topLeftCorner(m_, m_).selfadjointView<Eigen::Lower>());
-  if (llt.info() != Eigen::Success) throw std::logic_error("low-rank primal: the Hessian I + Σ D ψψᵀ is not positive definite (NaN data?)");
+  if (llt.info() != Eigen::Success) throw NumericalError("low-rank primal: the Hessian I + Σ D ψψᵀ is not positive definite (non-finite data?)");
   l_.topLeftCorner(m_, m_) = llt.matrixL();
   factor_ok_ = true;
 }

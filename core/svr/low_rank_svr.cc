@@ -22,6 +22,8 @@ LowRankSvr::Pending* LowRankSvr::pending(SampleId id) {
 }
 
 void LowRankSvr::add(SampleId id, double target, double bias_coef, double box) {
+  check_sample_data(target, bias_coef, box);
+  if (slot_.count(id) || pending(id)) throw std::logic_error("LowRankSvr::add: sample id " + std::to_string(id) + " is already present");
   pending_.push_back({id, target, bias_coef, box, -1});
   ++arrivals_;
 }

@@ -19,6 +19,10 @@
 // Q̂'s kernel expansion lives on the landmarks (expansion()), not on the samples.
 // As Δ → ε and m → the number of distinct points (tolerance → 0) it tends to the exact dual's
 // solution (tests/core/svr/low_rank_svr_test.cc).
+// Contract: online_svr.h's (an unknown id is std::out_of_range, a non-empty load() std::logic_error).
+// Info (of the last settle()): iterations = Newton steps, dual_gap = the duality gap P + D_Δ,
+// kkt_violation = the largest residual change a full Newton step makes (low_rank_primal.h). A Hessian
+// that is not positive definite (non-finite data) is a NumericalError.
 #pragma once
 
 #include <unordered_map>

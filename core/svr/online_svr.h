@@ -10,14 +10,26 @@
 // The learner calls settle() before it reads the solution (at every policy period).
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "core/checkpoint.h"
+#include "core/error.h"
 #include "core/kernels/kernel_matrix.h"
 #include "core/svr/solution.h"
 
 namespace apibrm::svr {
 
+// The contract of every implementation (docs/ARCHITECTURE.md, "Errors"):
+//   requires: add() an id known to the kernel store and not to the solver (std::logic_error
+//             otherwise), a finite target, c > 0 and 0 < C < ∞ (ConfigError naming the value);
+//             update_bound(), replace() and remove() an id the solver holds (std::out_of_range
+//             otherwise, from every method alike); load() an empty solver and one target, c, C and
+//             β within its box per id (std::logic_error otherwise); restore() see below.
+//   ensures:  after settle() (the exact solver: after every operation) info().status is converged
+//             and the solution within the solver's accuracy, or max_iter / numerical_failure with
+//             every sample in a settled set (E, S or R), never a transient one; info()'s fields
+//             mean what solution.h says for this solver.
 class OnlineSvr {
  public:
   virtual ~OnlineSvr() = default;
@@ -50,5 +62,13 @@ class OnlineSvr {
   virtual void save(ArchiveWriter& a) const = 0;
   virtual void restore(ArchiveReader& a) = 0;
 };
+
+// add()'s value checks, shared by the three solvers: ConfigError naming the value unless the target
+// is finite, c > 0 and 0 < C < ∞.
+inline void check_sample_data(double target, double bias_coef, double box) {
+  require(std::isfinite(target), "svr target", target, "finite");
+  require(box > 0.0 && std::isfinite(box), "svr.C", box, "> 0 and finite");
+  require(bias_coef > 0.0 && std::isfinite(bias_coef), "svr bias coefficient", bias_coef, "> 0 and finite");
+}
 
 }  // namespace apibrm::svr

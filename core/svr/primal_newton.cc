@@ -249,9 +249,9 @@ Solution solve_primal_newton(const KernelMatrix& kernel, const Problem& problem,
   const auto clock = std::chrono::steady_clock::now();
   problem.validate();
   settings.validate(problem.settings.epsilon);
-  if (kernel.size() != problem.size()) throw ConfigError("svr primal: the kernel and the problem differ in size");
+  if (kernel.size() != problem.size()) throw std::logic_error("svr primal: the kernel and the problem differ in size");
   if (start && start->beta.size() != problem.size())
-    throw ConfigError("svr primal: the warm start's β has " + std::to_string(start->beta.size()) +
+    throw std::logic_error("svr primal: the warm start's β has " + std::to_string(start->beta.size()) +
                       " entries, the problem " + std::to_string(problem.size()));
   const EpsDeltaLoss loss = primal_loss(problem, settings);
   Newton newton(kernel, problem, settings);

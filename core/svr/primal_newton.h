@@ -38,8 +38,10 @@ struct PrimalStart {
 // distance from z_t to the residuals β_t allows: the tube at β_t = 0, ε + (|β_t|/C_t)(Δ − ε) inside,
 // beyond Δ at |β_t| = C_t) and |∂P/∂b| / Σ_t c_t C_t; dual_gap = P(β, b) + D_Δ(β) ≥ 0, the duality gap of the smoothed
 // problem (D_Δ the dual on the shifted kernel); sets from the loss parts of z (linear → error,
-// quadratic → margin, tube → remaining). Throws ConfigError for bad settings or a start of the
-// wrong size.
+// quadratic → margin, tube → remaining).
+// requires: settings and problem valid (ConfigError naming the value otherwise); kernel.size() ==
+//           problem.size() and a start of that size (std::logic_error otherwise: a caller's bug).
+// ensures:  status converged, max_iter, or numerical_failure when β or the objective is not finite.
 Solution solve_primal_newton(const KernelMatrix& kernel, const Problem& problem, const PrimalSettings& settings = {},
                              const PrimalStart* start = nullptr);
 

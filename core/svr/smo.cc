@@ -427,11 +427,11 @@ class Smo {
 
 void check_start(const Problem& p, const WarmStart& w) {
   if (w.beta.size() != p.size() || w.f.size() != p.size())
-    throw ConfigError("svr: the warm start has " + std::to_string(w.beta.size()) + " multipliers for " +
+    throw std::logic_error("svr: the warm start has " + std::to_string(w.beta.size()) + " multipliers for " +
                       std::to_string(p.size()) + " samples");
   for (Index t = 0; t < p.size(); ++t)
     if (!(std::abs(w.beta(t)) <= p.box(t)) || !std::isfinite(w.f(t)))
-      throw ConfigError("svr: the warm start leaves the box at sample " + std::to_string(t + 1));
+      throw std::logic_error("svr: the warm start leaves the box at sample " + std::to_string(t + 1));
 }
 
 }  // namespace
@@ -440,7 +440,7 @@ Solution solve_smo(const KernelMatrix& kernel, const Problem& problem, const Smo
   problem.validate();
   options.validate();
   if (kernel.size() != problem.size())
-    throw ConfigError("svr: kernel matrix is " + std::to_string(kernel.size()) + " x " +
+    throw std::logic_error("svr: kernel matrix is " + std::to_string(kernel.size()) + " x " +
                       std::to_string(kernel.size()) + " but there are " + std::to_string(problem.size()) + " samples");
   if (start) check_start(problem, *start);
   if (options.float_rows && !kernel.stored_row(0)) return Smo<float>(kernel, problem, options, start).run();

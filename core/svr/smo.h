@@ -29,8 +29,12 @@ struct WarmStart {
   Vector f;
 };
 
-// Solves from β = 0, or from `start`. The kernel must be symmetric positive semi-definite. Throws
-// ConfigError when the start has the wrong size or leaves the box.
+// Solves from β = 0, or from `start`.
+// requires: a valid problem and settings (ConfigError naming the value); a symmetric positive
+//           semi-definite kernel of the problem's size and a start of that size inside the box
+//           (std::logic_error otherwise: a caller's bug).
+// ensures:  status converged (dual_gap below settings.tolerance), max_iter, or numerical_failure
+//           when β or the objective is not finite; iterations = pairs updated.
 Solution solve_smo(const KernelMatrix& kernel, const Problem& problem, const SmoSettings& settings = {},
                    const WarmStart* start = nullptr);
 

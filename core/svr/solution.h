@@ -16,12 +16,22 @@ std::string to_string(Status s);
 
 enum class SvSet : std::uint8_t { remaining, margin, error };
 
+// What each field means for each solver (their headers say more):
+//   iterations    — SMO (smo.h): working-set pairs updated; decomposition (decomposition.h): working
+//                   sets solved; incremental (incremental.h): path segments (set migrations) taken;
+//                   primal Newton and low-rank (primal_newton.h, low_rank_primal.h): Newton steps.
+//   dual_gap      — the dual solvers (SMO, decomposition, incremental): the max-violating-pair gap
+//                   m(β) − M(β) in units of b, LIBSVM's stopping quantity (kkt.h PairGap; without a
+//                   bias, the KKT violation); the primal solvers: the duality gap P + D_Δ ≥ 0 of the
+//                   smoothed problem.
+//   kkt_violation — the dual solvers: the largest violation of (3.64) with the returned b, divided
+//                   by c_t; the primal solvers: their stationarity measure, in units of z.
 struct Info {
   Status status = Status::converged;
   long iterations = 0;
   double objective = 0.0;       // ½βᵀKβ + εΣ|β| − rᵀβ
-  double dual_gap = 0.0;        // max violating pair m(β) − M(β), in units of b (LIBSVM's stopping quantity)
-  double kkt_violation = 0.0;   // largest violation of (3.64) with the returned b, divided by c_t
+  double dual_gap = 0.0;        // see above: the pair gap (dual solvers) or the duality gap (primal solvers)
+  double kkt_violation = 0.0;   // see above
   double solve_seconds = 0.0;
   Index n_margin = 0;           // |S|
   Index n_error = 0;            // |E|

@@ -143,10 +143,10 @@ TEST(DecompositionSvr, LoadStartsFromASolutionAndRejectsBadInput) {
   const svr::Problem p = problem_of(d, cold, boxes, true);
   s.load(cold.ids(), p.target, p.bias_coef, p.box, cold.betas(), cold.bias());
   EXPECT_EQ(s.betas(), cold.betas());  // already within the tolerance: nothing moves
-  EXPECT_THROW(s.add(d.ids[0], 0.0, 1.0, 1.0), ConfigError);                        // a known id
-  EXPECT_THROW(s.add(d.add_point(), std::nan(""), 1.0, 1.0), InputError);          // a NaN target
+  EXPECT_THROW(s.add(d.ids[0], 0.0, 1.0, 1.0), std::logic_error);                      // a known id
+  EXPECT_THROW(s.add(d.add_point(), std::nan(""), 1.0, 1.0), ConfigError);         // a NaN target
   EXPECT_THROW(s.add(d.add_point(), 0.0, 1.0, 0.0), ConfigError);                  // C = 0
-  EXPECT_THROW(s.update_bound(987654, 1.0), ConfigError);                          // unknown id
+  EXPECT_THROW(s.update_bound(987654, 1.0), std::out_of_range);                      // unknown id
   svr::DecompositionSettings bad;
   bad.tolerance = 0.0;
   EXPECT_THROW(svr::DecompositionSvr(d.store, {0.05, true}, bad), ConfigError);
@@ -176,7 +176,7 @@ TEST(SmoWarmStart, ReachesTheColdOptimumAndStaysAtIt) {
   svr::WarmStart at_optimum{cold.beta, k.matrix() * cold.beta};
   EXPECT_EQ(svr::solve_smo(k, p, tight, &at_optimum).info.iterations, 0);
   start.beta(0) = 0.6;  // outside the box
-  EXPECT_THROW(svr::solve_smo(k, p, tight, &start), ConfigError);
+  EXPECT_THROW(svr::solve_smo(k, p, tight, &start), std::logic_error);
 }
 
 }  // namespace

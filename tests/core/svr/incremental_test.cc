@@ -213,7 +213,7 @@ TEST(IncrementalSvr, WarmStartFromBatchThenIncremental) {
   svr::ProblemSettings o;
   o.epsilon = 0.05;
   svr::IncrementalSvr inc(points, o);
-  EXPECT_THROW(inc.load(ids, p.target, p.bias_coef, p.box, loose.beta, loose.bias), ConfigError);  // refused, not mis-repaired
+  EXPECT_THROW(inc.load(ids, p.target, p.bias_coef, p.box, loose.beta, loose.bias), std::logic_error);  // refused, not mis-repaired
   EXPECT_EQ(inc.size(), 0);
   so.tolerance = 1e-9;
   const svr::Solution batch = svr::solve_smo(DenseKernelMatrix(k), p, so);

@@ -195,7 +195,7 @@ TEST(PrimalNewton, BadSettingsNameTheirKey) {
   }
   s.delta.reset();
   const svr::PrimalStart wrong{Vector::Zero(3), 0.0};
-  EXPECT_THROW(svr::solve_primal_newton(DenseKernelMatrix(d.k), d.problem, s, &wrong), ConfigError);
+  EXPECT_THROW(svr::solve_primal_newton(DenseKernelMatrix(d.k), d.problem, s, &wrong), std::logic_error);
 }
 
 }  // namespace

@@ -263,7 +263,7 @@ TEST(Smo, BadProblemsAreConfigErrors) {
   p.target(2) = std::nan("");
   EXPECT_THROW(svr::solve_smo(k, p), ConfigError);
   EXPECT_THROW(svr::Problem::uniform(Vector::Zero(3), -1.0, 0.1), ConfigError);
-  EXPECT_THROW(svr::solve_smo(DenseKernelMatrix(Matrix::Identity(3, 3)), r.problem), ConfigError);  // size mismatch
+  EXPECT_THROW(svr::solve_smo(DenseKernelMatrix(Matrix::Identity(3, 3)), r.problem), std::logic_error);  // size mismatch
   svr::Problem empty = svr::Problem::uniform(Vector(), 1.0, 0.1);
   EXPECT_THROW(svr::solve_smo(DenseKernelMatrix(Matrix(0, 0)), empty), ConfigError);
 }
