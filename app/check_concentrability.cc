@@ -11,6 +11,7 @@
 #include "config/learner_options.h"
 #include "config/setup.h"
 #include "core/error.h"
+#include "core/limits.h"
 #include "core/rl/api_brm.h"
 #include "core/rl/policy.h"
 #include "core/rl/sampling.h"
@@ -69,8 +70,8 @@ int check_concentrability(const Args& args) {
   if (policy_name != "uniform" && policy_name != "greedy")
     throw ConfigError("--policy " + policy_name + ": must be uniform (the behaviour) or greedy (of the Q-hat that 'apibrm run' learns)");
   require(m_max >= 0 && m_max <= 1000, "--m-max", static_cast<double>(m_max), "in [0, 1000]");
-  require(trajectories >= 100, "--trajectories", static_cast<double>(trajectories), ">= 100");
-  require(nu_samples >= 100, "--nu-samples", static_cast<double>(nu_samples), ">= 100");
+  require(trajectories >= 100 && trajectories <= limits::kMaxSamples, "--trajectories", static_cast<double>(trajectories), "in [100, 1e8]");
+  require(nu_samples >= 100 && nu_samples <= limits::kMaxSamples, "--nu-samples", static_cast<double>(nu_samples), "in [100, 1e8]");
   const std::vector<int> bins = bins_of(args);
   const Config config = config_of(args, true);
   Setup setup = make_setup(config);

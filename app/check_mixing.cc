@@ -28,6 +28,7 @@ theory::MixingOptions mixing_options(const Args& args) {
   o.bins = static_cast<int>(args.integer("--bins"));
   o.bootstrap = static_cast<int>(args.integer("--bootstrap"));
   o.seed = static_cast<std::uint64_t>(args.integer("--seed"));
+  o.level = args.number("--level");
   return o;
 }
 
@@ -139,6 +140,7 @@ const RegisterCommand registered_mixing({
      {"--bins", "K", std::to_string(kMixing.bins), "histogram bins per variable (0: the rule of theory_checks/mixing.h)"},
      {"--bootstrap", "B", std::to_string(kMixing.bootstrap), "bootstrap replicates of the intervals (0: none)"},
      {"--seed", "N", std::to_string(kMixing.seed), "the bootstrap's seed"},
+     {"--level", "P", fmt(kMixing.level), "the confidence level of the bootstrap intervals, in (0, 1)"},
      out_flag("runs/mixing-<input name>"), overwrite_flag(),
      threads_flag()},
     "A path with at most 64 values per column uses the plug-in estimator, otherwise the histogram estimator. Writes "

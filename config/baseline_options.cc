@@ -112,22 +112,28 @@ LspiSettings lspi_settings(const Config& c, Algorithm a) {
   return s;
 }
 
+BasisKind parse_basis_kind(const std::string& name) {
+  if (name == "auto") return BasisKind::automatic;
+  if (name == "polynomial") return BasisKind::polynomial;
+  if (name == "rbf_grid") return BasisKind::rbf_grid;
+  if (name == "grid") return BasisKind::grid;
+  if (name == "bilinear") return BasisKind::bilinear;
+  throw ConfigError("lspi.basis = \"" + name + "\": must be \"auto\", \"polynomial\", \"rbf_grid\", \"grid\" or \"bilinear\"");
+}
+
 LinearBasis linear_basis(const Config& c, const Domain& domain) {
-  std::string kind = c.string("lspi.basis");
-  if (kind == "auto") kind = domain.name() == "chain_walk" ? "polynomial" : "rbf_grid";
-  if (kind == "polynomial") {
+  BasisKind kind = parse_basis_kind(c.string("lspi.basis"));
+  if (kind == BasisKind::automatic) kind = domain.name() == "chain_walk" ? BasisKind::polynomial : BasisKind::rbf_grid;
+  if (kind == BasisKind::polynomial) {
     std::vector<int> vars = indices(c.list("lspi.variables"), "lspi.variables", domain.state_dim());
     if (vars.empty()) vars = {0};
     return LinearBasis(std::make_shared<PolynomialBasis>(vars, static_cast<int>(c.integer("lspi.degree"))), domain.num_actions());
   }
   const int na = domain.num_actions();
-  if (kind == "rbf_grid" || kind == "grid" || kind == "bilinear") {
-    const GridSpec g = grid_spec(c, domain);
-    if (kind == "rbf_grid") return LinearBasis(std::make_shared<RbfGridBasis>(g.variables, g.low, g.high, g.counts, g.widths), na);
-    if (kind == "bilinear") return LinearBasis(std::make_shared<MultilinearGridBasis>(g.variables, g.low, g.high, g.counts), na);
-    return LinearBasis(std::make_shared<GridIndicatorBasis>(g.variables, g.low, g.high, g.counts), na);
-  }
-  throw ConfigError("lspi.basis = \"" + kind + "\": must be \"auto\", \"polynomial\", \"rbf_grid\", \"grid\" or \"bilinear\"");
+  const GridSpec g = grid_spec(c, domain);
+  if (kind == BasisKind::rbf_grid) return LinearBasis(std::make_shared<RbfGridBasis>(g.variables, g.low, g.high, g.counts, g.widths), na);
+  if (kind == BasisKind::bilinear) return LinearBasis(std::make_shared<MultilinearGridBasis>(g.variables, g.low, g.high, g.counts), na);
+  return LinearBasis(std::make_shared<GridIndicatorBasis>(g.variables, g.low, g.high, g.counts), na);
 }
 
 FqiSettings fqi_settings(const Config& c, int inputs) {

@@ -35,6 +35,9 @@ Algorithm parse_algorithm(const std::string& name);  // ConfigError naming exper
 // experiment.algorithm, checked against experiment.method (ConfigError naming both).
 Algorithm algorithm_of(const Config& c);
 LspiSettings lspi_settings(const Config& c, Algorithm a);
+// lspi.basis: "auto" (polynomial on chain_walk, rbf_grid elsewhere), or one architecture.
+enum class BasisKind { automatic, polynomial, rbf_grid, grid, bilinear };
+BasisKind parse_basis_kind(const std::string& name);  // ConfigError naming lspi.basis otherwise
 LinearBasis linear_basis(const Config& c, const Domain& domain);
 FqiSettings fqi_settings(const Config& c, int inputs);
 QLearningSettings q_learning_settings(const Config& c);  // q_learning.*  // fqi.*; inputs: the state variables + 1 (the action)

@@ -12,13 +12,11 @@ Setup make_setup(const Config& config) {
   s.domain = make_domain(config.string("domain.name"), config.domain_params());
   s.map = std::make_unique<StateActionMap>(*s.domain, parse_action_encoding(config.string("kernel.action_encoding")));
   const std::vector<double>& weights = config.list("kernel.weights");
-  const std::string reading = config.string("kernel.sigma_reading");
-  if (reading != "weight" && reading != "bandwidth")
-    throw ConfigError("kernel.sigma_reading = \"" + reading + "\": must be \"weight\" (w_i = sigma, line 7914) or \"bandwidth\" (w_i = 1/sigma)");
+  const SigmaReading reading = parse_sigma_reading(config.string("kernel.sigma_reading"));
   const double sigma = config.number("kernel.sigma");
   require(sigma > 0.0 && std::isfinite(sigma), "kernel.sigma", sigma, "> 0 and finite");
   s.kernel = std::make_unique<StateActionRbf>(
-      weights.empty() ? StateActionRbf::isotropic(s.map->dim(), reading == "weight" ? sigma : 1.0 / sigma)
+      weights.empty() ? StateActionRbf::isotropic(s.map->dim(), reading == SigmaReading::weight ? sigma : 1.0 / sigma)
                       : StateActionRbf(Eigen::Map<const Vector>(weights.data(), static_cast<Index>(weights.size()))));
   if (s.kernel->dim() != s.map->dim())
     throw ConfigError("kernel.weights: has " + std::to_string(s.kernel->dim()) + " entries but z = (phi(s), psi(a)) has " +
@@ -26,10 +24,29 @@ Setup make_setup(const Config& config) {
   return s;
 }
 
+SigmaReading parse_sigma_reading(const std::string& s) {
+  if (s == "weight") return SigmaReading::weight;
+  if (s == "bandwidth") return SigmaReading::bandwidth;
+  throw ConfigError("kernel.sigma_reading = \"" + s + "\": must be \"weight\" (w_i = sigma, line 7914) or \"bandwidth\" (w_i = 1/sigma)");
+}
+
+Behaviour parse_behaviour(const std::string& s) {
+  if (s == "uniform") return Behaviour::uniform;
+  throw ConfigError("sampling.behaviour = \"" + s + "\": must be \"uniform\"");
+}
+
+std::optional<Formulation> parse_formulation_choice(const std::string& s) {
+  if (s == "auto") return std::nullopt;
+  try {
+    return parse_formulation(s);
+  } catch (const ConfigError&) {
+    throw ConfigError("api.formulation = \"" + s + "\": must be \"auto\", \"merged_sa\" or \"per_transition\"");
+  }
+}
+
 Formulation formulation_of(const Config& config, bool finite) {
-  const std::string form = config.string("api.formulation");
-  if (form == "auto") return finite ? Formulation::merged_sa : Formulation::per_transition;
-  return parse_formulation(form);
+  const std::optional<Formulation> form = parse_formulation_choice(config.string("api.formulation"));
+  return form ? *form : finite ? Formulation::merged_sa : Formulation::per_transition;
 }
 
 }  // namespace apibrm

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "config/config.h"
 #include "core/kernels/state_action_rbf.h"
@@ -21,6 +23,16 @@ struct Setup {
 // Validates domain.*, kernel.* and experiment.seed; ConfigError names the key.
 Setup make_setup(const Config& config);
 
+// kernel.sigma_reading (docs/DEVIATIONS.md): "weight" w_i = σ (thesis line 7914) or "bandwidth" w_i = 1/σ.
+enum class SigmaReading { weight, bandwidth };
+SigmaReading parse_sigma_reading(const std::string& s);  // ConfigError naming kernel.sigma_reading
+
+// sampling.behaviour: the offline data's behaviour policy (only "uniform", §5.5).
+enum class Behaviour { uniform };
+Behaviour parse_behaviour(const std::string& s);  // ConfigError naming sampling.behaviour
+
+// api.formulation: "auto" (std::nullopt) or a Formulation; ConfigError naming the key otherwise.
+std::optional<Formulation> parse_formulation_choice(const std::string& s);
 // api.formulation with "auto" resolved: merged_sa (§3.11) on finite domains, per_transition otherwise.
 Formulation formulation_of(const Config& config, bool finite);
 

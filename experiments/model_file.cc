@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "config/choices.h"
 #include "core/error.h"
 
 namespace apibrm::experiments {
@@ -96,6 +97,7 @@ double finite_bias(const nlohmann::json& m, const std::string& path) {
 
 SavedModel model_fields(const std::string& path, const nlohmann::json& m) {
   SavedModel s{Config::from_json(m.at("config"), path), {}, nullptr, m.value("seed", 0L), m.value("evaluation_point", 0L)};
+  check_choices(s.config);
   if (s.config.hash() != m.value("config_hash", std::string()))
     throw InputError(path + ": the config hash does not match its config (edited or corrupt)");
   if (m.value("domain", std::string()) != s.config.string("domain.name"))

@@ -1,5 +1,6 @@
 #include "experiments/offline_data.h"
 
+#include "config/setup.h"
 #include "core/error.h"
 #include "core/limits.h"
 #include "core/rl/policy.h"
@@ -16,8 +17,7 @@ OfflineData collect_offline_data(const Config& config, const Domain& domain, lon
   require(d.steps >= 1 && d.steps <= 10000000, "sampling.steps", static_cast<double>(d.steps), "in [1, 1e7]");
   require(static_cast<double>(d.episodes) * static_cast<double>(d.steps) <= static_cast<double>(limits::kMaxSamples),
           "sampling.episodes x sampling.steps", static_cast<double>(d.episodes) * static_cast<double>(d.steps), "at most 1e8 transitions (README \"Limits\")");
-  if (config.string("sampling.behaviour") != "uniform")
-    throw ConfigError("sampling.behaviour = \"" + config.string("sampling.behaviour") + "\": must be \"uniform\"");
+  (void)parse_behaviour(config.string("sampling.behaviour"));  // only Behaviour::uniform: the UniformPolicy below
   d.file = config.string("sampling.transitions");
   if (!d.file.empty()) {
     d.data = read_transitions_csv(d.file, domain);

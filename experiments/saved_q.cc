@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "config/baseline_options.h"
+#include "config/choices.h"
 #include "core/error.h"
 #include "core/rl/baselines/fitted_q.h"
 #include "core/rl/baselines/linear_basis.h"
@@ -36,6 +37,7 @@ SavedQ common(const std::string& path, const nlohmann::json& m) {
                      std::to_string(kModelFormatVersion));
   SavedQ s{Config::from_json(m.at("config"), path), {}, nullptr, m.value("algorithm", std::string()), m.value("seed", 0L),
            m.value("evaluation_point", 0L)};
+  check_choices(s.config);
   if (s.config.hash() != m.value("config_hash", std::string()))
     throw InputError(path + ": the config hash does not match its config (edited or corrupt)");
   if (m.value("domain", std::string()) != s.config.string("domain.name"))

@@ -221,7 +221,7 @@ MixingEstimate estimate_mixing(const Matrix& path, const MixingOptions& o) {
   require(o.memory >= 1, "--memory", o.memory, ">= 1");
   require(o.bins >= 0, "--bins", o.bins, ">= 0 (0: the rule)");
   require(o.bootstrap >= 0, "--bootstrap", o.bootstrap, ">= 0");
-  require(o.level > 0 && o.level < 1, "level", o.level, "in (0, 1)");
+  require(o.level > 0 && o.level < 1, "--level", o.level, "in (0, 1)");
   if (n < 4L * (o.max_lag + o.memory))
     throw InputError("mixing: the path has " + std::to_string(n) + " steps, too few for lag " + std::to_string(o.max_lag));
   MixingEstimate est;

@@ -80,6 +80,7 @@ TEST(CheckCommands, PrintedDefaultsAreTheOptionStructs) {
       {"--max-lag", std::to_string(m.max_lag)}, {"--memory", std::to_string(m.memory)}, {"--bins", std::to_string(m.bins)},
       {"--bootstrap", std::to_string(m.bootstrap)}, {"--seed", std::to_string(m.seed)}};
   for (const auto& [flag, value] : mixing) EXPECT_EQ(printed_default("check mixing", flag), value) << flag;
+  EXPECT_EQ(std::stod(printed_default("check mixing", "--level")), m.level);
   EXPECT_EQ(printed_default("check mixing", "--max-lag"), "10");  // and they are the documented ones
   const theory::RateSweepOptions r;
   const std::vector<std::pair<std::string, std::string>> rate = {

@@ -94,6 +94,15 @@ bad "compare: misspelt method" 'experiment.method = "onlin"' compare --set 'expe
 bad "sweep: misspelt method" 'experiment.method = "onlin"' sweep --set 'experiment.method="onlin"' --grid svr.C=1,10 --seeds 1 --out badrun
 bad "config: misspelt method" 'experiment.method = "onlin"' config --set 'experiment.method="onlin"'
 bad "config: unknown bias form" "svr.bias_coefficient" config --set 'svr.bias_coefficient="absorbin"'
+bad "config: misspelt basis" 'lspi.basis = "rbf"' config --set 'lspi.basis="rbf"'
+bad "config: misspelt sigma reading" "kernel.sigma_reading" config --set 'kernel.sigma_reading="weights"'
+bad "config: misspelt formulation" "api.formulation" config --set 'api.formulation="merged"'
+bad "config: misspelt action encoding" "kernel.action_encoding" config --set 'kernel.action_encoding="onehot"'
+bad "compare: unknown behaviour" "sampling.behaviour" compare --algorithms lspi --seeds 1 --set 'sampling.behaviour="greedy"' --out badrun
+bad "run: an integer key of 2^40" "sampling.episodes: must be at most 1e9" run --set sampling.episodes=1099511627776 --out badrun
+bad "run: 1e8 transitions exceeded" "sampling.episodes x sampling.steps" run --set sampling.episodes=10000000 --set sampling.steps=100 --out badrun
+bad "check mixing: level out of range" "--level" check mixing --input "$src/tests/golden/ar1.csv" --level 1.5 --out badrun
+bad "check concentrability: nu samples beyond the limit" "--nu-samples" check concentrability --nu-samples 1000000000 --out badrun
 bad "basis variable out of range" "lspi.variables" run --set experiment.algorithm=lspi --set "lspi.variables=[4]" --out badrun
 bad "unknown online solver" "online.solver" run "$src/experiments/configs/chain_walk_8_online.toml" --set online.solver=fast --out badrun
 bad "online tolerance <= 0" "online.tolerance" run "$src/experiments/configs/chain_walk_8_online.toml" --set online.solver=tolerance --set online.tolerance=0 --out badrun
