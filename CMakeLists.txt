@@ -50,7 +50,7 @@ endif()
 if(APIBRM_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
-if(APIBRM_BUILD_FUZZ)
+if(APIBRM_BUILD_FUZZ AND NOT APIBRM_BUILD_TESTS)  # else tests/ adds it
   add_subdirectory(tests/fuzz)
 endif()
 

@@ -153,3 +153,6 @@ set_tests_properties(reference_docs docs_stand_alone results_tables sweep_tables
 add_test(NAME paper_figures_quick
   COMMAND ${APIBRM_PYTHON} ${PROJECT_SOURCE_DIR}/tests/paper_figures_test.py --bin $<TARGET_FILE:apibrm> --src ${PROJECT_SOURCE_DIR})
 set_tests_properties(paper_figures_quick PROPERTIES LABELS smoke TIMEOUT 600)
+
+# The fuzz targets replaying their committed corpora (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)
