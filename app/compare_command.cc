@@ -15,7 +15,7 @@ namespace apibrm::app {
 namespace {
 
 int compare(const Args& args) {
-  experiments::ComparisonRequest q{config_of(args), split(args.text("--algorithms"), ','), experiments::parse_seeds(args.text("--seeds"))};
+  experiments::ComparisonRequest q{config_of(args), experiments::parse_algorithms(args.text("--algorithms")), experiments::parse_seeds(args.text("--seeds"))};
   const std::filesystem::path target =
       args.given("--out") ? std::filesystem::path(args.text("--out"))
                           : experiments::RunFolder::first_free(std::filesystem::path("runs") / ("compare-" + q.config.string("experiment.name")));

@@ -1,5 +1,6 @@
 #include "experiments/comparison.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -39,10 +40,27 @@ std::vector<long> parse_seeds(const std::string& text) {
   return seeds;
 }
 
+std::vector<Algorithm> parse_algorithms(const std::string& text) {
+  std::vector<Algorithm> out;
+  for (const std::string& name : split(text, ',')) {
+    Algorithm a;
+    try {
+      a = parse_algorithm(name);
+    } catch (const ConfigError&) {
+      throw ConfigError("--algorithms " + text + ": unknown algorithm '" + name + "' (api_brm, lspi, lsbrm, fqi_extra_trees, q_learning)");
+    }
+    if (std::find(out.begin(), out.end(), a) != out.end()) throw ConfigError("--algorithms: " + name + " twice");
+    out.push_back(a);
+  }
+  if (out.empty()) throw ConfigError("--algorithms: name at least one algorithm");
+  return out;
+}
+
 namespace {
 
 struct Row {
-  std::string algorithm, method;
+  Algorithm algorithm;
+  std::string method;
   long seed = 0;
   nlohmann::json results;
   double learning_s = 0;
@@ -50,12 +68,11 @@ struct Row {
 
 // The config of one run: the algorithm, the seed, and the method: the config's own for api_brm
 // (and for online LSPI on an online config), online for Q-learning, offline otherwise.
-Config run_config(const Config& base, const std::string& algorithm, long seed) {
+Config run_config(const Config& base, Algorithm a, long seed) {
   Config c = base;
-  c.set("experiment.algorithm=\"" + algorithm + "\"");
+  c.set("experiment.algorithm=\"" + to_string(a) + "\"");
   c.set("experiment.seed=" + std::to_string(seed));
   const Method method = experiment_method(base);  // a misspelt method is refused here (ConfigError)
-  const Algorithm a = parse_algorithm(algorithm);  // and an unknown algorithm
   Method run_method = method;
   if (a == Algorithm::q_learning) run_method = Method::online;
   else if (a != Algorithm::api_brm && !(a == Algorithm::lspi && method == Method::online)) run_method = Method::offline;
@@ -84,7 +101,7 @@ std::string comparison_csv(const std::vector<Row>& rows) {
   for (const Row& r : rows) {
     const nlohmann::json& x = r.results;
     const bool finite = x.contains("learned_policy");
-    out << r.algorithm << "," << r.method << "," << r.seed << "," << csv_number(number(x, "transitions")) << ","
+    out << to_string(r.algorithm) << "," << r.method << "," << r.seed << "," << csv_number(number(x, "transitions")) << ","
         << csv_number(number(x, "score")) << "," << csv_number(number(x, "balancing_steps")) << "," << csv_number(number(x, "goal_fraction"))
         << "," << csv_number(number(x, "trajectory_steps")) << "," << csv_number(number(x, "loss")) << ","
         << (finite ? (x["learned_policy"] == x["optimal_policy"] ? "1" : "0") : "") << "," << fmt(r.learning_s) << ","
@@ -93,7 +110,7 @@ std::string comparison_csv(const std::vector<Row>& rows) {
   return out.str();
 }
 
-std::string cell(const std::vector<Row>& rows, const std::string& algorithm, const std::function<double(const Row&)>& f, bool binary) {
+std::string cell(const std::vector<Row>& rows, Algorithm algorithm, const std::function<double(const Row&)>& f, bool binary) {
   std::vector<double> v;
   for (const Row& r : rows)
     if (r.algorithm == algorithm && !std::isnan(f(r))) v.push_back(f(r));
@@ -107,11 +124,11 @@ std::string summary_md(const ComparisonRequest& q, const std::vector<Row>& rows,
       << (finite ? "; the optimal-policy count with Clopper-Pearson" : "") << "). Learning time is wall time.\n\n";
   if (finite) out << "| algorithm | method | optimal policy | loss | learning (s) | model size |\n|---|---|---|---|---|---|\n";
   else out << "| algorithm | method | score | balancing steps | goal fraction | trajectory steps | learning (s) | model size |\n|---|---|---|---|---|---|---|---|\n";
-  for (const std::string& a : q.algorithms) {
+  for (const Algorithm a : q.algorithms) {
     std::string method;
     for (const Row& r : rows)
       if (r.algorithm == a) method = r.method;
-    out << "| " << a << " | " << method << " | ";
+    out << "| " << to_string(a) << " | " << method << " | ";
     if (finite) {
       out << cell(rows, a, [](const Row& r) { return r.results["learned_policy"] == r.results["optimal_policy"] ? 1.0 : 0.0; }, true) << " | "
           << cell(rows, a, [](const Row& r) { return number(r.results, "loss"); }, false) << " | ";
@@ -134,7 +151,8 @@ struct SeedRuns {
 SeedRuns run_seed(const ComparisonRequest& q, long seed, const std::function<void(const std::string&)>& finished) {
   SeedRuns out;
   std::string data;  // the seed's transitions.csv, from its first offline run
-  for (const std::string& a : q.algorithms) {
+  for (const Algorithm a : q.algorithms) {
+    const std::string name = to_string(a);
     const Config c = run_config(q.config, a, seed);
     const auto t0 = std::chrono::steady_clock::now();
     RunOutput run = run_one(c);
@@ -145,12 +163,12 @@ SeedRuns run_seed(const ComparisonRequest& q, long seed, const std::function<voi
     if (run.files.count("transitions.csv")) {
       if (data.empty()) data = run.files.at("transitions.csv");
       else if (data != run.files.at("transitions.csv"))
-        throw std::logic_error("compare: " + a + " seed " + std::to_string(seed) + " learned from other data than the first offline run");
+        throw std::logic_error("compare: " + name + " seed " + std::to_string(seed) + " learned from other data than the first offline run");
     }
-    const std::string folder = "runs/" + a + "-seed" + std::to_string(seed) + "/";
+    const std::string folder = "runs/" + name + "-seed" + std::to_string(seed) + "/";
     for (auto& [name, content] : run.files) out.files[folder + name] = std::move(content);
     out.rows.push_back(std::move(row));
-    finished(a + " seed " + std::to_string(seed) + ", " + fmt(std::round(wall * 100) / 100) + " s");
+    finished(name + " seed " + std::to_string(seed) + ", " + fmt(std::round(wall * 100) / 100) + " s");
   }
   if (!data.empty()) out.files["data/seed-" + std::to_string(seed) + ".transitions.csv"] = data;
   return out;
@@ -160,10 +178,10 @@ SeedRuns run_seed(const ComparisonRequest& q, long seed, const std::function<voi
 
 RunOutput run_comparison(const ComparisonRequest& q, const std::function<void(const std::string&)>& progress) {
   if (q.algorithms.empty()) throw ConfigError("--algorithms: name at least one algorithm");
-  std::set<std::string> seen;
-  for (const std::string& a : q.algorithms) {
-    if (!seen.insert(a).second) throw ConfigError("--algorithms: " + a + " twice");
-    run_config(q.config, a, q.seeds.front());
+  for (size_t i = 0; i < q.algorithms.size(); ++i) {
+    if (std::find(q.algorithms.begin(), q.algorithms.begin() + static_cast<long>(i), q.algorithms[i]) != q.algorithms.begin() + static_cast<long>(i))
+      throw ConfigError("--algorithms: " + to_string(q.algorithms[i]) + " twice");
+    run_config(q.config, q.algorithms[i], q.seeds.front());  // refuses a combination before any run
   }
   // One slot per seed, run on the --threads threads (a run inside runs on one thread); the slots
   // are merged in seed order, so every file but the learning times is the same on any thread count.
@@ -190,7 +208,9 @@ RunOutput run_comparison(const ComparisonRequest& q, const std::function<void(co
   out.files["comparison.csv"] = comparison_csv(rows);
   out.summary = summary_md(q, rows, finite);
   out.files["summary.md"] = out.summary;
-  nlohmann::json results = {{"algorithms", q.algorithms}, {"seeds", q.seeds}, {"runs", rows.size()}};
+  std::vector<std::string> names;
+  for (const Algorithm a : q.algorithms) names.push_back(to_string(a));
+  nlohmann::json results = {{"algorithms", names}, {"seeds", q.seeds}, {"runs", rows.size()}};
   add_manifest(out, q.config, q.seeds.front(), results, nlohmann::json::object());
   return out;
 }

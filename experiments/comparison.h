@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "config/baseline_options.h"
 #include "config/config.h"
 #include "experiments/run_output.h"
 
@@ -25,10 +26,13 @@ namespace apibrm::experiments {
 
 struct ComparisonRequest {
   Config config;                        // the shared config (experiment.algorithm is set per run)
-  std::vector<std::string> algorithms;  // in the order of the tables
+  std::vector<Algorithm> algorithms;  // in the order of the tables
   std::vector<long> seeds;
 };
 
+// "api_brm,lspi" → the algorithms, each parsed once; ConfigError naming --algorithms for an unknown
+// one, one named twice, or none.
+std::vector<Algorithm> parse_algorithms(const std::string& text);
 // "1-10", "3", "1,4,7-9" → seeds; ConfigError naming --seeds otherwise.
 std::vector<long> parse_seeds(const std::string& text);
 

@@ -87,7 +87,8 @@ bad "unknown basis" "lspi.basis" run --set experiment.algorithm=lsbrm --set lspi
 bad "rbf grid of the wrong size" "lspi.rbf_low" run "$src/experiments/configs/offline/inverted_pendulum_lagoudakis_parr.toml" --set experiment.algorithm=lspi --set "lspi.rbf_low=[0]" --set "lspi.rbf_high=[1,1]" --set "lspi.rbf_counts=[3,3]" --out badrun
 bad "fqi n_min < 2" "fqi.n_min" run --set experiment.algorithm=fqi_extra_trees --set fqi.n_min=1 --out badrun
 bad "compare: bad seeds" "--seeds" compare --seeds 3-1 --out badrun
-bad "compare: unknown algorithm" "experiment.algorithm" compare --algorithms api_brm,sarsa --seeds 1 --out badrun
+bad "compare: unknown algorithm" "--algorithms api_brm,sarsa: unknown algorithm 'sarsa'" compare --algorithms api_brm,sarsa --seeds 1 --out badrun
+bad "compare: an algorithm twice" "--algorithms: lspi twice" compare --algorithms lspi,api_brm,lspi --seeds 1 --out badrun
 # A misspelt method is refused by every command that reads a config (config/choices.h), not run as Method-2.
 bad "run: misspelt method" 'experiment.method = "onlin"' run --set 'experiment.method="onlin"' --out badrun
 bad "compare: misspelt method" 'experiment.method = "onlin"' compare --set 'experiment.method="onlin"' --algorithms api_brm,lspi --seeds 1 --out badrun

@@ -34,8 +34,15 @@ std::string without_times(const std::string& csv) {
   return out;
 }
 
+TEST(Comparison, AlgorithmsAreParsedOnceInOrder) {
+  EXPECT_EQ(parse_algorithms("lspi,api_brm"), (std::vector<Algorithm>{Algorithm::lspi, Algorithm::api_brm}));
+  EXPECT_THROW(parse_algorithms("lspi,sarsa"), ConfigError);
+  EXPECT_THROW(parse_algorithms("lspi,lspi"), ConfigError);
+  EXPECT_THROW(parse_algorithms(""), ConfigError);
+}
+
 TEST(Comparison, SameDataSameRowsForEveryThreadCount) {
-  const ComparisonRequest q{Config::defaults(), {"api_brm", "lspi", "lsbrm", "fqi_extra_trees"}, {1, 2}};
+  const ComparisonRequest q{Config::defaults(), {Algorithm::api_brm, Algorithm::lspi, Algorithm::lsbrm, Algorithm::fqi_extra_trees}, {1, 2}};
   int lines = 0;
   set_threads(1);
   const RunOutput a = run_comparison(q, [&](const std::string&) { ++lines; });
@@ -62,8 +69,7 @@ TEST(Comparison, SameDataSameRowsForEveryThreadCount) {
 TEST(Comparison, RefusesBeforeAnyRun) {
   int runs = 0;
   auto count = [&](const std::string&) { ++runs; };
-  EXPECT_THROW(run_comparison({Config::defaults(), {"lspi", "sarsa"}, {1}}, count), ConfigError);
-  EXPECT_THROW(run_comparison({Config::defaults(), {"lspi", "lspi"}, {1}}, count), ConfigError);
+  EXPECT_THROW(run_comparison({Config::defaults(), {Algorithm::lspi, Algorithm::lspi}, {1}}, count), ConfigError);
   EXPECT_THROW(run_comparison({Config::defaults(), {}, {1}}, count), ConfigError);
   EXPECT_EQ(runs, 0);
 }
