@@ -46,7 +46,7 @@ Matrix read_path_csv(const std::string& file, const std::vector<std::string>& co
   std::string line;
   if (!std::getline(in, line)) throw InputError(file + ": empty file (needs a header row and one row per time step)");
   const std::vector<std::string> header = split(line, ',');
-  if (static_cast<long>(header.size()) > limits::kMaxDimension) throw InputError(file + ":1: more than 1e6 columns (README \"Limits\")");
+  if (static_cast<long>(header.size()) > limits::kMaxDimension) throw InputError(file + ":1: more than 1e6 columns (docs/REFERENCE.md, \"Errors, limits and fuzzing\")");
   std::vector<size_t> pick;
   if (columns.empty()) {
     for (size_t c = 0; c < header.size(); ++c) pick.push_back(c);
@@ -64,7 +64,7 @@ Matrix read_path_csv(const std::string& file, const std::vector<std::string>& co
     ++lineno;
     if (line.empty()) continue;
     if (static_cast<long>(rows.size()) >= limits::kMaxSamples)
-      throw InputError(file + ":" + std::to_string(lineno) + ": more than 1e8 rows (README \"Limits\")");
+      throw InputError(file + ":" + std::to_string(lineno) + ": more than 1e8 rows (docs/REFERENCE.md, \"Errors, limits and fuzzing\")");
     const std::vector<std::string> cells = split(line, ',');
     std::vector<double> row;
     for (size_t c : pick) {

@@ -100,7 +100,7 @@ long parse_integer(const std::string& flag, const std::string& text) {
   if (text.empty() || end != text.c_str() + text.size() || v != std::floor(v) || !std::isfinite(v))
     throw ConfigError(flag + " " + text + ": must be an integer");
   if (std::abs(v) > static_cast<double>(limits::kMaxInteger))
-    throw ConfigError(flag + " " + text + ": must be at most 1e9 in magnitude (README \"Limits\")");
+    throw ConfigError(flag + " " + text + ": must be at most 1e9 in magnitude (docs/REFERENCE.md, \"Errors, limits and fuzzing\")");
   return static_cast<long>(v);
 }
 

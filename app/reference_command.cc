@@ -14,6 +14,7 @@
 #include "config/evaluation_settings.h"
 #include "core/domains/registry.h"
 #include "core/error.h"
+#include "core/limits.h"
 #include "core/rl/evaluation.h"
 #include "core/rl/policy.h"
 #include "core/text.h"
@@ -36,6 +37,10 @@ std::vector<int> node_counts(const std::string& text) {
       throw ConfigError("--nodes " + text + ": '" + item + "' is not an integer in [2, 100000]");
     out.push_back(static_cast<int>(v));
   }
+  double nodes = 1.0;
+  for (int v : out) nodes *= v;
+  if (nodes > static_cast<double>(limits::kMaxGridNodes))
+    throw ConfigError("--nodes " + text + ": " + fmt(nodes) + " grid nodes, at most 1e7 (docs/REFERENCE.md, \"Errors, limits and fuzzing\")");
   return out;
 }
 

@@ -6,6 +6,7 @@
 #include "config/learner_options.h"
 #include "config/option_fields.h"
 #include "core/error.h"
+#include "core/limits.h"
 
 namespace apibrm {
 
@@ -60,10 +61,13 @@ GridSpec grid_spec(const Config& c, const Domain& domain) {
     if (!c.list("lspi.rbf_widths").empty()) g.widths = c.list("lspi.rbf_widths");
   }
   std::vector<int> counts;
+  double nodes = 1.0;
   for (double x : g.counts) {
-    require(x == std::floor(x) && x >= 1, "lspi.rbf_counts", x, "a positive integer");
+    require(x == std::floor(x) && x >= 1 && x <= static_cast<double>(limits::kMaxGridNodes), "lspi.rbf_counts", x, "a positive integer");
     counts.push_back(static_cast<int>(x));
+    nodes *= x;
   }
+  require(nodes <= static_cast<double>(limits::kMaxGridNodes), "lspi.rbf_counts (their product)", nodes, "at most 1e7 grid nodes (docs/REFERENCE.md, \"Errors, limits and fuzzing\")");
   if (g.widths.empty())
     for (size_t i = 0; i < counts.size() && i < g.low.size() && i < g.high.size(); ++i)
       g.widths.push_back(counts[i] > 1 ? (g.high[i] - g.low[i]) / (counts[i] - 1) : 1.0);

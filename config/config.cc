@@ -75,7 +75,7 @@ void Config::assign(const std::string& key, ConfigValue value, const std::string
     const double v = std::get<double>(value);
     if (v != std::floor(v)) throw ConfigError(key + ": must be an integer" + at);
     if (std::abs(v) > static_cast<double>(limits::kMaxInteger))
-      throw ConfigError(key + ": must be at most 1e9 in magnitude" + at + " (README \"Limits\")");
+      throw ConfigError(key + ": must be at most 1e9 in magnitude" + at + " (docs/REFERENCE.md, \"Errors, limits and fuzzing\")");
   }
   if (t == KeyType::number && !std::isfinite(std::get<double>(value)))
     throw ConfigError(key + ": must be a finite number" + at);

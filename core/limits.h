@@ -1,4 +1,4 @@
-// The stated limits on every size read from a file, a config key or a flag (README "Limits"), so
+// The stated limits on every size read from a file, a config key or a flag (docs/REFERENCE.md, "Errors, limits and fuzzing"), so
 // that a claimed size is refused with an error naming it instead of an allocation that fails, a
 // count that wraps or an int that overflows. Each is far above what the thesis' experiments need
 // (its largest data set is the bicycle's 50 000 transitions of 500 s at 0.01 s).
@@ -13,6 +13,9 @@ constexpr long kMaxInteger = 1'000'000'000L;
 constexpr long kMaxSamples = 100'000'000L;
 // Dimensions: a LIBSVM feature index, the columns of a CSV file.
 constexpr long kMaxDimension = 1'000'000L;
+// Nodes of a grid: the product of lspi.rbf_counts (the basis functions per action), the product of
+// `apibrm reference --nodes`.
+constexpr long kMaxGridNodes = 10'000'000L;
 // Entries of a dense matrix built from a file (LIBSVM's dense features, a precomputed kernel):
 // 10⁹ doubles, 8 GB.
 constexpr long kMaxDenseEntries = 1'000'000'000L;

@@ -16,7 +16,7 @@ OfflineData collect_offline_data(const Config& config, const Domain& domain, lon
   require(d.episodes >= 1 && d.episodes <= 10000000, "sampling.episodes", static_cast<double>(d.episodes), "in [1, 1e7]");
   require(d.steps >= 1 && d.steps <= 10000000, "sampling.steps", static_cast<double>(d.steps), "in [1, 1e7]");
   require(static_cast<double>(d.episodes) * static_cast<double>(d.steps) <= static_cast<double>(limits::kMaxSamples),
-          "sampling.episodes x sampling.steps", static_cast<double>(d.episodes) * static_cast<double>(d.steps), "at most 1e8 transitions (README \"Limits\")");
+          "sampling.episodes x sampling.steps", static_cast<double>(d.episodes) * static_cast<double>(d.steps), "at most 1e8 transitions (docs/REFERENCE.md, \"Errors, limits and fuzzing\")");
   (void)parse_behaviour(config.string("sampling.behaviour"));  // only Behaviour::uniform: the UniformPolicy below
   d.file = config.string("sampling.transitions");
   if (!d.file.empty()) {

@@ -76,7 +76,7 @@ Dataset read_transitions_csv(const std::string& path, const Domain& domain) {
   Dataset data;
   for (long n = 2; std::getline(in, line); ++n) {
     if (static_cast<long>(data.size()) >= limits::kMaxSamples)
-      throw InputError(path + ":" + std::to_string(n) + ": more than 1e8 transitions (README \"Limits\")");
+      throw InputError(path + ":" + std::to_string(n) + ": more than 1e8 transitions (docs/REFERENCE.md, \"Errors, limits and fuzzing\")");
     if (!line.empty()) data.push_back(parse_row(split(line, ','), domain, path + ":" + std::to_string(n)));
   }
   if (data.empty()) throw InputError(path + ": no transitions (sampling.transitions)");

@@ -34,7 +34,7 @@ std::string to_string(OnlineSolver s) {
 }
 
 void OnlineOptions::validate() const {
-  require(steps >= 1 && steps <= limits::kMaxSamples, "online.steps", static_cast<double>(steps), "in [1, 1e8] (README \"Limits\")");
+  require(steps >= 1 && steps <= limits::kMaxSamples, "online.steps", static_cast<double>(steps), "in [1, 1e8] (docs/REFERENCE.md, \"Errors, limits and fuzzing\")");
   require(episode_length >= 1, "online.episode_length", static_cast<double>(episode_length), ">= 1");
   require(policy_period >= 1, "online.policy_period", static_cast<double>(policy_period), ">= 1");
   require(explore_start >= 0 && explore_start <= 1, "online.explore_start", explore_start, "in [0, 1]");

@@ -36,7 +36,7 @@ LibsvmData read_libsvm(const std::string& path) {
   std::string text;
   long line_no = 0;
   while (std::getline(in, text)) {
-    if (++line_no > limits::kMaxSamples) bad(path, line_no, "more than 1e8 samples (README \"Limits\")");
+    if (++line_no > limits::kMaxSamples) bad(path, line_no, "more than 1e8 samples (docs/REFERENCE.md, \"Errors, limits and fuzzing\")");
     if (!text.empty() && text.back() == '\r') text.pop_back();
     std::istringstream ls(text);
     std::string tok;
@@ -52,7 +52,7 @@ LibsvmData read_libsvm(const std::string& path) {
       errno = 0;
       const long idx = std::strtol(idx_s.c_str(), &end, 10);
       if (end != idx_s.c_str() + idx_s.size() || errno == ERANGE || idx < 0 || idx > limits::kMaxDimension)
-        bad(path, line_no, "invalid feature index '" + idx_s + "' (0 to 1e6, README \"Limits\")");
+        bad(path, line_no, "invalid feature index '" + idx_s + "' (0 to 1e6, docs/REFERENCE.md, \"Errors, limits and fuzzing\")");
       if (idx <= last) bad(path, line_no, "feature indices must be increasing ('" + tok + "')");
       last = static_cast<int>(idx);
       row.emplace_back(static_cast<int>(idx), parse_double(tok.substr(colon + 1), path, line_no, "feature value"));
@@ -68,7 +68,7 @@ LibsvmData read_libsvm(const std::string& path) {
 Matrix dense_features(const LibsvmData& data) {
   if (static_cast<double>(data.rows.size()) * data.max_index > static_cast<double>(limits::kMaxDenseEntries))
     throw InputError("LIBSVM data: " + std::to_string(data.rows.size()) + " samples of " + std::to_string(data.max_index) +
-                     " features exceed 1e9 dense entries (README \"Limits\")");
+                     " features exceed 1e9 dense entries (docs/REFERENCE.md, \"Errors, limits and fuzzing\")");
   Matrix x = Matrix::Zero(static_cast<Index>(data.rows.size()), data.max_index);
   for (size_t i = 0; i < data.rows.size(); ++i)
     for (const auto& [k, v] : data.rows[i])

@@ -1,4 +1,4 @@
-// The stated size limits (core/limits.h, README "Limits"): a size claimed by a file, a config key or
+// The stated size limits (core/limits.h, docs/REFERENCE.md "Errors, limits and fuzzing"): a size claimed by a file, a config key or
 // a flag beyond them is refused with an error naming it, before anything of that size is allocated.
 #include <cstdint>
 #include <filesystem>

@@ -102,6 +102,8 @@ bad "config: misspelt action encoding" "kernel.action_encoding" config --set 'ke
 bad "compare: unknown behaviour" "sampling.behaviour" compare --algorithms lspi --seeds 1 --set 'sampling.behaviour="greedy"' --out badrun
 bad "run: an integer key of 2^40" "sampling.episodes: must be at most 1e9" run --set sampling.episodes=1099511627776 --out badrun
 bad "run: 1e8 transitions exceeded" "sampling.episodes x sampling.steps" run --set sampling.episodes=10000000 --set sampling.steps=100 --out badrun
+bad "run: an LSPI grid beyond 1e7 nodes" "lspi.rbf_counts (their product)" run --set experiment.algorithm=lspi --set 'lspi.basis="rbf_grid"' --set 'lspi.rbf_counts=[10000,10000]' --set 'lspi.rbf_low=[0,0]' --set 'lspi.rbf_high=[1,1]' --out badrun
+bad "reference: a grid beyond 1e7 nodes" "--nodes 10000,10000" reference "$src/experiments/configs/inverted_pendulum_online.toml" --nodes 10000,10000 --out badrun
 bad "check mixing: level out of range" "--level" check mixing --input "$src/tests/golden/ar1.csv" --level 1.5 --out badrun
 bad "check concentrability: nu samples beyond the limit" "--nu-samples" check concentrability --nu-samples 1000000000 --out badrun
 bad "basis variable out of range" "lspi.variables" run --set experiment.algorithm=lspi --set "lspi.variables=[4]" --out badrun
