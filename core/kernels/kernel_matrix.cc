@@ -70,9 +70,13 @@ const Scalar* BasicKernelRowCache<Scalar>::row(Index i) {
   slot_of_row_[ii] = static_cast<long>(slot);
   Scalar* out = slots_[slot].get();
   fill(i, out);
-  for (Index j = 0; j < kernel_.size(); ++j)  // once per computed row: a non-finite entry stops the solve where it starts
-    if (!std::isfinite(out[j]))
-      throw NumericalError("kernel row " + std::to_string(i + 1) + ": entry " + std::to_string(j + 1) + " = " + fmt(out[j]) + " is not finite");
+  // Once per computed row (a vectorised test; the entry is looked up only to name it): a non-finite
+  // entry stops the solve where it starts.
+  const Index n = kernel_.size();
+  if (!Eigen::Map<const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>>(out, n).allFinite()) {
+    const Index j = std::find_if(out, out + n, [](Scalar x) { return !std::isfinite(x); }) - out;
+    throw NumericalError("kernel row " + std::to_string(i + 1) + ": entry " + std::to_string(j + 1) + " = " + fmt(out[j]) + " is not finite");
+  }
   return out;
 }
 
