@@ -21,6 +21,7 @@ add_library(apibrm_cli OBJECT
   check_rate.cc
   check_capacity.cc
   check_concentrability.cc
+  check_coverage.cc
   check_claims.cc)
 target_link_libraries(apibrm_cli PUBLIC apibrm::experiments Boost::program_options PRIVATE apibrm_warnings)
 

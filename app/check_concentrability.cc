@@ -12,12 +12,14 @@
 #include "config/setup.h"
 #include "core/error.h"
 #include "core/limits.h"
+#include "core/parallel.h"
 #include "core/rl/api_brm.h"
 #include "core/rl/policy.h"
 #include "core/rl/sampling.h"
 #include "core/text.h"
 #include "theory_checks/concentrability_histogram.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -63,34 +65,51 @@ theory::StateActionSample nu_sample(const Domain& domain, long nu_samples, int s
   return nu;
 }
 
+// --model: π = greedy(saved Q̂) instead of re-learning it; ConfigError for a model of another domain.
+std::optional<experiments::SavedQ> model_of(const Args& args, const Config& config) {
+  if (!args.given("--model")) return std::nullopt;
+  experiments::SavedQ model = experiments::read_saved_q(args.text("--model"));
+  if (model.config.string("domain.name") != config.string("domain.name") || model.config.domain_params() != config.domain_params())
+    throw ConfigError("--model " + args.text("--model") + ": a model of " + model.config.string("domain.name") +
+                      " with other parameters than the config's domain (" + config.string("domain.name") + ")");
+  return model;
+}
+
+// The bootstrap intervals of every (m, bins), index m · |bins| + b, each from its own seed, in
+// parallel slots (so they do not depend on --threads).
+std::vector<std::array<double, 2>> intervals(const std::vector<theory::StateActionSample>& mus, const theory::StateActionSample& nu,
+                                             const std::vector<theory::CellHistogram>& cells, long steps, long bootstrap, std::uint64_t seed) {
+  const long nb = static_cast<long>(cells.size());
+  std::vector<std::array<double, 2>> ci(mus.size() * cells.size());
+  parallel_for(static_cast<long>(ci.size()), [&](long i) {
+    ci[static_cast<size_t>(i)] = theory::histogram_concentrability_interval(mus[static_cast<size_t>(i / nb)], nu, cells[static_cast<size_t>(i % nb)], steps,
+                                                                           static_cast<int>(bootstrap), seed * 1000003ULL + static_cast<std::uint64_t>(i));
+  });
+  return ci;
+}
+
 int check_concentrability(const Args& args) {
   const std::string policy_name = args.text("--policy");
   const long m_max = args.integer("--m-max"), trajectories = args.integer("--trajectories"),
-             nu_samples = args.integer("--nu-samples");
+             nu_samples = args.integer("--nu-samples"), bootstrap = args.integer("--bootstrap");
   if (policy_name != "uniform" && policy_name != "greedy")
     throw ConfigError("--policy " + policy_name + ": must be uniform (the behaviour) or greedy (of the Q-hat that 'apibrm run' learns)");
   require(m_max >= 0 && m_max <= 1000, "--m-max", static_cast<double>(m_max), "in [0, 1000]");
   require(trajectories >= 100 && trajectories <= limits::kMaxSamples, "--trajectories", static_cast<double>(trajectories), "in [100, 1e8]");
   require(nu_samples >= 100 && nu_samples <= limits::kMaxSamples, "--nu-samples", static_cast<double>(nu_samples), "in [100, 1e8]");
+  require(bootstrap >= 0 && bootstrap <= 10000, "--bootstrap", static_cast<double>(bootstrap), "in [0, 10000]");
   const std::vector<int> bins = bins_of(args);
   const Config config = config_of(args, true);
   Setup setup = make_setup(config);
   const Domain& domain = *setup.domain;
-  std::optional<experiments::SavedQ> model;  // --model: π = greedy(saved Q̂) instead of re-learning it
-  if (args.given("--model")) {
-    model = experiments::read_saved_q(args.text("--model"));
-    if (model->config.string("domain.name") != config.string("domain.name") ||
-        model->config.domain_params() != config.domain_params())
-      throw ConfigError("--model " + args.text("--model") + ": a model of " + model->config.string("domain.name") +
-                        " with other parameters than the config's domain (" + config.string("domain.name") + ")");
-  }
+  const std::optional<experiments::SavedQ> model = model_of(args, config);
   const std::shared_ptr<const Policy> pi =
       model ? std::make_shared<GreedyPolicy>(model->q, domain.num_actions()) : policy_of(policy_name, config, setup);
   Rng nu_rng(static_cast<std::uint64_t>(setup.seed) * 7919ULL + 29), mu_rng(static_cast<std::uint64_t>(setup.seed) * 7919ULL + 31);
   const theory::StateActionSample nu = nu_sample(domain, nu_samples, static_cast<int>(config.integer("sampling.steps")), nu_rng);
   const std::vector<theory::StateActionSample> mus = theory::propagate_distribution(domain, *pi, static_cast<int>(m_max), trajectories, mu_rng);
   std::ostringstream csv, summary;
-  csv << "m,bins,cells,c_hat,uncovered_mass,mass\n";
+  csv << "m,bins,cells,c_hat,c_low,c_high,uncovered_mass,mass\n";
   summary << "apibrm check concentrability: " << domain.name() << ", pi = " << (model ? "greedy(" + args.text("--model") + ")" : policy_name) << ", rho = initial states, nu = "
           << nu_samples << " transitions of the uniform behaviour; " << trajectories << " trajectories\n"
           << "  c_hat(m) = ||d(rho P^m)/d nu||_2,nu by histogram (a lower bound); [uncovered mu mass]\n     m   mass    ";
@@ -99,9 +118,12 @@ int check_concentrability(const Args& args) {
     std::snprintf(buf, sizeof buf, "%-22s", ("bins " + std::to_string(b)).c_str());
     summary << buf;
   }
-  summary << "\n";
+  summary << (bootstrap > 0 ? "95% interval (bins " + std::to_string(bins.back()) + ")" : std::string()) << "\n";
   std::vector<theory::CellHistogram> nu_cells;
   for (int b : bins) nu_cells.emplace_back(nu, b);
+  const long nb = static_cast<long>(bins.size());
+  const std::vector<std::array<double, 2>> ci =
+      intervals(mus, nu, nu_cells, config.integer("sampling.steps"), bootstrap, static_cast<std::uint64_t>(setup.seed));
   const double gamma = domain.discount();
   double series = 0;
   nlohmann::json rows = nlohmann::json::array();
@@ -114,14 +136,20 @@ int check_concentrability(const Args& args) {
     for (const theory::CellHistogram& cells : nu_cells) {
       const int b = cells.bins();
       const theory::HistogramConcentrability h = theory::histogram_concentrability(mu, cells);
-      csv << m << "," << b << "," << h.cells << "," << csv_number(h.c) << "," << fmt(h.uncovered_mass) << "," << fmt(mu.mass) << "\n";
+      const std::array<double, 2>& c95 = ci[static_cast<size_t>(m * nb + (&cells - nu_cells.data()))];
+      csv << m << "," << b << "," << h.cells << "," << csv_number(h.c) << "," << csv_number(c95[0]) << "," << csv_number(c95[1]) << ","
+          << fmt(h.uncovered_mass) << "," << fmt(mu.mass) << "\n";
       char cell[40];
       std::snprintf(cell, sizeof cell, "%-8.4g [%-8.3g]    ", h.c, h.uncovered_mass);
       summary << cell;
       finest = std::isnan(h.c) ? 0 : h.c;
-      rows.push_back({{"m", m}, {"bins", b}, {"c_hat", std::isnan(h.c) ? nlohmann::json() : nlohmann::json(h.c)}, {"uncovered_mass", h.uncovered_mass}});
+      rows.push_back({{"m", m}, {"bins", b}, {"c_hat", std::isnan(h.c) ? nlohmann::json() : nlohmann::json(h.c)}, {"uncovered_mass", h.uncovered_mass},
+                      {"ci", std::isnan(c95[0]) ? nlohmann::json() : nlohmann::json(c95)}});
     }
-    summary << "\n";
+    const std::array<double, 2>& last = ci[static_cast<size_t>(m * nb + nb - 1)];
+    char interval[60] = "";
+    if (bootstrap > 0) std::snprintf(interval, sizeof interval, "[%.4g, %.4g]", last[0], last[1]);
+    summary << interval << "\n";
     series += std::pow(gamma, m) * finest;
   }
   char result[80];
@@ -130,7 +158,7 @@ int check_concentrability(const Args& args) {
           << " (lower bounds: c_hat underestimates, more so where mass is uncovered)\n";
   nlohmann::json manifest = check_manifest("concentrability", &config);
   manifest["seed"] = setup.seed;
-  manifest["options"] = {{"policy", policy_name}, {"m_max", m_max}, {"trajectories", trajectories}, {"nu_samples", nu_samples}, {"bins", bins}};
+  manifest["options"] = {{"policy", policy_name}, {"m_max", m_max}, {"trajectories", trajectories}, {"nu_samples", nu_samples}, {"bins", bins}, {"bootstrap", bootstrap}};
   if (model) manifest["options"]["model"] = args.text("--model");  // π = greedy(saved Q̂), not --policy
   manifest["results"] = {{"rows", rows}, {"discounted_series_finest", series}};
   const std::string written = write_check_folder(args, "concentrability-seed" + std::to_string(setup.seed),
@@ -150,11 +178,13 @@ const RegisterCommand registered({
      {"--trajectories", "T", "20000", "trajectories from rho that estimate rho P^m"},
      {"--nu-samples", "N", "50000", "transitions of the uniform behaviour that estimate nu"},
      {"--bins", "B,B,...", "1,2,4,8,16", "partitions: bins per coordinate, coarse to fine"},
+     {"--bootstrap", "B", "200", "bootstrap replicates of the 95% intervals (0: none)"},
      out_flag("runs/concentrability-seed<N>"), overwrite_flag(),
      threads_flag()},
     "The terms of eq. 4.14 with m1 = 0: nu is the config's offline sampling distribution, rho the domain's initial "
     "states with a0 ~ pi. Histogram ratios are lower bounds; the uncovered mass says how much of rho P^m falls where nu "
-    "has none. Writes concentrability.csv and manifest.json.",
+    "has none. The 95% intervals resample the trajectories and nu's episodes (their coverage: 'apibrm check coverage'). "
+    "Writes concentrability.csv and manifest.json.",
     check_concentrability,
 });
 

@@ -29,6 +29,7 @@ theory::MixingOptions mixing_options(const Args& args) {
   o.bootstrap = static_cast<int>(args.integer("--bootstrap"));
   o.seed = static_cast<std::uint64_t>(args.integer("--seed"));
   o.level = args.number("--level");
+  o.interval = theory::parse_mixing_interval(args.text("--interval"));
   return o;
 }
 
@@ -40,29 +41,30 @@ int check_mixing(const Args& args) {
   const Matrix path = read_path_csv(input, columns);
   const theory::MixingEstimate e = theory::estimate_mixing(path, o);
   std::ostringstream table;
-  table << "lag,beta_hat,ci_low,ci_high\n";
+  table << "lag,beta_hat,ci_low,ci_high\n";  // the interval's kind: mixing_fit.csv and the manifest
   for (size_t l = 0; l < e.lags.size(); ++l)
     table << e.lags[l] << "," << fmt(e.beta(static_cast<Index>(l))) << "," << csv_number(e.ci_low(static_cast<Index>(l))) << ","
           << csv_number(e.ci_high(static_cast<Index>(l))) << "\n";
   const std::string estimator = e.finite ? "plugin" : "histogram";
   std::ostringstream fit;
-  fit << "beta0,beta1,beta1_ci_low,beta1_ci_high,lags_used,noise_floor,estimator,bins,memory,n\n"
+  fit << "beta0,beta1,beta1_ci_low,beta1_ci_high,lags_used,noise_floor,estimator,bins,memory,n,interval\n"
       << (e.fit.lags_used ? fmt(e.fit.beta0) : "") << "," << (e.fit.lags_used ? fmt(e.fit.beta1) : "") << ","
       << csv_number(e.beta1_low) << "," << csv_number(e.beta1_high) << "," << e.fit.lags_used << "," << fmt(e.noise_floor)
-      << "," << estimator << "," << e.bins << "," << o.memory << "," << path.rows() << "\n";
+      << "," << estimator << "," << e.bins << "," << o.memory << "," << path.rows() << "," << e.interval << "\n";
   nlohmann::json manifest = check_manifest("mixing");
   manifest["input"] = input;
   manifest["options"] = {{"max_lag", o.max_lag}, {"memory", o.memory}, {"bins", o.bins}, {"bootstrap", o.bootstrap},
-                         {"level", o.level}, {"columns", columns}};
+                         {"level", o.level}, {"columns", columns}, {"interval", theory::to_string(o.interval)}};
   manifest["seed"] = o.seed;
   manifest["results"] = {{"n", path.rows()}, {"variables", path.cols()}, {"estimator", estimator}, {"bins", e.bins},
                          {"noise_floor", e.noise_floor}, {"beta0", e.fit.beta0}, {"beta1", e.fit.beta1},
-                         {"lags_used", e.fit.lags_used}};
+                         {"lags_used", e.fit.lags_used}, {"interval", e.interval}};
   const std::string written = write_check_folder(args, "mixing-" + std::filesystem::path(input).stem().string(),
                                                  {{"mixing.csv", table.str()}, {"mixing_fit.csv", fit.str()}}, manifest);
   std::cout << "apibrm check mixing: " << input << ", " << path.rows() << " steps x " << path.cols() << " variables, "
             << (e.finite ? "plug-in estimator on the path's values" : "histogram estimator, " + std::to_string(e.bins) + " bins per variable")
-            << ", memory " << o.memory << "\n  lag  beta_hat   " << std::to_string(static_cast<int>(o.level * 100)) << "% interval\n";
+            << ", memory " << o.memory << "\n  lag  beta_hat   " << std::to_string(static_cast<int>(o.level * 100)) << "% interval ("
+            << (o.bootstrap > 0 ? e.interval : std::string("none")) << " bootstrap)\n";
   for (size_t l = 0; l < e.lags.size(); ++l) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "  %3d  %.5f  [%.5f, %.5f]\n", e.lags[l], e.beta(static_cast<Index>(l)), e.ci_low(static_cast<Index>(l)),
@@ -141,6 +143,9 @@ const RegisterCommand registered_mixing({
      {"--bootstrap", "B", std::to_string(kMixing.bootstrap), "bootstrap replicates of the intervals (0: none)"},
      {"--seed", "N", std::to_string(kMixing.seed), "the bootstrap's seed"},
      {"--level", "P", fmt(kMixing.level), "the confidence level of the bootstrap intervals, in (0, 1)"},
+     {"--interval", "chain|basic|percentile", theory::to_string(kMixing.interval),
+      "chain: parametric bootstrap from the fitted chain of a finite path (basic elsewhere); basic: bias-corrected block bootstrap; "
+      "percentile: the block bootstrap's quantiles"},
      out_flag("runs/mixing-<input name>"), overwrite_flag(),
      threads_flag()},
     "A path with at most 64 values per column uses the plug-in estimator, otherwise the histogram estimator. Writes "

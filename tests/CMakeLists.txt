@@ -47,9 +47,10 @@ endforeach()
 # theory_checks/
 foreach(t mixing_test mixing_calibration_test bellman_residual_test concentrability_test concentrability_histogram_test
           capacity_test capacity_grams_test bounds_test grid_value_iteration_test interpolant_test slopes_test
-          finite_run_test rate_sweep_test claims_test lqr_test reference_controllers_test)
+          finite_run_test rate_sweep_test claims_test lqr_test reference_controllers_test coverage_test)
   apibrm_test(${t} theory_checks/${t}.cc unit apibrm::theory)
 endforeach()
+apibrm_test(coverage_fast_test theory_checks/coverage_fast_test.cc integration apibrm::theory)  # about 25 s: 200 replications x 5 cases
 # experiments/ and app/
 apibrm_test(continuous_outputs_test experiments/continuous_outputs_test.cc unit apibrm::experiments)
 apibrm_test(transitions_csv_test experiments/transitions_csv_test.cc unit apibrm::experiments)

@@ -3,6 +3,12 @@ add_library(apibrm_theory
   bellman_residual.cc
   mixing.cc
   mixing_calibration.cc
+  coverage.cc
+  coverage_mixing.cc
+  coverage_residual.cc
+  coverage_concentrability.cc
+  coverage_capacity.cc
+  coverage_rate.cc
   concentrability.cc
   concentrability_histogram.cc
   capacity.cc

@@ -30,7 +30,7 @@ ResidualEstimate estimate_bellman_residual(const Domain& domain, const QFunction
   const double gamma = domain.discount();
   const double m = static_cast<double>(draws);
   const auto n = static_cast<double>(points.size());
-  double s_l1 = 0, s_l1_sq = 0, s_u = 0, s_u_sq = 0, s_naive = 0;
+  double s_l1 = 0, s_u = 0, s_u_sq = 0, s_naive = 0;
   ResidualEstimate out;
   for (const auto& [s, a] : points) {
     const double qsa = q.values(s)(a);
@@ -46,7 +46,6 @@ ResidualEstimate estimate_bellman_residual(const Domain& domain, const QFunction
     const double mean_abs = std::abs(sum / m);
     const double u = (sum * sum - sum_sq) / (m * (m - 1));
     s_l1 += mean_abs;
-    s_l1_sq += mean_abs * mean_abs;
     s_u += u;
     s_u_sq += u * u;
     s_naive += sum_sq / m;
@@ -61,7 +60,6 @@ ResidualEstimate estimate_bellman_residual(const Domain& domain, const QFunction
   out.points = static_cast<long>(points.size());
   out.draws = draws;
   out.l1 = s_l1 / n;
-  out.l1_half = half(s_l1, s_l1_sq);
   out.l2_squared = s_u / n;
   out.l2_squared_half = half(s_u, s_u_sq);
   out.l2 = std::sqrt(std::max(0.0, out.l2_squared));

@@ -8,7 +8,9 @@
 //   (1/n) Σ_i [ (Σ_k d_ik)² − Σ_k d_ik² ] / (m(m − 1)), whose terms are products of independent
 //   draws (E[d_k d_l] = BR², k ≠ l), while the naive mean of d² adds the variance of r + γQ(s').
 //   ‖BR‖_{1,ν} is estimated by (1/n) Σ_i |mean_k d_ik| (biased upward by O(1/√m)) and the sup norm by
-//   the largest |mean_k d_ik| over the sample. Intervals: normal, over the points.
+//   the largest |mean_k d_ik| over the sample. Interval: normal, over the points, for ‖BR‖²_{2,ν} only
+//   (its coverage is measured by `check coverage`); ‖BR‖_{1,ν} has none, as its bias does not vanish
+//   with n (docs/DEVIATIONS.md T12).
 #pragma once
 
 #include <utility>
@@ -31,7 +33,7 @@ ResidualNorms bellman_residual(const TabularMdp& mdp, const Matrix& q, const Tab
                                const Matrix& nu = Matrix());
 
 struct ResidualEstimate {
-  double l1 = 0.0, l1_half = 0.0;                  // ‖BR‖_{1,ν} estimate and its interval half-width
+  double l1 = 0.0;                                 // ‖BR‖_{1,ν} estimate, biased upward by O(1/√m)
   double l2_squared = 0.0, l2_squared_half = 0.0;  // unbiased ‖BR‖²_{2,ν} and half-width
   double l2 = 0.0;                                 // √max(0, l2_squared)
   double naive_l2_squared = 0.0;                   // mean of d², biased by the next-state variance

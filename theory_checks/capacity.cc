@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "theory_checks/quantile.h"
 
 namespace apibrm::theory {
 
@@ -81,14 +82,8 @@ CapacityEstimate estimate_capacity(Index n, const std::function<Matrix(const std
   for (double a : fits)
     if (!std::isnan(a)) alphas.push_back(a);
   if (alphas.empty()) return est;
-  std::sort(alphas.begin(), alphas.end());
-  auto q = [&](double p) {
-    const double pos = p * static_cast<double>(alphas.size() - 1);
-    const size_t lo = static_cast<size_t>(std::floor(pos)), hi = std::min(alphas.size() - 1, lo + 1);
-    return alphas[lo] + (pos - static_cast<double>(lo)) * (alphas[hi] - alphas[lo]);
-  };
-  est.alpha_low = q(0.5 * (1 - level));
-  est.alpha_high = q(1 - 0.5 * (1 - level));
+  est.alpha_low = quantile(alphas, 0.5 * (1 - level));
+  est.alpha_high = quantile(alphas, 1 - 0.5 * (1 - level));
   return est;
 }
 

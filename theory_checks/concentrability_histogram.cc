@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <string>
 #include <unordered_map>
 
 #include "core/error.h"
+#include "theory_checks/quantile.h"
 
 namespace apibrm::theory {
 
@@ -72,6 +74,71 @@ HistogramConcentrability histogram_concentrability(const StateActionSample& mu, 
 
 HistogramConcentrability histogram_concentrability(const StateActionSample& mu, const StateActionSample& nu, int bins) {
   return histogram_concentrability(mu, CellHistogram(nu, bins));
+}
+
+namespace {
+
+// The cell index of every point of a sample on the cells of `cells` (−1: outside or without a ν point).
+std::vector<long> cell_index(const StateActionSample& x, const CellHistogram& cells, std::unordered_map<std::string, long>& ids) {
+  std::vector<long> out(static_cast<size_t>(x.features.rows()), -1);
+  for (Index t = 0; t < x.features.rows(); ++t) {
+    const std::string key = cells.key(x.features.row(t).transpose(), x.actions[static_cast<size_t>(t)]);
+    if (key.empty() || cells.counts().count(key) == 0) continue;
+    out[static_cast<size_t>(t)] = ids.emplace(key, static_cast<long>(ids.size())).first->second;
+  }
+  return out;
+}
+
+// ĉ from the counts of a μ and a ν resample (the estimator of histogram_concentrability).
+double c_of_counts(const std::vector<double>& mu, const std::vector<double>& nu, double N, double mass, double nu_total) {
+  double c2 = 0;
+  for (size_t j = 0; j < mu.size(); ++j)
+    if (nu[j] > 0 && mu[j] > 1) c2 += mass * mass * mu[j] * (mu[j] - 1) / (N * (N - 1)) / (nu[j] / nu_total);
+  return std::sqrt(c2);
+}
+
+}  // namespace
+
+std::array<double, 2> histogram_concentrability_interval(const StateActionSample& mu, const StateActionSample& nu, const CellHistogram& cells,
+                                                         long nu_block, int replicates, std::uint64_t seed, double level) {
+  require(nu_block >= 1, "nu_block", static_cast<double>(nu_block), ">= 1");
+  require(level > 0 && level < 1, "level", level, "in (0, 1)");
+  const long N = static_cast<long>(mu.features.rows()), M = static_cast<long>(nu.features.rows());
+  if (replicates <= 0 || N < 2) return {std::nan(""), std::nan("")};
+  std::unordered_map<std::string, long> ids;
+  const std::vector<long> nu_cell = cell_index(nu, cells, ids), mu_cell = cell_index(mu, cells, ids);
+  const long blocks = (M + nu_block - 1) / nu_block;
+  Rng rng(seed);
+  std::vector<double> cs;
+  for (int b = 0; b < replicates; ++b) {
+    std::vector<double> mu_n(ids.size(), 0.0), nu_n(ids.size(), 0.0);
+    std::uniform_int_distribution<long> pick_mu(0, N - 1), pick_block(0, blocks - 1);
+    for (long i = 0; i < N; ++i)
+      if (const long j = mu_cell[static_cast<size_t>(pick_mu(rng))]; j >= 0) mu_n[static_cast<size_t>(j)] += 1;
+    long drawn = 0;
+    while (drawn < M) {
+      const long start = pick_block(rng) * nu_block;
+      for (long t = start; t < std::min(M, start + nu_block) && drawn < M; ++t, ++drawn)
+        if (const long j = nu_cell[static_cast<size_t>(t)]; j >= 0) nu_n[static_cast<size_t>(j)] += 1;
+    }
+    cs.push_back(c_of_counts(mu_n, nu_n, static_cast<double>(N), mu.mass, static_cast<double>(M) / nu.mass));
+  }
+  // The basic interval: ĉ − c has the law of ĉ* − c_world, c_world the c of the resampled law
+  // (μ̂(A_j) = mass · N_j/N, ν̂(A_j) its frequency).
+  std::vector<double> mu_all(ids.size(), 0.0), nu_all(ids.size(), 0.0);
+  for (long j : mu_cell)
+    if (j >= 0) mu_all[static_cast<size_t>(j)] += 1;
+  for (long j : nu_cell)
+    if (j >= 0) nu_all[static_cast<size_t>(j)] += 1;
+  double world2 = 0, c2 = 0;
+  for (size_t j = 0; j < ids.size(); ++j)
+    if (nu_all[j] > 0) {
+      const double share = static_cast<double>(M) / nu.mass;
+      world2 += std::pow(mu.mass * mu_all[j] / static_cast<double>(N), 2) / (nu_all[j] / share);
+      if (mu_all[j] > 1) c2 += mu.mass * mu.mass * mu_all[j] * (mu_all[j] - 1) / (static_cast<double>(N) * (N - 1)) / (nu_all[j] / share);
+    }
+  const double c = std::sqrt(c2), world = std::sqrt(world2);
+  return {std::max(0.0, c - (quantile(cs, 0.5 + 0.5 * level) - world)), std::max(0.0, c - (quantile(cs, 0.5 * (1 - level)) - world))};
 }
 
 std::vector<StateActionSample> propagate_distribution(const Domain& domain, const Policy& pi, int m_max, long trajectories, Rng& rng) {

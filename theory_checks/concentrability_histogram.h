@@ -14,6 +14,8 @@
 // Q-error at an absorbing state is 0 and does not propagate).
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -57,6 +59,17 @@ class CellHistogram {
 
 HistogramConcentrability histogram_concentrability(const StateActionSample& mu, const CellHistogram& nu);
 HistogramConcentrability histogram_concentrability(const StateActionSample& mu, const StateActionSample& nu, int bins);
+
+// A bootstrap interval of ĉ at `level` (docs/DEVIATIONS.md T10): `replicates` times, the μ points are
+// resampled independently (one per trajectory, and trajectories are independent) and the ν points in
+// whole blocks of `nu_block` consecutive points (the episodes they were sampled in), and ĉ* is
+// recomputed on the cells of `nu` with the resampled counts. The interval is the basic one,
+// [ĉ − (q_hi − c_w), ĉ − (q_lo − c_w)], with q the quantiles of ĉ* and c_w the c of the law the
+// resamples are drawn from (μ̂(A_j) = mass N_j/N, ν̂(A_j) the frequency): the bootstrap's upward
+// bias (of the squared frequencies and of 1/ν̂) is removed. Clipped at 0; {NaN, NaN} when
+// replicates is 0.
+std::array<double, 2> histogram_concentrability_interval(const StateActionSample& mu, const StateActionSample& nu, const CellHistogram& cells,
+                                                         long nu_block, int replicates, std::uint64_t seed, double level = 0.95);
 
 // μ_0..μ_{m_max} of `trajectories` runs of pi from the domain's initial states.
 std::vector<StateActionSample> propagate_distribution(const Domain& domain, const Policy& pi, int m_max, long trajectories, Rng& rng);

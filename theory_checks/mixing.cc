@@ -13,10 +13,13 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "theory_checks/quantile.h"
 
 namespace apibrm::theory {
 
 namespace {
+
+constexpr long kMaxChainStates = 256;
 
 double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::numbers::sqrt2); }
 
@@ -81,16 +84,23 @@ Vector betas(const std::vector<long>& ids, long num_ids, const std::vector<Segme
   return b;
 }
 
-double quantile(std::vector<double> v, double q) {
-  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const size_t lo = static_cast<size_t>(std::floor(pos)), hi = std::min(v.size() - 1, lo + 1);
-  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}  // namespace
+
+MixingInterval parse_mixing_interval(const std::string& s) {
+  if (s == "chain") return MixingInterval::chain;
+  if (s == "basic") return MixingInterval::basic;
+  if (s == "percentile") return MixingInterval::percentile;
+  throw ConfigError("--interval " + s + ": must be chain, basic or percentile");
 }
 
-}  // namespace
+std::string to_string(MixingInterval i) {
+  switch (i) {
+    case MixingInterval::chain: return "chain";
+    case MixingInterval::basic: return "basic";
+    case MixingInterval::percentile: return "percentile";
+  }
+  return "?";
+}
 
 Vector stationary_distribution(const Matrix& P) {
   const Index n = P.rows();
@@ -180,9 +190,8 @@ RateFit fit_exponential_rate(const Vector& beta, double floor) {
 
 namespace {
 
-// The moving-block bootstrap (blocks of max(10 (lag + d), n^{1/3}) steps): the intervals of β̂(a)
-// and of the fitted rate β̄₁.
-void bootstrap_intervals(const std::vector<long>& ids, long num_ids, long n, const MixingOptions& o, MixingEstimate& est) {
+// The moving-block bootstrap (blocks of max(10 (lag + d), n^{1/3}) steps): replicates of β̂(1..L).
+std::vector<Vector> block_replicates(const std::vector<long>& ids, long num_ids, long n, const MixingOptions& o) {
   const long len = std::min(n, std::max<long>(10L * (o.max_lag + o.memory), static_cast<long>(std::ceil(std::cbrt(static_cast<double>(n))))));
   const long blocks = (n + len - 1) / len;
   Rng rng(o.seed);
@@ -194,6 +203,62 @@ void bootstrap_intervals(const std::vector<long>& ids, long num_ids, long n, con
     for (long j = 0; j < blocks; ++j) segs.push_back({start(rng), len});
   std::vector<Vector> bbs(draws.size());
   parallel_for(o.bootstrap, [&](long b) { bbs[static_cast<size_t>(b)] = betas(ids, num_ids, draws[static_cast<size_t>(b)], o.max_lag, o.memory); });
+  return bbs;
+}
+
+// The fitted chain of the block ids: P̂(u, v) = the frequency of id v after id u (an id never left
+// moves to the path's marginal). Empty when its stationary law is not a distribution (P̂ reducible).
+struct FittedChain {
+  Matrix P;
+  Vector pi;
+};
+
+FittedChain fit_block_chain(const std::vector<long>& ids, long num_ids, long n, int d) {
+  FittedChain c{Matrix::Zero(num_ids, num_ids), Vector()};
+  Vector marginal = Vector::Zero(num_ids);
+  for (long s = 0; s + d <= n; ++s) marginal(ids[static_cast<size_t>(s)]) += 1;
+  for (long s = 0; s + d < n; ++s) c.P(ids[static_cast<size_t>(s)], ids[static_cast<size_t>(s + 1)]) += 1;
+  marginal /= marginal.sum();
+  for (Index u = 0; u < num_ids; ++u) {
+    const double r = c.P.row(u).sum();
+    if (r > 0) c.P.row(u) /= r;
+    else c.P.row(u) = marginal.transpose();
+  }
+  c.pi = stationary_distribution(c.P);
+  if (!c.pi.allFinite() || c.pi.minCoeff() < -1e-9) return {};
+  c.pi = c.pi.cwiseMax(0.0) / c.pi.cwiseMax(0.0).sum();
+  return c;
+}
+
+// The parametric bootstrap from the fitted chain: paths of n − d + 1 block ids from P̂, started
+// from its stationary law, each estimated as the data were.
+std::vector<Vector> chain_replicates(const FittedChain& c, long n, const MixingOptions& o) {
+  Rng rng(o.seed);
+  std::vector<std::uint64_t> seeds(static_cast<size_t>(o.bootstrap));
+  for (std::uint64_t& s : seeds) s = rng();
+  const long m = n - o.memory + 1;
+  std::vector<std::discrete_distribution<long>> rows;
+  for (Index u = 0; u < c.P.rows(); ++u) {
+    const Vector row = c.P.row(u).transpose();
+    rows.emplace_back(row.data(), row.data() + row.size());
+  }
+  const std::discrete_distribution<long> first(c.pi.data(), c.pi.data() + c.pi.size());
+  std::vector<Vector> bbs(seeds.size());
+  parallel_for(o.bootstrap, [&](long b) {
+    Rng r(seeds[static_cast<size_t>(b)]);
+    std::vector<std::discrete_distribution<long>> row = rows;  // a distribution's state is per replicate
+    std::discrete_distribution<long> start = first;
+    std::vector<long> path(static_cast<size_t>(n), 0);
+    path[0] = start(r);
+    for (long t = 1; t < m; ++t) path[static_cast<size_t>(t)] = row[static_cast<size_t>(path[static_cast<size_t>(t - 1)])](r);
+    bbs[static_cast<size_t>(b)] = betas(path, c.P.rows(), {{0, m + o.memory - 1}}, o.max_lag, o.memory);
+  });
+  return bbs;
+}
+
+// The intervals of β̂(a) and β̄₁ from the replicates; `world[a]`: β(a) of the law the replicates
+// are drawn from (the fitted chain's exact β; the empirical law's β̂ for the block bootstrap).
+void intervals_of(const std::vector<Vector>& bbs, const Vector& world, const MixingOptions& o, MixingEstimate& est) {
   std::vector<std::vector<double>> reps(static_cast<size_t>(o.max_lag));
   std::vector<double> rates;
   for (const Vector& bb : bbs) {
@@ -203,11 +268,29 @@ void bootstrap_intervals(const std::vector<long>& ids, long num_ids, long n, con
   }
   const double lo = 0.5 * (1 - o.level), hi = 1 - lo;
   for (int a = 0; a < o.max_lag; ++a) {
-    est.ci_low(a) = quantile(reps[static_cast<size_t>(a)], lo);
-    est.ci_high(a) = quantile(reps[static_cast<size_t>(a)], hi);
+    const std::vector<double>& r = reps[static_cast<size_t>(a)];
+    const double qlo = quantile(r, lo), qhi = quantile(r, hi), b = est.beta(a);
+    if (o.interval == MixingInterval::percentile) {
+      est.ci_low(a) = qlo, est.ci_high(a) = qhi;
+    } else {  // basic: β̂ − (β̂* − β_world) has the law of β̂ − β
+      est.ci_low(a) = std::max(0.0, b - (qhi - world(a)));
+      est.ci_high(a) = std::max(0.0, b - (qlo - world(a)));
+    }
   }
   est.beta1_low = quantile(rates, lo);
   est.beta1_high = quantile(rates, hi);
+}
+
+void bootstrap_intervals(const std::vector<long>& ids, long num_ids, long n, const MixingOptions& o, MixingEstimate& est) {
+  if (o.interval == MixingInterval::chain && est.finite && num_ids <= kMaxChainStates) {
+    if (const FittedChain c = fit_block_chain(ids, num_ids, n, o.memory); c.P.size() > 0) {
+      const Vector exact = exact_beta_finite_chain(c.P, o.max_lag + o.memory - 1).tail(o.max_lag);
+      est.interval = "chain";
+      return intervals_of(chain_replicates(c, n, o), exact, o, est);
+    }
+  }
+  est.interval = o.interval == MixingInterval::percentile ? "percentile" : "basic";
+  intervals_of(block_replicates(ids, num_ids, n, o), est.beta, o, est);
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/types.h"
@@ -33,6 +34,18 @@ double exact_beta_gaussian_ar1(double phi, int lag);
 // Total variation between N(m1, s1²) and N(m2, s2²), exactly.
 double tv_normals(double m1, double s1, double m2, double s2);
 
+// The bootstrap interval of β̂(a) (docs/DEVIATIONS.md T9):
+//   percentile  the 2.5 / 97.5 % quantiles q_lo, q_hi of the moving-block replicates β̂*;
+//   basic       the bias-corrected [β̂ − (q_hi − β̂), β̂ − (q_lo − β̂)] of the same replicates;
+//   chain       on a finite path, the parametric bootstrap from the fitted chain of the memory-d blocks
+//               (at most 256 of them): replicates β̂* of paths drawn from P̂, and the interval
+//               [β̂ − (q_hi − β_P̂), β̂ − (q_lo − β_P̂)] with β_P̂ the fitted chain's exact β; the
+//               plug-in's upward bias is in β̂* − β_P̂ and is removed. Elsewhere it is `basic`.
+// The bounds are clipped at 0.
+enum class MixingInterval { percentile, basic, chain };
+MixingInterval parse_mixing_interval(const std::string& s);  // ConfigError naming --interval
+std::string to_string(MixingInterval i);
+
 struct MixingOptions {
   int max_lag = 10;
   int memory = 1;            // d
@@ -40,6 +53,7 @@ struct MixingOptions {
   int bootstrap = 200;       // replicates (0: no intervals)
   double level = 0.95;
   std::uint64_t seed = 1;
+  MixingInterval interval = MixingInterval::chain;
   int finite_max_values = 64;  // a path whose every column has at most this many values is finite
 };
 
@@ -52,6 +66,7 @@ struct MixingEstimate {
   std::vector<int> lags;
   Vector beta, ci_low, ci_high;
   double noise_floor = 0.0;
+  std::string interval;   // the interval used: percentile, basic or chain
   bool finite = false;   // plug-in on the path's own values (true) or histogram (false)
   int bins = 0;          // per variable (histogram)
   RateFit fit;

@@ -1,5 +1,5 @@
 // Log-log slopes of a measured rate (Theorems 4.2 and 4.4: residual or loss against n), with a
-// percentile bootstrap over the repetitions at each n.
+// studentised bootstrap over the repetitions at each n (docs/DEVIATIONS.md T11).
 #pragma once
 
 #include <array>
@@ -12,8 +12,12 @@ namespace apibrm::theory {
 // Least-squares slope of log y on log n over the points with n ≥ n0 and y > 0 (NaN if < 2 points).
 double loglog_slope(const std::vector<double>& n, const std::vector<double>& y, double n0);
 
-// {slope of the per-n means, 2.5 %, 97.5 % percentiles}: repetitions resampled independently at
-// every n, `bootstrap` times (NaN bounds when bootstrap is 0).
+// {slope of the per-n means, the 95 % interval}: repetitions resampled independently at every n,
+// `bootstrap` times. The interval is the studentised (bootstrap-t) one, [ŝ − t*_{0.975} se,
+// ŝ − t*_{0.025} se], with se the delta-method standard error of the slope (se² = Σ_k w_k² s_k² /
+// (r_k mean_k²), w_k the least-squares weights of log n_k) and t* = (ŝ* − ŝ)/se* over the
+// replicates; the percentile interval where a standard error is 0 or undefined (one repetition per
+// n). NaN bounds when bootstrap is 0.
 std::array<double, 3> bootstrap_slope(const std::vector<double>& ns, const std::vector<std::vector<double>>& per_n, double n0,
                                       long bootstrap, Rng& rng);
 

@@ -233,10 +233,24 @@ check "check capacity: 200 base eigenvalues, descending" '[ $(grep -c "^base," c
 bad "check capacity: --n too small" "--n" check capacity --n 5 --out badrun
 bad "check capacity: unknown option" "--bins" check capacity --bins 3 --out badrun
 
+# --- apibrm check coverage
+"$bin" check coverage --estimator rate,residual --n 1000 --reps 20 --out cov1 --threads 1 > cov.txt 2> err.txt; rc=$?
+check "check coverage exits 0" '[ $rc -eq 0 ] && [ ! -s err.txt ]'
+check "check coverage: coverage.csv header and 3 rows" '[ "$(head -1 cov1/coverage.csv)" = "estimator,case,parameter,n,nominal,reps,truth,coverage,wilson_low,wilson_high,mean_width,mean_bias,failed" ] && [ $(wc -l < cov1/coverage.csv) -eq 4 ]'
+"$bin" check coverage --estimator rate,residual --n 1000 --reps 20 --out cov2 --threads 2 > /dev/null 2>&1
+check "check coverage: the same files for 1 and 2 threads" 'cmp -s cov1/coverage.csv cov2/coverage.csv && cmp -s cov1/manifest.json cov2/manifest.json'
+"$bin" check coverage --estimator capacity --n 100000 --reps 2 --out cov3 > cov3.txt 2> err.txt; rc=$?
+check "check coverage: a size beyond every case exits 2" '[ $rc -eq 2 ] && grep -q -- "--n 100000" err.txt && [ ! -e cov3 ]'
+bad "check coverage: unknown estimator" "--estimator" check coverage --estimator mixin --out badrun
+bad "check coverage: reps out of range" "--reps" check coverage --estimator rate --reps 0 --out badrun
+bad "check coverage: unknown case" "--case" check coverage --estimator rate --case nothing --n 1000 --reps 2 --out badrun
+bad "check mixing: unknown interval" "--interval" check mixing --input "$src/tests/golden/ar1.csv" --interval bca --out badrun
+bad "check concentrability: bootstrap out of range" "--bootstrap" check concentrability --bootstrap -1 --out badrun
+
 # --- apibrm check concentrability
 "$bin" check concentrability "$src/experiments/configs/checks/inverted_pendulum_rate.toml" --policy greedy --m-max 3 --trajectories 500 --nu-samples 2000 --bins 1,4 --out conc1 > conc.txt 2> err.txt; rc=$?
 check "check concentrability exits 0" '[ $rc -eq 0 ] && [ ! -s err.txt ]'
-check "check concentrability: (m_max + 1) x bins rows" '[ $(wc -l < conc1/concentrability.csv) -eq 9 ] && head -1 conc1/concentrability.csv | grep -q "^m,bins,cells,c_hat,uncovered_mass,mass$"'
+check "check concentrability: (m_max + 1) x bins rows" '[ $(wc -l < conc1/concentrability.csv) -eq 9 ] && head -1 conc1/concentrability.csv | grep -q "^m,bins,cells,c_hat,c_low,c_high,uncovered_mass,mass$"'
 check "check concentrability: a result line" 'grep -q "^  result: sum_m gamma^m c_hat" conc.txt'
 "$bin" check concentrability "$src/experiments/configs/checks/inverted_pendulum_rate.toml" --policy greedy --m-max 3 --trajectories 500 --nu-samples 2000 --bins 1,4 --out conc2 > /dev/null
 check "check concentrability: same seed, same file" 'cmp -s conc1/concentrability.csv conc2/concentrability.csv'

@@ -1,0 +1,120 @@
+// `apibrm check coverage`: the measured coverage of the 95 % intervals the theory checks print, on
+// ground-truth cases (theory_checks/coverage.h, coverage_cases.h).
+#include "app/check_common.h"
+#include "app/command.h"
+#include "app/config_flags.h"
+#include "core/error.h"
+#include "core/limits.h"
+#include "core/text.h"
+#include "theory_checks/coverage.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace apibrm::app {
+
+namespace {
+
+std::vector<std::string> estimators_of(const std::string& text) {
+  const std::vector<std::string> known = theory::coverage_estimators();
+  if (text == "all") return known;
+  std::vector<std::string> out = split(text, ',');
+  if (out.empty()) throw ConfigError("--estimator: give an estimator (mixing, residual, concentrability, capacity, rate) or all");
+  for (const std::string& e : out) theory::coverage_cases(e);  // ConfigError for an unknown one
+  return out;
+}
+
+std::vector<long> sizes_of(const std::string& text) {
+  std::vector<long> sizes;
+  for (const std::string& s : split(text, ',')) {
+    const long n = parse_integer("--n", s);
+    require(n >= 1 && n <= limits::kMaxSamples, "--n", static_cast<double>(n), "in [1, 1e8]");
+    sizes.push_back(n);
+  }
+  if (sizes.empty()) throw ConfigError("--n: give at least one sample size");
+  return sizes;
+}
+
+std::string csv_row(const theory::CoverageRow& r) {
+  std::ostringstream s;
+  s << r.estimator << "," << r.case_name << "," << r.parameter << "," << r.n << "," << fmt(r.nominal) << "," << r.reps << ","
+    << fmt(r.truth) << "," << fmt(r.coverage) << "," << fmt(r.wilson_low) << "," << fmt(r.wilson_high) << "," << csv_number(r.mean_width)
+    << "," << csv_number(r.mean_bias) << "," << r.failed << "\n";
+  return s.str();
+}
+
+std::string summary_row(const theory::CoverageRow& r) {
+  char buf[240];
+  const bool low = r.wilson_high < 0.93, high = r.wilson_low > 0.97;
+  std::snprintf(buf, sizeof buf, "  %-16s %-20s %-12s %8ld  %5.3f [%5.3f, %5.3f]  %-10.4g %-11.4g %s\n", r.estimator.c_str(), r.case_name.c_str(),
+                r.parameter.c_str(), r.n, r.coverage, r.wilson_low, r.wilson_high, r.mean_width, r.mean_bias,
+                low ? "UNDER" : high ? "OVER" : "");
+  return buf;
+}
+
+int check_coverage(const Args& args) {
+  const std::vector<std::string> estimators = estimators_of(args.text("--estimator"));
+  const std::vector<long> sizes = sizes_of(args.text("--n"));
+  const long reps = args.integer("--reps");
+  require(reps >= 1 && reps <= 1000000, "--reps", static_cast<double>(reps), "in [1, 1e6]");
+  const std::uint64_t seed = static_cast<std::uint64_t>(args.integer("--seed"));
+  const std::string only = args.text("--case");
+  std::ostringstream csv;
+  csv << "estimator,case,parameter,n,nominal,reps,truth,coverage,wilson_low,wilson_high,mean_width,mean_bias,failed\n";
+  std::cout << "apibrm check coverage: " << reps << " replications per case and n, seed " << seed
+            << "; coverage of the nominal 95% interval [its Wilson 95% interval]\n"
+            << "  estimator        case                 parameter           n  coverage               mean width mean bias\n";
+  nlohmann::json rows = nlohmann::json::array();
+  for (const std::string& estimator : estimators) {
+    const std::vector<theory::CoverageCase> cases = theory::coverage_cases(estimator);
+    for (size_t k = 0; k < cases.size(); ++k) {
+      if (!only.empty() && cases[k].name != only) continue;
+      for (long n : sizes) {
+        if (n < cases[k].min_n || n > cases[k].max_n) {
+          std::cout << "  " << estimator << " " << cases[k].name << ": n = " << n << " skipped (defined for n in [" << cases[k].min_n << ", "
+                    << cases[k].max_n << "])\n";
+          continue;
+        }
+        for (const theory::CoverageRow& r : theory::measure_coverage(cases[k], static_cast<int>(k), n, reps, seed)) {
+          csv << csv_row(r);
+          std::cout << summary_row(r) << std::flush;
+          rows.push_back({{"estimator", r.estimator}, {"case", r.case_name}, {"parameter", r.parameter}, {"n", r.n}, {"coverage", r.coverage},
+                          {"wilson", {r.wilson_low, r.wilson_high}}, {"failed", r.failed}});
+        }
+      }
+    }
+  }
+  if (rows.empty() && !only.empty()) throw ConfigError("--case " + only + ": no case of " + args.text("--estimator") + " has that name and is defined at the given --n");
+  if (rows.empty()) throw ConfigError("--n " + args.text("--n") + ": no case of " + args.text("--estimator") + " is defined at these sizes");
+  nlohmann::json manifest = check_manifest("coverage");
+  manifest["seed"] = seed;
+  manifest["options"] = {{"estimators", estimators}, {"n", sizes}, {"reps", reps}, {"case", only}};
+  manifest["results"] = rows;
+  std::cout << "  UNDER / OVER: the Wilson interval lies wholly below 0.93 / above 0.97\n  wrote "
+            << write_check_folder(args, "coverage-seed" + std::to_string(seed), {{"coverage.csv", csv.str()}}, manifest) << "\n";
+  return 0;
+}
+
+const RegisterCommand registered({
+    "check coverage",
+    "the measured coverage of the theory checks' 95% intervals on cases with a known true value",
+    "",
+    {{"--estimator", "NAME,...", "all", "mixing, residual, concentrability, capacity, rate, or all"},
+     {"--n", "N,N,...", "10000", "sample sizes (steps of a path, points, transitions: see the case)"},
+     {"--reps", "R", "200", "independent replications per case and n"},
+     {"--case", "NAME", "", "only the case of this name (e.g. '2-state chain')"},
+     {"--seed", "N", "1", "the seed of the replications' streams"},
+     out_flag("runs/coverage-seed<N>"), overwrite_flag(), threads_flag()},
+    "For every estimator, ground-truth case and n: R replications, each a fresh sample and its 95% interval; the "
+    "fraction that holds the exact value, with its Wilson interval, the mean width and the mean bias of the point "
+    "estimate. Writes coverage.csv and manifest.json.",
+    check_coverage,
+});
+
+}  // namespace
+
+}  // namespace apibrm::app

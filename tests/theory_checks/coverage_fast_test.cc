@@ -1,0 +1,43 @@
+// The fast coverage check (issue 27): 200 replications at n = 10⁴ of the cheapest ground-truth case
+// of every estimator whose interval is documented to cover (README "Coverage of the intervals"); a
+// coverage below 0.90 fails. Fixed seeds, so the numbers are the same on every machine. The
+// capacity interval is documented not to cover (its window bias exceeds its width): the test pins
+// that, so a change that fixes it also updates the README.
+#include <gtest/gtest.h>
+
+#include "theory_checks/coverage.h"
+
+namespace apibrm::theory {
+namespace {
+
+void expect_covers(const std::string& estimator, const std::string& name, long n) {
+  const std::vector<CoverageCase> cases = coverage_cases(estimator);
+  for (size_t k = 0; k < cases.size(); ++k) {
+    if (cases[k].name != name) continue;
+    for (const CoverageRow& r : measure_coverage(cases[k], static_cast<int>(k), n, 200, 1))
+      EXPECT_GE(r.coverage, 0.90) << estimator << " " << name << " " << r.parameter << ": " << r.covered << " of 200";
+    return;
+  }
+  FAIL() << "no case " << name << " of " << estimator;
+}
+
+TEST(CoverageFast, MixingOnFiniteChains) {
+  expect_covers("mixing", "2-state chain", 10000);
+  expect_covers("mixing", "3-state chain", 10000);
+}
+
+TEST(CoverageFast, BellmanResidual) { expect_covers("residual", "chain walk Q1", 10000); }
+
+TEST(CoverageFast, Concentrability) { expect_covers("concentrability", "chain walk optimal pi", 10000); }
+
+TEST(CoverageFast, RateSlope) { expect_covers("rate", "mean of n normals", 10000); }
+
+TEST(CoverageFast, CapacityIsDocumentedNotToCover) {
+  const CoverageCase c = coverage_cases("capacity")[0];
+  const CoverageRow r = measure_coverage(c, 0, 400, 20, 1)[0];
+  EXPECT_LT(r.coverage, 0.5);
+  EXPECT_GT(-r.mean_bias, r.mean_width);  // the bias, not the width, decides
+}
+
+}  // namespace
+}  // namespace apibrm::theory

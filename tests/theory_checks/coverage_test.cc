@@ -1,0 +1,128 @@
+// The coverage harness (theory_checks/coverage.h): the Wilson interval's known values, the truths of
+// the cases against independent computations, replications that do not depend on the thread count,
+// and the new intervals (the chain bootstrap of check mixing, the studentised slope, the
+// concentrability bootstrap) on small known inputs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.h"
+#include "core/parallel.h"
+#include "theory_checks/concentrability_histogram.h"
+#include "theory_checks/coverage.h"
+#include "theory_checks/mixing.h"
+#include "theory_checks/mixing_calibration.h"
+#include "theory_checks/slopes.h"
+
+namespace apibrm::theory {
+namespace {
+
+TEST(Coverage, WilsonIntervalKnownValues) {
+  // Wilson (1927) at z = 1.959964: 0 of 10 → [0, 0.2775]; 5 of 10 → [0.2366, 0.7634]; 190 of 200 → [0.9104, 0.9726].
+  auto w = wilson_interval(0, 10);
+  EXPECT_NEAR(w[0], 0.0, 1e-12);
+  EXPECT_NEAR(w[1], 0.2775, 1e-4);
+  w = wilson_interval(5, 10);
+  EXPECT_NEAR(w[0], 0.2366, 1e-4);
+  EXPECT_NEAR(w[1], 0.7634, 1e-4);
+  w = wilson_interval(190, 200);
+  EXPECT_NEAR(w[0], 0.9104, 1e-4);
+  EXPECT_NEAR(w[1], 0.9726, 1e-4);
+}
+
+TEST(Coverage, EveryEstimatorHasCasesWithTruths) {
+  for (const std::string& e : coverage_estimators()) {
+    const std::vector<CoverageCase> cases = coverage_cases(e);
+    ASSERT_FALSE(cases.empty()) << e;
+    for (const CoverageCase& c : cases) {
+      EXPECT_EQ(c.parameters.size(), c.truth.size()) << c.name;
+      for (double t : c.truth) EXPECT_TRUE(std::isfinite(t)) << c.name;
+    }
+  }
+  EXPECT_THROW(coverage_cases("mixin"), ConfigError);
+  EXPECT_NEAR(coverage_cases("capacity")[0].truth[0], 0.5, 1e-15);  // the Fourier kernel, b = 2
+  EXPECT_EQ(coverage_cases("rate")[0].truth[0], -1.0);
+  const Vector beta = exact_beta(calibration_processes()[0], 4);
+  EXPECT_EQ(coverage_cases("mixing")[0].truth[3], beta(3));
+}
+
+TEST(Coverage, ConcentrabilityTruthAtStepZero) {
+  // c(0)² = Σ ρ²/ν with ρ = δ_{state 1} ⊗ π: for the uniform π, (½)²/ν(1, a) for both actions, and ν(1, a)
+  // is ½ the mean occupancy of state 1 over the 20 steps of an episode: c(0) ≥ 1 and c(0) > c(5).
+  const CoverageCase c = coverage_cases("concentrability")[0];
+  EXPECT_GT(c.truth[0], 1.0);
+  EXPECT_GT(c.truth[0], c.truth[3]);
+  EXPECT_GE(c.truth[3], 1.0);  // ‖dμ/dν‖_2 ≥ ‖dμ/dν‖_1 = 1
+}
+
+TEST(Coverage, ReplicationsDoNotDependOnThreads) {
+  const CoverageCase c = coverage_cases("residual")[0];
+  set_threads(1);
+  const std::vector<CoverageRow> one = measure_coverage(c, 0, 400, 12, 5);
+  set_threads(2);
+  const std::vector<CoverageRow> two = measure_coverage(c, 0, 400, 12, 5);
+  set_threads(0);
+  ASSERT_EQ(one.size(), two.size());
+  for (size_t p = 0; p < one.size(); ++p) {
+    EXPECT_EQ(one[p].covered, two[p].covered);
+    EXPECT_EQ(one[p].mean_width, two[p].mean_width);
+    EXPECT_EQ(one[p].mean_bias, two[p].mean_bias);
+  }
+  EXPECT_THROW(measure_coverage(c, 0, 10, 12, 5), InputError);  // below the case's smallest n
+}
+
+TEST(Coverage, ChainBootstrapRemovesThePluginBias) {
+  // A 2-state chain path: the chain interval is the plug-in minus the bootstrap's bias, so at a lag
+  // where β is tiny it lies lower than the percentile interval of the same path.
+  const CalibrationProcess p = calibration_processes()[1];  // 3-state chain, β(4) ≈ 0.004
+  Rng rng(3);
+  const Matrix path = simulate_path(p, 5000, rng);
+  MixingOptions o;
+  o.max_lag = 4;
+  const MixingEstimate chain = estimate_mixing(path, o);
+  o.interval = MixingInterval::percentile;
+  const MixingEstimate pct = estimate_mixing(path, o);
+  EXPECT_EQ(chain.interval, "chain");
+  EXPECT_EQ(pct.interval, "percentile");
+  EXPECT_EQ(chain.beta, pct.beta);
+  EXPECT_LT(chain.ci_high(3), pct.ci_high(3));
+  EXPECT_LE(chain.ci_low(3), chain.beta(3));
+  EXPECT_EQ(parse_mixing_interval("basic"), MixingInterval::basic);
+  EXPECT_THROW(parse_mixing_interval("bca"), ConfigError);
+}
+
+TEST(Coverage, StudentisedSlopeOnAnExactPowerLaw) {
+  // Errors 2 n^{-1} (1 ± 0.1): the slope is −1 and the interval is narrow around it.
+  std::vector<double> ns = {100, 200, 400, 800};
+  std::vector<std::vector<double>> per_n;
+  for (double n : ns) per_n.push_back({1.8 / n, 2.0 / n, 2.2 / n, 2.0 / n});
+  Rng rng(1);
+  const auto fit = bootstrap_slope(ns, per_n, 0, 500, rng);
+  EXPECT_NEAR(fit[0], -1.0, 1e-12);
+  EXPECT_LT(fit[1], -1.0);
+  EXPECT_GT(fit[2], -1.0);
+  EXPECT_LT(fit[2] - fit[1], 0.3);
+}
+
+TEST(Coverage, ConcentrabilityIntervalHoldsTheEstimate) {
+  // μ = ν = uniform over 4 cells: ĉ ≈ 1 and the interval brackets it; no replicates: NaN.
+  StateActionSample nu, mu;
+  nu.features = Matrix(400, 1);
+  mu.features = Matrix(400, 1);
+  for (Index i = 0; i < 400; ++i) {
+    nu.features(i, 0) = static_cast<double>(i % 4);
+    mu.features(i, 0) = static_cast<double>((i * 7) % 4);
+    nu.actions.push_back(0);
+    mu.actions.push_back(0);
+  }
+  const CellHistogram cells(nu, 4);
+  const double c = histogram_concentrability(mu, cells).c;
+  const auto ci = histogram_concentrability_interval(mu, nu, cells, 20, 300, 7);
+  EXPECT_LE(ci[0], c);
+  EXPECT_GE(ci[1], c);
+  EXPECT_TRUE(std::isnan(histogram_concentrability_interval(mu, nu, cells, 20, 0, 7)[0]));
+  EXPECT_THROW(histogram_concentrability_interval(mu, nu, cells, 0, 10, 7), ConfigError);
+}
+
+}  // namespace
+}  // namespace apibrm::theory

@@ -1,0 +1,85 @@
+#include "theory_checks/coverage.h"
+
+#include <cmath>
+#include <random>
+
+#include <boost/math/distributions/normal.hpp>
+
+#include "core/error.h"
+#include "core/parallel.h"
+#include "theory_checks/coverage_cases.h"
+
+namespace apibrm::theory {
+
+std::vector<std::string> coverage_estimators() { return {"mixing", "residual", "concentrability", "capacity", "rate"}; }
+
+std::vector<CoverageCase> coverage_cases(const std::string& estimator) {
+  if (estimator == "mixing") return mixing_coverage_cases();
+  if (estimator == "residual") return residual_coverage_cases();
+  if (estimator == "concentrability") return concentrability_coverage_cases();
+  if (estimator == "capacity") return capacity_coverage_cases();
+  if (estimator == "rate") return rate_coverage_cases();
+  throw ConfigError("--estimator " + estimator + ": unknown (mixing, residual, concentrability, capacity or rate)");
+}
+
+std::array<double, 2> wilson_interval(long k, long n, double level) {
+  if (n <= 0) return {std::nan(""), std::nan("")};
+  const double z = boost::math::quantile(boost::math::normal(), 0.5 + 0.5 * level), z2 = z * z;
+  const double N = static_cast<double>(n), K = static_cast<double>(k);
+  const double centre = (K + z2 / 2) / (N + z2);
+  const double half = z * std::sqrt(K * (N - K) / N + z2 / 4) / (N + z2);
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+namespace {
+
+// Replication r's stream: a seed sequence of (seed, case, n, r), independent of the thread count.
+Rng replication_stream(std::uint64_t seed, int case_index, long n, long r) {
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32), static_cast<std::uint32_t>(case_index),
+                    static_cast<std::uint32_t>(n), static_cast<std::uint32_t>(n >> 32), static_cast<std::uint32_t>(r)};
+  return Rng(seq);
+}
+
+bool has_interval(const IntervalDraw& d) { return std::isfinite(d.low) && std::isfinite(d.high); }
+
+}  // namespace
+
+std::vector<CoverageRow> measure_coverage(const CoverageCase& c, int case_index, long n, long reps, std::uint64_t seed, double nominal) {
+  require(reps >= 1, "--reps", static_cast<double>(reps), ">= 1");
+  if (n < c.min_n || n > c.max_n)
+    throw InputError("--n " + std::to_string(n) + ": the case '" + c.name + "' of " + c.estimator + " is defined for n in [" +
+                     std::to_string(c.min_n) + ", " + std::to_string(c.max_n) + "]");
+  const size_t P = c.parameters.size();
+  std::vector<std::vector<IntervalDraw>> draws(static_cast<size_t>(reps));
+  parallel_for(reps, [&](long r) {
+    Rng rng = replication_stream(seed, case_index, n, r);
+    draws[static_cast<size_t>(r)] = c.replicate(n, nominal, rng);
+    if (draws[static_cast<size_t>(r)].size() != P) throw std::logic_error("coverage: a replication of " + c.name + " returned the wrong count");
+  });
+  std::vector<CoverageRow> rows(P);
+  for (size_t p = 0; p < P; ++p) {
+    CoverageRow& row = rows[p];
+    row = {c.estimator, c.name, c.parameters[p], n, reps, 0, 0, nominal, c.truth[p]};
+    double width = 0, bias = 0;
+    for (const std::vector<IntervalDraw>& d : draws) {
+      const IntervalDraw& x = d[p];
+      if (!has_interval(x)) {
+        ++row.failed;
+        continue;
+      }
+      if (x.low <= c.truth[p] && c.truth[p] <= x.high) ++row.covered;
+      width += x.high - x.low;
+      bias += x.estimate - c.truth[p];
+    }
+    const long ok = reps - row.failed;
+    row.coverage = static_cast<double>(row.covered) / static_cast<double>(reps);
+    const auto w = wilson_interval(row.covered, reps);
+    row.wilson_low = w[0];
+    row.wilson_high = w[1];
+    row.mean_width = ok > 0 ? width / static_cast<double>(ok) : std::nan("");
+    row.mean_bias = ok > 0 ? bias / static_cast<double>(ok) : std::nan("");
+  }
+  return rows;
+}
+
+}  // namespace apibrm::theory

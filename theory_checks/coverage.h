@@ -1,0 +1,58 @@
+// Coverage of the intervals the theory checks print (`apibrm check coverage`): R independent
+// replications of an estimator on a ground-truth case, each giving an interval at the nominal level
+// for every parameter of the case; the coverage is the fraction of replications whose interval holds
+// the exact value, with its Wilson score interval (Wilson 1927):
+//   p̃ = (k + z²/2) / (R + z²),  half-width z √(k (R − k)/R + z²/4) / (R + z²),  z = Φ⁻¹(0.975).
+// A replication that fails (the estimator has no interval, e.g. a decay fit with too few
+// eigenvalues) counts as not covering and is reported in `failed`.
+// Replication r draws from its own stream Rng(seed ⊕ case ⊕ n ⊕ r), so the table does not depend
+// on --threads.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+
+namespace apibrm::theory {
+
+// One replication's interval of one parameter (NaN bounds: no interval).
+struct IntervalDraw {
+  double estimate = 0.0, low = 0.0, high = 0.0;
+};
+
+struct CoverageCase {
+  std::string estimator;                // mixing, residual, concentrability, capacity, rate
+  std::string name;                     // the ground-truth case, e.g. "2-state chain"
+  std::vector<std::string> parameters;  // e.g. "beta(1)"
+  std::vector<double> truth;            // the exact value of each parameter
+  // One independent sample of size n and its intervals at `level`, one per parameter.
+  std::function<std::vector<IntervalDraw>(long n, double level, Rng& rng)> replicate;
+  long min_n = 100, max_n = 100000000;  // the sizes the case is defined for
+  std::string size_meaning;             // what n counts (steps of the path, points, ...)
+};
+
+struct CoverageRow {
+  std::string estimator, case_name, parameter;
+  long n = 0, reps = 0, covered = 0, failed = 0;
+  double nominal = 0.95, truth = 0.0, coverage = 0.0, wilson_low = 0.0, wilson_high = 0.0;
+  double mean_width = 0.0, mean_bias = 0.0;  // over the replications with an interval
+};
+
+// The estimators `check coverage` knows, in order.
+std::vector<std::string> coverage_estimators();
+// The ground-truth cases of one estimator (ConfigError naming --estimator for an unknown one).
+std::vector<CoverageCase> coverage_cases(const std::string& estimator);
+
+// `reps` replications of `c` at size n (InputError outside [c.min_n, c.max_n]); `case_index`
+// enters the streams so that two cases never share one.
+std::vector<CoverageRow> measure_coverage(const CoverageCase& c, int case_index, long n, long reps, std::uint64_t seed,
+                                          double nominal = 0.95);
+
+// The Wilson score interval of k successes in n trials.
+std::array<double, 2> wilson_interval(long k, long n, double level = 0.95);
+
+}  // namespace apibrm::theory

@@ -1,0 +1,57 @@
+// Coverage cases of `check capacity`'s interval (capacity.h): the Fourier kernel on the circle
+//   k(x, y) = 1 + Σ_{j=1}^{J} 2 j^{−b} cos(2π j (x − y)),  x ~ U[0, 1),  J = 300,
+// whose Mercer eigenvalues are 1 and j^{−b} (each twice), so the entropy exponent is α = 1/b.
+// The Gram matrix is built from the feature map (cos, sin of 2π j x), K = Φ W Φᵀ. The estimator is
+// the check's: a dense n × n eigenproblem and 50 half-sample refits, so n is at most 2000 here.
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "theory_checks/capacity.h"
+#include "theory_checks/coverage_cases.h"
+
+namespace apibrm::theory {
+
+namespace {
+
+constexpr int kTerms = 300;
+
+Matrix fourier_gram(const Vector& x, double b) {
+  const Index n = x.size();
+  Matrix phi(n, 2 * kTerms + 1);
+  Vector w(2 * kTerms + 1);
+  phi.col(0).setOnes();
+  w(0) = 1.0;
+  for (int j = 1; j <= kTerms; ++j) {
+    phi.col(2 * j - 1) = (2 * std::numbers::pi * j * x.array()).cos().matrix();
+    phi.col(2 * j) = (2 * std::numbers::pi * j * x.array()).sin().matrix();
+    w(2 * j - 1) = w(2 * j) = 2 * std::pow(j, -b);
+  }
+  return phi * w.asDiagonal() * phi.transpose();
+}
+
+CoverageCase fourier_case(double b) {
+  CoverageCase c;
+  c.estimator = "capacity";
+  c.name = "Fourier kernel b = " + std::to_string(static_cast<int>(b));
+  c.size_meaning = "points of the sample (a dense n x n eigenproblem)";
+  c.min_n = 200;
+  c.max_n = 2000;
+  c.parameters = {"alpha"};
+  c.truth = {1.0 / b};
+  c.replicate = [b](long n, double level, Rng& rng) {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    Vector x(n);
+    for (Index i = 0; i < n; ++i) x(i) = u(rng);
+    const Matrix K = fourier_gram(x, b);
+    const CapacityEstimate e = estimate_capacity(n, [&K](const std::vector<Index>& idx) { return Matrix(K(idx, idx)); }, 50, rng(), level);
+    return std::vector<IntervalDraw>{{e.fit.alpha, e.alpha_low, e.alpha_high}};
+  };
+  return c;
+}
+
+}  // namespace
+
+std::vector<CoverageCase> capacity_coverage_cases() { return {fourier_case(2.0), fourier_case(3.0)}; }
+
+}  // namespace apibrm::theory

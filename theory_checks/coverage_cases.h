@@ -1,0 +1,21 @@
+// The ground-truth cases of `apibrm check coverage` (theory_checks/coverage.h), one file each:
+//   mixing           coverage_mixing.cc: the calibration processes of mixing_calibration.h, exact β(a)
+//   residual         coverage_residual.cc: the chain walk's exact ‖Q̂ − T^π Q̂‖ under ν
+//   concentrability  coverage_concentrability.cc: exact c(m) on the chain walk
+//   capacity         coverage_capacity.cc: kernels with known Mercer spectra
+//   rate             coverage_rate.cc: a synthetic regression whose error decays as n^{−1} exactly
+#pragma once
+
+#include <vector>
+
+#include "theory_checks/coverage.h"
+
+namespace apibrm::theory {
+
+std::vector<CoverageCase> mixing_coverage_cases();
+std::vector<CoverageCase> residual_coverage_cases();
+std::vector<CoverageCase> concentrability_coverage_cases();
+std::vector<CoverageCase> capacity_coverage_cases();
+std::vector<CoverageCase> rate_coverage_cases();
+
+}  // namespace apibrm::theory
