@@ -50,10 +50,27 @@ std::string csv_row(const theory::CoverageRow& r) {
 std::string summary_row(const theory::CoverageRow& r) {
   char buf[240];
   const bool low = r.wilson_high < 0.93, high = r.wilson_low > 0.97;
-  std::snprintf(buf, sizeof buf, "  %-16s %-20s %-12s %8ld  %5.3f [%5.3f, %5.3f]  %-10.4g %-11.4g %s\n", r.estimator.c_str(), r.case_name.c_str(),
+  std::snprintf(buf, sizeof buf, "  %-16s %-28s %-12s %8ld  %5.3f [%5.3f, %5.3f]  %-10.4g %-11.4g %s\n", r.estimator.c_str(), r.case_name.c_str(),
                 r.parameter.c_str(), r.n, r.coverage, r.wilson_low, r.wilson_high, r.mean_width, r.mean_bias,
                 low ? "UNDER" : high ? "OVER" : "");
   return buf;
+}
+
+// "result: a of b rows in [0.93, 0.97]; under: estimator case (n), ..." from the manifest's rows.
+std::string result_line(const nlohmann::json& rows) {
+  long inside = 0;
+  std::vector<std::string> under;
+  for (const nlohmann::json& r : rows) {
+    const double c = r["coverage"].get<double>();
+    inside += c >= 0.93 && c <= 0.97;
+    const std::string name = r["estimator"].get<std::string>() + " " + r["case"].get<std::string>() + " (n = " + std::to_string(r["n"].get<long>()) + ")";
+    if (r["wilson"][1].get<double>() < 0.93 && (under.empty() || under.back() != name)) under.push_back(name);
+  }
+  std::string line = "  result: " + std::to_string(inside) + " of " + std::to_string(rows.size()) + " rows have a coverage in [0.93, 0.97]; ";
+  if (under.empty()) return line + "no interval under-covers\n";
+  line += "under-covering:";
+  for (const std::string& u : under) line += " " + u + (&u == &under.back() ? "" : ";");
+  return line + "\n";
 }
 
 int check_coverage(const Args& args) {
@@ -67,7 +84,7 @@ int check_coverage(const Args& args) {
   csv << "estimator,case,parameter,n,nominal,reps,truth,coverage,wilson_low,wilson_high,mean_width,mean_bias,failed\n";
   std::cout << "apibrm check coverage: " << reps << " replications per case and n, seed " << seed
             << "; coverage of the nominal 95% interval [its Wilson 95% interval]\n"
-            << "  estimator        case                 parameter           n  coverage               mean width mean bias\n";
+            << "  estimator        case                         parameter           n  coverage               mean width mean bias\n";
   nlohmann::json rows = nlohmann::json::array();
   for (const std::string& estimator : estimators) {
     const std::vector<theory::CoverageCase> cases = theory::coverage_cases(estimator);
@@ -94,7 +111,7 @@ int check_coverage(const Args& args) {
   manifest["seed"] = seed;
   manifest["options"] = {{"estimators", estimators}, {"n", sizes}, {"reps", reps}, {"case", only}};
   manifest["results"] = rows;
-  std::cout << "  UNDER / OVER: the Wilson interval lies wholly below 0.93 / above 0.97\n  wrote "
+  std::cout << "  UNDER / OVER: the Wilson interval lies wholly below 0.93 / above 0.97\n" << result_line(rows) << "  wrote "
             << write_check_folder(args, "coverage-seed" + std::to_string(seed), {{"coverage.csv", csv.str()}}, manifest) << "\n";
   return 0;
 }

@@ -146,8 +146,13 @@ add_test(NAME solver_tables COMMAND python3 ${PROJECT_SOURCE_DIR}/experiments/sc
          --results ${PROJECT_SOURCE_DIR}/docs/results/solvers --check ${PROJECT_SOURCE_DIR}/docs/RESULTS.md)
 add_test(NAME low_rank_agreement_tables COMMAND python3 ${PROJECT_SOURCE_DIR}/experiments/scripts/low_rank_agreement.py
          --results ${PROJECT_SOURCE_DIR}/docs/results/low_rank_agreement --check ${PROJECT_SOURCE_DIR}/docs/RESULTS.md)
+# README's and REFERENCE's coverage tables are the recorded study's (regenerate: coverage_table.py, README "Coverage").
+add_test(NAME coverage_tables COMMAND python3 ${PROJECT_SOURCE_DIR}/experiments/scripts/coverage_table.py
+         ${PROJECT_SOURCE_DIR}/docs/results/coverage/coverage_seed2.csv --check ${PROJECT_SOURCE_DIR}/README.md)
+add_test(NAME coverage_tables_detail COMMAND python3 ${PROJECT_SOURCE_DIR}/experiments/scripts/coverage_table.py
+         ${PROJECT_SOURCE_DIR}/docs/results/coverage/coverage_seed2.csv --detail --check ${PROJECT_SOURCE_DIR}/docs/REFERENCE.md)
 set_tests_properties(reference_docs docs_stand_alone results_tables sweep_tables sweep_tables_cases solver_tables low_rank_agreement_tables
-                     PROPERTIES LABELS unit)
+                     coverage_tables coverage_tables_detail PROPERTIES LABELS unit)
 
 # apibrm figures --quick: every figure drawn, valid, traced to its runs (tests/paper_figures_test.py);
 # with the Python that `apibrm figures` itself uses (the one with matplotlib, app/CMakeLists.txt).

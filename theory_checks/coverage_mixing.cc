@@ -1,6 +1,9 @@
-// Coverage cases of `check mixing`: the processes of mixing_calibration.h (three finite chains, the
-// plug-in estimator; two Gaussian AR(1), the histogram estimator), β(1..4) against the exact values,
-// with the estimator's defaults (MixingOptions) except max_lag = 4.
+// Coverage cases of `check mixing`: the processes of mixing_calibration.h, β(1..4) against the exact
+// values, with the estimator's defaults (MixingOptions: the chain interval) except max_lag = 4. The
+// three finite chains get the plug-in estimator; the two Gaussian AR(1) get the histogram estimator
+// twice: with the bins rule k = ⌊n^{1/4}⌋ (the default), and undersmoothed with k = ⌊n^{1/3}⌋
+// (`--bins`), where the discretisation's downward bias is smaller than the interval.
+#include <cmath>
 #include <random>
 
 #include "theory_checks/coverage_cases.h"
@@ -9,33 +12,43 @@
 
 namespace apibrm::theory {
 
-std::vector<CoverageCase> mixing_coverage_cases() {
-  constexpr int kLags = 4;
-  std::vector<CoverageCase> cases;
-  for (const CalibrationProcess& p : calibration_processes()) {
-    CoverageCase c;
-    c.estimator = "mixing";
-    c.name = p.name;
-    c.size_meaning = "steps of the path";
-    c.min_n = 1000;
-    const Vector exact = exact_beta(p, kLags);
-    for (int a = 1; a <= kLags; ++a) {
-      c.parameters.push_back("beta(" + std::to_string(a) + ")");
-      c.truth.push_back(exact(a - 1));
-    }
-    c.replicate = [p](long n, double level, Rng& rng) {
-      const Matrix path = simulate_path(p, n, rng);
-      MixingOptions o;
-      o.max_lag = kLags;
-      o.level = level;
-      o.seed = rng();
-      const MixingEstimate e = estimate_mixing(path, o);
-      std::vector<IntervalDraw> d;
-      for (int a = 0; a < kLags; ++a) d.push_back({e.beta(a), e.ci_low(a), e.ci_high(a)});
-      return d;
-    };
-    cases.push_back(std::move(c));
+namespace {
+
+constexpr int kLags = 4;
+
+CoverageCase mixing_case(const CalibrationProcess& p, bool undersmoothed) {
+  CoverageCase c;
+  c.estimator = "mixing";
+  c.name = p.name + (undersmoothed ? " (bins n^1/3)" : "");
+  c.size_meaning = "steps of the path";
+  c.min_n = 1000;
+  const Vector exact = exact_beta(p, kLags);
+  for (int a = 1; a <= kLags; ++a) {
+    c.parameters.push_back("beta(" + std::to_string(a) + ")");
+    c.truth.push_back(exact(a - 1));
   }
+  c.replicate = [p, undersmoothed](long n, double level, Rng& rng) {
+    const Matrix path = simulate_path(p, n, rng);
+    MixingOptions o;
+    o.max_lag = kLags;
+    o.level = level;
+    o.seed = rng();
+    if (undersmoothed) o.bins = static_cast<int>(std::floor(std::cbrt(static_cast<double>(n)) + 1e-9));
+    const MixingEstimate e = estimate_mixing(path, o);
+    std::vector<IntervalDraw> d;
+    for (int a = 0; a < kLags; ++a) d.push_back({e.beta(a), e.ci_low(a), e.ci_high(a)});
+    return d;
+  };
+  return c;
+}
+
+}  // namespace
+
+std::vector<CoverageCase> mixing_coverage_cases() {
+  std::vector<CoverageCase> cases;
+  for (const CalibrationProcess& p : calibration_processes()) cases.push_back(mixing_case(p, false));
+  for (const CalibrationProcess& p : calibration_processes())
+    if (p.P.size() == 0) cases.push_back(mixing_case(p, true));
   return cases;
 }
 

@@ -282,7 +282,7 @@ void intervals_of(const std::vector<Vector>& bbs, const Vector& world, const Mix
 }
 
 void bootstrap_intervals(const std::vector<long>& ids, long num_ids, long n, const MixingOptions& o, MixingEstimate& est) {
-  if (o.interval == MixingInterval::chain && est.finite && num_ids <= kMaxChainStates) {
+  if (o.interval == MixingInterval::chain && num_ids <= kMaxChainStates) {
     if (const FittedChain c = fit_block_chain(ids, num_ids, n, o.memory); c.P.size() > 0) {
       const Vector exact = exact_beta_finite_chain(c.P, o.max_lag + o.memory - 1).tail(o.max_lag);
       est.interval = "chain";

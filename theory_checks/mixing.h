@@ -37,10 +37,12 @@ double tv_normals(double m1, double s1, double m2, double s2);
 // The bootstrap interval of β̂(a) (docs/DEVIATIONS.md T9):
 //   percentile  the 2.5 / 97.5 % quantiles q_lo, q_hi of the moving-block replicates β̂*;
 //   basic       the bias-corrected [β̂ − (q_hi − β̂), β̂ − (q_lo − β̂)] of the same replicates;
-//   chain       on a finite path, the parametric bootstrap from the fitted chain of the memory-d blocks
-//               (at most 256 of them): replicates β̂* of paths drawn from P̂, and the interval
-//               [β̂ − (q_hi − β_P̂), β̂ − (q_lo − β_P̂)] with β_P̂ the fitted chain's exact β; the
-//               plug-in's upward bias is in β̂* − β_P̂ and is removed. Elsewhere it is `basic`.
+//   chain       the parametric bootstrap from the fitted chain of the memory-d blocks of the symbols
+//               (the path's values, or its bins; at most 256 blocks): replicates β̂* of paths drawn
+//               from P̂, and the interval [β̂ − (q_hi − β_P̂), β̂ − (q_lo − β_P̂)] with β_P̂ the fitted
+//               chain's exact β; the plug-in's upward bias is in β̂* − β_P̂ and is removed. With more
+//               than 256 blocks it is `basic`. On binned paths the interval is for the β of the
+//               discretised path, which is below the path's own β (coverage: `check coverage`).
 // The bounds are clipped at 0.
 enum class MixingInterval { percentile, basic, chain };
 MixingInterval parse_mixing_interval(const std::string& s);  // ConfigError naming --interval

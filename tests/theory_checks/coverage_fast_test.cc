@@ -1,4 +1,4 @@
-// The fast coverage check (issue 27): 200 replications at n = 10⁴ of the cheapest ground-truth case
+// The fast coverage check: 200 replications at n = 10⁴ of the cheapest ground-truth case
 // of every estimator whose interval is documented to cover (README "Coverage of the intervals"); a
 // coverage below 0.90 fails. Fixed seeds, so the numbers are the same on every machine. The
 // capacity interval is documented not to cover (its window bias exceeds its width): the test pins

@@ -36,6 +36,7 @@ TEST(Coverage, EveryEstimatorHasCasesWithTruths) {
     ASSERT_FALSE(cases.empty()) << e;
     for (const CoverageCase& c : cases) {
       EXPECT_EQ(c.parameters.size(), c.truth.size()) << c.name;
+      EXPECT_EQ(c.name.find_first_of(",\"\n"), std::string::npos) << c.name;  // a plain CSV cell
       for (double t : c.truth) EXPECT_TRUE(std::isfinite(t)) << c.name;
     }
   }

@@ -1,0 +1,90 @@
+#!/usr/bin/python3
+"""The coverage tables of README ("Coverage of the intervals") and docs/REFERENCE.md from a
+coverage.csv of `apibrm check coverage`.
+
+The summary table has one row per interval (cases grouped) and one column per n: the lowest and
+the highest coverage over the group's cases and parameters, then (a, b/c): of the c (case, parameter)
+rows, a have a coverage in [0.93, 0.97] and b a Wilson interval that meets [0.93, 0.97] (with 200
+replications an interval of exact coverage 0.95 has a measured coverage in the band only about 82 %
+of the time). --detail prints every row of the file instead.
+
+usage: coverage_table.py coverage.csv [--detail] [--check FILE]
+  --check FILE: exit 1 unless FILE (README.md, or docs/REFERENCE.md with --detail) holds the table as printed.
+"""
+import argparse
+import csv
+import sys
+
+# (label, estimator, case predicate): the summary rows, in order.
+GROUPS = [
+    ("β-mixing, finite chains (plug-in, chain bootstrap)", "mixing", lambda c: "chain" in c or "ring" in c),
+    ("β-mixing, AR(1), bins ⌊n^{1/4}⌋ (histogram, chain bootstrap)", "mixing", lambda c: "AR(1)" in c and "bins" not in c),
+    ("β-mixing, AR(1), bins ⌊n^{1/3}⌋ (undersmoothed)", "mixing", lambda c: "AR(1)" in c and "bins" in c),
+    ("‖BR‖²₂,ν and ‖BR‖₂,ν, chain walk Q̂₁ (normal)", "residual", lambda c: True),
+    ("c(m), chain walk, m = 0, 1, 2, 5 (basic bootstrap)", "concentrability", lambda c: True),
+    ("α, Fourier kernels b = 2, 3 (half-sample)", "capacity", lambda c: True),
+    ("log-log slope, known exponent −1 (studentised)", "rate", lambda c: True),
+]
+
+
+def exponent(n):
+    return {1000: "10³", 10000: "10⁴", 100000: "10⁵", 1000000: "10⁶"}.get(n, str(n))
+
+
+def summary(rows):
+    sizes = sorted({int(r["n"]) for r in rows})
+    out = ["| interval | " + " | ".join("n = " + exponent(n) for n in sizes) + " |", "|---" * (len(sizes) + 1) + "|"]
+    for label, estimator, pick in GROUPS:
+        cells = []
+        for n in sizes:
+            group = [r for r in rows if r["estimator"] == estimator and pick(r["case"]) and int(r["n"]) == n]
+            if not group:
+                cells.append("n/a")
+                continue
+            cov = [float(r["coverage"]) for r in group]
+            inside = sum(0.93 <= c <= 0.97 for c in cov)
+            meets = sum(float(r["wilson_low"]) <= 0.97 and float(r["wilson_high"]) >= 0.93 for r in group)
+            span = f"{min(cov):.3f}" if min(cov) == max(cov) else f"{min(cov):.3f}-{max(cov):.3f}"
+            cells.append(f"{span} ({inside}, {meets}/{len(cov)})")
+        out.append(f"| {label} | " + " | ".join(cells) + " |")
+    return out
+
+
+def detail(rows):
+    out = ["| estimator | case | parameter | n | truth | coverage [Wilson 95 %] | mean width | mean bias |", "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        out.append(f"| {r['estimator']} | {r['case']} | {r['parameter']} | {exponent(int(r['n']))} | {float(r['truth']):.4g} | "
+                   f"{float(r['coverage']):.3f} [{float(r['wilson_low']):.3f}, {float(r['wilson_high']):.3f}] | "
+                   f"{float(r['mean_width']):.3g} | {float(r['mean_bias']):.3g} |")
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("csv")
+    ap.add_argument("--detail", action="store_true")
+    ap.add_argument("--check", metavar="FILE")
+    a = ap.parse_args()
+    try:
+        with open(a.csv, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except OSError as e:
+        print(f"coverage_table.py: {a.csv}: {e.strerror}", file=sys.stderr)
+        return 2
+    if not rows or "coverage" not in rows[0]:
+        print(f"coverage_table.py: {a.csv}: not a coverage.csv of 'apibrm check coverage'", file=sys.stderr)
+        return 2
+    table = "\n".join(detail(rows) if a.detail else summary(rows))
+    if a.check:
+        with open(a.check) as f:
+            if table not in f.read():
+                print(f"coverage_table.py: {a.check} does not hold the table of {a.csv} (regenerate it with this script)", file=sys.stderr)
+                return 1
+        print(f"coverage_table.py: {a.check} holds the table of {a.csv}")
+        return 0
+    print(table)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
