@@ -151,8 +151,10 @@ add_test(NAME coverage_tables COMMAND python3 ${PROJECT_SOURCE_DIR}/experiments/
          ${PROJECT_SOURCE_DIR}/docs/results/coverage/coverage_seed2.csv --check ${PROJECT_SOURCE_DIR}/README.md)
 add_test(NAME coverage_tables_detail COMMAND python3 ${PROJECT_SOURCE_DIR}/experiments/scripts/coverage_table.py
          ${PROJECT_SOURCE_DIR}/docs/results/coverage/coverage_seed2.csv --detail --check ${PROJECT_SOURCE_DIR}/docs/REFERENCE.md)
+add_test(NAME coverage_tables_1000 COMMAND python3 ${PROJECT_SOURCE_DIR}/experiments/scripts/coverage_table.py
+         ${PROJECT_SOURCE_DIR}/docs/results/coverage/coverage_seed3_reps1000.csv --detail --check ${PROJECT_SOURCE_DIR}/docs/REFERENCE.md)
 set_tests_properties(reference_docs docs_stand_alone results_tables sweep_tables sweep_tables_cases solver_tables low_rank_agreement_tables
-                     coverage_tables coverage_tables_detail PROPERTIES LABELS unit)
+                     coverage_tables coverage_tables_detail coverage_tables_1000 PROPERTIES LABELS unit)
 
 # apibrm figures --quick: every figure drawn, valid, traced to its runs (tests/paper_figures_test.py);
 # with the Python that `apibrm figures` itself uses (the one with matplotlib, app/CMakeLists.txt).
