@@ -23,7 +23,7 @@ def draw(runs, figure):
         lags = [t["lag"][i] for i in rows]
         exact, est = [t["beta_exact"][i] for i in rows], [t["beta_hat"][i] for i in rows]
         ax.plot(lags, exact, "k--", marker="s", ms=4, label="exact β(a)")
-        # The bootstrap percentile interval need not contain the estimate: drawn from ci_low to ci_high.
+        # The interval is check mixing's default (the chain bootstrap, bias-corrected): drawn from ci_low to ci_high.
         ax.vlines(lags, [t["ci_low"][i] for i in rows], [t["ci_high"][i] for i in rows], color="#c8443a", lw=2, alpha=0.5,
                   label="95 % bootstrap interval")
         ax.plot(lags, est, "o", color="#c8443a", label=f"estimate ({t['estimator'][rows[0]]})")
