@@ -53,18 +53,6 @@ std::shared_ptr<const Policy> policy_of(const std::string& name, const Config& c
   return std::make_shared<GreedyPolicy>(offline_api_brm(data, *setup.map, *setup.kernel, domain.discount(), options).q, na);
 }
 
-// ν: nu_samples transitions of the uniform behaviour, as (φ(s), a).
-theory::StateActionSample nu_sample(const Domain& domain, long nu_samples, int steps, Rng& rng) {
-  theory::StateActionSample nu;
-  const Dataset d = collect_transitions(domain, UniformPolicy(domain.num_actions()), nu_samples, steps, rng);
-  nu.features.resize(nu_samples, domain.feature_dim());
-  for (size_t t = 0; t < d.size(); ++t) {
-    nu.features.row(static_cast<Index>(t)) = domain.features(d[t].state).transpose();
-    nu.actions.push_back(d[t].action);
-  }
-  return nu;
-}
-
 // --model: π = greedy(saved Q̂) instead of re-learning it; ConfigError for a model of another domain.
 std::optional<experiments::SavedQ> model_of(const Args& args, const Config& config) {
   if (!args.given("--model")) return std::nullopt;
@@ -106,7 +94,7 @@ int check_concentrability(const Args& args) {
   const std::shared_ptr<const Policy> pi =
       model ? std::make_shared<GreedyPolicy>(model->q, domain.num_actions()) : policy_of(policy_name, config, setup);
   Rng nu_rng(static_cast<std::uint64_t>(setup.seed) * 7919ULL + 29), mu_rng(static_cast<std::uint64_t>(setup.seed) * 7919ULL + 31);
-  const theory::StateActionSample nu = nu_sample(domain, nu_samples, static_cast<int>(config.integer("sampling.steps")), nu_rng);
+  const theory::StateActionSample nu = theory::uniform_transition_sample(domain, nu_samples, static_cast<int>(config.integer("sampling.steps")), nu_rng);
   const std::vector<theory::StateActionSample> mus = theory::propagate_distribution(domain, *pi, static_cast<int>(m_max), trajectories, mu_rng);
   std::ostringstream csv, summary;
   csv << "m,bins,cells,c_hat,c_low,c_high,uncovered_mass,mass\n";

@@ -8,6 +8,7 @@
 #include "core/text.h"
 #include "theory_checks/coverage.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -24,7 +25,9 @@ std::vector<std::string> estimators_of(const std::string& text) {
   if (text == "all") return known;
   std::vector<std::string> out = split(text, ',');
   if (out.empty()) throw ConfigError("--estimator: give an estimator (mixing, residual, concentrability, capacity, rate) or all");
-  for (const std::string& e : out) theory::coverage_cases(e);  // ConfigError for an unknown one
+  for (const std::string& e : out)
+    if (std::find(known.begin(), known.end(), e) == known.end())
+      throw ConfigError("--estimator " + e + ": unknown (mixing, residual, concentrability, capacity or rate)");
   return out;
 }
 
@@ -80,6 +83,7 @@ int check_coverage(const Args& args) {
   require(reps >= 1 && reps <= 1000000, "--reps", static_cast<double>(reps), "in [1, 1e6]");
   const std::uint64_t seed = static_cast<std::uint64_t>(args.integer("--seed"));
   const std::string only = args.text("--case");
+  const theory::CoverageIntervals intervals = theory::parse_coverage_intervals(args.text("--intervals"));
   std::ostringstream csv;
   csv << "estimator,case,parameter,n,nominal,reps,truth,coverage,wilson_low,wilson_high,mean_width,mean_bias,failed\n";
   std::cout << "apibrm check coverage: " << reps << " replications per case and n, seed " << seed
@@ -87,7 +91,7 @@ int check_coverage(const Args& args) {
             << "  estimator        case                         parameter           n  coverage               mean width mean bias\n";
   nlohmann::json rows = nlohmann::json::array();
   for (const std::string& estimator : estimators) {
-    const std::vector<theory::CoverageCase> cases = theory::coverage_cases(estimator);
+    const std::vector<theory::CoverageCase> cases = theory::coverage_cases(estimator, intervals);
     for (size_t k = 0; k < cases.size(); ++k) {
       if (!only.empty() && cases[k].name != only) continue;
       for (long n : sizes) {
@@ -109,7 +113,7 @@ int check_coverage(const Args& args) {
   if (rows.empty()) throw ConfigError("--n " + args.text("--n") + ": no case of " + args.text("--estimator") + " is defined at these sizes");
   nlohmann::json manifest = check_manifest("coverage");
   manifest["seed"] = seed;
-  manifest["options"] = {{"estimators", estimators}, {"n", sizes}, {"reps", reps}, {"case", only}};
+  manifest["options"] = {{"estimators", estimators}, {"n", sizes}, {"reps", reps}, {"case", only}, {"intervals", args.text("--intervals")}};
   manifest["results"] = rows;
   std::cout << "  UNDER / OVER: the Wilson interval lies wholly below 0.93 / above 0.97\n" << result_line(rows) << "  wrote "
             << write_check_folder(args, "coverage-seed" + std::to_string(seed), {{"coverage.csv", csv.str()}}, manifest) << "\n";
@@ -124,6 +128,8 @@ const RegisterCommand registered({
      {"--n", "N,N,...", "10000", "sample sizes (steps of a path, points, transitions: see the case)"},
      {"--reps", "R", "200", "independent replications per case and n"},
      {"--case", "NAME", "", "only the case of this name (e.g. '2-state chain')"},
+     {"--intervals", "shipped|percentile", "shipped",
+      "shipped: the checks' own intervals; percentile: the percentile bootstrap instead (mixing, concentrability, rate), to compare"},
      {"--seed", "N", "1", "the seed of the replications' streams"},
      out_flag("runs/coverage-seed<N>"), overwrite_flag(), threads_flag()},
     "For every estimator, ground-truth case and n: R replications, each a fresh sample and its 95% interval; the "

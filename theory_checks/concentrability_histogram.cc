@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/rl/sampling.h"
 #include "theory_checks/quantile.h"
 
 namespace apibrm::theory {
@@ -89,18 +90,23 @@ std::vector<long> cell_index(const StateActionSample& x, const CellHistogram& ce
   return out;
 }
 
-// ĉ from the counts of a μ and a ν resample (the estimator of histogram_concentrability).
-double c_of_counts(const std::vector<double>& mu, const std::vector<double>& nu, double N, double mass, double nu_total) {
+// ĉ from per-cell counts of μ and ν (the estimator of histogram_concentrability, μ(A)² estimated
+// without bias), or with `plug_in` the c of the empirical law itself (μ(A)² = (mass N_j/N)²).
+double c_of_counts(const std::vector<double>& mu, const std::vector<double>& nu, double N, double mass, double nu_total, bool plug_in = false) {
   double c2 = 0;
-  for (size_t j = 0; j < mu.size(); ++j)
-    if (nu[j] > 0 && mu[j] > 1) c2 += mass * mass * mu[j] * (mu[j] - 1) / (N * (N - 1)) / (nu[j] / nu_total);
+  for (size_t j = 0; j < mu.size(); ++j) {
+    if (!(nu[j] > 0)) continue;
+    if (plug_in) c2 += std::pow(mass * mu[j] / N, 2) / (nu[j] / nu_total);
+    else if (mu[j] > 1) c2 += mass * mass * mu[j] * (mu[j] - 1) / (N * (N - 1)) / (nu[j] / nu_total);
+  }
   return std::sqrt(c2);
 }
 
 }  // namespace
 
 std::array<double, 2> histogram_concentrability_interval(const StateActionSample& mu, const StateActionSample& nu, const CellHistogram& cells,
-                                                         long nu_block, int replicates, std::uint64_t seed, double level) {
+                                                         long nu_block, int replicates, std::uint64_t seed, double level,
+                                                         ConcentrabilityInterval kind) {
   require(nu_block >= 1, "nu_block", static_cast<double>(nu_block), ">= 1");
   require(level > 0 && level < 1, "level", level, "in (0, 1)");
   const long N = static_cast<long>(mu.features.rows()), M = static_cast<long>(nu.features.rows());
@@ -123,6 +129,8 @@ std::array<double, 2> histogram_concentrability_interval(const StateActionSample
     }
     cs.push_back(c_of_counts(mu_n, nu_n, static_cast<double>(N), mu.mass, static_cast<double>(M) / nu.mass));
   }
+  const double q_lo = quantile(cs, 0.5 * (1 - level)), q_hi = quantile(cs, 0.5 + 0.5 * level);
+  if (kind == ConcentrabilityInterval::percentile) return {q_lo, q_hi};
   // The basic interval: ĉ − c has the law of ĉ* − c_world, c_world the c of the resampled law
   // (μ̂(A_j) = mass · N_j/N, ν̂(A_j) its frequency).
   std::vector<double> mu_all(ids.size(), 0.0), nu_all(ids.size(), 0.0);
@@ -130,15 +138,21 @@ std::array<double, 2> histogram_concentrability_interval(const StateActionSample
     if (j >= 0) mu_all[static_cast<size_t>(j)] += 1;
   for (long j : nu_cell)
     if (j >= 0) nu_all[static_cast<size_t>(j)] += 1;
-  double world2 = 0, c2 = 0;
-  for (size_t j = 0; j < ids.size(); ++j)
-    if (nu_all[j] > 0) {
-      const double share = static_cast<double>(M) / nu.mass;
-      world2 += std::pow(mu.mass * mu_all[j] / static_cast<double>(N), 2) / (nu_all[j] / share);
-      if (mu_all[j] > 1) c2 += mu.mass * mu.mass * mu_all[j] * (mu_all[j] - 1) / (static_cast<double>(N) * (N - 1)) / (nu_all[j] / share);
-    }
-  const double c = std::sqrt(c2), world = std::sqrt(world2);
-  return {std::max(0.0, c - (quantile(cs, 0.5 + 0.5 * level) - world)), std::max(0.0, c - (quantile(cs, 0.5 * (1 - level)) - world))};
+  const double share = static_cast<double>(M) / nu.mass;
+  const double c = c_of_counts(mu_all, nu_all, static_cast<double>(N), mu.mass, share),
+               world = c_of_counts(mu_all, nu_all, static_cast<double>(N), mu.mass, share, true);
+  return {std::max(0.0, c - (q_hi - world)), std::max(0.0, c - (q_lo - world))};
+}
+
+StateActionSample uniform_transition_sample(const Domain& domain, long n, int steps, Rng& rng) {
+  StateActionSample nu;
+  const Dataset d = collect_transitions(domain, UniformPolicy(domain.num_actions()), n, steps, rng);
+  nu.features.resize(static_cast<Index>(d.size()), domain.feature_dim());
+  for (size_t t = 0; t < d.size(); ++t) {
+    nu.features.row(static_cast<Index>(t)) = domain.features(d[t].state).transpose();
+    nu.actions.push_back(d[t].action);
+  }
+  return nu;
 }
 
 std::vector<StateActionSample> propagate_distribution(const Domain& domain, const Policy& pi, int m_max, long trajectories, Rng& rng) {

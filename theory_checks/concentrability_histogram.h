@@ -67,9 +67,16 @@ HistogramConcentrability histogram_concentrability(const StateActionSample& mu, 
 // [ĉ − (q_hi − c_w), ĉ − (q_lo − c_w)], with q the quantiles of ĉ* and c_w the c of the law the
 // resamples are drawn from (μ̂(A_j) = mass N_j/N, ν̂(A_j) the frequency): the bootstrap's upward
 // bias (of the squared frequencies and of 1/ν̂) is removed. Clipped at 0; {NaN, NaN} when
-// replicates is 0.
+// replicates is 0. `percentile`: the quantiles [q_lo, q_hi] themselves (for comparison, `check coverage
+// --intervals percentile`).
+enum class ConcentrabilityInterval { basic, percentile };
 std::array<double, 2> histogram_concentrability_interval(const StateActionSample& mu, const StateActionSample& nu, const CellHistogram& cells,
-                                                         long nu_block, int replicates, std::uint64_t seed, double level = 0.95);
+                                                         long nu_block, int replicates, std::uint64_t seed, double level = 0.95,
+                                                         ConcentrabilityInterval kind = ConcentrabilityInterval::basic);
+
+// ν as `check concentrability` samples it: n transitions of the uniform behaviour in episodes of
+// `steps` (collect_transitions), as (φ(s), a).
+StateActionSample uniform_transition_sample(const Domain& domain, long n, int steps, Rng& rng);
 
 // μ_0..μ_{m_max} of `trajectories` runs of pi from the domain's initial states.
 std::vector<StateActionSample> propagate_distribution(const Domain& domain, const Policy& pi, int m_max, long trajectories, Rng& rng);

@@ -13,12 +13,19 @@ namespace apibrm::theory {
 
 std::vector<std::string> coverage_estimators() { return {"mixing", "residual", "concentrability", "capacity", "rate"}; }
 
-std::vector<CoverageCase> coverage_cases(const std::string& estimator) {
-  if (estimator == "mixing") return mixing_coverage_cases();
+CoverageIntervals parse_coverage_intervals(const std::string& s) {
+  if (s == "shipped") return CoverageIntervals::shipped;
+  if (s == "percentile") return CoverageIntervals::percentile;
+  throw ConfigError("--intervals " + s + ": must be shipped or percentile");
+}
+
+std::vector<CoverageCase> coverage_cases(const std::string& estimator, CoverageIntervals intervals) {
+  const bool percentile = intervals == CoverageIntervals::percentile;
+  if (estimator == "mixing") return mixing_coverage_cases(percentile);
   if (estimator == "residual") return residual_coverage_cases();
-  if (estimator == "concentrability") return concentrability_coverage_cases();
+  if (estimator == "concentrability") return concentrability_coverage_cases(percentile);
   if (estimator == "capacity") return capacity_coverage_cases();
-  if (estimator == "rate") return rate_coverage_cases();
+  if (estimator == "rate") return rate_coverage_cases(percentile);
   throw ConfigError("--estimator " + estimator + ": unknown (mixing, residual, concentrability, capacity or rate)");
 }
 

@@ -44,8 +44,14 @@ struct CoverageRow {
 
 // The estimators `check coverage` knows, in order.
 std::vector<std::string> coverage_estimators();
+// The intervals the cases use: the checks' own (`shipped`), or the percentile bootstrap in place of
+// each bootstrap interval with an alternative (check mixing, check concentrability, the rate slope;
+// the residual's and the capacity's are unchanged): the earlier intervals, to compare with
+// (docs/DEVIATIONS.md T9-T11).
+enum class CoverageIntervals { shipped, percentile };
+CoverageIntervals parse_coverage_intervals(const std::string& s);  // ConfigError naming --intervals
 // The ground-truth cases of one estimator (ConfigError naming --estimator for an unknown one).
-std::vector<CoverageCase> coverage_cases(const std::string& estimator);
+std::vector<CoverageCase> coverage_cases(const std::string& estimator, CoverageIntervals intervals = CoverageIntervals::shipped);
 
 // `reps` replications of `c` at size n (InputError outside [c.min_n, c.max_n]); `case_index`
 // enters the streams so that two cases never share one.

@@ -12,10 +12,11 @@
 
 namespace apibrm::theory {
 
-std::vector<CoverageCase> mixing_coverage_cases();
+// percentile: the percentile bootstrap in place of the check's interval (CoverageIntervals).
+std::vector<CoverageCase> mixing_coverage_cases(bool percentile = false);
 std::vector<CoverageCase> residual_coverage_cases();
-std::vector<CoverageCase> concentrability_coverage_cases();
+std::vector<CoverageCase> concentrability_coverage_cases(bool percentile = false);
 std::vector<CoverageCase> capacity_coverage_cases();
-std::vector<CoverageCase> rate_coverage_cases();
+std::vector<CoverageCase> rate_coverage_cases(bool percentile = false);
 
 }  // namespace apibrm::theory

@@ -48,7 +48,7 @@ Vector episode_law(const ChainCase& w) {
   return sum.transpose() / w.steps;
 }
 
-CoverageCase concentrability_case(std::shared_ptr<const ChainCase> w, const std::string& name, const TabularPolicy& pi) {
+CoverageCase concentrability_case(std::shared_ptr<const ChainCase> w, const std::string& name, const TabularPolicy& pi, bool percentile) {
   CoverageCase c;
   c.estimator = "concentrability";
   c.name = name;
@@ -59,22 +59,17 @@ CoverageCase concentrability_case(std::shared_ptr<const ChainCase> w, const std:
     c.parameters.push_back("c(" + std::to_string(m) + ")");
     c.truth.push_back(concentrability_c1(w->mdp, rho, nu, pi, pi, 0, m));
   }
-  c.replicate = [w, pi](long n, double level, Rng& rng) {
+  const auto kind = percentile ? ConcentrabilityInterval::percentile : ConcentrabilityInterval::basic;
+  c.replicate = [w, pi, kind](long n, double level, Rng& rng) {
     const Domain& domain = *w->setup.domain;
     const TablePolicy policy(domain, pi);
-    StateActionSample nu;
-    const Dataset d = collect_transitions(domain, UniformPolicy(domain.num_actions()), n, w->steps, rng);
-    nu.features.resize(n, domain.feature_dim());
-    for (size_t t = 0; t < d.size(); ++t) {
-      nu.features.row(static_cast<Index>(t)) = domain.features(d[t].state).transpose();
-      nu.actions.push_back(d[t].action);
-    }
+    const StateActionSample nu = uniform_transition_sample(domain, n, w->steps, rng);
     const CellHistogram cells(nu, static_cast<int>(w->mdp.num_states()));
     const std::vector<StateActionSample> mus = propagate_distribution(domain, policy, kSteps[3], n, rng);
     std::vector<IntervalDraw> out;
     for (int m : kSteps) {
       const StateActionSample& mu = mus[static_cast<size_t>(m)];
-      const auto ci = histogram_concentrability_interval(mu, nu, cells, w->steps, 200, rng(), level);
+      const auto ci = histogram_concentrability_interval(mu, nu, cells, w->steps, 200, rng(), level, kind);
       out.push_back({histogram_concentrability(mu, cells).c, ci[0], ci[1]});
     }
     return out;
@@ -84,7 +79,7 @@ CoverageCase concentrability_case(std::shared_ptr<const ChainCase> w, const std:
 
 }  // namespace
 
-std::vector<CoverageCase> concentrability_coverage_cases() {
+std::vector<CoverageCase> concentrability_coverage_cases(bool percentile) {
   Config config = Config::defaults();
   config.set("domain.initial_state=1");
   Setup setup = make_setup(config);
@@ -93,7 +88,8 @@ std::vector<CoverageCase> concentrability_coverage_cases() {
   const int na = mdp.num_actions();
   const TabularPolicy uniform = TabularPolicy::Constant(mdp.num_states(), na, 1.0 / na);
   const TabularPolicy optimal = TabularMdp::to_stochastic(mdp.policy_iteration().policy, na);
-  return {concentrability_case(w, "chain walk uniform pi", uniform), concentrability_case(w, "chain walk optimal pi", optimal)};
+  return {concentrability_case(w, "chain walk uniform pi", uniform, percentile),
+          concentrability_case(w, "chain walk optimal pi", optimal, percentile)};
 }
 
 }  // namespace apibrm::theory

@@ -16,7 +16,7 @@ namespace {
 
 constexpr int kLags = 4;
 
-CoverageCase mixing_case(const CalibrationProcess& p, bool undersmoothed) {
+CoverageCase mixing_case(const CalibrationProcess& p, bool undersmoothed, bool percentile) {
   CoverageCase c;
   c.estimator = "mixing";
   c.name = p.name + (undersmoothed ? " (bins n^1/3)" : "");
@@ -27,12 +27,13 @@ CoverageCase mixing_case(const CalibrationProcess& p, bool undersmoothed) {
     c.parameters.push_back("beta(" + std::to_string(a) + ")");
     c.truth.push_back(exact(a - 1));
   }
-  c.replicate = [p, undersmoothed](long n, double level, Rng& rng) {
+  c.replicate = [p, undersmoothed, percentile](long n, double level, Rng& rng) {
     const Matrix path = simulate_path(p, n, rng);
     MixingOptions o;
     o.max_lag = kLags;
     o.level = level;
     o.seed = rng();
+    if (percentile) o.interval = MixingInterval::percentile;
     if (undersmoothed) o.bins = static_cast<int>(std::floor(std::cbrt(static_cast<double>(n)) + 1e-9));
     const MixingEstimate e = estimate_mixing(path, o);
     std::vector<IntervalDraw> d;
@@ -44,11 +45,11 @@ CoverageCase mixing_case(const CalibrationProcess& p, bool undersmoothed) {
 
 }  // namespace
 
-std::vector<CoverageCase> mixing_coverage_cases() {
+std::vector<CoverageCase> mixing_coverage_cases(bool percentile) {
   std::vector<CoverageCase> cases;
-  for (const CalibrationProcess& p : calibration_processes()) cases.push_back(mixing_case(p, false));
+  for (const CalibrationProcess& p : calibration_processes()) cases.push_back(mixing_case(p, false, percentile));
   for (const CalibrationProcess& p : calibration_processes())
-    if (p.P.size() == 0) cases.push_back(mixing_case(p, true));
+    if (p.P.size() == 0) cases.push_back(mixing_case(p, true, percentile));
   return cases;
 }
 

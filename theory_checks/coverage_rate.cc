@@ -12,7 +12,7 @@
 
 namespace apibrm::theory {
 
-std::vector<CoverageCase> rate_coverage_cases() {
+std::vector<CoverageCase> rate_coverage_cases(bool percentile) {
   constexpr int kSizes = 7, kReps = 10, kBootstrap = 1000;
   CoverageCase c;
   c.estimator = "rate";
@@ -21,7 +21,7 @@ std::vector<CoverageCase> rate_coverage_cases() {
   c.min_n = 640;
   c.parameters = {"slope"};
   c.truth = {-1.0};
-  c.replicate = [](long n, double, Rng& rng) {
+  c.replicate = [percentile](long n, double, Rng& rng) {
     std::vector<double> ns;
     std::vector<std::vector<double>> errors;
     std::normal_distribution<double> g(0.0, 1.0);
@@ -34,7 +34,7 @@ std::vector<CoverageCase> rate_coverage_cases() {
       }
       errors.push_back(e);
     }
-    const auto fit = bootstrap_slope(ns, errors, 0.0, kBootstrap, rng);
+    const auto fit = bootstrap_slope(ns, errors, 0.0, kBootstrap, rng, percentile ? SlopeInterval::percentile : SlopeInterval::studentised);
     return std::vector<IntervalDraw>{{fit[0], fit[1], fit[2]}};
   };
   return {c};

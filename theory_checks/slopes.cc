@@ -55,7 +55,7 @@ std::array<double, 2> slope_and_se(const std::vector<double>& ns, const std::vec
 }  // namespace
 
 std::array<double, 3> bootstrap_slope(const std::vector<double>& ns, const std::vector<std::vector<double>>& per_n, double n0,
-                                      long bootstrap, Rng& rng) {
+                                      long bootstrap, Rng& rng, SlopeInterval kind) {
   const auto [slope, se] = slope_and_se(ns, per_n, n0);
   std::vector<double> t, plain;
   for (long b = 0; b < bootstrap; ++b) {
@@ -71,7 +71,7 @@ std::array<double, 3> bootstrap_slope(const std::vector<double>& ns, const std::
   }
   if (plain.empty()) return {slope, std::nan(""), std::nan("")};
   // The studentised interval where every replicate has a standard error; else the percentile one.
-  if (se > 0 && t.size() == plain.size()) {
+  if (kind == SlopeInterval::studentised && se > 0 && t.size() == plain.size()) {
     return {slope, slope - quantile(t, 0.975) * se, slope - quantile(t, 0.025) * se};
   }
   return {slope, quantile(plain, 0.025), quantile(plain, 0.975)};

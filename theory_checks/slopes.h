@@ -17,8 +17,10 @@ double loglog_slope(const std::vector<double>& n, const std::vector<double>& y, 
 // ŝ − t*_{0.025} se], with se the delta-method standard error of the slope (se² = Σ_k w_k² s_k² /
 // (r_k mean_k²), w_k the least-squares weights of log n_k) and t* = (ŝ* − ŝ)/se* over the
 // replicates; the percentile interval where a standard error is 0 or undefined (one repetition per
-// n). NaN bounds when bootstrap is 0.
+// n). NaN bounds when bootstrap is 0. `percentile`: the 2.5 / 97.5 % quantiles of the replicates'
+// slopes (the earlier interval, for comparison: `check coverage --intervals percentile`).
+enum class SlopeInterval { studentised, percentile };
 std::array<double, 3> bootstrap_slope(const std::vector<double>& ns, const std::vector<std::vector<double>>& per_n, double n0,
-                                      long bootstrap, Rng& rng);
+                                      long bootstrap, Rng& rng, SlopeInterval kind = SlopeInterval::studentised);
 
 }  // namespace apibrm::theory

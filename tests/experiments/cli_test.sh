@@ -243,6 +243,7 @@ check "check coverage: the same files for 1 and 2 threads" 'cmp -s cov1/coverage
 check "check coverage: a size beyond every case exits 2" '[ $rc -eq 2 ] && grep -q -- "--n 100000" err.txt && [ ! -e cov3 ]'
 bad "check coverage: unknown estimator" "--estimator" check coverage --estimator mixin --out badrun
 bad "check coverage: reps out of range" "--reps" check coverage --estimator rate --reps 0 --out badrun
+bad "check coverage: unknown intervals" "--intervals" check coverage --estimator rate --intervals bca --out badrun
 bad "check coverage: unknown case" "--case" check coverage --estimator rate --case nothing --n 1000 --reps 2 --out badrun
 bad "check mixing: unknown interval" "--interval" check mixing --input "$src/tests/golden/ar1.csv" --interval bca --out badrun
 bad "check concentrability: bootstrap out of range" "--bootstrap" check concentrability --bootstrap -1 --out badrun

@@ -72,6 +72,18 @@ TEST(Coverage, ReplicationsDoNotDependOnThreads) {
   EXPECT_THROW(measure_coverage(c, 0, 10, 12, 5), InputError);  // below the case's smallest n
 }
 
+TEST(Coverage, PercentileIntervalsForComparison) {
+  // The same replication stream, the shipped (studentised) and the percentile slope interval: the
+  // same estimate, another interval; the residual has no alternative and is unchanged.
+  const CoverageCase shipped = coverage_cases("rate")[0], pct = coverage_cases("rate", CoverageIntervals::percentile)[0];
+  Rng a(9), b(9);
+  const IntervalDraw x = shipped.replicate(6400, 0.95, a)[0], y = pct.replicate(6400, 0.95, b)[0];
+  EXPECT_EQ(x.estimate, y.estimate);
+  EXPECT_NE(x.low, y.low);
+  EXPECT_EQ(parse_coverage_intervals("percentile"), CoverageIntervals::percentile);
+  EXPECT_THROW(parse_coverage_intervals("bca"), ConfigError);
+}
+
 TEST(Coverage, ChainBootstrapRemovesThePluginBias) {
   // A 2-state chain path: the chain interval is the plug-in minus the bootstrap's bias, so at a lag
   // where β is tiny it lies lower than the percentile interval of the same path.
