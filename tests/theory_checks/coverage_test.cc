@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
+#include "theory_checks/capacity.h"
 #include "theory_checks/concentrability_histogram.h"
 #include "theory_checks/coverage.h"
 #include "theory_checks/mixing.h"
@@ -70,6 +71,23 @@ TEST(Coverage, ReplicationsDoNotDependOnThreads) {
     EXPECT_EQ(one[p].mean_bias, two[p].mean_bias);
   }
   EXPECT_THROW(measure_coverage(c, 0, 10, 12, 5), InputError);  // below the case's smallest n
+}
+
+TEST(Coverage, TheNumbersDeviationsQuotes) {
+  // T13: the least-squares window fit on the exact Fourier spectrum (1, then j^{-b} twice, J = 300)
+  // over the rule's window at n = 1000 (i = 2..250) is already below 1/b.
+  for (const auto& [b, alpha] : {std::pair{2.0, 0.4911}, std::pair{3.0, 0.3274}}) {
+    Vector spec(601);
+    spec(0) = 1.0;
+    for (int j = 1; j <= 300; ++j) spec(2 * j - 1) = spec(2 * j) = std::pow(j, -b);
+    EXPECT_NEAR(fit_eigen_decay(spec, 2, 250).alpha, alpha, 5e-4) << b;
+  }
+  // README / REFERENCE: the 3-state chain's cells near the kink of |P(x, y) − π(y)|.
+  const Matrix P = calibration_processes()[1].P;
+  const Vector pi = stationary_distribution(P);
+  EXPECT_NEAR(P(1, 2) - pi(2), -0.0077, 1e-4);
+  EXPECT_NEAR(P(0, 1) - pi(1), -0.0231, 1e-4);
+  EXPECT_NEAR(P(2, 0) - pi(0), 0.0308, 1e-4);
 }
 
 TEST(Coverage, PercentileIntervalsForComparison) {
