@@ -12,6 +12,7 @@ endif()
 option(APIBRM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(APIBRM_BUILD_BENCH "Build the benchmarks in bench/ (needs Google Benchmark and libsvm)" OFF)
 option(APIBRM_BUILD_FUZZ "Build the libFuzzer targets in tests/fuzz/ (needs clang: the fuzz preset)" OFF)
+option(APIBRM_BUILD_PYTHON "Build the Python module apibrm (python/) when Python 3, NumPy and pybind11 are found" ON)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
@@ -32,6 +33,24 @@ else()
   message(STATUS "apibrm sweep: no Boost.MPI found, local pool only")
 endif()
 
+# Optional: the Python module `import apibrm` (python/): Debian's python3-dev, python3-numpy and
+# pybind11-dev. Debian's interpreter is preferred (a python3 earlier on PATH may lack NumPy).
+if(APIBRM_BUILD_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 3.9 QUIET COMPONENTS Interpreter Development.Module NumPy)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND)
+    set(APIBRM_HAVE_PYTHON ON)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the static libraries are linked into the module
+    message(STATUS "Python module apibrm: Python ${Python3_VERSION} (${Python3_EXECUTABLE}), NumPy ${Python3_NumPy_VERSION}, pybind11 ${pybind11_VERSION}")
+  else()
+    set(APIBRM_HAVE_PYTHON OFF)
+    message(STATUS "Python module apibrm: not built (needs python3-dev, python3-numpy and pybind11-dev)")
+  endif()
+endif()
+
 # Warnings for our own targets only (never leaks into consumers of the installed package).
 add_library(apibrm_warnings INTERFACE)
 target_compile_options(apibrm_warnings INTERFACE
@@ -42,6 +61,9 @@ add_subdirectory(config)
 add_subdirectory(theory_checks)
 add_subdirectory(experiments)
 add_subdirectory(app)
+if(APIBRM_HAVE_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(APIBRM_BUILD_TESTS)
   enable_testing()

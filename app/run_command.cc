@@ -6,13 +6,8 @@
 #include "app/command.h"
 #include "app/config_flags.h"
 #include "core/error.h"
-#include "config/baseline_options.h"
-#include "config/learner_options.h"
-#include "experiments/baseline_experiment.h"
-#include "experiments/baseline_online_experiment.h"
-#include "experiments/offline_experiment.h"
-#include "experiments/online_experiment.h"
 #include "experiments/run_checkpoint.h"
+#include "experiments/run_experiment.h"
 #include "experiments/run_folder.h"
 
 namespace apibrm::app {
@@ -25,13 +20,6 @@ std::filesystem::path run_target(const Args& args, const Config& config) {
   if (args.given("--out")) return args.text("--out");
   const std::string name = config.string("experiment.name") + "-seed" + std::to_string(config.integer("experiment.seed"));
   return experiments::RunFolder::first_free(std::filesystem::path("runs") / name);
-}
-
-RunOutput compute(const Config& config, const experiments::RunControl& control) {
-  const Method method = experiment_method(config);
-  const bool baseline = algorithm_of(config) != Algorithm::api_brm;
-  if (baseline) return method == Method::offline ? experiments::run_baseline_experiment(config) : experiments::run_baseline_online_experiment(config);
-  return method == Method::offline ? experiments::run_offline_experiment(config) : experiments::run_online_experiment(config, control);
 }
 
 // --resume DIR: the config and the state come from DIR.checkpoint; the run ends where it would have.
@@ -56,7 +44,7 @@ int run(const Args& args) {
   if (!resume && std::filesystem::exists(target) && !args.on("--overwrite"))
     throw InputError("--out " + target.string() + ": already exists (choose another folder or pass --overwrite)");
   // Validate and compute everything first: bad input leaves nothing behind.
-  const RunOutput output = compute(config, {target, resume ? &checkpoint : nullptr});
+  const RunOutput output = experiments::run_experiment(config, {target, resume ? &checkpoint : nullptr});
   experiments::RunFolder folder(target, resume || args.on("--overwrite"));
   for (const auto& [name, content] : output.files) folder.write(name, content);
   folder.commit();

@@ -18,6 +18,8 @@ void set_threads(int n) {
   g_threads = n;
 }
 
+int threads_setting() { return g_threads; }
+
 int threads() { return g_threads > 0 ? g_threads : omp_get_num_procs(); }
 
 void parallel_for(long n, const std::function<void(long)>& body) {

@@ -4,6 +4,7 @@
 // afterwards, so a sum is added up in the same order whatever the number of threads.
 //   set_threads(N)  the --threads flag: N ≥ 1 threads, or 0 for every core (the default)
 //   threads()       the number parallel_for uses
+//   threads_setting() the N of the last set_threads (0: every core)
 //   parallel_for    runs body(i) for i in [0, n), in any order, on threads() threads; an exception
 //                   thrown by a piece is rethrown (the one of the lowest index) after all have run
 #pragma once
@@ -14,6 +15,7 @@ namespace apibrm {
 
 void set_threads(int n);
 int threads();
+int threads_setting();
 void parallel_for(long n, const std::function<void(long)>& body);
 
 }  // namespace apibrm

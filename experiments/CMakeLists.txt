@@ -10,6 +10,7 @@ add_library(apibrm_experiments STATIC
   baseline_experiment.cc
   baseline_online_experiment.cc
   comparison.cc
+  run_experiment.cc
   online_experiment.cc
   continuous_outputs.cc
   final_outputs.cc

@@ -125,7 +125,7 @@ set_tests_properties(solver_study_smoke PROPERTIES LABELS smoke
                      PASS_REGULAR_EXPRESSION "\\| chain_walk_8 \\| low_rank \\| 10 \\| loss: [0-9.e-]+ ± [0-9.e-]+ \\| same policy on 10 of 10 seeds \\|.*\\| lagoudakis_parr \\| primal \\| 2 \\|")
 
 # No function in the library or the tool longer than 80 lines.
-add_test(NAME function_length COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/function_length.py --max 80 core config theory_checks experiments app
+add_test(NAME function_length COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/function_length.py --max 80 core config theory_checks experiments app python
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(function_length PROPERTIES LABELS unit)
 add_test(NAME function_length_gate COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/function_length_test.py)
@@ -161,6 +161,29 @@ set_tests_properties(reference_docs docs_stand_alone results_tables sweep_tables
 add_test(NAME paper_figures_quick
   COMMAND ${APIBRM_PYTHON} ${PROJECT_SOURCE_DIR}/tests/paper_figures_test.py --bin $<TARGET_FILE:apibrm> --src ${PROJECT_SOURCE_DIR})
 set_tests_properties(paper_figures_quick PROPERTIES LABELS smoke TIMEOUT 600)
+
+# The Python module (python/): pytest over tests/python, one ctest per file, each Python call
+# against the command line on the same input (APIBRM_BIN), the module from the build tree.
+if(APIBRM_HAVE_PYTHON)
+  foreach(unit domains learner solvers theory errors)
+    add_test(NAME python_${unit}
+      COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${unit}.py)
+    set_tests_properties(python_${unit} PROPERTIES LABELS python TIMEOUT 600
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;APIBRM_BIN=$<TARGET_FILE:apibrm>;APIBRM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+  # The examples and the overhead benchmark, small.
+  set(_py_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+  add_test(NAME python_example_ar1 COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/ar1_mixing.py --n 20000)
+  add_test(NAME python_example_pendulum COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/pendulum_offline.py
+    --episodes 60 --out ${CMAKE_CURRENT_BINARY_DIR}/pendulum_q.png)
+  add_test(NAME python_mixing_bench_smoke COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/python_mixing.py
+    --bin $<TARGET_FILE:apibrm> --n 20000 --repeats 1 --bootstrap 20)
+  set_tests_properties(python_example_ar1 python_example_pendulum python_mixing_bench_smoke PROPERTIES LABELS python ENVIRONMENT "${_py_env}")
+  # cmake --install puts the module where Debian's Python finds it under the prefix.
+  set(_py_inst ${CMAKE_CURRENT_BINARY_DIR}/python_install)
+  add_test(NAME python_install COMMAND sh -c "rm -rf '${_py_inst}' && '${CMAKE_COMMAND}' --install '${PROJECT_BINARY_DIR}' --prefix '${_py_inst}' --component python >/dev/null && cd / && PYTHONPATH='${_py_inst}/${APIBRM_PYTHON_INSTALL_DIR}' '${Python3_EXECUTABLE}' -c 'import apibrm, sys; sys.exit(0 if apibrm.__file__.startswith(\"${_py_inst}\") else 1)'")
+  set_tests_properties(python_install PROPERTIES LABELS python)
+endif()
 
 # The fuzz targets replaying their committed corpora (tests/fuzz/CMakeLists.txt).
 add_subdirectory(fuzz)

@@ -295,7 +295,7 @@ void bootstrap_intervals(const std::vector<long>& ids, long num_ids, long n, con
 
 }  // namespace
 
-MixingEstimate estimate_mixing(const Matrix& path, const MixingOptions& o) {
+MixingEstimate estimate_mixing(const Eigen::Ref<const Matrix>& path, const MixingOptions& o) {
   const long n = static_cast<long>(path.rows());
   const int D = static_cast<int>(path.cols());
   if (n == 0 || D == 0) throw InputError("mixing: the path is empty");

@@ -79,8 +79,9 @@ struct MixingEstimate {
 // β̂(1..max_lag) with memory-d blocks.
 Vector plugin_beta(const std::vector<long>& symbols, int max_lag, int memory = 1);
 
-// path: T × D (one row per time step). Throws InputError on an empty, too short or non-finite path.
-MixingEstimate estimate_mixing(const Matrix& path, const MixingOptions& options);
+// path: T × D (one row per time step; a column-major view, so a NumPy array in Fortran order or a
+// 1-D one is read in place). Throws InputError on an empty, too short or non-finite path.
+MixingEstimate estimate_mixing(const Eigen::Ref<const Matrix>& path, const MixingOptions& options);
 
 RateFit fit_exponential_rate(const Vector& beta, double floor);
 

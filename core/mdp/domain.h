@@ -51,6 +51,9 @@ class Domain {
   // The state the policy is given when it selects an action; s itself unless a domain substitutes
   // variables (the riding bicycle's ψ → ψ_goal, thesis §5.9). Bellman samples use the true state.
   virtual State acting_state(const State& s) const { return s; }
+  // Whether s is absorbing: a step from it returns s, terminal, with reward 0 (absorbing below).
+  // False for every state of a domain without terminal states (the chain walk).
+  virtual bool is_terminal(const State&) const { return false; }
   // The exact model, for finite domains; std::nullopt for continuous ones.
   virtual std::optional<TabularMdp> tabular() const { return std::nullopt; }
   // For finite domains: the raw state of tabular index i (inverse of tabular_index).

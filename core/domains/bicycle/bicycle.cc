@@ -122,10 +122,13 @@ std::pair<double, double> Bicycle::accelerations(const State& s, double T, doubl
   return {omega_acc, theta_acc};
 }
 
+bool Bicycle::is_terminal(const State& s) const {
+  return fallen(s) || (o_.ride && std::hypot(o_.goal_x - s(5), o_.goal_y - s(6)) <= o_.goal_radius);
+}
+
 StepResult Bicycle::transition(const State& s, Action a, Rng& rng) const {
   check_step_input(s, a);
-  const double goal_dist = std::hypot(o_.goal_x - s(5), o_.goal_y - s(6));
-  if (fallen(s) || (o_.ride && goal_dist <= o_.goal_radius)) return absorbing(s);
+  if (is_terminal(s)) return absorbing(s);
   StepResult out;
   const double T = torque(a), dw = displacement(a) + uniform_noise(o_.noise, rng);
   State x = s;

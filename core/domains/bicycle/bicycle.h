@@ -64,6 +64,8 @@ class Bicycle final : public Domain {
   std::pair<double, double> accelerations(const State& s, double T, double dw) const;
   static double wrap(double angle);  // to (−π, π]
   bool fallen(const State& s) const;
+  // Fallen, or (riding) the back wheel within goal_radius of the goal.
+  bool is_terminal(const State& s) const override;
 
  private:
   Options o_;

@@ -42,7 +42,7 @@ class CarOnHill final : public Domain {
   static double hill_d1(double p);
   static double hill_d2(double p);
   double acceleration(double p, double v, double u) const;
-  bool is_terminal(const State& s) const;
+  bool is_terminal(const State& s) const override;
 
  private:
   Options o_;

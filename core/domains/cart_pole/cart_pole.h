@@ -45,7 +45,7 @@ class CartPole final : public Domain {
   StepResult transition(const State& s, Action a, Rng& rng) const override;
   // (θ̈, ẍ) at a state under force F.
   std::pair<double, double> accelerations(double theta, double theta_dot, double x_dot, double force) const;
-  bool is_terminal(const State& s) const;
+  bool is_terminal(const State& s) const override;
 
  private:
   Options o_;

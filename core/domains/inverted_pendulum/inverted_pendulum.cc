@@ -83,7 +83,7 @@ State InvertedPendulum::initial_state(Rng& rng) const {
 
 StepResult InvertedPendulum::transition(const State& s, Action a, Rng& rng) const {
   check_step_input(s, a);
-  if (std::abs(s(0)) > o_.theta_max) return absorbing(s);
+  if (is_terminal(s)) return absorbing(s);
   StepResult out;
   const double u = o_.force * (a - 1) + uniform_noise(o_.noise, rng);
   OdeState x{s(0), s(1)};

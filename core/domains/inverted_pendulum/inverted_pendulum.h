@@ -9,6 +9,7 @@
 // Parameters: inverted_pendulum_spec() in the .cc (names, defaults, units, meanings).
 #pragma once
 
+#include <cmath>
 #include <numbers>
 
 #include "core/domains/ode_integration.h"
@@ -40,6 +41,7 @@ class InvertedPendulum final : public Domain {
   std::vector<std::string> action_names() const override;  // "-50N", "0N", "+50N" at force = 50
   State initial_state(Rng& rng) const override;
   StepResult transition(const State& s, Action a, Rng& rng) const override;
+  bool is_terminal(const State& s) const override { return std::abs(s(0)) > o_.theta_max; }  // fallen
   // θ̈ at (θ, θ̇) under force u (eq. 5.1).
   double angular_acceleration(double theta, double theta_dot, double u) const;
   const Options& options() const { return o_; }

@@ -220,6 +220,8 @@ TEST(Domains, SharedChecksOnEveryRegisteredDomain) {
       ASSERT_TRUE(ra.next_state.allFinite());
       ASSERT_TRUE(std::isfinite(ra.reward));
       ASSERT_EQ(ra.next_state, rb.next_state);
+      ASSERT_FALSE(d->is_terminal(sa));  // the state stepped from was live
+      ASSERT_EQ(d->is_terminal(ra.next_state), ra.terminal);  // Domain::is_terminal names the absorbing states
       if (ra.terminal) {
         ++terminals;
         const StepResult stay = d->step(ra.next_state, act, a);  // absorbing

@@ -1,0 +1,169 @@
+// The learner from Python: fit_offline (Algorithm 1, offline API-BRMε on a data set, thesis §3.14
+// and §5.4 Method-1), the Q̂ it returns (eq. 3.69-3.72: Q̂(s, a) = Σ_u α_u κ(z, z_u) + b), model.json
+// in and out, and run (`apibrm run` without the command line).
+#include <filesystem>
+
+#include "config/learner_options.h"
+#include "core/error.h"
+#include "core/limits.h"
+#include "core/parallel.h"
+#include "core/rl/api_brm.h"
+#include "core/rl/policy.h"
+#include "core/rl/sampling.h"
+#include "experiments/model_file.h"
+#include "experiments/run_experiment.h"
+#include "experiments/run_folder.h"
+#include "experiments/saved_q.h"
+#include "python/bindings.h"
+#include "python/convert.h"
+
+namespace apibrm::python {
+
+namespace {
+
+py::dict iteration_dict(const PolicyIterationRecord& r) {
+  py::dict d;
+  d["iteration"] = r.iteration;
+  d["transitions"] = r.transitions;
+  d["samples"] = r.samples;
+  d["points"] = r.points;
+  d["n_support"] = r.svr.n_support();
+  d["n_margin"] = r.svr.n_margin;
+  d["n_error"] = r.svr.n_error;
+  d["objective"] = r.svr.objective;
+  d["kkt_violation"] = r.svr.kkt_violation;
+  d["dual_gap"] = r.svr.dual_gap;
+  d["solver_iterations"] = r.svr.iterations;
+  d["status"] = svr::to_string(r.svr.status);
+  return d;
+}
+
+QHat fit_offline(const py::handle& transitions, const py::handle& config, const py::object& seed, int threads) {
+  Config c = config_arg(config);
+  if (!seed.is_none()) c.set("experiment.seed=" + std::to_string(seed.cast<long>()));
+  if (py::isinstance<py::str>(transitions)) c.set("sampling.transitions=\"" + transitions.cast<std::string>() + "\"");
+  auto setup = std::make_shared<Setup>(make_setup(c));
+  const Dataset data = dataset_arg(transitions, *setup->domain);
+  const ApiBrmOptions options = api_options(c, setup->domain->tabular().has_value());
+  ApiBrmResult result;
+  {
+    const ThreadScope scope(threads);
+    const py::gil_scoped_release release;
+    result = offline_api_brm(data, *setup->map, *setup->kernel, setup->domain->discount(), options);
+  }
+  QHat q{std::make_shared<const Config>(c), setup, result.q, result.q, "api_brm", setup->seed, 0, py::list()};
+  for (const PolicyIterationRecord& r : result.iterations) q.iterations.append(iteration_dict(r));
+  return q;
+}
+
+QHat load(const std::string& path) {
+  experiments::SavedQ s = experiments::read_saved_q(path);
+  auto setup = std::make_shared<Setup>(std::move(s.setup));
+  QHat q{std::make_shared<const Config>(s.config), setup, s.q, std::dynamic_pointer_cast<const KernelQFunction>(s.q), s.algorithm,
+         s.seed, s.evaluation_point, py::list()};
+  return q;
+}
+
+void save(const QHat& q, const std::string& path) {
+  if (!q.kernel_q) throw InputError(path + ": only API-BRM-epsilon's kernel Q-hat is saved as model.json (this one is " + q.algorithm + "'s)");
+  experiments::write_file_atomic(path, experiments::model_json(*q.config, *q.kernel_q, q.seed, q.evaluation_point));
+}
+
+// Q(s, ·) for every row of states (n × A), or one state's A values for a 1-D state.
+py::array values(const QHat& q, const py::handle& states, int threads) {
+  const bool one = py::array::ensure(states) && py::array::ensure(states).ndim() == 1;
+  const MatrixArg s(states, "states", one ? -1 : q.domain().state_dim());
+  if (one && s.rows() != q.domain().state_dim()) throw InputError("states: a state has " + std::to_string(q.domain().state_dim()) + " variables");
+  const MatrixView view = s.view();
+  const Index n = one ? 1 : s.rows();
+  Matrix out(n, q.domain().num_actions());
+  {
+    const ThreadScope scope(threads);
+    const py::gil_scoped_release release;
+    parallel_for(n, [&](long i) { out.row(i) = q.q->values(one ? State(view.col(0)) : State(view.row(i).transpose())).transpose(); });
+  }
+  if (one) return py::cast(Vector(out.row(0).transpose()));
+  return py::cast(out);
+}
+
+py::array greedy(const QHat& q, const py::handle& states) {
+  const py::array v = values(q, states, 0);
+  return v.attr("argmax")(py::arg("axis") = v.ndim() - 1).cast<py::array>();
+}
+
+void bind_qhat(py::module_& m) {
+  py::class_<QHat>(m, "QHat", "A learnt Q-hat (eq. 3.69: Q(s, a) = sum_u alpha_u kappa(z, z_u) + b, z = (phi(s), psi(a))).")
+      .def("values", &values, py::arg("states"), py::arg("threads") = 0,
+           "Q(s, .) for each row of states (n x state_dim -> n x num_actions), or for one 1-D state.")
+      .def("greedy", &greedy, py::arg("states"), "argmax_a Q(s, a) for each row (the lowest index on ties, as the command line).")
+      .def_property_readonly("support", [](const QHat& q) { return q.kernel_q ? py::cast(q.kernel_q->points()) : py::none(); },
+                             "the expansion's points z_u, one row each (m x dim z)")
+      .def_property_readonly("alpha", [](const QHat& q) { return q.kernel_q ? py::cast(q.kernel_q->alpha()) : py::none(); },
+                             "the weights alpha_u of the points (eq. 3.70)")
+      .def_property_readonly("bias", [](const QHat& q) { return q.kernel_q ? py::cast(q.kernel_q->bias()) : py::none(); })
+      .def_property_readonly("iterations", [](const QHat& q) { return q.iterations; },
+                             "fit_offline: one dict per policy iteration (samples, n_support, objective, kkt_violation, status, ...)")
+      .def_property_readonly("domain", [](const QHat& q) { return std::shared_ptr<Domain>(q.setup, q.setup->domain.get()); })
+      .def_property_readonly("config", [](const QHat& q) { return json_loads(q.config->to_json().dump()); })
+      .def_property_readonly("config_hash", [](const QHat& q) { return q.config->hash(); })
+      .def_readonly("algorithm", &QHat::algorithm)
+      .def_readonly("seed", &QHat::seed)
+      .def("save", &save, py::arg("path"), "Write model.json (the command line's format: apibrm evaluate reads it), atomically.")
+      .def_static("load", &load, py::arg("path"), "Read a model.json, linear_model.json or fqi_model.json a run wrote.")
+      .def("__repr__", [](const QHat& q) {
+        return "apibrm.QHat(" + q.algorithm + ", " + q.domain().name() +
+               (q.kernel_q ? ", " + std::to_string(q.kernel_q->num_points()) + " points" : std::string()) + ")";
+      });
+}
+
+}  // namespace
+
+py::dict run(const py::handle& config, const py::object& seed, const py::object& out, bool overwrite, int threads);
+
+void bind_learner(py::module_& m) {
+  bind_qhat(m);
+  m.def("fit_offline", &fit_offline, py::arg("transitions"), py::arg("config") = py::none(), py::arg("seed") = py::none(),
+        py::arg("threads") = 0,
+        "Offline API-BRM-epsilon (Algorithm 1) on a data set: the path of a transitions.csv or a dict of arrays (states, actions, "
+        "rewards, next_states, terminals). config: None (the defaults), a TOML path or a dict of sections; it names the domain, the "
+        "kernel, the SVR (eq. 3.52) and api.iterations. Returns the last Q-hat_K. A transitions.csv gives the model.json "
+        "'apibrm run CONFIG --set sampling.transitions=PATH' writes.");
+  m.def("load_model", &load, py::arg("path"), "The same as QHat.load.");
+  m.def("run", &run, py::arg("config") = py::none(), py::arg("seed") = py::none(), py::arg("out") = py::none(),
+        py::arg("overwrite") = false, py::arg("threads") = 0,
+        "One experiment, as 'apibrm run': returns the results of its manifest.json as a dict; with out=DIR the run folder is "
+        "written there atomically (refused if it exists, unless overwrite=True).");
+  m.def(
+      "collect_transitions",
+      [](const Domain& d, long n, int steps, std::uint64_t seed) {
+        if (n < 1 || n > limits::kMaxSamples) throw ConfigError("n = " + std::to_string(n) + ": must be in [1, 1e8]");
+        if (steps < 1) throw ConfigError("steps = " + std::to_string(steps) + ": must be >= 1");
+        Rng rng(seed);
+        return dataset_dict(collect_transitions(d, UniformPolicy(d.num_actions()), n, steps, rng), d.state_dim());
+      },
+      py::arg("domain"), py::arg("n"), py::arg("steps") = 20, py::arg("seed") = 1,
+      "n transitions of the uniform behaviour in episodes of `steps` from the initial states (sampling.steps; thesis §5.4), "
+      "drawn from apibrm.Rng(seed): the data 'apibrm check capacity' and 'check rate' draw with the same seed.");
+}
+
+py::dict run(const py::handle& config, const py::object& seed, const py::object& out, bool overwrite, int threads) {
+  Config c = config_arg(config);
+  if (!seed.is_none()) c.set("experiment.seed=" + std::to_string(seed.cast<long>()));
+  const std::string target = out.is_none() ? std::string() : out.cast<std::string>();
+  if (!target.empty() && std::filesystem::exists(target) && !overwrite)
+    throw InputError("out " + target + ": already exists (choose another folder or pass overwrite=True)");
+  experiments::RunOutput output;
+  {
+    const ThreadScope scope(threads);
+    const py::gil_scoped_release release;
+    output = experiments::run_experiment(c, {target, nullptr});
+    if (!target.empty()) {
+      experiments::RunFolder folder(target, overwrite);
+      for (const auto& [name, content] : output.files) folder.write(name, content);
+      folder.commit();
+    }
+  }
+  return json_loads(output.files.at("manifest.json"))["results"].cast<py::dict>();
+}
+
+}  // namespace apibrm::python

@@ -1,0 +1,54 @@
+// `import apibrm`: the learner, the domains and the theory checks from Python, on NumPy arrays, over
+// the same C++ code as the command line (docs/REFERENCE.md, "The Python module").
+// Errors: ConfigError and InputError (the command line's exit code 2) raise ValueError with the
+// same message; NumericalError raises RuntimeError("numerical failure: ..."); any other C++
+// exception RuntimeError("internal error: ..."). Long calls release the GIL and take threads=N
+// (--threads: 0 is every core; the numbers do not depend on it).
+#include <exception>
+#include <string>
+
+#include "core/error.h"
+#include "core/parallel.h"
+#include "python/bindings.h"
+#include "python/convert.h"
+
+namespace {
+
+void translate(std::exception_ptr p) {
+  try {
+    if (p) std::rethrow_exception(p);
+  } catch (const apibrm::ConfigError& e) {
+    PyErr_SetString(PyExc_ValueError, e.what());
+  } catch (const apibrm::InputError& e) {
+    PyErr_SetString(PyExc_ValueError, e.what());
+  } catch (const apibrm::NumericalError& e) {
+    PyErr_SetString(PyExc_RuntimeError, (std::string("numerical failure: ") + e.what()).c_str());
+  } catch (const std::logic_error& e) {
+    PyErr_SetString(PyExc_RuntimeError, (std::string("internal error: ") + e.what()).c_str());
+  }
+}
+
+}  // namespace
+
+PYBIND11_MODULE(apibrm, m) {
+  namespace py = pybind11;
+  m.doc() =
+      "API-BRM-epsilon (approximate policy iteration with epsilon-insensitive Bellman residual minimisation): "
+      "the domains, the learner, the SVR solvers and the theory checks of the apibrm command line, on NumPy arrays.";
+  m.attr("__version__") = APIBRM_VERSION_STRING;
+  py::register_exception_translator(translate);
+  m.def(
+      "set_threads",
+      [](int n) {
+        if (n < 0 || n > 1024) throw apibrm::ConfigError("threads = " + std::to_string(n) + ": must be between 0 (every core) and 1024");
+        apibrm::set_threads(n);
+      },
+      py::arg("threads"),
+        "The default thread count of the parallel parts (0: every core); a call's threads= overrides it for that call.");
+  m.def("threads", &apibrm::threads, "The thread count the parallel parts use now.");
+  apibrm::python::bind_domains(m);
+  apibrm::python::bind_learner(m);
+  apibrm::python::bind_solvers(m);
+  apibrm::python::bind_theory(m);
+  apibrm::python::bind_theory_samples(m);
+}

@@ -1,0 +1,232 @@
+// The theory checks on a user's own data (thesis Chapter 4; docs/REFERENCE.md, "The checks"):
+//   mixing           β̂(a) of a sample path (Assumption 4.2, eq. 4.2), as `apibrm check mixing`;
+//   beta_ar1, beta_chain  the exact β(a) of a Gaussian AR(1) and of a finite chain;
+//   bellman_residual ‖Q − T^π Q‖ (eq. 3.23): exact on a finite domain, else the U-statistic through
+//                    the generative model, as `apibrm check rate` measures it;
+//   capacity         α̂ from the eigenvalue decay of a Gram matrix (Assumption 4.3, eq. 3.3);
+//   capacity_grams   the base and Bellman Gram matrices of a data set (eq. 3.40);
+//   rate_fit         the log-log slope of an error against n with its studentised interval (Thm 4.2, 4.4).
+#include <map>
+
+#include "config/setup.h"
+#include "core/error.h"
+#include "core/mdp/tabular_mdp.h"
+#include "core/rl/tabulate.h"
+#include "python/bindings.h"
+#include "python/convert.h"
+#include "theory_checks/bellman_residual.h"
+#include "theory_checks/capacity.h"
+#include "theory_checks/capacity_grams.h"
+#include "theory_checks/mixing.h"
+#include "theory_checks/slopes.h"
+
+namespace apibrm::python {
+
+namespace {
+
+py::dict mixing(const py::handle& path, const theory::MixingOptions& o, int threads) {
+  const MatrixArg p(path, "path");
+  theory::MixingEstimate e;
+  {
+    const ThreadScope scope(threads);
+    const py::gil_scoped_release release;
+    e = theory::estimate_mixing(p.view(), o);
+  }
+  py::dict d;
+  d["lag"] = e.lags;
+  d["beta_hat"] = e.beta;
+  d["ci_low"] = e.ci_low;
+  d["ci_high"] = e.ci_high;
+  const double nan = std::nan("");
+  d["beta0"] = e.fit.lags_used ? e.fit.beta0 : nan;
+  d["beta1"] = e.fit.lags_used ? e.fit.beta1 : nan;
+  d["beta1_ci_low"] = e.beta1_low;
+  d["beta1_ci_high"] = e.beta1_high;
+  d["lags_used"] = e.fit.lags_used;
+  d["noise_floor"] = e.noise_floor;
+  d["estimator"] = e.finite ? "plugin" : "histogram";
+  d["bins"] = e.bins;
+  d["memory"] = o.memory;
+  d["n"] = p.rows();
+  d["interval"] = e.interval;
+  return d;
+}
+
+// π as a states × actions table on a finite domain.
+TabularPolicy tabulate_policy(const Policy& pi, const Domain& d, Index ns) {
+  TabularPolicy t(ns, pi.num_actions());
+  for (Index s = 0; s < ns; ++s) t.row(s) = pi.distribution(d.state_of_index(s)).transpose();
+  return t;
+}
+
+py::dict bellman_residual(const Domain& d, const py::handle& q, const py::handle& policy, const py::handle& states,
+                          const py::handle& actions, int draws, std::uint64_t seed, double level) {
+  const QHat* qhat = py::isinstance<QHat>(q) ? &q.cast<const QHat&>() : nullptr;
+  const std::optional<TabularMdp> mdp = d.tabular();
+  py::dict out;
+  if (states.is_none()) {
+    if (!mdp) throw InputError("bellman_residual: states and actions (a sample from nu) are needed on the continuous domain " + d.name());
+    const Index ns = mdp->num_states();
+    const Matrix table = qhat ? tabulate(*qhat->q, d, ns) : Matrix(MatrixArg(q, "q", d.num_actions()).view());
+    if (table.rows() != ns) throw InputError("q: " + std::to_string(table.rows()) + " rows, the domain has " + std::to_string(ns) + " states");
+    const auto pi = policy_arg(policy, d, qhat);
+    const theory::ResidualNorms r = theory::bellman_residual(*mdp, table, tabulate_policy(*pi, d, ns));
+    out["sup"] = r.sup;
+    out["l1"] = r.l1;
+    out["l2"] = r.l2;
+    return out;
+  }
+  if (!qhat) throw InputError("q: a QHat (fit_offline, QHat.load) is needed with states and actions");
+  const MatrixArg s(states, "states", d.state_dim());
+  const std::vector<long> a = integer_arg(actions, "actions", s.rows());
+  std::vector<std::pair<State, Action>> points;
+  for (Index i = 0; i < s.rows(); ++i) {
+    if (a[static_cast<size_t>(i)] < 0 || a[static_cast<size_t>(i)] >= d.num_actions()) throw InputError("actions: row " + std::to_string(i) + " is not an action");
+    points.emplace_back(s.view().row(i).transpose(), static_cast<Action>(a[static_cast<size_t>(i)]));
+  }
+  const auto pi = policy_arg(policy, d, qhat);
+  Rng rng(seed);
+  theory::ResidualEstimate e;
+  {
+    const py::gil_scoped_release release;
+    e = theory::estimate_bellman_residual(d, *qhat->q, *pi, points, draws, rng, level);
+  }
+  for (const auto& [k, v] : std::map<std::string, double>{{"l2_squared", e.l2_squared}, {"l2_squared_half", e.l2_squared_half}, {"l2", e.l2},
+                                                          {"naive_l2_squared", e.naive_l2_squared}, {"sup", e.sup}, {"l1", e.l1}})
+    out[k.c_str()] = v;
+  out["points"] = e.points;
+  out["draws"] = e.draws;
+  return out;
+}
+
+py::dict capacity(const py::handle& gram, int replicates, std::uint64_t seed, double level, int threads) {
+  const MatrixArg g(gram, "gram");
+  if (g.rows() != g.cols()) throw InputError("gram: a square n x n Gram matrix is needed");
+  require(replicates >= 0 && replicates <= 10000, "replicates", replicates, "in [0, 10000]");
+  const Matrix G = g.view();
+  theory::CapacityEstimate e;
+  {
+    const ThreadScope scope(threads);
+    const py::gil_scoped_release release;
+    e = theory::estimate_capacity(G.rows(), [&G](const std::vector<Index>& idx) { return G(idx, idx).eval(); }, replicates, seed, level);
+  }
+  py::dict d;
+  d["b"] = e.fit.b;
+  d["alpha"] = e.fit.alpha;
+  d["alpha_ci_low"] = e.alpha_low;
+  d["alpha_ci_high"] = e.alpha_high;
+  d["window_first"] = e.fit.first;
+  d["window_last"] = e.fit.last;
+  d["spectrum"] = e.spectrum;
+  return d;
+}
+
+py::dict rate_fit(const py::handle& n, const py::handle& err, double n0, long bootstrap, std::uint64_t seed, const std::string& interval) {
+  const Vector ns = vector_arg(n, "n"), es = vector_arg(err, "err", ns.size());
+  if (interval != "studentised" && interval != "percentile") throw ConfigError("interval = " + interval + ": must be studentised or percentile");
+  require(bootstrap >= 0 && bootstrap <= 100000, "bootstrap", static_cast<double>(bootstrap), "in [0, 100000]");
+  std::map<double, std::vector<double>> groups;  // the repetitions at each n, in ascending n
+  for (Index i = 0; i < ns.size(); ++i) {
+    if (!(ns(i) > 0) || !std::isfinite(es(i))) throw InputError("rate_fit: row " + std::to_string(i) + " needs n > 0 and a finite error");
+    groups[ns(i)].push_back(es(i));
+  }
+  std::vector<double> sizes;
+  std::vector<std::vector<double>> per_n;
+  for (auto& [size, values] : groups) {
+    sizes.push_back(size);
+    per_n.push_back(std::move(values));
+  }
+  Rng rng(seed);
+  const auto s = theory::bootstrap_slope(sizes, per_n, n0, bootstrap, rng,
+                                         interval == "studentised" ? theory::SlopeInterval::studentised : theory::SlopeInterval::percentile);
+  py::dict d;
+  d["slope"] = s[0];
+  d["ci_low"] = s[1];
+  d["ci_high"] = s[2];
+  d["sizes"] = sizes;
+  return d;
+}
+
+void bind_mixing(py::module_& m) {
+  const theory::MixingOptions k{};
+  m.def(
+      "mixing",
+      [](const py::handle& path, int max_lag, int memory, int bins, int bootstrap, std::uint64_t seed, double level,
+         const std::string& interval, int threads) {
+        theory::MixingOptions o;
+        o.max_lag = max_lag;
+        o.memory = memory;
+        o.bins = bins;
+        o.bootstrap = bootstrap;
+        o.seed = seed;
+        o.level = level;
+        o.interval = theory::parse_mixing_interval(interval);
+        return mixing(path, o, threads);
+      },
+      py::arg("path"), py::arg("max_lag") = k.max_lag, py::arg("memory") = k.memory, py::arg("bins") = k.bins,
+      py::arg("bootstrap") = k.bootstrap, py::arg("seed") = k.seed, py::arg("level") = k.level,
+      py::arg("interval") = theory::to_string(k.interval), py::arg("threads") = 0,
+      "beta-mixing coefficients of a stationary path (Assumption 4.2, eq. 4.2), as 'apibrm check mixing': path is T (1-D) or "
+      "T x D, one row per step (float64 in Fortran order, or 1-D, is read in place). Returns mixing.csv's columns (lag, beta_hat, "
+      "ci_low, ci_high) as arrays and mixing_fit.csv's values (beta0, beta1 of beta(a) <= beta0 exp(-beta1 a), its interval, "
+      "lags_used, noise_floor, estimator, bins, n, interval).");
+  m.def("beta_ar1", [](double phi, int max_lag) {
+        if (!(std::abs(phi) < 1)) throw ConfigError("phi = " + std::to_string(phi) + ": must be in (-1, 1)");
+        Vector b(max_lag);
+        for (int a = 1; a <= max_lag; ++a) b(a - 1) = theory::exact_beta_gaussian_ar1(phi, a);
+        return b;
+      }, py::arg("phi"), py::arg("max_lag") = 10,
+      "The exact beta(1..max_lag) of the stationary Gaussian AR(1) X_t = phi X_{t-1} + sqrt(1 - phi^2) e_t.");
+  m.def("beta_chain", [](const py::handle& P, int max_lag) { return theory::exact_beta_finite_chain(Matrix(MatrixArg(P, "P").view()), max_lag); },
+        py::arg("P"), py::arg("max_lag") = 10, "The exact beta(1..max_lag) of the stationary chain with transition matrix P.");
+}
+
+}  // namespace
+
+std::shared_ptr<const Policy> policy_arg(const py::handle& policy, const Domain& d, const QHat* fallback) {
+  const int na = d.num_actions();
+  if (policy.is_none()) {
+    if (!fallback) throw InputError("policy: none given and no Q-hat to take the greedy policy of");
+    return std::make_shared<GreedyPolicy>(fallback->q, na);
+  }
+  if (py::isinstance<QHat>(policy)) return std::make_shared<GreedyPolicy>(policy.cast<const QHat&>().q, na);
+  if (py::isinstance<py::str>(policy)) {
+    const std::string name = policy.cast<std::string>();
+    if (name == "uniform") return std::make_shared<UniformPolicy>(na);
+    if (name == "pi0") return std::make_shared<GreedyPolicy>(std::make_shared<ZeroQFunction>(na), na);
+    throw ConfigError("policy = " + name + ": must be uniform, pi0, a QHat or a states x actions array");
+  }
+  const std::optional<TabularMdp> mdp = d.tabular();
+  if (!mdp) throw InputError("policy: an array is a policy only on a finite domain");
+  const MatrixArg t(policy, "policy", na);
+  if (t.rows() != mdp->num_states()) throw InputError("policy: " + std::to_string(t.rows()) + " rows, the domain has " + std::to_string(mdp->num_states()) + " states");
+  return std::make_shared<TablePolicy>(d, TabularPolicy(t.view()));
+}
+
+void bind_theory(py::module_& m) {
+  bind_mixing(m);
+  m.def("bellman_residual", &bellman_residual, py::arg("domain"), py::arg("q"), py::arg("policy") = py::none(), py::arg("states") = py::none(),
+        py::arg("actions") = py::none(), py::arg("draws") = 4, py::arg("seed") = 1, py::arg("level") = 0.95,
+        "The Bellman residual BR = Q - T^pi Q (eq. 3.23). Without states: exact on a finite domain (q a QHat or a states x "
+        "actions table), {sup, l1, l2} with nu uniform. With states and actions (a sample from nu): through the generative "
+        "model with `draws` next states per point, the unbiased U-statistic of ||BR||^2_2,nu and its half-width (l2_squared, "
+        "l2_squared_half, l2, naive_l2_squared, sup, l1), drawn from apibrm.Rng(seed). policy: None (greedy of q), 'uniform', "
+        "'pi0', a QHat or a table.");
+  m.def("capacity", &capacity, py::arg("gram"), py::arg("replicates") = 50, py::arg("seed") = 1, py::arg("level") = 0.95, py::arg("threads") = 0,
+        "The capacity exponent alpha (Assumption 4.3, eq. 3.3) from the eigenvalue decay lambda_i ~ i^-b of gram/n, alpha = 1/b, "
+        "over the window of 'apibrm check capacity', with its half-sample spread (alpha_ci_low, alpha_ci_high).");
+  m.def("capacity_grams", [](const py::handle& transitions, const py::handle& config) {
+        const Config c = config_arg(config);
+        const Setup setup = make_setup(c);
+        const theory::CapacityGrams g = theory::capacity_grams(setup, dataset_arg(transitions, *setup.domain));
+        return py::make_tuple(g.base, g.bellman);
+      }, py::arg("transitions"), py::arg("config") = py::none(),
+      "(base, bellman): the base-kernel Gram K(z_t, z_u) of the data's state-action points and the Bellman-kernel Gram (eq. 3.40) of "
+      "its per-transition samples under pi0, as 'apibrm check capacity' builds them.");
+  m.def("rate_fit", &rate_fit, py::arg("n"), py::arg("err"), py::arg("n0") = 0.0, py::arg("bootstrap") = 1000, py::arg("seed") = 7,
+        py::arg("interval") = "studentised",
+        "The log-log slope of err against n (Theorems 4.2, 4.4) over the rows with n >= n0, the repetitions at each n "
+        "resampled `bootstrap` times: {slope, ci_low, ci_high, sizes}. seed 7 is 'apibrm check rate''s residual fit.");
+}
+
+}  // namespace apibrm::python

@@ -1,0 +1,75 @@
+"""The error contract of the module: ValueError for bad input (the command line's exit-2 messages),
+RuntimeError for numerical failures, threads= checked, the GIL released in long calls."""
+import os
+import subprocess
+import sys
+import threading
+import time
+
+import numpy as np
+import pytest
+
+
+def test_config_errors_name_the_key_as_the_cli_does(apibrm, cli):
+    for key, value in (("svr.epsilon", "-0.5"), ("api.iterations", "0"), ("kernel.sigma", '"wide"')):
+        p = cli("run", "--set", f"{key}={value}", ok=False)
+        assert p.returncode == 2
+        section, name = key.split(".")
+        with pytest.raises(ValueError) as e:
+            apibrm.run({section: {name: -0.5 if value == "-0.5" else 0 if value == "0" else "wide"}})
+        # the same message; only where the value came from differs: "(config)" against "(--set)"
+        message = str(e.value).rsplit(" (", 1)[0]
+        assert key in message and message in p.stderr
+
+
+def test_config_must_be_a_path_a_dict_or_none(apibrm, tmp_path):
+    with pytest.raises(ValueError, match="config: a path to a TOML file"):
+        apibrm.run(42)
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[svr]\nC = \n")
+    with pytest.raises(ValueError, match="bad.toml"):
+        apibrm.run(str(bad))
+
+
+def test_threads_keyword_is_checked(apibrm):
+    with pytest.raises(ValueError, match="threads = -1"):
+        apibrm.mixing(np.zeros(500), threads=-1)
+    with pytest.raises(ValueError, match="threads = 5000"):
+        apibrm.set_threads(5000)
+    before = apibrm.threads()
+    apibrm.mixing(np.tile([0.0, 1.0], 300), bootstrap=5, threads=1)
+    assert apibrm.threads() == before  # a call's threads= does not leak
+
+
+def test_a_numerical_failure_is_a_runtime_error():
+    # the domains' test hook (core/mdp/domain.h): the 2nd step of the process returns a NaN state
+    code = ("import apibrm, numpy as np\n"
+            "d = apibrm.make_domain('inverted_pendulum')\n"
+            "r = apibrm.Rng(1)\n"
+            "d.step(np.zeros(2), 0, r)\n"
+            "try:\n    d.step(np.zeros(2), 0, r)\nexcept RuntimeError as e:\n    print(e)\n")
+    env = dict(os.environ, APIBRM_TEST_NAN_AT_STEP="2")
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True).stdout
+    assert out.startswith("numerical failure: ") and "inverted_pendulum" in out
+
+
+def test_long_calls_release_the_gil(apibrm):
+    rng = np.random.default_rng(1)
+    path = rng.standard_normal(400000)
+    done = {}
+
+    def call():
+        t0 = time.perf_counter()
+        apibrm.mixing(path, bootstrap=30, threads=1)
+        done["seconds"] = time.perf_counter() - t0
+
+    worker = threading.Thread(target=call)
+    worker.start()
+    last, gap = time.perf_counter(), 0.0
+    while worker.is_alive():
+        now = time.perf_counter()
+        gap, last = max(gap, now - last), now
+        time.sleep(0.001)
+    worker.join()
+    # with the GIL held the main thread would stop for the whole call
+    assert gap < 0.5 * done["seconds"], (gap, done["seconds"])
