@@ -10,7 +10,7 @@ namespace apibrm::python {
 
 namespace {
 
-State state_arg(const Domain& d, const py::handle& s) { return vector_arg(s, "state", d.state_dim()); }
+State state_arg(const Domain& d, const py::object& s) { return vector_arg(s, "state", d.state_dim()); }
 
 Action action_arg(const Domain& d, long a) {
   if (a < 0 || a >= d.num_actions())
@@ -70,11 +70,11 @@ void bind_domains(py::module_& m) {
       .def_property_readonly("finite", [](const Domain& d) { return d.tabular().has_value(); })
       .def("reset", [](const Domain& d, Rng& rng) { return d.initial_state(rng); }, py::arg("rng"),
            "A draw from the initial-state distribution.")
-      .def("step", [](const Domain& d, const py::handle& s, long a, Rng& rng) { return d.step(state_arg(d, s), action_arg(d, a), rng); },
+      .def("step", [](const Domain& d, const py::object& s, long a, Rng& rng) { return d.step(state_arg(d, s), action_arg(d, a), rng); },
            py::arg("state"), py::arg("action"), py::arg("rng"),
            "One transition (r, s') ~ P(.|s, a): a StepResult (next_state, reward, terminal, goal). A terminal state absorbs.")
-      .def("is_terminal", [](const Domain& d, const py::handle& s) { return d.is_terminal(state_arg(d, s)); }, py::arg("state"))
-      .def("features", [](const Domain& d, const py::handle& s) { return d.features(state_arg(d, s)); }, py::arg("state"),
+      .def("is_terminal", [](const Domain& d, const py::object& s) { return d.is_terminal(state_arg(d, s)); }, py::arg("state"))
+      .def("features", [](const Domain& d, const py::object& s) { return d.features(state_arg(d, s)); }, py::arg("state"),
            "phi(s), the state part of the kernel input z = (phi(s), psi(a))")
       .def("__repr__", [](const Domain& d) { return "apibrm.Domain('" + d.name() + "')"; });
   m.def(

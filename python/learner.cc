@@ -38,7 +38,7 @@ py::dict iteration_dict(const PolicyIterationRecord& r) {
   return d;
 }
 
-QHat fit_offline(const py::handle& transitions, const py::handle& config, const py::object& seed, int threads) {
+QHat fit_offline(const py::object& transitions, const py::object& config, const py::object& seed, int threads) {
   Config c = config_arg(config);
   if (!seed.is_none()) c.set("experiment.seed=" + std::to_string(seed.cast<long>()));
   if (py::isinstance<py::str>(transitions)) c.set("sampling.transitions=\"" + transitions.cast<std::string>() + "\"");
@@ -70,7 +70,7 @@ void save(const QHat& q, const std::string& path) {
 }
 
 // Q(s, ·) for every row of states (n × A), or one state's A values for a 1-D state.
-py::array values(const QHat& q, const py::handle& states, int threads) {
+py::array values(const QHat& q, const py::object& states, int threads) {
   const bool one = py::array::ensure(states) && py::array::ensure(states).ndim() == 1;
   const MatrixArg s(states, "states", one ? -1 : q.domain().state_dim());
   if (one && s.rows() != q.domain().state_dim()) throw InputError("states: a state has " + std::to_string(q.domain().state_dim()) + " variables");
@@ -86,7 +86,7 @@ py::array values(const QHat& q, const py::handle& states, int threads) {
   return py::cast(out);
 }
 
-py::array greedy(const QHat& q, const py::handle& states) {
+py::array greedy(const QHat& q, const py::object& states) {
   const py::array v = values(q, states, 0);
   return v.attr("argmax")(py::arg("axis") = v.ndim() - 1).cast<py::array>();
 }
@@ -118,7 +118,7 @@ void bind_qhat(py::module_& m) {
 
 }  // namespace
 
-py::dict run(const py::handle& config, const py::object& seed, const py::object& out, bool overwrite, int threads);
+py::dict run(const py::object& config, const py::object& seed, const py::object& out, bool overwrite, int threads);
 
 void bind_learner(py::module_& m) {
   bind_qhat(m);
@@ -146,7 +146,7 @@ void bind_learner(py::module_& m) {
       "drawn from apibrm.Rng(seed): the data 'apibrm check capacity' and 'check rate' draw with the same seed.");
 }
 
-py::dict run(const py::handle& config, const py::object& seed, const py::object& out, bool overwrite, int threads) {
+py::dict run(const py::object& config, const py::object& seed, const py::object& out, bool overwrite, int threads) {
   Config c = config_arg(config);
   if (!seed.is_none()) c.set("experiment.seed=" + std::to_string(seed.cast<long>()));
   const std::string target = out.is_none() ? std::string() : out.cast<std::string>();

@@ -50,7 +50,7 @@ struct SvrModel {
   svr::Solution solution;
 };
 
-Vector predict(const SvrModel& m, const py::handle& points) {
+Vector predict(const SvrModel& m, const py::object& points) {
   if (m.kernel == "precomputed") {
     const MatrixArg k(points, "K", m.solution.beta.size());
     return k.view() * m.solution.beta + Vector::Constant(k.rows(), m.solution.bias);
@@ -86,7 +86,7 @@ svr::Solution solve(const KernelMatrix& k, const svr::Problem& problem, const Sv
   return svr::solve_smo(k, problem, o);
 }
 
-SvrModel svr_fit(const py::handle& data, const py::handle& y, const SvrArgs& a) {
+SvrModel svr_fit(const py::object& data, const py::object& y, const SvrArgs& a) {
   if (a.kernel != "rbf" && a.kernel != "linear" && a.kernel != "precomputed")
     throw ConfigError("kernel = " + a.kernel + ": must be rbf, linear or precomputed (-t 2, 0, 4)");
   require(a.C > 0, "C", a.C, "> 0");
@@ -131,7 +131,7 @@ struct Incremental {
   }
 };
 
-long incremental_add(Incremental& s, const py::handle& point, double y, const py::object& box) {
+long incremental_add(Incremental& s, const py::object& point, double y, const py::object& box) {
   const Vector p = vector_arg(point, "x", s.dim);
   if (!p.allFinite() || !std::isfinite(y)) throw InputError("add: a NaN or infinite value");
   const double C = box.is_none() ? s.C : box.cast<double>();
@@ -143,7 +143,7 @@ long incremental_add(Incremental& s, const py::handle& point, double y, const py
   return static_cast<long>(id);
 }
 
-Vector incremental_predict(const Incremental& s, const py::handle& points) {
+Vector incremental_predict(const Incremental& s, const py::object& points) {
   const MatrixArg z(points, "X", s.dim);
   const Vector beta = s.svr.betas();
   Vector out = Vector::Constant(z.rows(), s.svr.bias());
@@ -184,7 +184,7 @@ void bind_solvers(py::module_& m) {
       .def("predict", &predict, py::arg("X"), "f at each row of X (or of K_test, m x n, for a precomputed kernel)");
   m.def(
       "svr_fit",
-      [](const py::handle& data, const py::handle& y, const std::string& kernel, double C, double epsilon, const py::object& gamma,
+      [](const py::object& data, const py::object& y, const std::string& kernel, double C, double epsilon, const py::object& gamma,
          const py::object& tolerance, bool shrinking, double cache_mb, bool primal, const py::object& delta, bool float_rows) {
         return svr_fit(data, y, {kernel, C, epsilon, cache_mb, gamma, tolerance, delta, shrinking, primal, float_rows});
       },

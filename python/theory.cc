@@ -24,7 +24,7 @@ namespace apibrm::python {
 
 namespace {
 
-py::dict mixing(const py::handle& path, const theory::MixingOptions& o, int threads) {
+py::dict mixing(const py::object& path, const theory::MixingOptions& o, int threads) {
   const MatrixArg p(path, "path");
   theory::MixingEstimate e;
   {
@@ -59,8 +59,8 @@ TabularPolicy tabulate_policy(const Policy& pi, const Domain& d, Index ns) {
   return t;
 }
 
-py::dict bellman_residual(const Domain& d, const py::handle& q, const py::handle& policy, const py::handle& states,
-                          const py::handle& actions, int draws, std::uint64_t seed, double level) {
+py::dict bellman_residual(const Domain& d, const py::object& q, const py::object& policy, const py::object& states,
+                          const py::object& actions, int draws, std::uint64_t seed, double level) {
   const QHat* qhat = py::isinstance<QHat>(q) ? &q.cast<const QHat&>() : nullptr;
   const std::optional<TabularMdp> mdp = d.tabular();
   py::dict out;
@@ -99,7 +99,7 @@ py::dict bellman_residual(const Domain& d, const py::handle& q, const py::handle
   return out;
 }
 
-py::dict capacity(const py::handle& gram, int replicates, std::uint64_t seed, double level, int threads) {
+py::dict capacity(const py::object& gram, int replicates, std::uint64_t seed, double level, int threads) {
   const MatrixArg g(gram, "gram");
   if (g.rows() != g.cols()) throw InputError("gram: a square n x n Gram matrix is needed");
   require(replicates >= 0 && replicates <= 10000, "replicates", replicates, "in [0, 10000]");
@@ -121,7 +121,7 @@ py::dict capacity(const py::handle& gram, int replicates, std::uint64_t seed, do
   return d;
 }
 
-py::dict rate_fit(const py::handle& n, const py::handle& err, double n0, long bootstrap, std::uint64_t seed, const std::string& interval) {
+py::dict rate_fit(const py::object& n, const py::object& err, double n0, long bootstrap, std::uint64_t seed, const std::string& interval) {
   const Vector ns = vector_arg(n, "n"), es = vector_arg(err, "err", ns.size());
   if (interval != "studentised" && interval != "percentile") throw ConfigError("interval = " + interval + ": must be studentised or percentile");
   require(bootstrap >= 0 && bootstrap <= 100000, "bootstrap", static_cast<double>(bootstrap), "in [0, 100000]");
@@ -151,7 +151,7 @@ void bind_mixing(py::module_& m) {
   const theory::MixingOptions k{};
   m.def(
       "mixing",
-      [](const py::handle& path, int max_lag, int memory, int bins, int bootstrap, std::uint64_t seed, double level,
+      [](const py::object& path, int max_lag, int memory, int bins, int bootstrap, std::uint64_t seed, double level,
          const std::string& interval, int threads) {
         theory::MixingOptions o;
         o.max_lag = max_lag;
@@ -177,7 +177,7 @@ void bind_mixing(py::module_& m) {
         return b;
       }, py::arg("phi"), py::arg("max_lag") = 10,
       "The exact beta(1..max_lag) of the stationary Gaussian AR(1) X_t = phi X_{t-1} + sqrt(1 - phi^2) e_t.");
-  m.def("beta_chain", [](const py::handle& P, int max_lag) { return theory::exact_beta_finite_chain(Matrix(MatrixArg(P, "P").view()), max_lag); },
+  m.def("beta_chain", [](const py::object& P, int max_lag) { return theory::exact_beta_finite_chain(Matrix(MatrixArg(P, "P").view()), max_lag); },
         py::arg("P"), py::arg("max_lag") = 10, "The exact beta(1..max_lag) of the stationary chain with transition matrix P.");
 }
 
@@ -215,7 +215,7 @@ void bind_theory(py::module_& m) {
   m.def("capacity", &capacity, py::arg("gram"), py::arg("replicates") = 50, py::arg("seed") = 1, py::arg("level") = 0.95, py::arg("threads") = 0,
         "The capacity exponent alpha (Assumption 4.3, eq. 3.3) from the eigenvalue decay lambda_i ~ i^-b of gram/n, alpha = 1/b, "
         "over the window of 'apibrm check capacity', with its half-sample spread (alpha_ci_low, alpha_ci_high).");
-  m.def("capacity_grams", [](const py::handle& transitions, const py::handle& config) {
+  m.def("capacity_grams", [](const py::object& transitions, const py::object& config) {
         const Config c = config_arg(config);
         const Setup setup = make_setup(c);
         const theory::CapacityGrams g = theory::capacity_grams(setup, dataset_arg(transitions, *setup.domain));

@@ -48,7 +48,7 @@ struct ConcentrabilityArgs {
 
 // The rows of concentrability.csv for μ_0..μ_M against ν; the interval of (m, b) from the seed
 // seed·1000003 + m·|bins| + b, as the command line draws it.
-py::dict concentrability(const py::handle& mu, const py::handle& nu_obj, const ConcentrabilityArgs& a) {
+py::dict concentrability(const py::object& mu, const py::object& nu_obj, const ConcentrabilityArgs& a) {
   std::vector<theory::StateActionSample> mus;
   if (py::isinstance<py::dict>(mu)) mus.push_back(sample_arg(mu, "mu"));
   else for (const py::handle& x : mu) mus.push_back(sample_arg(x, "mu[" + std::to_string(mus.size()) + "]"));
@@ -104,7 +104,7 @@ py::dict concentrability(const py::handle& mu, const py::handle& nu_obj, const C
 void bind_theory_samples(py::module_& m) {
   m.def(
       "concentrability",
-      [](const py::handle& mu, const py::handle& nu, const std::vector<int>& bins, int bootstrap, long nu_block, std::uint64_t seed, int threads) {
+      [](const py::object& mu, const py::object& nu, const std::vector<int>& bins, int bootstrap, long nu_block, std::uint64_t seed, int threads) {
         return concentrability(mu, nu, {bins, bootstrap, nu_block, seed, threads});
       },
       py::arg("mu"), py::arg("nu"), py::arg("bins") = std::vector<int>{1, 2, 4, 8, 16}, py::arg("bootstrap") = 200, py::arg("nu_block") = 1,
@@ -115,7 +115,7 @@ void bind_theory_samples(py::module_& m) {
       "c_low, c_high, uncovered_mass, mass.");
   m.def(
       "propagate_distribution",
-      [](const Domain& d, const py::handle& policy, int m_max, long trajectories, std::uint64_t seed) {
+      [](const Domain& d, const py::object& policy, int m_max, long trajectories, std::uint64_t seed) {
         require(m_max >= 0 && m_max <= 1000, "m_max", m_max, "in [0, 1000]");
         require(trajectories >= 1 && trajectories <= limits::kMaxSamples, "trajectories", static_cast<double>(trajectories), "in [1, 1e8]");
         const auto pi = policy_arg(policy, d, nullptr);
