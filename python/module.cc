@@ -4,6 +4,7 @@
 // same message; NumericalError raises RuntimeError("numerical failure: ..."); any other C++
 // exception RuntimeError("internal error: ..."). Long calls release the GIL and take threads=N
 // (--threads: 0 is every core; the numbers do not depend on it).
+#include <cstdint>
 #include <exception>
 #include <string>
 
@@ -46,6 +47,16 @@ PYBIND11_MODULE(apibrm, m) {
       py::arg("threads"),
         "The default thread count of the parallel parts (0: every core); a call's threads= overrides it for that call.");
   m.def("threads", &apibrm::threads, "The thread count the parallel parts use now.");
+  // The in-place rule of convert.h, testable: the address MatrixArg reads and whether it copied.
+  m.def(
+      "_matrix_view",
+      [](const py::object& a) {
+        const apibrm::python::MatrixArg view(a, "array");
+        const py::array source = py::array::ensure(a);
+        const bool copied = !source || view.view().data() != static_cast<const double*>(source.data());
+        return py::make_tuple(reinterpret_cast<std::uintptr_t>(view.view().data()), copied);
+      },
+      py::arg("array"), "(address, copied): how a call reads a path or a state array (tests/python/test_errors.py).");
   apibrm::python::bind_domains(m);
   apibrm::python::bind_learner(m);
   apibrm::python::bind_solvers(m);

@@ -73,3 +73,13 @@ def test_long_calls_release_the_gil(apibrm):
     worker.join()
     # with the GIL held the main thread would stop for the whole call
     assert gap < 0.5 * done["seconds"], (gap, done["seconds"])
+
+
+def test_float64_fortran_and_1d_arrays_are_read_in_place(apibrm):
+    x = np.random.default_rng(1).standard_normal((1000, 2))
+    f = np.asfortranarray(x)
+    assert apibrm._matrix_view(f) == (f.ctypes.data, False)
+    v = x[:, 0].copy()
+    assert apibrm._matrix_view(v) == (v.ctypes.data, False)
+    assert apibrm._matrix_view(x)[1]  # C-ordered 2-D: one copy
+    assert apibrm._matrix_view(v.astype(np.float32))[1]  # another dtype: one conversion
