@@ -127,3 +127,18 @@ def test_bad_transitions_and_configs(apibrm, cli, tmp_path):
         apibrm.fit_offline(good, {**PENDULUM, "svr": {"bogus": 1}})
     with pytest.raises(ValueError, match="no transitions|cannot open"):
         apibrm.fit_offline(str(tmp_path / "missing.csv"), PENDULUM)
+
+
+def test_a_baseline_s_model_loads_and_acts_as_apibrm_simulate_model(apibrm, cli, tmp_path):
+    cli("run", pendulum_toml(tmp_path / "p.toml"), "--set", 'experiment.algorithm="lspi"', "--out", "lspi")
+    q = apibrm.QHat.load(str(tmp_path / "lspi/linear_model.json"))
+    assert q.algorithm == "lspi" and q.support is None
+    p = cli("simulate", "inverted_pendulum", "--model", "lspi/linear_model.json", "--steps", 15, "--state", "0.1,0", "--seed", 2)
+    rows = [line.split(",") for line in p.stdout.splitlines()[1:]]
+    d, rng, s = q.domain, apibrm.Rng(2), np.array([0.1, 0.0])
+    for row in rows[:-1]:
+        a = int(q.greedy(s))
+        assert int(row[3]) == a
+        s = d.step(s, a, rng).next_state
+    with pytest.raises(ValueError, match="only API-BRM-epsilon's kernel Q-hat"):
+        q.save(str(tmp_path / "x.json"))
