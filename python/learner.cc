@@ -3,11 +3,13 @@
 // in and out, and run (`apibrm run` without the command line).
 #include <filesystem>
 
+#include "config/evaluation_settings.h"
 #include "config/learner_options.h"
 #include "core/error.h"
 #include "core/limits.h"
 #include "core/parallel.h"
 #include "core/rl/api_brm.h"
+#include "core/rl/evaluation.h"
 #include "core/rl/policy.h"
 #include "core/rl/sampling.h"
 #include "experiments/model_file.h"
@@ -91,6 +93,55 @@ py::array greedy(const QHat& q, const py::object& states) {
   return v.attr("argmax")(py::arg("axis") = v.ndim() - 1).cast<py::array>();
 }
 
+// A config value in TOML syntax for Config::set: numbers, booleans, strings, lists of numbers.
+std::string toml_value(const py::handle& v) {
+  if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "true" : "false";
+  if (py::isinstance<py::int_>(v)) return std::to_string(v.cast<long>());
+  if (py::isinstance<py::float_>(v)) return py::repr(py::float_(v.cast<double>())).cast<std::string>();  // the shortest round trip
+  if (py::isinstance<py::str>(v)) return "\"" + v.cast<std::string>() + "\"";
+  std::string list;
+  for (const py::handle& x : v) list += (list.empty() ? "" : ", ") + py::repr(py::float_(x.cast<double>())).cast<std::string>();
+  return "[" + list + "]";
+}
+
+// The score of greedy(Q̂) on the config's evaluation grid, as `apibrm evaluate` computes it.
+py::dict evaluate(const QHat& q, const py::object& seed, const py::dict& evaluation, int threads) {
+  Config c = *q.config;
+  for (const auto& [k, v] : evaluation) c.set("evaluation." + py::str(k).cast<std::string>() + "=" + toml_value(v));
+  const long s = seed.is_none() ? q.seed : seed.cast<long>();
+  require(s >= 0, "seed", static_cast<double>(s), ">= 0");
+  const ContinuousSettings cs = continuous_settings(c, q.domain());
+  EvaluationResult ev;
+  {
+    const ThreadScope scope(threads);
+    const py::gil_scoped_release release;
+    ev = evaluate_policy(q.domain(), GreedyPolicy(q.q, q.domain().num_actions()), cs.eval, {static_cast<std::uint64_t>(s), q.evaluation_point});
+  }
+  py::dict d;
+  d["score"] = ev.score;
+  d["balancing_steps"] = ev.mean_steps;
+  d["survived_fraction"] = ev.survived_fraction;
+  d["goal_fraction"] = ev.goal_fraction;
+  d["evaluation_states"] = cs.eval.initial_states.size();
+  Matrix states(static_cast<Index>(ev.per_state.size()), q.domain().state_dim());
+  std::vector<double> ret, steps, survived, goal;
+  for (size_t i = 0; i < ev.per_state.size(); ++i) {
+    states.row(static_cast<Index>(i)) = ev.per_state[i].state.transpose();
+    ret.push_back(ev.per_state[i].mean_return);
+    steps.push_back(ev.per_state[i].mean_steps);
+    survived.push_back(ev.per_state[i].survived_fraction);
+    goal.push_back(ev.per_state[i].goal_fraction);
+  }
+  py::dict per;  // evaluation.csv's rows
+  per["states"] = states;
+  per["mean_return"] = py::array(py::cast(ret));
+  per["mean_steps"] = py::array(py::cast(steps));
+  per["survived_fraction"] = py::array(py::cast(survived));
+  per["goal_fraction"] = py::array(py::cast(goal));
+  d["per_state"] = per;
+  return d;
+}
+
 void bind_qhat(py::module_& m) {
   py::class_<QHat>(m, "QHat", "A learnt Q-hat (eq. 3.69: Q(s, a) = sum_u alpha_u kappa(z, z_u) + b, z = (phi(s), psi(a))).")
       .def("values", &values, py::arg("states"), py::arg("threads") = 0,
@@ -108,6 +159,10 @@ void bind_qhat(py::module_& m) {
       .def_property_readonly("config_hash", [](const QHat& q) { return q.config->hash(); })
       .def_readonly("algorithm", &QHat::algorithm)
       .def_readonly("seed", &QHat::seed)
+      .def("evaluate", &evaluate, py::arg("seed") = py::none(), py::arg("evaluation") = py::dict(), py::arg("threads") = 0,
+           "The score of greedy(Q-hat) on the config's evaluation grid (continuous domains), as 'apibrm evaluate': score, "
+           "balancing_steps, survived_fraction, goal_fraction, evaluation_states and per_state (evaluation.csv's rows). "
+           "evaluation={'runs': 2, ...} changes evaluation.* keys; seed defaults to the model's.")
       .def("save", &save, py::arg("path"), "Write model.json (the command line's format: apibrm evaluate reads it), atomically.")
       .def_static("load", &load, py::arg("path"), "Read a model.json, linear_model.json or fqi_model.json a run wrote.")
       .def("__repr__", [](const QHat& q) {

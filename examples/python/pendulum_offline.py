@@ -43,6 +43,7 @@ def main():
     ap.add_argument("--episodes", type=int, default=300)
     ap.add_argument("--steps", type=int, default=10)
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--runs", type=int, default=2, help="evaluation episodes per initial state")
     ap.add_argument("--out", default="pendulum_q.png", help="the figure (PNG)")
     args = ap.parse_args()
 
@@ -52,6 +53,9 @@ def main():
     last = q.iterations[-1]
     print(f"{len(data['actions'])} transitions, {len(q.iterations)} policy iterations; last: "
           f"{last['n_support']} support vectors of {last['samples']} samples, status {last['status']}")
+    score = q.evaluate(evaluation={"runs": args.runs})  # as `apibrm evaluate`: greedy(Q-hat) on the evaluation grid
+    print(f"greedy(Q-hat) from {score['evaluation_states']} initial states x {args.runs} runs: balancing steps "
+          f"{score['balancing_steps']:.1f}, survived {score['survived_fraction']:.2f}, score {score['score']:.4f}")
 
     theta, theta_dot = np.linspace(-1.5, 1.5, 121), np.linspace(-6, 6, 121)
     grid = np.array([[t, w] for w in theta_dot for t in theta])

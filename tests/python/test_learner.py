@@ -142,3 +142,19 @@ def test_a_baseline_s_model_loads_and_acts_as_apibrm_simulate_model(apibrm, cli,
         s = d.step(s, a, rng).next_state
     with pytest.raises(ValueError, match="only API-BRM-epsilon's kernel Q-hat"):
         q.save(str(tmp_path / "x.json"))
+
+
+def test_evaluate_gives_apibrm_evaluate_s_score(apibrm, cli, tmp_path):
+    cli("run", pendulum_toml(tmp_path / "p.toml"), "--out", "run")
+    cli("evaluate", "run/model.json", "--set", "evaluation.runs=3", "--seed", 9, "--out", "e")
+    expected = read_json(tmp_path / "e/manifest.json")["results"]
+    q = apibrm.QHat.load(str(tmp_path / "run/model.json"))
+    r = q.evaluate(seed=9, evaluation={"runs": 3})
+    assert {k: r[k] for k in expected} == expected
+    rows = read_csv(tmp_path / "e/evaluation.csv")
+    assert len(rows) == len(r["per_state"]["mean_return"]) == r["evaluation_states"]
+    # the run's own score, from the model's seed and evaluation point
+    assert q.evaluate()["score"] == read_json(tmp_path / "run/manifest.json")["results"]["score"]
+    assert q.evaluate(threads=1)["score"] == q.evaluate(threads=2)["score"]
+    with pytest.raises(ValueError, match="evaluation.bogus"):
+        q.evaluate(evaluation={"bogus": 1})
