@@ -125,6 +125,7 @@ py::dict rate_fit(const py::object& n, const py::object& err, double n0, long bo
   const Vector ns = vector_arg(n, "n"), es = vector_arg(err, "err", ns.size());
   if (interval != "studentised" && interval != "percentile") throw ConfigError("interval = " + interval + ": must be studentised or percentile");
   require(bootstrap >= 0 && bootstrap <= 100000, "bootstrap", static_cast<double>(bootstrap), "in [0, 100000]");
+  if (ns.size() == 0) throw InputError("rate_fit: no rows (n and err are empty)");
   std::map<double, std::vector<double>> groups;  // the repetitions at each n, in ascending n
   for (Index i = 0; i < ns.size(); ++i) {
     if (!(ns(i) > 0) || !std::isfinite(es(i))) throw InputError("rate_fit: row " + std::to_string(i) + " needs n > 0 and a finite error");
@@ -171,13 +172,21 @@ void bind_mixing(py::module_& m) {
       "ci_low, ci_high) as arrays and mixing_fit.csv's values (beta0, beta1 of beta(a) <= beta0 exp(-beta1 a), its interval, "
       "lags_used, noise_floor, estimator, bins, n, interval).");
   m.def("beta_ar1", [](double phi, int max_lag) {
-        if (!(std::abs(phi) < 1)) throw ConfigError("phi = " + std::to_string(phi) + ": must be in (-1, 1)");
+        require(std::abs(phi) < 1, "phi", phi, "in (-1, 1)");
         Vector b(max_lag);
         for (int a = 1; a <= max_lag; ++a) b(a - 1) = theory::exact_beta_gaussian_ar1(phi, a);
         return b;
       }, py::arg("phi"), py::arg("max_lag") = 10,
       "The exact beta(1..max_lag) of the stationary Gaussian AR(1) X_t = phi X_{t-1} + sqrt(1 - phi^2) e_t.");
-  m.def("beta_chain", [](const py::object& P, int max_lag) { return theory::exact_beta_finite_chain(Matrix(MatrixArg(P, "P").view()), max_lag); },
+  m.def("beta_chain", [](const py::object& P, int max_lag) {
+        const Matrix p = MatrixArg(P, "P").view();
+        if (p.rows() != p.cols()) throw InputError("P: a square transition matrix is needed");
+        for (Index i = 0; i < p.rows(); ++i)
+          if ((p.row(i).array() < 0).any() || !p.row(i).allFinite() || std::abs(p.row(i).sum() - 1) > 1e-9)
+            throw InputError("P: row " + std::to_string(i) + " is not a probability distribution (entries >= 0 summing to 1)");
+        require(max_lag >= 1, "max_lag", max_lag, ">= 1");
+        return theory::exact_beta_finite_chain(p, max_lag);
+      },
         py::arg("P"), py::arg("max_lag") = 10, "The exact beta(1..max_lag) of the stationary chain with transition matrix P.");
 }
 

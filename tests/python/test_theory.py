@@ -151,6 +151,12 @@ def test_theory_input_errors(apibrm):
         apibrm.mixing(np.array([0.0, np.nan] * 100))
     with pytest.raises(ValueError, match="--interval|interval"):
         apibrm.mixing(np.zeros(500), interval="normal")
+    with pytest.raises(ValueError, match="P: row 0 is not a probability distribution"):
+        apibrm.beta_chain(np.ones((2, 2)), 3)
+    with pytest.raises(ValueError, match="phi = 1: must be in"):
+        apibrm.beta_ar1(1.0)
+    with pytest.raises(ValueError, match="rate_fit: no rows"):
+        apibrm.rate_fit([], [])
     with pytest.raises(ValueError, match="gram: a square"):
         apibrm.capacity(np.zeros((4, 5)))
     with pytest.raises(ValueError, match="err: length 2, 3 is needed"):
