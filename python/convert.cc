@@ -88,6 +88,7 @@ DomainParams domain_params_arg(const py::dict& params) {
     if (py::isinstance<py::bool_>(v)) p[key] = v.cast<bool>() ? 1.0 : 0.0;
     else if (py::isinstance<py::int_>(v) || py::isinstance<py::float_>(v)) p[key] = v.cast<double>();
     else if (py::isinstance<py::str>(v)) p[key] = v.cast<std::string>();
+    else if (py::array::ensure(v) && py::array::ensure(v).ndim() == 0) p[key] = real_array(v, "domain." + key).attr("item")().cast<double>();
     else {
       const Vector list = vector_arg(v, "domain." + key);
       p[key] = std::vector<double>(list.data(), list.data() + list.size());

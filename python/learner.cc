@@ -44,6 +44,9 @@ QHat fit_offline(const py::object& transitions, const py::object& config, const 
   Config c = config_arg(config);
   if (!seed.is_none()) c.set("experiment.seed=" + std::to_string(seed.cast<long>()));
   if (py::isinstance<py::str>(transitions)) c.set("sampling.transitions=\"" + transitions.cast<std::string>() + "\"");
+  if (c.string("experiment.algorithm") != "api_brm")
+    throw ConfigError("experiment.algorithm = \"" + c.string("experiment.algorithm") +
+                      "\": fit_offline learns API-BRM-epsilon; apibrm.run runs the baselines");
   auto setup = std::make_shared<Setup>(make_setup(c));
   const Dataset data = dataset_arg(transitions, *setup->domain);
   const ApiBrmOptions options = api_options(c, setup->domain->tabular().has_value());

@@ -28,6 +28,9 @@ def test_unknown_domain_and_parameter_are_value_errors_with_the_cli_message(apib
     assert p.returncode == 2 and str(e.value) in p.stderr
     with pytest.raises(ValueError, match="domain.gravity"):
         apibrm.make_domain("inverted_pendulum", gravity=9.8)
+    # NumPy scalars are numbers too: with noise 0 the upright rest stays at rest
+    quiet = apibrm.make_domain("inverted_pendulum", noise=np.int64(0))
+    assert np.array_equal(quiet.step(np.zeros(2), 1, apibrm.Rng(1)).next_state, np.zeros(2))
 
 
 @pytest.mark.parametrize("name,state,actions,params", [

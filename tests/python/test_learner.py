@@ -123,6 +123,8 @@ def test_bad_transitions_and_configs(apibrm, cli, tmp_path):
         apibrm.run({"svr": {"C": -1}})
     p = cli("run", "--set", "svr.C=-1", ok=False)
     assert p.returncode == 2 and str(e.value) in p.stderr
+    with pytest.raises(ValueError, match="fit_offline learns API-BRM-epsilon"):
+        apibrm.fit_offline(good, {**PENDULUM, "experiment": {"algorithm": "lspi"}})
     with pytest.raises(ValueError, match="svr.bogus"):
         apibrm.fit_offline(good, {**PENDULUM, "svr": {"bogus": 1}})
     with pytest.raises(ValueError, match="no transitions|cannot open"):
