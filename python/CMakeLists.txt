@@ -5,7 +5,6 @@
 pybind11_add_module(apibrm_python MODULE NO_EXTRAS
   module.cc convert.cc domains.cc learner.cc solvers.cc theory.cc theory_samples.cc)
 set_target_properties(apibrm_python PROPERTIES OUTPUT_NAME apibrm LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-target_include_directories(apibrm_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(apibrm_python PRIVATE apibrm::experiments apibrm_warnings)
 target_compile_definitions(apibrm_python PRIVATE APIBRM_VERSION_STRING="${PROJECT_VERSION}")
 

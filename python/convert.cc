@@ -88,7 +88,7 @@ DomainParams domain_params_arg(const py::dict& params) {
     if (py::isinstance<py::bool_>(v)) p[key] = v.cast<bool>() ? 1.0 : 0.0;
     else if (py::isinstance<py::int_>(v) || py::isinstance<py::float_>(v)) p[key] = v.cast<double>();
     else if (py::isinstance<py::str>(v)) p[key] = v.cast<std::string>();
-    else if (py::array::ensure(v) && py::array::ensure(v).ndim() == 0) p[key] = real_array(v, "domain." + key).attr("item")().cast<double>();
+    else if (const py::array a = py::array::ensure(v); a && a.ndim() == 0) p[key] = real_array(a, "domain." + key).attr("item")().cast<double>();
     else {
       const Vector list = vector_arg(v, "domain." + key);
       p[key] = std::vector<double>(list.data(), list.data() + list.size());
@@ -177,9 +177,10 @@ py::dict dataset_dict(const Dataset& data, int state_dim) {
 
 py::object json_loads(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
 
-ThreadScope::ThreadScope(int threads) : previous_(threads_setting()) {
-  if (threads < 0 || threads > 1024) throw ConfigError("threads = " + std::to_string(threads) + ": must be between 0 (every core) and 1024");
-  set_threads(threads);
+ThreadScope::ThreadScope(Threads threads) : previous_(threads_setting()) {
+  if (!threads) return;
+  if (*threads < 0 || *threads > 1024) throw ConfigError("threads = " + std::to_string(*threads) + ": must be between 0 (every core) and 1024");
+  set_threads(*threads);
 }
 
 ThreadScope::~ThreadScope() { set_threads(previous_); }

@@ -8,6 +8,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,10 +59,14 @@ py::dict dataset_dict(const Dataset& data, int state_dim);
 // nlohmann JSON text as Python objects (json.loads).
 py::object json_loads(const std::string& text);
 
+// threads= of a call: None keeps the count apibrm.set_threads gave (every core unless set); N sets
+// it for the call (0: every core).
+using Threads = std::optional<int>;
+
 // --threads for one call: sets the thread count of core/parallel.h and restores it after.
 class ThreadScope {
  public:
-  explicit ThreadScope(int threads);
+  explicit ThreadScope(Threads threads);
   ~ThreadScope();
   ThreadScope(const ThreadScope&) = delete;
   ThreadScope& operator=(const ThreadScope&) = delete;

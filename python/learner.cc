@@ -40,7 +40,7 @@ py::dict iteration_dict(const PolicyIterationRecord& r) {
   return d;
 }
 
-QHat fit_offline(const py::object& transitions, const py::object& config, const py::object& seed, int threads) {
+QHat fit_offline(const py::object& transitions, const py::object& config, const py::object& seed, Threads threads) {
   Config c = config_arg(config);
   if (!seed.is_none()) c.set("experiment.seed=" + std::to_string(seed.cast<long>()));
   if (py::isinstance<py::str>(transitions)) c.set("sampling.transitions=\"" + transitions.cast<std::string>() + "\"");
@@ -74,26 +74,47 @@ void save(const QHat& q, const std::string& path) {
   experiments::write_file_atomic(path, experiments::model_json(*q.config, *q.kernel_q, q.seed, q.evaluation_point));
 }
 
+// The states of values() and greedy(): n × state_dim rows, or one 1-D state (one = true, n = 1).
+struct StatesArg {
+  MatrixArg m;
+  bool one;
+  Index rows() const { return one ? 1 : m.rows(); }
+  State state(Index i) const { return one ? State(m.view().col(0)) : State(m.view().row(i).transpose()); }
+};
+
+StatesArg states_arg(const QHat& q, const py::object& states) {
+  const py::array a = py::array::ensure(states);
+  const bool one = a && a.ndim() == 1;
+  StatesArg s{MatrixArg(states, "states", one ? -1 : q.domain().state_dim()), one};
+  if (one && s.m.rows() != q.domain().state_dim()) throw InputError("states: a state has " + std::to_string(q.domain().state_dim()) + " variables");
+  return s;
+}
+
 // Q(s, ·) for every row of states (n × A), or one state's A values for a 1-D state.
-py::array values(const QHat& q, const py::object& states, int threads) {
-  const bool one = py::array::ensure(states) && py::array::ensure(states).ndim() == 1;
-  const MatrixArg s(states, "states", one ? -1 : q.domain().state_dim());
-  if (one && s.rows() != q.domain().state_dim()) throw InputError("states: a state has " + std::to_string(q.domain().state_dim()) + " variables");
-  const MatrixView view = s.view();
-  const Index n = one ? 1 : s.rows();
-  Matrix out(n, q.domain().num_actions());
+py::object values(const QHat& q, const py::object& states, Threads threads) {
+  const StatesArg s = states_arg(q, states);
+  Matrix out(s.rows(), q.domain().num_actions());
   {
     const ThreadScope scope(threads);
     const py::gil_scoped_release release;
-    parallel_for(n, [&](long i) { out.row(i) = q.q->values(one ? State(view.col(0)) : State(view.row(i).transpose())).transpose(); });
+    parallel_for(s.rows(), [&](long i) { out.row(i) = q.q->values(s.state(i)).transpose(); });
   }
-  if (one) return py::cast(Vector(out.row(0).transpose()));
+  if (s.one) return py::cast(Vector(out.row(0).transpose()));
   return py::cast(out);
 }
 
-py::array greedy(const QHat& q, const py::object& states) {
-  const py::array v = values(q, states, 0);
-  return v.attr("argmax")(py::arg("axis") = v.ndim() - 1).cast<py::array>();
+// The library's greedy action (the certified fast path of a kernel Q̂, the lowest index on ties),
+// as GreedyPolicy acts in every run and `apibrm simulate --model`.
+py::object greedy(const QHat& q, const py::object& states, Threads threads) {
+  const StatesArg s = states_arg(q, states);
+  std::vector<long> out(static_cast<size_t>(s.rows()));
+  {
+    const ThreadScope scope(threads);
+    const py::gil_scoped_release release;
+    parallel_for(s.rows(), [&](long i) { out[static_cast<size_t>(i)] = q.q->greedy_action(s.state(i)); });
+  }
+  if (s.one) return py::int_(out[0]);
+  return py::array(py::cast(out));
 }
 
 // A config value in TOML syntax for Config::set: numbers, booleans, strings, lists of numbers.
@@ -108,7 +129,7 @@ std::string toml_value(const py::handle& v) {
 }
 
 // The score of greedy(Q̂) on the config's evaluation grid, as `apibrm evaluate` computes it.
-py::dict evaluate(const QHat& q, const py::object& seed, const py::dict& evaluation, int threads) {
+py::dict evaluate(const QHat& q, const py::object& seed, const py::dict& evaluation, Threads threads) {
   Config c = *q.config;
   for (const auto& [k, v] : evaluation) c.set("evaluation." + py::str(k).cast<std::string>() + "=" + toml_value(v));
   const long s = seed.is_none() ? q.seed : seed.cast<long>();
@@ -147,9 +168,10 @@ py::dict evaluate(const QHat& q, const py::object& seed, const py::dict& evaluat
 
 void bind_qhat(py::module_& m) {
   py::class_<QHat>(m, "QHat", "A learnt Q-hat (eq. 3.69: Q(s, a) = sum_u alpha_u kappa(z, z_u) + b, z = (phi(s), psi(a))).")
-      .def("values", &values, py::arg("states"), py::arg("threads") = 0,
+      .def("values", &values, py::arg("states"), py::arg("threads") = py::none(),
            "Q(s, .) for each row of states (n x state_dim -> n x num_actions), or for one 1-D state.")
-      .def("greedy", &greedy, py::arg("states"), "argmax_a Q(s, a) for each row (the lowest index on ties, as the command line).")
+      .def("greedy", &greedy, py::arg("states"), py::arg("threads") = py::none(),
+           "argmax_a Q(s, a) for each row (an int for one 1-D state): the greedy action every run takes, the lowest index on ties.")
       .def_property_readonly("support", [](const QHat& q) { return q.kernel_q ? py::cast(q.kernel_q->points()) : py::none(); },
                              "the expansion's points z_u, one row each (m x dim z)")
       .def_property_readonly("alpha", [](const QHat& q) { return q.kernel_q ? py::cast(q.kernel_q->alpha()) : py::none(); },
@@ -162,7 +184,7 @@ void bind_qhat(py::module_& m) {
       .def_property_readonly("config_hash", [](const QHat& q) { return q.config->hash(); })
       .def_readonly("algorithm", &QHat::algorithm)
       .def_readonly("seed", &QHat::seed)
-      .def("evaluate", &evaluate, py::arg("seed") = py::none(), py::arg("evaluation") = py::dict(), py::arg("threads") = 0,
+      .def("evaluate", &evaluate, py::arg("seed") = py::none(), py::arg("evaluation") = py::dict(), py::arg("threads") = py::none(),
            "The score of greedy(Q-hat) on the config's evaluation grid (continuous domains), as 'apibrm evaluate': score, "
            "balancing_steps, survived_fraction, goal_fraction, evaluation_states and per_state (evaluation.csv's rows). "
            "evaluation={'runs': 2, ...} changes evaluation.* keys; seed defaults to the model's.")
@@ -174,37 +196,7 @@ void bind_qhat(py::module_& m) {
       });
 }
 
-}  // namespace
-
-py::dict run(const py::object& config, const py::object& seed, const py::object& out, bool overwrite, int threads);
-
-void bind_learner(py::module_& m) {
-  bind_qhat(m);
-  m.def("fit_offline", &fit_offline, py::arg("transitions"), py::arg("config") = py::none(), py::arg("seed") = py::none(),
-        py::arg("threads") = 0,
-        "Offline API-BRM-epsilon (Algorithm 1) on a data set: the path of a transitions.csv or a dict of arrays (states, actions, "
-        "rewards, next_states, terminals). config: None (the defaults), a TOML path or a dict of sections; it names the domain, the "
-        "kernel, the SVR (eq. 3.52) and api.iterations. Returns the last Q-hat_K. A transitions.csv gives the model.json "
-        "'apibrm run CONFIG --set sampling.transitions=PATH' writes.");
-  m.def("load_model", &load, py::arg("path"), "The same as QHat.load.");
-  m.def("run", &run, py::arg("config") = py::none(), py::arg("seed") = py::none(), py::arg("out") = py::none(),
-        py::arg("overwrite") = false, py::arg("threads") = 0,
-        "One experiment, as 'apibrm run': returns the results of its manifest.json as a dict; with out=DIR the run folder is "
-        "written there atomically (refused if it exists, unless overwrite=True).");
-  m.def(
-      "collect_transitions",
-      [](const Domain& d, long n, int steps, std::uint64_t seed) {
-        if (n < 1 || n > limits::kMaxSamples) throw ConfigError("n = " + std::to_string(n) + ": must be in [1, 1e8]");
-        if (steps < 1) throw ConfigError("steps = " + std::to_string(steps) + ": must be >= 1");
-        Rng rng(seed);
-        return dataset_dict(collect_transitions(d, UniformPolicy(d.num_actions()), n, steps, rng), d.state_dim());
-      },
-      py::arg("domain"), py::arg("n"), py::arg("steps") = 20, py::arg("seed") = 1,
-      "n transitions of the uniform behaviour in episodes of `steps` from the initial states (sampling.steps; thesis §5.4), "
-      "drawn from apibrm.Rng(seed): the data 'apibrm check capacity' and 'check rate' draw with the same seed.");
-}
-
-py::dict run(const py::object& config, const py::object& seed, const py::object& out, bool overwrite, int threads) {
+py::dict run(const py::object& config, const py::object& seed, const py::object& out, bool overwrite, Threads threads) {
   Config c = config_arg(config);
   if (!seed.is_none()) c.set("experiment.seed=" + std::to_string(seed.cast<long>()));
   const std::string target = out.is_none() ? std::string() : out.cast<std::string>();
@@ -222,6 +214,34 @@ py::dict run(const py::object& config, const py::object& seed, const py::object&
     }
   }
   return json_loads(output.files.at("manifest.json"))["results"].cast<py::dict>();
+}
+
+}  // namespace
+
+void bind_learner(py::module_& m) {
+  bind_qhat(m);
+  m.def("fit_offline", &fit_offline, py::arg("transitions"), py::arg("config") = py::none(), py::arg("seed") = py::none(),
+        py::arg("threads") = py::none(),
+        "Offline API-BRM-epsilon (Algorithm 1) on a data set: the path of a transitions.csv or a dict of arrays (states, actions, "
+        "rewards, next_states, terminals). config: None (the defaults), a TOML path or a dict of sections; it names the domain, the "
+        "kernel, the SVR (eq. 3.52) and api.iterations. Returns the last Q-hat_K. A transitions.csv gives the model.json "
+        "'apibrm run CONFIG --set sampling.transitions=PATH' writes.");
+  m.def("load_model", &load, py::arg("path"), "The same as QHat.load.");
+  m.def("run", &run, py::arg("config") = py::none(), py::arg("seed") = py::none(), py::arg("out") = py::none(),
+        py::arg("overwrite") = false, py::arg("threads") = py::none(),
+        "One experiment, as 'apibrm run': returns the results of its manifest.json as a dict; with out=DIR the run folder is "
+        "written there atomically (refused if it exists, unless overwrite=True).");
+  m.def(
+      "collect_transitions",
+      [](const Domain& d, long n, int steps, std::uint64_t seed) {
+        if (n < 1 || n > limits::kMaxSamples) throw ConfigError("n = " + std::to_string(n) + ": must be in [1, 1e8]");
+        if (steps < 1) throw ConfigError("steps = " + std::to_string(steps) + ": must be >= 1");
+        Rng rng(seed);
+        return dataset_dict(collect_transitions(d, UniformPolicy(d.num_actions()), n, steps, rng), d.state_dim());
+      },
+      py::arg("domain"), py::arg("n"), py::arg("steps") = 20, py::arg("seed") = 1,
+      "n transitions of the uniform behaviour in episodes of `steps` from the initial states (sampling.steps; thesis §5.4), "
+      "drawn from apibrm.Rng(seed): the data 'apibrm check capacity' and 'check rate' draw with the same seed.");
 }
 
 }  // namespace apibrm::python

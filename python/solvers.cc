@@ -4,6 +4,7 @@
 //   IncrementalSvr the exact incremental and decremental solver (§3.12, C.7) on points with the
 //                  RBF kernel exp(−γ‖x − x'‖²): after every add, remove or update its solution is the
 //                  batch solution of the samples it holds.
+#include <algorithm>
 #include <limits>
 #include <unordered_map>
 
@@ -46,19 +47,19 @@ py::array sets_array(const std::vector<svr::SvSet>& sets) {
 struct SvrModel {
   std::string kernel;  // rbf, linear or precomputed
   double gamma = 0.0;
-  Matrix x;            // the training points (empty when precomputed)
+  Index dim = 0;       // features per point (0 when precomputed)
+  std::shared_ptr<const FeatureKernelMatrix> train;  // the training points' kernel (nullptr when precomputed)
   svr::Solution solution;
 };
 
 Vector predict(const SvrModel& m, const py::object& points) {
-  if (m.kernel == "precomputed") {
+  if (!m.train) {
     const MatrixArg k(points, "K", m.solution.beta.size());
     return k.view() * m.solution.beta + Vector::Constant(k.rows(), m.solution.bias);
   }
-  const MatrixArg z(points, "X", m.x.cols());
-  const FeatureKernelMatrix train(m.x, m.kernel == "linear" ? FeatureKernelMatrix::Type::linear : FeatureKernelMatrix::Type::rbf, m.gamma);
+  const MatrixArg z(points, "X", m.dim);
   Vector out(z.rows());
-  for (Index i = 0; i < z.rows(); ++i) out(i) = train.against(z.view().row(i).transpose()).dot(m.solution.beta) + m.solution.bias;
+  for (Index i = 0; i < z.rows(); ++i) out(i) = m.train->against(z.view().row(i).transpose()).dot(m.solution.beta) + m.solution.bias;
   return out;
 }
 
@@ -98,15 +99,16 @@ SvrModel svr_fit(const py::object& data, const py::object& y, const SvrArgs& a) 
   const MatrixArg d(data, a.kernel == "precomputed" ? "K" : "X");
   const Vector target = vector_arg(y, "y", d.rows());
   if (!d.view().allFinite() || !target.allFinite()) throw InputError("svr_fit: a NaN or infinite value in the data");
-  SvrModel m{a.kernel, a.gamma.is_none() ? 1.0 / static_cast<double>(d.cols()) : a.gamma.cast<double>(), Matrix(), {}};
+  SvrModel m{a.kernel, a.gamma.is_none() ? 1.0 / static_cast<double>(d.cols()) : a.gamma.cast<double>(), 0, nullptr, {}};
   require(m.gamma > 0, "gamma", m.gamma, "> 0");
-  std::unique_ptr<KernelMatrix> k;
+  std::shared_ptr<const KernelMatrix> k;
   if (a.kernel == "precomputed") {
     if (d.rows() != d.cols()) throw InputError("K: a square n x n Gram matrix is needed");
-    k = std::make_unique<DenseKernelMatrix>(Matrix(d.view()));
+    k = std::make_shared<DenseKernelMatrix>(Matrix(d.view()));
   } else {
-    m.x = d.view();
-    k = std::make_unique<FeatureKernelMatrix>(m.x, a.kernel == "linear" ? FeatureKernelMatrix::Type::linear : FeatureKernelMatrix::Type::rbf, m.gamma);
+    m.dim = d.cols();
+    m.train = std::make_shared<FeatureKernelMatrix>(Matrix(d.view()), a.kernel == "linear" ? FeatureKernelMatrix::Type::linear : FeatureKernelMatrix::Type::rbf, m.gamma);
+    k = m.train;
   }
   const svr::Problem problem = svr::Problem::uniform(target, a.C, a.epsilon, true);
   const py::gil_scoped_release release;
@@ -143,13 +145,19 @@ long incremental_add(Incremental& s, const py::object& point, double y, const py
   return static_cast<long>(id);
 }
 
+// f(x) = Σ_t β_t exp(−γ‖x − x_t‖²) + b over the support vectors (β_t ≠ 0), gathered once.
 Vector incremental_predict(const Incremental& s, const py::object& points) {
   const MatrixArg z(points, "X", s.dim);
   const Vector beta = s.svr.betas();
+  std::vector<Index> support;
+  for (Index t = 0; t < beta.size(); ++t)
+    if (beta(t) != 0.0) support.push_back(t);
+  Matrix sv(static_cast<Index>(support.size()), std::max<Index>(s.dim, 0));
+  for (size_t k = 0; k < support.size(); ++k) sv.row(static_cast<Index>(k)) = s.x.at(s.svr.ids()[static_cast<size_t>(support[k])]).transpose();
   Vector out = Vector::Constant(z.rows(), s.svr.bias());
   for (Index i = 0; i < z.rows(); ++i)
-    for (size_t t = 0; t < s.svr.ids().size(); ++t)
-      out(i) += beta(static_cast<Index>(t)) * std::exp(-s.gamma * (z.view().row(i).transpose() - s.x.at(s.svr.ids()[t])).squaredNorm());
+    for (size_t k = 0; k < support.size(); ++k)
+      out(i) += beta(support[k]) * std::exp(-s.gamma * (z.view().row(i) - sv.row(static_cast<Index>(k))).squaredNorm());
   return out;
 }
 

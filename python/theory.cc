@@ -24,7 +24,7 @@ namespace apibrm::python {
 
 namespace {
 
-py::dict mixing(const py::object& path, const theory::MixingOptions& o, int threads) {
+py::dict mixing(const py::object& path, const theory::MixingOptions& o, Threads threads) {
   const MatrixArg p(path, "path");
   theory::MixingEstimate e;
   {
@@ -99,7 +99,7 @@ py::dict bellman_residual(const Domain& d, const py::object& q, const py::object
   return out;
 }
 
-py::dict capacity(const py::object& gram, int replicates, std::uint64_t seed, double level, int threads) {
+py::dict capacity(const py::object& gram, int replicates, std::uint64_t seed, double level, Threads threads) {
   const MatrixArg g(gram, "gram");
   if (g.rows() != g.cols()) throw InputError("gram: a square n x n Gram matrix is needed");
   require(replicates >= 0 && replicates <= 10000, "replicates", replicates, "in [0, 10000]");
@@ -153,7 +153,7 @@ void bind_mixing(py::module_& m) {
   m.def(
       "mixing",
       [](const py::object& path, int max_lag, int memory, int bins, int bootstrap, std::uint64_t seed, double level,
-         const std::string& interval, int threads) {
+         const std::string& interval, Threads threads) {
         theory::MixingOptions o;
         o.max_lag = max_lag;
         o.memory = memory;
@@ -166,7 +166,7 @@ void bind_mixing(py::module_& m) {
       },
       py::arg("path"), py::arg("max_lag") = k.max_lag, py::arg("memory") = k.memory, py::arg("bins") = k.bins,
       py::arg("bootstrap") = k.bootstrap, py::arg("seed") = k.seed, py::arg("level") = k.level,
-      py::arg("interval") = theory::to_string(k.interval), py::arg("threads") = 0,
+      py::arg("interval") = theory::to_string(k.interval), py::arg("threads") = py::none(),
       "beta-mixing coefficients of a stationary path (Assumption 4.2, eq. 4.2), as 'apibrm check mixing': path is T (1-D) or "
       "T x D, one row per step (float64 in Fortran order, or 1-D, is read in place). Returns mixing.csv's columns (lag, beta_hat, "
       "ci_low, ci_high) as arrays and mixing_fit.csv's values (beta0, beta1 of beta(a) <= beta0 exp(-beta1 a), its interval, "
@@ -221,7 +221,7 @@ void bind_theory(py::module_& m) {
         "model with `draws` next states per point, the unbiased U-statistic of ||BR||^2_2,nu and its half-width (l2_squared, "
         "l2_squared_half, l2, naive_l2_squared, sup, l1), drawn from apibrm.Rng(seed). policy: None (greedy of q), 'uniform', "
         "'pi0', a QHat or a table.");
-  m.def("capacity", &capacity, py::arg("gram"), py::arg("replicates") = 50, py::arg("seed") = 1, py::arg("level") = 0.95, py::arg("threads") = 0,
+  m.def("capacity", &capacity, py::arg("gram"), py::arg("replicates") = 50, py::arg("seed") = 1, py::arg("level") = 0.95, py::arg("threads") = py::none(),
         "The capacity exponent alpha (Assumption 4.3, eq. 3.3) from the eigenvalue decay lambda_i ~ i^-b of gram/n, alpha = 1/b, "
         "over the window of 'apibrm check capacity', with its half-sample spread (alpha_ci_low, alpha_ci_high).");
   m.def("capacity_grams", [](const py::object& transitions, const py::object& config) {

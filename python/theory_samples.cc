@@ -43,7 +43,7 @@ struct ConcentrabilityArgs {
   int bootstrap;
   long nu_block;
   std::uint64_t seed;
-  int threads;
+  Threads threads;
 };
 
 // The rows of concentrability.csv for μ_0..μ_M against ν; the interval of (m, b) from the seed
@@ -104,11 +104,11 @@ py::dict concentrability(const py::object& mu, const py::object& nu_obj, const C
 void bind_theory_samples(py::module_& m) {
   m.def(
       "concentrability",
-      [](const py::object& mu, const py::object& nu, const std::vector<int>& bins, int bootstrap, long nu_block, std::uint64_t seed, int threads) {
+      [](const py::object& mu, const py::object& nu, const std::vector<int>& bins, int bootstrap, long nu_block, std::uint64_t seed, Threads threads) {
         return concentrability(mu, nu, {bins, bootstrap, nu_block, seed, threads});
       },
       py::arg("mu"), py::arg("nu"), py::arg("bins") = std::vector<int>{1, 2, 4, 8, 16}, py::arg("bootstrap") = 200, py::arg("nu_block") = 1,
-      py::arg("seed") = 1, py::arg("threads") = 0,
+      py::arg("seed") = 1, py::arg("threads") = py::none(),
       "c_hat = ||d mu/d nu||_2,nu by histogram ratios on cells of `bins` equal intervals per feature coordinate (Definition 4.2, "
       "eq. 4.14; a lower bound), for one sample mu or a list mu_0..mu_M, with the basic bootstrap interval (nu resampled in "
       "blocks of nu_block consecutive points: its episodes). Returns concentrability.csv's columns: m, bins, cells, c_hat, "

@@ -1,4 +1,6 @@
 """The theory checks from Python against `apibrm check ...` on the same input: identical printed numbers."""
+import os
+
 import numpy as np
 import pytest
 
@@ -9,7 +11,6 @@ RATE_TOML = "experiments/configs/checks/inverted_pendulum_rate.toml"
 
 @pytest.fixture(scope="module")
 def src():
-    import os
     return os.environ.get("APIBRM_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 
 
@@ -84,7 +85,6 @@ def test_exact_residual_gives_run_s_iterations_table(apibrm, cli, tmp_path):
 
 
 def test_estimated_residual_and_rate_fit_give_check_rate_s(apibrm, cli, tmp_path, src):
-    import os
     toml = os.path.join(src, RATE_TOML)
     cli("check", "rate", toml, "--n-min", 100, "--n-max", 200, "--reps", 2, "--points", 60, "--draws", 4, "--bootstrap", 200,
         "--out", "rate")
@@ -108,7 +108,6 @@ def test_estimated_residual_and_rate_fit_give_check_rate_s(apibrm, cli, tmp_path
 
 
 def test_capacity_gives_check_capacity_s_fit(apibrm, cli, tmp_path, src):
-    import os
     toml = os.path.join(src, RATE_TOML)
     cli("check", "capacity", toml, "--n", 120, "--replicates", 10, "--out", "cap")
     d = apibrm.make_domain("inverted_pendulum")
@@ -126,7 +125,6 @@ def test_capacity_gives_check_capacity_s_fit(apibrm, cli, tmp_path, src):
 
 
 def test_concentrability_gives_check_concentrability_s_table(apibrm, cli, tmp_path, src):
-    import os
     toml = os.path.join(src, RATE_TOML)
     cli("check", "concentrability", toml, "--m-max", 2, "--trajectories", 300, "--nu-samples", 600, "--bins", "1,2,4",
         "--bootstrap", 30, "--out", "c")
