@@ -25,7 +25,7 @@ std::string write_check_folder(const Args& args, const std::string& default_name
                                const std::vector<std::pair<std::string, std::string>>& files, nlohmann::json manifest) {
   const std::string out = args.given("--out") ? args.text("--out") : "";
   const std::filesystem::path target =
-      out.empty() ? experiments::RunFolder::first_free(std::filesystem::path("runs") / default_name) : std::filesystem::path(out);
+      out.empty() ? experiments::RunFolder::first_free(std::filesystem::path("runs") / default_name) : experiments::output_path("--out", out);
   nlohmann::json names = nlohmann::json::array();
   std::string listing;
   for (const auto& [name, content] : files) {
@@ -40,7 +40,13 @@ std::string write_check_folder(const Args& args, const std::string& default_name
   return target.string() + "/ (" + listing + "manifest.json)";
 }
 
+void probe_check_folder(const Args& args) {
+  if (!args.given("--out")) return;
+  const experiments::RunFolder probe(experiments::output_path("--out", args.text("--out")), args.on("--overwrite"));
+}
+
 Matrix read_path_csv(const std::string& file, const std::vector<std::string>& columns) {
+  require_file(file, "a CSV of the path");
   std::ifstream in(file);
   if (!in) throw InputError(file + ": cannot open");
   std::string line;

@@ -21,6 +21,10 @@ nlohmann::json check_manifest(const std::string& name, const Config* config = nu
 std::string write_check_folder(const Args& args, const std::string& default_name,
                                const std::vector<std::pair<std::string, std::string>>& files, nlohmann::json manifest);
 
+// Tries --out before a check computes (check rate can take hours): the RunFolder that would write
+// it is made and dropped, so an existing, unwritable or misnamed folder fails first.
+void probe_check_folder(const Args& args);
+
 // A numeric CSV with a header row; `columns` selects by name (all columns when empty). InputError
 // names the file, line and column of a bad cell.
 Matrix read_path_csv(const std::string& file, const std::vector<std::string>& columns);

@@ -17,7 +17,7 @@ namespace {
 int compare(const Args& args) {
   experiments::ComparisonRequest q{config_of(args), experiments::parse_algorithms(args.text("--algorithms")), experiments::parse_seeds(args.text("--seeds"))};
   const std::filesystem::path target =
-      args.given("--out") ? std::filesystem::path(args.text("--out"))
+      args.given("--out") ? experiments::output_path("--out", args.text("--out"))
                           : experiments::RunFolder::first_free(std::filesystem::path("runs") / ("compare-" + q.config.string("experiment.name")));
   // The folder first: an existing --out is refused before any run, not after all of them.
   experiments::RunFolder folder(target, args.on("--overwrite"));

@@ -30,6 +30,10 @@ int evaluate(const Args& args) {
   }
   const long seed = args.given("--seed") ? args.integer("--seed") : model.seed;
   require(seed >= 0, "--seed", static_cast<double>(seed), ">= 0");
+  const std::string stem = std::filesystem::path(args.positional()).parent_path().filename().string();
+  const std::filesystem::path target = args.given("--out") ? experiments::output_path("--out", args.text("--out"))
+                                                           : experiments::RunFolder::first_free(std::filesystem::path("runs") / ("evaluate-" + stem));
+  experiments::RunFolder folder(target, args.on("--overwrite"));  // before the evaluation: a bad --out fails first
   const Domain& domain = *model.setup.domain;
   const ContinuousSettings cs = continuous_settings(model.config, domain);
   const EvaluationResult ev = evaluate_policy(domain, GreedyPolicy(model.q, domain.num_actions()), cs.eval,
@@ -46,10 +50,6 @@ int evaluate(const Args& args) {
   manifest["results"] = {{"score", ev.score}, {"balancing_steps", ev.mean_steps}, {"survived_fraction", ev.survived_fraction},
                          {"goal_fraction", ev.goal_fraction}, {"evaluation_states", cs.eval.initial_states.size()}};
   manifest["files"] = {"evaluation.csv"};
-  const std::string stem = std::filesystem::path(args.positional()).parent_path().filename().string();
-  const std::filesystem::path target = args.given("--out") ? std::filesystem::path(args.text("--out"))
-                                                           : experiments::RunFolder::first_free(std::filesystem::path("runs") / ("evaluate-" + stem));
-  experiments::RunFolder folder(target, args.on("--overwrite"));
   folder.write("evaluation.csv", experiments::evaluation_csv(domain, ev));
   folder.write("manifest.json", manifest.dump(2) + "\n");
   folder.commit();

@@ -1,16 +1,24 @@
 // The `apibrm` command line: dispatches to the command table (app/command.h).
 //   apibrm COMMAND [arguments]; apibrm check NAME [arguments]; apibrm help [COMMAND]; apibrm --help;
 //   apibrm --version
-// Exit codes: 0 ok, 2 bad input (one line on stderr naming what is wrong), 1 a numerical failure (a
-// non-finite value, core/error.h) or an internal error.
+// Exit codes (docs/REFERENCE.md, "Durability"): 0 ok; 2 bad input or an output that cannot be
+// written (one line on stderr naming what is wrong); 1 a numerical failure (a non-finite value,
+// core/error.h), out of memory or an internal error; 3 a sweep that finished with failed runs;
+// 128 + N a checkpointed run or a sweep stopped by signal N (SIGTERM 143, SIGINT 130) at a safe point.
+#include <cerrno>
+#include <cstring>
 #include <exception>
+#include <filesystem>
+#include <new>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include "app/check_common.h"
 #include "app/command.h"
 #include "app/reference.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "core/parallel.h"
 
 namespace {
@@ -75,25 +83,43 @@ int dispatch(std::vector<std::string> args) {
     return 0;
   }
   apply_threads(c, parsed);
+  if (c.name.rfind("check ", 0) == 0) probe_check_folder(parsed);
   return c.run(parsed);
 }
 
 }  // namespace
 
+// Every output on stdout is checked: a full disk or a closed file is exit code 2, not a cut CSV with 0.
+int checked_stdout(int code) {
+  std::cout.flush();
+  if (std::cout.good()) return code;
+  std::cerr << "apibrm: standard output: write failed (" << std::strerror(errno) << "); what it shows is incomplete\n";
+  return code == 0 ? 2 : code;
+}
+
 int main(int argc, char** argv) {
   try {
-    return dispatch(std::vector<std::string>(argv + 1, argv + argc));
+    return checked_stdout(dispatch(std::vector<std::string>(argv + 1, argv + argc)));
   } catch (const ConfigError& e) {
     std::cerr << "apibrm: " << e.what() << "\n";
-    return 2;
+    return checked_stdout(2);
   } catch (const InputError& e) {
     std::cerr << "apibrm: " << e.what() << "\n";
-    return 2;
+    return checked_stdout(2);
+  } catch (const std::filesystem::filesystem_error& e) {  // a path that cannot be read, made or used
+    std::cerr << "apibrm: " << e.path1().string() << ": " << e.code().message() << "\n";
+    return checked_stdout(2);
+  } catch (const Interrupted& e) {
+    std::cerr << "apibrm: " << e.what() << "\n";
+    return checked_stdout(128 + e.signal());
   } catch (const NumericalError& e) {
     std::cerr << "apibrm: numerical failure: " << e.what() << "\n";
-    return 1;
+    return checked_stdout(1);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "apibrm: out of memory\n";
+    return checked_stdout(1);
   } catch (const std::exception& e) {
     std::cerr << "apibrm: internal error: " << e.what() << "\n";
-    return 1;
+    return checked_stdout(1);
   }
 }

@@ -75,6 +75,10 @@ nlohmann::json manifest_of(const Config& config, const theory::ReferenceControll
 int reference(const Args& args) {
   const Config config = config_of(args, true);
   const theory::ReferenceSettings settings = reference_settings(args);
+  const std::filesystem::path target =
+      args.given("--out") ? experiments::output_path("--out", args.text("--out"))
+                          : experiments::RunFolder::first_free(std::filesystem::path("runs") / ("reference-" + config.string("experiment.name")));
+  experiments::RunFolder folder(target, args.on("--overwrite"));  // before the controller is built: a bad --out fails first
   const auto t0 = std::chrono::steady_clock::now();
   Rng model_rng(static_cast<std::uint64_t>(config.integer("experiment.seed")) ^ 0x5eed5eedULL);
   const theory::ReferenceController ref = theory::make_reference(config, settings, model_rng);
@@ -86,10 +90,6 @@ int reference(const Args& args) {
                                               {static_cast<std::uint64_t>(seed), 0});
   Rng traj_rng(static_cast<std::uint64_t>(seed) ^ 0x27d4eb2fULL);  // as a run's trajectory.csv
   const auto traj = experiments::greedy_trajectory(*domain, *ref.q, cs.trajectory_start, cs.trajectory_steps, traj_rng);
-  const std::filesystem::path target =
-      args.given("--out") ? std::filesystem::path(args.text("--out"))
-                          : experiments::RunFolder::first_free(std::filesystem::path("runs") / ("reference-" + config.string("experiment.name")));
-  experiments::RunFolder folder(target, args.on("--overwrite"));
   folder.write("evaluation.csv", experiments::evaluation_csv(*domain, ev));
   folder.write("trajectory.csv", traj.csv);
   folder.write("policy_grid.csv", experiments::policy_grid_csv(*domain, *ref.q, cs.slice));

@@ -3,12 +3,15 @@
 // (experiments/sweep.h).
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "app/command.h"
 #include "app/config_flags.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "experiments/comparison.h"
+#include "experiments/run_folder.h"
 #include "experiments/sweep.h"
 
 namespace apibrm::app {
@@ -33,7 +36,7 @@ SweepSettings settings_of(const Args& args, int slots) {
   if (args.given("--confirm-seeds")) q.confirm_seeds = parse_seeds(args.text("--confirm-seeds"));
   for (const std::string& sel : args.all("--select")) s.selections.push_back(parse_selection(sel));
   const Config base = resolved_config(q.config_path, q.base_sets, 0);
-  s.out = args.given("--out") ? fs::path(args.text("--out")) : fs::path("runs") / ("sweep-" + base.string("experiment.name"));
+  s.out = args.given("--out") ? output_path("--out", args.text("--out")) : fs::path("runs") / ("sweep-" + base.string("experiment.name"));
   s.out = fs::absolute(s.out);
   const long threads = args.integer("--threads");
   if (threads < 0 || threads > 1024) throw ConfigError("--threads " + std::to_string(threads) + ": must be between 0 (cores / jobs) and 1024");
@@ -71,6 +74,8 @@ int sweep(const Args& args) {
             << (s.request.confirm_seeds.empty() ? "" : std::to_string(s.request.confirm_seeds.size()) + " confirmation seeds") << " on "
             << ex->describe() << ", " << s.threads_per_run << (s.threads_per_run == 1 ? " thread" : " threads") << " per run\n";
   std::cout.flush();
+  std::optional<StopSignals> signals;
+  if (mpi_rank() < 0) signals.emplace();  // SIGTERM, SIGINT: the runs in flight stop at a safe point, then exit 128 + signal
   const SweepResult r = run_sweep(s, *ex);
   if (s.status_only) {
     std::cout << sweep_report(r.tables, r.chosen) << "  status of " << s.out.string() << "/ (nothing run or written)\n";
@@ -81,7 +86,11 @@ int sweep(const Args& args) {
             << (r.skipped > 0 ? "; " + std::to_string(r.skipped) + " skipped" : "") << "); wrote " << s.out.string()
             << "/ (sweep.json, sweep.csv, summary.csv" << (s.selections.empty() ? "" : ", selection.csv") << ", screen/"
             << (s.selections.empty() ? "" : ", confirm/") << ")\n";
-  return 0;
+  const int unfinished = unsuccessful_runs(r.tables);
+  if (unfinished == 0) return 0;
+  std::cerr << "apibrm sweep: " << unfinished << (unfinished == 1 ? " run" : " runs")
+            << " failed, timed out or skipped (sweep.csv's status and error columns; --retry-failed makes them again)\n";
+  return 3;
 }
 
 const RegisterCommand registered({
@@ -109,7 +118,9 @@ const RegisterCommand registered({
     "with its screening mean and its confirmation interval. Running the same command on the same DIR makes only the missing "
     "runs: a row of DIR/sweep.csv with the planned config_hash counts as made (a failed or timed-out one too, unless "
     "--retry-failed), so a recorded table resumes on another machine with the same records. Under "
-    "`mpirun -np N apibrm sweep ...` rank 0 schedules and the other N - 1 ranks run.",
+    "`mpirun -np N apibrm sweep ...` rank 0 schedules and the other N - 1 ranks run. Exit code 0 when every planned run finished, 3 when some failed, timed out or "
+    "were skipped (the tables are complete and say which); SIGTERM or SIGINT stop a local sweep: no new runs, the running ones "
+    "get SIGTERM (a checkpointed run writes its last checkpoint), then exit 143 or 130; the same command continues.",
     sweep,
 });
 

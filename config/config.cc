@@ -47,6 +47,15 @@ std::optional<ConfigValue> convert(const toml::node& node) {
   return std::nullopt;
 }
 
+// experiment.name names the folder runs/NAME-seedN: one plain name that stays inside runs/.
+void check_run_name(const std::string& name, const std::string& at) {
+  const bool plain = !name.empty() && name.size() <= 200 && name.front() != '.' &&
+                     name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-+=") == std::string::npos;
+  if (!plain)
+    throw ConfigError("experiment.name = \"" + name + "\"" + at +
+                      ": must be a folder name of letters, digits and . _ - + = (not starting with '.', at most 200 characters)");
+}
+
 }  // namespace
 
 Config Config::defaults() {
@@ -79,10 +88,12 @@ void Config::assign(const std::string& key, ConfigValue value, const std::string
   }
   if (t == KeyType::number && !std::isfinite(std::get<double>(value)))
     throw ConfigError(key + ": must be a finite number" + at);
+  if (key == "experiment.name") check_run_name(std::get<std::string>(value), at);
   values_[key] = std::move(value);
 }
 
 Config Config::from_file(const std::string& path) {
+  require_file(path, "CONFIG is a TOML file");
   Config c = defaults();
   toml::table root;
   try {

@@ -2,6 +2,7 @@ add_library(apibrm_core
   error.cc
   text.cc
   checkpoint.cc
+  interrupt.cc
   parallel.cc
   mdp/domain.cc
   mdp/tabular_mdp.cc

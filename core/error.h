@@ -31,6 +31,10 @@ class NumericalError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Throws InputError("<path>: a folder, not a file (<what>)") when path exists and is not a regular
+// file: a folder opens as an empty stream, and the reader would report something else.
+void require_file(const std::string& path, const std::string& what);
+
 // Throws ConfigError("<field> = <value>: must be <allowed>") unless ok.
 void require(bool ok, const std::string& field, double value, const std::string& allowed);
 

@@ -13,9 +13,12 @@ constexpr long kMaxInteger = 1'000'000'000L;
 constexpr long kMaxSamples = 100'000'000L;
 // Dimensions: a LIBSVM feature index, the columns of a CSV file.
 constexpr long kMaxDimension = 1'000'000L;
-// Nodes of a grid: the product of lspi.rbf_counts (the basis functions per action), the product of
-// `apibrm reference --nodes`.
+// Nodes of a grid: the product of lspi.rbf_counts (the basis functions per action), of
+// evaluation.grid_counts and output.slice_counts, of `apibrm reference --nodes`.
 constexpr long kMaxGridNodes = 10'000'000L;
+// Episodes of one evaluation (the grid's points × evaluation.runs): each is kept until the score
+// is reduced in order.
+constexpr long kMaxEpisodes = 10'000'000L;
 // Entries of a dense matrix built from a file (LIBSVM's dense features, a precomputed kernel):
 // 10⁹ doubles, 8 GB.
 constexpr long kMaxDenseEntries = 1'000'000'000L;

@@ -1,5 +1,6 @@
 #include "core/text.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -13,6 +14,13 @@ std::string fmt(double v) {
 }
 
 std::string csv_number(double v) { return std::isnan(v) ? "" : fmt(v); }
+
+std::string exact_number(double v) {
+  if (std::isnan(v)) return "";
+  char buf[40];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
 
 std::vector<std::string> split(const std::string& text, char sep) {
   std::vector<std::string> out;

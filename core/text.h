@@ -10,6 +10,9 @@ namespace apibrm {
 std::string fmt(double v);
 // A CSV cell: fmt(v), or empty for NaN.
 std::string csv_number(double v);
+// The shortest text that reads back as exactly v (std::to_chars), or empty for NaN: for tables
+// that are read back (sweep.csv), so that what is computed from them is what the runs gave.
+std::string exact_number(double v);
 // "a,b,,c" → {"a", "b", "", "c"}; a trailing separator gives a trailing empty item.
 std::vector<std::string> split(const std::string& text, char sep);
 // A text CSV cell (RFC 4180): quoted when it holds a comma, a quote or a line break.

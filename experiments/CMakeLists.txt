@@ -1,5 +1,6 @@
 # The run drivers and output writers: config → learner → files (docs/ARCHITECTURE.md).
 add_library(apibrm_experiments STATIC
+  durable_io.cc
   run_folder.cc
   run_output.cc
   model_file.cc

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -12,6 +13,7 @@
 #include "config/learner_options.h"
 #include "core/error.h"
 #include "core/parallel.h"
+#include "core/limits.h"
 #include "core/text.h"
 #include "experiments/baseline_experiment.h"
 #include "experiments/baseline_online_experiment.h"
@@ -21,19 +23,27 @@
 
 namespace apibrm::experiments {
 
+namespace {
+
+// A seed: decimal digits only, at most 1e9 ("1x", "1.9", "1e3", "-2", "" are not seeds).
+std::optional<long> seed_of(const std::string& text) {
+  if (text.empty() || text.size() > 10 || text.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  const long v = std::stol(text);
+  if (v > limits::kMaxInteger) return std::nullopt;
+  return v;
+}
+
+}  // namespace
+
 std::vector<long> parse_seeds(const std::string& text) {
+  const std::string usage = "--seeds " + text + ": must be seeds and ranges like 1-10 or 1,3,5-7 (whole numbers from 0 to 1e9, ranges increasing)";
   std::vector<long> seeds;
   for (const std::string& part : split(text, ',')) {
     const size_t dash = part.find('-');
-    try {
-      size_t used = 0;
-      const long lo = std::stol(part.substr(0, dash), &used);
-      const long hi = dash == std::string::npos ? lo : std::stol(part.substr(dash + 1));
-      if (lo < 0 || hi < lo || hi - lo > 100000) throw std::invalid_argument(part);
-      for (long s = lo; s <= hi; ++s) seeds.push_back(s);
-    } catch (const std::exception&) {
-      throw ConfigError("--seeds " + text + ": must be seeds and ranges like 1-10 or 1,3,5-7 (non-negative, increasing)");
-    }
+    const std::optional<long> lo = seed_of(part.substr(0, dash));
+    const std::optional<long> hi = dash == std::string::npos ? lo : seed_of(part.substr(dash + 1));
+    if (!lo || !hi || *hi < *lo || *hi - *lo > 100000) throw ConfigError(usage);
+    for (long s = *lo; s <= *hi; ++s) seeds.push_back(s);
   }
   std::set<long> unique(seeds.begin(), seeds.end());
   if (seeds.empty() || unique.size() != seeds.size()) throw ConfigError("--seeds " + text + ": empty, or a seed twice");

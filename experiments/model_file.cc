@@ -64,6 +64,7 @@ std::string linear_model_json(const Config& config, const std::string& algorithm
 
 namespace {
 nlohmann::json parse_model(const std::string& path) {
+  require_file(path, "the model");
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open the model");
   nlohmann::json m;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iostream>
 #include <sstream>
 
 #include "config/evaluation_settings.h"
@@ -258,7 +259,14 @@ OnlineCheckpoints checkpoints_of(const Config& config, const RunControl& control
   ck.every_s = cs.every_s;
   if (cs.on() && !control.out.empty())
     ck.save = [&config, &rec, out = control.out](const std::string& state, long step) {
-      write_checkpoint(out, {config.to_json(), config.hash(), step, state, rec.save()});
+      try {
+        write_checkpoint(out, {config.to_json(), config.hash(), step, state, rec.save()});
+        return true;
+      } catch (const InputError& e) {  // a full disk, say: the run goes on, the previous checkpoint stands
+        std::cerr << "apibrm: checkpoint at step " << step << " not written (" << e.what()
+                  << "); the previous one stands, the next is tried when it is due\n";
+        return false;
+      }
     };
   if (control.resume) ck.resume = &control.resume->learner;
   return ck;

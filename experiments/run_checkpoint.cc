@@ -1,11 +1,15 @@
 #include "experiments/run_checkpoint.h"
 
+#include <boost/crc.hpp>
+#include <climits>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
 #include "core/checkpoint.h"
 #include "core/error.h"
+#include "experiments/durable_io.h"
 #include "experiments/run_folder.h"
 
 namespace apibrm::experiments {
@@ -13,8 +17,41 @@ namespace apibrm::experiments {
 namespace fs = std::filesystem;
 
 namespace {
-const char* const kMagic = "apibrm run checkpoint 1";
+
+// The file: the magic line, the body's size (8 bytes), the body, and the CRC-32C of everything
+// before it (4 bytes). The checksum is checked before any field of the body is read.
+const std::string kMagic = "apibrm run checkpoint 2\n";
+
+std::uint32_t crc32c(const char* data, size_t n) {
+  boost::crc_optimal<32, 0x1EDC6F41, 0xFFFFFFFF, 0xFFFFFFFF, true, true> crc;
+  crc.process_bytes(data, n);
+  return crc.checksum();
 }
+
+std::string sealed(const std::string& body) {
+  std::string file = kMagic;
+  const std::uint64_t size = body.size();
+  file.append(reinterpret_cast<const char*>(&size), sizeof size);
+  file.append(body);
+  const std::uint32_t crc = crc32c(file.data(), file.size());
+  file.append(reinterpret_cast<const char*>(&crc), sizeof crc);
+  return file;
+}
+
+// The body of a sealed file; InputError naming the file unless its size and checksum hold.
+std::string unsealed(const std::string& file, const std::string& where) {
+  if (file.compare(0, kMagic.size(), kMagic) != 0) throw InputError(where + ": not an apibrm run checkpoint (of this format)");
+  std::uint64_t size = 0;
+  if (file.size() < kMagic.size() + sizeof size + 4) throw InputError(where + ": damaged checkpoint (truncated)");
+  std::memcpy(&size, file.data() + kMagic.size(), sizeof size);
+  if (size != file.size() - kMagic.size() - sizeof size - 4) throw InputError(where + ": damaged checkpoint (truncated or extended)");
+  std::uint32_t stored = 0;
+  std::memcpy(&stored, file.data() + file.size() - 4, 4);
+  if (crc32c(file.data(), file.size() - 4) != stored) throw InputError(where + ": damaged checkpoint (checksum mismatch)");
+  return file.substr(kMagic.size() + sizeof size, static_cast<size_t>(size));
+}
+
+}  // namespace
 
 CheckpointSettings checkpoint_settings(const Config& c) {
   CheckpointSettings s;
@@ -33,26 +70,29 @@ fs::path checkpoint_path(const fs::path& out) {
 
 void write_checkpoint(const fs::path& out, const RunCheckpoint& c) {
   ArchiveWriter a;
-  a.put(std::string(kMagic));
   const nlohmann::json header = {{"apibrm_version", APIBRM_VERSION}, {"config", c.config}, {"config_hash", c.config_hash}, {"step", c.step}};
   a.put(header.dump());
   a.put(c.learner);
   a.put(c.recorder);
   const fs::path p = checkpoint_path(out);
-  if (p.has_parent_path()) fs::create_directories(p.parent_path());
-  write_file_atomic(p, a.bytes());
+  if (p.has_parent_path()) io::make_folder(p.parent_path(), true);
+  write_file_atomic(p, sealed(a.bytes()));
 }
 
 RunCheckpoint read_checkpoint(const fs::path& out) {
   const fs::path p = checkpoint_path(out);
+  require_file(p.string(), "a run checkpoint");
   if (!fs::exists(p)) throw InputError(p.string() + ": no checkpoint (was the run started with checkpoint.every_steps or checkpoint.every_s?)");
-  const std::string bytes = read_file(p);
-  ArchiveReader a(bytes, p.string());
-  if (a.get_string() != kMagic) throw InputError(p.string() + ": not an apibrm run checkpoint");
+  return parse_checkpoint(read_file(p), p.string());
+}
+
+RunCheckpoint parse_checkpoint(const std::string& file, const std::string& where) {
+  const std::string bytes = unsealed(file, where);
+  ArchiveReader a(bytes, where);
   const nlohmann::json header = nlohmann::json::parse(a.get_string(), nullptr, false);
-  if (!header.is_object() || !header.contains("config")) throw InputError(p.string() + ": damaged checkpoint header");
+  if (!header.is_object() || !header.contains("config")) throw InputError(where + ": damaged checkpoint header");
   if (header.value("apibrm_version", "") != APIBRM_VERSION)
-    throw InputError(p.string() + ": written by apibrm " + header.value("apibrm_version", "?") + ", this is " + APIBRM_VERSION);
+    throw InputError(where + ": written by apibrm " + header.value("apibrm_version", "?") + ", this is " + APIBRM_VERSION);
   RunCheckpoint c;
   c.config = header["config"];
   c.config_hash = header.value("config_hash", "");
@@ -63,12 +103,31 @@ RunCheckpoint read_checkpoint(const fs::path& out) {
   return c;
 }
 
-std::string checkpoint_config_hash(const fs::path& out) {
+CheckpointStatus checkpoint_status(const fs::path& out) {
+  CheckpointStatus s;
+  std::error_code ec;
+  if (!fs::exists(checkpoint_path(out), ec)) return s;
+  s.present = true;
   try {
-    return read_checkpoint(out).config_hash;
-  } catch (const std::exception&) {
-    return "";
+    s.config_hash = read_checkpoint(out).config_hash;
+  } catch (const InputError& e) {
+    s.damage = e.what();
   }
+  return s;
+}
+
+fs::path set_aside_checkpoint(const fs::path& out) {
+  const fs::path from = checkpoint_path(out);
+  const fs::path to = from.string() + ".damaged";
+  io::rename_synced(from, to);
+  return to;
+}
+
+void check_checkpoint_name(const fs::path& out) {
+  const std::string name = checkpoint_path(out).filename().string();
+  if (name.size() > NAME_MAX)
+    throw ConfigError("--out " + out.filename().string().substr(0, 40) + "...: with checkpoints on, the folder's name may have at most " +
+                      std::to_string(NAME_MAX - 11) + " bytes (its checkpoint file NAME.checkpoint must fit NAME_MAX)");
 }
 
 }  // namespace apibrm::experiments

@@ -19,6 +19,7 @@ namespace apibrm::experiments {
 namespace {
 
 nlohmann::json parse(const std::string& path) {
+  require_file(path, "the model");
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open the model");
   try {

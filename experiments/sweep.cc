@@ -1,6 +1,7 @@
 #include "experiments/sweep.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/file.h>
 #include <unistd.h>
 
@@ -9,10 +10,13 @@
 #include <optional>
 #include <cmath>
 #include <numeric>
+#include <iostream>
 #include <set>
 
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "core/text.h"
+#include "experiments/durable_io.h"
 #include "experiments/progress.h"
 #include "experiments/run_checkpoint.h"
 #include "experiments/run_folder.h"
@@ -31,13 +35,20 @@ class LocalExecutor : public Executor {
     ChildPool pool;
     std::vector<size_t> left(todo.size());
     std::iota(left.begin(), left.end(), size_t{0});
+    bool stopping = false;
     while (!left.empty() || pool.running() > 0) {
-      while (pool.running() < static_cast<size_t>(jobs_)) {
+      if (stop_requested() != 0 && !stopping) {  // SIGTERM or SIGINT: no new runs; the running ones checkpoint and end
+        stopping = true;
+        left.clear();
+        pool.signal_all(SIGTERM);
+      }
+      while (!stopping && pool.running() < static_cast<size_t>(jobs_)) {
         const std::optional<size_t> next = next_launch(left, todo, wanted);
         if (!next) break;
         pool.start(*next, todo[*next].second);
       }
       for (const ChildPool::Done& d : pool.poll(500)) {
+        if (stopping && d.result.status != "ok") continue;  // interrupted: no record, it continues from its checkpoint
         const Launch& l = todo[d.id].second;
         done(todo[d.id].first, d.result, d.result.status == "ok" ? read_file(fs::path(l.folder) / "manifest.json") : "");
       }
@@ -76,8 +87,14 @@ struct Running {
       tables.runs.push_back(r);
       tables.records.push_back(record);
       if (record.status != "pending") continue;
-      // A run killed after a checkpoint (checkpoint.* among the sets) continues from it.
-      const bool resume = checkpoint_config_hash(s.out / r.folder) == r.config_hash;
+      // A run killed after a checkpoint (checkpoint.* among the sets) continues from it; a damaged
+      // checkpoint is kept aside for inspection and its run starts from the beginning.
+      const CheckpointStatus ck = checkpoint_status(s.out / r.folder);
+      if (!ck.damage.empty() && !s.status_only) {
+        const fs::path kept = set_aside_checkpoint(s.out / r.folder);
+        std::cerr << "apibrm sweep: " << ck.damage << "; kept as " << kept.string() << ", the run starts again from the beginning\n";
+      }
+      const bool resume = ck.present && ck.damage.empty() && ck.config_hash == r.config_hash;
       resumed += resume;
       todo.emplace_back(tables.runs.size() - 1, launch_of(s.binary, s.request, r, s.out, s.threads_per_run, s.timeout_s, resume));
     }
@@ -164,6 +181,10 @@ struct Running {
       write_tables();
     }, line);
     bar.finish();
+    if (const int signal = stop_requested()) {
+      write_tables();
+      throw Interrupted(signal, "sweep stopped by " + signal_name(signal) + ": the runs in flight were stopped (those with checkpoints wrote one); run the same command to continue");
+    }
   }
 };
 
@@ -225,7 +246,7 @@ SweepResult run_sweep(const SweepSettings& s, Executor& executor) {
   const std::vector<RunSpec> screening = screening_runs(s.request);  // validates every run's config first
   std::optional<FolderLock> lock;
   if (!s.status_only) {
-    fs::create_directories(s.out);
+    io::make_folder(s.out, true);
     lock.emplace(s.out);
     write_request(s, executor);
   }

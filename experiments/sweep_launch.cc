@@ -11,6 +11,9 @@
 #include <stdexcept>
 #include <thread>
 
+#include "experiments/durable_io.h"
+#include "experiments/run_folder.h"
+
 extern char** environ;
 
 namespace apibrm::experiments {
@@ -20,14 +23,6 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string log_of(const Launch& l) { return l.folder + ".log"; }
-
-// Hidden temporary folders of an earlier child that was killed before it committed (run_folder.h).
-void remove_stale_temps(const fs::path& folder) {
-  const std::string prefix = "." + folder.filename().string() + ".tmp-";
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(folder.parent_path(), ec))
-    if (e.path().filename().string().rfind(prefix, 0) == 0) fs::remove_all(e.path(), ec);
-}
 
 // The last non-empty line of the child's log: its error message.
 std::string last_line(const std::string& path) {
@@ -57,15 +52,19 @@ LaunchResult result_of(int status, bool killed, const Launch& l, double wall_s) 
 
 pid_t spawn(const Launch& l) {
   const fs::path folder(l.folder);
-  fs::create_directories(folder.parent_path());
-  remove_stale_temps(folder);
+  io::make_folder(folder.parent_path(), true);
+  remove_stale_temps(folder);  // of an earlier child killed before it committed (run_folder.h)
   // Everything the child needs is built before fork: after it, only async-signal-safe calls.
   std::vector<char*> argv;
   for (const std::string& a : l.argv) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   std::vector<std::string> env_text = {"APIBRM_NO_PROGRESS=1"};
+  // The I/O fault hook (durable_io.h) counts the sweep's own operations: its runs do not inherit it.
   for (char** e = environ; *e; ++e)
-    if (std::strncmp(*e, "APIBRM_NO_PROGRESS=", 19) != 0 && std::strncmp(*e, "APIBRM_PROGRESS=", 16) != 0) env_text.emplace_back(*e);
+    if (std::strncmp(*e, "APIBRM_NO_PROGRESS=", 19) != 0 && std::strncmp(*e, "APIBRM_PROGRESS=", 16) != 0 &&
+        std::strncmp(*e, "APIBRM_TEST_FAIL_IO=", 20) != 0 && std::strncmp(*e, "APIBRM_TEST_CRASH_IO=", 21) != 0 &&
+        std::strncmp(*e, "APIBRM_TEST_COUNT_IO=", 21) != 0)
+      env_text.emplace_back(*e);
   std::vector<char*> envp;
   for (std::string& e : env_text) envp.push_back(e.data());
   envp.push_back(nullptr);
@@ -111,6 +110,10 @@ Launch launch_of(const std::string& binary, const SweepRequest& q, const RunSpec
                                std::string("--threads"), std::to_string(threads)})
     l.argv.push_back(a);
   return l;
+}
+
+void ChildPool::signal_all(int signal) const {
+  for (const Child& c : children_) ::kill(c.pid, signal);
 }
 
 void ChildPool::start(size_t id, const Launch& launch) {

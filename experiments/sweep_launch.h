@@ -47,6 +47,8 @@ class ChildPool {
   // Waits up to wait_ms for children to end (killing those past their timeout) and returns them.
   std::vector<Done> poll(int wait_ms);
   size_t running() const { return children_.size(); }
+  // Sends signal to every running child (a sweep asked to stop passes SIGTERM on).
+  void signal_all(int signal) const;
 
  private:
   struct Child {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <map>
 #include <set>
 #include <tuple>
 
@@ -159,8 +160,16 @@ RunSpec make_run(const SweepRequest& q, Phase phase, size_t cell, long seed) {
 
 std::vector<RunSpec> screening_runs(const SweepRequest& q) {
   std::vector<RunSpec> runs;
+  std::map<std::string, size_t> cell_of_hash;  // of each cell's first seed: equal configs are one cell
   for (size_t c = 0; c < q.cells.size(); ++c)
-    for (const long s : q.seeds) runs.push_back(make_run(q, Phase::screen, c, s));
+    for (const long s : q.seeds) {
+      runs.push_back(make_run(q, Phase::screen, c, s));
+      if (s != q.seeds.front()) continue;
+      const auto [it, fresh] = cell_of_hash.emplace(runs.back().config_hash, c);
+      if (!fresh)
+        throw ConfigError("--grid: cells " + q.cells[it->second].name + " and " + q.cells[c].name +
+                          " are the same config (their values parse to the same; give each value once)");
+    }
   return runs;
 }
 

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/text.h"
+#include "experiments/durable_io.h"
 #include "experiments/run_folder.h"
 #include "theory_checks/claims/reading_study.h"
 
@@ -41,7 +42,7 @@ double number_or_nan(const nlohmann::json& j, const char* key) {
 
 std::string cell_text(const nlohmann::json& v) {
   if (v.is_string()) return csv_text(v.get<std::string>());
-  if (v.is_number()) return csv_number(v.get<double>());
+  if (v.is_number()) return exact_number(v.get<double>());  // read back exactly by recorded_rows
   return "";
 }
 
@@ -105,7 +106,7 @@ void write_failure(const fs::path& out, const RunSpec& run, const RunRecord& rec
     fs::remove(failed, ec);
     return;
   }
-  fs::create_directories(failed.parent_path());
+  io::make_folder(failed.parent_path(), true);
   const nlohmann::json j = {{"config_hash", run.config_hash}, {"status", record.status}, {"error", record.error},
                             {"wall_s", record.wall_s}, {"sets", run.sets}, {"seed", run.seed}};
   write_file_atomic(failed, j.dump(2) + "\n");
@@ -158,6 +159,12 @@ std::string SweepTables::sweep_csv() const {
     out << "," << csv_number(r.wall_s) << "," << csv_number(r.peak_memory_kb) << "\n";
   }
   return out.str();
+}
+
+int unsuccessful_runs(const SweepTables& t) {
+  int n = 0;
+  for (const RunRecord& r : t.records) n += r.status == "failed" || r.status == "timeout" || r.status == "skipped";
+  return n;
 }
 
 std::vector<double> cell_values(const SweepTables& t, Phase phase, size_t cell, const std::string& metric) {

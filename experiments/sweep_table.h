@@ -52,6 +52,9 @@ struct SweepTables {
   std::string summary_csv() const;
 };
 
+// The runs whose record is failed, timeout or skipped (a sweep with any exits 3).
+int unsuccessful_runs(const SweepTables& t);
+
 // The numeric results of a cell's finished runs in a phase.
 std::vector<double> cell_values(const SweepTables& t, Phase phase, size_t cell, const std::string& metric);
 

@@ -68,6 +68,7 @@ std::string transitions_csv(const Domain& domain, const Dataset& data) {
 }
 
 Dataset read_transitions_csv(const std::string& path, const Domain& domain) {
+  require_file(path, "sampling.transitions");
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open (sampling.transitions)");
   std::string line;

@@ -2,6 +2,7 @@
 // and §5.4 Method-1), the Q̂ it returns (eq. 3.69-3.72: Q̂(s, a) = Σ_u α_u κ(z, z_u) + b), model.json
 // in and out, and run (`apibrm run` without the command line).
 #include <filesystem>
+#include <optional>
 
 #include "config/evaluation_settings.h"
 #include "config/learner_options.h"
@@ -199,18 +200,18 @@ void bind_qhat(py::module_& m) {
 py::dict run(const py::object& config, const py::object& seed, const py::object& out, bool overwrite, Threads threads) {
   Config c = config_arg(config);
   if (!seed.is_none()) c.set("experiment.seed=" + std::to_string(seed.cast<long>()));
-  const std::string target = out.is_none() ? std::string() : out.cast<std::string>();
-  if (!target.empty() && std::filesystem::exists(target) && !overwrite)
-    throw InputError("out " + target + ": already exists (choose another folder or pass overwrite=True)");
+  const std::filesystem::path target = out.is_none() ? std::filesystem::path() : experiments::output_path("out", out.cast<std::string>());
   experiments::RunOutput output;
   {
     const ThreadScope scope(threads);
     const py::gil_scoped_release release;
+    // The folder first: an existing or unwritable out is refused before the run, not after it.
+    std::optional<experiments::RunFolder> folder;
+    if (!target.empty()) folder.emplace(target, overwrite, "out");
     output = experiments::run_experiment(c, {target, nullptr});
-    if (!target.empty()) {
-      experiments::RunFolder folder(target, overwrite);
-      for (const auto& [name, content] : output.files) folder.write(name, content);
-      folder.commit();
+    if (folder) {
+      for (const auto& [name, content] : output.files) folder->write(name, content);
+      folder->commit();
     }
   }
   return json_loads(output.files.at("manifest.json"))["results"].cast<py::dict>();

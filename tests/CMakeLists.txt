@@ -59,6 +59,8 @@ apibrm_test(saved_q_test experiments/saved_q_test.cc integration apibrm::experim
 apibrm_test(baseline_experiment_test experiments/baseline_experiment_test.cc integration apibrm::experiments)
 apibrm_test(comparison_test experiments/comparison_test.cc integration apibrm::experiments)
 apibrm_test(sweep_test experiments/sweep_test.cc unit apibrm::experiments)
+apibrm_test(run_folder_test experiments/run_folder_test.cc unit apibrm::experiments)
+apibrm_test(run_checkpoint_test experiments/run_checkpoint_test.cc unit apibrm::experiments)
 apibrm_test(flags_test app/flags_test.cc unit apibrm_cli)
 apibrm_test(command_table_test app/command_table_test.cc unit apibrm_cli)
 apibrm_test(check_commands_test app/check_commands_test.cc integration apibrm_cli)
@@ -75,6 +77,14 @@ if(APIBRM_HAVE_MPI)
            ${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi_test mpi)
   set_tests_properties(sweep_mpi_test PROPERTIES LABELS integration)
 endif()
+# Durability (docs/REFERENCE.md, "Durability"): every file operation of a run, a checkpointed run and
+# a sweep failed or killed (fault_test.py), and one check per known fault (durability_test.py).
+# Labelled unit so that CI runs them under ASan + UBSan too.
+add_test(NAME fault_test COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/fault_test.py --bin $<TARGET_FILE:apibrm>
+         --src ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/fault_test)
+add_test(NAME durability_test COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/durability_test.py --bin $<TARGET_FILE:apibrm>
+         --src ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/durability_test)
+set_tests_properties(fault_test durability_test PROPERTIES LABELS unit TIMEOUT 900)
 add_test(NAME cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/cli_test.sh $<TARGET_FILE:apibrm> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_test PROPERTIES LABELS integration)
 

@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "core/checkpoint.h"
+#include "core/interrupt.h"
 #include "core/error.h"
 #include "core/limits.h"
 #include "core/kernels/kernel_matrix.h"
@@ -449,8 +450,12 @@ OnlineResult online_api_brm(const Domain& domain, const StateActionMap& map, con
     const auto now = std::chrono::steady_clock::now();
     const bool by_steps = checkpoints.every_steps > 0 && loop.step() - last_step >= checkpoints.every_steps;
     const bool by_time = checkpoints.every_s > 0 && std::chrono::duration<double>(now - last_time).count() >= checkpoints.every_s;
-    if (!by_steps && !by_time) continue;
-    checkpoints.save(loop.save(), loop.step());
+    const int signal = stop_requested();
+    if (!by_steps && !by_time && signal == 0) continue;
+    const bool saved = checkpoints.save(loop.save(), loop.step());
+    if (signal != 0)
+      throw Interrupted(signal, "stopped by " + signal_name(signal) + " at step " + std::to_string(loop.step()) +
+                                    (saved ? " after writing its final checkpoint" : ": its final checkpoint could not be written, the previous one stands"));
     last_step = loop.step();
     last_time = std::chrono::steady_clock::now();
   }

@@ -100,11 +100,14 @@ struct OnlineResult {
 // learner's whole state: the samples, the solvers bit for bit, the random stream, the behaviour's
 // position and the reports so far (never at the last step). With resume, the learner continues
 // from such a state instead of starting (rng is overwritten with the saved stream), and computes
-// exactly what the uninterrupted run computes from there.
+// exactly what the uninterrupted run computes from there. When a stop is requested (SIGTERM or
+// SIGINT under a StopSignals, core/interrupt.h), the period's end writes a last checkpoint and
+// throws Interrupted. save returns false when the checkpoint could not be written (the run goes
+// on; the next one is tried when it is due).
 struct OnlineCheckpoints {
   long every_steps = 0;   // 0: not by transitions
   double every_s = 0.0;   // 0: not by wall time
-  std::function<void(const std::string& state, long step)> save;
+  std::function<bool(const std::string& state, long step)> save;
   const std::string* resume = nullptr;
 };
 

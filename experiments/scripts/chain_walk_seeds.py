@@ -37,7 +37,9 @@ def main():
            "--jobs", str(args.jobs), "--out", out]
     for s in args.set:
         cmd += ["--set", s]
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    rc = subprocess.run(cmd, stdout=subprocess.DEVNULL).returncode
+    if rc not in (0, 3):  # 3: finished, with failed runs (reported below)
+        sys.exit(f"the sweep exited {rc}")
     with open(os.path.join(out, "sweep.csv")) as f:
         runs = list(csv.DictReader(f))
     bad = [r for r in runs if r["status"] != "ok"]

@@ -59,7 +59,9 @@ def sweep_rows(args):
     cmd = [args.bin, "sweep", args.config, "--seeds", args.seeds, "--jobs", str(max(1, args.jobs)), "--out", args.out]
     for s in args.set:
         cmd += ["--set", s]
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=dict(os.environ, APIBRM_NO_PROGRESS="1"))
+    rc = subprocess.run(cmd, stdout=subprocess.DEVNULL, env=dict(os.environ, APIBRM_NO_PROGRESS="1")).returncode
+    if rc not in (0, 3):  # 3: finished, with failed runs (reported below)
+        sys.exit(f"the sweep exited {rc}")
     with open(os.path.join(args.out, "sweep.csv")) as f:
         runs = list(csv.DictReader(f))
     bad = [r for r in runs if r["status"] != "ok"]

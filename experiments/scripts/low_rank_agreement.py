@@ -112,7 +112,7 @@ def run_setup(args, name):
         extra += ["--set", s]
     rc = sweep(args.bin, u["config"], u["sets"], extra, work, args.jobs)
     record(work, results, TABLES)
-    if rc != 0:
+    if rc not in (0, 3):  # 3: finished, with failed runs in its tables
         sys.exit(f"low_rank_agreement.py: the sweep of {name} exited {rc}")
     if chosen_rank(args.results, name) is None:
         print(f"== {name}: no cell of {u['grid']} reached the agreement; no confirmation", flush=True)
@@ -120,7 +120,7 @@ def run_setup(args, name):
     exact = name + "_exact"
     rc = sweep(args.bin, u["config"], u["sets"], ["--seeds", u["confirm"]], os.path.join(args.work, exact), args.jobs)
     record(os.path.join(args.work, exact), os.path.join(args.results, exact), TABLES)
-    if rc != 0:
+    if rc not in (0, 3):  # 3: finished, with failed runs in its tables
         sys.exit(f"low_rank_agreement.py: the exact sweep of {name} exited {rc}")
 
 

@@ -194,7 +194,7 @@ def main():
         print(f"== {n}", flush=True)
         rc = subprocess.run(cmd).returncode
         record(n, args.work, args.results)
-        if rc != 0:
+        if rc not in (0, 3):  # 3: finished, with failed runs in its tables
             sys.exit(f"parameter_study.py: the sweep of {n} exited {rc}")
         baselines(os.path.abspath(args.bin), n, args.jobs, args.work, args.results)
     if args.record or not args.print:

@@ -59,7 +59,7 @@ def run_setup(args, name):
     print(" ".join(cmd), flush=True)
     rc = subprocess.run(cmd).returncode
     record(work, results, TABLES)
-    if rc != 0:
+    if rc not in (0, 3):  # 3: finished, with failed runs in its tables
         sys.exit(f"solver_study.py: the sweep of {name} exited {rc}")
 
 

@@ -89,7 +89,7 @@ check "and its sweep.csv is an uninterrupted sweep's" 'cmp -s <(untimed k/sweep.
 
 # A run that fails (a baseline's bad basis is found only when it runs) is recorded; the others go on.
 "$bin" sweep "$cfg" --set 'experiment.algorithm="lspi"' --grid 'lspi.basis=auto,bogus' --seeds 1 --out f > f.txt 2>&1; rc=$?
-check "a failed run does not stop the sweep" '[ $rc -eq 0 ] && grep -q "screening: 2 runs, 1 finished, 1 failed" f.txt'
+check "a failed run does not stop the sweep, which exits 3" '[ $rc -eq 3 ] && grep -q "screening: 2 runs, 1 finished, 1 failed" f.txt'
 check "sweep.csv records its status and error" 'grep -q "^screen,bogus,1,failed,\"exit 2: apibrm: lspi.basis" f/sweep.csv && [ -s f/screen/lspi.basis=bogus/seed-1.failed.json ]'
 "$bin" sweep "$cfg" --set 'experiment.algorithm="lspi"' --grid 'lspi.basis=auto,bogus' --seeds 1 --out f > f2.txt 2>&1
 check "a failed run is kept, not retried" 'grep -q "made 0 runs now" f2.txt'
@@ -98,7 +98,7 @@ check "--retry-failed makes it again" 'grep -q "made 1 runs now (1 failed)" f3.t
 # --skip-failed-cells: a cell with a failed screening run makes no more (it cannot be selected).
 lost=(--set 'experiment.algorithm="lspi"' --grid 'lspi.basis=auto,bogus' --seeds 1-3 --skip-failed-cells --jobs 1)
 "$bin" sweep "$cfg" "${lost[@]}" --out l > l.txt 2>&1; rc=$?
-check "--skip-failed-cells: the failed cell's other seeds are skipped" '[ $rc -eq 0 ] && grep -q "screening: 6 runs, 3 finished, 1 failed, 2 skipped (their cell had failed)" l.txt && grep -q "made 4 runs now (1 failed; 2 skipped)" l.txt'
+check "--skip-failed-cells: the failed cell's other seeds are skipped" '[ $rc -eq 3 ] && grep -q "screening: 6 runs, 3 finished, 1 failed, 2 skipped (their cell had failed)" l.txt && grep -q "made 4 runs now (1 failed; 2 skipped)" l.txt'
 check "--skip-failed-cells: sweep.csv says why" '[ $(grep -c "^screen,bogus,[23],skipped,not made: seed 1 of this cell failed (--skip-failed-cells)," l/sweep.csv) -eq 2 ] && [ ! -e l/screen/lspi.basis=bogus/seed-2 ] && [ ! -e l/screen/lspi.basis=bogus/seed-2.failed.json ]'
 # With two jobs a cell's second seed waits for its first: the same runs are skipped.
 "$bin" sweep "$cfg" "${lost[@]}" --jobs 2 --out l-two > l-two.txt 2>&1

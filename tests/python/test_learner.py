@@ -14,8 +14,8 @@ PENDULUM = {
     "kernel": {"sigma": 0.5},
     "svr": {"C": 10.0, "epsilon": 0.01},
     "api": {"iterations": 3},
-    "evaluation": {"grid_counts": [2, 2], "runs": 2, "max_steps": 200},
-    "output": {"trajectory_steps": 100, "slice_counts": [5, 5]},
+    "evaluation": {"grid_low": [-0.5, -0.5], "grid_high": [0.5, 0.5], "grid_counts": [2, 2], "runs": 2, "max_steps": 200},
+    "output": {"trajectory_steps": 100, "slice_low": [-1.5, -4.0], "slice_high": [1.5, 4.0], "slice_counts": [5, 5]},
 }
 
 

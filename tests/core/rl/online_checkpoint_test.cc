@@ -24,7 +24,10 @@ Learned run(const Domain& d, double sigma, const OnlineOptions& o, const std::st
   Learned r;
   OnlineCheckpoints ck;
   ck.every_steps = 100;
-  ck.save = [&](const std::string& state, long step) { r.saved.emplace_back(state, step); };
+  ck.save = [&](const std::string& state, long step) {
+    r.saved.emplace_back(state, step);
+    return true;
+  };
   ck.resume = resume;
   r.result = online_api_brm(d, map, StateActionRbf::isotropic(map.dim(), sigma), o, rng, {}, {}, ck);
   return r;
