@@ -23,7 +23,7 @@ add_library(apibrm_cli OBJECT
   check_concentrability.cc
   check_coverage.cc
   check_claims.cc)
-target_link_libraries(apibrm_cli PUBLIC apibrm::experiments Boost::program_options PRIVATE apibrm_warnings)
+target_link_libraries(apibrm_cli PUBLIC apibrm::claims Boost::program_options PRIVATE apibrm_warnings)
 
 add_executable(apibrm main.cc)
 target_link_libraries(apibrm PRIVATE apibrm_cli apibrm_warnings)

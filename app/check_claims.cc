@@ -1,10 +1,10 @@
-// `apibrm check claims`: the claims ledger of theory_checks/claims/ (docs/CLAIMS.md).
+// `apibrm check claims`: the claims ledger of claims/ (docs/CLAIMS.md).
 #include <iostream>
 
 #include "app/check_common.h"
 #include "app/command.h"
 #include "app/config_flags.h"
-#include "theory_checks/claims/ledger.h"
+#include "claims/ledger.h"
 
 namespace apibrm::app {
 

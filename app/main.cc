@@ -18,6 +18,7 @@
 #include "app/command.h"
 #include "app/reference.h"
 #include "core/error.h"
+#include "core/limits.h"
 #include "core/interrupt.h"
 #include "core/parallel.h"
 
@@ -60,7 +61,8 @@ void apply_threads(const Command& c, const Args& args) {
   for (const Flag& f : c.flags)
     if (f.name == "--threads") {
       const long n = args.integer("--threads");
-      if (n < 0 || n > 1024) throw ConfigError("--threads " + std::to_string(n) + ": must be between 0 (every core) and 1024");
+      if (n < 0 || n > limits::kMaxThreads)
+        throw ConfigError("--threads " + std::to_string(n) + ": must be between 0 (every core) and " + std::to_string(limits::kMaxThreads));
       set_threads(static_cast<int>(n));
     }
 }

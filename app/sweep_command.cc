@@ -9,6 +9,7 @@
 #include "app/command.h"
 #include "app/config_flags.h"
 #include "core/error.h"
+#include "core/limits.h"
 #include "core/interrupt.h"
 #include "experiments/comparison.h"
 #include "experiments/run_folder.h"
@@ -39,7 +40,8 @@ SweepSettings settings_of(const Args& args, int slots) {
   s.out = args.given("--out") ? output_path("--out", args.text("--out")) : fs::path("runs") / ("sweep-" + base.string("experiment.name"));
   s.out = fs::absolute(s.out);
   const long threads = args.integer("--threads");
-  if (threads < 0 || threads > 1024) throw ConfigError("--threads " + std::to_string(threads) + ": must be between 0 (cores / jobs) and 1024");
+  if (threads < 0 || threads > limits::kMaxThreads)
+    throw ConfigError("--threads " + std::to_string(threads) + ": must be between 0 (cores / jobs) and " + std::to_string(limits::kMaxThreads));
   s.threads_per_run = threads > 0 ? static_cast<int>(threads) : std::max(1, cores() / std::max(1, slots));
   s.timeout_s = args.number("--timeout");
   if (!(s.timeout_s >= 0)) throw ConfigError("--timeout: must be >= 0 seconds (0: none)");
@@ -53,7 +55,8 @@ SweepSettings settings_of(const Args& args, int slots) {
 std::unique_ptr<Executor> executor_of(const Args& args) {
   if (mpi_rank() == 0) return mpi_executor();
   const long jobs = args.integer("--jobs");
-  if (jobs < 0 || jobs > 1024) throw ConfigError("--jobs " + std::to_string(jobs) + ": must be between 0 (every core) and 1024");
+  if (jobs < 0 || jobs > limits::kMaxThreads)
+    throw ConfigError("--jobs " + std::to_string(jobs) + ": must be between 0 (every core) and " + std::to_string(limits::kMaxThreads));
   return local_executor(jobs > 0 ? static_cast<int>(jobs) : cores());
 }
 

@@ -36,7 +36,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 CONFIG = os.path.join(ROOT, "experiments", "configs", "offline", "car_on_hill_iid.toml")
 M, G, FORCE, DT, SUB, GAMMA, P_MAX, V_MAX = 1.0, 9.81, 4.0, 0.1, 0.001, 0.95, 1.0, 3.0
-T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262, 10: 2.228, 19: 2.093}
+sys.path.insert(0, os.path.join(ROOT, "paper_figures"))
+from figlib.stats import t975  # noqa: E402  (the one Python copy of the t quantiles)
 
 
 def hill_d1(p):
@@ -151,7 +152,7 @@ def interval(xs):
     if n < 2:
         return m, math.nan
     sd = math.sqrt(sum((x - m) ** 2 for x in xs) / (n - 1))
-    return m, T95.get(n - 1, 1.96) * sd / math.sqrt(n)
+    return m, t975(n - 1) * sd / math.sqrt(n)
 
 
 def seeds_of(text):

@@ -19,6 +19,8 @@ constexpr long kMaxGridNodes = 10'000'000L;
 // Episodes of one evaluation (the grid's points × evaluation.runs): each is kept until the score
 // is reduced in order.
 constexpr long kMaxEpisodes = 10'000'000L;
+// Threads of the parallel parts (--threads, threads=) and runs at a time of a sweep (--jobs).
+constexpr int kMaxThreads = 1024;
 // Entries of a dense matrix built from a file (LIBSVM's dense features, a precomputed kernel):
 // 10⁹ doubles, 8 GB.
 constexpr long kMaxDenseEntries = 1'000'000'000L;

@@ -19,7 +19,7 @@
 #include "experiments/baseline_online_experiment.h"
 #include "experiments/offline_experiment.h"
 #include "experiments/online_experiment.h"
-#include "theory_checks/claims/reading_study.h"
+#include "theory_checks/statistics.h"
 
 namespace apibrm::experiments {
 

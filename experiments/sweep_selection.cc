@@ -6,7 +6,7 @@
 
 #include "core/text.h"
 #include "experiments/sweep_table.h"
-#include "theory_checks/claims/reading_study.h"
+#include "theory_checks/statistics.h"
 
 namespace apibrm::experiments {
 

@@ -10,7 +10,7 @@
 #include "core/text.h"
 #include "experiments/durable_io.h"
 #include "experiments/run_folder.h"
-#include "theory_checks/claims/reading_study.h"
+#include "theory_checks/statistics.h"
 
 namespace apibrm::experiments {
 

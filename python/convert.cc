@@ -179,7 +179,8 @@ py::object json_loads(const std::string& text) { return py::module_::import("jso
 
 ThreadScope::ThreadScope(Threads threads) : previous_(threads_setting()) {
   if (!threads) return;
-  if (*threads < 0 || *threads > 1024) throw ConfigError("threads = " + std::to_string(*threads) + ": must be between 0 (every core) and 1024");
+  if (*threads < 0 || *threads > limits::kMaxThreads)
+    throw ConfigError("threads = " + std::to_string(*threads) + ": must be between 0 (every core) and " + std::to_string(limits::kMaxThreads));
   set_threads(*threads);
 }
 

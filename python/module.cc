@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/limits.h"
 #include "core/parallel.h"
 #include "python/bindings.h"
 #include "python/convert.h"
@@ -41,7 +42,9 @@ PYBIND11_MODULE(apibrm, m) {
   m.def(
       "set_threads",
       [](int n) {
-        if (n < 0 || n > 1024) throw apibrm::ConfigError("threads = " + std::to_string(n) + ": must be between 0 (every core) and 1024");
+        if (n < 0 || n > apibrm::limits::kMaxThreads)
+          throw apibrm::ConfigError("threads = " + std::to_string(n) + ": must be between 0 (every core) and " +
+                                    std::to_string(apibrm::limits::kMaxThreads));
         apibrm::set_threads(n);
       },
       py::arg("threads"),

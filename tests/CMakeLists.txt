@@ -47,9 +47,11 @@ endforeach()
 # theory_checks/
 foreach(t mixing_test mixing_calibration_test bellman_residual_test concentrability_test concentrability_histogram_test
           capacity_test capacity_grams_test bounds_test grid_value_iteration_test interpolant_test slopes_test
-          finite_run_test rate_sweep_test claims_test lqr_test reference_controllers_test coverage_test)
+          finite_run_test rate_sweep_test lqr_test reference_controllers_test coverage_test statistics_test)
   apibrm_test(${t} theory_checks/${t}.cc unit apibrm::theory)
 endforeach()
+# claims/
+apibrm_test(claims_test claims/claims_test.cc unit apibrm::claims)
 apibrm_test(coverage_fast_test theory_checks/coverage_fast_test.cc integration apibrm::theory)  # about 25 s: 200 replications x 5 cases
 # experiments/ and app/
 apibrm_test(continuous_outputs_test experiments/continuous_outputs_test.cc unit apibrm::experiments)
@@ -135,7 +137,9 @@ set_tests_properties(solver_study_smoke PROPERTIES LABELS smoke
                      PASS_REGULAR_EXPRESSION "\\| chain_walk_8 \\| low_rank \\| 10 \\| loss: [0-9.e-]+ ± [0-9.e-]+ \\| same policy on 10 of 10 seeds \\|.*\\| lagoudakis_parr \\| primal \\| 2 \\|")
 
 # No function in the library or the tool longer than 80 lines.
-add_test(NAME function_length COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/function_length.py --max 80 core config theory_checks experiments app python
+add_test(NAME layers COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/layers_test.py --src ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers PROPERTIES LABELS unit)
+add_test(NAME function_length COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/function_length.py --max 80 core config theory_checks experiments claims app python
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(function_length PROPERTIES LABELS unit)
 add_test(NAME function_length_gate COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/function_length_test.py)

@@ -9,7 +9,7 @@ function's length runs from the line of its name to the line of its closing brac
 inside the function that holds it.
 
   function_length.py --max 80 app experiments       # from the source root
-  function_length.py --top 10 core config theory_checks app experiments
+  function_length.py --top 10 core config theory_checks experiments claims app
 
 Exit 0 when no function is too long, 1 when one is, 2 when ctags is missing or fails.
 """

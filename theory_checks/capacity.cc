@@ -8,7 +8,7 @@
 
 #include "core/error.h"
 #include "core/parallel.h"
-#include "theory_checks/quantile.h"
+#include "theory_checks/statistics.h"
 
 namespace apibrm::theory {
 

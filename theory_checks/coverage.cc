@@ -29,14 +29,6 @@ std::vector<CoverageCase> coverage_cases(const std::string& estimator, CoverageI
   throw ConfigError("--estimator " + estimator + ": unknown (mixing, residual, concentrability, capacity or rate)");
 }
 
-std::array<double, 2> wilson_interval(long k, long n, double level) {
-  if (n <= 0) return {std::nan(""), std::nan("")};
-  const double z = boost::math::quantile(boost::math::normal(), 0.5 + 0.5 * level), z2 = z * z;
-  const double N = static_cast<double>(n), K = static_cast<double>(k);
-  const double centre = (K + z2 / 2) / (N + z2);
-  const double half = z * std::sqrt(K * (N - K) / N + z2 / 4) / (N + z2);
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
-}
 
 namespace {
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/types.h"
+#include "theory_checks/statistics.h"
 
 namespace apibrm::theory {
 
@@ -58,7 +59,5 @@ std::vector<CoverageCase> coverage_cases(const std::string& estimator, CoverageI
 std::vector<CoverageRow> measure_coverage(const CoverageCase& c, int case_index, long n, long reps, std::uint64_t seed,
                                           double nominal = 0.95);
 
-// The Wilson score interval of k successes in n trials.
-std::array<double, 2> wilson_interval(long k, long n, double level = 0.95);
 
 }  // namespace apibrm::theory

@@ -1,6 +1,6 @@
 #include "theory_checks/slopes.h"
 
-#include "theory_checks/quantile.h"
+#include "theory_checks/statistics.h"
 
 #include <algorithm>
 #include <cmath>

@@ -28,10 +28,8 @@ import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
-# Two-sided 95 % quantiles t_{0.975, df} of Student's t, df = 1..30 (standard tables).
-T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145,
-        2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048,
-        2.045, 2.042]
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "paper_figures"))
+from figlib.stats import t975  # noqa: E402  (the one Python copy of the t quantiles)
 
 FIELDS = [("score", "score"), ("balancing_steps", "balancing steps"), ("survived_fraction", "survived fraction"),
           ("goal_fraction", "goal fraction"), ("support_fraction_last", "support vectors / samples"),
@@ -50,8 +48,7 @@ def mean_ci(values):
     m = statistics.fmean(values)
     if n < 2:
         return m, float("nan")
-    t = T975[n - 2] if n - 1 <= len(T975) else 1.960
-    return m, t * statistics.stdev(values) / math.sqrt(n)
+    return m, t975(n - 1) * statistics.stdev(values) / math.sqrt(n)
 
 
 def sweep_rows(args):

@@ -24,7 +24,8 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 from parameter_study import SETUPS  # noqa: E402
 
-from continuous_seeds import T975  # noqa: E402  (Student t quantiles, one table for the studies)
+sys.path.insert(0, os.path.join(ROOT, "paper_figures"))
+from figlib.stats import t975  # noqa: E402  (the one Python copy of the t quantiles)
 
 
 def mean_ci(values):
@@ -34,7 +35,7 @@ def mean_ci(values):
     m = statistics.fmean(values)
     if len(values) < 2:
         return m, float("nan"), len(values)
-    return m, T975[len(values) - 2] * statistics.stdev(values) / math.sqrt(len(values)), len(values)
+    return m, t975(len(values) - 1) * statistics.stdev(values) / math.sqrt(len(values)), len(values)
 
 
 def text(est, digits=3):

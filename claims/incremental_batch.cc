@@ -2,7 +2,7 @@
 // solution of the same samples; chain walk, 4 policy iterations with each solver.
 #include <algorithm>
 
-#include "theory_checks/claims/ledger.h"
+#include "claims/ledger.h"
 
 namespace apibrm::theory {
 

@@ -1,4 +1,4 @@
-#include "theory_checks/claims/bellman_gram_spectra.h"
+#include "claims/bellman_gram_spectra.h"
 
 #include <algorithm>
 #include <random>

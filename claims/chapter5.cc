@@ -8,9 +8,9 @@
 //              typical trajectory").
 // A verdict is decided only when the 95 % interval over the seeds lies on one side (Student t for
 // the survived fraction, Clopper-Pearson for the 0/1 goal outcome of each seed).
-#include "theory_checks/claims/ledger.h"
-#include "theory_checks/claims/reading_study.h"
-#include "theory_checks/claims/tuned.h"
+#include "claims/ledger.h"
+#include "claims/reading_study.h"
+#include "claims/tuned.h"
 
 namespace apibrm::theory {
 

@@ -3,7 +3,7 @@
 // with ε = max_k ‖Q̂_k − Q^{π_k}‖∞ and δ = max_k ‖T^{π_{k+1}}Q̂_k − T*Q̂_k‖∞, exact on chain walk.
 #include <algorithm>
 
-#include "theory_checks/claims/ledger.h"
+#include "claims/ledger.h"
 
 namespace apibrm::theory {
 

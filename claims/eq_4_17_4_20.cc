@@ -1,6 +1,6 @@
 // Eqs. 4.17 / 4.20 (thesis lines 6641 and 6707): Theorem 4.4's loss rate is printed with two
 // exponents, n^{−1/(2(1+2α))} in the statement and n^{−1/(1+2α)} at the end of its proof (DEVIATIONS T8).
-#include "theory_checks/claims/ledger.h"
+#include "claims/ledger.h"
 
 namespace apibrm::theory {
 

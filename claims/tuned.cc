@@ -1,10 +1,10 @@
-#include "theory_checks/claims/tuned.h"
+#include "claims/tuned.h"
 
 #include <algorithm>
 #include <map>
 
 #include "core/text.h"
-#include "theory_checks/claims/recorded.h"
+#include "claims/recorded.h"
 
 namespace apibrm::theory {
 

@@ -1,4 +1,4 @@
-#include "theory_checks/claims/ledger.h"
+#include "claims/ledger.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@
 #include "core/rl/tabulate.h"
 #include "core/text.h"
 #include "theory_checks/bellman_residual.h"
-#include "theory_checks/claims/reading_study.h"
+#include "claims/reading_study.h"
 #include "theory_checks/interpolant.h"
 #include "theory_checks/slopes.h"
 

@@ -4,9 +4,9 @@
 // (β ≠ 0); where only the margin vectors |S| satisfy the claim the verdict says so (DEVIATIONS E7).
 // The bicycle's are judged under the exact readings at 50 s: the low-rank reading's column (500 s)
 // counts the samples off the flat part of a fit on 200 landmarks, not the exact dual's support.
-#include "theory_checks/claims/ledger.h"
-#include "theory_checks/claims/reading_study.h"
-#include "theory_checks/claims/tuned.h"
+#include "claims/ledger.h"
+#include "claims/reading_study.h"
+#include "claims/tuned.h"
 
 namespace apibrm::theory {
 

@@ -1,4 +1,4 @@
-// The claims ledger (theory_checks/claims/): one row per table entry with distinct names, every
+// The claims ledger (claims/): one row per table entry with distinct names, every
 // verdict one of the five, thesis lines on every row, the Chapter 5 rows not checkable without a
 // recorded readings matrix and judged per reading from a planted one (holds, undecided, holds for
 // |S| only, not run), with the second table of claims.md and claims_by_reading.csv.
@@ -10,9 +10,9 @@
 #include <set>
 #include <unistd.h>
 
-#include "theory_checks/claims/ledger.h"
-#include "theory_checks/claims/reading_study.h"
-#include "theory_checks/claims/tuned.h"
+#include "claims/ledger.h"
+#include "claims/reading_study.h"
+#include "claims/tuned.h"
 
 namespace apibrm::theory {
 namespace {

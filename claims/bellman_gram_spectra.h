@@ -2,7 +2,7 @@
 // chain-walk pairs, for π_0, π*, the uniform policy and 5 random deterministic policies.
 #pragma once
 
-#include "theory_checks/claims/ledger.h"
+#include "claims/ledger.h"
 
 namespace apibrm::theory {
 

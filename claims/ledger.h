@@ -1,5 +1,5 @@
 // The claims ledger (`apibrm check claims`, docs/CLAIMS.md): the thesis' checkable statements, each
-// a small function in its own file of theory_checks/claims/, listed in one table (ledger.cc).
+// a small function in its own file of claims/, listed in one table (ledger.cc).
 // Exact rows run on the 8-state chain walk of §5.5 (the default config, seed 1, 10 policy
 // iterations); the Chapter 5 rows read the recorded readings matrix (CSV files under `recorded`)
 // and give a verdict per reading, with the reference controllers' numbers beside them.

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include "theory_checks/claims/ledger.h"
-#include "theory_checks/claims/losses.h"
+#include "claims/ledger.h"
+#include "claims/losses.h"
 
 namespace apibrm::theory {
 

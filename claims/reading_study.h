@@ -10,16 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "theory_checks/claims/ledger.h"
+#include "claims/ledger.h"
+#include "theory_checks/statistics.h"
 
 namespace apibrm::theory {
 
-struct Estimate {
-  int seeds = 0;  // 0: no recorded study
-  double mean = 0.0, low = 0.0, high = 0.0;
-  bool binary = false;       // a 0/1 outcome per seed: Clopper-Pearson
-  std::string text() const;  // "0.31 ± 0.19 (n = 10)" or "3/10 [0.067, 0.65]"
-};
 
 // The readings in the study's order (readings.csv), empty when the matrix was not recorded.
 std::vector<std::string> study_readings(const std::string& recorded);
@@ -32,9 +27,6 @@ std::vector<std::pair<std::string, std::string>> study_reading_switches(const st
 Estimate recorded_estimate(const std::string& recorded, const std::string& reading, const std::string& config,
                            const std::string& statistic, bool binary = false);
 
-// The mean of v with its 95 % interval: Student t, or Clopper-Pearson when binary (v holds 0/1
-// outcomes; a value that is neither counts as 0).
-Estimate estimate_of(const std::vector<double>& v, bool binary = false);
 
 // "holds" when the interval lies at or above (at_least) / below (!at_least) the threshold, "fails"
 // when it lies on the other side, "undecided" when it straddles it, "not run" without data.

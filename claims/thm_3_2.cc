@@ -1,6 +1,6 @@
 // Theorem 3.2 (thesis lines 3556-3570): a non-degenerate base kernel gives a non-degenerate Bellman
 // kernel K̃ = D K Dᵀ for any fixed policy.
-#include "theory_checks/claims/bellman_gram_spectra.h"
+#include "claims/bellman_gram_spectra.h"
 
 namespace apibrm::theory {
 

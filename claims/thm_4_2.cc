@@ -1,8 +1,8 @@
 // Theorem 4.2 (thesis lines 6388-6420): ‖Q̂ − T^πQ̂‖_{2,ν} ≤ c(δ) n^{−1/(1+2α)} with
 // λ_n = (1/(n‖Q^π‖²_H))^{1/(1+2α)}. An upper bound with an unknown constant: the row reports the
 // chain-walk slope (LedgerContext::rate_slope) and the recorded pendulum sweep, verdict not checkable.
-#include "theory_checks/claims/ledger.h"
-#include "theory_checks/claims/recorded.h"
+#include "claims/ledger.h"
+#include "claims/recorded.h"
 
 namespace apibrm::theory {
 

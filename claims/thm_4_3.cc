@@ -4,7 +4,7 @@
 #include <algorithm>
 
 #include "theory_checks/bounds.h"
-#include "theory_checks/claims/ledger.h"
+#include "claims/ledger.h"
 
 namespace apibrm::theory {
 

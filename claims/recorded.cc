@@ -1,4 +1,4 @@
-#include "theory_checks/claims/recorded.h"
+#include "claims/recorded.h"
 
 #include <fstream>
 

@@ -12,10 +12,10 @@
 #include <filesystem>
 #include <map>
 
-#include "theory_checks/claims/ledger.h"
-#include "theory_checks/claims/reading_study.h"
-#include "theory_checks/claims/recorded.h"
-#include "theory_checks/claims/tuned.h"
+#include "claims/ledger.h"
+#include "claims/reading_study.h"
+#include "claims/recorded.h"
+#include "claims/tuned.h"
 
 namespace apibrm::theory {
 

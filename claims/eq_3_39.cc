@@ -1,7 +1,7 @@
 // Eq. 3.39 (thesis lines 3718-3721): κ̃ ≤ λ̂₁ κ with λ̂₁ ≤ 1 the largest eigenvalue of (D̂^π)ᵀD̂^π.
 // Measured: the largest generalised eigenvalue of (K̃, K), the smallest λ̂₁ for which
 // vᵀK̃v ≤ λ̂₁ vᵀKv (DEVIATIONS T6).
-#include "theory_checks/claims/bellman_gram_spectra.h"
+#include "claims/bellman_gram_spectra.h"
 
 namespace apibrm::theory {
 
