@@ -50,7 +50,7 @@ int check_mixing(const Args& args) {
   fit << "beta0,beta1,beta1_ci_low,beta1_ci_high,lags_used,noise_floor,estimator,bins,memory,n,interval\n"
       << (e.fit.lags_used ? fmt(e.fit.beta0) : "") << "," << (e.fit.lags_used ? fmt(e.fit.beta1) : "") << ","
       << csv_number(e.beta1_low) << "," << csv_number(e.beta1_high) << "," << e.fit.lags_used << "," << fmt(e.noise_floor)
-      << "," << estimator << "," << e.bins << "," << o.memory << "," << path.rows() << "," << e.interval << "\n";
+      << "," << estimator << "," << e.bins << "," << o.memory << "," << path.rows() << "," << theory::to_string(e.interval) << "\n";
   nlohmann::json manifest = check_manifest("mixing");
   manifest["input"] = input;
   manifest["options"] = {{"max_lag", o.max_lag}, {"memory", o.memory}, {"bins", o.bins}, {"bootstrap", o.bootstrap},
@@ -58,13 +58,13 @@ int check_mixing(const Args& args) {
   manifest["seed"] = o.seed;
   manifest["results"] = {{"n", path.rows()}, {"variables", path.cols()}, {"estimator", estimator}, {"bins", e.bins},
                          {"noise_floor", e.noise_floor}, {"beta0", e.fit.beta0}, {"beta1", e.fit.beta1},
-                         {"lags_used", e.fit.lags_used}, {"interval", e.interval}};
+                         {"lags_used", e.fit.lags_used}, {"interval", theory::to_string(e.interval)}};
   const std::string written = write_check_folder(args, "mixing-" + std::filesystem::path(input).stem().string(),
                                                  {{"mixing.csv", table.str()}, {"mixing_fit.csv", fit.str()}}, manifest);
   std::cout << "apibrm check mixing: " << input << ", " << path.rows() << " steps x " << path.cols() << " variables, "
             << (e.finite ? "plug-in estimator on the path's values" : "histogram estimator, " + std::to_string(e.bins) + " bins per variable")
             << ", memory " << o.memory << "\n  lag  beta_hat   " << std::to_string(static_cast<int>(o.level * 100)) << "% interval ("
-            << (o.bootstrap > 0 ? e.interval : std::string("none")) << " bootstrap)\n";
+            << (o.bootstrap > 0 ? theory::to_string(e.interval) : std::string("none")) << " bootstrap)\n";
   for (size_t l = 0; l < e.lags.size(); ++l) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "  %3d  %.5f  [%.5f, %.5f]\n", e.lags[l], e.beta(static_cast<Index>(l)), e.ci_low(static_cast<Index>(l)),

@@ -32,13 +32,13 @@ const std::string kFullBicycle = "low_rank_500s";
 // (and, when the sparsity-constrained selection chose another cell, that cell's verdict beside it).
 ReadingVerdict tuned_performance(const LedgerContext& ctx, const Performance& p, const TunedSetup& t, double threshold) {
   const auto alone = tuned_cell(ctx.recorded, t.setup, false, p.statistic);
-  if (!alone || alone->cell.empty()) return {t.column, "not run", ""};
+  if (!alone || alone->cell.empty()) return {t.column, Verdict::not_run, ""};
   const Estimate e = estimate_of(alone->values, p.binary);
   std::string numbers = "at " + cell_text(alone->cell) + ": " + p.label + " " + e.text();
   const auto sparse = tuned_cell(ctx.recorded, t.setup, true, p.statistic);
   if (sparse && !sparse->cell.empty() && sparse->cell != alone->cell) {
     const Estimate s = estimate_of(sparse->values, p.binary);
-    numbers += "; under the sparsity claim, at " + cell_text(sparse->cell) + ": " + threshold_verdict(s, threshold, true) + ", " + p.label + " " + s.text();
+    numbers += "; under the sparsity claim, at " + cell_text(sparse->cell) + ": " + to_string(threshold_verdict(s, threshold, true)) + ", " + p.label + " " + s.text();
   }
   return {t.column, threshold_verdict(e, threshold, true), numbers};
 }
@@ -51,9 +51,9 @@ Claim performance_claim(const LedgerContext& ctx, const Performance& p) {
           "the readings matrix of `" + p.config + "` (Method-2, experiments/scripts/readings_study.py): " + p.what +
               ", mean ± 95 % CI over the seeds, against " + (p.relative ? num(100 * p.level) + " % of the reference controller's" : num(p.level)) +
               " (threshold " + num(threshold, 3) + ")",
-          "", "", {}, p.label + " " + ref.text()};
+          Verdict::not_run, "", {}, p.label + " " + ref.text()};
   if (p.relative && ref.seeds == 0) {
-    c.verdict = "not checkable";
+    c.verdict = Verdict::not_checkable;
     c.numbers = "no reference controller recorded (readings_study.py --readings reference)";
     return c;
   }

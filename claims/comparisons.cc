@@ -56,9 +56,9 @@ ReadingVerdict paired(const std::string& reading, const BySeed& ours, const BySe
       a.push_back(x);
       b.push_back(theirs.at(seed));
     }
-  if (d.empty()) return {reading, "not run", "not run"};
+  if (d.empty()) return {reading, Verdict::not_run, "not run"};
   const Estimate e = estimate_of(d);
-  const std::string verdict = e.low > 0 ? "holds" : e.high < 0 ? "fails" : "undecided";
+  const Verdict verdict = e.low > 0 ? Verdict::holds : e.high < 0 ? Verdict::fails : Verdict::undecided;
   return {reading, verdict,
           p.label + " API-BRMε " + estimate_of(a).text() + " against " + p.baseline + " " + estimate_of(b).text() + ", paired difference " +
               e.text()};
@@ -67,13 +67,13 @@ ReadingVerdict paired(const std::string& reading, const BySeed& ours, const BySe
 // API-BRMε at the grid search's cell, on its confirmation seeds, against the baseline run on the
 // same seeds (parameter_study.py's apibrm compare), paired by seed.
 ReadingVerdict tuned_comparison(const LedgerContext& ctx, const Comparative& p, const TunedSetup& t) {
-  if (p.defaults_only) return {t.column, "not run", ""};
+  if (p.defaults_only) return {t.column, Verdict::not_run, ""};
   const auto cell = tuned_cell(ctx.recorded, t.setup, false, p.statistic);
-  if (!cell || cell->cell.empty()) return {t.column, "not run", ""};
+  if (!cell || cell->cell.empty()) return {t.column, Verdict::not_run, ""};
   BySeed ours;
   for (size_t i = 0; i < cell->values.size(); ++i) ours[cell->seeds[i]] = cell->values[i];
   ReadingVerdict v = paired(t.column, ours, column(tuned_baselines_file(ctx.recorded, t.setup), p.statistic, p.baseline), p);
-  if (v.verdict != "not run") v.numbers = "at " + cell_text(cell->cell) + ": " + v.numbers;
+  if (v.verdict != Verdict::not_run) v.numbers = "at " + cell_text(cell->cell) + ": " + v.numbers;
   return v;
 }
 
@@ -83,9 +83,9 @@ Claim comparative_claim(const LedgerContext& ctx, const Comparative& p) {
   Claim c{p.id, p.statement, p.where,
           "API-BRMε (readings matrix of `" + p.config + "`) against " + p.baseline + " (apibrm compare, " + table.filename().string() +
               "), " + p.label + " paired by seed, 95 % t interval of the difference" + (p.higher_is_better ? "" : " (lower is better)"),
-          "", "", {}, p.baseline + " " + estimate_of(values_of(theirs)).text()};
+          Verdict::not_run, "", {}, p.baseline + " " + estimate_of(values_of(theirs)).text()};
   if (theirs.empty()) {
-    c.verdict = "not checkable";
+    c.verdict = Verdict::not_checkable;
     c.numbers = "no recorded comparison at " + table.string() + " (apibrm compare, docs/RESULTS.md §6)";
     return c;
   }
@@ -96,8 +96,8 @@ Claim comparative_claim(const LedgerContext& ctx, const Comparative& p) {
     return paired(reading, ours, theirs, p);
   });
   for (const TunedSetup& t : tuned_setups(p.config)) c.tuned.push_back(tuned_comparison(ctx, p, t));
-  if (c.verdict == "not run") {
-    c.verdict = "not checkable";
+  if (c.verdict == Verdict::not_run) {
+    c.verdict = Verdict::not_checkable;
     c.numbers = "no API-BRMε rows recorded for " + p.config + " under the defaults (readings matrix or comparison); " + c.numbers;
   }
   return c;

@@ -38,7 +38,7 @@ Claim claim_eq_3_26(const LedgerContext& c) {
     }
   return {"eq. 3.26", "the empirical ε-insensitive BR loss overestimates the true one (Jensen); unbiased inside the tube",
           "3467-3479", "exact on chain walk for Q̂_1 and π_0: ν-weighted E_{s'}[ℓ_ε(d)] against ℓ_ε(E_{s'} d)",
-          empirical >= population - 1e-15 && inside_gap <= 1e-15 ? "holds" : "fails",
+          empirical >= population - 1e-15 && inside_gap <= 1e-15 ? Verdict::holds : Verdict::fails,
           "E[L̂] = " + num(empirical) + " ≥ L = " + num(population) + " (bias " + num(empirical - population) + "); " +
               (inside > 0 ? std::to_string(inside) + " pairs have every sample residual inside the tube, largest gap there " +
                                 num(inside_gap)

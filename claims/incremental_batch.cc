@@ -21,7 +21,7 @@ Claim claim_incremental_batch(const LedgerContext& c) {
   return {"§3.12", "the incremental / decremental solver reaches the batch solution of the same samples", "4739-4760",
           "chain walk, 4 policy iterations with api.solver = incremental and = batch (SMO, tolerance 10⁻⁹): max "
           "|Q̂_inc − Q̂_batch| over all pairs and iterations",
-          failed_at ? "not checkable" : diff <= 1e-6 * std::max(1.0, scale) ? "holds" : "fails",
+          failed_at ? Verdict::not_checkable : diff <= 1e-6 * std::max(1.0, scale) ? Verdict::holds : Verdict::fails,
           failed_at ? "this implementation's incremental solver reported " +
                           svr::to_string(inc.status[static_cast<size_t>(failed_at - 1)]) + " at iteration " +
                           std::to_string(failed_at) + " (a degenerate Bellman kernel, DEVIATIONS I4): a limit of the "

@@ -116,7 +116,7 @@ void judge_exact_rows_by_reading(std::vector<Claim>& claims, const LedgerContext
     if (!claim_rows()[i].exact) continue;
     std::string differ;
     for (const ReadingVerdict& r : claims[i].by_reading)
-      if (r.verdict != claims[i].verdict) differ += (differ.empty() ? "" : ", ") + r.reading + " " + r.verdict;
+      if (r.verdict != claims[i].verdict) differ += (differ.empty() ? "" : ", ") + r.reading + " " + to_string(r.verdict);
     if (!differ.empty()) claims[i].numbers += " (other readings: " + differ + ")";
   }
 }
@@ -146,7 +146,7 @@ std::vector<std::string> tuned_columns(const std::vector<Claim>& claims) {
 std::vector<ReadingVerdict> with_tuned(const Claim& c, const std::vector<std::string>& columns) {
   std::vector<ReadingVerdict> out = c.by_reading;
   for (const std::string& col : columns) {
-    ReadingVerdict v{col, "not run", ""};
+    ReadingVerdict v{col, Verdict::not_run, ""};
     for (const ReadingVerdict& t : c.tuned)
       if (t.reading == col) v = t;
     out.push_back(v);
@@ -181,11 +181,11 @@ std::string readings_markdown(const std::vector<Claim>& claims, const std::strin
     if (c.by_reading.empty()) continue;
     md << "| " << cell(c.id + ": " + c.statement) << " (line " << c.where << ") | " << (c.reference.empty() ? "-" : cell(c.reference)) << " |";
     for (const ReadingVerdict& r : with_tuned(c, tuned)) {
-      if (r.verdict == "not run") {
+      if (r.verdict == Verdict::not_run) {
         md << " not run |";
         continue;
       }
-      md << " **" << cell(r.verdict) << "**";
+      md << " **" << cell(to_string(r.verdict)) << "**";
       if (!r.numbers.empty()) md << " " << cell(r.numbers);
       md << " |";
     }
@@ -216,7 +216,7 @@ std::string ledger_markdown(const std::vector<Claim>& claims, const std::string&
      << "\n\n| claim | statement | thesis lines | computation | verdict | numbers |\n|---|---|---|---|---|---|\n";
   for (const Claim& c : claims)
     md << "| " << cell(c.id) << " | " << cell(c.statement) << " | " << c.where << " | " << cell(c.computation) << " | **"
-       << cell(c.verdict) << "** | " << cell(c.numbers) << " |\n";
+       << cell(to_string(c.verdict)) << "** | " << cell(c.numbers) << " |\n";
   md << readings_markdown(claims, recorded);
   return md.str();
 }
@@ -230,7 +230,7 @@ std::string ledger_readings_csv(const std::vector<Claim>& claims) {
     std::vector<ReadingVerdict> rows = c.by_reading;
     rows.insert(rows.end(), c.tuned.begin(), c.tuned.end());
     for (const ReadingVerdict& r : rows)
-      csv << csv_field(c.id) << "," << csv_field(c.statement) << "," << csv_field(r.reading) << "," << csv_field(r.verdict) << ","
+      csv << csv_field(c.id) << "," << csv_field(c.statement) << "," << csv_field(r.reading) << "," << csv_field(to_string(r.verdict)) << ","
           << csv_field(r.numbers) << "\n";
   }
   return csv.str();
@@ -240,7 +240,7 @@ std::string ledger_csv(const std::vector<Claim>& claims) {
   std::ostringstream csv;
   csv << "claim,thesis_lines,verdict,numbers\n";
   for (const Claim& c : claims)
-    csv << csv_field(c.id) << "," << csv_field(c.where) << "," << csv_field(c.verdict) << "," << csv_field(c.numbers) << "\n";
+    csv << csv_field(c.id) << "," << csv_field(c.where) << "," << csv_field(to_string(c.verdict)) << "," << csv_field(c.numbers) << "\n";
   return csv.str();
 }
 
@@ -249,8 +249,8 @@ std::string ledger_text(const std::vector<Claim>& claims) {
   text << "apibrm check claims: " << claims.size() << " statements of the thesis\n";
   std::map<std::string, int> tally;
   for (const Claim& c : claims) {
-    text << "  [" << c.verdict << "] " << c.id << " (line " << c.where << "): " << c.statement << "\n      " << c.numbers << "\n";
-    ++tally[c.verdict];
+    text << "  [" << to_string(c.verdict) << "] " << c.id << " (line " << c.where << "): " << c.statement << "\n      " << c.numbers << "\n";
+    ++tally[to_string(c.verdict)];
   }
   text << "  result:";
   for (const auto& [v, n] : tally) text << " " << n << " " << v << ";";

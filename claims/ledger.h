@@ -7,21 +7,45 @@
 
 #include <functional>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
 #include "config/config.h"
+#include "core/names.h"
 #include "theory_checks/finite_run.h"
 
 namespace apibrm::theory {
 
+// A verdict, as claims.md and claims.csv spell it.
+enum class Verdict {
+  holds,
+  holds_for_margin_only,  // a sparsity claim that holds for the margin vectors |S| only
+  fails,
+  undecided,      // the interval straddles the threshold
+  not_run,        // no recorded data for this reading or column
+  not_checkable,  // no finite measurement can decide it
+};
+inline constexpr NameTable<Verdict, 6> kVerdicts{{{Verdict::holds, "holds"},
+                                                 {Verdict::holds_for_margin_only, "holds for |S| only"},
+                                                 {Verdict::fails, "fails"},
+                                                 {Verdict::undecided, "undecided"},
+                                                 {Verdict::not_run, "not run"},
+                                                 {Verdict::not_checkable, "not checkable"}}};
+inline std::string to_string(Verdict v) { return name_of(kVerdicts, v); }
+inline std::ostream& operator<<(std::ostream& os, Verdict v) { return os << name_of(kVerdicts, v); }
+
 // A Chapter 5 claim's verdict under one reading of the readings matrix (docs/RESULTS.md §5).
 struct ReadingVerdict {
-  std::string reading, verdict, numbers;
+  std::string reading;
+  Verdict verdict = Verdict::not_run;
+  std::string numbers;
 };
 
 struct Claim {
-  std::string id, statement, where, computation, verdict, numbers;  // where: thesis line numbers
+  std::string id, statement, where, computation;  // where: thesis line numbers
+  Verdict verdict = Verdict::not_run;
+  std::string numbers;
   std::vector<ReadingVerdict> by_reading{};  // Chapter 5 rows: one verdict per reading
   std::string reference{};                   // Chapter 5 rows: the reference controller's numbers
   std::vector<ReadingVerdict> tuned{};       // Chapter 5 rows: the verdict at the grid search's confirmed cell(s)

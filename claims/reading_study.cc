@@ -51,18 +51,18 @@ Estimate recorded_estimate(const std::string& recorded, const std::string& readi
 }
 
 
-std::string threshold_verdict(const Estimate& e, double threshold, bool at_least) {
-  if (e.seeds == 0) return "not run";
+Verdict threshold_verdict(const Estimate& e, double threshold, bool at_least) {
+  if (e.seeds == 0) return Verdict::not_run;
   const double lo = e.low, hi = e.high;
-  if (at_least) return lo >= threshold ? "holds" : hi < threshold ? "fails" : "undecided";
-  return hi < threshold ? "holds" : lo >= threshold ? "fails" : "undecided";
+  if (at_least) return lo >= threshold ? Verdict::holds : hi < threshold ? Verdict::fails : Verdict::undecided;
+  return hi < threshold ? Verdict::holds : lo >= threshold ? Verdict::fails : Verdict::undecided;
 }
 
 void judge_by_reading(Claim& claim, const std::string& recorded,
                       const std::function<ReadingVerdict(const std::string& reading)>& verdict) {
   const std::vector<std::string> readings = study_readings(recorded);
   if (readings.empty()) {
-    claim.verdict = "not checkable";
+    claim.verdict = Verdict::not_checkable;
     claim.numbers = "no recorded readings matrix at " + recorded + "/readings (experiments/scripts/readings_study.py)";
     return;
   }
@@ -72,9 +72,9 @@ void judge_by_reading(Claim& claim, const std::string& recorded,
   std::string differ;
   size_t others_run = 0;
   for (const ReadingVerdict& r : claim.by_reading) {
-    if (&r == &d || r.verdict == "not run") continue;
+    if (&r == &d || r.verdict == Verdict::not_run) continue;
     ++others_run;
-    if (r.verdict != d.verdict) differ += (differ.empty() ? "" : ", ") + r.reading + " " + r.verdict;
+    if (r.verdict != d.verdict) differ += (differ.empty() ? "" : ", ") + r.reading + " " + to_string(r.verdict);
   }
   const std::string others = others_run == 0 ? "no other reading was run"
                              : differ.empty() ? "no other reading changes the verdict"
@@ -84,7 +84,7 @@ void judge_by_reading(Claim& claim, const std::string& recorded,
 
 void judge_at_reading(Claim& claim, const std::string& reading, const std::string& what) {
   for (const ReadingVerdict& r : claim.by_reading) {
-    if (r.reading != reading || r.verdict == "not run") continue;
+    if (r.reading != reading || r.verdict == Verdict::not_run) continue;
     claim.verdict = r.verdict;
     claim.numbers = "judged " + what + " (" + r.reading + "): " + r.numbers + "; " + claim.numbers;
     return;

@@ -30,7 +30,7 @@ Estimate recorded_estimate(const std::string& recorded, const std::string& readi
 
 // "holds" when the interval lies at or above (at_least) / below (!at_least) the threshold, "fails"
 // when it lies on the other side, "undecided" when it straddles it, "not run" without data.
-std::string threshold_verdict(const Estimate& e, double threshold, bool at_least);
+Verdict threshold_verdict(const Estimate& e, double threshold, bool at_least);
 
 // Fills claim.by_reading (one cell per reading) with verdict(reading), and claim.verdict with the
 // defaults' verdict; claim.numbers names the readings whose verdict differs from the defaults'.

@@ -19,20 +19,20 @@ struct Sparsity {
 ReadingVerdict sparsity_verdict(const LedgerContext& ctx, const Sparsity& st, const std::string& reading) {
   const Estimate sv = recorded_estimate(ctx.recorded, reading, st.config, "support_fraction_last");
   const Estimate margin = recorded_estimate(ctx.recorded, reading, st.config, "margin_fraction_last");
-  std::string verdict = threshold_verdict(sv, st.claim, false);
-  if (verdict != "holds" && threshold_verdict(margin, st.claim, false) == "holds") verdict = "holds for |S| only";
+  Verdict verdict = threshold_verdict(sv, st.claim, false);
+  if (verdict != Verdict::holds && threshold_verdict(margin, st.claim, false) == Verdict::holds) verdict = Verdict::holds_for_margin_only;
   return {reading, verdict, sv.seeds == 0 ? "not run" : sv.text() + ", |S|/n " + num(margin.mean, 3)};
 }
 
 // At the cell the grid search chose under the sparsity constraint, on its confirmation seeds.
 ReadingVerdict tuned_sparsity(const LedgerContext& ctx, const Sparsity& st, const TunedSetup& t) {
   const auto sv = tuned_cell(ctx.recorded, t.setup, true, "support_fraction_last");
-  if (!sv) return {t.column, "not run", ""};
-  if (sv->cell.empty()) return {t.column, "fails", "no cell of the grid is below " + num(100 * st.claim) + " % on the screening seeds"};
+  if (!sv) return {t.column, Verdict::not_run, ""};
+  if (sv->cell.empty()) return {t.column, Verdict::fails, "no cell of the grid is below " + num(100 * st.claim) + " % on the screening seeds"};
   const Estimate e = estimate_of(sv->values);
   const Estimate margin = estimate_of(tuned_cell(ctx.recorded, t.setup, true, "margin_fraction_last")->values);
-  std::string verdict = threshold_verdict(e, st.claim, false);
-  if (verdict != "holds" && threshold_verdict(margin, st.claim, false) == "holds") verdict = "holds for |S| only";
+  Verdict verdict = threshold_verdict(e, st.claim, false);
+  if (verdict != Verdict::holds && threshold_verdict(margin, st.claim, false) == Verdict::holds) verdict = Verdict::holds_for_margin_only;
   // What the sparse cell learns beside its sparsity: a cell with no support vector is sparse and
   // learns nothing (the absorbing pendulum at ε = 0.1).
   const Estimate learned = estimate_of(tuned_cell(ctx.recorded, t.setup, true, sv->metric)->values);
@@ -45,7 +45,7 @@ Claim sparsity_claim(const LedgerContext& ctx, const Sparsity& st) {
           "the readings matrix of `" + st.config +
               "` (experiments/scripts/readings_study.py): final |S ∪ E|/n (β ≠ 0), mean ± 95 % CI over the seeds, and |S|/n "
               "(margin vectors only, DEVIATIONS E7)",
-          "", "", {}, "no support vectors (a controller)"};
+          Verdict::not_run, "", {}, "no support vectors (a controller)"};
   judge_by_reading(c, ctx.recorded, [&](const std::string& reading) { return sparsity_verdict(ctx, st, reading); });
   for (const TunedSetup& t : tuned_setups(st.config)) c.tuned.push_back(tuned_sparsity(ctx, st, t));
   return c;

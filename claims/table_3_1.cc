@@ -27,7 +27,7 @@ Claim claim_table_3_1(const LedgerContext&) {
   return {"Table 3.1", "ℓ_{ε,Δ} gives Huber, quadratic, linear, quadratic- and linear-insensitive losses in its limits",
           "5541-5558",
           "ℓ_{ε,Δ} as defined at line 5505, compared on z ∈ [−5, 5] with each row's loss (ε = 0.1, Δ − ε = 10⁻⁶ for Δ → ε)",
-          "fails",
+          Verdict::fails,
           "Δ = ∞: quadratic (gap " + num(quad) + "), quadratic-insensitive (gap " + num(quad_ins) +
               "); Δ = 1, ε = 0: z² inside, 2|z| − 1 outside, a Huber loss (gap " + num(huber) + "); Δ → ε: sup ℓ_{ε,Δ} = " +
               num(lin_raw) + " (ε = 0) and " + num(lin_ins_raw) +

@@ -26,7 +26,7 @@ Claim claim_thm_2_1(const LedgerContext& c) {
   return {"Thm 2.1", "API error bound: limsup ‖Q̂_k − Q*‖∞ ≤ (δ + 2γε)/(1 − γ)²", "2290-2297",
           "chain walk, 10 iterations; ε = max_k ‖Q̂_k − Q^{π_k}‖∞ and δ = max_k ‖T^{π_{k+1}}Q̂_k − T*Q̂_k‖∞ exact (greedy "
           "improvement: δ = 0); limsup over k = 6..10",
-          lhs_hat <= rhs && lhs_pi <= rhs ? "holds" : "fails",
+          lhs_hat <= rhs && lhs_pi <= rhs ? Verdict::holds : Verdict::fails,
           "ε = " + num(eps) + ", δ = " + num(delta) + ", bound " + num(rhs) + "; limsup ‖Q̂_k − Q*‖∞ = " + num(lhs_hat) +
               ", limsup ‖Q^{π_k} − Q*‖∞ = " + num(lhs_pi) + " (the bound is " + num(rhs / std::max(lhs_hat, 1e-300), 3) +
               "× the measured value)"};

@@ -9,7 +9,7 @@ Claim claim_thm_3_2(const LedgerContext& c) {
   return {"Thm 3.2", "a non-degenerate base kernel gives a non-degenerate Bellman kernel for any fixed policy", "3556-3570",
           "exact Bellman Gram matrix K̃ = D K Dᵀ over all 16 chain-walk pairs, D = I − γM^π, for π_0, π*, the uniform "
           "policy and 5 random deterministic policies",
-          s.min_base > 0 && s.min_bellman > 0 ? "holds" : "fails",
+          s.min_base > 0 && s.min_bellman > 0 ? Verdict::holds : Verdict::fails,
           "λ_min(K) = " + num(s.min_base) + ", smallest λ_min(K̃) = " + num(s.min_bellman)};
 }
 

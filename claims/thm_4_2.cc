@@ -24,7 +24,7 @@ Claim claim_thm_4_2(const LedgerContext& c) {
           "chain walk, n = 100..6400 (×2), 10 repetitions, λ_n rule with α = 0.5, exact residual of the first evaluation; "
           "log-log slope of the mean (`apibrm check rate --c-rule lambda --alpha 0.5` adds a bootstrap CI); the pendulum's "
           "recorded sweep (RESULTS.md §4)",
-          "not checkable",
+          Verdict::not_checkable,
           "measured slope " + num(c.rate_slope(), 3) +
               " against the bound's −1/(1+2α) = −0.5: an upper bound with an unknown constant cannot be refuted on a finite "
               "range, but the measured decay is slower than the exponent and close to −1/(2(1+2α)) = −0.25" +

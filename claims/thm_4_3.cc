@@ -29,7 +29,7 @@ Claim claim_thm_4_3(const LedgerContext& c) {
   return {"Thm 4.3", "error propagation: ‖Q* − Q^{π_K}‖_{1,ρ} ≤ 2γ/(1 − γ)² [C_PI^{1/2} E(ε) + γ^{K−1} R_max]", "6528-6580",
           "chain walk, K = 1..10, exact C_PI,ρ,ν(K, r) (sup over deterministic policies), exact ‖ε_k‖_{2,ν}, ρ uniform, ν the "
           "data (also `apibrm check bound`)",
-          all_fms && all_thesis ? "holds" : "fails",
+          all_fms && all_thesis ? Verdict::holds : Verdict::fails,
           "holds for every K in the FMS 2010 and the printed form; largest loss/bound ratio " + num(max_ratio, 3) +
               "; at K = 10 loss " + num(loss_k) + ", bound " + num(rhs_k) + " (vacuous: a loss is at most R_max/(1 − γ) = " +
               num(r_max / (1 - mdp.gamma())) + ")"};

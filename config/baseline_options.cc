@@ -5,6 +5,7 @@
 
 #include "config/learner_options.h"
 #include "config/option_fields.h"
+#include "core/names.h"
 #include "core/error.h"
 #include "core/limits.h"
 
@@ -76,25 +77,19 @@ GridSpec grid_spec(const Config& c, const Domain& domain) {
 
 }  // namespace
 
-std::string to_string(Algorithm a) {
-  switch (a) {
-    case Algorithm::api_brm: return "api_brm";
-    case Algorithm::lspi: return "lspi";
-    case Algorithm::lsbrm: return "lsbrm";
-    case Algorithm::fqi_extra_trees: return "fqi_extra_trees";
-    case Algorithm::q_learning: return "q_learning";
-  }
-  return "?";
-}
+namespace {
+constexpr NameTable<Algorithm, 5> kAlgorithms{{{Algorithm::api_brm, "api_brm"}, {Algorithm::lspi, "lspi"}, {Algorithm::lsbrm, "lsbrm"},
+                                              {Algorithm::fqi_extra_trees, "fqi_extra_trees"}, {Algorithm::q_learning, "q_learning"}}};
+constexpr NameTable<BasisKind, 5> kBases{{{BasisKind::automatic, "auto"}, {BasisKind::polynomial, "polynomial"}, {BasisKind::rbf_grid, "rbf_grid"},
+                                          {BasisKind::grid, "grid"}, {BasisKind::bilinear, "bilinear"}}};
+}  // namespace
+
+std::string to_string(Algorithm a) { return name_of(kAlgorithms, a); }
 
 bool runs_offline(Algorithm a) { return a != Algorithm::q_learning; }
 bool runs_online(Algorithm a) { return a == Algorithm::api_brm || a == Algorithm::lspi || a == Algorithm::q_learning; }
 
-Algorithm parse_algorithm(const std::string& name) {
-  for (Algorithm x : {Algorithm::api_brm, Algorithm::lspi, Algorithm::lsbrm, Algorithm::fqi_extra_trees, Algorithm::q_learning})
-    if (name == to_string(x)) return x;
-  throw ConfigError("experiment.algorithm = \"" + name + "\": must be \"api_brm\", \"lspi\", \"lsbrm\", \"fqi_extra_trees\" or \"q_learning\"");
-}
+Algorithm parse_algorithm(const std::string& name) { return parse_name(kAlgorithms, name, "experiment.algorithm"); }
 
 Algorithm algorithm_of(const Config& c) {
   const std::string name = c.string("experiment.algorithm");
@@ -116,14 +111,7 @@ LspiSettings lspi_settings(const Config& c, Algorithm a) {
   return s;
 }
 
-BasisKind parse_basis_kind(const std::string& name) {
-  if (name == "auto") return BasisKind::automatic;
-  if (name == "polynomial") return BasisKind::polynomial;
-  if (name == "rbf_grid") return BasisKind::rbf_grid;
-  if (name == "grid") return BasisKind::grid;
-  if (name == "bilinear") return BasisKind::bilinear;
-  throw ConfigError("lspi.basis = \"" + name + "\": must be \"auto\", \"polynomial\", \"rbf_grid\", \"grid\" or \"bilinear\"");
-}
+BasisKind parse_basis_kind(const std::string& name) { return parse_name(kBases, name, "lspi.basis"); }
 
 LinearBasis linear_basis(const Config& c, const Domain& domain) {
   BasisKind kind = parse_basis_kind(c.string("lspi.basis"));

@@ -2,25 +2,18 @@
 
 #include "config/option_fields.h"
 #include "config/setup.h"
+#include "core/names.h"
 #include "core/error.h"
 
 namespace apibrm {
 
-Method parse_method(const std::string& name) {
-  for (Method m : {Method::offline, Method::online, Method::growth})
-    if (name == to_string(m)) return m;
-  throw ConfigError("experiment.method = \"" + name +
-                    "\": must be \"offline\" (Method-1), \"online\" (Method-2) or \"growth\" (Method-3)");
-}
+namespace {
+constexpr NameTable<Method, 3> kMethods{{{Method::offline, "offline", "Method-1"}, {Method::online, "online", "Method-2"}, {Method::growth, "growth", "Method-3"}}};
+}  // namespace
 
-std::string to_string(Method m) {
-  switch (m) {
-    case Method::offline: return "offline";
-    case Method::online: return "online";
-    case Method::growth: return "growth";
-  }
-  return "?";
-}
+Method parse_method(const std::string& name) { return parse_name(kMethods, name, "experiment.method"); }
+
+std::string to_string(Method m) { return name_of(kMethods, m); }
 
 Method experiment_method(const Config& c) { return parse_method(c.string("experiment.method")); }
 

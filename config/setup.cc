@@ -1,5 +1,6 @@
 #include "config/setup.h"
 
+#include "core/names.h"
 #include "core/domains/registry.h"
 #include "core/error.h"
 
@@ -24,16 +25,14 @@ Setup make_setup(const Config& config) {
   return s;
 }
 
-SigmaReading parse_sigma_reading(const std::string& s) {
-  if (s == "weight") return SigmaReading::weight;
-  if (s == "bandwidth") return SigmaReading::bandwidth;
-  throw ConfigError("kernel.sigma_reading = \"" + s + "\": must be \"weight\" (w_i = sigma, line 7914) or \"bandwidth\" (w_i = 1/sigma)");
-}
+namespace {
+constexpr NameTable<SigmaReading, 2> kSigmaReadings{{{SigmaReading::weight, "weight", "w_i = sigma, line 7914"}, {SigmaReading::bandwidth, "bandwidth", "w_i = 1/sigma"}}};
+constexpr NameTable<Behaviour, 1> kBehaviours{{{Behaviour::uniform, "uniform"}}};
+}  // namespace
 
-Behaviour parse_behaviour(const std::string& s) {
-  if (s == "uniform") return Behaviour::uniform;
-  throw ConfigError("sampling.behaviour = \"" + s + "\": must be \"uniform\"");
-}
+SigmaReading parse_sigma_reading(const std::string& s) { return parse_name(kSigmaReadings, s, "kernel.sigma_reading"); }
+
+Behaviour parse_behaviour(const std::string& s) { return parse_name(kBehaviours, s, "sampling.behaviour"); }
 
 std::optional<Formulation> parse_formulation_choice(const std::string& s) {
   if (s == "auto") return std::nullopt;

@@ -48,9 +48,9 @@ class LocalExecutor : public Executor {
         pool.start(*next, todo[*next].second);
       }
       for (const ChildPool::Done& d : pool.poll(500)) {
-        if (stopping && d.result.status != "ok") continue;  // interrupted: no record, it continues from its checkpoint
+        if (stopping && d.result.status != RunStatus::ok) continue;  // interrupted: no record, it continues from its checkpoint
         const Launch& l = todo[d.id].second;
-        done(todo[d.id].first, d.result, d.result.status == "ok" ? read_file(fs::path(l.folder) / "manifest.json") : "");
+        done(todo[d.id].first, d.result, d.result.status == RunStatus::ok ? read_file(fs::path(l.folder) / "manifest.json") : "");
       }
       tick(pool.running());
     }
@@ -80,13 +80,13 @@ struct Running {
     std::vector<std::pair<size_t, Launch>> todo;
     for (const RunSpec& r : runs) {
       RunRecord record;
-      if (auto rec = read_record(s.out, r); rec && (rec->status == "ok" || !s.retry_failed)) record = *rec;
+      if (auto rec = read_record(s.out, r); rec && (rec->status == RunStatus::ok || !s.retry_failed)) record = *rec;
       else if (auto it = recorded.find(r.folder);
-               it != recorded.end() && it->second.first == r.config_hash && (it->second.second.status == "ok" || !s.retry_failed))
+               it != recorded.end() && it->second.first == r.config_hash && (it->second.second.status == RunStatus::ok || !s.retry_failed))
         record = it->second.second;
       tables.runs.push_back(r);
       tables.records.push_back(record);
-      if (record.status != "pending") continue;
+      if (record.status != RunStatus::pending) continue;
       // A run killed after a checkpoint (checkpoint.* among the sets) continues from it; a damaged
       // checkpoint is kept aside for inspection and its run starts from the beginning.
       const CheckpointStatus ck = checkpoint_status(s.out / r.folder);
@@ -110,12 +110,12 @@ struct Running {
     if (!s.skip_failed_cells || run.phase != Phase::screen) return Turn::start;
     for (size_t j = 0; j < tables.runs.size(); ++j) {
       const RunSpec& other = tables.runs[j];
-      const std::string& status = tables.records[j].status;
+      const RunStatus status = tables.records[j].status;
       if (other.phase != Phase::screen || other.cell != run.cell) continue;
       if (in_flight.count(j) > 0) return Turn::wait;
-      if (status != "failed" && status != "timeout") continue;
-      tables.records[i] = RunRecord{"skipped", "not made: seed " + std::to_string(other.seed) + " of this cell " +
-                                                   (status == "timeout" ? "timed out" : "failed") + " (--skip-failed-cells)"};
+      if (!did_not_finish(status)) continue;
+      tables.records[i] = RunRecord{RunStatus::skipped, "not made: seed " + std::to_string(other.seed) + " of this cell " +
+                                                   (status == RunStatus::timeout ? "timed out" : "failed") + " (--skip-failed-cells)"};
       ++skipped;
       write_tables();
       return Turn::skip;
@@ -164,9 +164,9 @@ struct Running {
     };
     ex.run(todo, want, [&](size_t i, const LaunchResult& lr, const std::string& manifest) {
       RunRecord r;
-      if (lr.status == "ok") {
+      if (lr.status == RunStatus::ok) {
         if (auto rec = record_of_manifest(manifest, tables.runs[i].config_hash)) r = *rec;
-        else r = RunRecord{"failed", "the run's manifest.json does not have the planned config_hash"};
+        else r = RunRecord{RunStatus::failed, "the run's manifest.json does not have the planned config_hash"};
       } else {
         r.status = lr.status;
         r.error = lr.error;
@@ -177,7 +177,7 @@ struct Running {
       write_failure(s.out, tables.runs[i], r);
       ++done;
       ++made;
-      if (r.status != "ok") ++bad, ++failed;
+      if (r.status != RunStatus::ok) ++bad, ++failed;
       write_tables();
     }, line);
     bar.finish();

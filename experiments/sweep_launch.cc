@@ -37,12 +37,12 @@ LaunchResult result_of(int status, bool killed, const Launch& l, double wall_s) 
   LaunchResult r;
   r.wall_s = wall_s;
   if (killed) {
-    r.status = "timeout";
+    r.status = RunStatus::timeout;
     r.error = "timeout: killed after " + std::to_string(static_cast<long>(l.timeout_s)) + " s";
   } else if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(fs::path(l.folder) / "manifest.json")) {
-    r.status = "ok";
+    r.status = RunStatus::ok;
   } else {
-    r.status = "failed";
+    r.status = RunStatus::failed;
     const std::string code = WIFEXITED(status) ? "exit " + std::to_string(WEXITSTATUS(status))
                                                : "signal " + std::to_string(WIFSIGNALED(status) ? WTERMSIG(status) : 0);
     r.error = code + ": " + last_line(log_of(l));

@@ -13,6 +13,7 @@
 #include <sys/types.h>
 #include <vector>
 
+#include "experiments/run_status.h"
 #include "experiments/sweep_plan.h"
 
 namespace apibrm::experiments {
@@ -24,7 +25,7 @@ struct Launch {
 };
 
 struct LaunchResult {
-  std::string status;  // ok | failed | timeout
+  RunStatus status = RunStatus::failed;  // ok, failed or timeout
   std::string error;   // the run's last line on stderr, with its exit code
   double wall_s = 0.0;
 };

@@ -76,7 +76,7 @@ class MpiExecutor : public Executor {
         const size_t i = static_cast<size_t>(busy[static_cast<size_t>(st->source())]);
         busy[static_cast<size_t>(st->source())] = -1;
         --running;
-        done(todo[i].first, LaunchResult{j["status"], j["error"], j["wall_s"]}, j["manifest"]);
+        done(todo[i].first, LaunchResult{parse_run_status(j["status"], "an MPI worker's message"), j["error"], j["wall_s"]}, j["manifest"]);
       } else {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
       }
@@ -111,8 +111,8 @@ void serve_mpi_worker() {
     const nlohmann::json j = nlohmann::json::parse(text);
     Launch l{j["argv"].get<std::vector<std::string>>(), j["folder"], j["timeout_s"]};
     const LaunchResult r = run_launch(l);
-    const std::string manifest = r.status == "ok" ? read_file(std::filesystem::path(l.folder) / "manifest.json") : "";
-    w.comm.send(0, result, nlohmann::json{{"status", r.status}, {"error", r.error}, {"wall_s", r.wall_s}, {"manifest", manifest}}.dump());
+    const std::string manifest = r.status == RunStatus::ok ? read_file(std::filesystem::path(l.folder) / "manifest.json") : "";
+    w.comm.send(0, result, nlohmann::json{{"status", to_string(r.status)}, {"error", r.error}, {"wall_s", r.wall_s}, {"manifest", manifest}}.dump());
   }
 }
 

@@ -124,9 +124,9 @@ std::string sweep_report(const SweepTables& t, const std::vector<Chosen>& chosen
     for (size_t i = 0; i < t.runs.size(); ++i)
       if (t.runs[i].phase == phase) {
         ++n;
-        ok += t.records[i].status == "ok";
-        failed += t.records[i].status == "failed" || t.records[i].status == "timeout";
-        skipped += t.records[i].status == "skipped";
+        ok += t.records[i].status == RunStatus::ok;
+        failed += did_not_finish(t.records[i].status);
+        skipped += t.records[i].status == RunStatus::skipped;
       }
     const int left = n - ok - failed - skipped;
     if (n > 0)

@@ -74,7 +74,7 @@ std::optional<RunRecord> record_of_manifest(const std::string& manifest, const s
   const nlohmann::json m = nlohmann::json::parse(manifest, nullptr, false);
   if (!m.is_object() || m.value("config_hash", "") != config_hash) return std::nullopt;
   RunRecord r;
-  r.status = "ok";
+  r.status = RunStatus::ok;
   r.results = scalars(m.value("results", nlohmann::json::object()));
   r.wall_s = m.contains("timings") ? number_or_nan(m["timings"], "wall_s") : std::nan("");
   r.peak_memory_kb = number_or_nan(m, "peak_memory_kb");
@@ -90,7 +90,7 @@ std::optional<RunRecord> read_record(const fs::path& out, const RunSpec& run) {
     const nlohmann::json f = read_json(failed);
     if (f.is_object() && f.value("config_hash", "") == run.config_hash) {
       RunRecord r;
-      r.status = f.value("status", "failed");
+      r.status = parse_run_status(f.value("status", "failed"), failed.string());
       r.error = f.value("error", "");
       r.wall_s = number_or_nan(f, "wall_s");
       return r;
@@ -101,13 +101,13 @@ std::optional<RunRecord> read_record(const fs::path& out, const RunSpec& run) {
 
 void write_failure(const fs::path& out, const RunSpec& run, const RunRecord& record) {
   const fs::path failed = (out / run.folder).string() + ".failed.json";
-  if (record.status == "ok") {
+  if (record.status == RunStatus::ok) {
     std::error_code ec;
     fs::remove(failed, ec);
     return;
   }
   io::make_folder(failed.parent_path(), true);
-  const nlohmann::json j = {{"config_hash", run.config_hash}, {"status", record.status}, {"error", record.error},
+  const nlohmann::json j = {{"config_hash", run.config_hash}, {"status", to_string(record.status)}, {"error", record.error},
                             {"wall_s", record.wall_s}, {"sets", run.sets}, {"seed", run.seed}};
   write_file_atomic(failed, j.dump(2) + "\n");
 }
@@ -126,7 +126,7 @@ std::map<std::string, std::pair<std::string, RunRecord>> recorded_rows(const fs:
     const std::vector<std::string> cells = split_csv_line(line);
     if (cells.size() != head.size() || (cells[status] != "ok" && cells[status] != "failed" && cells[status] != "timeout")) continue;
     RunRecord r;
-    r.status = cells[status];
+    r.status = parse_run_status(cells[status], sweep_csv.string());
     r.error = cells[error];
     for (size_t c = hash + 1; c < wall; ++c) {
       if (cells[c].empty()) continue;
@@ -153,7 +153,7 @@ std::string SweepTables::sweep_csv() const {
   for (size_t i = 0; i < runs.size(); ++i) {
     const RunSpec& s = runs[i];
     const RunRecord& r = records[i];
-    out << to_string(s.phase) << cell_columns(*this, s.cell) << "," << s.seed << "," << r.status << "," << csv_text(r.error) << ","
+    out << to_string(s.phase) << cell_columns(*this, s.cell) << "," << s.seed << "," << to_string(r.status) << "," << csv_text(r.error) << ","
         << csv_text(s.folder) << "," << s.config_hash;
     for (const std::string& k : keys) out << "," << (r.results.contains(k) ? cell_text(r.results[k]) : "");
     out << "," << csv_number(r.wall_s) << "," << csv_number(r.peak_memory_kb) << "\n";
@@ -163,7 +163,7 @@ std::string SweepTables::sweep_csv() const {
 
 int unsuccessful_runs(const SweepTables& t) {
   int n = 0;
-  for (const RunRecord& r : t.records) n += r.status == "failed" || r.status == "timeout" || r.status == "skipped";
+  for (const RunRecord& r : t.records) n += did_not_finish(r.status) || r.status == RunStatus::skipped;
   return n;
 }
 
@@ -171,7 +171,7 @@ std::vector<double> cell_values(const SweepTables& t, Phase phase, size_t cell, 
   std::vector<double> v;
   for (size_t i = 0; i < t.runs.size(); ++i) {
     const RunRecord& r = t.records[i];
-    if (t.runs[i].phase != phase || t.runs[i].cell != cell || r.status != "ok") continue;
+    if (t.runs[i].phase != phase || t.runs[i].cell != cell || r.status != RunStatus::ok) continue;
     if (r.results.contains(metric) && r.results[metric].is_number()) v.push_back(r.results[metric].get<double>());
   }
   return v;
@@ -191,8 +191,8 @@ std::string SweepTables::summary_csv() const {
       for (size_t i = 0; i < runs.size(); ++i)
         if (runs[i].phase == phase && runs[i].cell == c) {
           ++planned;
-          ok += records[i].status == "ok";
-          failed += records[i].status == "failed" || records[i].status == "timeout";
+          ok += records[i].status == RunStatus::ok;
+          failed += did_not_finish(records[i].status);
         }
       if (planned == 0) continue;
       out << to_string(phase) << cell_columns(*this, c) << "," << planned << "," << ok << "," << failed;

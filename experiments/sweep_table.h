@@ -21,12 +21,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "experiments/run_status.h"
 #include "experiments/sweep_plan.h"
 
 namespace apibrm::experiments {
 
 struct RunRecord {
-  std::string status = "pending";  // ok | failed | timeout | skipped (--skip-failed-cells) | pending
+  RunStatus status = RunStatus::pending;
   std::string error;
   nlohmann::json results = nlohmann::json::object();  // scalars of the manifest's results
   double wall_s = std::nan("");

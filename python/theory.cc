@@ -48,7 +48,7 @@ py::dict mixing(const py::object& path, const theory::MixingOptions& o, Threads 
   d["bins"] = e.bins;
   d["memory"] = o.memory;
   d["n"] = p.rows();
-  d["interval"] = e.interval;
+  d["interval"] = theory::to_string(e.interval);
   return d;
 }
 

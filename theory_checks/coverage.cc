@@ -5,6 +5,7 @@
 
 #include <boost/math/distributions/normal.hpp>
 
+#include "core/names.h"
 #include "core/error.h"
 #include "core/parallel.h"
 #include "theory_checks/coverage_cases.h"
@@ -13,11 +14,11 @@ namespace apibrm::theory {
 
 std::vector<std::string> coverage_estimators() { return {"mixing", "residual", "concentrability", "capacity", "rate"}; }
 
-CoverageIntervals parse_coverage_intervals(const std::string& s) {
-  if (s == "shipped") return CoverageIntervals::shipped;
-  if (s == "percentile") return CoverageIntervals::percentile;
-  throw ConfigError("--intervals " + s + ": must be shipped or percentile");
-}
+namespace {
+constexpr NameTable<CoverageIntervals, 2> kCoverageIntervals{{{CoverageIntervals::shipped, "shipped"}, {CoverageIntervals::percentile, "percentile"}}};
+}  // namespace
+
+CoverageIntervals parse_coverage_intervals(const std::string& s) { return parse_name(kCoverageIntervals, s, "--intervals"); }
 
 std::vector<CoverageCase> coverage_cases(const std::string& estimator, CoverageIntervals intervals) {
   const bool percentile = intervals == CoverageIntervals::percentile;

@@ -11,6 +11,7 @@
 #include <Eigen/LU>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 
+#include "core/names.h"
 #include "core/error.h"
 #include "core/parallel.h"
 #include "theory_checks/statistics.h"
@@ -86,21 +87,13 @@ Vector betas(const std::vector<long>& ids, long num_ids, const std::vector<Segme
 
 }  // namespace
 
-MixingInterval parse_mixing_interval(const std::string& s) {
-  if (s == "chain") return MixingInterval::chain;
-  if (s == "basic") return MixingInterval::basic;
-  if (s == "percentile") return MixingInterval::percentile;
-  throw ConfigError("--interval " + s + ": must be chain, basic or percentile");
-}
+namespace {
+constexpr NameTable<MixingInterval, 3> kMixingIntervals{{{MixingInterval::chain, "chain"}, {MixingInterval::basic, "basic"}, {MixingInterval::percentile, "percentile"}}};
+}  // namespace
 
-std::string to_string(MixingInterval i) {
-  switch (i) {
-    case MixingInterval::chain: return "chain";
-    case MixingInterval::basic: return "basic";
-    case MixingInterval::percentile: return "percentile";
-  }
-  return "?";
-}
+MixingInterval parse_mixing_interval(const std::string& s) { return parse_name(kMixingIntervals, s, "--interval"); }
+
+std::string to_string(MixingInterval i) { return name_of(kMixingIntervals, i); }
 
 Vector stationary_distribution(const Matrix& P) {
   const Index n = P.rows();
@@ -285,11 +278,11 @@ void bootstrap_intervals(const std::vector<long>& ids, long num_ids, long n, con
   if (o.interval == MixingInterval::chain && num_ids <= kMaxChainStates) {
     if (const FittedChain c = fit_block_chain(ids, num_ids, n, o.memory); c.P.size() > 0) {
       const Vector exact = exact_beta_finite_chain(c.P, o.max_lag + o.memory - 1).tail(o.max_lag);
-      est.interval = "chain";
+      est.interval = MixingInterval::chain;
       return intervals_of(chain_replicates(c, n, o), exact, o, est);
     }
   }
-  est.interval = o.interval == MixingInterval::percentile ? "percentile" : "basic";
+  est.interval = o.interval == MixingInterval::percentile ? MixingInterval::percentile : MixingInterval::basic;
   intervals_of(block_replicates(ids, num_ids, n, o), est.beta, o, est);
 }
 

@@ -68,7 +68,7 @@ struct MixingEstimate {
   std::vector<int> lags;
   Vector beta, ci_low, ci_high;
   double noise_floor = 0.0;
-  std::string interval;   // the interval used: percentile, basic or chain
+  MixingInterval interval = MixingInterval::basic;  // the interval used (chain falls back to basic on large state spaces)
   bool finite = false;   // plug-in on the path's own values (true) or histogram (false)
   int bins = 0;          // per variable (histogram)
   RateFit fit;

@@ -4,6 +4,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "core/names.h"
 #include "core/domains/params.h"
 #include "core/domains/registry.h"
 #include "core/error.h"
@@ -93,12 +94,11 @@ ReferenceController lqr_reference(const Config& config, const Domain& domain, co
 
 }  // namespace
 
-ReferenceKind parse_reference_kind(const std::string& name) {
-  if (name == "auto") return ReferenceKind::automatic;
-  if (name == "grid_vi") return ReferenceKind::grid_vi;
-  if (name == "lqr") return ReferenceKind::lqr;
-  throw ConfigError("--controller " + name + ": must be auto, grid_vi or lqr");
-}
+namespace {
+constexpr NameTable<ReferenceKind, 3> kReferenceKinds{{{ReferenceKind::automatic, "auto"}, {ReferenceKind::grid_vi, "grid_vi"}, {ReferenceKind::lqr, "lqr"}}};
+}  // namespace
+
+ReferenceKind parse_reference_kind(const std::string& name) { return parse_name(kReferenceKinds, name, "--controller"); }
 
 ReferenceController make_reference(const Config& config, const ReferenceSettings& settings, Rng& rng) {
   const std::string name = config.string("domain.name");

@@ -1,3 +1,4 @@
+#include "core/names.h"
 #include "core/domains/ode_integration.h"
 
 #include <boost/numeric/odeint.hpp>
@@ -7,21 +8,13 @@
 
 namespace apibrm {
 
-Integrator parse_integrator(const std::string& name) {
-  if (name == "euler") return Integrator::euler;
-  if (name == "rk4") return Integrator::rk4;
-  if (name == "adaptive") return Integrator::adaptive;
-  throw ConfigError("domain.integrator = \"" + name + "\": must be \"euler\", \"rk4\" or \"adaptive\"");
-}
+namespace {
+constexpr NameTable<Integrator, 3> kIntegrators{{{Integrator::euler, "euler"}, {Integrator::rk4, "rk4"}, {Integrator::adaptive, "adaptive"}}};
+}  // namespace
 
-std::string to_string(Integrator i) {
-  switch (i) {
-    case Integrator::euler: return "euler";
-    case Integrator::rk4: return "rk4";
-    case Integrator::adaptive: return "adaptive";
-  }
-  return "?";
-}
+Integrator parse_integrator(const std::string& name) { return parse_name(kIntegrators, name, "domain.integrator"); }
+
+std::string to_string(Integrator i) { return name_of(kIntegrators, i); }
 
 void integrate(const OdeRhs& f, OdeState& x, double dt, double substep, Integrator method, const OdeClamp& clamp) {
   namespace odeint = boost::numeric::odeint;

@@ -1,3 +1,4 @@
+#include "core/names.h"
 #include "core/kernels/state_action_rbf.h"
 
 #include <cmath>
@@ -6,11 +7,11 @@
 
 namespace apibrm {
 
-ActionEncoding parse_action_encoding(const std::string& name) {
-  if (name == "index") return ActionEncoding::index;
-  if (name == "one_hot") return ActionEncoding::one_hot;
-  throw ConfigError("kernel.action_encoding = \"" + name + "\": must be \"index\" or \"one_hot\"");
-}
+namespace {
+constexpr NameTable<ActionEncoding, 2> kActionEncodings{{{ActionEncoding::index, "index"}, {ActionEncoding::one_hot, "one_hot"}}};
+}  // namespace
+
+ActionEncoding parse_action_encoding(const std::string& name) { return parse_name(kActionEncodings, name, "kernel.action_encoding"); }
 
 StateActionEncoder::StateActionEncoder(int state_feature_dim, int num_actions, ActionEncoding encoding)
     : state_dim_(state_feature_dim), num_actions_(num_actions), encoding_(encoding) {}

@@ -1,3 +1,4 @@
+#include "core/names.h"
 #include "core/rl/api_brm.h"
 
 #include <chrono>
@@ -11,23 +12,16 @@
 namespace apibrm {
 
 
-PolicyEvaluationSolver parse_solver(const std::string& name) {
-  if (name == "batch") return PolicyEvaluationSolver::batch;
-  if (name == "incremental") return PolicyEvaluationSolver::incremental;
-  if (name == "primal") return PolicyEvaluationSolver::primal;
-  if (name == "low_rank") return PolicyEvaluationSolver::low_rank;
-  throw ConfigError("api.solver = \"" + name + "\": must be \"batch\", \"incremental\", \"primal\" or \"low_rank\"");
-}
+namespace {
+constexpr NameTable<PolicyEvaluationSolver, 4> kSolvers{{{PolicyEvaluationSolver::batch, "batch"},
+                                                         {PolicyEvaluationSolver::incremental, "incremental"},
+                                                         {PolicyEvaluationSolver::primal, "primal"},
+                                                         {PolicyEvaluationSolver::low_rank, "low_rank"}}};
+}  // namespace
 
-std::string to_string(PolicyEvaluationSolver s) {
-  switch (s) {
-    case PolicyEvaluationSolver::batch: return "batch";
-    case PolicyEvaluationSolver::incremental: return "incremental";
-    case PolicyEvaluationSolver::primal: return "primal";
-    case PolicyEvaluationSolver::low_rank: return "low_rank";
-  }
-  return "unknown";
-}
+PolicyEvaluationSolver parse_solver(const std::string& name) { return parse_name(kSolvers, name, "api.solver"); }
+
+std::string to_string(PolicyEvaluationSolver s) { return name_of(kSolvers, s); }
 
 void PolicyEvaluationSettings::validate() const {
   incremental.validate();

@@ -4,16 +4,21 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/names.h"
 
 namespace apibrm {
 
-Formulation parse_formulation(const std::string& name) {
-  if (name == "per_transition") return Formulation::per_transition;
-  if (name == "merged_sa") return Formulation::merged_sa;
-  throw ConfigError("api.formulation = \"" + name + "\": must be \"merged_sa\" or \"per_transition\"");
-}
+namespace {
+constexpr NameTable<Formulation, 2> kFormulations{{{Formulation::merged_sa, "merged_sa"}, {Formulation::per_transition, "per_transition"}}};
+constexpr NameTable<BiasCoefficient, 2> kBiasCoefficients{
+    {{BiasCoefficient::absorbing, "absorbing", "1 - gamma(1 - d_t)"}, {BiasCoefficient::thesis, "thesis", "1 - gamma"}}};
+constexpr NameTable<TerminalReading, 2> kTerminalReadings{{{TerminalReading::absorbing, "absorbing"}, {TerminalReading::bootstrap, "bootstrap"}}};
+constexpr NameTable<NextStatePolicy, 2> kNextStatePolicies{{{NextStatePolicy::greedy, "greedy"}, {NextStatePolicy::epsilon_greedy, "epsilon_greedy"}}};
+}  // namespace
 
-std::string to_string(Formulation f) { return f == Formulation::merged_sa ? "merged_sa" : "per_transition"; }
+Formulation parse_formulation(const std::string& name) { return parse_name(kFormulations, name, "api.formulation"); }
+
+std::string to_string(Formulation f) { return name_of(kFormulations, f); }
 
 svr::Problem BellmanSamples::problem(double C, const svr::ProblemSettings& settings) const {
   require(C > 0.0, "svr.C", C, "> 0");
@@ -37,28 +42,16 @@ void check_finite(const Transition& tr, size_t i) {
 }
 }  // namespace
 
-BiasCoefficient parse_bias_coefficient(const std::string& name) {
-  if (name == "absorbing") return BiasCoefficient::absorbing;
-  if (name == "thesis") return BiasCoefficient::thesis;
-  throw ConfigError("svr.bias_coefficient = \"" + name + "\": must be \"absorbing\" (1 - gamma(1 - d_t)) or \"thesis\" (1 - gamma)");
-}
+BiasCoefficient parse_bias_coefficient(const std::string& name) { return parse_name(kBiasCoefficients, name, "svr.bias_coefficient"); }
 
-TerminalReading parse_terminal_reading(const std::string& name) {
-  if (name == "absorbing") return TerminalReading::absorbing;
-  if (name == "bootstrap") return TerminalReading::bootstrap;
-  throw ConfigError("api.terminal = \"" + name + "\": must be \"absorbing\" or \"bootstrap\"");
-}
+TerminalReading parse_terminal_reading(const std::string& name) { return parse_name(kTerminalReadings, name, "api.terminal"); }
 
-std::string to_string(BiasCoefficient b) { return b == BiasCoefficient::thesis ? "thesis" : "absorbing"; }
-std::string to_string(TerminalReading t) { return t == TerminalReading::bootstrap ? "bootstrap" : "absorbing"; }
+std::string to_string(BiasCoefficient b) { return name_of(kBiasCoefficients, b); }
+std::string to_string(TerminalReading t) { return name_of(kTerminalReadings, t); }
 
-NextStatePolicy parse_next_state_policy(const std::string& name) {
-  if (name == "greedy") return NextStatePolicy::greedy;
-  if (name == "epsilon_greedy") return NextStatePolicy::epsilon_greedy;
-  throw ConfigError("api.next_state_policy = \"" + name + "\": must be \"greedy\" or \"epsilon_greedy\"");
-}
+NextStatePolicy parse_next_state_policy(const std::string& name) { return parse_name(kNextStatePolicies, name, "api.next_state_policy"); }
 
-std::string to_string(NextStatePolicy p) { return p == NextStatePolicy::greedy ? "greedy" : "epsilon_greedy"; }
+std::string to_string(NextStatePolicy p) { return name_of(kNextStatePolicies, p); }
 
 std::unique_ptr<Policy> BellmanReadings::next_policy(std::shared_ptr<const QFunction> q, int num_actions) const {
   if (next_state == NextStatePolicy::greedy) return std::make_unique<GreedyPolicy>(std::move(q), num_actions);

@@ -1,3 +1,4 @@
+#include "core/names.h"
 #include "core/rl/online_api_brm.h"
 
 #include <algorithm>
@@ -18,21 +19,13 @@
 
 namespace apibrm {
 
-OnlineSolver parse_online_solver(const std::string& name) {
-  if (name == "exact") return OnlineSolver::exact;
-  if (name == "tolerance") return OnlineSolver::tolerance;
-  if (name == "low_rank") return OnlineSolver::low_rank;
-  throw ConfigError("online.solver = \"" + name + "\": must be \"exact\", \"tolerance\" or \"low_rank\"");
-}
+namespace {
+constexpr NameTable<OnlineSolver, 3> kOnlineSolvers{{{OnlineSolver::exact, "exact"}, {OnlineSolver::tolerance, "tolerance"}, {OnlineSolver::low_rank, "low_rank"}}};
+}  // namespace
 
-std::string to_string(OnlineSolver s) {
-  switch (s) {
-    case OnlineSolver::exact: return "exact";
-    case OnlineSolver::tolerance: return "tolerance";
-    case OnlineSolver::low_rank: return "low_rank";
-  }
-  return "?";
-}
+OnlineSolver parse_online_solver(const std::string& name) { return parse_name(kOnlineSolvers, name, "online.solver"); }
+
+std::string to_string(OnlineSolver s) { return name_of(kOnlineSolvers, s); }
 
 void OnlineOptions::validate() const {
   require(steps >= 1 && steps <= limits::kMaxSamples, "online.steps", static_cast<double>(steps), "in [1, 1e8] (docs/REFERENCE.md, \"Errors, limits and fuzzing\")");

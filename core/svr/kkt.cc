@@ -1,3 +1,4 @@
+#include "core/names.h"
 #include "core/svr/kkt.h"
 
 #include <algorithm>
@@ -6,14 +7,11 @@
 
 namespace apibrm::svr {
 
-std::string to_string(Status s) {
-  switch (s) {
-    case Status::converged: return "converged";
-    case Status::max_iter: return "max_iter";
-    case Status::numerical_failure: return "numerical_failure";
-  }
-  return "unknown";
-}
+namespace {
+constexpr NameTable<Status, 3> kStatuses{{{Status::converged, "converged"}, {Status::max_iter, "max_iter"}, {Status::numerical_failure, "numerical_failure"}}};
+}  // namespace
+
+std::string to_string(Status s) { return name_of(kStatuses, s); }
 
 namespace {
 Vector kernel_times(const KernelMatrix& k, const Eigen::Ref<const Vector>& beta) {

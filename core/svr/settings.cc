@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/names.h"
 
 namespace apibrm::svr {
 
@@ -36,13 +37,13 @@ void PrimalSettings::validate(double epsilon) const {
   require(max_iterations >= 1, "svr.max_iterations", static_cast<double>(max_iterations), ">= 1");
 }
 
-LandmarkRule parse_landmark_rule(const std::string& name) {
-  if (name == "arrival") return LandmarkRule::arrival;
-  if (name == "reselect") return LandmarkRule::reselect;
-  throw ConfigError("online.landmarks = \"" + name + "\": must be \"arrival\" or \"reselect\"");
-}
+namespace {
+constexpr NameTable<LandmarkRule, 2> kLandmarkRules{{{LandmarkRule::arrival, "arrival"}, {LandmarkRule::reselect, "reselect"}}};
+}  // namespace
 
-std::string to_string(LandmarkRule r) { return r == LandmarkRule::reselect ? "reselect" : "arrival"; }
+LandmarkRule parse_landmark_rule(const std::string& name) { return parse_name(kLandmarkRules, name, "online.landmarks"); }
+
+std::string to_string(LandmarkRule r) { return name_of(kLandmarkRules, r); }
 
 void LowRankSettings::validate(double epsilon) const {
   require(rank >= 1 && rank <= 100000, "online.rank", static_cast<double>(rank), "in [1, 100000]");

@@ -26,14 +26,14 @@ TEST(Claims, TableAndVerdicts) {
   ASSERT_EQ(claims.size(), 24u);
   const std::set<std::string> verdicts = {"holds", "fails", "not checkable", "holds for |S| only", "undecided"};
   for (const Claim& c : claims) {
-    EXPECT_TRUE(verdicts.count(c.verdict)) << c.id << ": " << c.verdict;
+    EXPECT_TRUE(verdicts.count(to_string(c.verdict))) << c.id << ": " << c.verdict;
     EXPECT_FALSE(c.where.empty()) << c.id;
     EXPECT_FALSE(c.numbers.empty()) << c.id;
   }
   EXPECT_EQ(claims[0].id, "Thm 2.1");
-  EXPECT_EQ(claims[0].verdict, "holds");
-  EXPECT_EQ(claims[3].verdict, "fails");  // eq. 3.39 (DEVIATIONS T6)
-  for (size_t i = 9; i < 24; ++i) EXPECT_EQ(claims[i].verdict, "not checkable") << claims[i].statement;
+  EXPECT_EQ(to_string(claims[0].verdict), "holds");
+  EXPECT_EQ(to_string(claims[3].verdict), "fails");  // eq. 3.39 (DEVIATIONS T6)
+  for (size_t i = 9; i < 24; ++i) EXPECT_EQ(to_string(claims[i].verdict), "not checkable") << claims[i].statement;
   EXPECT_NE(ledger_markdown(claims, "/nonexistent", "x").find("| Thm 2.1 |"), std::string::npos);
   const std::string csv = ledger_csv(claims);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 25);
@@ -51,31 +51,31 @@ TEST(Claims, ChapterFiveFromAPlantedReadingsMatrix) {
   const LedgerContext context(Config::defaults(), dir.string());
   const Claim sparse = claim_sparsity_pendulum(context);
   ASSERT_EQ(sparse.by_reading.size(), 2u);
-  EXPECT_EQ(sparse.verdict, "holds");  // 3.5 % ± 1.2 % < 5 %
-  EXPECT_EQ(sparse.by_reading[1].verdict, "holds for |S| only");  // 45 % > 5 % > 1 %
+  EXPECT_EQ(to_string(sparse.verdict), "holds");  // 3.5 % ± 1.2 % < 5 %
+  EXPECT_EQ(to_string(sparse.by_reading[1].verdict), "holds for |S| only");  // 45 % > 5 % > 1 %
   const Claim balance = claim_pendulum_balancing(context);
-  EXPECT_EQ(balance.verdict, "holds");                      // 0.97 ± 0.05 ≥ 0.9 × 1
-  EXPECT_EQ(balance.by_reading[1].verdict, "undecided");    // 0.5 ± 5.1 contains 0.9
-  EXPECT_EQ(claim_car_top(context).by_reading[0].verdict, "not run");
+  EXPECT_EQ(to_string(balance.verdict), "holds");                      // 0.97 ± 0.05 ≥ 0.9 × 1
+  EXPECT_EQ(to_string(balance.by_reading[1].verdict), "undecided");    // 0.5 ± 5.1 contains 0.9
+  EXPECT_EQ(to_string(claim_car_top(context).by_reading[0].verdict), "not run");
   // A 0/1 outcome per seed gets the exact binomial interval: 0 of 5 is [0, 0.52], undecided
   // against 1/2; 0 of 10 is [0, 0.31], fails.
   std::ofstream(m / "defaults" / "car_on_hill_online.seeds.csv") << "seed,trajectory_goal\n1,0\n2,0\n3,0\n4,0\n5,0\n";
   const Claim car5 = claim_car_top(context);
-  EXPECT_EQ(car5.verdict, "undecided");
+  EXPECT_EQ(to_string(car5.verdict), "undecided");
   EXPECT_NE(car5.by_reading[0].numbers.find("0/5 [0, 0.52]"), std::string::npos) << car5.by_reading[0].numbers;
   std::ofstream(m / "defaults" / "car_on_hill_online.seeds.csv") << "seed,trajectory_goal\n1,0\n2,0\n3,0\n4,0\n5,0\n6,0\n7,0\n8,0\n9,0\n10,0\n";
-  EXPECT_EQ(claim_car_top(context).verdict, "fails");
-  EXPECT_EQ(claim_cart_pole_balancing(context).verdict, "not checkable");  // no reference recorded
+  EXPECT_EQ(to_string(claim_car_top(context).verdict), "fails");
+  EXPECT_EQ(to_string(claim_cart_pole_balancing(context).verdict), "not checkable");  // no reference recorded
   // A comparative claim pairs API-BRMε's seeds (the matrix) with the baseline's (the comparison).
-  EXPECT_EQ(claim_cmp_pendulum_q_learning(context).verdict, "not checkable");  // no comparison recorded
+  EXPECT_EQ(to_string(claim_cmp_pendulum_q_learning(context).verdict), "not checkable");  // no comparison recorded
   std::filesystem::create_directories(dir / "comparisons");
   std::ofstream(dir / "comparisons" / "inverted_pendulum_online.comparison.csv")
       << "algorithm,method,seed,score\nq_learning,online,1,-0.5\nq_learning,online,2,-0.6\nq_learning,online,3,-0.4\n";
   std::ofstream(m / "defaults" / "inverted_pendulum_online.seeds.csv")
       << "seed,support_fraction_last,margin_fraction_last,survived_fraction,score\n1,0.03,0.01,0.95,-0.2\n2,0.035,0.01,0.97,-0.25\n3,0.04,0.01,0.99,-0.15\n";
   const Claim q = claim_cmp_pendulum_q_learning(context);
-  EXPECT_EQ(q.verdict, "holds") << q.numbers;                  // differences 0.3, 0.35, 0.25
-  EXPECT_EQ(q.by_reading[1].verdict, "not run") << q.numbers;   // bias_absorbing has no score column
+  EXPECT_EQ(to_string(q.verdict), "holds") << q.numbers;                  // differences 0.3, 0.35, 0.25
+  EXPECT_EQ(to_string(q.by_reading[1].verdict), "not run") << q.numbers;   // bias_absorbing has no score column
   const std::vector<Claim> rows = {sparse, balance};
   const std::string md = ledger_markdown(rows, dir.string(), "x");
   EXPECT_NE(md.find("## Every claim under each reading"), std::string::npos);
@@ -85,7 +85,7 @@ TEST(Claims, ChapterFiveFromAPlantedReadingsMatrix) {
   // header, then per claim the reference, 2 readings and the 2 grid-search columns (not run)
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 5);
   ASSERT_EQ(balance.tuned.size(), 2u);
-  EXPECT_EQ(balance.tuned[0].verdict, "not run");
+  EXPECT_EQ(to_string(balance.tuned[0].verdict), "not run");
   // A planted grid search: the claim's metric chose cell A, the sparsity constraint cell B.
   std::filesystem::create_directories(dir / "sweeps" / "pendulum");
   std::ofstream(dir / "sweeps" / "pendulum" / "selection.csv")
@@ -101,27 +101,27 @@ TEST(Claims, ChapterFiveFromAPlantedReadingsMatrix) {
       << "confirm,13,ok,confirm/kernel.sigma=0.5+svr.C=10/seed-13,0.3,0.015,0.01,-0.9\n";
   const Claim tuned_balance = claim_pendulum_balancing(context);
   // 0.97 ± 0.05 ≥ 0.9 on the 3 finished seeds; the sparse cell 0.3 ± 0.25 < 0.9.
-  EXPECT_EQ(tuned_balance.tuned[0].verdict, "holds") << tuned_balance.tuned[0].numbers;
+  EXPECT_EQ(to_string(tuned_balance.tuned[0].verdict), "holds") << tuned_balance.tuned[0].numbers;
   EXPECT_NE(tuned_balance.tuned[0].numbers.find("at σ 1, C 10: survived 0.97 ± 0.05 (n = 3)"), std::string::npos) << tuned_balance.tuned[0].numbers;
   EXPECT_NE(tuned_balance.tuned[0].numbers.find("under the sparsity claim, at σ 0.5, C 10: fails"), std::string::npos) << tuned_balance.tuned[0].numbers;
-  EXPECT_EQ(tuned_balance.tuned[1].verdict, "not run");  // no absorbing sweep recorded
+  EXPECT_EQ(to_string(tuned_balance.tuned[1].verdict), "not run");  // no absorbing sweep recorded
   const Claim tuned_sparse = claim_sparsity_pendulum(context);
   // The sparse cell: |S ∪ E|/n 0.015 ± 0.012 lies below 5 %.
-  EXPECT_EQ(tuned_sparse.tuned[0].verdict, "holds") << tuned_sparse.tuned[0].numbers;
+  EXPECT_EQ(to_string(tuned_sparse.tuned[0].verdict), "holds") << tuned_sparse.tuned[0].numbers;
   // The comparative claim at the tuned cell pairs its confirmation seeds with the baselines' run on
   // the same seeds (differences 0.3, 0.35, 0.25), the absorbing set-up sharing the defaults' file.
-  EXPECT_EQ(claim_cmp_pendulum_q_learning(context).tuned[0].verdict, "not run");  // no baselines on seeds 11-20
+  EXPECT_EQ(to_string(claim_cmp_pendulum_q_learning(context).tuned[0].verdict), "not run");  // no baselines on seeds 11-20
   std::ofstream(dir / "sweeps" / "pendulum" / "baselines.comparison.csv")
       << "algorithm,method,seed,score\nq_learning,online,11,-0.5\nq_learning,online,12,-0.6\nq_learning,online,13,-0.4\n";
   const Claim tuned_q = claim_cmp_pendulum_q_learning(context);
-  EXPECT_EQ(tuned_q.tuned[0].verdict, "holds") << tuned_q.tuned[0].numbers;
+  EXPECT_EQ(to_string(tuned_q.tuned[0].verdict), "holds") << tuned_q.tuned[0].numbers;
   EXPECT_NE(tuned_q.tuned[0].numbers.find("at σ 1, C 10: score API-BRMε"), std::string::npos) << tuned_q.tuned[0].numbers;
   EXPECT_EQ(tuned_baselines_file("R", "pendulum_absorbing"), "R/sweeps/pendulum/baselines.comparison.csv");
   std::ofstream(dir / "sweeps" / "pendulum" / "selection.csv")
       << "selection,role,quantity,cell\nsurvived_fraction,metric,survived_fraction,kernel.sigma=1+svr.C=10\n"
       << "\"survived_fraction,support_fraction_last<0.05\",metric,survived_fraction,\n";
-  EXPECT_EQ(claim_sparsity_pendulum(context).tuned[0].verdict, "fails");  // no eligible cell
-  EXPECT_EQ(claim_pendulum_balancing(context).tuned[0].verdict, "holds");
+  EXPECT_EQ(to_string(claim_sparsity_pendulum(context).tuned[0].verdict), "fails");  // no eligible cell
+  EXPECT_EQ(to_string(claim_pendulum_balancing(context).tuned[0].verdict), "holds");
   // The exact rows are recomputed under each recorded reading (its switches applied to chain walk).
   std::ofstream(m / "readings.csv") << "reading,switches\ndefaults,api.formulation=auto\nper,api.formulation=per_transition\n";
   std::vector<Claim> all = run_ledger(context);
@@ -146,15 +146,15 @@ TEST(Claims, TheBicycleIsJudgedAtItsFullLengthUnderTheLowRankReading) {
   std::ofstream(m / "reference" / "bicycle_balance_online.seeds.csv") << "seed,survived_fraction\n1,1\n2,1\n3,1\n";
   const LedgerContext context(Config::defaults(), dir.string());
   const Claim at50 = claim_bicycle_balancing(context);
-  EXPECT_EQ(at50.verdict, "fails");  // the low-rank reading is not recorded: the defaults judge
+  EXPECT_EQ(to_string(at50.verdict), "fails");  // the low-rank reading is not recorded: the defaults judge
   ASSERT_EQ(at50.by_reading.size(), 2u);
-  EXPECT_EQ(at50.by_reading[1].verdict, "not run");
+  EXPECT_EQ(to_string(at50.by_reading[1].verdict), "not run");
   std::ofstream(m / "low_rank_500s" / "bicycle_balance_online.seeds.csv") << header << "1,0.95,0\n2,0.97,0\n3,0.99,0\n";
   const Claim at500 = claim_bicycle_balancing(context);
-  EXPECT_EQ(at500.verdict, "holds") << at500.numbers;  // 0.97 ± 0.05 ≥ 0.9 × 1
+  EXPECT_EQ(to_string(at500.verdict), "holds") << at500.numbers;  // 0.97 ± 0.05 ≥ 0.9 × 1
   EXPECT_EQ(at500.numbers.rfind("judged at 500 s under the low-rank solver (low_rank_500s): survived 0.97", 0), 0u) << at500.numbers;
   EXPECT_NE(at500.numbers.find("defaults: survived 0 "), std::string::npos) << at500.numbers;
-  EXPECT_EQ(claim_bicycle_riding(context).verdict, "not run");  // neither reading has the riding file
+  EXPECT_EQ(to_string(claim_bicycle_riding(context).verdict), "not run");  // neither reading has the riding file
   EXPECT_EQ(study_reading_switches(dir.string()).size(), 1u);
   std::vector<Claim> all = run_ledger(context);
   judge_exact_rows_by_reading(all, context);

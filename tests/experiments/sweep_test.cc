@@ -103,7 +103,7 @@ struct Fixture {
         r.folder = "screen/" + q.cells[c].name + "/seed-" + std::to_string(s + 1);
         r.config_hash = "h" + std::to_string(c) + std::to_string(s);
         RunRecord rec;
-        rec.status = "ok";
+        rec.status = RunStatus::ok;
         rec.results = {{"score", score[c][s]}, {"support_fraction_last", support[c][s]}, {"policy", "LR"}};
         rec.wall_s = 1.5;
         t.runs.push_back(r);
@@ -122,7 +122,7 @@ TEST(SweepSelection, BestEligibleCellOnScreeningMeans) {
   EXPECT_EQ(c.eligible, 2u);
   EXPECT_EQ(*choose(f.t, parse_selection("score:min")).cell, 0u);
   // A cell with an unfinished screening run is not eligible.
-  f.t.records[5].status = "failed";
+  f.t.records[5].status = RunStatus::failed;
   EXPECT_EQ(*choose(f.t, best).cell, 1u);
   EXPECT_FALSE(choose(f.t, parse_selection("score,support_fraction_last<0.001")).cell);
 }
@@ -159,7 +159,7 @@ TEST(SweepTables, SummaryHasTheMeanAndStudentInterval) {
 TEST(SweepTables, RecordedRowsRoundTripTheirResults) {
   Fixture f;
   // A timed-out run is a record too: on another machine it is kept, not made again (unless --retry-failed).
-  f.t.records[5] = RunRecord{"timeout", "timeout: killed after 900 s"};
+  f.t.records[5] = RunRecord{RunStatus::timeout, "timeout: killed after 900 s"};
   f.t.records[5].wall_s = 900.5;
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "apibrm_sweep_test";
   std::filesystem::create_directories(dir);
@@ -171,7 +171,7 @@ TEST(SweepTables, RecordedRowsRoundTripTheirResults) {
   EXPECT_EQ(rec.results, f.t.records[3].results);
   EXPECT_EQ(rec.wall_s, 1.5);
   const RunRecord& timeout = rows.at("screen/svr.C=100/seed-2").second;
-  EXPECT_EQ(timeout.status, "timeout");
+  EXPECT_EQ(timeout.status, RunStatus::timeout);
   EXPECT_EQ(timeout.error, "timeout: killed after 900 s");
   EXPECT_TRUE(timeout.results.empty());
   // Rebuilt from the recorded rows, the table is the same text.
@@ -179,6 +179,18 @@ TEST(SweepTables, RecordedRowsRoundTripTheirResults) {
   for (size_t i = 0; i < again.runs.size(); ++i) again.records[i] = rows.at(again.runs[i].folder).second;
   EXPECT_EQ(again.sweep_csv(), f.t.sweep_csv());
   std::filesystem::remove_all(dir);
+}
+
+TEST(RunStatus, OneNameTableParsesWhatItWrites) {
+  for (const auto& n : kRunStatuses) EXPECT_EQ(parse_run_status(to_string(n.value), "x"), n.value);
+  try {
+    parse_run_status("done", "sweep.csv");
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), "sweep.csv = \"done\": must be \"pending\", \"ok\", \"failed\", \"timeout\" or \"skipped\"");
+  }
+  EXPECT_TRUE(did_not_finish(RunStatus::timeout));
+  EXPECT_FALSE(did_not_finish(RunStatus::skipped));
 }
 
 }  // namespace

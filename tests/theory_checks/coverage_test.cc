@@ -113,8 +113,8 @@ TEST(Coverage, ChainBootstrapRemovesThePluginBias) {
   const MixingEstimate chain = estimate_mixing(path, o);
   o.interval = MixingInterval::percentile;
   const MixingEstimate pct = estimate_mixing(path, o);
-  EXPECT_EQ(chain.interval, "chain");
-  EXPECT_EQ(pct.interval, "percentile");
+  EXPECT_EQ(chain.interval, MixingInterval::chain);
+  EXPECT_EQ(pct.interval, MixingInterval::percentile);
   EXPECT_EQ(chain.beta, pct.beta);
   EXPECT_LT(chain.ci_high(3), pct.ci_high(3));
   EXPECT_LE(chain.ci_low(3), chain.beta(3));
