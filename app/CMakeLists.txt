@@ -3,6 +3,7 @@
 # executable and tests/app); a static library would drop them.
 add_library(apibrm_cli OBJECT
   command.cc
+  exit_codes.cc
   reference.cc
   flags.cc
   config_flags.cc

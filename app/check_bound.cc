@@ -21,7 +21,7 @@ namespace {
 // The validated config: the flags' config with api.iterations = --max-k, offline, greedy.
 Config bound_config(const Args& args) {
   const long max_k = args.integer("--max-k");
-  require(max_k >= 1 && max_k <= 50, "--max-k", static_cast<double>(max_k), "in [1, 50]");
+  require_option(max_k >= 1 && max_k <= 50, "max_k", static_cast<double>(max_k), "in [1, 50]");
   Config config = config_of(args, true);
   config.set("api.iterations=" + std::to_string(max_k));
   if (experiment_method(config) != Method::offline)

@@ -27,8 +27,8 @@ namespace {
 
 int check_capacity(const Args& args) {
   const long n = args.integer("--n"), replicates = args.integer("--replicates");
-  require(n >= 32 && n <= 20000, "--n", static_cast<double>(n), "in [32, 20000] (a dense n x n eigenproblem)");
-  require(replicates >= 0 && replicates <= 10000, "--replicates", static_cast<double>(replicates), "in [0, 10000]");
+  require_option(n >= 32 && n <= 20000, "n", static_cast<double>(n), "in [32, 20000] (a dense n x n eigenproblem)");
+  require_option(replicates >= 0 && replicates <= 10000, "replicates", static_cast<double>(replicates), "in [0, 10000]");
   const Config config = config_of(args, true);
   Setup setup = make_setup(config);
   Rng rng(static_cast<std::uint64_t>(setup.seed));

@@ -37,7 +37,7 @@ std::vector<int> bins_of(const Args& args) {
   std::vector<int> bins;
   for (const std::string& b : split(args.text("--bins"), ',')) bins.push_back(static_cast<int>(parse_integer("--bins", b)));
   if (bins.empty()) throw ConfigError("--bins: give at least one number of bins per coordinate");
-  for (int b : bins) require(b >= 1 && b <= 1000, "--bins", b, "in [1, 1000]");
+  for (int b : bins) require_option(b >= 1 && b <= 1000, "bins", b, "in [1, 1000]");
   return bins;
 }
 
@@ -82,10 +82,10 @@ int check_concentrability(const Args& args) {
              nu_samples = args.integer("--nu-samples"), bootstrap = args.integer("--bootstrap");
   if (policy_name != "uniform" && policy_name != "greedy")
     throw ConfigError("--policy " + policy_name + ": must be uniform (the behaviour) or greedy (of the Q-hat that 'apibrm run' learns)");
-  require(m_max >= 0 && m_max <= 1000, "--m-max", static_cast<double>(m_max), "in [0, 1000]");
-  require(trajectories >= 100 && trajectories <= limits::kMaxSamples, "--trajectories", static_cast<double>(trajectories), "in [100, 1e8]");
-  require(nu_samples >= 100 && nu_samples <= limits::kMaxSamples, "--nu-samples", static_cast<double>(nu_samples), "in [100, 1e8]");
-  require(bootstrap >= 0 && bootstrap <= 10000, "--bootstrap", static_cast<double>(bootstrap), "in [0, 10000]");
+  require_option(m_max >= 0 && m_max <= 1000, "m_max", static_cast<double>(m_max), "in [0, 1000]");
+  require_option(trajectories >= 100 && trajectories <= limits::kMaxSamples, "trajectories", static_cast<double>(trajectories), "in [100, 1e8]");
+  require_option(nu_samples >= 100 && nu_samples <= limits::kMaxSamples, "nu_samples", static_cast<double>(nu_samples), "in [100, 1e8]");
+  require_option(bootstrap >= 0 && bootstrap <= 10000, "bootstrap", static_cast<double>(bootstrap), "in [0, 10000]");
   const std::vector<int> bins = bins_of(args);
   const Config config = config_of(args, true);
   Setup setup = make_setup(config);

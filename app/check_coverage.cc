@@ -35,7 +35,7 @@ std::vector<long> sizes_of(const std::string& text) {
   std::vector<long> sizes;
   for (const std::string& s : split(text, ',')) {
     const long n = parse_integer("--n", s);
-    require(n >= 1 && n <= limits::kMaxSamples, "--n", static_cast<double>(n), "in [1, 1e8]");
+    require_option(n >= 1 && n <= limits::kMaxSamples, "n", static_cast<double>(n), "in [1, 1e8]");
     sizes.push_back(n);
   }
   if (sizes.empty()) throw ConfigError("--n: give at least one sample size");
@@ -80,7 +80,7 @@ int check_coverage(const Args& args) {
   const std::vector<std::string> estimators = estimators_of(args.text("--estimator"));
   const std::vector<long> sizes = sizes_of(args.text("--n"));
   const long reps = args.integer("--reps");
-  require(reps >= 1 && reps <= 1000000, "--reps", static_cast<double>(reps), "in [1, 1e6]");
+  require_option(reps >= 1 && reps <= 1000000, "reps", static_cast<double>(reps), "in [1, 1e6]");
   const std::uint64_t seed = static_cast<std::uint64_t>(args.integer("--seed"));
   const std::string only = args.text("--case");
   const theory::CoverageIntervals intervals = theory::parse_coverage_intervals(args.text("--intervals"));

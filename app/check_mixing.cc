@@ -91,8 +91,8 @@ struct CalibrationCell {
 int check_mixing_calibration(const Args& args) {
   const long max_n = args.integer("--max-n"), bootstrap = args.integer("--bootstrap");
   const std::uint64_t seed = static_cast<std::uint64_t>(args.integer("--seed"));
-  require(max_n >= 1000, "--max-n", static_cast<double>(max_n), ">= 1000");
-  require(bootstrap >= 0 && bootstrap <= 10000, "--bootstrap", static_cast<double>(bootstrap), "in [0, 10000]");
+  require_option(max_n >= 1000, "max_n", static_cast<double>(max_n), ">= 1000");
+  require_option(bootstrap >= 0 && bootstrap <= 10000, "bootstrap", static_cast<double>(bootstrap), "in [0, 10000]");
   const std::vector<theory::CalibrationProcess> procs = theory::calibration_processes();
   std::ostringstream csv;
   csv << "process,n,lag,beta_exact,beta_hat,ci_low,ci_high,estimator\n";

@@ -36,7 +36,7 @@ theory::RateSweepOptions sweep_options(const Args& args, const Config& base) {
   o.validate();
   const long nodes = args.integer("--reference-nodes");
   if (nodes != 0) {
-    require(nodes >= 5 && nodes <= 2001, "--reference-nodes", static_cast<double>(nodes), "in [5, 2001] (0: no reference)");
+    require_option(nodes >= 5 && nodes <= 2001, "reference_nodes", static_cast<double>(nodes), "in [5, 2001] (0: no reference)");
     const Setup setup = make_setup(base);
     if (!setup.domain->tabular())
       o.reference = theory::parse_grid_box(args.text("--reference-box"), setup.domain->state_dim(), setup.domain->name(),

@@ -29,7 +29,7 @@ int evaluate(const Args& args) {
     model.config.set(kv);
   }
   const long seed = args.given("--seed") ? args.integer("--seed") : model.seed;
-  require(seed >= 0, "--seed", static_cast<double>(seed), ">= 0");
+  require_option(seed >= 0, "seed", static_cast<double>(seed), ">= 0");
   const std::string stem = std::filesystem::path(args.positional()).parent_path().filename().string();
   const std::filesystem::path target = args.given("--out") ? experiments::output_path("--out", args.text("--out"))
                                                            : experiments::RunFolder::first_free(std::filesystem::path("runs") / ("evaluate-" + stem));

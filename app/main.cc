@@ -8,18 +8,16 @@
 #include <cerrno>
 #include <cstring>
 #include <exception>
-#include <filesystem>
-#include <new>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "app/check_common.h"
 #include "app/command.h"
+#include "app/exit_codes.h"
 #include "app/reference.h"
 #include "core/error.h"
 #include "core/limits.h"
-#include "core/interrupt.h"
 #include "core/parallel.h"
 
 namespace {
@@ -102,26 +100,7 @@ int checked_stdout(int code) {
 int main(int argc, char** argv) {
   try {
     return checked_stdout(dispatch(std::vector<std::string>(argv + 1, argv + argc)));
-  } catch (const ConfigError& e) {
-    std::cerr << "apibrm: " << e.what() << "\n";
-    return checked_stdout(2);
-  } catch (const InputError& e) {
-    std::cerr << "apibrm: " << e.what() << "\n";
-    return checked_stdout(2);
-  } catch (const std::filesystem::filesystem_error& e) {  // a path that cannot be read, made or used
-    std::cerr << "apibrm: " << e.path1().string() << ": " << e.code().message() << "\n";
-    return checked_stdout(2);
-  } catch (const Interrupted& e) {
-    std::cerr << "apibrm: " << e.what() << "\n";
-    return checked_stdout(128 + e.signal());
-  } catch (const NumericalError& e) {
-    std::cerr << "apibrm: numerical failure: " << e.what() << "\n";
-    return checked_stdout(1);
-  } catch (const std::bad_alloc&) {
-    std::cerr << "apibrm: out of memory\n";
-    return checked_stdout(1);
-  } catch (const std::exception& e) {
-    std::cerr << "apibrm: internal error: " << e.what() << "\n";
-    return checked_stdout(1);
+  } catch (...) {
+    return checked_stdout(report_error(std::current_exception(), std::cerr));
   }
 }

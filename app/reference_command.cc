@@ -49,7 +49,7 @@ theory::ReferenceSettings reference_settings(const Args& args) {
   s.kind = theory::parse_reference_kind(args.text("--controller"));
   if (args.given("--nodes")) s.nodes = node_counts(args.text("--nodes"));
   const long draws = args.integer("--draws");
-  require(draws >= 0 && draws <= 100000, "--draws", static_cast<double>(draws), "an integer in [0, 100000]");
+  require_option(draws >= 0 && draws <= 100000, "draws", static_cast<double>(draws), "an integer in [0, 100000]");
   s.draws = static_cast<int>(draws);
   s.lqr_r = args.number("--lqr-r");
   return s;

@@ -56,7 +56,7 @@ ActionSource action_source(const Args& args, const Domain& domain) {
   }
   if (!args.given("--steps")) throw ConfigError("--steps: simulate --model needs the number of steps");
   const long steps = args.integer("--steps");
-  require(steps >= 1, "--steps", static_cast<double>(steps), ">= 1");
+  require_option(steps >= 1, "steps", static_cast<double>(steps), ">= 1");
   src.steps = static_cast<size_t>(steps);
   src.model = experiments::read_saved_q(args.text("--model"));
   if (src.model->config.string("domain.name") != domain.name())

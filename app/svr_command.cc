@@ -85,7 +85,7 @@ SvrFlags parse_svr_flags(const std::vector<std::string>& args) {
   require(eps_tube >= 0, "-p", eps_tube, ">= 0");
   if (tol != -1.0) require(tol > 0, "-e", tol, "> 0");
   if (delta && !primal) throw ConfigError("--delta: only with --primal (the dual solver has no Delta)");
-  if (delta) require(*delta > eps_tube, "--delta", *delta, "> -p (epsilon), or inf");
+  if (delta) require_option(*delta > eps_tube, "delta", *delta, "> -p (epsilon), or inf");
   require(cache_mb > 0, "-m", cache_mb, "> 0");
   if (model_path.empty()) model_path = std::filesystem::path(file).filename().string() + ".model";
   return f;

@@ -93,7 +93,7 @@ void Config::assign(const std::string& key, ConfigValue value, const std::string
 }
 
 Config Config::from_file(const std::string& path) {
-  require_file(path, "CONFIG is a TOML file");
+  require_file(path, "the config, a TOML file");
   Config c = defaults();
   toml::table root;
   try {

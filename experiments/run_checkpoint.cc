@@ -81,8 +81,8 @@ void write_checkpoint(const fs::path& out, const RunCheckpoint& c) {
 
 RunCheckpoint read_checkpoint(const fs::path& out) {
   const fs::path p = checkpoint_path(out);
+  if (!fs::exists(p)) throw MissingFileError(p.string() + ": no checkpoint (was the run started with checkpoint.every_steps or checkpoint.every_s?)");
   require_file(p.string(), "a run checkpoint");
-  if (!fs::exists(p)) throw InputError(p.string() + ": no checkpoint (was the run started with checkpoint.every_steps or checkpoint.every_s?)");
   return parse_checkpoint(read_file(p), p.string());
 }
 

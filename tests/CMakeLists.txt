@@ -65,6 +65,7 @@ apibrm_test(run_folder_test experiments/run_folder_test.cc unit apibrm::experime
 apibrm_test(run_checkpoint_test experiments/run_checkpoint_test.cc unit apibrm::experiments)
 apibrm_test(flags_test app/flags_test.cc unit apibrm_cli)
 apibrm_test(command_table_test app/command_table_test.cc unit apibrm_cli)
+apibrm_test(exit_codes_test app/exit_codes_test.cc unit apibrm_cli)
 apibrm_test(check_commands_test app/check_commands_test.cc integration apibrm_cli)
 
 # apibrm sweep end to end; under mpirun too when Boost.MPI was found.

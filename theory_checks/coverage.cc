@@ -45,7 +45,7 @@ bool has_interval(const IntervalDraw& d) { return std::isfinite(d.low) && std::i
 }  // namespace
 
 std::vector<CoverageRow> measure_coverage(const CoverageCase& c, int case_index, long n, long reps, std::uint64_t seed, double nominal) {
-  require(reps >= 1, "--reps", static_cast<double>(reps), ">= 1");
+  require_option(reps >= 1, "reps", static_cast<double>(reps), ">= 1");
   if (n < c.min_n || n > c.max_n)
     throw InputError("--n " + std::to_string(n) + ": the case '" + c.name + "' of " + c.estimator + " is defined for n in [" +
                      std::to_string(c.min_n) + ", " + std::to_string(c.max_n) + "]");

@@ -293,11 +293,11 @@ MixingEstimate estimate_mixing(const Eigen::Ref<const Matrix>& path, const Mixin
   const int D = static_cast<int>(path.cols());
   if (n == 0 || D == 0) throw InputError("mixing: the path is empty");
   if (!path.allFinite()) throw InputError("mixing: the path has a NaN or infinite value");
-  require(o.max_lag >= 1, "--max-lag", o.max_lag, ">= 1");
-  require(o.memory >= 1, "--memory", o.memory, ">= 1");
-  require(o.bins >= 0, "--bins", o.bins, ">= 0 (0: the rule)");
-  require(o.bootstrap >= 0, "--bootstrap", o.bootstrap, ">= 0");
-  require(o.level > 0 && o.level < 1, "--level", o.level, "in (0, 1)");
+  require_option(o.max_lag >= 1, "max_lag", o.max_lag, ">= 1");
+  require_option(o.memory >= 1, "memory", o.memory, ">= 1");
+  require_option(o.bins >= 0, "bins", o.bins, ">= 0 (0: the rule)");
+  require_option(o.bootstrap >= 0, "bootstrap", o.bootstrap, ">= 0");
+  require_option(o.level > 0 && o.level < 1, "level", o.level, "in (0, 1)");
   if (n < 4L * (o.max_lag + o.memory))
     throw InputError("mixing: the path has " + std::to_string(n) + " steps, too few for lag " + std::to_string(o.max_lag));
   MixingEstimate est;

@@ -19,19 +19,19 @@
 namespace apibrm::theory {
 
 void RateSweepOptions::validate() const {
-  require(n_min >= 20, "--n-min", static_cast<double>(n_min), ">= 20");
-  require(n_max >= 2 * n_min, "--n-max", static_cast<double>(n_max), ">= 2 x --n-min");
-  require(reps >= 2, "--reps", static_cast<double>(reps), ">= 2");
-  require(bootstrap >= 0, "--bootstrap", static_cast<double>(bootstrap), ">= 0");
-  require(points >= 10, "--points", static_cast<double>(points), ">= 10");
-  require(draws >= 2, "--draws", static_cast<double>(draws), ">= 2 (the unbiased residual needs two independent next states)");
-  if (!std::isnan(h_norm2)) require(h_norm2 > 0, "--h-norm2", h_norm2, "> 0");
-  require(reference_draws >= 1, "--reference-draws", static_cast<double>(reference_draws), ">= 1");
-  require(loss_states >= 1, "--loss-states", static_cast<double>(loss_states), ">= 1");
-  require(loss_rollouts >= 1, "--loss-rollouts", static_cast<double>(loss_rollouts), ">= 1");
+  require_option(n_min >= 20, "n_min", static_cast<double>(n_min), ">= 20");
+  require_option(n_max >= 2 * n_min, "n_max", static_cast<double>(n_max), ">= 2 x --n-min");
+  require_option(reps >= 2, "reps", static_cast<double>(reps), ">= 2");
+  require_option(bootstrap >= 0, "bootstrap", static_cast<double>(bootstrap), ">= 0");
+  require_option(points >= 10, "points", static_cast<double>(points), ">= 10");
+  require_option(draws >= 2, "draws", static_cast<double>(draws), ">= 2 (the unbiased residual needs two independent next states)");
+  if (!std::isnan(h_norm2)) require_option(h_norm2 > 0, "h_norm2", h_norm2, "> 0");
+  require_option(reference_draws >= 1, "reference_draws", static_cast<double>(reference_draws), ">= 1");
+  require_option(loss_states >= 1, "loss_states", static_cast<double>(loss_states), ">= 1");
+  require_option(loss_rollouts >= 1, "loss_rollouts", static_cast<double>(loss_rollouts), ">= 1");
   if (c_rule != "fixed" && c_rule != "lambda")
     throw ConfigError("--c-rule " + c_rule + ": must be fixed (svr.C) or lambda (Theorem 4.2's λ_n)");
-  if (c_rule == "lambda") require(alpha > 0 && alpha < 1, "--alpha", alpha, "in (0, 1) (needed by --c-rule lambda)");
+  if (c_rule == "lambda") require_option(alpha > 0 && alpha < 1, "alpha", alpha, "in (0, 1) (needed by --c-rule lambda)");
 }
 
 GridSpec parse_grid_box(const std::string& text, int state_dim, const std::string& domain, int nodes) {

@@ -71,7 +71,7 @@ ReferenceController grid_reference(const Domain& domain, const GridDefaults& d, 
 
 ReferenceController lqr_reference(const Config& config, const Domain& domain, const LqrDefaults& d, const ReferenceSettings& s) {
   if (d.vars.empty()) throw ConfigError("--controller lqr: no equilibrium is defined for " + domain.name() + " (use grid_vi)");
-  require(s.lqr_r > 0, "--lqr-r", s.lqr_r, "> 0");
+  require_option(s.lqr_r > 0, "lqr_r", s.lqr_r, "> 0");
   DomainParams params = config.domain_params();
   params["noise"] = 0.0;  // the model: the domain without its noise
   std::shared_ptr<const Domain> model = make_domain(config.string("domain.name"), params);

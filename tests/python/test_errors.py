@@ -83,3 +83,31 @@ def test_float64_fortran_and_1d_arrays_are_read_in_place(apibrm):
     assert apibrm._matrix_view(v) == (v.ctypes.data, False)
     assert apibrm._matrix_view(x)[1]  # C-ordered 2-D: one copy
     assert apibrm._matrix_view(v.astype(np.float32))[1]  # another dtype: one conversion
+
+
+def test_each_kind_of_exception_reaches_python_as_the_contract_says(apibrm):
+    expected = {"config": (ValueError, "svr.C = -1: must be > 0"), "option": (ValueError, "max_lag = 0: must be >= 1"),
+                "input": (ValueError, "x.csv:3: not a number"), "missing": (FileNotFoundError, "x.csv: no such file"),
+                "numerical": (RuntimeError, "numerical failure: online step 5"), "logic": (RuntimeError, "internal error: a broken"),
+                "runtime": (RuntimeError, "internal error: something else")}
+    for kind, (cls, text) in expected.items():
+        with pytest.raises(cls) as e:
+            apibrm._raise(kind)
+        assert str(e.value).startswith(text), kind
+        if cls is ValueError:
+            assert not isinstance(e.value, FileNotFoundError), kind
+
+
+def test_an_option_is_named_as_a_keyword_not_a_flag(apibrm):
+    with pytest.raises(ValueError) as e:
+        apibrm.mixing(np.zeros(500), max_lag=0)
+    assert str(e.value).startswith("max_lag = 0") and "--" not in str(e.value)
+
+
+def test_a_missing_file_is_file_not_found(apibrm, tmp_path):
+    with pytest.raises(FileNotFoundError, match="no-such.toml"):
+        apibrm.run(str(tmp_path / "no-such.toml"))
+    with pytest.raises(FileNotFoundError, match="model.json"):
+        apibrm.load_model(str(tmp_path / "model.json"))
+    with pytest.raises(FileNotFoundError, match="transitions.csv"):
+        apibrm.fit_offline(str(tmp_path / "transitions.csv"))

@@ -127,7 +127,7 @@ def test_bad_transitions_and_configs(apibrm, cli, tmp_path):
         apibrm.fit_offline(good, {**PENDULUM, "experiment": {"algorithm": "lspi"}})
     with pytest.raises(ValueError, match="svr.bogus"):
         apibrm.fit_offline(good, {**PENDULUM, "svr": {"bogus": 1}})
-    with pytest.raises(ValueError, match="no transitions|cannot open"):
+    with pytest.raises(FileNotFoundError, match="missing.csv: no such file"):
         apibrm.fit_offline(str(tmp_path / "missing.csv"), PENDULUM)
 
 
