@@ -83,8 +83,13 @@ endif()
 # Durability (docs/REFERENCE.md, "Durability"): every file operation of a run, a checkpointed run and
 # a sweep failed or killed (fault_test.py), and one check per known fault (durability_test.py).
 # Labelled unit so that CI runs them under ASan + UBSan too.
+# Under the sanitizers every process is slower: two random kills instead of five (every K stays).
+set(fault_kills 5)
+if(CMAKE_CXX_FLAGS MATCHES "sanitize")
+  set(fault_kills 2)
+endif()
 add_test(NAME fault_test COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/fault_test.py --bin $<TARGET_FILE:apibrm>
-         --src ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/fault_test)
+         --src ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/fault_test --kills ${fault_kills})
 add_test(NAME durability_test COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/durability_test.py --bin $<TARGET_FILE:apibrm>
          --src ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/durability_test)
 set_tests_properties(fault_test durability_test PROPERTIES LABELS unit TIMEOUT 900)

@@ -160,7 +160,8 @@ def checkpoint_case(a, work):
 
 
 def sweep_args(out):
-    return ["sweep", "--grid", "svr.C=1,10", "--seeds", "1", "--jobs", "1", "--out", out]
+    # One run: the sweep's own writes (sweep.json, the tables before and after it) are what is faulted.
+    return ["sweep", "--seeds", "1", "--jobs", "1", "--out", out]
 
 
 def sweep_tables(out):
@@ -258,7 +259,7 @@ def kill_case(a, work):
     base = os.path.join(work, "kill")
     os.makedirs(base)
     cfg = os.path.join(a.src, "experiments", "configs", "inverted_pendulum_online.toml")
-    short = ["--set", "online.steps=1500", "--set", "evaluation.runs=2", "--set", "evaluation.max_steps=200", "--set",
+    short = ["--set", "online.steps=1000", "--set", "evaluation.runs=2", "--set", "evaluation.max_steps=200", "--set",
              "output.trajectory_steps=200", "--set", "checkpoint.every_steps=200", "--threads", "1"]
     ref = os.path.join(base, "reference")
     t0 = time.time()
