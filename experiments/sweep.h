@@ -72,7 +72,7 @@ struct SweepResult {
 };
 
 // Plans, runs what is missing and writes sweep.json, sweep.csv, summary.csv and selection.csv
-// under settings.out; progress(text) reports on a TTY.
+// under settings.out; the progress bar reports on a TTY (experiments/progress.h).
 SweepResult run_sweep(const SweepSettings& settings, Executor& executor);
 
 // Under mpirun (built with Boost.MPI): rank 0 returns an executor over the other ranks, which

@@ -42,6 +42,9 @@ MatrixArg::MatrixArg(const py::handle& obj, const std::string& name, Index cols,
   if (!allow_empty && (rows_ == 0 || cols_ == 0)) throw InputError(name + ": the array is empty");
   data_ = py::array_t<double, py::array::f_style | py::array::forcecast>::ensure(a);
   if (!data_) throw InputError(name + ": cannot be read as float64");
+  const MatrixView m = view();
+  for (Index i = 0; i < rows_; ++i)  // a NaN row is refused, never read as a state (REFERENCE, "The Python module")
+    if (!m.row(i).allFinite()) throw InputError(name + ": row " + std::to_string(i) + " has a NaN or infinite value");
 }
 
 Vector vector_arg(const py::handle& obj, const std::string& name, Index n) {
@@ -50,7 +53,10 @@ Vector vector_arg(const py::handle& obj, const std::string& name, Index n) {
   if (n >= 0 && a.shape(0) != n)
     throw InputError(name + ": length " + std::to_string(a.shape(0)) + ", " + std::to_string(n) + " is needed");
   const auto f = py::array_t<double, py::array::forcecast>::ensure(a);
-  return Eigen::Map<const Vector>(f.data(), static_cast<Index>(f.shape(0)));
+  const Vector v = Eigen::Map<const Vector>(f.data(), static_cast<Index>(f.shape(0)));
+  for (Index i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v(i))) throw InputError(name + ": entry " + std::to_string(i) + " is a NaN or infinite value");
+  return v;
 }
 
 std::vector<long> integer_arg(const py::handle& obj, const std::string& name, Index n) {

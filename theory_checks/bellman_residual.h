@@ -29,6 +29,11 @@ struct ResidualNorms {
   double l2 = 0.0;
 };
 
+// The exact norms of BR = Q − T^π Q on a finite MDP.
+//   requires: q of shape |S| × |A| (q(s, a)); pi of shape |S| × |A|, each row a distribution over
+//             actions (TabularPolicy); nu empty (uniform over the |S|·|A| pairs) or |S| × |A|,
+//             non-negative, summing to 1 (std::invalid_argument, a caller's bug, for another shape).
+//   ensures:  sup = max |BR|, l1 = Σ ν |BR|, l2 = (Σ ν BR²)^½; each ≥ 0.
 ResidualNorms bellman_residual(const TabularMdp& mdp, const Matrix& q, const TabularPolicy& pi,
                                const Matrix& nu = Matrix());
 
@@ -42,7 +47,12 @@ struct ResidualEstimate {
   int draws = 0;
 };
 
-// points: a sample (s_i, a_i) from ν; draws = m ≥ 2 next-state draws per point; level of the intervals.
+// The estimated norms of BR on a sample from ν (a U-statistic over pairs of next-state draws).
+//   requires: points a non-empty sample (s_i, a_i) from ν with states of domain.state_dim() and
+//             actions in [0, num_actions); draws = m ≥ 2 next-state draws per point; level in (0, 1)
+//             (InputError for no points, ConfigError naming draws or level).
+//   ensures:  l2_squared unbiased for ‖BR‖²_{2,ν} with l2_squared_half its half-width at `level`;
+//             points = |points|, draws = m.
 ResidualEstimate estimate_bellman_residual(const Domain& domain, const QFunction& q, const Policy& pi,
                                            const std::vector<std::pair<State, Action>>& points, int draws, Rng& rng,
                                            double level = 0.95);

@@ -1,5 +1,5 @@
 // What the online learner (core/rl/online_api_brm.h) asks of a solver of the API-BRMε dual (3.52)
-// whose samples arrive one at a time. Two solvers implement it:
+// whose samples arrive one at a time. Three solvers implement it:
 //   IncrementalSvr   (incremental.h)   exact: after every operation, the batch solution of the
 //                                      samples held (the reference);
 //   DecompositionSvr (decomposition.h) to a tolerance: operations only record the samples, and

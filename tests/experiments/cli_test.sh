@@ -327,5 +327,14 @@ nan "NaN in offline sampling" "sampling: transition 57" run
 NAN_STEP=300 nan "NaN in an evaluation episode" "evaluation episode step" run "$src/experiments/configs/inverted_pendulum_online.toml" --set online.steps=200 --set evaluation.runs=1
 nan "NaN in a baseline's online step" "online step 57" run "$src/experiments/configs/inverted_pendulum_online.toml" --set experiment.algorithm=q_learning --set online.steps=200
 
+# NaN in every reader's input: the documented exit 2 naming the file and line (or the flag).
+printf 'x\n0.1\nnan\n0.3\n' > nan_path.csv
+bad "NaN in a check-mixing path" "nan_path.csv:3" check mixing --input nan_path.csv --out badrun
+printf '1 1:0.5\n2 1:nan\n' > nan_libsvm.txt
+bad "NaN in a LIBSVM file" "nan_libsvm.txt:2" svr nan_libsvm.txt
+bad "NaN in a simulate state" "--state nan,0" simulate inverted_pendulum --state nan,0 --actions 0
+"$bin" run --out nan_src > /dev/null && head -2 nan_src/transitions.csv > nan_transitions.csv && echo "1,0,nan,2,0" >> nan_transitions.csv
+bad "NaN in a transitions.csv" "nan_transitions.csv:3" run --set 'sampling.transitions="nan_transitions.csv"' --out badrun
+
 if [ $fail -ne 0 ]; then echo "cli_test: FAILED"; exit 1; fi
 echo "cli_test: all checks passed"

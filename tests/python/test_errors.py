@@ -111,3 +111,34 @@ def test_a_missing_file_is_file_not_found(apibrm, tmp_path):
         apibrm.load_model(str(tmp_path / "model.json"))
     with pytest.raises(FileNotFoundError, match="transitions.csv"):
         apibrm.fit_offline(str(tmp_path / "transitions.csv"))
+
+
+def test_a_nan_in_any_array_argument_is_a_value_error(apibrm):
+    """REFERENCE's promise for every call that takes an array: a NaN is refused, never read."""
+    nan2 = np.array([[0.1, np.nan]])
+    x = np.random.default_rng(3).standard_normal((20, 2))
+    y = x[:, 0] * 0.5
+    model = apibrm.svr_fit(x, y)
+    inc = apibrm.IncrementalSvr(gamma=0.5)
+    inc.add(x[0], 0.1)
+    inc.add(x[1], 0.2)
+    d = apibrm.make_domain("inverted_pendulum")
+    data = apibrm.collect_transitions(d, 60, steps=10)
+    q = apibrm.fit_offline(data, {"api": {"iterations": 1}, "domain": {"name": "inverted_pendulum"}})
+    calls = {
+        "SvrModel.predict": lambda: model.predict(nan2),
+        "IncrementalSvr.predict": lambda: inc.predict(nan2),
+        "IncrementalSvr.add": lambda: inc.add(np.array([np.nan, 0.0]), 0.1),
+        "svr_fit": lambda: apibrm.svr_fit(np.vstack([x, nan2]), np.append(y, 0.0)),
+        "QHat.values": lambda: q.values(nan2),
+        "QHat.greedy": lambda: q.greedy(nan2),
+        "Domain.step": lambda: d.step(np.array([np.nan, 0.0]), 0, apibrm.Rng(1)),
+        "Domain.features": lambda: d.features(np.array([np.nan, 0.0])),
+        "mixing": lambda: apibrm.mixing(np.array([0.0, 1.0, np.nan] * 100)),
+        "capacity": lambda: apibrm.capacity(np.array([[1.0, np.nan], [np.nan, 1.0]])),
+        "rate_fit": lambda: apibrm.rate_fit([100, 200, 400], [0.1, np.nan, 0.05]),
+    }
+    for name, call in calls.items():
+        with pytest.raises(ValueError, match="NaN|not finite|finite") as e:
+            call()
+        assert not isinstance(e.value, FileNotFoundError), name
