@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "config/evaluation_settings.h"
@@ -19,27 +20,47 @@
 #include "experiments/final_outputs.h"
 #include "experiments/model_file.h"
 #include "experiments/progress.h"
+#include "experiments/run_checkpoint.h"
 
 
 namespace apibrm::experiments {
 
 namespace {
 
+// The run-level settings of an online run, read from the config once at the driver's entry (the
+// learner's own are OnlineOptions): evaluation.every, output.trials, the continuous domains'
+// evaluation and output settings, checkpoint.*. ConfigError names the key.
+struct OnlineRunSettings {
+  long eval_every = 0;                           // evaluation.every (0: only at the end)
+  bool write_trials = false;                     // output.trials, on a continuous domain
+  std::optional<ContinuousSettings> continuous;  // none on a finite domain
+  CheckpointSettings checkpoints;
+};
+
+OnlineRunSettings online_run_settings(const Config& config, const Domain& domain, bool finite) {
+  OnlineRunSettings s;
+  s.eval_every = config.integer("evaluation.every");
+  require(s.eval_every >= 0, "evaluation.every", static_cast<double>(s.eval_every), ">= 0 (0: only at the end)");
+  if (!finite) s.continuous = continuous_settings(config, domain);
+  s.write_trials = config.boolean("output.trials") && !finite;
+  s.checkpoints = checkpoint_settings(config);
+  return s;
+}
+
 // Everything an online run records while it learns: learning_curve.csv, the policy snapshots, the
 // last score, trials.csv and the progress bar.
 class OnlineRecorder {
  public:
-  OnlineRecorder(const Config& config, const Domain& domain, const std::optional<TabularMdp>& mdp, const OnlineOptions& options,
+  OnlineRecorder(const OnlineRunSettings& run, const Domain& domain, const std::optional<TabularMdp>& mdp, const OnlineOptions& options,
                  long seed)
       : domain_(domain), mdp_(mdp), options_(options), seed_(static_cast<std::uint64_t>(seed)),
         progress_(options.steps), trials_(domain) {
     if (mdp_) v_star_ = mdp_->policy_iteration().q.rowwise().maxCoeff();
     // Continuous domains: the score by simulation over a grid (§5.4) every evaluation.every steps,
     // policy snapshots, trials and the final trajectory.
-    eval_every_ = config.integer("evaluation.every");
-    require(eval_every_ >= 0, "evaluation.every", static_cast<double>(eval_every_), ">= 0 (0: only at the end)");
-    if (!mdp_) cs_ = continuous_settings(config, domain);
-    write_trials_ = config.boolean("output.trials") && !mdp_;
+    eval_every_ = run.eval_every;
+    if (run.continuous) cs_ = *run.continuous;
+    write_trials_ = run.write_trials;
     total_steps_ = options.steps + options.initial_episodes * options.episode_length;
     curve_ << "sim_time_s,samples,score,balancing_steps,n_support,support_fraction,wall_s,step,n_margin,n_error,"
               "kkt_violation,exploration,loss,exact_q_gap\n";
@@ -252,8 +273,7 @@ nlohmann::json online_results(const OnlineResult& result, const OnlineOptions& o
 namespace {
 
 // checkpoint.*: the learner's state and the recorder's, together in OUT.checkpoint.
-OnlineCheckpoints checkpoints_of(const Config& config, const RunControl& control, OnlineRecorder& rec) {
-  const CheckpointSettings cs = checkpoint_settings(config);
+OnlineCheckpoints checkpoints_of(const Config& config, const CheckpointSettings& cs, const RunControl& control, OnlineRecorder& rec) {
   OnlineCheckpoints ck;
   ck.every_steps = cs.every_steps;
   ck.every_s = cs.every_s;
@@ -280,12 +300,13 @@ RunOutput run_online_experiment(const Config& config, const RunControl& control)
   const Domain& domain = *setup.domain;
   const std::optional<TabularMdp> mdp = domain.tabular();
   const OnlineOptions options = online_options(config, mdp.has_value());
-  OnlineRecorder rec(config, domain, mdp, options, setup.seed);
+  const OnlineRunSettings run = online_run_settings(config, domain, mdp.has_value());
+  OnlineRecorder rec(run, domain, mdp, options, setup.seed);
   if (control.resume) rec.restore(control.resume->recorder);
   Rng rng(static_cast<std::uint64_t>(setup.seed));
   const OnlineResult result = online_api_brm(
       domain, *setup.map, *setup.kernel, options, rng, [&](const OnlineReport& r) { rec.report(r); },
-      [&](const OnlineTransition& t) { rec.transition(t); }, checkpoints_of(config, control, rec));
+      [&](const OnlineTransition& t) { rec.transition(t); }, checkpoints_of(config, run.checkpoints, control, rec));
   rec.finish();
   const OnlineReport& last = result.reports.back();
   RunOutput& out = rec.out;
