@@ -145,7 +145,7 @@ def test_theory_input_errors(apibrm):
         apibrm.mixing(np.zeros((2, 3, 4)))
     with pytest.raises(ValueError, match="path: dtype <U1"):
         apibrm.mixing(np.array(["a", "b"]))
-    with pytest.raises(ValueError, match="mixing: the path has a NaN"):
+    with pytest.raises(ValueError, match="path: row 1 has a NaN"):
         apibrm.mixing(np.array([0.0, np.nan] * 100))
     with pytest.raises(ValueError, match="--interval|interval"):
         apibrm.mixing(np.zeros(500), interval="normal")
