@@ -12,7 +12,6 @@
 #include <thread>
 
 #include "experiments/durable_io.h"
-#include "experiments/run_folder.h"
 
 extern char** environ;
 
@@ -53,7 +52,6 @@ LaunchResult result_of(int status, bool killed, const Launch& l, double wall_s) 
 pid_t spawn(const Launch& l) {
   const fs::path folder(l.folder);
   io::make_folder(folder.parent_path(), true);
-  remove_stale_temps(folder);  // of an earlier child killed before it committed (run_folder.h)
   // Everything the child needs is built before fork: after it, only async-signal-safe calls.
   std::vector<char*> argv;
   for (const std::string& a : l.argv) argv.push_back(const_cast<char*>(a.c_str()));
