@@ -10,7 +10,10 @@
 #include "app/config_flags.h"
 #include "config/learner_options.h"
 #include "core/error.h"
+#include "core/rl/result_columns.h"
 #include "core/text.h"
+#include "experiments/run_results.h"
+#include "theory_checks/bound_table.h"
 #include "theory_checks/bounds.h"
 #include "theory_checks/finite_run.h"
 
@@ -48,8 +51,7 @@ int check_bound(const Args& args) {
   const std::vector<Matrix>& qs = run.q;
   const std::vector<TabularPolicy>& pis = run.pi;
   std::ostringstream csv, summary;
-  csv << "K,loss,residual_l2_last,rhs_fms,r_fms,c_pi_fms,residual_part_fms,rhs_thesis,r_thesis,c_pi_thesis,residual_part_thesis,"
-         "horizon_part,holds_fms,holds_thesis\n";
+  csv << theory::bound_table().header();
   summary << "apibrm check bound: Theorem 4.3 on " << setup.domain->name() << ", seed " << setup.seed << ", " << data.size()
           << " transitions; rho uniform, nu the data's state-action distribution, R_max " << fmt(r_max) << "\n"
           << "   K   loss        ||eps_K-1||_2,nu   bound (FMS 2010)   bound (thesis)   holds\n";
@@ -62,22 +64,21 @@ int check_bound(const Args& args) {
     all_fms = all_fms && hf;
     all_thesis = all_thesis && ht;
     const double lead = 2 * mdp->gamma() / std::pow(1 - mdp->gamma(), 2);
-    csv << K << "," << fmt(b.loss) << "," << fmt(b.residual_l2.back()) << "," << fmt(b.fms.rhs) << "," << fmt(b.fms.r) << ","
-        << fmt(b.fms.concentrability) << "," << fmt(b.fms.rhs - lead * b.fms.horizon_term) << "," << fmt(b.thesis.rhs) << ","
-        << fmt(b.thesis.r) << "," << fmt(b.thesis.concentrability) << "," << fmt(b.thesis.rhs - lead * b.thesis.horizon_term) << ","
-        << fmt(lead * b.fms.horizon_term) << "," << (hf ? 1 : 0) << "," << (ht ? 1 : 0) << "\n";
+    const theory::BoundRow row{b, lead};
+    csv << theory::bound_table().row(row);
     char buf[200];
     std::snprintf(buf, sizeof buf, "  %2d   %-10.5g  %-17.5g  %-17.5g  %-15.5g  %s\n", K, b.loss, b.residual_l2.back(), b.fms.rhs,
                   b.thesis.rhs, hf && ht ? "both" : hf ? "FMS only" : ht ? "thesis only" : "neither");
     summary << buf;
-    rows.push_back({{"K", K}, {"loss", b.loss}, {"rhs_fms", b.fms.rhs}, {"rhs_thesis", b.thesis.rhs}});
+    rows.push_back(experiments::json_of(theory::bound_table().cells(row)));
   }
   summary << "  result: the bound " << (all_fms ? "holds" : "FAILS") << " (FMS 2010 form) and " << (all_thesis ? "holds" : "FAILS")
           << " (thesis form) for K = 1.." << qs.size() << "\n";
   nlohmann::json manifest = check_manifest("bound", &config);
   manifest["request_config_hash"] = config_of(args, true).hash();  // before --max-k set api.iterations (apibrm config's hash)
-  manifest["seed"] = setup.seed;
-  manifest["results"] = {{"rows", rows}, {"holds_fms", all_fms}, {"holds_thesis", all_thesis}, {"r_max", r_max}};
+  manifest[result_docs().seed.name] = setup.seed;
+  const theory::BoundDocs& d = theory::bound_docs();
+  manifest["results"] = {{"rows", rows}, {d.holds_fms.name, all_fms}, {d.holds_thesis.name, all_thesis}, {"r_max", r_max}};
   const std::string written = write_check_folder(args, "bound-seed" + std::to_string(setup.seed), {{"bound.csv", csv.str()}}, manifest);
   std::cout << summary.str() << "  wrote " << written << "\n";
   return 0;

@@ -7,10 +7,13 @@
 #include "app/command.h"
 #include "app/config_flags.h"
 #include "core/error.h"
+#include "core/rl/result_columns.h"
 #include "core/rl/sampling.h"
 #include "core/text.h"
+#include "experiments/run_results.h"
 #include "theory_checks/capacity.h"
 #include "theory_checks/capacity_grams.h"
+#include "theory_checks/capacity_tables.h"
 
 #include <cmath>
 #include <cstdio>
@@ -58,28 +61,26 @@ int check_capacity(const Args& args) {
     rows.push_back(std::move(r));
   }
   std::ostringstream spectrum, fit, summary;
-  spectrum << "kernel,i,eigenvalue\n";
-  fit << "kernel,size,b,alpha,alpha_ci_low,alpha_ci_high,window_first,window_last\n";
+  spectrum << theory::capacity_spectrum_table().header();
+  fit << theory::capacity_fit_table().header();
   summary << "apibrm check capacity: " << setup.domain->name() << ", " << n << " transitions (seed " << setup.seed << "), "
           << replicates << " half-sample replicates; eigenvalues of K/n, fit lambda_i ~ i^-b, alpha = 1/b\n"
           << "  kernel    size   window      b         alpha     95% interval\n";
   nlohmann::json results = nlohmann::json::object();
   for (const Row& r : rows) {
-    for (Index i = 0; i < r.e.spectrum.size(); ++i) spectrum << r.kernel << "," << i + 1 << "," << fmt(r.e.spectrum(i)) << "\n";
+    for (Index i = 0; i < r.e.spectrum.size(); ++i) spectrum << theory::capacity_spectrum_table().row({r.kernel, i + 1, r.e.spectrum(i)});
     const Index size = r.kernel == "base" ? base.rows() : bellman.rows();
+    const theory::CapacityFitRow fit_row{r.kernel, size, r.ok ? &r.e : nullptr};
+    fit << theory::capacity_fit_table().row(fit_row);
+    results[r.kernel] = experiments::json_of(theory::capacity_fit_table().cells(fit_row));
     if (!r.ok) {
-      fit << r.kernel << "," << size << ",,,,,,\n";
       summary << "  " << r.kernel << ": no fit (" << r.why << ")\n";
       continue;
     }
-    fit << r.kernel << "," << size << "," << fmt(r.e.fit.b) << "," << fmt(r.e.fit.alpha) << "," << csv_number(r.e.alpha_low) << ","
-        << csv_number(r.e.alpha_high) << "," << r.e.fit.first << "," << r.e.fit.last << "\n";
     char buf[200];
     std::snprintf(buf, sizeof buf, "  %-8s  %5ld  %4d..%-5d  %-8.4g  %-8.4g  [%.4g, %.4g]\n", r.kernel.c_str(), static_cast<long>(size), r.e.fit.first,
                   r.e.fit.last, r.e.fit.b, r.e.fit.alpha, r.e.alpha_low, r.e.alpha_high);
     summary << buf;
-    results[r.kernel] = {{"b", r.e.fit.b}, {"alpha", r.e.fit.alpha}, {"alpha_ci", {r.e.alpha_low, r.e.alpha_high}},
-                         {"window", {r.e.fit.first, r.e.fit.last}}, {"size", size}};
   }
   summary << "  result:";
   for (const Row& r : rows) {
@@ -91,7 +92,7 @@ int check_capacity(const Args& args) {
     summary << "  note: a finite domain's Gram matrices have rank <= |S||A|, so the entropy exponent is 0 in the limit; the fit describes the "
                "decay before the rank is reached\n";
   nlohmann::json manifest = check_manifest("capacity", &config);
-  manifest["seed"] = setup.seed;
+  manifest[result_docs().seed.name] = setup.seed;
   manifest["options"] = {{"n", n}, {"replicates", replicates}};
   manifest["results"] = results;
   const std::string written = write_check_folder(args, "capacity-seed" + std::to_string(setup.seed),

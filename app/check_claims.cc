@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/check_common.h"
+#include "core/rl/result_columns.h"
 #include "app/command.h"
 #include "app/config_flags.h"
 #include "claims/ledger.h"
@@ -16,7 +17,7 @@ int check_claims(const Args& args) {
   std::vector<theory::Claim> claims = theory::run_ledger(context);
   theory::judge_exact_rows_by_reading(claims, context);
   nlohmann::json manifest = check_manifest("claims", &context.base);
-  manifest["seed"] = context.run.setup.seed;
+  manifest[result_docs().seed.name] = context.run.setup.seed;
   manifest["options"] = {{"recorded", recorded}};
   nlohmann::json verdicts = nlohmann::json::array();
   for (const theory::Claim& c : claims) {

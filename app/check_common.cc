@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "core/limits.h"
+#include "core/rl/result_columns.h"
 #include "core/text.h"
 #include "experiments/run_folder.h"
 
@@ -16,7 +17,7 @@ nlohmann::json check_manifest(const std::string& name, const Config* config) {
   manifest["command"] = "check " + name;
   if (config) {
     manifest["config"] = config->to_json();
-    manifest["config_hash"] = config->hash();
+    manifest[result_docs().config_hash.name] = config->hash();
   }
   return manifest;
 }

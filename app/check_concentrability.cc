@@ -15,9 +15,12 @@
 #include "core/parallel.h"
 #include "core/rl/api_brm.h"
 #include "core/rl/policy.h"
+#include "core/rl/result_columns.h"
 #include "core/rl/sampling.h"
 #include "core/text.h"
+#include "experiments/run_results.h"
 #include "theory_checks/concentrability_histogram.h"
+#include "theory_checks/concentrability_table.h"
 
 #include <array>
 #include <cmath>
@@ -97,7 +100,7 @@ int check_concentrability(const Args& args) {
   const theory::StateActionSample nu = theory::uniform_transition_sample(domain, nu_samples, static_cast<int>(config.integer("sampling.steps")), nu_rng);
   const std::vector<theory::StateActionSample> mus = theory::propagate_distribution(domain, *pi, static_cast<int>(m_max), trajectories, mu_rng);
   std::ostringstream csv, summary;
-  csv << "m,bins,cells,c_hat,c_low,c_high,uncovered_mass,mass\n";
+  csv << theory::concentrability_table().header();
   summary << "apibrm check concentrability: " << domain.name() << ", pi = " << (model ? "greedy(" + args.text("--model") + ")" : policy_name) << ", rho = initial states, nu = "
           << nu_samples << " transitions of the uniform behaviour; " << trajectories << " trajectories\n"
           << "  c_hat(m) = ||d(rho P^m)/d nu||_2,nu by histogram (a lower bound); [uncovered mu mass]\n     m   mass    ";
@@ -125,14 +128,13 @@ int check_concentrability(const Args& args) {
       const int b = cells.bins();
       const theory::HistogramConcentrability h = theory::histogram_concentrability(mu, cells);
       const std::array<double, 2>& c95 = ci[static_cast<size_t>(m * nb + (&cells - nu_cells.data()))];
-      csv << m << "," << b << "," << h.cells << "," << csv_number(h.c) << "," << csv_number(c95[0]) << "," << csv_number(c95[1]) << ","
-          << fmt(h.uncovered_mass) << "," << fmt(mu.mass) << "\n";
+      const theory::ConcentrabilityRow row{m, b, h, c95, mu.mass};
+      csv << theory::concentrability_table().row(row);
       char cell[40];
       std::snprintf(cell, sizeof cell, "%-8.4g [%-8.3g]    ", h.c, h.uncovered_mass);
       summary << cell;
       finest = std::isnan(h.c) ? 0 : h.c;
-      rows.push_back({{"m", m}, {"bins", b}, {"c_hat", std::isnan(h.c) ? nlohmann::json() : nlohmann::json(h.c)}, {"uncovered_mass", h.uncovered_mass},
-                      {"ci", std::isnan(c95[0]) ? nlohmann::json() : nlohmann::json(c95)}});
+      rows.push_back(experiments::json_of(theory::concentrability_table().cells(row)));
     }
     const std::array<double, 2>& last = ci[static_cast<size_t>(m * nb + nb - 1)];
     char interval[60] = "";
@@ -145,7 +147,7 @@ int check_concentrability(const Args& args) {
   summary << "  result: sum_m gamma^m c_hat(m) for m <= " << m_max << " at " << bins.back() << " bins = " << result
           << " (lower bounds: c_hat underestimates, more so where mass is uncovered)\n";
   nlohmann::json manifest = check_manifest("concentrability", &config);
-  manifest["seed"] = setup.seed;
+  manifest[result_docs().seed.name] = setup.seed;
   manifest["options"] = {{"policy", policy_name}, {"m_max", m_max}, {"trajectories", trajectories}, {"nu_samples", nu_samples}, {"bins", bins}, {"bootstrap", bootstrap}};
   if (model) manifest["options"]["model"] = args.text("--model");  // π = greedy(saved Q̂), not --policy
   manifest["results"] = {{"rows", rows}, {"discounted_series_finest", series}};

@@ -5,8 +5,11 @@
 #include "app/config_flags.h"
 #include "core/error.h"
 #include "core/limits.h"
+#include "core/rl/result_columns.h"
 #include "core/text.h"
+#include "experiments/run_results.h"
 #include "theory_checks/coverage.h"
+#include "theory_checks/coverage_table.h"
 
 #include <algorithm>
 #include <cmath>
@@ -42,14 +45,6 @@ std::vector<long> sizes_of(const std::string& text) {
   return sizes;
 }
 
-std::string csv_row(const theory::CoverageRow& r) {
-  std::ostringstream s;
-  s << r.estimator << "," << r.case_name << "," << r.parameter << "," << r.n << "," << fmt(r.nominal) << "," << r.reps << ","
-    << fmt(r.truth) << "," << fmt(r.coverage) << "," << fmt(r.wilson_low) << "," << fmt(r.wilson_high) << "," << csv_number(r.mean_width)
-    << "," << csv_number(r.mean_bias) << "," << r.failed << "\n";
-  return s.str();
-}
-
 std::string summary_row(const theory::CoverageRow& r) {
   char buf[240];
   const bool low = r.wilson_high < 0.93, high = r.wilson_low > 0.97;
@@ -63,11 +58,13 @@ std::string summary_row(const theory::CoverageRow& r) {
 std::string result_line(const nlohmann::json& rows) {
   long inside = 0;
   std::vector<std::string> under;
+  const theory::CoverageColumns& k = theory::coverage_columns();
   for (const nlohmann::json& r : rows) {
-    const double c = r["coverage"].get<double>();
+    const double c = r[k.coverage.name].get<double>();
     inside += c >= 0.93 && c <= 0.97;
-    const std::string name = r["estimator"].get<std::string>() + " " + r["case"].get<std::string>() + " (n = " + std::to_string(r["n"].get<long>()) + ")";
-    if (r["wilson"][1].get<double>() < 0.93 && (under.empty() || under.back() != name)) under.push_back(name);
+    const std::string name = r[k.estimator.name].get<std::string>() + " " + r[k.case_name.name].get<std::string>() +
+                             " (n = " + std::to_string(r[k.n.name].get<long>()) + ")";
+    if (r[k.wilson_high.name].get<double>() < 0.93 && (under.empty() || under.back() != name)) under.push_back(name);
   }
   std::string line = "  result: " + std::to_string(inside) + " of " + std::to_string(rows.size()) + " rows have a coverage in [0.93, 0.97]; ";
   if (under.empty()) return line + "no interval under-covers\n";
@@ -85,7 +82,7 @@ int check_coverage(const Args& args) {
   const std::string only = args.text("--case");
   const theory::CoverageIntervals intervals = theory::parse_coverage_intervals(args.text("--intervals"));
   std::ostringstream csv;
-  csv << "estimator,case,parameter,n,nominal,reps,truth,coverage,wilson_low,wilson_high,mean_width,mean_bias,failed\n";
+  csv << theory::coverage_table().header();
   std::cout << "apibrm check coverage: " << reps << " replications per case and n, seed " << seed
             << "; coverage of the nominal 95% interval [its Wilson 95% interval]\n"
             << "  estimator        case                         parameter           n  coverage               mean width mean bias\n";
@@ -101,10 +98,9 @@ int check_coverage(const Args& args) {
           continue;
         }
         for (const theory::CoverageRow& r : theory::measure_coverage(cases[k], static_cast<int>(k), n, reps, seed)) {
-          csv << csv_row(r);
+          csv << theory::coverage_table().row(r);
           std::cout << summary_row(r) << std::flush;
-          rows.push_back({{"estimator", r.estimator}, {"case", r.case_name}, {"parameter", r.parameter}, {"n", r.n}, {"coverage", r.coverage},
-                          {"wilson", {r.wilson_low, r.wilson_high}}, {"failed", r.failed}});
+          rows.push_back(experiments::json_of(theory::coverage_table().cells(r)));
         }
       }
     }
@@ -112,7 +108,7 @@ int check_coverage(const Args& args) {
   if (rows.empty() && !only.empty()) throw ConfigError("--case " + only + ": no case of " + args.text("--estimator") + " has that name and is defined at the given --n");
   if (rows.empty()) throw ConfigError("--n " + args.text("--n") + ": no case of " + args.text("--estimator") + " is defined at these sizes");
   nlohmann::json manifest = check_manifest("coverage");
-  manifest["seed"] = seed;
+  manifest[result_docs().seed.name] = seed;
   manifest["options"] = {{"estimators", estimators}, {"n", sizes}, {"reps", reps}, {"case", only}, {"intervals", args.text("--intervals")}};
   manifest["results"] = rows;
   std::cout << "  UNDER / OVER: the Wilson interval lies wholly below 0.93 / above 0.97\n" << result_line(rows) << "  wrote "

@@ -2,9 +2,12 @@
 #include "app/command.h"
 #include "app/config_flags.h"
 #include "core/error.h"
+#include "core/rl/result_columns.h"
 #include "core/text.h"
+#include "experiments/run_results.h"
 #include "theory_checks/mixing.h"
 #include "theory_checks/mixing_calibration.h"
+#include "theory_checks/mixing_tables.h"
 
 #include <cmath>
 #include <cstdio>
@@ -40,27 +43,20 @@ int check_mixing(const Args& args) {
   if (input.empty()) throw ConfigError("--input: 'apibrm check mixing' needs a trajectory CSV");
   const Matrix path = read_path_csv(input, columns);
   const theory::MixingEstimate e = theory::estimate_mixing(path, o);
-  std::ostringstream table;
-  table << "lag,beta_hat,ci_low,ci_high\n";  // the interval's kind: mixing_fit.csv and the manifest
-  for (size_t l = 0; l < e.lags.size(); ++l)
-    table << e.lags[l] << "," << fmt(e.beta(static_cast<Index>(l))) << "," << csv_number(e.ci_low(static_cast<Index>(l))) << ","
-          << csv_number(e.ci_high(static_cast<Index>(l))) << "\n";
-  const std::string estimator = e.finite ? "plugin" : "histogram";
-  std::ostringstream fit;
-  fit << "beta0,beta1,beta1_ci_low,beta1_ci_high,lags_used,noise_floor,estimator,bins,memory,n,interval\n"
-      << (e.fit.lags_used ? fmt(e.fit.beta0) : "") << "," << (e.fit.lags_used ? fmt(e.fit.beta1) : "") << ","
-      << csv_number(e.beta1_low) << "," << csv_number(e.beta1_high) << "," << e.fit.lags_used << "," << fmt(e.noise_floor)
-      << "," << estimator << "," << e.bins << "," << o.memory << "," << path.rows() << "," << theory::to_string(e.interval) << "\n";
+  std::string table = theory::mixing_lags_table().header();
+  for (size_t l = 0; l < e.lags.size(); ++l) table += theory::mixing_lags_table().row({e, l});
+  const theory::MixingFitRow fit_row{e, o.memory, path.rows()};
+  const std::string fit = theory::mixing_fit_table().header() + theory::mixing_fit_table().row(fit_row);
   nlohmann::json manifest = check_manifest("mixing");
   manifest["input"] = input;
   manifest["options"] = {{"max_lag", o.max_lag}, {"memory", o.memory}, {"bins", o.bins}, {"bootstrap", o.bootstrap},
                          {"level", o.level}, {"columns", columns}, {"interval", theory::to_string(o.interval)}};
-  manifest["seed"] = o.seed;
-  manifest["results"] = {{"n", path.rows()}, {"variables", path.cols()}, {"estimator", estimator}, {"bins", e.bins},
-                         {"noise_floor", e.noise_floor}, {"beta0", e.fit.beta0}, {"beta1", e.fit.beta1},
-                         {"lags_used", e.fit.lags_used}, {"interval", theory::to_string(e.interval)}};
+  manifest[result_docs().seed.name] = o.seed;
+  nlohmann::json results = experiments::json_of(theory::mixing_fit_table().cells(fit_row));
+  results["variables"] = path.cols();
+  manifest["results"] = results;
   const std::string written = write_check_folder(args, "mixing-" + std::filesystem::path(input).stem().string(),
-                                                 {{"mixing.csv", table.str()}, {"mixing_fit.csv", fit.str()}}, manifest);
+                                                 {{"mixing.csv", table}, {"mixing_fit.csv", fit}}, manifest);
   std::cout << "apibrm check mixing: " << input << ", " << path.rows() << " steps x " << path.cols() << " variables, "
             << (e.finite ? "plug-in estimator on the path's values" : "histogram estimator, " + std::to_string(e.bins) + " bins per variable")
             << ", memory " << o.memory << "\n  lag  beta_hat   " << std::to_string(static_cast<int>(o.level * 100)) << "% interval ("
@@ -95,7 +91,7 @@ int check_mixing_calibration(const Args& args) {
   require_option(bootstrap >= 0 && bootstrap <= 10000, "bootstrap", static_cast<double>(bootstrap), "in [0, 10000]");
   const std::vector<theory::CalibrationProcess> procs = theory::calibration_processes();
   std::ostringstream csv;
-  csv << "process,n,lag,beta_exact,beta_hat,ci_low,ci_high,estimator\n";
+  csv << theory::calibration_table().header();
   std::cout << "max over a = 1..10 of |beta_hat(a) - beta(a)| (plug-in on the chains, histogram on AR(1)), seed " << seed << "\n\n| n |";
   for (const auto& p : procs) std::cout << " " << p.name << " |";
   std::cout << "\n|---|";
@@ -110,10 +106,7 @@ int check_mixing_calibration(const Args& args) {
       o.bootstrap = static_cast<int>(bootstrap);
       o.seed = seed;
       const CalibrationCell c{theory::estimate_mixing(path, o), theory::exact_beta(procs[k], 10)};
-      for (Index a = 0; a < c.exact.size(); ++a)
-        csv << procs[k].name << "," << n << "," << a + 1 << "," << fmt(c.exact(a)) << "," << fmt(c.estimate.beta(a)) << ","
-            << (bootstrap > 0 ? fmt(c.estimate.ci_low(a)) + "," + fmt(c.estimate.ci_high(a)) : std::string(",")) << ","
-            << (c.estimate.finite ? "plug_in" : "histogram") << "\n";
+      for (Index a = 0; a < c.exact.size(); ++a) csv << theory::calibration_table().row({procs[k].name, n, c.estimate, c.exact, a, bootstrap > 0});
       char buf[32];
       std::snprintf(buf, sizeof buf, " %.4f |", (c.estimate.beta - c.exact).cwiseAbs().maxCoeff());
       std::cout << buf << std::flush;
@@ -121,7 +114,7 @@ int check_mixing_calibration(const Args& args) {
     std::cout << "\n";
   }
   nlohmann::json manifest = check_manifest("mixing-calibration", nullptr);
-  manifest["seed"] = seed;
+  manifest[result_docs().seed.name] = seed;
   manifest["max_n"] = max_n;
   manifest["bootstrap"] = bootstrap;
   std::cout << "  wrote " << write_check_folder(args, "mixing-calibration", {{"calibration.csv", csv.str()}}, manifest) << "\n";
@@ -149,7 +142,8 @@ const RegisterCommand registered_mixing({
      out_flag("runs/mixing-<input name>"), overwrite_flag(),
      threads_flag()},
     "A path with at most 64 values per column uses the plug-in estimator, otherwise the histogram estimator. Writes "
-    "mixing.csv (lag, beta_hat, ci_low, ci_high), mixing_fit.csv (the exponential rate) and manifest.json.",
+    "mixing.csv (beta_hat per lag), mixing_fit.csv (the exponential rate) and manifest.json; their columns: docs/REFERENCE.md, "
+    "\"Output files\".",
     check_mixing,
 });
 
@@ -162,8 +156,7 @@ const RegisterCommand registered_calibration({
      {"--bootstrap", "B", "0", "bootstrap replicates of each estimate's interval (0: none, the columns left empty)"},
      out_flag("runs/mixing-calibration"), overwrite_flag()},
     "Prints a Markdown table of max over a = 1..10 of |beta_hat(a) - beta(a)| for n = 10^3, 10^4, ... on stdout, and writes "
-    "calibration.csv (process, n, lag, beta_exact, beta_hat, ci_low, ci_high, estimator: one row per lag of every path) "
-    "and manifest.json.",
+    "calibration.csv (one row per lag of every path; its columns: docs/REFERENCE.md, \"Output files\") and manifest.json.",
     check_mixing_calibration,
 });
 

@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/text.h"
 #include "theory_checks/rate_sweep.h"
+#include "theory_checks/rate_tables.h"
 
 namespace apibrm::app {
 
@@ -48,24 +49,15 @@ theory::RateSweepOptions sweep_options(const Args& args, const Config& base) {
 }
 
 std::string rate_csv(const theory::RateSweep& s) {
-  std::ostringstream csv;
-  csv << "n,rep,C,bellman_residual_l2,bellman_residual_l2sq_half,loss,q_norm2,support\n";
-  for (const theory::RateRow& m : s.rows)
-    csv << m.n << "," << m.rep << "," << fmt(m.C) << "," << fmt(m.residual) << "," << fmt(m.residual_half) << ","
-        << csv_number(m.loss) << "," << fmt(m.q_norm2) << "," << m.support << "\n";
-  return csv.str();
+  std::string csv = theory::rate_table().header();
+  for (const theory::RateRow& m : s.rows) csv += theory::rate_table().row(m);
+  return csv;
 }
 
 std::string fit_csv(const theory::RateSweep& s, const theory::RateSweepOptions& o, double e42, double e44) {
-  const auto& br = s.residual_fit;
-  const auto& loss = s.loss_fit;
-  std::ostringstream fit;
-  fit << "quantity,slope,ci_low,ci_high,n0,theorem,bound_exponent\n"
-      << "bellman_residual_l2," << csv_number(br[0]) << "," << csv_number(br[1]) << "," << csv_number(br[2]) << "," << fmt(o.n0)
-      << ",4.2," << csv_number(e42) << "\n"
-      << "loss," << csv_number(loss[0]) << "," << csv_number(loss[1]) << "," << csv_number(loss[2]) << "," << fmt(o.n0) << ",4.4,"
-      << csv_number(e44) << "\n";
-  return fit.str();
+  const theory::RateColumns& c = theory::rate_columns();
+  const Table<theory::RateFitRow>& t = theory::rate_fit_table();
+  return t.header() + t.row({c.residual.name, "4.2", s.residual_fit, o.n0, e42}) + t.row({c.loss.name, "4.4", s.loss_fit, o.n0, e44});
 }
 
 std::string rate_summary(const theory::RateSweep& s, const theory::RateSweepOptions& o, double e42, double e44) {

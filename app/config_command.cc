@@ -8,6 +8,7 @@
 
 #include "app/command.h"
 #include "app/config_flags.h"
+#include "core/rl/result_columns.h"
 
 namespace apibrm::app {
 
@@ -15,7 +16,7 @@ namespace {
 
 int print_config(const Args& args) {
   const Config config = config_of(args, true);
-  const nlohmann::json out = {{"apibrm_version", APIBRM_VERSION}, {"config_hash", config.hash()}, {"config", config.to_json()}};
+  const nlohmann::json out = {{"apibrm_version", APIBRM_VERSION}, {result_docs().config_hash.name, config.hash()}, {"config", config.to_json()}};
   std::cout << out.dump(2) << "\n";
   return 0;
 }

@@ -12,10 +12,12 @@
 #include "core/error.h"
 #include "core/rl/evaluation.h"
 #include "core/rl/policy.h"
+#include "core/rl/result_columns.h"
 #include "core/text.h"
 #include "experiments/continuous_outputs.h"
-#include "experiments/saved_q.h"
 #include "experiments/run_folder.h"
+#include "experiments/run_results.h"
+#include "experiments/saved_q.h"
 
 namespace apibrm::app {
 
@@ -42,13 +44,15 @@ int evaluate(const Args& args) {
   manifest["apibrm_version"] = APIBRM_VERSION;
   manifest["command"] = "evaluate";
   manifest["model"] = args.positional();
-  manifest["algorithm"] = model.algorithm;
+  manifest[experiments::result_fields().algorithm.name] = model.algorithm;
   manifest["config"] = model.config.to_json();
-  manifest["config_hash"] = model.config.hash();
-  manifest["seed"] = seed;
+  manifest[result_docs().config_hash.name] = model.config.hash();
+  manifest[result_docs().seed.name] = seed;
   manifest["evaluation_point"] = model.evaluation_point;
-  manifest["results"] = {{"score", ev.score}, {"balancing_steps", ev.mean_steps}, {"survived_fraction", ev.survived_fraction},
-                         {"goal_fraction", ev.goal_fraction}, {"evaluation_states", cs.eval.initial_states.size()}};
+  nlohmann::json results;
+  experiments::put_evaluation(results, ev);
+  experiments::put(results, experiments::result_fields().evaluation_states, cs.eval.initial_states.size());
+  manifest["results"] = results;
   manifest["files"] = {"evaluation.csv"};
   folder.write("evaluation.csv", experiments::evaluation_csv(domain, ev));
   folder.write("manifest.json", manifest.dump(2) + "\n");

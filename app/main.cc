@@ -49,6 +49,7 @@ int help(const std::vector<std::string>& args) {
   if (name.empty()) std::cout << overview_help();
   else if (name == "check") std::cout << overview_help("check");
   else if (name == "--markdown") std::cout << reference_markdown();
+  else if (name == "--markdown-outputs") std::cout << outputs_markdown();
   else if (const Command* c = find_command(name)) std::cout << command_help(*c);
   else throw ConfigError("help " + name + ": unknown command (see apibrm --help)");
   return 0;

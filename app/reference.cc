@@ -4,10 +4,25 @@
 #include <sstream>
 
 #include "app/command.h"
+#include "claims/ledger.h"
 #include "config/keys.h"
 #include "core/domains/domain_spec.h"
 #include "core/domains/registry.h"
+#include "core/table.h"
 #include "core/text.h"
+#include "experiments/baseline_tables.h"
+#include "experiments/comparison.h"
+#include "experiments/continuous_tables.h"
+#include "experiments/run_results.h"
+#include "experiments/run_tables.h"
+#include "experiments/sweep_columns.h"
+#include "experiments/transitions_csv.h"
+#include "theory_checks/bound_table.h"
+#include "theory_checks/capacity_tables.h"
+#include "theory_checks/concentrability_table.h"
+#include "theory_checks/coverage_table.h"
+#include "theory_checks/mixing_tables.h"
+#include "theory_checks/rate_tables.h"
 
 namespace apibrm::app {
 
@@ -78,6 +93,46 @@ std::string domains_markdown() {
   std::ostringstream out;
   for (const DomainSpec& s : domain_specs()) domain_section(out, s);
   return out.str();
+}
+
+std::vector<TableDoc> output_table_docs() {
+  using namespace experiments;
+  return {transitions_table(kStateNames).doc(),
+          q_values_table().doc(),
+          iterations_table().doc(),
+          learning_curve_table().doc(),
+          evaluation_table(kStateNames).doc(),
+          trials_table(kStateNames).doc(),
+          trajectory_table(kStateNames).doc(),
+          policy_grid_table(kStateNames).doc(),
+          v_grid_table(kStateNames).doc(),
+          q_grid_table(kStateNames, kActionNames).doc(),
+          simulate_table(kStateNames).doc(),
+          lspi_iterations_table().doc(),
+          fqi_iterations_table().doc(),
+          baseline_curve_table().doc(),
+          comparison_table().doc(),
+          sweep_csv_table(kAxisKey, kResultField).doc(),
+          summary_table(kAxisKey, kResultField).doc(),
+          selection_table().doc(),
+          theory::mixing_lags_table().doc(),
+          theory::mixing_fit_table().doc(),
+          theory::calibration_table().doc(),
+          theory::coverage_table().doc(),
+          theory::rate_table().doc(),
+          theory::rate_fit_table().doc(),
+          theory::capacity_spectrum_table().doc(),
+          theory::capacity_fit_table().doc(),
+          theory::concentrability_table().doc(),
+          theory::bound_table().doc(),
+          theory::ledger_table().doc(),
+          theory::ledger_readings_doc()};
+}
+
+std::string outputs_markdown() {
+  std::string out = experiments::results_markdown();
+  for (const TableDoc& d : output_table_docs()) out += table_markdown(d);
+  return out;
 }
 
 std::string reference_markdown() {

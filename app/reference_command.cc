@@ -17,9 +17,11 @@
 #include "core/limits.h"
 #include "core/rl/evaluation.h"
 #include "core/rl/policy.h"
+#include "core/rl/result_columns.h"
 #include "core/text.h"
 #include "experiments/continuous_outputs.h"
 #include "experiments/run_folder.h"
+#include "experiments/run_results.h"
 #include "theory_checks/reference_controllers.h"
 
 namespace apibrm::app {
@@ -61,13 +63,17 @@ nlohmann::json manifest_of(const Config& config, const theory::ReferenceControll
   m["apibrm_version"] = APIBRM_VERSION;
   m["command"] = "reference";
   m["config"] = config.to_json();
-  m["config_hash"] = config.hash();
-  m["seed"] = config.integer("experiment.seed");
+  m[result_docs().config_hash.name] = config.hash();
+  m[result_docs().seed.name] = config.integer("experiment.seed");
   m["controller"] = {{"kind", ref.kind}, {"description", ref.description}, {"iterations", ref.iterations},
                      {"last_change", ref.last_change}, {"build_s", build_s}};
-  m["results"] = {{"score", ev.score}, {"balancing_steps", ev.mean_steps}, {"survived_fraction", ev.survived_fraction},
-                  {"goal_fraction", ev.goal_fraction}, {"trajectory_steps", traj.steps}, {"trajectory_terminal", traj.terminal},
-                  {"trajectory_goal", traj.goal}};
+  const experiments::ResultFields& f = experiments::result_fields();
+  nlohmann::json results;
+  experiments::put_evaluation(results, ev);
+  experiments::put(results, f.trajectory_steps, traj.steps);
+  experiments::put(results, f.trajectory_terminal, traj.terminal);
+  experiments::put(results, f.trajectory_goal, traj.goal);
+  m["results"] = results;
   m["files"] = {"evaluation.csv", "trajectory.csv", "policy_grid.csv"};
   return m;
 }

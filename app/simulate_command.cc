@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "config/config.h"
 #include "core/text.h"
+#include "experiments/continuous_tables.h"
 
 namespace apibrm::app {
 
@@ -85,27 +86,21 @@ int simulate(const Args& args) {
     }() + "), got " + std::to_string(state.size()));
   const ActionSource actions = action_source(args, *domain);
   // Compute everything, then print: bad input never leaves a partial table on stdout.
-  std::ostringstream out;
-  out << "step";
-  for (const auto& n : domain->state_names()) out << "," << n;
-  out << ",action,reward,terminal\n";
+  const Table<experiments::SimulateRow> table = experiments::simulate_table(domain->state_names());
+  std::string out = table.header();
   Rng rng(static_cast<std::uint64_t>(seed));
   State s = Eigen::Map<const Vector>(state.data(), static_cast<Index>(state.size()));
-  size_t k = 0;
+  long k = 0;
   bool terminal = false;
-  for (; k < actions.steps && !terminal; ++k) {
-    const Action a = actions.at(k, *domain, s);
+  for (; static_cast<size_t>(k) < actions.steps && !terminal; ++k) {
+    const Action a = actions.at(static_cast<size_t>(k), *domain, s);
     const StepResult r = domain->step(s, a, rng);
-    out << k;
-    for (Index i = 0; i < s.size(); ++i) out << "," << fmt(s(i));
-    out << "," << a << "," << fmt(r.reward) << "," << (r.terminal ? 1 : 0) << "\n";
+    out += table.row({k, s, false, a, r.reward, r.terminal});
     s = r.next_state;
     terminal = r.terminal;
   }
-  out << k;
-  for (Index i = 0; i < s.size(); ++i) out << "," << fmt(s(i));
-  out << ",,," << (terminal ? 1 : 0) << "\n";
-  std::cout << out.str();
+  out += table.row({k, s, true, 0, 0.0, terminal});
+  std::cout << out;
   return 0;
 }
 

@@ -11,6 +11,7 @@
 #include "claims/ledger.h"
 #include "claims/reading_study.h"
 #include "claims/tuned.h"
+#include "experiments/run_results.h"
 
 namespace apibrm::theory {
 
@@ -73,23 +74,23 @@ const std::string kGoal = "the fraction of seeds whose final greedy trajectory r
 
 Claim claim_pendulum_balancing(const LedgerContext& c) {
   return performance_claim(c, {"§5.6 balancing", "online API-BRMε balances the inverted pendulum (score over a grid of initial states, up to 3000 steps)",
-                               "8136-8137", "inverted_pendulum_online", "survived_fraction", kBalance, "survived", true, 0.9, false});
+                               "8136-8137", "inverted_pendulum_online", experiments::result_fields().survived_fraction.name, kBalance, "survived", true, 0.9, false});
 }
 Claim claim_cart_pole_balancing(const LedgerContext& c) {
   return performance_claim(c, {"§5.7 balancing", "online API-BRMε balances the cart-pole (score over a grid of initial states, up to 3000 steps)",
-                               "8234-8236", "cart_pole_online", "survived_fraction", kBalance, "survived", true, 0.9, false});
+                               "8234-8236", "cart_pole_online", experiments::result_fields().survived_fraction.name, kBalance, "survived", true, 0.9, false});
 }
 Claim claim_car_top(const LedgerContext& c) {
   return performance_claim(c, {"§5.8 goal", "a typical trajectory of the learned policy from (−0.5, 0) reaches the top of the hill (Fig. 5.18)",
-                               "8461, 8480", "car_on_hill_online", "trajectory_goal", kGoal, "goal in", false, 0.5, true});
+                               "8461, 8480", "car_on_hill_online", experiments::result_fields().trajectory_goal.name, kGoal, "goal in", false, 0.5, true});
 }
 Claim claim_bicycle_balancing(const LedgerContext& c) {
   return performance_claim(c, {"§5.9 balancing", "online API-BRMε balances the bicycle (score over S₀ = {(0, 0, 0, 0, ψ₀)}; 500 s under the low-rank solver, 50 s under the other readings)",
-                               "8683-8686", "bicycle_balance_online", "survived_fraction", kBalance, "survived", true, 0.9, false, kFullBicycle});
+                               "8683-8686", "bicycle_balance_online", experiments::result_fields().survived_fraction.name, kBalance, "survived", true, 0.9, false, kFullBicycle});
 }
 Claim claim_bicycle_riding(const LedgerContext& c) {
   return performance_claim(c, {"§5.9 goal", "the final policy rides the bicycle to the goal at (1000, 0) (Fig. 5.25; 500 s under the low-rank solver, 50 s under the other readings)",
-                               "8745-8748", "bicycle_ride_online", "trajectory_goal", kGoal, "goal in", false, 0.5, true, kFullBicycle});
+                               "8745-8748", "bicycle_ride_online", experiments::result_fields().trajectory_goal.name, kGoal, "goal in", false, 0.5, true, kFullBicycle});
 }
 
 }  // namespace apibrm::theory

@@ -16,6 +16,8 @@
 #include "claims/reading_study.h"
 #include "claims/recorded.h"
 #include "claims/tuned.h"
+#include "core/rl/result_columns.h"
+#include "experiments/run_results.h"
 
 namespace apibrm::theory {
 
@@ -34,10 +36,10 @@ using BySeed = std::map<long, double>;
 BySeed column(const fs::path& file, const std::string& statistic, const std::string& algorithm = "") {
   BySeed out;
   for (const auto& row : read_table(file)) {
-    if (!algorithm.empty() && row.at("algorithm") != algorithm) continue;
+    if (!algorithm.empty() && row.at(experiments::result_fields().algorithm.name) != algorithm) continue;
     const auto it = row.find(statistic);
     if (it == row.end() || it->second.empty()) continue;
-    out[std::stol(row.at("seed"))] = std::stod(it->second);
+    out[std::stol(row.at(result_docs().seed.name))] = std::stod(it->second);
   }
   return out;
 }
@@ -107,23 +109,23 @@ Claim comparative_claim(const LedgerContext& ctx, const Comparative& p) {
 
 Claim claim_cmp_pendulum_q_learning(const LedgerContext& c) {
   return comparative_claim(c, {"§5.6 vs Q-learning", "online API-BRMε scores better on the pendulum than Q-learning, which needs a discretisation and cannot estimate unvisited states",
-                               "8137-8141", "inverted_pendulum_online", "q_learning", "score", "score", true, false});
+                               "8137-8141", "inverted_pendulum_online", "q_learning", experiments::result_fields().score.name, experiments::result_fields().score.name, true, false});
 }
 Claim claim_cmp_pendulum_lspi(const LedgerContext& c) {
   return comparative_claim(c, {"§5.6 vs LSPI", "API-BRMε generalises better than LSPI on Lagoudakis & Parr's pendulum data (Fig. 5.4; conclusions)",
-                               "8105-8118, 8789-8790", "inverted_pendulum_lagoudakis_parr", "lspi", "score", "score", true, false});
+                               "8105-8118, 8789-8790", "inverted_pendulum_lagoudakis_parr", "lspi", experiments::result_fields().score.name, experiments::result_fields().score.name, true, false});
 }
 Claim claim_cmp_car_online_lspi(const LedgerContext& c) {
   return comparative_claim(c, {"§5.8 vs online LSPI", "online API-BRMε scores better on the car on the hill than online LSPI (Figs. 5.14-5.15)",
-                               "8417-8450", "car_on_hill_online", "lspi", "score", "score", true, false});
+                               "8417-8450", "car_on_hill_online", "lspi", experiments::result_fields().score.name, experiments::result_fields().score.name, true, false});
 }
 Claim claim_cmp_car_offline_lspi(const LedgerContext& c) {
   return comparative_claim(c, {"§5.8 vs offline LSPI", "API-BRMε scores better on the car on the hill than offline LSPI on the same 10 000 i.i.d. samples (Figs. 5.14-5.15)",
-                               "8417-8436", "car_on_hill_iid", "lspi", "score", "score", true, false});
+                               "8417-8436", "car_on_hill_iid", "lspi", experiments::result_fields().score.name, experiments::result_fields().score.name, true, false});
 }
 Claim claim_cmp_computation(const LedgerContext& c) {
   return comparative_claim(c, {"§6 computation", "API-BRMε's computation is lower than that of other methods (learning time against LSPI on the same pendulum data)",
-                               "8789-8790", "inverted_pendulum_lagoudakis_parr", "lspi", "learning_s", "learning time (s)", false, true});
+                               "8789-8790", "inverted_pendulum_lagoudakis_parr", "lspi", experiments::timing_fields().learning_s.name, "learning time (s)", false, true});
 }
 
 }  // namespace apibrm::theory

@@ -194,15 +194,6 @@ std::string readings_markdown(const std::vector<Claim>& claims, const std::strin
   return md.str();
 }
 
-std::string csv_field(const std::string& s) {  // quoted, inner quotes doubled
-  std::string q(1, '"');
-  for (char ch : s) {
-    q.push_back(ch);
-    if (ch == '"') q.push_back('"');
-  }
-  q.push_back('"');
-  return q;
-}
 
 }  // namespace
 
@@ -221,27 +212,70 @@ std::string ledger_markdown(const std::vector<Claim>& claims, const std::string&
   return md.str();
 }
 
+namespace {
+struct LedgerDocs {
+  ColumnDoc claim, statement, verdict, numbers;
+};
+const LedgerDocs& ledger_docs() {
+  static const LedgerDocs d{{"claim", "", "the claim's id (a section of the thesis, or a theorem)"},
+                            {"statement", "", "what the thesis states"},
+                            {"verdict", "", "holds, fails, holds for |S| only, undecided, not checkable or not run"},
+                            {"numbers", "", "the measurements the verdict rests on"}};
+  return d;
+}
+
+// claims_by_reading.csv's row: a claim under one reading ("reference": the reference controller's numbers).
+struct ReadingRow {
+  const Claim& claim;
+  std::string reading;
+  const ReadingVerdict* verdict = nullptr;  // none: the reference row
+};
+}  // namespace
+
+const Table<Claim>& ledger_table() {
+  const LedgerDocs& d = ledger_docs();
+  static const Table<Claim> t{"claims.csv",
+                              "apibrm check claims: one row per statement of the thesis.",
+                              {bound<Claim>(d.claim, [](const Claim& c) { return c.id; }),
+                               {"thesis_lines", "", "where the thesis states it (line numbers of the text)", [](const Claim& c) { return Cell{c.where}; }},
+                               bound<Claim>(d.verdict, [](const Claim& c) { return std::string(to_string(c.verdict)); }),
+                               bound<Claim>(d.numbers, [](const Claim& c) { return c.numbers; })}};
+  return t;
+}
+
+const Table<ReadingRow>& readings_table() {
+  using R = ReadingRow;
+  const LedgerDocs& d = ledger_docs();
+  static const Table<R> t{"claims_by_reading.csv",
+                          "apibrm check claims: the Chapter 5 claims under every reading of the readings matrix, after a "
+                          "reference row (the reference controller's numbers), then at the grid search's confirmed cells.",
+                          {bound<R>(d.claim, [](const R& r) { return r.claim.id; }),
+                           bound<R>(d.statement, [](const R& r) { return r.claim.statement; }),
+                           {"reading", "", "the reading (reference: the reference controller)", [](const R& r) { return Cell{r.reading}; }},
+                           {d.verdict.name, d.verdict.unit, d.verdict.meaning,
+                            [](const R& r) { return r.verdict ? Cell{std::string(to_string(r.verdict->verdict))} : Cell{}; }},
+                           bound<R>(d.numbers, [](const R& r) { return r.verdict ? r.verdict->numbers : r.claim.reference; })}};
+  return t;
+}
+
+TableDoc ledger_readings_doc() { return readings_table().doc(); }
+
 std::string ledger_readings_csv(const std::vector<Claim>& claims) {
-  std::ostringstream csv;
-  csv << "claim,statement,reading,verdict,numbers\n";
+  std::string csv = readings_table().header();
   for (const Claim& c : claims) {
     if (c.by_reading.empty()) continue;
-    csv << csv_field(c.id) << "," << csv_field(c.statement) << ",reference,," << csv_field(c.reference) << "\n";
+    csv += readings_table().row({c, "reference", nullptr});
     std::vector<ReadingVerdict> rows = c.by_reading;
     rows.insert(rows.end(), c.tuned.begin(), c.tuned.end());
-    for (const ReadingVerdict& r : rows)
-      csv << csv_field(c.id) << "," << csv_field(c.statement) << "," << csv_field(r.reading) << "," << csv_field(to_string(r.verdict)) << ","
-          << csv_field(r.numbers) << "\n";
+    for (const ReadingVerdict& r : rows) csv += readings_table().row({c, r.reading, &r});
   }
-  return csv.str();
+  return csv;
 }
 
 std::string ledger_csv(const std::vector<Claim>& claims) {
-  std::ostringstream csv;
-  csv << "claim,thesis_lines,verdict,numbers\n";
-  for (const Claim& c : claims)
-    csv << csv_field(c.id) << "," << csv_field(c.where) << "," << csv_field(to_string(c.verdict)) << "," << csv_field(c.numbers) << "\n";
-  return csv.str();
+  std::string csv = ledger_table().header();
+  for (const Claim& c : claims) csv += ledger_table().row(c);
+  return csv;
 }
 
 std::string ledger_text(const std::vector<Claim>& claims) {

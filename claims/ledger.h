@@ -13,6 +13,7 @@
 
 #include "config/config.h"
 #include "core/names.h"
+#include "core/table.h"
 #include "theory_checks/finite_run.h"
 
 namespace apibrm::theory {
@@ -81,6 +82,9 @@ void judge_exact_rows_by_reading(std::vector<Claim>& claims, const LedgerContext
 
 // claims.md (docs/CLAIMS.md), claims.csv and the summary lines of `apibrm check claims`.
 std::string ledger_markdown(const std::vector<Claim>& claims, const std::string& recorded, const std::string& version);
+// claims.csv and claims_by_reading.csv, described once (core/table.h).
+const Table<Claim>& ledger_table();
+TableDoc ledger_readings_doc();
 std::string ledger_csv(const std::vector<Claim>& claims);
 std::string ledger_readings_csv(const std::vector<Claim>& claims);  // claims_by_reading.csv: one row per (claim, reading)
 std::string ledger_text(const std::vector<Claim>& claims);

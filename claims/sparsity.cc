@@ -7,6 +7,7 @@
 #include "claims/ledger.h"
 #include "claims/reading_study.h"
 #include "claims/tuned.h"
+#include "experiments/run_results.h"
 
 namespace apibrm::theory {
 
@@ -17,8 +18,8 @@ struct Sparsity {
 };
 
 ReadingVerdict sparsity_verdict(const LedgerContext& ctx, const Sparsity& st, const std::string& reading) {
-  const Estimate sv = recorded_estimate(ctx.recorded, reading, st.config, "support_fraction_last");
-  const Estimate margin = recorded_estimate(ctx.recorded, reading, st.config, "margin_fraction_last");
+  const Estimate sv = recorded_estimate(ctx.recorded, reading, st.config, experiments::result_fields().support_fraction_last.name);
+  const Estimate margin = recorded_estimate(ctx.recorded, reading, st.config, experiments::result_fields().margin_fraction_last.name);
   Verdict verdict = threshold_verdict(sv, st.claim, false);
   if (verdict != Verdict::holds && threshold_verdict(margin, st.claim, false) == Verdict::holds) verdict = Verdict::holds_for_margin_only;
   return {reading, verdict, sv.seeds == 0 ? "not run" : sv.text() + ", |S|/n " + num(margin.mean, 3)};
@@ -26,11 +27,11 @@ ReadingVerdict sparsity_verdict(const LedgerContext& ctx, const Sparsity& st, co
 
 // At the cell the grid search chose under the sparsity constraint, on its confirmation seeds.
 ReadingVerdict tuned_sparsity(const LedgerContext& ctx, const Sparsity& st, const TunedSetup& t) {
-  const auto sv = tuned_cell(ctx.recorded, t.setup, true, "support_fraction_last");
+  const auto sv = tuned_cell(ctx.recorded, t.setup, true, experiments::result_fields().support_fraction_last.name);
   if (!sv) return {t.column, Verdict::not_run, ""};
   if (sv->cell.empty()) return {t.column, Verdict::fails, "no cell of the grid is below " + num(100 * st.claim) + " % on the screening seeds"};
   const Estimate e = estimate_of(sv->values);
-  const Estimate margin = estimate_of(tuned_cell(ctx.recorded, t.setup, true, "margin_fraction_last")->values);
+  const Estimate margin = estimate_of(tuned_cell(ctx.recorded, t.setup, true, experiments::result_fields().margin_fraction_last.name)->values);
   Verdict verdict = threshold_verdict(e, st.claim, false);
   if (verdict != Verdict::holds && threshold_verdict(margin, st.claim, false) == Verdict::holds) verdict = Verdict::holds_for_margin_only;
   // What the sparse cell learns beside its sparsity: a cell with no support vector is sparse and

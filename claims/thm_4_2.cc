@@ -3,6 +3,7 @@
 // chain-walk slope (LedgerContext::rate_slope) and the recorded pendulum sweep, verdict not checkable.
 #include "claims/ledger.h"
 #include "claims/recorded.h"
+#include "theory_checks/rate_tables.h"
 
 namespace apibrm::theory {
 
@@ -10,11 +11,12 @@ namespace {
 std::string pendulum_sweep(const std::string& recorded) {
   const std::string file = recorded + "/inverted_pendulum_rate_lambda_fit.csv";
   std::string out = "; no recorded pendulum sweep at " + file;
+  const RateFitColumns& c = rate_fit_columns();
   for (const auto& row : read_table(std::filesystem::path(recorded) / "inverted_pendulum_rate_lambda_fit.csv"))
-    if (row.count("quantity") && row.at("quantity") == "bellman_residual_l2")
-      out = "; the recorded pendulum sweep with the λ_n rule (" + file + "): slope " + num(std::stod(row.at("slope")), 3) +
-            " [" + num(std::stod(row.at("ci_low")), 3) + ", " + num(std::stod(row.at("ci_high")), 3) + "] against " +
-            num(std::stod(row.at("bound_exponent")), 3);
+    if (row.count(c.quantity.name) && row.at(c.quantity.name) == rate_columns().residual.name)
+      out = "; the recorded pendulum sweep with the λ_n rule (" + file + "): slope " + num(std::stod(row.at(c.slope.name)), 3) +
+            " [" + num(std::stod(row.at(c.ci_low.name)), 3) + ", " + num(std::stod(row.at(c.ci_high.name)), 3) + "] against " +
+            num(std::stod(row.at(c.bound_exponent.name)), 3);
   return out;
 }
 }  // namespace

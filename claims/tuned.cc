@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <map>
 
-#include "core/text.h"
 #include "claims/recorded.h"
+#include "core/rl/result_columns.h"
+#include "core/text.h"
+#include "experiments/sweep_columns.h"
 
 namespace apibrm::theory {
 
@@ -43,11 +45,12 @@ std::optional<TunedCell> tuned_cell(const std::string& recorded, const std::stri
   if (cell->empty()) return t;
   const std::string prefix = "confirm/" + *cell + "/";
   for (const auto& r : read_table(folder + "/sweep.csv")) {
-    if (field(r, "phase") != "confirm" || field(r, "status") != "ok" || field(r, "folder").rfind(prefix, 0) != 0) continue;
+    const experiments::SweepDocs& d = experiments::sweep_docs();
+    if (field(r, d.phase.name) != "confirm" || field(r, d.status.name) != "ok" || field(r, d.folder.name).rfind(prefix, 0) != 0) continue;
     const auto v = r.find(statistic);
     if (v == r.end() || v->second.empty()) continue;
     t.values.push_back(std::stod(v->second));
-    t.seeds.push_back(std::stol(field(r, "seed")));
+    t.seeds.push_back(std::stol(field(r, result_docs().seed.name)));
   }
   return t;
 }

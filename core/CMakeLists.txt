@@ -1,6 +1,7 @@
 add_library(apibrm_core
   error.cc
   text.cc
+  table.cc
   checkpoint.cc
   interrupt.cc
   parallel.cc
@@ -18,6 +19,7 @@ add_library(apibrm_core
   kernels/sample_stores.cc
   kernels/nystrom_basis.cc
   svr/settings.cc
+  svr/info_columns.cc
   svr/problem.cc
   svr/kkt.cc
   svr/smo.cc
@@ -38,6 +40,7 @@ add_library(apibrm_core
   rl/api_brm.cc
   rl/online_api_brm.cc
   rl/evaluation.cc
+  rl/result_columns.cc
   rl/tabulate.cc
   rl/baselines/linear_basis.cc
   rl/baselines/lspi.cc

@@ -10,15 +10,20 @@ add_library(apibrm_experiments STATIC
   offline_experiment.cc
   baseline_experiment.cc
   baseline_online_experiment.cc
+  baseline_tables.cc
   comparison.cc
   run_experiment.cc
   online_experiment.cc
+  run_tables.cc
+  run_results.cc
   continuous_outputs.cc
+  continuous_tables.cc
   final_outputs.cc
   progress.cc
   run_checkpoint.cc
   sweep_plan.cc
   sweep_table.cc
+  sweep_columns.cc
   sweep_selection.cc
   sweep_launch.cc
   sweep_mpi.cc

@@ -9,10 +9,13 @@
 #include "config/setup.h"
 #include "core/rl/evaluation.h"
 #include "core/rl/policy.h"
+#include "core/rl/result_columns.h"
 #include "core/text.h"
+#include "experiments/baseline_tables.h"
 #include "experiments/final_outputs.h"
 #include "experiments/model_file.h"
 #include "experiments/offline_data.h"
+#include "experiments/run_results.h"
 #include "experiments/transitions_csv.h"
 
 namespace apibrm::experiments {
@@ -34,8 +37,8 @@ BaselineFit fit_linear(const Config& config, Algorithm algorithm, const Domain& 
   const LspiResult r = lspi(data, basis, domain.discount(), settings);
   BaselineFit fit{r.q, {}, "", static_cast<long>(r.iterations.size()), basis.size(), r.stop};
   std::ostringstream csv, lines;
-  csv << "iteration,weight_change,policy_changes\n";
-  for (const LspiIteration& it : r.iterations) csv << it.iteration << "," << fmt(it.weight_change) << "," << it.policy_changes << "\n";
+  csv << lspi_iterations_table().header();
+  for (const LspiIteration& it : r.iterations) csv << lspi_iterations_table().row(it);
   fit.files["iterations.csv"] = csv.str();
   fit.files["linear_model.json"] = linear_model_json(config, to_string(algorithm), *r.q, seed, 0);
   lines << "  basis: " << basis.state_basis().describe() << ", " << basis.num_actions() << " actions (" << basis.size()
@@ -52,11 +55,11 @@ BaselineFit fit_trees(const Config& config, const Domain& domain, const Dataset&
   const ExtraTrees& trees = r.q->trees();
   BaselineFit fit{r.q, {}, "", static_cast<long>(r.iterations.size()), trees.num_nodes(), "iteration count"};
   std::ostringstream csv, lines;
-  csv << "iteration,max_change,nodes\n";
-  for (const FqiIteration& it : r.iterations) csv << it.iteration << "," << fmt(it.max_change) << "," << it.nodes << "\n";
+  csv << fqi_iterations_table().header();
+  for (const FqiIteration& it : r.iterations) csv << fqi_iterations_table().row(it);
   fit.files["iterations.csv"] = csv.str();
-  const nlohmann::json m = {{"format", "apibrm-fqi-model"}, {"format_version", kModelFormatVersion}, {"algorithm", "fqi_extra_trees"}, {"domain", domain.name()},
-                            {"config", config.to_json()}, {"config_hash", config.hash()}, {"seed", seed}, {"evaluation_point", 0},
+  const nlohmann::json m = {{"format", "apibrm-fqi-model"}, {"format_version", kModelFormatVersion}, {result_fields().algorithm.name, "fqi_extra_trees"}, {"domain", domain.name()},
+                            {"config", config.to_json()}, {result_docs().config_hash.name, config.hash()}, {result_docs().seed.name, seed}, {"evaluation_point", 0},
                             {"trees_from", "transitions.csv"}, {"inputs", trees.inputs()}, {"trees", trees.num_trees()}, {"nodes", trees.num_nodes()},
                             {"k", settings.trees.k}, {"n_min", settings.trees.n_min}, {"iterations", settings.iterations}};
   fit.files["fqi_model.json"] = m.dump(1) + "\n";
@@ -111,20 +114,20 @@ RunOutput run_baseline_experiment(const Config& config) {
     const double data_time = static_cast<double>(d.data.size()) * domain.control_step();
     headline = continuous_final_outputs(domain, *fit.q, cs, ev, {data_time, seed, std::nan("")}, out, results, summary);
   }
-  results["algorithm"] = to_string(algorithm);
-  results["transitions"] = d.data.size();
-  results["iterations"] = fit.iterations;
-  results["stop"] = fit.stop;
-  results["model_size"] = fit.model_size;
+  put(results, result_fields().algorithm, to_string(algorithm));
+  put(results, result_fields().transitions, d.data.size());
+  put(results, result_fields().iterations, fit.iterations);
+  put(results, result_fields().stop, fit.stop);
+  put(results, result_fields().model_size, fit.model_size);
   out.files["transitions.csv"] = transitions_csv(domain, d.data);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   summary << "  wall time " << fmt(std::round(wall * 1e4) / 1e4) << " s\n  result: ";
-  if (mdp) summary << "policy " << results["learned_policy"].get<std::string>() << ", loss " << fmt(results["loss"].get<double>()) << "\n";
+  if (mdp) summary << "policy " << results[result_fields().learned_policy.name].get<std::string>() << ", loss " << fmt(results[result_fields().loss.name].get<double>()) << "\n";
   else summary << headline << "\n";
   add_manifest(out, config, seed, results,
-               {{"wall_s", wall},
-                {"sampling_s", std::chrono::duration<double>(t_data - wall0).count()},
-                {"learning_s", std::chrono::duration<double>(t_learn - t_data).count()}});
+               {{timing_fields().wall_s.name, wall},
+                {timing_fields().sampling_s.name, std::chrono::duration<double>(t_data - wall0).count()},
+                {timing_fields().learning_s.name, std::chrono::duration<double>(t_learn - t_data).count()}});
   out.summary = summary.str();
   return out;
 }

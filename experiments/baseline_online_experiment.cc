@@ -13,10 +13,12 @@
 #include "core/rl/evaluation.h"
 #include "core/rl/tabulate.h"
 #include "core/text.h"
+#include "experiments/baseline_tables.h"
 #include "experiments/continuous_outputs.h"
 #include "experiments/final_outputs.h"
 #include "experiments/model_file.h"
 #include "experiments/progress.h"
+#include "experiments/run_results.h"
 
 namespace apibrm::experiments {
 
@@ -48,7 +50,7 @@ struct Recorder {
     require(eval_every >= 0, "evaluation.every", static_cast<double>(eval_every), ">= 0 (0: only at the end)");
     if (mdp) v_star = mdp->policy_iteration().q.rowwise().maxCoeff();
     else cs = continuous_settings(c, domain);
-    curve << "sim_time_s,step,score,balancing_steps,exploration,wall_s,loss\n";
+    curve << baseline_curve_table().header();
   }
   const Domain& domain;
   const std::optional<TabularMdp>& mdp;
@@ -77,8 +79,7 @@ struct Recorder {
       while (next_snapshot < cs.snapshots.size() && sim >= cs.snapshots[next_snapshot] - 1e-9 && r.step < steps)
         out.files[policy_grid_name(cs.snapshots[next_snapshot++])] = policy_grid_csv(domain, *r.q, cs.slice);
     }
-    curve << fmt(sim) << "," << r.step << "," << csv_number(score) << "," << csv_number(balancing) << "," << fmt(r.exploration) << ","
-          << fmt(r.wall_s) << "," << csv_number(loss) << "\n";
+    curve << baseline_curve_table().row({r, sim, score, balancing, loss});
   }
 };
 
@@ -114,7 +115,7 @@ RunOutput run_baseline_online_experiment(const Config& config) {
   std::string headline;
   if (mdp) {
     finite_final_outputs(domain, *mdp, *q, mdp->policy_iteration().q, out, results, summary);
-    headline = "policy " + results["learned_policy"].get<std::string>() + ", loss " + fmt(results["loss"].get<double>());
+    headline = "policy " + results[result_fields().learned_policy.name].get<std::string>() + ", loss " + fmt(results[result_fields().loss.name].get<double>());
   } else {
     if (write_trials) out.files["trials.csv"] = trials.str();
     headline = continuous_final_outputs(domain, *q, rec.cs, rec.last, {static_cast<double>(options.steps) * domain.control_step(), setup.seed, std::nan("")},
@@ -123,17 +124,17 @@ RunOutput run_baseline_online_experiment(const Config& config) {
   const auto& lq = dynamic_cast<const LinearQFunction&>(*q);
   out.files["learning_curve.csv"] = rec.curve.str();
   out.files["linear_model.json"] = linear_model_json(config, to_string(algorithm), lq, setup.seed, options.steps);
-  results["algorithm"] = to_string(algorithm);
-  results["transitions"] = options.steps;
-  results["episodes"] = episodes;
-  results["model_size"] = lq.weights().size();
+  put(results, result_fields().algorithm, to_string(algorithm));
+  put(results, result_fields().transitions, options.steps);
+  put(results, result_fields().episodes, episodes);
+  put(results, result_fields().model_size, lq.weights().size());
   if (const auto* ql = dynamic_cast<const QLearning*>(learner.get()); ql && ql->diverged_at() > 0) {
-    results["diverged_at_step"] = ql->diverged_at();
+    put(results, result_fields().diverged_at_step, ql->diverged_at());
     summary << "  Q-learning diverged at transition " << ql->diverged_at() << ": its weights stopped there (lower q_learning.step_size)\n";
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   summary << "  wall time " << fmt(std::round(wall * 1e4) / 1e4) << " s\n  result: " << headline << "\n";
-  add_manifest(out, config, setup.seed, results, {{"wall_s", wall}});
+  add_manifest(out, config, setup.seed, results, {{timing_fields().wall_s.name, wall}});
   out.summary = summary.str();
   return std::move(out);
 }

@@ -12,13 +12,15 @@
 #include "config/baseline_options.h"
 #include "config/learner_options.h"
 #include "core/error.h"
-#include "core/parallel.h"
 #include "core/limits.h"
+#include "core/parallel.h"
+#include "core/rl/result_columns.h"
 #include "core/text.h"
 #include "experiments/baseline_experiment.h"
 #include "experiments/baseline_online_experiment.h"
 #include "experiments/offline_experiment.h"
 #include "experiments/online_experiment.h"
+#include "experiments/run_results.h"
 #include "theory_checks/statistics.h"
 
 namespace apibrm::experiments {
@@ -68,13 +70,7 @@ std::vector<Algorithm> parse_algorithms(const std::string& text) {
 
 namespace {
 
-struct Row {
-  Algorithm algorithm;
-  std::string method;
-  long seed = 0;
-  nlohmann::json results;
-  double learning_s = 0;
-};
+using Row = ComparisonRow;
 
 // The config of one run: the algorithm, the seed, and the method: the config's own for api_brm
 // (and for online LSPI on an online config), online for Q-learning, offline otherwise.
@@ -98,26 +94,24 @@ RunOutput run_one(const Config& c) {
   return experiment_method(c) == Method::offline ? run_offline_experiment(c) : run_online_experiment(c);
 }
 
-double number(const nlohmann::json& r, const char* key) {
-  return r.contains(key) && r[key].is_number() ? r[key].get<double>() : std::nan("");
-}
+double number(const nlohmann::json& r, const ColumnDoc& field) { return number_of(r, field); }
 
 // The model's size: support vectors for API-BRMε, weights or tree nodes for a baseline.
-double model_size(const nlohmann::json& r) { return r.contains("model_size") ? number(r, "model_size") : number(r, "n_support_last"); }
+double model_size(const nlohmann::json& r) {
+  const ResultFields& f = result_fields();
+  return r.contains(f.model_size.name) ? number(r, f.model_size) : number(r, f.n_support_last);
+}
+
+bool finite_run(const nlohmann::json& r) { return r.contains(result_fields().learned_policy.name); }
+bool optimal(const nlohmann::json& r) {
+  const ResultFields& f = result_fields();
+  return r[f.learned_policy.name] == r[f.optimal_policy.name];
+}
 
 std::string comparison_csv(const std::vector<Row>& rows) {
-  std::ostringstream out;
-  out << "algorithm,method,seed,transitions,score,balancing_steps,goal_fraction,trajectory_steps,loss,optimal,learning_s,model_size\n";
-  for (const Row& r : rows) {
-    const nlohmann::json& x = r.results;
-    const bool finite = x.contains("learned_policy");
-    out << to_string(r.algorithm) << "," << r.method << "," << r.seed << "," << csv_number(number(x, "transitions")) << ","
-        << csv_number(number(x, "score")) << "," << csv_number(number(x, "balancing_steps")) << "," << csv_number(number(x, "goal_fraction"))
-        << "," << csv_number(number(x, "trajectory_steps")) << "," << csv_number(number(x, "loss")) << ","
-        << (finite ? (x["learned_policy"] == x["optimal_policy"] ? "1" : "0") : "") << "," << fmt(r.learning_s) << ","
-        << csv_number(model_size(x)) << "\n";
-  }
-  return out.str();
+  std::string out = comparison_table().header();
+  for (const Row& r : rows) out += comparison_table().row(r);
+  return out;
 }
 
 std::string cell(const std::vector<Row>& rows, Algorithm algorithm, const std::function<double(const Row&)>& f, bool binary) {
@@ -140,11 +134,12 @@ std::string summary_md(const ComparisonRequest& q, const std::vector<Row>& rows,
       if (r.algorithm == a) method = r.method;
     out << "| " << to_string(a) << " | " << method << " | ";
     if (finite) {
-      out << cell(rows, a, [](const Row& r) { return r.results["learned_policy"] == r.results["optimal_policy"] ? 1.0 : 0.0; }, true) << " | "
-          << cell(rows, a, [](const Row& r) { return number(r.results, "loss"); }, false) << " | ";
+      out << cell(rows, a, [](const Row& r) { return optimal(r.results) ? 1.0 : 0.0; }, true) << " | "
+          << cell(rows, a, [](const Row& r) { return number(r.results, result_fields().loss); }, false) << " | ";
     } else {
-      for (const char* k : {"score", "balancing_steps", "goal_fraction", "trajectory_steps"})
-        out << cell(rows, a, [k](const Row& r) { return number(r.results, k); }, false) << " | ";
+      const ResultFields& f = result_fields();
+      for (const ColumnDoc* k : {&f.score, &f.balancing_steps, &f.goal_fraction, &f.trajectory_steps})
+        out << cell(rows, a, [k](const Row& r) { return number(r.results, *k); }, false) << " | ";
     }
     out << cell(rows, a, [](const Row& r) { return r.learning_s; }, false) << " | "
         << cell(rows, a, [](const Row& r) { return model_size(r.results); }, false) << " |\n";
@@ -169,7 +164,7 @@ SeedRuns run_seed(const ComparisonRequest& q, long seed, const std::function<voi
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     Row row{a, c.string("experiment.method"), seed, run.results, 0.0};
     const nlohmann::json manifest = nlohmann::json::parse(run.files.at("manifest.json"));
-    row.learning_s = manifest["timings"].value("learning_s", wall);
+    row.learning_s = manifest["timings"].value(timing_fields().learning_s.name, wall);
     if (run.files.count("transitions.csv")) {
       if (data.empty()) data = run.files.at("transitions.csv");
       else if (data != run.files.at("transitions.csv"))
@@ -185,6 +180,25 @@ SeedRuns run_seed(const ComparisonRequest& q, long seed, const std::function<voi
 }
 
 }  // namespace
+
+const Table<ComparisonRow>& comparison_table() {
+  using R = ComparisonRow;
+  const ResultFields& f = result_fields();
+  const auto field = [](const ColumnDoc& d) { return bound<R>(d, [d](const R& r) { return number_of(r.results, d); }); };
+  static const Table<R> t{
+      "comparison.csv",
+      "apibrm compare: one row per run (the runs' own folders under runs/ALGORITHM-seedS/).",
+      {bound<R>(f.algorithm, [](const R& r) { return std::string(to_string(r.algorithm)); }),
+       {"method", "", "the run's experiment.method", [](const R& r) { return Cell{r.method}; }},
+       bound<R>(result_docs().seed, [](const R& r) { return r.seed; }),
+       field(f.transitions), field(f.score), field(f.balancing_steps), field(f.goal_fraction), field(f.trajectory_steps),
+       field(f.loss),
+       {"optimal", "", "finite domains: 1 when the learned policy is optimal, else 0",
+        [](const R& r) { return finite_run(r.results) ? Cell{optimal(r.results) ? 1L : 0L} : Cell{}; }},
+       bound<R>(timing_fields().learning_s, [](const R& r) { return r.learning_s; }),
+       bound<R>(f.model_size, [](const R& r) { return model_size(r.results); })}};
+  return t;
+}
 
 RunOutput run_comparison(const ComparisonRequest& q, const std::function<void(const std::string&)>& progress) {
   if (q.algorithms.empty()) throw ConfigError("--algorithms: name at least one algorithm");
@@ -210,7 +224,7 @@ RunOutput run_comparison(const ComparisonRequest& q, const std::function<void(co
   bool finite = false;
   for (SeedRuns& slot : slots) {
     for (Row& row : slot.rows) {
-      finite = finite || row.results.contains("learned_policy");
+      finite = finite || finite_run(row.results);
       rows.push_back(std::move(row));
     }
     for (auto& [name, content] : slot.files) out.files[name] = std::move(content);

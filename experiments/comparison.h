@@ -20,6 +20,7 @@
 
 #include "config/baseline_options.h"
 #include "config/config.h"
+#include "core/table.h"
 #include "experiments/run_output.h"
 
 namespace apibrm::experiments {
@@ -35,6 +36,16 @@ struct ComparisonRequest {
 std::vector<Algorithm> parse_algorithms(const std::string& text);
 // "1-10", "3", "1,4,7-9" → seeds; ConfigError naming --seeds otherwise.
 std::vector<long> parse_seeds(const std::string& text);
+
+// One run of a comparison: comparison.csv's row.
+struct ComparisonRow {
+  Algorithm algorithm;
+  std::string method;
+  long seed = 0;
+  nlohmann::json results;  // the run's manifest results (run_results.h)
+  double learning_s = 0;
+};
+const Table<ComparisonRow>& comparison_table();
 
 // progress(line) is called once per finished run (from one thread at a time).
 RunOutput run_comparison(const ComparisonRequest& request, const std::function<void(const std::string&)>& progress);

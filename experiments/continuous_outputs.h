@@ -18,6 +18,8 @@
 #include "core/rl/evaluation.h"
 #include "core/rl/online_api_brm.h"
 #include "core/rl/q_function.h"
+#include "core/table.h"
+#include "experiments/continuous_tables.h"
 
 namespace apibrm::experiments {
 
@@ -49,6 +51,7 @@ class TrialsTable {
 
  private:
   const Domain& domain_;
+  Table<TrialRow> table_;
   std::ostringstream out_;
 };
 

@@ -2,9 +2,11 @@
 
 #include <cmath>
 
-#include "core/text.h"
+#include "core/rl/result_columns.h"
 #include "core/rl/tabulate.h"
+#include "core/text.h"
 #include "experiments/continuous_outputs.h"
+#include "experiments/run_results.h"
 
 namespace apibrm::experiments {
 
@@ -19,17 +21,14 @@ std::string continuous_final_outputs(const Domain& domain, const QFunction& q, c
   Rng traj_rng(static_cast<std::uint64_t>(context.seed) ^ 0x27d4eb2fULL);
   const TrajectoryResult traj = greedy_trajectory(domain, q, cs.trajectory_start, cs.trajectory_steps, traj_rng);
   out.files["trajectory.csv"] = traj.csv;
-  results["score"] = ev.score;
-  results["balancing_steps"] = ev.mean_steps;
-  results["survived_fraction"] = ev.survived_fraction;
-  results["goal_fraction"] = ev.goal_fraction;
-  results["evaluation_states"] = cs.eval.initial_states.size();
-  results["evaluation_runs"] = cs.eval.runs_per_state;
-  results["evaluation_max_steps"] = cs.eval.max_steps;
-  results["trajectory_steps"] = traj.steps;
-  results["trajectory_terminal"] = traj.terminal;
-  results["trajectory_goal"] = traj.goal;
-  results["trajectory_return"] = traj.discounted_return;
+  put_evaluation(results, ev);
+  put(results, result_fields().evaluation_states, cs.eval.initial_states.size());
+  put(results, result_fields().evaluation_runs, cs.eval.runs_per_state);
+  put(results, result_fields().evaluation_max_steps, cs.eval.max_steps);
+  put(results, result_fields().trajectory_steps, traj.steps);
+  put(results, result_fields().trajectory_terminal, traj.terminal);
+  put(results, result_fields().trajectory_goal, traj.goal);
+  put(results, result_fields().trajectory_return, traj.discounted_return);
   summary << "  evaluation over " << cs.eval.initial_states.size() << " initial states x " << cs.eval.runs_per_state
           << " runs (cap " << cs.eval.max_steps << " steps): score " << fmt(ev.score) << ", mean steps " << fmt(ev.mean_steps)
           << ", survived " << fmt(ev.survived_fraction) << ", goal reached " << fmt(ev.goal_fraction) << "\n";
@@ -59,11 +58,12 @@ void finite_final_outputs(const Domain& domain, const TabularMdp& mdp, const QFu
   const double max_err = (q_hat - q_pi_hat).cwiseAbs().maxCoeff(&arg_s, &arg_a);
   out.files["q_values.csv"] = q_values_csv(domain, q_hat, q_pi_hat, q_star, pi_hat, pi_star);
   const std::string learned = policy_string(pi_hat, names), optimal = policy_string(pi_star, names);
-  results["learned_policy"] = learned;
-  results["optimal_policy"] = optimal;
-  results["loss"] = loss;
-  results["max_abs_q_error"] = max_err;
-  results["max_abs_q_error_at"] = {{"state", domain.state_of_index(arg_s)(0)}, {"action", arg_a}};
+  put(results, result_fields().learned_policy, learned);
+  put(results, result_fields().optimal_policy, optimal);
+  put(results, result_fields().loss, loss);
+  put(results, result_fields().max_abs_q_error, max_err);
+  put(results, result_fields().max_abs_q_error_at,
+      nlohmann::json{{result_docs().state.name, domain.state_of_index(arg_s)(0)}, {result_docs().action.name, arg_a}});
   summary << "  learned policy  " << learned << "\n  optimal policy  " << optimal
           << (learned == optimal ? "   (identical)" : "   (differs)") << "\n";
   summary << "  loss  max_s V*(s) - V^pi(s) = " << fmt(loss) << "\n";

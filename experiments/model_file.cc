@@ -6,6 +6,8 @@
 
 #include "config/choices.h"
 #include "core/error.h"
+#include "core/rl/result_columns.h"
+#include "experiments/run_results.h"
 
 namespace apibrm::experiments {
 
@@ -15,8 +17,8 @@ std::string model_json(const Config& config, const KernelQFunction& q, long seed
   m["format_version"] = kModelFormatVersion;
   m["domain"] = config.string("domain.name");
   m["config"] = config.to_json();
-  m["config_hash"] = config.hash();
-  m["seed"] = seed;
+  m[result_docs().config_hash.name] = config.hash();
+  m[result_docs().seed.name] = seed;
   m["evaluation_point"] = evaluation_point;
   m["kernel_weights"] = std::vector<double>(q.kernel().weights().data(), q.kernel().weights().data() + q.kernel().dim());
   m["action_encoding"] = config.string("kernel.action_encoding");
@@ -36,11 +38,11 @@ std::string linear_model_json(const Config& config, const std::string& algorithm
   nlohmann::json m;
   m["format"] = "apibrm-linear-model";
   m["format_version"] = kModelFormatVersion;
-  m["algorithm"] = algorithm;
+  m[result_fields().algorithm.name] = algorithm;
   m["domain"] = config.string("domain.name");
   m["config"] = config.to_json();
-  m["config_hash"] = config.hash();
-  m["seed"] = seed;
+  m[result_docs().config_hash.name] = config.hash();
+  m[result_docs().seed.name] = seed;
   m["evaluation_point"] = evaluation_point;
   const StateBasis& b = q.basis().state_basis();
   m["basis"] = b.describe();
@@ -97,9 +99,9 @@ double finite_bias(const nlohmann::json& m, const std::string& path) {
 }
 
 SavedModel model_fields(const std::string& path, const nlohmann::json& m) {
-  SavedModel s{Config::from_json(m.at("config"), path), {}, nullptr, m.value("seed", 0L), m.value("evaluation_point", 0L)};
+  SavedModel s{Config::from_json(m.at("config"), path), {}, nullptr, m.value(result_docs().seed.name, 0L), m.value("evaluation_point", 0L)};
   check_choices(s.config);
-  if (s.config.hash() != m.value("config_hash", std::string()))
+  if (s.config.hash() != m.value(result_docs().config_hash.name, std::string()))
     throw InputError(path + ": the config hash does not match its config (edited or corrupt)");
   if (m.value("domain", std::string()) != s.config.string("domain.name"))
     throw InputError(path + ": the model's domain is not its config's domain.name");

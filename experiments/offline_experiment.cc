@@ -5,21 +5,23 @@
 #include <cstdio>
 #include <sstream>
 
+#include "config/evaluation_settings.h"
 #include "config/learner_options.h"
 #include "config/setup.h"
 #include "core/domains/chain_walk/chain_walk.h"
 #include "core/error.h"
 #include "core/rl/api_brm.h"
+#include "core/rl/evaluation.h"
+#include "core/rl/policy.h"
 #include "core/rl/sampling.h"
 #include "core/rl/tabulate.h"
 #include "core/text.h"
 #include "experiments/final_outputs.h"
 #include "experiments/model_file.h"
 #include "experiments/offline_data.h"
+#include "experiments/run_results.h"
+#include "experiments/run_tables.h"
 #include "experiments/transitions_csv.h"
-#include "config/evaluation_settings.h"
-#include "core/rl/evaluation.h"
-#include "core/rl/policy.h"
 #include "theory_checks/bellman_residual.h"
 
 
@@ -60,11 +62,8 @@ void finite_iterations(const Domain& domain, const TabularMdp& mdp, const ApiBrm
     const Vector v_k = TabularMdp::state_values(mdp.evaluate(greedy_k), TabularMdp::to_stochastic(greedy_k, mdp.num_actions()));
     const double loss_k = (v_star - v_k).maxCoeff();
     const std::string pol = policy_string(evaluated, names);
-    iter_csv << rec.iteration << "," << pol << "," << rec.transitions << "," << rec.samples << "," << rec.points << ","
-             << rec.svr.n_support() << "," << rec.svr.n_margin << "," << rec.svr.n_error << "," << fmt(rec.svr.objective)
-             << "," << fmt(rec.svr.kkt_violation) << "," << fmt(rec.svr.dual_gap) << "," << rec.svr.iterations << ","
-             << svr::to_string(rec.svr.status) << "," << fmt(res.sup) << "," << fmt(loss_k) << ","
-             << (kept_solver(options) ? rec.replaced : rec.samples) << ",,,,\n";
+    IterationRow row{rec, pol, res.sup, loss_k, kept_solver(options) ? rec.replaced : rec.samples};
+    iter_csv << iterations_table().row(row);
     char line[200];
     std::snprintf(line, sizeof line, "  %3d   %-20s %4ld %4ld %4ld  %12.6g  %10.3g  %10.4g\n", rec.iteration,
                   pol.substr(0, 20).c_str(), static_cast<long>(rec.svr.n_margin), static_cast<long>(rec.svr.n_error),
@@ -80,19 +79,11 @@ void finite_iterations(const Domain& domain, const TabularMdp& mdp, const ApiBrm
 void continuous_iterations(const Domain& domain, const ContinuousSettings& cs, long seed, bool every_iteration,
                            const ApiBrmResult& result, const ApiBrmOptions& options, std::ostringstream& iter_csv) {
   for (const PolicyIterationRecord& rec : result.iterations) {
-    iter_csv << rec.iteration << ",greedy(Q" << rec.iteration - 1 << ")," << rec.transitions << "," << rec.samples << ","
-             << rec.points << "," << rec.svr.n_support() << "," << rec.svr.n_margin << "," << rec.svr.n_error << ","
-             << fmt(rec.svr.objective) << "," << fmt(rec.svr.kkt_violation) << "," << fmt(rec.svr.dual_gap) << ","
-             << rec.svr.iterations << "," << svr::to_string(rec.svr.status) << ",,,"
-             << (kept_solver(options) ? rec.replaced : rec.samples);
-    if (every_iteration) {
-      const EvaluationResult ev =
-          evaluate_policy(domain, GreedyPolicy(rec.q, domain.num_actions()), cs.eval, {static_cast<std::uint64_t>(seed), 0});
-      iter_csv << "," << fmt(ev.score) << "," << fmt(ev.mean_steps) << "," << fmt(ev.survived_fraction) << "," << fmt(ev.goal_fraction);
-    } else {
-      iter_csv << ",,,,";
-    }
-    iter_csv << "\n";
+    IterationRow row{rec, "greedy(Q" + std::to_string(rec.iteration - 1) + ")", std::nan(""), std::nan(""),
+                     kept_solver(options) ? rec.replaced : rec.samples};
+    if (every_iteration)
+      row.score = evaluate_policy(domain, GreedyPolicy(rec.q, domain.num_actions()), cs.eval, {static_cast<std::uint64_t>(seed), 0});
+    iter_csv << iterations_table().row(row);
   }
 }
 
@@ -103,12 +94,12 @@ std::string continuous_final(const Domain& domain, const ContinuousSettings& cs,
       evaluate_policy(domain, GreedyPolicy(result.q, domain.num_actions()), cs.eval, {static_cast<std::uint64_t>(seed), 0});
   const PolicyIterationRecord& last = result.iterations.back();
   const double n = static_cast<double>(last.samples);
-  results["support_fraction_last"] = static_cast<double>(last.svr.n_support()) / n;
-  results["margin_fraction_last"] = static_cast<double>(last.svr.n_margin) / n;
-  results["n_margin_last"] = last.svr.n_margin;
-  results["n_error_last"] = last.svr.n_error;
+  put(results, result_fields().support_fraction_last, static_cast<double>(last.svr.n_support()) / n);
+  put(results, result_fields().margin_fraction_last, static_cast<double>(last.svr.n_margin) / n);
+  put(results, result_fields().n_margin_last, last.svr.n_margin);
+  put(results, result_fields().n_error_last, last.svr.n_error);
   const double data_time = static_cast<double>(d.data.size()) * domain.control_step();
-  return continuous_final_outputs(domain, *result.q, cs, ev, {data_time, seed, results["support_fraction_last"].get<double>()}, out,
+  return continuous_final_outputs(domain, *result.q, cs, ev, {data_time, seed, results[result_fields().support_fraction_last.name].get<double>()}, out,
                                   results, summary);
 }
 
@@ -131,9 +122,7 @@ RunOutput run_offline_experiment(const Config& config) {
 
   RunOutput out;
   std::ostringstream iter_csv, summary;
-  iter_csv << "iteration,policy_evaluated,transitions,samples,points,n_support,n_margin,n_error,objective,"
-              "kkt_violation,dual_gap,solver_iterations,status,bellman_residual_sup,loss_greedy,resolved_samples,"
-              "score,balancing_steps,survived_fraction,goal_fraction\n";
+  iter_csv << iterations_table().header();
   nlohmann::json results;
   summary_head(summary, config, domain, seed, d, result, options);
   if (mdp) {
@@ -147,13 +136,13 @@ RunOutput run_offline_experiment(const Config& config) {
   const PolicyIterationRecord& last = result.iterations.back();
   summary << "  support vectors (last iteration): " << last.svr.n_support() << " of " << last.samples << " samples (|S| = "
           << last.svr.n_margin << " margin, |E| = " << last.svr.n_error << " error)\n";
-  results["n_support_last"] = last.svr.n_support();
-  results["samples_last"] = last.samples;
-  results["transitions"] = d.data.size();
-  results["formulation"] = to_string(options.evaluation.formulation);
+  put(results, result_fields().n_support_last, last.svr.n_support());
+  put(results, result_fields().samples_last, last.samples);
+  put(results, result_fields().transitions, d.data.size());
+  put(results, result_fields().formulation, to_string(options.evaluation.formulation));
   if (options.solver == PolicyEvaluationSolver::low_rank) {
-    results["api_solver"] = "low_rank";
-    results["rank_last"] = last.rank;
+    put(results, result_fields().api_solver, "low_rank");
+    put(results, result_fields().rank_last, last.rank);
   }
   out.files["iterations.csv"] = iter_csv.str();
   out.files["transitions.csv"] = transitions_csv(domain, d.data);
@@ -163,7 +152,7 @@ RunOutput run_offline_experiment(const Config& config) {
   summary << "  wall time " << fmt(std::round(wall * 1e4) / 1e4) << " s\n";
   summary << "  result: ";
   if (!headline.empty()) summary << headline << "\n";
-  else summary << "policy " << results["learned_policy"].get<std::string>() << ", loss " << fmt(results["loss"].get<double>())
+  else summary << "policy " << results[result_fields().learned_policy.name].get<std::string>() << ", loss " << fmt(results[result_fields().loss.name].get<double>())
                << ", support vectors " << last.svr.n_support() << " of " << last.samples << " samples\n";
   double solve_total = 0.0, build_total = 0.0;
   for (const auto& rec : result.iterations) {
@@ -171,11 +160,11 @@ RunOutput run_offline_experiment(const Config& config) {
     build_total += rec.build_seconds;
   }
   add_manifest(out, config, seed, results,
-               {{"wall_s", wall},
-                {"sampling_s", std::chrono::duration<double>(t_data - wall0).count()},
-                {"learning_s", std::chrono::duration<double>(t_learn - t_data).count()},
-                {"kernel_build_s", build_total},
-                {"svr_solve_s", solve_total}});
+               {{timing_fields().wall_s.name, wall},
+                {timing_fields().sampling_s.name, std::chrono::duration<double>(t_data - wall0).count()},
+                {timing_fields().learning_s.name, std::chrono::duration<double>(t_learn - t_data).count()},
+                {timing_fields().kernel_build_s.name, build_total},
+                {timing_fields().svr_solve_s.name, solve_total}});
   out.summary = summary.str();
   return out;
 }

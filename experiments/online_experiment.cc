@@ -21,6 +21,8 @@
 #include "experiments/model_file.h"
 #include "experiments/progress.h"
 #include "experiments/run_checkpoint.h"
+#include "experiments/run_results.h"
+#include "experiments/run_tables.h"
 
 
 namespace apibrm::experiments {
@@ -62,8 +64,7 @@ class OnlineRecorder {
     if (run.continuous) cs_ = *run.continuous;
     write_trials_ = run.write_trials;
     total_steps_ = options.steps + options.initial_episodes * options.episode_length;
-    curve_ << "sim_time_s,samples,score,balancing_steps,n_support,support_fraction,wall_s,step,n_margin,n_error,"
-              "kkt_violation,exploration,loss,exact_q_gap\n";
+    curve_ << learning_curve_table().header();
   }
   void report(const OnlineReport& r);
   void transition(const OnlineTransition& t) {
@@ -166,12 +167,10 @@ void OnlineRecorder::report(const OnlineReport& r) {
       ++next_snapshot_;
     }
   }
-  const double frac = r.samples > 0 ? static_cast<double>(r.svr.n_support()) / static_cast<double>(r.samples) : 0.0;
-  curve_ << fmt(sim_time) << "," << r.samples << "," << (std::isnan(score) ? "" : fmt(score)) << ","
-         << (std::isnan(steps) ? "" : fmt(steps)) << "," << r.svr.n_support() << "," << fmt(frac) << "," << fmt(r.wall_s) << ","
-         << r.step << "," << r.svr.n_margin << "," << r.svr.n_error << "," << fmt(r.svr.kkt_violation) << ","
-         << fmt(r.exploration) << "," << (mdp_ ? fmt(loss) : "") << ","
-         << (std::isnan(r.exact_q_gap) ? "" : fmt(r.exact_q_gap)) << "\n";
+  CurveRow row{r, sim_time, unscored(), loss};
+  row.score.score = score;
+  row.score.mean_steps = steps;
+  curve_ << learning_curve_table().row(row);
   if (r.q_exact && final_report) {
     std::vector<State> states;
     if (mdp_) {
@@ -227,10 +226,10 @@ std::string finite_final(const Domain& domain, const TabularMdp& mdp, const Onli
   const double max_err = (q_hat - q_pi_hat).cwiseAbs().maxCoeff();
   rec.out.files["q_values.csv"] = q_values_csv(domain, q_hat, q_pi_hat, q_star, g.policy, pi_star);
   const auto names = domain.action_names();
-  results["learned_policy"] = policy_string(g.policy, names);
-  results["optimal_policy"] = policy_string(pi_star, names);
-  results["loss"] = g.loss;
-  results["max_abs_q_error"] = max_err;
+  put(results, result_fields().learned_policy, policy_string(g.policy, names));
+  put(results, result_fields().optimal_policy, policy_string(pi_star, names));
+  put(results, result_fields().loss, g.loss);
+  put(results, result_fields().max_abs_q_error, max_err);
   summary << "  learned policy  " << policy_string(g.policy, names) << "\n  optimal policy  " << policy_string(pi_star, names)
           << "\n  loss  max_s V*(s) - V^pi(s) = " << fmt(g.loss) << "\n  max |Q^ - Q^pi^| = " << fmt(max_err) << "\n";
   return "policy " + policy_string(g.policy, names) + ", loss " + fmt(g.loss);
@@ -247,24 +246,24 @@ nlohmann::json online_results(const OnlineResult& result, const OnlineOptions& o
   const OnlineReport& last = result.reports.back();
   const double n = static_cast<double>(last.samples);
   nlohmann::json results;
-  results["transitions"] = last.step;
-  results["episodes"] = result.episodes;
-  results["samples_last"] = last.samples;
-  results["n_support_last"] = last.svr.n_support();
-  results["n_margin_last"] = last.svr.n_margin;
-  results["n_error_last"] = last.svr.n_error;
-  results["support_fraction_last"] = last.samples > 0 ? static_cast<double>(last.svr.n_support()) / n : 0.0;
-  results["margin_fraction_last"] = last.samples > 0 ? static_cast<double>(last.svr.n_margin) / n : 0.0;
-  results["kkt_violation_last"] = last.svr.kkt_violation;
-  results["solver_status"] = svr::to_string(last.svr.status);
-  results["online_solver"] = to_string(options.solver);
-  if (options.solver == OnlineSolver::low_rank) results["rank_last"] = last.rank;
+  put(results, result_fields().transitions, last.step);
+  put(results, result_fields().episodes, result.episodes);
+  put(results, result_fields().samples_last, last.samples);
+  put(results, result_fields().n_support_last, last.svr.n_support());
+  put(results, result_fields().n_margin_last, last.svr.n_margin);
+  put(results, result_fields().n_error_last, last.svr.n_error);
+  put(results, result_fields().support_fraction_last, last.samples > 0 ? static_cast<double>(last.svr.n_support()) / n : 0.0);
+  put(results, result_fields().margin_fraction_last, last.samples > 0 ? static_cast<double>(last.svr.n_margin) / n : 0.0);
+  put(results, result_fields().kkt_violation_last, last.svr.kkt_violation);
+  put(results, result_fields().solver_status, svr::to_string(last.svr.status));
+  put(results, result_fields().online_solver, to_string(options.solver));
+  if (options.solver == OnlineSolver::low_rank) put(results, result_fields().rank_last, last.rank);
   if (options.check_exact) {
-    results["exact_q_gap_last"] = last.exact_q_gap;
-    results["exact_agreement_last"] = rec.exact_agreement;
-    results["exact_agreement_visited_last"] = rec.exact_agreement_visited;
+    put(results, result_fields().exact_q_gap_last, last.exact_q_gap);
+    put(results, result_fields().exact_agreement_last, rec.exact_agreement);
+    put(results, result_fields().exact_agreement_visited_last, rec.exact_agreement_visited);
   }
-  results["formulation"] = to_string(options.evaluation.formulation);
+  put(results, result_fields().formulation, to_string(options.evaluation.formulation));
   return results;
 }
 
@@ -324,11 +323,11 @@ RunOutput run_online_experiment(const Config& config, const RunControl& control)
   nlohmann::json results = online_results(result, options, rec);
   const std::string headline =
       mdp ? finite_final(domain, *mdp, result, rec, results, summary)
-          : continuous_final(domain, result, rec, setup.seed, results["support_fraction_last"].get<double>(), results, summary);
+          : continuous_final(domain, result, rec, setup.seed, results[result_fields().support_fraction_last.name].get<double>(), results, summary);
   const double wall = rec.wall_before_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   summary << "  wall time " << fmt(std::round(wall * 1e4) / 1e4) << " s\n";
   summary << "  result: " << headline << "\n";
-  add_manifest(out, config, setup.seed, results, {{"wall_s", wall}});
+  add_manifest(out, config, setup.seed, results, {{timing_fields().wall_s.name, wall}});
   out.summary = summary.str();
   return std::move(out);
 }

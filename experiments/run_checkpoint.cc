@@ -9,6 +9,7 @@
 
 #include "core/checkpoint.h"
 #include "core/error.h"
+#include "core/rl/result_columns.h"
 #include "experiments/durable_io.h"
 #include "experiments/run_folder.h"
 
@@ -70,7 +71,7 @@ fs::path checkpoint_path(const fs::path& out) {
 
 void write_checkpoint(const fs::path& out, const RunCheckpoint& c) {
   ArchiveWriter a;
-  const nlohmann::json header = {{"apibrm_version", APIBRM_VERSION}, {"config", c.config}, {"config_hash", c.config_hash}, {"step", c.step}};
+  const nlohmann::json header = {{"apibrm_version", APIBRM_VERSION}, {"config", c.config}, {result_docs().config_hash.name, c.config_hash}, {"step", c.step}};
   a.put(header.dump());
   a.put(c.learner);
   a.put(c.recorder);
@@ -95,7 +96,7 @@ RunCheckpoint parse_checkpoint(const std::string& file, const std::string& where
     throw InputError(where + ": written by apibrm " + header.value("apibrm_version", "?") + ", this is " + APIBRM_VERSION);
   RunCheckpoint c;
   c.config = header["config"];
-  c.config_hash = header.value("config_hash", "");
+  c.config_hash = header.value(result_docs().config_hash.name, "");
   c.step = header.value("step", 0L);
   c.learner = a.get_string();
   c.recorder = a.get_string();

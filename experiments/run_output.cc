@@ -1,7 +1,10 @@
 #include "experiments/run_output.h"
 
+#include "core/rl/result_columns.h"
 #include "core/text.h"
 #include "experiments/run_folder.h"
+#include "experiments/run_results.h"
+#include "experiments/run_tables.h"
 
 #ifndef APIBRM_VERSION
 #define APIBRM_VERSION "unknown"
@@ -15,12 +18,12 @@ void add_manifest(RunOutput& out, const Config& config, long seed, const nlohman
   manifest["apibrm_version"] = APIBRM_VERSION;
   manifest["command"] = "run";
   manifest["config"] = config.to_json();
-  manifest["config_hash"] = config.hash();
-  manifest["seed"] = seed;
+  manifest[result_docs().config_hash.name] = config.hash();
+  manifest[result_docs().seed.name] = seed;
   manifest["compiler"] = std::string(__VERSION__);
   manifest["results"] = results;
   manifest["timings"] = timings;
-  manifest["peak_memory_kb"] = peak_memory_kb();
+  manifest[timing_fields().peak_memory_kb.name] = peak_memory_kb();
   manifest["files"] = nlohmann::json::array();
   for (const auto& [name, content] : out.files) manifest["files"].push_back(name);
   out.files["manifest.json"] = manifest.dump(2) + "\n";
@@ -29,12 +32,11 @@ void add_manifest(RunOutput& out, const Config& config, long seed, const nlohman
 
 std::string q_values_csv(const Domain& domain, const Matrix& q_hat, const Matrix& q_pi_hat, const Matrix& q_star,
                          const DeterministicPolicy& pi_hat, const DeterministicPolicy& pi_star) {
-  std::string out = "state,action,q_learned,q_exact_learned_policy,q_exact_optimal,greedy_learned,greedy_optimal\n";
+  std::string out = q_values_table().header();
   for (Index s = 0; s < q_hat.rows(); ++s)
     for (Index a = 0; a < q_hat.cols(); ++a)
-      out += fmt(domain.state_of_index(s)(0)) + "," + std::to_string(a) + "," + fmt(q_hat(s, a)) + "," + fmt(q_pi_hat(s, a)) +
-             "," + fmt(q_star(s, a)) + "," + std::to_string(pi_hat[static_cast<size_t>(s)]) + "," +
-             std::to_string(pi_star[static_cast<size_t>(s)]) + "\n";
+      out += q_values_table().row({domain.state_of_index(s)(0), a, q_hat(s, a), q_pi_hat(s, a), q_star(s, a),
+                                   pi_hat[static_cast<size_t>(s)], pi_star[static_cast<size_t>(s)]});
   return out;
 }
 

@@ -11,7 +11,9 @@
 #include "core/error.h"
 #include "core/rl/baselines/fitted_q.h"
 #include "core/rl/baselines/linear_basis.h"
+#include "core/rl/result_columns.h"
 #include "experiments/model_file.h"
+#include "experiments/run_results.h"
 #include "experiments/transitions_csv.h"
 
 namespace apibrm::experiments {
@@ -36,10 +38,10 @@ SavedQ common(const std::string& path, const nlohmann::json& m) {
   if (m.value("format_version", 0) != kModelFormatVersion)
     throw InputError(path + ": model format version " + std::to_string(m.value("format_version", 0)) + ", this apibrm reads " +
                      std::to_string(kModelFormatVersion));
-  SavedQ s{Config::from_json(m.at("config"), path), {}, nullptr, m.value("algorithm", std::string()), m.value("seed", 0L),
+  SavedQ s{Config::from_json(m.at("config"), path), {}, nullptr, m.value(result_fields().algorithm.name, std::string()), m.value(result_docs().seed.name, 0L),
            m.value("evaluation_point", 0L)};
   check_choices(s.config);
-  if (s.config.hash() != m.value("config_hash", std::string()))
+  if (s.config.hash() != m.value(result_docs().config_hash.name, std::string()))
     throw InputError(path + ": the config hash does not match its config (edited or corrupt)");
   if (m.value("domain", std::string()) != s.config.string("domain.name"))
     throw InputError(path + ": the model's domain is not its config's domain.name");

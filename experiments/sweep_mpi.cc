@@ -7,7 +7,9 @@
 #include <cstdlib>
 
 #include "experiments/run_folder.h"
+#include "experiments/run_results.h"
 #include "experiments/sweep.h"
+#include "experiments/sweep_columns.h"
 
 #ifdef APIBRM_HAVE_MPI
 #include <chrono>
@@ -76,7 +78,7 @@ class MpiExecutor : public Executor {
         const size_t i = static_cast<size_t>(busy[static_cast<size_t>(st->source())]);
         busy[static_cast<size_t>(st->source())] = -1;
         --running;
-        done(todo[i].first, LaunchResult{parse_run_status(j["status"], "an MPI worker's message"), j["error"], j["wall_s"]}, j["manifest"]);
+        done(todo[i].first, LaunchResult{parse_run_status(j[sweep_docs().status.name], "an MPI worker's message"), j[sweep_docs().error.name], j[timing_fields().wall_s.name]}, j["manifest"]);
       } else {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
       }
@@ -112,7 +114,7 @@ void serve_mpi_worker() {
     Launch l{j["argv"].get<std::vector<std::string>>(), j["folder"], j["timeout_s"]};
     const LaunchResult r = run_launch(l);
     const std::string manifest = r.status == RunStatus::ok ? read_file(std::filesystem::path(l.folder) / "manifest.json") : "";
-    w.comm.send(0, result, nlohmann::json{{"status", to_string(r.status)}, {"error", r.error}, {"wall_s", r.wall_s}, {"manifest", manifest}}.dump());
+    w.comm.send(0, result, nlohmann::json{{sweep_docs().status.name, to_string(r.status)}, {sweep_docs().error.name, r.error}, {timing_fields().wall_s.name, r.wall_s}, {"manifest", manifest}}.dump());
   }
 }
 

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/text.h"
+#include "experiments/sweep_columns.h"
 #include "experiments/sweep_table.h"
 #include "theory_checks/statistics.h"
 
@@ -78,27 +79,20 @@ Chosen choose(const SweepTables& t, const Selection& s) {
 }
 
 std::string selection_csv(const SweepTables& t, const std::vector<Chosen>& chosen) {
-  std::ostringstream out;
-  out << "selection,role,quantity,cell,eligible_cells,screen_n,screen_mean,confirm_n,confirm_mean,confirm_low,confirm_high,confirm_holds\n";
+  std::string out = selection_table().header();
   for (const Chosen& c : chosen) {
     std::vector<std::pair<std::string, const Constraint*>> rows = {{c.selection->metric, nullptr}};
     for (const Constraint& k : c.selection->constraints) rows.emplace_back(k.metric, &k);
     for (const auto& [metric, constraint] : rows) {
-      out << csv_text(c.selection->spec) << "," << (constraint ? "constraint" : "metric") << "," << csv_text(constraint ? constraint->text() : metric)
-          << "," << (c.cell ? csv_text(t.request->cells[*c.cell].name) : "") << "," << c.eligible << ",";
-      if (!c.cell) {
-        out << ",,,,,,\n";
-        continue;
+      SelectionRow row{c, constraint, constraint ? constraint->text() : metric, c.cell ? t.request->cells[*c.cell].name : "", {}, {}};
+      if (c.cell) {
+        row.screen = cell_values(t, Phase::screen, *c.cell, metric);
+        row.confirm = theory::estimate_of(cell_values(t, Phase::confirm, *c.cell, metric));
       }
-      const std::vector<double> screen = cell_values(t, Phase::screen, *c.cell, metric);
-      const theory::Estimate e = theory::estimate_of(cell_values(t, Phase::confirm, *c.cell, metric));
-      out << screen.size() << "," << csv_number(mean_of(screen)) << "," << e.seeds << ",";
-      if (e.seeds == 0) out << ",,,";
-      else out << fmt(e.mean) << "," << (e.seeds > 1 ? fmt(e.low) : "") << "," << (e.seeds > 1 ? fmt(e.high) : "") << ",";
-      out << (constraint && e.seeds > 0 ? (constraint->holds(e.mean) ? "1" : "0") : "") << "\n";
+      out += selection_table().row(row);
     }
   }
-  return out.str();
+  return out;
 }
 
 // The best screening cells (at most five) in the order of a selection (the last one given: in the

@@ -7,9 +7,12 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/rl/result_columns.h"
 #include "core/text.h"
 #include "experiments/durable_io.h"
 #include "experiments/run_folder.h"
+#include "experiments/run_results.h"
+#include "experiments/sweep_columns.h"
 #include "theory_checks/statistics.h"
 
 namespace apibrm::experiments {
@@ -40,19 +43,6 @@ double number_or_nan(const nlohmann::json& j, const char* key) {
   return j.is_object() && j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::nan("");
 }
 
-std::string cell_text(const nlohmann::json& v) {
-  if (v.is_string()) return csv_text(v.get<std::string>());
-  if (v.is_number()) return exact_number(v.get<double>());  // read back exactly by recorded_rows
-  return "";
-}
-
-// A value of the grid as shown in the tables: a TOML string without its quotes.
-std::string shown(const std::string& toml) {
-  if (toml.size() >= 2 && (toml.front() == '"' || toml.front() == '\'') && toml.back() == toml.front())
-    return toml.substr(1, toml.size() - 2);
-  return toml;
-}
-
 // Every result key of the finished runs, sorted; numeric_only drops the text results.
 std::vector<std::string> result_keys(const SweepTables& t, bool numeric_only) {
   std::set<std::string> keys;
@@ -62,22 +52,16 @@ std::vector<std::string> result_keys(const SweepTables& t, bool numeric_only) {
   return {keys.begin(), keys.end()};
 }
 
-std::string cell_columns(const SweepTables& t, size_t cell) {
-  std::string out;
-  for (const auto& kv : t.request->cells[cell].assignment) out.append(",").append(csv_text(shown(kv.second)));
-  return out;
-}
-
 }  // namespace
 
 std::optional<RunRecord> record_of_manifest(const std::string& manifest, const std::string& config_hash) {
   const nlohmann::json m = nlohmann::json::parse(manifest, nullptr, false);
-  if (!m.is_object() || m.value("config_hash", "") != config_hash) return std::nullopt;
+  if (!m.is_object() || m.value(sweep_docs().config_hash.name, "") != config_hash) return std::nullopt;
   RunRecord r;
   r.status = RunStatus::ok;
   r.results = scalars(m.value("results", nlohmann::json::object()));
-  r.wall_s = m.contains("timings") ? number_or_nan(m["timings"], "wall_s") : std::nan("");
-  r.peak_memory_kb = number_or_nan(m, "peak_memory_kb");
+  r.wall_s = m.contains("timings") ? number_or_nan(m["timings"], timing_fields().wall_s.name.c_str()) : std::nan("");
+  r.peak_memory_kb = number_or_nan(m, timing_fields().peak_memory_kb.name.c_str());
   return r;
 }
 
@@ -88,11 +72,11 @@ std::optional<RunRecord> read_record(const fs::path& out, const RunSpec& run) {
   const fs::path failed = folder.string() + ".failed.json";
   if (fs::exists(failed)) {
     const nlohmann::json f = read_json(failed);
-    if (f.is_object() && f.value("config_hash", "") == run.config_hash) {
+    if (f.is_object() && f.value(sweep_docs().config_hash.name, "") == run.config_hash) {
       RunRecord r;
-      r.status = parse_run_status(f.value("status", "failed"), failed.string());
-      r.error = f.value("error", "");
-      r.wall_s = number_or_nan(f, "wall_s");
+      r.status = parse_run_status(f.value(sweep_docs().status.name, "failed"), failed.string());
+      r.error = f.value(sweep_docs().error.name, "");
+      r.wall_s = number_or_nan(f, timing_fields().wall_s.name.c_str());
       return r;
     }
   }
@@ -107,8 +91,9 @@ void write_failure(const fs::path& out, const RunSpec& run, const RunRecord& rec
     return;
   }
   io::make_folder(failed.parent_path(), true);
-  const nlohmann::json j = {{"config_hash", run.config_hash}, {"status", to_string(record.status)}, {"error", record.error},
-                            {"wall_s", record.wall_s}, {"sets", run.sets}, {"seed", run.seed}};
+  const SweepDocs& d = sweep_docs();
+  const nlohmann::json j = {{d.config_hash.name, run.config_hash}, {d.status.name, to_string(record.status)}, {d.error.name, record.error},
+                            {timing_fields().wall_s.name, record.wall_s}, {"sets", run.sets}, {result_docs().seed.name, run.seed}};
   write_file_atomic(failed, j.dump(2) + "\n");
 }
 
@@ -119,8 +104,9 @@ std::map<std::string, std::pair<std::string, RunRecord>> recorded_rows(const fs:
   if (!std::getline(in, line)) return rows;
   const std::vector<std::string> head = split_csv_line(line);
   const auto col = [&](const std::string& name) { return static_cast<size_t>(std::find(head.begin(), head.end(), name) - head.begin()); };
-  const size_t status = col("status"), error = col("error"), folder = col("folder"), hash = col("config_hash"), wall = col("wall_s"),
-               peak = col("peak_memory_kb");
+  const SweepDocs& d = sweep_docs();
+  const size_t status = col(d.status.name), error = col(d.error.name), folder = col(d.folder.name), hash = col(d.config_hash.name),
+               wall = col(timing_fields().wall_s.name), peak = col(timing_fields().peak_memory_kb.name);
   if (std::max({status, error, folder, hash, wall, peak}) >= head.size() || hash > wall) return rows;
   while (std::getline(in, line)) {
     const std::vector<std::string> cells = split_csv_line(line);
@@ -143,22 +129,10 @@ std::map<std::string, std::pair<std::string, RunRecord>> recorded_rows(const fs:
 }
 
 std::string SweepTables::sweep_csv() const {
-  const std::vector<std::string> keys = result_keys(*this, false);
-  std::ostringstream out;
-  out << "phase";
-  for (const std::string& k : axis_keys) out << "," << csv_text(k);
-  out << ",seed,status,error,folder,config_hash";
-  for (const std::string& k : keys) out << "," << csv_text(k);
-  out << ",wall_s,peak_memory_kb\n";
-  for (size_t i = 0; i < runs.size(); ++i) {
-    const RunSpec& s = runs[i];
-    const RunRecord& r = records[i];
-    out << to_string(s.phase) << cell_columns(*this, s.cell) << "," << s.seed << "," << to_string(r.status) << "," << csv_text(r.error) << ","
-        << csv_text(s.folder) << "," << s.config_hash;
-    for (const std::string& k : keys) out << "," << (r.results.contains(k) ? cell_text(r.results[k]) : "");
-    out << "," << csv_number(r.wall_s) << "," << csv_number(r.peak_memory_kb) << "\n";
-  }
-  return out.str();
+  const Table<SweepCsvRow> table = sweep_csv_table(axis_keys, result_keys(*this, false));
+  std::string out = table.header();
+  for (size_t i = 0; i < runs.size(); ++i) out += table.row({runs[i], records[i], request->cells[runs[i].cell]});
+  return out;
 }
 
 int unsuccessful_runs(const SweepTables& t) {
@@ -179,31 +153,22 @@ std::vector<double> cell_values(const SweepTables& t, Phase phase, size_t cell, 
 
 std::string SweepTables::summary_csv() const {
   const std::vector<std::string> keys = result_keys(*this, true);
-  std::ostringstream out;
-  out << "phase";
-  for (const std::string& k : axis_keys) out << "," << csv_text(k);
-  out << ",runs,ok,failed";
-  for (const std::string& k : keys) out << "," << csv_text(k + "_mean") << "," << csv_text(k + "_low") << "," << csv_text(k + "_high");
-  out << "\n";
+  const Table<SummaryRow> table = summary_table(axis_keys, keys);
+  std::string out = table.header();
   for (const Phase phase : {Phase::screen, Phase::confirm})
     for (size_t c = 0; c < request->cells.size(); ++c) {
-      int planned = 0, ok = 0, failed = 0;
+      SummaryRow row{phase, request->cells[c], 0, 0, 0, {}};
       for (size_t i = 0; i < runs.size(); ++i)
         if (runs[i].phase == phase && runs[i].cell == c) {
-          ++planned;
-          ok += records[i].status == RunStatus::ok;
-          failed += did_not_finish(records[i].status);
+          ++row.runs;
+          row.ok += records[i].status == RunStatus::ok;
+          row.failed += did_not_finish(records[i].status);
         }
-      if (planned == 0) continue;
-      out << to_string(phase) << cell_columns(*this, c) << "," << planned << "," << ok << "," << failed;
-      for (const std::string& k : keys) {
-        const theory::Estimate e = theory::estimate_of(cell_values(*this, phase, c, k));
-        if (e.seeds == 0) out << ",,,";
-        else out << "," << fmt(e.mean) << "," << (e.seeds > 1 ? fmt(e.low) : "") << "," << (e.seeds > 1 ? fmt(e.high) : "");
-      }
-      out << "\n";
+      if (row.runs == 0) continue;
+      for (const std::string& k : keys) row.estimates.push_back(theory::estimate_of(cell_values(*this, phase, c, k)));
+      out += table.row(row);
     }
-  return out.str();
+  return out;
 }
 
 }  // namespace apibrm::experiments

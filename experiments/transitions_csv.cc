@@ -7,23 +7,31 @@
 
 #include "core/error.h"
 #include "core/limits.h"
+#include "core/rl/result_columns.h"
 #include "core/text.h"
 
 namespace apibrm::experiments {
 
-namespace {
-std::string exact(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+Table<Transition> transitions_table(const std::vector<std::string>& state_names) {
+  using T = Transition;
+  const ResultDocs& d = result_docs();
+  return {"transitions.csv",
+          "Offline runs: the data set, one row per transition, numbers with 17 significant digits; "
+          "`--set sampling.transitions=PATH` learns from such a file instead of collecting, and reproduces the run that wrote it.",
+          concat_columns<T>({state_columns<T>(state_names, "", "a state variable of s_t", [](const T& t) -> const State& { return t.state; }),
+                             {bound<T>(d.action, [](const T& t) { return static_cast<long>(t.action); }),
+                              bound<T>(d.reward, [](const T& t) { return t.reward; })},
+                             state_columns<T>(state_names, "next_", "a state variable of s_{t+1}",
+                                              [](const T& t) -> const State& { return t.next_state; }),
+                             {bound<T>(d.terminal, [](const T& t) { return t.terminal ? 1L : 0L; })}}),
+          NumberText::g17};
 }
 
+namespace {
 std::string header(const Domain& domain) {
-  std::string h;
-  for (const auto& n : domain.state_names()) h += n + ",";
-  h += "action,reward";
-  for (const auto& n : domain.state_names()) h += ",next_" + n;
-  return h + ",terminal";
+  std::string h = transitions_table(domain.state_names()).header();
+  h.pop_back();  // the newline
+  return h;
 }
 
 double cell(const std::string& text, const std::string& where) {
@@ -56,15 +64,10 @@ Transition parse_row(const std::vector<std::string>& cells, const Domain& domain
 }  // namespace
 
 std::string transitions_csv(const Domain& domain, const Dataset& data) {
-  std::ostringstream out;
-  out << header(domain) << "\n";
-  for (const Transition& t : data) {
-    for (Index i = 0; i < t.state.size(); ++i) out << exact(t.state(i)) << ",";
-    out << t.action << "," << exact(t.reward);
-    for (Index i = 0; i < t.next_state.size(); ++i) out << "," << exact(t.next_state(i));
-    out << "," << (t.terminal ? 1 : 0) << "\n";
-  }
-  return out.str();
+  const Table<Transition> table = transitions_table(domain.state_names());
+  std::string out = table.header();
+  for (const Transition& t : data) out += table.row(t);
+  return out;
 }
 
 Dataset read_transitions_csv(const std::string& path, const Domain& domain) {

@@ -8,9 +8,12 @@
 
 #include "core/mdp/domain.h"
 #include "core/mdp/transition.h"
+#include "core/table.h"
 
 namespace apibrm::experiments {
 
+// The table of a domain with these state names (REFERENCE: kStateNames).
+Table<Transition> transitions_table(const std::vector<std::string>& state_names);
 std::string transitions_csv(const Domain& domain, const Dataset& data);
 
 // InputError naming the file and line: a header that is not the domain's, a cell that is not a

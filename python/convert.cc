@@ -192,4 +192,11 @@ ThreadScope::ThreadScope(Threads threads) : previous_(threads_setting()) {
 
 ThreadScope::~ThreadScope() { set_threads(previous_); }
 
+py::object cell_object(const Cell& c) {
+  if (std::holds_alternative<long>(c)) return py::int_(std::get<long>(c));
+  if (std::holds_alternative<double>(c)) return py::float_(std::get<double>(c));
+  if (std::holds_alternative<std::string>(c)) return py::str(std::get<std::string>(c));
+  return py::none();
+}
+
 }  // namespace apibrm::python

@@ -16,6 +16,7 @@
 #include "core/domains/params.h"
 #include "core/mdp/domain.h"
 #include "core/mdp/transition.h"
+#include "core/table.h"
 #include "core/types.h"
 
 namespace apibrm::python {
@@ -74,5 +75,14 @@ class ThreadScope {
  private:
   int previous_;
 };
+
+// One row of a result as a dict keyed by its columns' names (core/table.h): an empty cell is None.
+py::object cell_object(const Cell& c);
+template <class Row>
+py::dict dict_of(const std::vector<Column<Row>>& columns, const Row& row) {
+  py::dict d;
+  for (const auto& c : columns) d[py::str(c.name)] = cell_object(c.get(row));
+  return d;
+}
 
 }  // namespace apibrm::python

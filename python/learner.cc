@@ -12,10 +12,13 @@
 #include "core/rl/api_brm.h"
 #include "core/rl/evaluation.h"
 #include "core/rl/policy.h"
+#include "core/rl/result_columns.h"
 #include "core/rl/sampling.h"
+#include "core/svr/info_columns.h"
 #include "experiments/model_file.h"
 #include "experiments/run_experiment.h"
 #include "experiments/run_folder.h"
+#include "experiments/run_results.h"
 #include "experiments/saved_q.h"
 #include "python/bindings.h"
 #include "python/convert.h"
@@ -24,21 +27,13 @@ namespace apibrm::python {
 
 namespace {
 
+// iterations.csv's learner columns (core/rl/result_columns.h, core/svr/info_columns.h).
 py::dict iteration_dict(const PolicyIterationRecord& r) {
-  py::dict d;
-  d["iteration"] = r.iteration;
-  d["transitions"] = r.transitions;
-  d["samples"] = r.samples;
-  d["points"] = r.points;
-  d["n_support"] = r.svr.n_support();
-  d["n_margin"] = r.svr.n_margin;
-  d["n_error"] = r.svr.n_error;
-  d["objective"] = r.svr.objective;
-  d["kkt_violation"] = r.svr.kkt_violation;
-  d["dual_gap"] = r.svr.dual_gap;
-  d["solver_iterations"] = r.svr.iterations;
-  d["status"] = svr::to_string(r.svr.status);
-  return d;
+  const RecordColumns& k = record_columns();
+  const auto info = [](const PolicyIterationRecord& x) -> const svr::Info& { return x.svr; };
+  std::vector<Column<PolicyIterationRecord>> columns{k.iteration, k.transitions, k.samples, k.points, k.rank};
+  for (const auto& c : svr::info_columns().all()) columns.push_back(via<PolicyIterationRecord>(c, info));
+  return dict_of(columns, r);
 }
 
 QHat fit_offline(const py::object& transitions, const py::object& config, const py::object& seed, Threads threads) {
@@ -142,27 +137,20 @@ py::dict evaluate(const QHat& q, const py::object& seed, const py::dict& evaluat
     const py::gil_scoped_release release;
     ev = evaluate_policy(q.domain(), GreedyPolicy(q.q, q.domain().num_actions()), cs.eval, {static_cast<std::uint64_t>(s), q.evaluation_point});
   }
+  // The manifest's evaluation fields, and evaluation.csv's columns as arrays (states: the n × d matrix).
   py::dict d;
-  d["score"] = ev.score;
-  d["balancing_steps"] = ev.mean_steps;
-  d["survived_fraction"] = ev.survived_fraction;
-  d["goal_fraction"] = ev.goal_fraction;
-  d["evaluation_states"] = cs.eval.initial_states.size();
+  const EvaluationColumns& e = evaluation_columns();
+  for (const auto* c : {&e.score, &e.balancing_steps, &e.survived_fraction, &e.goal_fraction}) d[py::str(c->name)] = cell_object(c->get(ev));
+  d[py::str(experiments::result_fields().evaluation_states.name)] = cs.eval.initial_states.size();
   Matrix states(static_cast<Index>(ev.per_state.size()), q.domain().state_dim());
-  std::vector<double> ret, steps, survived, goal;
-  for (size_t i = 0; i < ev.per_state.size(); ++i) {
-    states.row(static_cast<Index>(i)) = ev.per_state[i].state.transpose();
-    ret.push_back(ev.per_state[i].mean_return);
-    steps.push_back(ev.per_state[i].mean_steps);
-    survived.push_back(ev.per_state[i].survived_fraction);
-    goal.push_back(ev.per_state[i].goal_fraction);
-  }
+  for (size_t i = 0; i < ev.per_state.size(); ++i) states.row(static_cast<Index>(i)) = ev.per_state[i].state.transpose();
   py::dict per;  // evaluation.csv's rows
   per["states"] = states;
-  per["mean_return"] = py::array(py::cast(ret));
-  per["mean_steps"] = py::array(py::cast(steps));
-  per["survived_fraction"] = py::array(py::cast(survived));
-  per["goal_fraction"] = py::array(py::cast(goal));
+  for (const auto* c : {&e.mean_return, &e.mean_steps, &e.state_survived_fraction, &e.state_goal_fraction}) {
+    std::vector<double> column;
+    for (const InitialStateResult& r : ev.per_state) column.push_back(std::get<double>(c->get(r)));
+    per[py::str(c->name)] = py::array(py::cast(column));
+  }
   d["per_state"] = per;
   return d;
 }

@@ -12,6 +12,7 @@
 #include "core/kernels/feature_kernel.h"
 #include "core/kernels/kernel_matrix.h"
 #include "core/kernels/sample_stores.h"
+#include "core/svr/info_columns.h"
 #include "core/svr/incremental.h"
 #include "core/svr/primal_newton.h"
 #include "core/svr/smo.h"
@@ -22,19 +23,7 @@ namespace apibrm::python {
 
 namespace {
 
-py::dict info_dict(const svr::Info& i) {
-  py::dict d;
-  d["status"] = svr::to_string(i.status);
-  d["iterations"] = i.iterations;
-  d["objective"] = i.objective;
-  d["dual_gap"] = i.dual_gap;
-  d["kkt_violation"] = i.kkt_violation;
-  d["n_margin"] = i.n_margin;
-  d["n_error"] = i.n_error;
-  d["n_remaining"] = i.n_remaining;
-  d["n_support"] = i.n_support();
-  return d;
-}
+py::dict info_dict(const svr::Info& i) { return dict_of(svr::info_columns().all(), i); }
 
 py::array sets_array(const std::vector<svr::SvSet>& sets) {
   py::array_t<int> out(static_cast<py::ssize_t>(sets.size()));

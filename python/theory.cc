@@ -17,7 +17,10 @@
 #include "theory_checks/bellman_residual.h"
 #include "theory_checks/capacity.h"
 #include "theory_checks/capacity_grams.h"
+#include "theory_checks/capacity_tables.h"
 #include "theory_checks/mixing.h"
+#include "theory_checks/mixing_tables.h"
+#include "theory_checks/rate_tables.h"
 #include "theory_checks/slopes.h"
 
 namespace apibrm::python {
@@ -32,23 +35,19 @@ py::dict mixing(const py::object& path, const theory::MixingOptions& o, Threads 
     const py::gil_scoped_release release;
     e = theory::estimate_mixing(p.view(), o);
   }
+  // mixing.csv's columns as arrays, then mixing_fit.csv's fields (theory_checks/mixing_tables.h).
   py::dict d;
-  d["lag"] = e.lags;
-  d["beta_hat"] = e.beta;
-  d["ci_low"] = e.ci_low;
-  d["ci_high"] = e.ci_high;
-  const double nan = std::nan("");
-  d["beta0"] = e.fit.lags_used ? e.fit.beta0 : nan;
-  d["beta1"] = e.fit.lags_used ? e.fit.beta1 : nan;
-  d["beta1_ci_low"] = e.beta1_low;
-  d["beta1_ci_high"] = e.beta1_high;
-  d["lags_used"] = e.fit.lags_used;
-  d["noise_floor"] = e.noise_floor;
-  d["estimator"] = e.finite ? "plugin" : "histogram";
-  d["bins"] = e.bins;
-  d["memory"] = o.memory;
-  d["n"] = p.rows();
-  d["interval"] = theory::to_string(e.interval);
+  for (const auto& c : theory::mixing_lags_table().columns()) {
+    std::vector<double> column;
+    for (size_t l = 0; l < e.lags.size(); ++l) {
+      const Cell v = c.get({e, l});
+      column.push_back(std::holds_alternative<long>(v) ? static_cast<double>(std::get<long>(v)) : std::get<double>(v));
+    }
+    d[py::str(c.name)] = py::array(py::cast(column));
+  }
+  d[py::str(theory::mixing_lags_table().columns().front().name)] = e.lags;
+  const theory::MixingFitRow fit{e, o.memory, p.rows()};
+  for (const auto& c : theory::mixing_fit_table().columns()) d[py::str(c.name)] = cell_object(c.get(fit));
   return d;
 }
 
@@ -110,13 +109,10 @@ py::dict capacity(const py::object& gram, int replicates, std::uint64_t seed, do
     const py::gil_scoped_release release;
     e = theory::estimate_capacity(G.rows(), [&G](const std::vector<Index>& idx) { return G(idx, idx).eval(); }, replicates, seed, level);
   }
-  py::dict d;
-  d["b"] = e.fit.b;
-  d["alpha"] = e.fit.alpha;
-  d["alpha_ci_low"] = e.alpha_low;
-  d["alpha_ci_high"] = e.alpha_high;
-  d["window_first"] = e.fit.first;
-  d["window_last"] = e.fit.last;
+  // capacity_fit.csv's fit columns (theory_checks/capacity_tables.h; after kernel and size), the spectrum.
+  const std::string kernel;
+  const auto& columns = theory::capacity_fit_table().columns();
+  py::dict d = dict_of<theory::CapacityFitRow>({columns.begin() + 2, columns.end()}, {kernel, G.rows(), &e});
   d["spectrum"] = e.spectrum;
   return d;
 }
@@ -140,10 +136,10 @@ py::dict rate_fit(const py::object& n, const py::object& err, double n0, long bo
   Rng rng(seed);
   const auto s = theory::bootstrap_slope(sizes, per_n, n0, bootstrap, rng,
                                          interval == "studentised" ? theory::SlopeInterval::studentised : theory::SlopeInterval::percentile);
-  py::dict d;
-  d["slope"] = s[0];
-  d["ci_low"] = s[1];
-  d["ci_high"] = s[2];
+  // rate_fit.csv's slope and interval (theory_checks/rate_tables.h), and the sizes fitted.
+  const theory::RateFitColumns& c = theory::rate_fit_columns();
+  const theory::RateFitRow row{"", "", s, n0, std::nan("")};
+  py::dict d = dict_of<theory::RateFitRow>({c.slope, c.ci_low, c.ci_high}, row);
   d["sizes"] = sizes;
   return d;
 }

@@ -8,6 +8,7 @@
 #include "python/bindings.h"
 #include "python/convert.h"
 #include "theory_checks/concentrability_histogram.h"
+#include "theory_checks/concentrability_table.h"
 
 namespace apibrm::python {
 
@@ -75,27 +76,16 @@ py::dict concentrability(const py::object& mu, const py::object& nu_obj, const C
       ci[static_cast<size_t>(i)] = theory::histogram_concentrability_interval(m, nu, c, a.nu_block, a.bootstrap, a.seed * 1000003ULL + static_cast<std::uint64_t>(i));
     });
   }
-  std::vector<long> ms, bins, ncells;
-  std::vector<double> c_hat, lo, hi, uncovered, mass;
-  for (size_t i = 0; i < h.size(); ++i) {
-    ms.push_back(static_cast<long>(i) / nb);
-    bins.push_back(a.bins[i % a.bins.size()]);
-    ncells.push_back(h[i].cells);
-    c_hat.push_back(h[i].c);
-    lo.push_back(ci[i][0]);
-    hi.push_back(ci[i][1]);
-    uncovered.push_back(h[i].uncovered_mass);
-    mass.push_back(mus[i / a.bins.size()].mass);
-  }
+  // concentrability.csv's columns (theory_checks/concentrability_table.h), one array each.
   py::dict d;
-  d["m"] = py::array(py::cast(ms));
-  d["bins"] = py::array(py::cast(bins));
-  d["cells"] = py::array(py::cast(ncells));
-  d["c_hat"] = py::array(py::cast(c_hat));
-  d["c_low"] = py::array(py::cast(lo));
-  d["c_high"] = py::array(py::cast(hi));
-  d["uncovered_mass"] = py::array(py::cast(uncovered));
-  d["mass"] = py::array(py::cast(mass));
+  for (const auto& c : theory::concentrability_table().columns()) {
+    py::list column;
+    for (size_t i = 0; i < h.size(); ++i) {
+      const theory::ConcentrabilityRow row{static_cast<long>(i) / nb, a.bins[i % a.bins.size()], h[i], ci[i], mus[i / a.bins.size()].mass};
+      column.append(cell_object(c.get(row)));
+    }
+    d[py::str(c.name)] = py::array(column);
+  }
   return d;
 }
 
@@ -111,8 +101,8 @@ void bind_theory_samples(py::module_& m) {
       py::arg("seed") = 1, py::arg("threads") = py::none(),
       "c_hat = ||d mu/d nu||_2,nu by histogram ratios on cells of `bins` equal intervals per feature coordinate (Definition 4.2, "
       "eq. 4.14; a lower bound), for one sample mu or a list mu_0..mu_M, with the basic bootstrap interval (nu resampled in "
-      "blocks of nu_block consecutive points: its episodes). Returns concentrability.csv's columns: m, bins, cells, c_hat, "
-      "c_low, c_high, uncovered_mass, mass.");
+      "blocks of nu_block consecutive points: its episodes). Returns concentrability.csv's columns as arrays (docs/REFERENCE.md, "
+      "\"Output files\").");
   m.def(
       "propagate_distribution",
       [](const Domain& d, const py::object& policy, int m_max, long trajectories, std::uint64_t seed) {

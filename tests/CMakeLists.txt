@@ -21,7 +21,7 @@ function(apibrm_test name source label library)
 endfunction()
 
 # core/
-foreach(t text_test names_test parallel_test mdp/tabular_mdp_test domains/chain_walk_test domains/continuous_domains_test domains/domain_spec_test
+foreach(t text_test table_test names_test parallel_test mdp/tabular_mdp_test domains/chain_walk_test domains/continuous_domains_test domains/domain_spec_test
           kernels/state_action_rbf_test kernels/fast_exp_test kernels/point_set_test kernels/bellman_kernel_test kernels/sample_stores_test kernels/nystrom_basis_test
           svr/problem_test svr/kkt_test svr/smo_test svr/libsvm_format_test svr/incremental_test svr/decomposition_test svr/primal_newton_test svr/eps_delta_loss_test
           svr/low_rank_primal_test svr/low_rank_svr_test
@@ -154,6 +154,9 @@ set_tests_properties(function_length_gate PROPERTIES LABELS unit)
 # docs/REFERENCE.md and README against the command, key and domain tables; the docs stand alone.
 add_test(NAME reference_docs COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/reference_test.py --bin $<TARGET_FILE:apibrm>
          --src ${PROJECT_SOURCE_DIR})
+# Every output column named once: in its table (core/table.h), nowhere else in the code.
+add_test(NAME columns COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/columns_test.py --bin $<TARGET_FILE:apibrm>
+         --src ${PROJECT_SOURCE_DIR})
 add_test(NAME docs_stand_alone COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/docs_test.py --src ${PROJECT_SOURCE_DIR})
 # docs/RESULTS.md's readings tables are the recorded readings matrix (regenerate: readings_tables.py --update).
 add_test(NAME results_tables COMMAND python3 ${PROJECT_SOURCE_DIR}/experiments/scripts/readings_tables.py
@@ -173,7 +176,7 @@ add_test(NAME coverage_tables_detail COMMAND python3 ${PROJECT_SOURCE_DIR}/exper
          ${PROJECT_SOURCE_DIR}/docs/results/coverage/coverage_seed2.csv --detail --check ${PROJECT_SOURCE_DIR}/docs/REFERENCE.md)
 add_test(NAME coverage_tables_1000 COMMAND python3 ${PROJECT_SOURCE_DIR}/experiments/scripts/coverage_table.py
          ${PROJECT_SOURCE_DIR}/docs/results/coverage/coverage_seed3_reps1000.csv --detail --check ${PROJECT_SOURCE_DIR}/docs/REFERENCE.md)
-set_tests_properties(reference_docs docs_stand_alone results_tables sweep_tables sweep_tables_cases solver_tables low_rank_agreement_tables
+set_tests_properties(reference_docs columns docs_stand_alone results_tables sweep_tables sweep_tables_cases solver_tables low_rank_agreement_tables
                      coverage_tables coverage_tables_detail coverage_tables_1000 PROPERTIES LABELS unit)
 
 # apibrm figures --quick: every figure drawn, valid, traced to its runs (tests/paper_figures_test.py);

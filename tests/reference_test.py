@@ -2,7 +2,8 @@
 """The documentation against the code's tables.
 
 1. docs/REFERENCE.md holds `apibrm help --markdown` (commands with every flag and default, config
-   keys, domains) unchanged between its GENERATED markers (--update rewrites that block).
+   keys, domains) and `apibrm help --markdown-outputs` (every output table's columns) unchanged
+   between their GENERATED markers (--update rewrites those blocks).
 2. README's command table lists exactly the commands of `apibrm --help`, and its check commands
    are those of `apibrm help check`.
 3. `apibrm check rate --help` lists exactly the flags of the check-rate table of REFERENCE.md, and
@@ -63,18 +64,23 @@ def main():
     ref_path = os.path.join(a.src, "docs", "REFERENCE.md")
     reference = open(ref_path, encoding="utf-8").read()
     readme = open(os.path.join(a.src, "README.md"), encoding="utf-8").read()
-    generated = run(a.bin, "help", "--markdown")
-    i, j = reference.index(BEGIN), reference.index(END)
-    head = reference[:reference.index("\n", i) + 1]
-    block = "\n" + generated
     failures = []
+    # Each block between '<!-- BEGIN GENERATED: apibrm help ARGS (...) -->' and the next
+    # '<!-- END GENERATED -->' is `apibrm help ARGS`, unchanged.
+    blocks = list(re.finditer(r"^" + re.escape(BEGIN) + r": apibrm help (\S+)[^\n]*\n", reference, re.M))
+    if not blocks:
+        failures.append("docs/REFERENCE.md: no generated block")
+    for m in reversed(blocks):
+        j = reference.index(END, m.end())
+        block = "\n" + run(a.bin, "help", m.group(1))
+        if a.update:
+            reference = reference[:m.end()] + block + reference[j:]
+        elif reference[m.end():j] != block:
+            failures.append(f"docs/REFERENCE.md: the generated block differs from `apibrm help {m.group(1)}` (run with --update)")
     if a.update:
-        reference = head + block + reference[j:]
         with open(ref_path, "w", encoding="utf-8") as f:
             f.write(reference)
-        print("reference_test: docs/REFERENCE.md regenerated")
-    elif reference[len(head):j] != block:
-        failures.append("docs/REFERENCE.md: the generated block differs from `apibrm help --markdown` (run with --update)")
+        print(f"reference_test: docs/REFERENCE.md regenerated ({len(blocks)} blocks)")
     commands = help_commands(run(a.bin, "--help"))
     if sorted(readme_commands(readme)) != sorted(commands):
         failures.append(f"README's command table {sorted(readme_commands(readme))} != apibrm --help {sorted(commands)}")

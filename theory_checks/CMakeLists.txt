@@ -3,8 +3,11 @@ add_library(apibrm_theory
   bellman_residual.cc
   mixing.cc
   mixing_calibration.cc
+  mixing_tables.cc
   statistics.cc
+  check_columns.cc
   coverage.cc
+  coverage_table.cc
   coverage_mixing.cc
   coverage_residual.cc
   coverage_concentrability.cc
@@ -12,16 +15,20 @@ add_library(apibrm_theory
   coverage_rate.cc
   concentrability.cc
   concentrability_histogram.cc
+  concentrability_table.cc
   capacity.cc
   capacity_grams.cc
+  capacity_tables.cc
   bounds.cc
+  bound_table.cc
   grid_value_iteration.cc
   lqr.cc
   reference_controllers.cc
   interpolant.cc
   slopes.cc
   finite_run.cc
-  rate_sweep.cc)
+  rate_sweep.cc
+  rate_tables.cc)
 add_library(apibrm::theory ALIAS apibrm_theory)
 set_target_properties(apibrm_theory PROPERTIES EXPORT_NAME theory OUTPUT_NAME apibrm_theory)
 target_link_libraries(apibrm_theory PUBLIC apibrm::config PRIVATE apibrm_warnings)

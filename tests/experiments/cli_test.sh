@@ -262,7 +262,7 @@ bad "check concentrability: bins 0" "--bins" check concentrability --bins 0,4 --
 (cd "$src" && "$bin" check claims --out "$work/claims1") > claims.txt 2> err.txt; rc=$?
 check "check claims exits 0" '[ $rc -eq 0 ] && [ ! -s err.txt ]'
 check "check claims: 24 claims with a verdict each" '[ $(wc -l < claims1/claims.csv) -eq 25 ] && [ $(grep -cE "^  \[(holds|fails|not checkable|undecided|holds for \|S\| only)\] " claims.txt) -eq 24 ]'
-check "check claims: claims_by_reading.csv has a row per Chapter 5 claim and reading" '[ $(wc -l < claims1/claims_by_reading.csv) -gt 10 ] && grep -q "^\"§5.6 balancing\".*,reference," claims1/claims_by_reading.csv'
+check "check claims: claims_by_reading.csv has a row per Chapter 5 claim and reading" '[ $(wc -l < claims1/claims_by_reading.csv) -gt 10 ] && grep -q "^§5.6 balancing,.*,reference,," claims1/claims_by_reading.csv'
 check "check claims: docs/CLAIMS.md is up to date (regenerate: apibrm check claims, copy claims.md)" 'cmp -s claims1/claims.md "$src/docs/CLAIMS.md"'
 "$bin" check claims --recorded nowhere --out claims2 > claims2.txt 2> err.txt
 check "check claims without recorded studies: Chapter 5 not checkable" '[ $(grep -c "^  \[not checkable\] §[56]" claims2.txt) -eq 15 ]'

@@ -38,7 +38,7 @@ def test_svr_fit_gives_apibrm_svr_s_model(apibrm, cli, tmp_path, kernel, flag):
     assert m.rho == rho
     assert list(m.beta[m.beta != 0]) == coef
     assert f"nSV = {int((m.beta != 0).sum())}," in out
-    assert f"#iter = {m.info['iterations']}" in out
+    assert f"#iter = {m.info['solver_iterations']}" in out
     assert m.info["status"] == "converged"
     assert m.predict(arg[:5]).shape == (5,)
 

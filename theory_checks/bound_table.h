@@ -1,0 +1,22 @@
+// bound.csv (`apibrm check bound`), described once (core/table.h): Theorem 4.3's bound in its FMS
+// 2010 form and in the thesis' form against the measured loss, one row per K; the manifest's result
+// rows are its rows.
+#pragma once
+
+#include "core/table.h"
+#include "theory_checks/bounds.h"
+
+namespace apibrm::theory {
+
+struct BoundRow {
+  const BoundCheck& check;
+  double lead = 0.0;  // 2γ/(1 − γ)², the factor of both forms' terms
+};
+const Table<BoundRow>& bound_table();
+// The holds_* columns' docs; the manifest's holds_fms, holds_thesis: for every K.
+struct BoundDocs {
+  ColumnDoc holds_fms, holds_thesis;
+};
+const BoundDocs& bound_docs();
+
+}  // namespace apibrm::theory

@@ -1,0 +1,16 @@
+#include "theory_checks/check_columns.h"
+
+namespace apibrm::theory {
+
+const CheckDocs& check_docs() {
+  static const CheckDocs d{
+      {"n", "", "the sample size (a path's steps, a data set's transitions or a case's draws)"},
+      {"quantity", "", "the quantity the row measures"},
+      {"ci_low", "", "the row's interval: lower end (empty when none was computed)"},
+      {"ci_high", "", "its upper end"},
+      {"bins", "", "histogram estimators: equal-width bins per coordinate"},
+  };
+  return d;
+}
+
+}  // namespace apibrm::theory

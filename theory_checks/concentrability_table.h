@@ -1,0 +1,21 @@
+// concentrability.csv (`apibrm check concentrability`, Python's concentrability), described once
+// (core/table.h): one row per step m and partition; the manifest's result rows are its rows.
+#pragma once
+
+#include <array>
+
+#include "core/table.h"
+#include "theory_checks/concentrability_histogram.h"
+
+namespace apibrm::theory {
+
+struct ConcentrabilityRow {
+  long m = 0;
+  int bins = 0;
+  const HistogramConcentrability& h;
+  std::array<double, 2> ci;  // the bootstrap interval (NaN without)
+  double mass = 0.0;         // μ_m's mass (the trajectories still running)
+};
+const Table<ConcentrabilityRow>& concentrability_table();
+
+}  // namespace apibrm::theory

@@ -1,0 +1,17 @@
+// `apibrm check coverage`'s coverage.csv, described once (core/table.h); the manifest's results are
+// its rows.
+#pragma once
+
+#include "core/table.h"
+#include "theory_checks/coverage.h"
+
+namespace apibrm::theory {
+
+struct CoverageColumns {
+  Column<CoverageRow> estimator, case_name, parameter, n, nominal, reps, truth, coverage, wilson_low, wilson_high, mean_width, mean_bias,
+      failed;
+};
+const CoverageColumns& coverage_columns();
+const Table<CoverageRow>& coverage_table();
+
+}  // namespace apibrm::theory

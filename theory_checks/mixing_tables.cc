@@ -1,0 +1,81 @@
+#include "theory_checks/mixing_tables.h"
+
+#include "theory_checks/check_columns.h"
+
+namespace apibrm::theory {
+
+namespace {
+struct MixingDocs {
+  ColumnDoc lag, beta_hat, ci_low, ci_high, estimator, n;  // ci_low, ci_high, n: check_docs()
+};
+const MixingDocs& docs() {
+  static const MixingDocs d{
+      {"lag", "steps", "the lag a"},
+      {"beta_hat", "", "β̂(a): the estimated β-mixing coefficient at lag a"},
+      check_docs().ci_low,
+      check_docs().ci_high,
+      {"estimator", "", "plug_in (on the path's own values, a finite state space) or histogram (real-valued states)"},
+      check_docs().n,
+  };
+  return d;
+}
+Cell at(const Vector& v, Index i) { return Cell{v(i)}; }
+}  // namespace
+
+const char* estimator_name(const MixingEstimate& e) { return e.finite ? "plug_in" : "histogram"; }
+
+const Table<MixingLagRow>& mixing_lags_table() {
+  using R = MixingLagRow;
+  const MixingDocs& d = docs();
+  const auto i = [](const R& r) { return static_cast<Index>(r.lag_index); };
+  static const Table<R> t{"mixing.csv",
+                          "apibrm check mixing: β̂ at each lag, with the interval of mixing_fit.csv's `interval` kind.",
+                          {bound<R>(d.lag, [](const R& r) { return static_cast<long>(r.estimate.lags[r.lag_index]); }),
+                           {d.beta_hat.name, d.beta_hat.unit, d.beta_hat.meaning, [i](const R& r) { return at(r.estimate.beta, i(r)); }},
+                           {d.ci_low.name, d.ci_low.unit, d.ci_low.meaning, [i](const R& r) { return at(r.estimate.ci_low, i(r)); }},
+                           {d.ci_high.name, d.ci_high.unit, d.ci_high.meaning, [i](const R& r) { return at(r.estimate.ci_high, i(r)); }}}};
+  return t;
+}
+
+const Table<MixingFitRow>& mixing_fit_table() {
+  using R = MixingFitRow;
+  const MixingDocs& d = docs();
+  const auto fitted = [](const R& r) { return r.estimate.fit.lags_used > 0; };
+  static const Table<R> t{
+      "mixing_fit.csv",
+      "apibrm check mixing: the fit β(a) ≤ β̄₀ exp(−β̄₁ a) over the lags above twice the noise floor (one row; the "
+      "manifest's results are these fields).",
+      {{"beta0", "", "β̄₀ (empty when no lag is above the floor)", [fitted](const R& r) { return fitted(r) ? Cell{r.estimate.fit.beta0} : Cell{}; }},
+       {"beta1", "", "β̄₁, the exponential rate (empty when no lag is above the floor)",
+        [fitted](const R& r) { return fitted(r) ? Cell{r.estimate.fit.beta1} : Cell{}; }},
+       {"beta1_ci_low", "", "the bootstrap interval of β̄₁: lower end", [](const R& r) { return Cell{r.estimate.beta1_low}; }},
+       {"beta1_ci_high", "", "its upper end", [](const R& r) { return Cell{r.estimate.beta1_high}; }},
+       {"lags_used", "", "the lags above twice the noise floor (0: the rate is not identifiable)",
+        [](const R& r) { return Cell{static_cast<long>(r.estimate.fit.lags_used)}; }},
+       {"noise_floor", "", "β̂ between blocks n/2 apart: the estimator's floor", [](const R& r) { return Cell{r.estimate.noise_floor}; }},
+       bound<R>(d.estimator, [](const R& r) { return std::string(estimator_name(r.estimate)); }),
+       bound<R>(check_docs().bins, [](const R& r) { return static_cast<long>(r.estimate.bins); }),
+       {"memory", "", "the block length d of the blocks compared (--memory)", [](const R& r) { return Cell{static_cast<long>(r.memory)}; }},
+       bound<R>(d.n, [](const R& r) { return static_cast<long>(r.n); }),
+       {"interval", "", "the bootstrap interval used: percentile, basic or chain", [](const R& r) { return Cell{to_string(r.estimate.interval)}; }}}};
+  return t;
+}
+
+const Table<CalibrationRow>& calibration_table() {
+  using R = CalibrationRow;
+  const MixingDocs& d = docs();
+  static const Table<R> t{
+      "calibration.csv",
+      "apibrm check mixing-calibration: one row per lag of every simulated path.",
+      {{"process", "", "the simulated process (calibration_processes)", [](const R& r) { return Cell{r.process}; }},
+       bound<R>(d.n, [](const R& r) { return r.n; }),
+       bound<R>(d.lag, [](const R& r) { return static_cast<long>(r.lag_index + 1); }),
+       {"beta_exact", "", "the exact β(a) of the process", [](const R& r) { return at(r.exact, r.lag_index); }},
+       {d.beta_hat.name, d.beta_hat.unit, d.beta_hat.meaning, [](const R& r) { return at(r.estimate.beta, r.lag_index); }},
+       {d.ci_low.name, d.ci_low.unit, d.ci_low.meaning, [](const R& r) { return r.bootstrap ? at(r.estimate.ci_low, r.lag_index) : Cell{}; }},
+       {d.ci_high.name, d.ci_high.unit, d.ci_high.meaning, [](const R& r) { return r.bootstrap ? at(r.estimate.ci_high, r.lag_index) : Cell{}; }},
+       bound<R>(d.estimator, [](const R& r) { return std::string(estimator_name(r.estimate)); })}};
+  return t;
+}
+
+}  // namespace apibrm::theory

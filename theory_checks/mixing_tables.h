@@ -1,0 +1,39 @@
+// `apibrm check mixing` and `check mixing-calibration` as tables, each described once
+// (core/table.h): mixing.csv (β̂ per lag), mixing_fit.csv (the exponential fit; the manifest's
+// results and Python's estimate_mixing dict take its cells) and calibration.csv.
+#pragma once
+
+#include <string>
+
+#include "core/table.h"
+#include "theory_checks/mixing.h"
+
+namespace apibrm::theory {
+
+// "plug_in" (on the path's own values) or "histogram": the estimator e used.
+const char* estimator_name(const MixingEstimate& e);
+
+struct MixingLagRow {
+  const MixingEstimate& estimate;
+  size_t lag_index = 0;
+};
+const Table<MixingLagRow>& mixing_lags_table();
+
+struct MixingFitRow {
+  const MixingEstimate& estimate;
+  int memory = 1;  // MixingOptions::memory
+  Index n = 0;     // the path's length
+};
+const Table<MixingFitRow>& mixing_fit_table();
+
+struct CalibrationRow {
+  const std::string& process;
+  long n = 0;
+  const MixingEstimate& estimate;
+  const Vector& exact;  // β(a), a = 1..
+  Index lag_index = 0;
+  bool bootstrap = false;  // the interval columns are empty without it
+};
+const Table<CalibrationRow>& calibration_table();
+
+}  // namespace apibrm::theory

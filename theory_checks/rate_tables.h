@@ -1,0 +1,31 @@
+// `apibrm check rate`'s tables, described once (core/table.h): rate.csv (one row per data set) and
+// rate_fit.csv (the log-log slopes against the theorems' exponents).
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "core/table.h"
+#include "theory_checks/rate_sweep.h"
+
+namespace apibrm::theory {
+
+struct RateColumns {
+  Column<RateRow> n, rep, C, residual, residual_half, loss, q_norm2, support;
+};
+const RateColumns& rate_columns();
+const Table<RateRow>& rate_table();
+
+// One slope: the Bellman residual's (Theorem 4.2) or the loss's (Theorem 4.4).
+struct RateFitRow {
+  std::string quantity, theorem;  // quantity: its rate.csv column's name
+  std::array<double, 3> fit;  // slope, its interval's ends
+  double n0 = 0.0, bound_exponent = 0.0;
+};
+struct RateFitColumns {
+  Column<RateFitRow> quantity, slope, ci_low, ci_high, n0, theorem, bound_exponent;
+};
+const RateFitColumns& rate_fit_columns();
+const Table<RateFitRow>& rate_fit_table();
+
+}  // namespace apibrm::theory
