@@ -21,7 +21,8 @@ int check_claims(const Args& args) {
   manifest["options"] = {{"recorded", recorded}};
   nlohmann::json verdicts = nlohmann::json::array();
   for (const theory::Claim& c : claims) {
-    nlohmann::json row = {{"claim", c.id}, {"statement", c.statement}, {"verdict", to_string(c.verdict)}};
+    const theory::LedgerDocs& d = theory::ledger_docs();
+    nlohmann::json row = {{d.claim.name, c.id}, {d.statement.name, c.statement}, {d.verdict.name, to_string(c.verdict)}};
     for (const theory::ReadingVerdict& r : c.by_reading) row["by_reading"][r.reading] = to_string(r.verdict);
     verdicts.push_back(row);
   }

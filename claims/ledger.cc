@@ -212,17 +212,16 @@ std::string ledger_markdown(const std::vector<Claim>& claims, const std::string&
   return md.str();
 }
 
-namespace {
-struct LedgerDocs {
-  ColumnDoc claim, statement, verdict, numbers;
-};
 const LedgerDocs& ledger_docs() {
   static const LedgerDocs d{{"claim", "", "the claim's id (a section of the thesis, or a theorem)"},
                             {"statement", "", "what the thesis states"},
                             {"verdict", "", "holds, fails, holds for |S| only, undecided, not checkable or not run"},
-                            {"numbers", "", "the measurements the verdict rests on"}};
+                            {"numbers", "", "the measurements the verdict rests on"},
+                            {"reading", "", "the reading of the readings matrix (reference: the reference controller)"}};
   return d;
 }
+
+namespace {
 
 // claims_by_reading.csv's row: a claim under one reading ("reference": the reference controller's numbers).
 struct ReadingRow {
@@ -251,7 +250,7 @@ const Table<ReadingRow>& readings_table() {
                           "reference row (the reference controller's numbers), then at the grid search's confirmed cells.",
                           {bound<R>(d.claim, [](const R& r) { return r.claim.id; }),
                            bound<R>(d.statement, [](const R& r) { return r.claim.statement; }),
-                           {"reading", "", "the reading (reference: the reference controller)", [](const R& r) { return Cell{r.reading}; }},
+                           bound<R>(d.reading, [](const R& r) { return r.reading; }),
                            {d.verdict.name, d.verdict.unit, d.verdict.meaning,
                             [](const R& r) { return r.verdict ? Cell{std::string(to_string(r.verdict->verdict))} : Cell{}; }},
                            bound<R>(d.numbers, [](const R& r) { return r.verdict ? r.verdict->numbers : r.claim.reference; })}};

@@ -82,7 +82,12 @@ void judge_exact_rows_by_reading(std::vector<Claim>& claims, const LedgerContext
 
 // claims.md (docs/CLAIMS.md), claims.csv and the summary lines of `apibrm check claims`.
 std::string ledger_markdown(const std::vector<Claim>& claims, const std::string& recorded, const std::string& version);
-// claims.csv and claims_by_reading.csv, described once (core/table.h).
+// claims.csv and claims_by_reading.csv, described once (core/table.h); their shared columns'
+// docs (check claims' manifest rows and the readings study's readings.csv use them too).
+struct LedgerDocs {
+  ColumnDoc claim, statement, verdict, numbers, reading;
+};
+const LedgerDocs& ledger_docs();
 const Table<Claim>& ledger_table();
 TableDoc ledger_readings_doc();
 std::string ledger_csv(const std::vector<Claim>& claims);

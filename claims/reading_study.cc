@@ -22,7 +22,7 @@ std::filesystem::path study_file(const std::string& recorded, const std::string&
 
 std::vector<std::string> study_readings(const std::string& recorded) {
   std::vector<std::string> out;
-  for (const auto& row : read_table(std::filesystem::path(recorded) / "readings" / "readings.csv")) out.push_back(row.at("reading"));
+  for (const auto& row : read_table(std::filesystem::path(recorded) / "readings" / "readings.csv")) out.push_back(row.at(ledger_docs().reading.name));
   return out;
 }
 
@@ -31,7 +31,7 @@ std::vector<std::pair<std::string, std::string>> study_reading_switches(const st
   for (const auto& row : read_table(std::filesystem::path(recorded) / "readings" / "readings.csv")) {
     const auto configs = row.find("configs");
     if (configs != row.end() && !configs->second.empty()) continue;  // run on some configs only
-    out.emplace_back(row.at("reading"), row.count("switches") ? row.at("switches") : "");
+    out.emplace_back(row.at(ledger_docs().reading.name), row.count("switches") ? row.at("switches") : "");
   }
   return out;
 }

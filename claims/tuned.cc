@@ -7,6 +7,7 @@
 #include "core/rl/result_columns.h"
 #include "core/text.h"
 #include "experiments/sweep_columns.h"
+#include "theory_checks/check_columns.h"
 
 namespace apibrm::theory {
 
@@ -35,10 +36,11 @@ std::optional<TunedCell> tuned_cell(const std::string& recorded, const std::stri
   const std::string folder = recorded + "/sweeps/" + setup;
   std::optional<std::string> cell;
   std::string metric;
+  const experiments::SweepDocs& d = experiments::sweep_docs();
   for (const auto& s : read_table(folder + "/selection.csv"))
-    if (field(s, "role") == "metric" && (field(s, "selection").find(',') != std::string::npos) == sparse) {
-      cell = field(s, "cell");
-      metric = field(s, "quantity");
+    if (field(s, d.role.name) == "metric" && (field(s, d.selection.name).find(',') != std::string::npos) == sparse) {
+      cell = field(s, d.cell.name);
+      metric = field(s, check_docs().quantity.name);
     }
   if (!cell) return std::nullopt;
   TunedCell t{*cell, metric, {}, {}};

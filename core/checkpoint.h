@@ -3,6 +3,11 @@
 // Values are written in the machine's byte order (a checkpoint resumes on the same kind of
 // machine); every read checks that the archive holds enough bytes and throws InputError naming the
 // archive otherwise.
+//   requires: a reader reads in the order and with the types the writer wrote; the reader's bytes
+//             outlive it (it keeps a reference).
+//   ensures:  what is read is bit for bit what was put (matrices with their shape and storage);
+//             a short archive, a length beyond the bytes left or unread bytes at finish() is an
+//             InputError naming `where`, never a read past the end.
 #pragma once
 
 #include <cstring>

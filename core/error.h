@@ -16,6 +16,9 @@
 //   std::logic_error and every other exception — a broken invariant or a misuse of the API (a
 //                 programming error): exit 1, "internal error: " and what was violated; Python
 //                 RuntimeError("internal error: ...").
+//   requires: option names in snake_case; require's field a config key.
+//   ensures:  every message is one line naming the key, option or file; require and
+//             require_option return only when ok; require_file only when path is a regular file.
 #pragma once
 
 #include <stdexcept>

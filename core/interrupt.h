@@ -3,6 +3,9 @@
 // the end of each policy period, writes its final checkpoint and throws Interrupted, and a sweep
 // stops launching, passes the signal to its runs and waits for them. Without a StopSignals the
 // signals keep their default action (the process ends at once).
+//   requires: one StopSignals at a time (a second one, nested, restores the first's handlers).
+//   ensures:  stop_requested() is 0 until SIGTERM or SIGINT arrives while a StopSignals lives, then
+//             that signal's number; the handlers only store it (async-signal-safe).
 #pragma once
 
 #include <stdexcept>

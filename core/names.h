@@ -5,6 +5,10 @@
 //   parse_name(kFormulationNames, text, "api.formulation") → the value, or
 //     ConfigError `api.formulation = "x": must be "merged_sa" or "per_transition"` (each name with its
 //     meaning in parentheses when the table gives one).
+//   requires: a table names every value of its enum once (name_of throws std::logic_error on a
+//             value it lacks: our bug).
+//   ensures:  parse_name(t, name_of(t, e), w) == e; an unknown text is a ConfigError naming `what`
+//             and listing every name, in table order.
 #pragma once
 
 #include <array>

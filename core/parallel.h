@@ -7,6 +7,10 @@
 //   threads_setting() the N of the last set_threads (0: every core)
 //   parallel_for    runs body(i) for i in [0, n), in any order, on threads() threads; an exception
 //                   thrown by a piece is rethrown (the one of the lowest index) after all have run
+//   requires: set_threads: 0 ≤ n ≤ limits::kMaxThreads (the callers check it and name the flag);
+//             body safe to run concurrently for distinct i, touching only slot i's state.
+//   ensures:  parallel_for returns after body(i) ran exactly once for every i in [0, n) (n ≤ 0:
+//             none); threads() ≥ 1.
 #pragma once
 
 #include <functional>

@@ -13,6 +13,9 @@ std::string csv_number(double v);
 // The shortest text that reads back as exactly v (std::to_chars), or empty for NaN: for tables
 // that are read back (sweep.csv), so that what is computed from them is what the runs gave.
 std::string exact_number(double v);
+// requires: nothing (any double, NaN and ±∞ included; any text).
+// ensures:  fmt(±∞) is "inf"/"-inf"; csv_number and exact_number give "" for NaN only;
+//           split_csv_line(csv_text(s)) == {s}; split never drops an empty item.
 // "a,b,,c" → {"a", "b", "", "c"}; a trailing separator gives a trailing empty item.
 std::vector<std::string> split(const std::string& text, char sep);
 // A text CSV cell (RFC 4180): quoted when it holds a comma, a quote or a line break.

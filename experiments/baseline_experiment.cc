@@ -60,8 +60,8 @@ BaselineFit fit_trees(const Config& config, const Domain& domain, const Dataset&
   fit.files["iterations.csv"] = csv.str();
   const nlohmann::json m = {{"format", "apibrm-fqi-model"}, {"format_version", kModelFormatVersion}, {result_fields().algorithm.name, "fqi_extra_trees"}, {"domain", domain.name()},
                             {"config", config.to_json()}, {result_docs().config_hash.name, config.hash()}, {result_docs().seed.name, seed}, {"evaluation_point", 0},
-                            {"trees_from", "transitions.csv"}, {"inputs", trees.inputs()}, {"trees", trees.num_trees()}, {"nodes", trees.num_nodes()},
-                            {"k", settings.trees.k}, {"n_min", settings.trees.n_min}, {"iterations", settings.iterations}};
+                            {"trees_from", "transitions.csv"}, {"inputs", trees.inputs()}, {"trees", trees.num_trees()}, {fqi_nodes_doc().name, trees.num_nodes()},
+                            {"k", settings.trees.k}, {"n_min", settings.trees.n_min}, {result_fields().iterations.name, settings.iterations}};
   fit.files["fqi_model.json"] = m.dump(1) + "\n";
   lines << "  extra trees: M = " << settings.trees.trees << ", K = " << (settings.trees.k == 0 ? domain.state_dim() + 1 : settings.trees.k)
         << ", n_min = " << settings.trees.n_min << " on (state, action); gamma = " << domain.discount() << "\n";

@@ -15,13 +15,18 @@ const Table<LspiIteration>& lspi_iterations_table() {
   return t;
 }
 
+const ColumnDoc& fqi_nodes_doc() {
+  static const ColumnDoc d{"nodes", "", "the nodes of Q_k's ensemble (fqi_model.json: of the final one)"};
+  return d;
+}
+
 const Table<FqiIteration>& fqi_iterations_table() {
   using R = FqiIteration;
   static const Table<R> t{"iterations.csv (fitted Q iteration)",
                           "Fitted Q iteration runs, one row per iteration.",
                           {bound<R>(result_docs().iteration, [](const R& r) { return static_cast<long>(r.iteration); }),
                            {"max_change", "", "max over the data of |Q_k − Q_{k−1}| at (s_t, a_t)", [](const R& r) { return Cell{r.max_change}; }},
-                           {"nodes", "", "the nodes of Q_k's ensemble", [](const R& r) { return Cell{r.nodes}; }}}};
+                           bound<R>(fqi_nodes_doc(), [](const R& r) { return r.nodes; })}};
   return t;
 }
 

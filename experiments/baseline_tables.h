@@ -13,6 +13,8 @@ namespace apibrm::experiments {
 
 const Table<LspiIteration>& lspi_iterations_table();
 const Table<FqiIteration>& fqi_iterations_table();
+// The ensemble's node count: a column of fitted Q iteration's iterations.csv and fqi_model.json's field.
+const ColumnDoc& fqi_nodes_doc();
 
 // One report of an online baseline (LSPI, Q-learning): score and balancing_steps at evaluation
 // points (finite domains: every row, exact), loss on finite domains; NaN is an empty cell.

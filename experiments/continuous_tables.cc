@@ -35,7 +35,7 @@ Table<TrialRow> trials_table(const std::vector<std::string>& state_names) {
   return {"trials.csv",
           "Continuous online runs with output.trials: every learning transition (for the bicycle all seven state "
           "variables, x_b and y_b included).",
-          concat_columns<R>({{{"step", "", "the transition's step, 1-based", [](const R& r) { return Cell{r.transition.step}; }},
+          concat_columns<R>({{bound<R>(d.step, [](const R& r) { return r.transition.step; }),
                               bound<R>(d.sim_time_s, [](const R& r) { return r.sim_time_s; }),
                               {"episode", "", "the learning trial, 0-based", [](const R& r) { return Cell{r.transition.episode}; }}},
                              state_columns<R>(state_names, "", "a state variable where the action was taken",

@@ -71,7 +71,7 @@ fs::path checkpoint_path(const fs::path& out) {
 
 void write_checkpoint(const fs::path& out, const RunCheckpoint& c) {
   ArchiveWriter a;
-  const nlohmann::json header = {{"apibrm_version", APIBRM_VERSION}, {"config", c.config}, {result_docs().config_hash.name, c.config_hash}, {"step", c.step}};
+  const nlohmann::json header = {{"apibrm_version", APIBRM_VERSION}, {"config", c.config}, {result_docs().config_hash.name, c.config_hash}, {result_docs().step.name, c.step}};
   a.put(header.dump());
   a.put(c.learner);
   a.put(c.recorder);
@@ -97,7 +97,7 @@ RunCheckpoint parse_checkpoint(const std::string& file, const std::string& where
   RunCheckpoint c;
   c.config = header["config"];
   c.config_hash = header.value(result_docs().config_hash.name, "");
-  c.step = header.value("step", 0L);
+  c.step = header.value(result_docs().step.name, 0L);
   c.learner = a.get_string();
   c.recorder = a.get_string();
   a.finish();

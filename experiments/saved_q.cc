@@ -12,6 +12,7 @@
 #include "core/rl/baselines/fitted_q.h"
 #include "core/rl/baselines/linear_basis.h"
 #include "core/rl/result_columns.h"
+#include "experiments/baseline_tables.h"
 #include "experiments/model_file.h"
 #include "experiments/run_results.h"
 #include "experiments/transitions_csv.h"
@@ -72,9 +73,10 @@ SavedQ trees(const std::string& path, const nlohmann::json& m) {
   const Dataset data = read_transitions_csv(data_path.string(), domain);
   const FqiSettings settings = fqi_settings(s.config, domain.state_dim() + 1);
   const FqiResult r = fitted_q_iteration(data, domain.num_actions(), domain.discount(), settings, static_cast<std::uint64_t>(s.seed));
-  if (r.q->trees().num_nodes() != m.value("nodes", -1L))
+  const std::string& nodes = fqi_nodes_doc().name;
+  if (r.q->trees().num_nodes() != m.value(nodes, -1L))
     throw InputError(path + ": the trees re-grown from " + data_path.string() + " have " + std::to_string(r.q->trees().num_nodes()) +
-                     " nodes, the file records " + std::to_string(m.value("nodes", -1L)) + " (other data?)");
+                     " nodes, the file records " + std::to_string(m.value(nodes, -1L)) + " (other data?)");
   s.q = r.q;
   return s;
 }

@@ -4,6 +4,7 @@
 
 #include "core/rl/result_columns.h"
 #include "experiments/run_results.h"
+#include "theory_checks/check_columns.h"
 
 namespace apibrm::experiments {
 
@@ -34,6 +35,9 @@ const SweepDocs& sweep_docs() {
       {"error", "", "a failed run's error, its stderr's last line"},
       {"folder", "", "the run's folder under the sweep's --out"},
       result_docs().config_hash,
+      {"selection", "", "the --select text"},
+      {"role", "", "metric or constraint"},
+      {"cell", "", "the chosen cell's name (empty: none eligible)"},
   };
   return d;
 }
@@ -99,10 +103,10 @@ const Table<SelectionRow>& selection_table() {
       "selection.csv",
       "apibrm sweep --select: for each selection, its metric and each constraint at the chosen cell; the confirmation "
       "columns are that choice re-run on seeds that took no part in choosing it.",
-      {{"selection", "", "the --select text", [](const R& r) { return Value{r.chosen.selection->spec}; }},
-       {"role", "", "metric or constraint", [](const R& r) { return Value{std::string(r.constraint ? "constraint" : "metric")}; }},
-       {"quantity", "", "the metric, or the constraint's text", [](const R& r) { return Value{r.quantity}; }},
-       {"cell", "", "the chosen cell's name (empty: none eligible)", [](const R& r) { return Value{r.cell}; }},
+      {bound<R>(sweep_docs().selection, [](const R& r) { return r.chosen.selection->spec; }),
+       bound<R>(sweep_docs().role, [](const R& r) { return std::string(r.constraint ? "constraint" : "metric"); }),
+       bound<R>(theory::check_docs().quantity, [](const R& r) { return r.quantity; }),
+       bound<R>(sweep_docs().cell, [](const R& r) { return r.cell; }),
        {"eligible_cells", "", "the cells whose screening runs all finished and met the constraints",
         [](const R& r) { return Value{static_cast<long>(r.chosen.eligible)}; }},
        {"screen_n", "", "the chosen cell's screening runs", [chosen](const R& r) { return chosen(r) ? Value{static_cast<long>(r.screen.size())} : Value{}; }},

@@ -19,6 +19,7 @@ inline const std::vector<std::string> kAxisKey{"<axis key>"}, kResultField{"<res
 
 struct SweepDocs {
   ColumnDoc phase, status, error, folder, config_hash;
+  ColumnDoc selection, role, cell;  // selection.csv's, which the claims ledger reads back
 };
 const SweepDocs& sweep_docs();
 

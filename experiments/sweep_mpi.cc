@@ -67,7 +67,7 @@ class MpiExecutor : public Executor {
           const std::optional<size_t> next = next_launch(left, todo, wanted);
           if (!next) break;
           const Launch& l = todo[*next].second;
-          w_.comm.send(r, task, nlohmann::json{{"argv", l.argv}, {"folder", l.folder}, {"timeout_s", l.timeout_s}}.dump());
+          w_.comm.send(r, task, nlohmann::json{{"argv", l.argv}, {sweep_docs().folder.name, l.folder}, {"timeout_s", l.timeout_s}}.dump());
           busy[static_cast<size_t>(r)] = static_cast<long>(*next);
           ++running;
         }
@@ -111,7 +111,7 @@ void serve_mpi_worker() {
     const mpi::status st = w.comm.recv(0, mpi::any_tag, text);
     if (st.tag() == stop) return;
     const nlohmann::json j = nlohmann::json::parse(text);
-    Launch l{j["argv"].get<std::vector<std::string>>(), j["folder"], j["timeout_s"]};
+    Launch l{j["argv"].get<std::vector<std::string>>(), j[sweep_docs().folder.name], j["timeout_s"]};
     const LaunchResult r = run_launch(l);
     const std::string manifest = r.status == RunStatus::ok ? read_file(std::filesystem::path(l.folder) / "manifest.json") : "";
     w.comm.send(0, result, nlohmann::json{{sweep_docs().status.name, to_string(r.status)}, {sweep_docs().error.name, r.error}, {timing_fields().wall_s.name, r.wall_s}, {"manifest", manifest}}.dump());

@@ -95,6 +95,10 @@ add_test(NAME durability_test COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/experi
 set_tests_properties(fault_test durability_test PROPERTIES LABELS unit TIMEOUT 900)
 add_test(NAME cli_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/cli_test.sh $<TARGET_FILE:apibrm> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_test PROPERTIES LABELS integration)
+# REFERENCE's limits and refused inputs, row by row: exit 2, one line naming it, nothing written.
+add_test(NAME promises_test COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/promises_test.py --bin $<TARGET_FILE:apibrm>
+         --src ${PROJECT_SOURCE_DIR})
+set_tests_properties(promises_test PROPERTIES LABELS integration)
 
 # Smoke version of the seed study (docs/RESULTS.md §1): 3 seeds, both formulations.
 add_test(NAME chain_walk_seeds_smoke
@@ -145,6 +149,9 @@ set_tests_properties(solver_study_smoke PROPERTIES LABELS smoke
 # No function in the library or the tool longer than 80 lines.
 add_test(NAME layers COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/layers_test.py --src ${PROJECT_SOURCE_DIR})
 set_tests_properties(layers PROPERTIES LABELS unit)
+# requires/ensures in every header of core/ and theory_checks/ that declares a function.
+add_test(NAME contracts COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/contracts_test.py --src ${PROJECT_SOURCE_DIR})
+set_tests_properties(contracts PROPERTIES LABELS unit)
 add_test(NAME function_length COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/function_length.py --max 80 core config theory_checks experiments claims app python
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(function_length PROPERTIES LABELS unit)
@@ -188,7 +195,7 @@ set_tests_properties(paper_figures_quick PROPERTIES LABELS smoke TIMEOUT 600)
 # The Python module (python/): pytest over tests/python, one ctest per file, each Python call
 # against the command line on the same input (APIBRM_BIN), the module from the build tree.
 if(APIBRM_HAVE_PYTHON)
-  foreach(unit domains learner solvers theory errors)
+  foreach(unit domains learner solvers theory errors reference)
     add_test(NAME python_${unit}
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${unit}.py)
     set_tests_properties(python_${unit} PROPERTIES LABELS python TIMEOUT 600

@@ -8,11 +8,10 @@ more known column names joined by commas).
 
 Not counted: names of the Python API (py::arg, .def, .def_readonly, ...), option names given to
 require/require_option, enumeration names (NameTable entries), values compared with == or !=.
-OTHER_FACT lists the places where another fact has a column's name (a domain's state variable, the
-RunStatus names). PENDING lists the places that do not take their names from a table yet; a place
-that no longer does must leave the list (the list only shrinks).
+OTHER_FACT lists, each with its reason, the places where another fact has a column's name (a
+domain's parameter, a RunStatus value, an input's key).
 
-Usage: columns_test.py --bin build/release/apibrm [--src SOURCE_DIR] [--print-pending]
+Usage: columns_test.py --bin build/release/apibrm [--src SOURCE_DIR]
 """
 import argparse
 import collections
@@ -26,7 +25,10 @@ LITERAL = re.compile(r'"((?:[^"\\\n]|\\.)*)"')
 # Literals that name something else than an output: the Python API's names, option names,
 # enumeration names, values compared.
 NOT_OUTPUT = re.compile(r'(py::arg\(|\.def(_readonly|_readwrite|_property_readonly|_static)?\(|require(_option)?\([^;"]*,\s*|'
-                        r'\{\s*\w+(::\w+)+,\s*|[!=]=\s*|extern\s*|\{"--?[a-z][a-z0-9-]*",\s*)$')
+                        r'\{\s*\w+(::\w+)+,\s*|[!=]=\s*|extern\s*|\{"--?[a-z][a-z0-9-]*",\s*|(vector_arg|integer_arg|MatrixArg \w+)\([^;"]*,\s*)$')
+# A manifest's "options" (in the statement that sets it): the command's own flags echoed under their
+# snake_case names (inputs, not outputs).
+OPTIONS_LINE = re.compile(r'\["options"\]')
 
 OTHER_FACT = {
     ("state", "core/domains/chain_walk/chain_walk.h"): "the chain walk's one state variable is named state",
@@ -50,6 +52,16 @@ OTHER_FACT = {
     ("alpha", "experiments/model_file.cc"): "model.json's expansion coefficients α_u (not the capacity exponent)",
     ("points", "experiments/model_file.cc"): "model.json's expansion points z_u (iterations.csv's points counts them)",
     ("loss", "theory_checks/bound_table.cc"): "Theorem 4.3's ‖Q* − Q^{π_K}‖_{1,ρ}, not the sup loss of the runs",
+    ("failed", "experiments/sweep.cc"): "a run status in a message",
+    ("failed", "experiments/sweep_table.cc"): "a RunStatus value read back (the column is sweep.csv's status)",
+    ("failed", "theory_checks/coverage_table.cc"): "replications without an interval (summary.csv's failed counts runs)",
+    ("estimator", "theory_checks/coverage_table.cc"): "the check whose intervals are measured (mixing_fit.csv's is the mixing estimator)",
+    ("coverage", "app/check_coverage.cc"): "the command's name, check coverage",
+    ("iterations", "app/reference_command.cc"): "the reference controller's value-iteration sweeps or Riccati iterations",
+    ("loss", "theory_checks/rate_tables.cc"): "Theorem 4.4's loss as the rate sweep measures it (with --reference-nodes against a grid Q*)",
+    ("mass", "python/theory_samples.cc"): "a key of the sample dicts Python passes in (an input)",
+    ("points", "python/theory.cc"): "the held-out points of bellman_residual's estimate (iterations.csv's points counts Q̂'s)",
+    ("step", "experiments/continuous_tables.cc"): "a trajectory's own step counter, 0-based (trajectory.csv, simulate)",
 }
 
 
@@ -69,30 +81,16 @@ def literals(src):
                     for m in LITERAL.finditer(text):
                         line_start = text.rfind("\n", 0, m.start()) + 1
                         before = text[max(0, m.start() - 200):m.start()]
-                        if NOT_OUTPUT.search(before):
+                        statement = text[text.rfind(";", 0, m.start()) + 1:m.start()]
+                        if NOT_OUTPUT.search(before) or OPTIONS_LINE.search(statement):
                             continue
                         yield os.path.relpath(path, src), text.count("\n", 0, m.start()) + 1, m.group(1)
-
-
-def pending_file(src):
-    return os.path.join(src, "tests", "columns_pending.txt")
-
-
-def read_pending(src):
-    """The PENDING list: 'column NAME PATH' and 'header PATH' lines; '#' comments."""
-    out = set()
-    for line in open(pending_file(src), encoding="utf-8"):
-        line = line.split("#")[0].strip()
-        if line:
-            out.add(line)
-    return out
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--bin", required=True)
     ap.add_argument("--src", default=os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    ap.add_argument("--print-pending", action="store_true", help="print the places found, in the PENDING list's format")
     a = ap.parse_args()
     known = columns(a.bin)
     where = collections.defaultdict(set)
@@ -106,17 +104,10 @@ def main():
     for name, paths in where.items():
         if len(paths) > 1:
             found.update(f"column {name} {p}" for p in paths)
-    if a.print_pending:
-        print("\n".join(sorted(found)))
-        return 0
-    pending = read_pending(a.src)
-    new, gone = sorted(found - pending), sorted(pending - found)
-    for f in new:
+    for f in sorted(found):
         print(f"columns_test: {f}: a column named outside its table (take the name from the table, core/table.h)")
-    for f in gone:
-        print(f"columns_test: {f}: no longer found; remove it from tests/columns_pending.txt")
-    print(f"columns_test: {len(known)} columns; {len(found)} places pending, {len(new)} new, {len(gone)} gone")
-    return 1 if new or gone else 0
+    print(f"columns_test: {len(known)} columns, {len(found)} places that name one outside its table")
+    return 1 if found else 0
 
 
 if __name__ == "__main__":

@@ -5,6 +5,11 @@
 //   thesis:    2γ/(1−γ)² [ inf_r C_PI(K, r)^{1/2}  Σ_k a_k^{2r} ‖ε_k‖_{2,ν}        + γ^{K−1} R_max ]
 //              with the thesis' reading of c_PI1 (docs/DEVIATIONS.md T1-T3),
 //   ε_k = Q_k − T^{π_k} Q_k exactly, k = 0..K−1; inf over r on a grid of [0, 1].
+//   requires: q and pis of one length K ≥ 1, each N × |A| of the MDP; rho, nu distributions over
+//             the N·|A| pairs (nu > 0 where rho's propagations put mass, else C_PI is ∞); r_max > 0;
+//             r_grid ≥ 2.
+//   ensures:  loss ≥ 0 and residual_l2 of K entries, exact; each side's rhs ≥ its horizon term and is
+//             the minimum over the r grid (r = its argmin).
 #pragma once
 
 #include <vector>

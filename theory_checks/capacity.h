@@ -5,6 +5,11 @@
 //   eigenvalue (the mean) and the numerical floor. b̂: least squares of log λ_i on log i there.
 //   Interval: subsampling without replacement (m = n/2 points, `replicates` times) — the percentile
 //   interval of 1/b̂ over the subsamples, each refitted with the same rule.
+//   requires: K square, symmetric, finite and non-empty; a spectrum of at least 8 eigenvalues with
+//             3 or more in the window (InputError otherwise); replicates ≥ 0, level in (0, 1);
+//             gram(idx) square of idx.size().
+//   ensures:  spectrum of K's size, descending, ≥ 0; 1 ≤ first < last; α = 1/b; with replicates
+//             > 0 an interval [alpha_low, alpha_high] of percentiles (it need not hold α: a spread).
 #pragma once
 
 #include <functional>

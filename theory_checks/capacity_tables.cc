@@ -6,6 +6,11 @@ namespace {
 ColumnDoc kernel_doc() { return {"kernel", "", "base (the state-action kernel) or bellman (the Bellman kernel of eq. 3.40)"}; }
 }  // namespace
 
+const ColumnDoc& capacity_alpha_doc() {
+  static const ColumnDoc d{"alpha", "", "the capacity exponent α = 1/b"};
+  return d;
+}
+
 const Table<SpectrumRow>& capacity_spectrum_table() {
   using R = SpectrumRow;
   static const Table<R> t{"capacity_spectrum.csv",
@@ -28,7 +33,8 @@ const Table<CapacityFitRow>& capacity_fit_table() {
       {bound<R>(kernel_doc(), [](const R& r) { return r.kernel; }),
        {"size", "", "the Gram matrix's order", [](const R& r) { return Cell{static_cast<long>(r.size)}; }},
        {"b", "", "the fitted decay exponent", fit([](const CapacityEstimate& e) { return e.fit.b; })},
-       {"alpha", "", "the capacity exponent α = 1/b", fit([](const CapacityEstimate& e) { return e.fit.alpha; })},
+       {capacity_alpha_doc().name, capacity_alpha_doc().unit, capacity_alpha_doc().meaning,
+        fit([](const CapacityEstimate& e) { return e.fit.alpha; })},
        {"alpha_ci_low", "", "the 95 % half-sample interval on α: lower end", fit([](const CapacityEstimate& e) { return e.alpha_low; })},
        {"alpha_ci_high", "", "its upper end", fit([](const CapacityEstimate& e) { return e.alpha_high; })},
        {"window_first", "", "the first eigenvalue rank of the fit window", fit([](const CapacityEstimate& e) { return static_cast<long>(e.fit.first); })},

@@ -12,6 +12,10 @@
 //     (|A|^{|S|} of them; a lower bound of the sup over stochastic ones), by dynamic programming
 //     over k on the pairs (π'_k, π'_{k+1}). The series over m is truncated where its remainder is
 //     below `tail` (c ≤ (max 1/ν)^{1/2} bounds every term).
+//   requires: rho, nu distributions over the N·|A| pairs; policies |S| × |A| of the MDP;
+//             m1, m2, K ≥ 0; r in [0, 1]; tail > 0; 0 ≤ k < K.
+//   ensures:  c1 ≥ 0 (∞ when μ is not absolutely continuous w.r.t. ν); C_PI ≥ 0 with its maximiser
+//             of K + 1 policies; a_k > 0 and Σ_k a_k < 1.
 #pragma once
 
 #include <vector>

@@ -12,6 +12,12 @@
 // a₀ ~ π): the pairs (s_m, a_m) of the trajectories still running at step m. Terminated trajectories
 // leave the sample, so μ_m is a sub-probability of total mass `mass` (docs/DEVIATIONS.md T5: the
 // Q-error at an absorbing state is 0 and does not propagate).
+//   requires: ν non-empty; μ and ν features of one dimension, actions in range; bins ≥ 1;
+//             nu_block ≥ 1, replicates ≥ 0, level in (0, 1); m_max ≥ 0, trajectories ≥ 1.
+//   ensures:  ĉ ≥ 0 (NaN for an empty μ), a lower bound of c in expectation; uncovered_mass in
+//             [0, mass]; the interval's ends ≥ 0, {NaN, NaN} without replicates; the same numbers
+//             for the same seed whatever the thread count; propagate_distribution has m_max + 1
+//             samples of non-increasing mass.
 #pragma once
 
 #include <array>

@@ -7,6 +7,10 @@
 // eigenvalues) counts as not covering and is reported in `failed`.
 // Replication r draws from its own stream Rng(seed ⊕ case ⊕ n ⊕ r), so the table does not depend
 // on --threads.
+//   requires: reps ≥ 1, n in [c.min_n, c.max_n], nominal in (0, 1); an estimator name of
+//             coverage_estimators().
+//   ensures:  one row per parameter; covered + failed ≤ reps; coverage = covered/reps with its
+//             Wilson interval ⊆ [0, 1]; the same rows whatever the thread count.
 #pragma once
 
 #include <array>

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "theory_checks/capacity.h"
+#include "theory_checks/capacity_tables.h"
 #include "theory_checks/coverage_cases.h"
 
 namespace apibrm::theory {
@@ -37,7 +38,7 @@ CoverageCase fourier_case(double b) {
   c.size_meaning = "points of the sample (a dense n x n eigenproblem)";
   c.min_n = 200;
   c.max_n = 2000;
-  c.parameters = {"alpha"};
+  c.parameters = {capacity_alpha_doc().name};
   c.truth = {1.0 / b};
   c.replicate = [b](long n, double level, Rng& rng) {
     std::uniform_real_distribution<double> u(0.0, 1.0);

@@ -4,6 +4,9 @@
 //   concentrability  coverage_concentrability.cc: exact c(m) on the chain walk
 //   capacity         coverage_capacity.cc: kernels with known Mercer spectra
 //   rate             coverage_rate.cc: a synthetic regression whose error decays as n^{−1} exactly
+// requires: nothing.
+// ensures:  every case's truth is exact (closed form or an exact computation), one per parameter;
+//           replicate draws only from the stream it is given.
 #pragma once
 
 #include <vector>

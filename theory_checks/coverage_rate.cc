@@ -8,6 +8,7 @@
 #include <random>
 
 #include "theory_checks/coverage_cases.h"
+#include "theory_checks/rate_tables.h"
 #include "theory_checks/slopes.h"
 
 namespace apibrm::theory {
@@ -19,7 +20,7 @@ std::vector<CoverageCase> rate_coverage_cases(bool percentile) {
   c.name = "mean of n normals";
   c.size_meaning = "the largest size of the sweep (n/64 .. n, 10 repetitions each)";
   c.min_n = 640;
-  c.parameters = {"slope"};
+  c.parameters = {rate_fit_columns().slope.name};
   c.truth = {-1.0};
   c.replicate = [percentile](long n, double, Rng& rng) {
     std::vector<double> ns;

@@ -1,6 +1,9 @@
 // Offline API-BRMε on a finite domain with everything the exact checks need (check bound, the
 // claims ledger): the data D_n `apibrm run` collects, Q̂_1..Q̂_K tabulated, the policies
 // π_0..π_{K−1} they evaluate (π_0 = greedy(Q̂_0 ≡ 0), DEVIATIONS A1), and ν, the data's distribution.
+// requires: a config whose domain is finite (ConfigError otherwise); K ≥ 1; solver an api.solver name.
+// ensures:  q, pi and status of K entries each; nu a distribution over the N·|A| pairs; the data
+//           are `apibrm run`'s for the same config and seed.
 #pragma once
 
 #include <string>

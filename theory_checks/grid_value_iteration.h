@@ -7,6 +7,11 @@
 // and weights w_c interpolate s'_k clamped into the box. Q*(s, ·) off the grid is interpolated the
 // same way. Its error comes from the grid (refine it: the check reports two resolutions) and from
 // the m draws; terminal transitions continue with 0 (absorbing states, docs/ARCHITECTURE.md).
+// requires: lo < hi and nodes ≥ 2 per raw state variable (Π nodes ≤ limits::kMaxGridNodes);
+//           node_q of Π nodes rows and |A| columns; draws ≥ 1; tolerance > 0.
+// ensures:  values(s) interpolates the node values (exact at the nodes, clamped outside the box);
+//           the corners' weights are ≥ 0 and sum to 1; iterations ≤ max_iterations, last_change
+//           below the tolerance unless it reached the cap.
 #pragma once
 
 #include <memory>

@@ -1,5 +1,8 @@
 // The base Gram matrix over the state-action pairs of a finite domain, and ‖Q‖²_H of the
 // minimum-norm interpolant of a tabulated Q (the ‖Q^π‖²_H of Theorem 4.2's λ_n rule).
+// requires: a finite domain of num_states states; q num_states × |A|; K positive definite (distinct
+//           pairs, σ > 0).
+// ensures:  pair_gram symmetric (N·|A|)²; interpolant_norm2 ≥ 0, the RKHS norm² of the interpolant.
 #pragma once
 
 #include "config/setup.h"

@@ -12,6 +12,11 @@
 //   so the lookahead sees an error of at most c plus this step's change (the riding bicycle's
 //   heading: far from ψ = 0 the linearisation does not hold, and the full error makes it lean over
 //   to turn).
+// requires: a model without noise whose step is differentiable at x0; vars index its state; h > 0;
+//           Q positive semi-definite, R positive definite, γ in (0, 1].
+// ensures:  A square over vars, B one column per action; P symmetric positive semi-definite when
+//           the iteration converged (last_change < tolerance), else the last iterate; values(s)
+//           one entry per action (−10¹² for a visible fall).
 #pragma once
 
 #include <memory>

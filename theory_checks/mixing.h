@@ -15,6 +15,14 @@
 // is fitted by least squares on log β̂(a) over the lags where β̂(a) > 2 × noise_floor, with
 // moving-block bootstrap confidence intervals (blocks of max(10 L, n^{1/3}) steps; pairs never
 // straddle two blocks).
+// requires: P row-stochastic and irreducible (stationary_distribution, exact_beta_finite_chain);
+//             |φ| < 1 (AR(1)); lags ≥ 1; s1, s2 > 0; a non-empty, finite path of
+//             T ≥ 4·(max_lag + memory) rows (InputError otherwise); options valid (max_lag ≥ 1,
+//             memory ≥ 1, bins ≥ 0, bootstrap ≥ 0, level in (0, 1); ConfigError naming the option).
+//   ensures:  β̂(a) ∈ [0, 1] for a = 1..max_lag, with ci_low ≤ ci_high (NaN without bootstrap);
+//             exact β ∈ [0, 1], non-increasing in the lag; fit.lags_used = 0 when no lag exceeds
+//             twice the noise floor (the rate is then not identifiable, beta0/beta1 meaningless);
+//             the same estimate for the same seed whatever the thread count.
 #pragma once
 
 #include <cstdint>

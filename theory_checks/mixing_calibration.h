@@ -1,5 +1,8 @@
 // Processes with a known β-mixing sequence, for calibrating the estimators of mixing.h: three finite
 // chains (exact β by eq. (A.1) of mixing.h) and two stationary Gaussian AR(1) processes.
+// requires: lags ≥ 1; n ≥ 1.
+// ensures:  exact_beta has `lags` entries in [0, 1]; simulate_path is stationary from its first
+//           step (drawn from the stationary law), n × 1.
 #pragma once
 
 #include <string>

@@ -1,6 +1,10 @@
 // `apibrm check mixing` and `check mixing-calibration` as tables, each described once
 // (core/table.h): mixing.csv (β̂ per lag), mixing_fit.csv (the exponential fit; the manifest's
 // results and Python's estimate_mixing dict take its cells) and calibration.csv.
+// requires: a row's references valid while the row is written (rows are views of the result).
+// ensures:  each function returns the same static table on every call (built on first use; per
+//           domain for the tables with state columns); every getter total on such a row, NaN or
+//           "not measured" an empty cell (core/table.h).
 #pragma once
 
 #include <string>

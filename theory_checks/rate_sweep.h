@@ -3,6 +3,12 @@
 // evaluation (exact on finite domains, the unbiased generative-model estimate at held-out points
 // from ν on continuous ones) and the loss ‖Q* − Q^{π_K}‖_{1,ρ} (exact Q* on finite domains, a grid
 // Q* on continuous ones when a reference grid is given), with bootstrap log-log slopes.
+// requires: options valid (validate() names the flag); a base config of a domain with, on a
+//           continuous domain, the reference grid for the loss; parse_grid_box: "lo:hi,lo:hi,..."
+//           with state_dim pairs (ConfigError naming --reference-box otherwise).
+// ensures:  reps rows per size, sizes doubling from n_min to n_max; residuals ≥ 0; the fits are
+//           least-squares slopes of log mean against log n over n ≥ n0 with their bootstrap
+//           intervals (slopes.h; NaN without bootstrap); the same sweep for the same seed.
 #pragma once
 
 #include <array>

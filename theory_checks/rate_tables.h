@@ -1,5 +1,9 @@
 // `apibrm check rate`'s tables, described once (core/table.h): rate.csv (one row per data set) and
 // rate_fit.csv (the log-log slopes against the theorems' exponents).
+// requires: a row's references valid while the row is written (rows are views of the result).
+// ensures:  each function returns the same static table on every call (built on first use; per
+//           domain for the tables with state columns); every getter total on such a row, NaN or
+//           "not measured" an empty cell (core/table.h).
 #pragma once
 
 #include <array>

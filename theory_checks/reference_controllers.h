@@ -10,6 +10,10 @@
 //             it the riding bicycle turned away from the goal.
 // Per domain, the box and node counts of grid_vi and the variables and cost scales of lqr are the
 // table in reference_controllers.cc (docs/REFERENCE.md lists them under `apibrm reference`).
+// requires: a config of a continuous domain (ConfigError otherwise, naming domain.name); nodes
+//           one per state variable when given, ≥ 2 each; draws ≥ 0; lqr_r > 0.
+// ensures:  q over the domain's actions, scored like any Q̂; iterations and last_change say how far
+//           its value iteration or Riccati iteration went.
 #pragma once
 
 #include <memory>

@@ -1,5 +1,8 @@
 // Log-log slopes of a measured rate (Theorems 4.2 and 4.4: residual or loss against n), with a
 // studentised bootstrap over the repetitions at each n (docs/DEVIATIONS.md T11).
+// requires: n and y of one length, n > 0; per_n one non-empty vector per size in ns; bootstrap ≥ 0.
+// ensures:  NaN slope with fewer than 2 usable points; bootstrap_slope[0] the slope of the means,
+//           [1] ≤ [2] its interval (NaN without bootstrap); the same for the same rng state.
 #pragma once
 
 #include <array>

@@ -40,6 +40,7 @@ struct Estimate {
 // The mean of v with its 95 % interval: Student t (zero width with one value, or when the values
 // are equal up to rounding), or Clopper-Pearson when binary (v holds 0/1 outcomes; a value that is
 // neither counts as 0).
+// ensures: seeds = v.size(); low ≤ mean ≤ high; binary: [low, high] ⊆ [0, 1].
 Estimate estimate_of(const std::vector<double>& v, bool binary = false);
 
 }  // namespace apibrm::theory

@@ -5,6 +5,9 @@
 // (a generated table instead of static self-registration, which a static library would drop).
 // The registry (registry.h), the unknown-parameter check, the docs/REFERENCE.md domain tables
 // and the evaluation defaults all read these specs.
+//   requires: a table's names unique, each member a double of O.
+//   ensures:  read_number_parameters changes only the members p names (a non-number is a
+//             ConfigError naming domain.<name>); number_parameter_specs lists the table in order.
 #pragma once
 
 #include <functional>

@@ -4,6 +4,9 @@
 //   rk4      — classical Runge-Kutta with the same sub-step, through Boost.Odeint;
 //   adaptive — Dormand-Prince 5(4) with error control (abs/rel 1e-9), through Boost.Odeint.
 // For rk4 and adaptive the saturation is applied once, at the end of the control step.
+//   requires: dt > 0, substep in (0, dt]; f writes dxdt of x's size.
+//   ensures:  x advanced by dt (euler, rk4: ⌈dt/substep⌉ sub-steps; adaptive: to the tolerance);
+//             a non-finite x is left for the domain's step to report (a NumericalError).
 #pragma once
 
 #include <functional>

@@ -1,5 +1,8 @@
 // Named domain parameters as they come from a config's [domain] table or `--set domain.x=v`.
 // Each domain's factory takes the ones it knows and rejects any other with a ConfigError.
+//   requires: nothing of p (any map).
+//   ensures:  each accessor returns p[key] of its type, the fallback when absent; anything else is a
+//             ConfigError naming domain.<key>; reject_unknown returns only when every key is known.
 #pragma once
 
 #include <map>

@@ -1,5 +1,8 @@
 // Domains by registry name: configs and the CLI pick a domain with a string (the specs of
 // domain_spec.h; unknown names and parameters are ConfigErrors).
+//   requires: nothing (any name, any parameters).
+//   ensures:  make_domain returns a domain built with every given parameter, or throws ConfigError
+//             naming the unknown name or domain.<parameter>; domain_names() in spec order.
 #pragma once
 
 #include <memory>

@@ -12,6 +12,11 @@
 // and the bias coefficient of sample t is c_t = Σ_k coef_tk (= 1 − γ(1 − d_t) for one transition),
 // because the constant feature b enters Ψ̂ with the same coefficients as Φ.
 // Points are deduplicated (point_set.h), so finite domains have at most |S||A| of them whatever n is.
+//   requires: points of the base kernel's dimension; term point indices returned by point();
+//             beta (point_weights) of size() entries; t, p in [0, size()).
+//   ensures:  K̃ symmetric positive semi-definite (a Gram of the Ψ̂_t); compute_row writes size()
+//             doubles, entry(t, p) == entry(p, t); hat(z) has size() entries; point_weights has
+//             num_points(); a non-finite kernel value is a NumericalError.
 #pragma once
 
 #include <string>

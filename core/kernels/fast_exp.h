@@ -7,6 +7,9 @@
 // branch-free so that loops around it vectorise; exp_neg_array is compiled for AVX-512, AVX2 and
 // the baseline and picks one at run time: the same polynomial and operations in each, and core/ is
 // compiled with -ffp-contract=off (no multiply-add is fused), so the same bits on every machine.
+//   requires: d ≥ 0 (a squared distance times γ); exp_neg_array: n ≥ 0 entries at d and out.
+//   ensures:  exp_neg(d) ∈ [0, 1], within 1 ulp of std::exp(−d) for d ≤ 700, 0 beyond (a NaN d
+//             gives 0 too: the callers check their inputs for non-finite values).
 #pragma once
 
 #include <bit>

@@ -2,6 +2,8 @@
 //   linear  K(x, x') = xᵀx'
 //   rbf     K(x, x') = exp(−γ ‖x − x'‖²)
 // Rows are computed on demand (the solver caches them), as LIBSVM does.
+//   requires: x finite, n × d with n ≥ 1; γ > 0 for rbf; i in [0, n); z of d entries.
+//   ensures:  compute_row writes n entries, K symmetric positive semi-definite; against(z) has n.
 #pragma once
 
 #include "core/kernels/kernel_matrix.h"

@@ -12,6 +12,10 @@
 //   KernelRowCache    — an LRU cache of computed rows (LIBSVM-style); the two most recently
 //                       requested rows always stay valid, so an SMO step can hold rows i and j.
 //                       FloatKernelRowCache keeps them in float, as LIBSVM does.
+//   requires: row and column indices in [0, size()) (ids the store holds); out with room for
+//             size() (ids.size(), rows·cols) doubles; DenseKernelMatrix's matrix square and symmetric.
+//   ensures:  compute_row(i)[j] == compute_row(j)[i]; a cache's row(i) equals compute_row(i) (float:
+//             each entry rounded once) and stays valid until two more rows are requested.
 #pragma once
 
 #include <cstddef>

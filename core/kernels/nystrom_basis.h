@@ -9,6 +9,10 @@
 // landmark, the others' residuals are updated by one more Cholesky column, and so on while the
 // largest residual exceeds the tolerance and there are fewer than `rank` landmarks. A candidate not
 // taken is not offered again.
+//   requires: max_rank ≥ 1, tolerance ≥ 0; candidates and points of the kernel's dimension;
+//             extend_coordinates: coords holds the first `from` ≤ rank() coordinates; theta rank().
+//   ensures:  rank() ≤ max_rank, never shrinks; every landmark's residual exceeded the tolerance
+//             when taken (L stays positive definite); point_weights has rank() entries.
 #pragma once
 
 #include <utility>

@@ -3,6 +3,10 @@
 // BellmanExpansionBuilder (a fixed data set, batch solver) and BellmanSampleStore (a growing set,
 // incremental solver). Points equal byte for byte are one point, so a finite domain has at most
 // |S||A| of them whatever n is.
+//   requires: z of dim() entries (std::invalid_argument otherwise: our bug); restore into a set
+//             of the same dimension.
+//   ensures:  index(z) == index(z') iff z and z' are equal byte for byte; indices are 0, 1, ...
+//             in order of first appearance and never change.
 #pragma once
 
 #include <string>

@@ -4,6 +4,11 @@
 //                        K̃(a, b) = Σ_k Σ_l coef_ak coef_bl κ(z_ak, z_bl)  (eq. 3.40).
 //   PointSampleStore   — plain feature vectors with the RBF kernel exp(−γ‖x − x'‖²) (LIBSVM's -t 2),
 //                        for plain ε-SVR and the comparison with LIBSVM.
+//   requires: ids the store holds (std::out_of_range otherwise: our bug); points of the base
+//             kernel's dimension; beta of ids.size() entries; out with room for the result.
+//   ensures:  ids are never reused; column and entry agree (entry(a, b) == entry(b, a)); combine
+//             and block give the same bits whatever the thread count; q_value == Σ_u α_u κ(z, z_u) + b
+//             with α = point_weights(ids, beta).
 #pragma once
 
 #include <functional>

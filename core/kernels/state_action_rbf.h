@@ -2,6 +2,10 @@
 //   κ(z, z') = exp(−½ (z − z')ᵀ Σ² (z − z')),  Σ = diag(w),  z = (φ(s), ψ(a)).
 // "Σ = I_d σ" means w_i = σ for every component (docs/ARCHITECTURE.md, "The math contract").
 // The action encoding ψ(a) is the 1-based action index in one component (default), or one-hot.
+//   requires: weights > 0 and finite (σ > 0); φ of state_dim() entries, a in [0, num_actions());
+//             z1, z2 and the rows of points of dim() entries; out of points.rows() entries.
+//   ensures:  κ(z, z') ∈ [0, 1] (0 only by underflow), κ(z, z) = 1, symmetric;
+//             row(z, P)[u] == κ(z, P.row(u)).
 #pragma once
 
 #include <string>

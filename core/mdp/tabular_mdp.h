@@ -3,6 +3,10 @@
 //   Terminal states are absorbing with value 0 (Q(terminal, ·) = 0, docs/ARCHITECTURE.md).
 // Policy evaluation solves the Bellman equation exactly: (I − γ P^π) V = R^π, then
 // Q^π(s,a) = R(s,a) + γ Σ_s' P(s'|s,a) V^π(s')  (thesis §2.2; used as ground truth for Q̂).
+// requires: |A| matrices |S| × |S|, each row a distribution; rewards |S| × |A|; γ in [0, 1);
+//           policies |S| × |A| with rows distributions (deterministic: an action per state).
+// ensures:  evaluate solves (I − γP^π)V = R^π exactly (LU); policy_iteration ends at an optimal
+//           policy (Howard) with its Q*; greedy ties to the lowest action (or within tol).
 #pragma once
 
 #include <vector>

@@ -4,6 +4,11 @@
 //             ε-greedy averaged as an option); solve the dual (3.52) with SMO;
 //             Q̂_k from β by eq. (3.72).
 // Options default to the thesis' chain-walk values (§5.5): K = 4, σ = 1, C = 1, ε = 0.01.
+//   requires: a non-empty data set of the map's domain (states of its state_dim(), actions in
+//             range); options valid (validate() names the field); the kernel of the map's z dimension.
+//   ensures:  K records, one per policy iteration in order, each with its Q̂_k; result.q is Q̂_K;
+//             on_iteration sees each record as it is made; a non-finite kernel or solve is a
+//             NumericalError; non-convergence is a record's status, not an exception.
 #pragma once
 
 #include <functional>

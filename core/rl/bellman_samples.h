@@ -7,6 +7,11 @@
 //                    Ψ̄_i = Σ_j (n_ij/n_i) Ψ̂_ij, box bound C_i = n_i·C.
 // The bias coefficient of every sample is the sum of its expansion coefficients (1 − γ(1 − d_t),
 // or its average over a merged group), or 1 − γ under the thesis reading (BellmanReadings).
+//   requires: a non-empty data set of the map's domain; γ in [0, 1); the next-state policy over
+//             the domain's actions.
+//   ensures:  one sample per distinct transition (per_transition) or per distinct (s, a)
+//             (merged_sa), count ≥ 1 each, Σ count = n; target, bias_coef, count of the
+//             expansion's size; bias_coef > 0 for γ < 1; problem(C) has C_t = count_t·C.
 #pragma once
 
 #include <memory>

@@ -12,6 +12,10 @@
 // does not (a near-tie, a non-finite value) action() says so and the caller uses the reference path.
 // So every greedy action, and every episode, score and file built on them, is the reference path's
 // on every machine and for every thread count.
+//   requires: state_weights |A| × m over the m rows of state_points; action_factor |A| × |A|;
+//             half_w2 and phi of dim φ entries.
+//   ensures:  action(phi) is −1 or the reference path's argmax (ties to the lowest index), never
+//             another action.
 #pragma once
 
 #include <vector>

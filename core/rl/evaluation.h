@@ -5,6 +5,12 @@
 // steps), the fraction of episodes that survived to the cap without reaching a terminal state
 // (balancing tasks), and the fraction that ended at the goal (StepResult::goal: the car at the top,
 // the bicycle within the goal radius). The policy is given domain.acting_state(s) (§5.9's ψ_goal).
+//   requires: options valid (validate(): S₀ non-empty, runs ≥ 1, max_steps ≥ 1, states of the
+//             domain's state_dim()); the policy over the domain's actions; rollouts, horizon ≥ 1;
+//             state_grid: lo, hi, counts of one length, counts ≥ 1.
+//   ensures:  score the mean of per_state's mean_return; fractions in [0, 1]; episodes = |S₀|·runs;
+//             the same result for any thread count and episode order; state_grid has Π counts
+//             states, the first coordinate varying slowest.
 #pragma once
 
 #include <vector>

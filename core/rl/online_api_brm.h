@@ -19,6 +19,12 @@
 // on the same samples and reports how far apart their Q̂ are.
 // Finite domains can merge by (s, a) (§3.11): a new transition of a known (s, a) replaces that
 // sample by the updated average (eq. 3.74) with C_i = n_i·C.
+//   requires: options valid (validate() names the online.* field); the kernel of the map's z
+//             dimension; a resume state written by this build for the same config.
+//   ensures:  one report per policy period in step order, the last at options.steps; the returned
+//             Q̂ is the solver's at the last step; the same rng seed gives the same reports and Q̂
+//             whether or not the run was checkpointed and resumed; a non-finite transition or solve
+//             is a NumericalError.
 #pragma once
 
 #include <functional>

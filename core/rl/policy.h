@@ -3,6 +3,9 @@
 //   EpsilonGreedyPolicy  greedy w.p. 1 − ε, uniformly random action w.p. ε
 //                        (π(a|s) = (1 − ε)·1[a = π̂(s)] + ε/|A|).
 //   UniformPolicy        the random behaviour policy of Method-1 (§5.4).
+//   requires: states of the domain's state_dim(); ε in [0, 1]; num_actions ≥ 1.
+//   ensures:  distribution(s) is a probability vector over num_actions() actions; sample draws
+//             from it (greedy: the argmax, ties to the lowest index, no draw).
 #pragma once
 
 #include <memory>

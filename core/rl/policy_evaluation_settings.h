@@ -2,6 +2,9 @@
 // minimising the ε-insensitive Bellman residual: the box bound C, the SVR problem's settings, the
 // formulation of the samples and the exact incremental solver's settings. Each default is written
 // here once; the config schema reads it (config/option_fields.cc).
+//   requires: nothing at construction (the defaults are valid).
+//   ensures:  validate() returns only for C > 0 and valid solver settings, else a ConfigError
+//             naming the key.
 #pragma once
 
 #include "core/rl/bellman_samples.h"

@@ -8,6 +8,10 @@
 //     values(s) factorises the RBF into its state and action parts, κ(z(s,a), z_u) =
 //     exp(−½‖φ(s) − φ_u‖²_Σ) · exp(−½‖ψ(a) − ψ_u‖²_Σ): one exponential per distinct φ_u for all
 //     actions (a trajectory's next state is the following sample's state, so most φ_u repeat).
+//   requires: states of the domain's state_dim(); actions in [0, num_actions()); a kernel Q̂'s
+//             points of the map's dim() and alpha of as many entries.
+//   ensures:  values(s) has num_actions() entries; greedy_action(s) == argmax_lowest(values(s));
+//             a non-finite value is a NumericalError where it is computed.
 #pragma once
 
 #include <memory>

@@ -3,6 +3,10 @@
 // score of a policy (evaluation.h) and one initial state's part of it. iterations.csv,
 // learning_curve.csv, evaluation.csv, comparison.csv, the manifests and Python's dicts take them
 // from here.
+// requires: a row's references valid while the row is written (rows are views of the result).
+// ensures:  each function returns the same static table on every call (built on first use; per
+//           domain for the tables with state columns); every getter total on such a row, NaN or
+//           "not measured" an empty cell (core/table.h).
 #pragma once
 
 #include "core/rl/api_brm.h"

@@ -2,6 +2,9 @@
 // Method-1: "data are generated offline using a random behavior policy").
 // Each episode starts from the domain's initial-state distribution and runs `steps` transitions
 // or until a terminal transition.
+//   requires: episodes, steps ≥ 1 (n ≥ 0); a behaviour over the domain's actions.
+//   ensures:  episodes·steps transitions at most (n exactly for collect_transitions), in episode
+//             order, each checked by Domain::step (finite reward and next state).
 #pragma once
 
 #include "core/mdp/domain.h"

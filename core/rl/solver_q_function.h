@@ -3,6 +3,8 @@
 // on the landmarks for a solver that keeps its own expansion (the low-rank one), else on the
 // store's points with α_u = Σ_t β_t coef_{t,u} (BellmanSampleStore::point_weights). Only the points
 // with α_u ≠ 0 are kept: offline and online API-BRMε evaluate the same Q̂ either way.
+//   requires: the solver's ids held by the store; the map of the store's kernel.
+//   ensures:  a Q̂ equal to Σ_t β_t κ̂(·; t) + b over the solver's samples (to rounding).
 #pragma once
 
 #include <memory>

@@ -1,4 +1,8 @@
 // Q̂ on a finite domain as a table, and the exact quality of its greedy policy.
+//   requires: a finite domain (tabular_index defined) with num_states states; v_star of them;
+//             names one per action.
+//   ensures:  tabulate gives num_states × |A|; greedy_quality's loss = max_s (V* − V^π) ≥ 0 to
+//             rounding and score = mean_s V^π(s), both exact (policy evaluation of the MDP).
 #pragma once
 
 #include <string>

@@ -15,6 +15,10 @@
 // It solves the same problem as IncrementalSvr: where the exact solver keeps every sample at its
 // KKT conditions after every operation, this one stops within the stated tolerance of them, at the
 // moments the learner reads the solution. Memory: (r, c, C, β, f) per sample and one W × W block.
+//   requires: those of OnlineSvr (online_svr.h): ids the kernel serves, each added once; c_t ≠ 0,
+//             box C_t > 0; settings valid (tolerance > 0, max_working ≥ 2).
+//   ensures:  those of OnlineSvr; after settle() Σ c_t β_t = 0, 0 ≤ ±β_t ≤ C_t, and info().dual_gap
+//             below the tolerance unless the status is max_iter.
 #pragma once
 
 #include <unordered_map>

@@ -9,6 +9,9 @@
 // (ℓ_ε − (Δ − ε)/2 ≤ ℓ̃ ≤ ℓ_ε), so with the same C the primal meets the dual (3.52). For Δ = ∞
 // there is no linear part and the scale is 1: ℓ̃ = (|z| − ε)₊², the quadratic-insensitive loss
 // (kernel ridge regression at ε = 0, with ridge 1/(2C) = nλ, eq. 3.16).
+//   requires: 0 ≤ ε < Δ (Δ may be +∞).
+//   ensures:  value ≥ 0, 0 in the tube; value convex and continuously differentiable; derivative
+//             odd in z, |derivative| ≤ 1 for finite Δ; curvature ≥ 0.
 #pragma once
 
 #include <cmath>

@@ -2,6 +2,9 @@
 // It recomputes f = K̃β from the kernel and returns, in units of b (residual divided by c_t):
 //   the largest violation of (3.64) with the given b, the largest violation with the best b for β
 //   (the max-violating-pair gap, LIBSVM's stopping quantity), and the constraint violations.
+//   requires: beta of p.size() entries, the kernel of the same size; c_t ≠ 0, C_t > 0.
+//   ensures:  every report field ≥ 0 (objective aside); margin has p.size() entries; a solution
+//             at the optimum has dual_gap, equality and box 0 to rounding.
 #pragma once
 
 #include <limits>

@@ -4,6 +4,10 @@
 //   Precomputed kernel (-t 4): "<target> 0:<serial> 1:K(x,x_1) ... n:K(x,x_n)".
 //   Model: header (svm_type epsilon_svr, kernel_type, gamma, nr_class 2, total_sv, rho), "SV",
 //          one line per support vector "<coef> <index>:<value> ..." (precomputed: "<coef> 0:<serial>").
+//   requires: a readable path; the data of a -t 4 file square (n columns on n lines).
+//   ensures:  read_libsvm returns every line's target and row, or throws InputError naming the
+//             path and line (a size beyond core/limits.h included); format_model reads back in
+//             svm-predict (17 significant digits).
 #pragma once
 
 #include <string>

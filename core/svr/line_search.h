@@ -4,6 +4,8 @@
 // where a + ρq is the regulariser's slope (a = hᵀK̃β, q = hᵀK̃h for the kernel expansion; a = hᵀθ,
 // q = hᵀh in an orthonormal basis) and dz the residuals' change per unit ρ. φ' is continuous,
 // piecewise linear and non-decreasing (ℓ̃ is convex with a piecewise-constant ℓ̃'').
+//   requires: z, dz, C of one length; q ≥ 0; h a descent direction (φ'(0) < 0) for a step > 0.
+//   ensures:  exact_step ≥ 0 with φ'(ρ) = 0 to rounding; 0 when φ'(0) ≥ 0 to rounding (no descent).
 #pragma once
 
 #include "core/svr/eps_delta_loss.h"

@@ -17,6 +17,11 @@
 // as rank-one updates and downdates (O(m²) each) and is refactorised from H otherwise (O(m³),
 // independent of n). A step costs O(n·m) for the residuals plus O(min(k m², m³)) for the factor;
 // a new sample O(m).
+//   requires: psi and column of rank() (size()) entries; t in [0, size()); c ≠ 0, C > 0 and finite;
+//             reset_basis: psi of size() rows; settings valid.
+//   ensures:  solve() returns converged when a full Newton step leaves every sample on its part of
+//             ℓ̃ (the exact minimiser of P), else max_iter; P never increases; a Hessian that is not
+//             positive definite is a NumericalError; betas() satisfy |β_t| ≤ C_t.
 #pragma once
 
 #include <vector>

@@ -23,6 +23,9 @@
 // Info (of the last settle()): iterations = Newton steps, dual_gap = the duality gap P + D_Δ,
 // kkt_violation = the largest residual change a full Newton step makes (low_rank_primal.h). A Hessian
 // that is not positive definite (non-finite data) is a NumericalError.
+//   requires: those of OnlineSvr; ids the store holds.
+//   ensures:  those of OnlineSvr; rank() ≤ settings' rank and never shrinks between reselections;
+//             expansion() gives the landmarks and α = L⁻ᵀθ (Q̂ = Σ_j α_j κ(·, l_j) + b).
 #pragma once
 
 #include <unordered_map>

@@ -4,6 +4,8 @@
 //   s.t.   Σ_t c_t β_t = 0   (only with a bias term),   −C_t ≤ β_t ≤ C_t,
 // where β_t = α_t − α*_t. The primal model is D̂Q(z_t) = ⟨Ψ̂_t, w⟩ + c_t b, w = Σ_t β_t Ψ̂_t.
 // With all c_t equal and all C_t = C this is LIBSVM's ε-SVR (-s 3) on a precomputed kernel.
+//   requires: target, bias_coef, box of one length n ≥ 1 (validate() checks every field).
+//   ensures:  validate() returns only for a well-posed dual (a ConfigError names the first bad field).
 #pragma once
 
 #include "core/svr/settings.h"

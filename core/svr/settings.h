@@ -12,6 +12,9 @@
 // The per-sample data (r_t, c_t, C_t) is in svr::Problem for the batch solver and in each add()
 // for the incremental one. Every default here is the only place that default is written: the
 // config schema reads it (config/option_fields.cc).
+//   requires: nothing at construction (the defaults are valid).
+//   ensures:  each validate() returns only when every field is in range, else a ConfigError naming
+//             the config key (svr.*, online.*, api.*) of the first bad field.
 #pragma once
 
 #include <cstddef>

@@ -1,6 +1,9 @@
 // What both SVR solvers return (docs/ARCHITECTURE.md, "The math contract"): β, b, the sets, Info.
 // The KKT sets of thesis eq. (3.64): E error support vectors (|β_t| = C_t), S margin support
 // vectors (0 < |β_t| < C_t), R remaining samples (β_t = 0).
+//   requires: nothing (plain data).
+//   ensures:  a solver's Solution has beta and sets of the problem's size, n_margin + n_error +
+//             n_remaining = n, and dual_gap, kkt_violation ≥ 0; to_string names every Status.
 #pragma once
 
 #include <cstdint>

@@ -21,6 +21,10 @@
 // Initial state (ω, ω̇, θ, θ̇) ~ U(−init_range, init_range), ψ₀ = init_psi or, with random_psi = 1,
 //   ψ₀ ~ U(−π, π); (x_b, y_b) = (0, 0).
 // Parameters: bicycle_spec() in the .cc (names, defaults, units, meanings).
+// requires: those of Domain (core/mdp/domain.h): states of state_dim() entries, actions in
+//           [0, num_actions()); Options within the ranges validate() states.
+// ensures:  those of Domain; psi_goal and wrap in (−π, π]; from_params + validate() throw ConfigError naming domain.<parameter>
+//           for an unknown parameter or a value out of range.
 #pragma once
 
 #include "core/domains/params.h"

@@ -8,6 +8,10 @@
 //   Initial state (−0.5, 0) (the car at rest at the bottom), or uniform over [−1,1] × [−3,3]
 //   with random_initial = 1.
 // Parameters: car_on_hill_spec() in the .cc (names, defaults, units, meanings).
+// requires: those of Domain (core/mdp/domain.h): states of state_dim() entries, actions in
+//           [0, num_actions()); Options within the ranges validate() states.
+// ensures:  those of Domain; from_params + validate() throw ConfigError naming domain.<parameter>
+//           for an unknown parameter or a value out of range.
 #pragma once
 
 #include "core/domains/ode_integration.h"

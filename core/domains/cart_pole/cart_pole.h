@@ -10,6 +10,10 @@
 //   Table 5.2 says 0.9). A terminal state absorbs.
 //   Initial states: every component ~ U(−init_range, init_range), init_range = 0.05, or fixed.
 // Parameters: cart_pole_spec() in the .cc (names, defaults, units, meanings).
+// requires: those of Domain (core/mdp/domain.h): states of state_dim() entries, actions in
+//           [0, num_actions()); Options within the ranges validate() states.
+// ensures:  those of Domain; from_params + validate() throw ConfigError naming domain.<parameter>
+//           for an unknown parameter or a value out of range.
 #pragma once
 
 #include <numbers>

@@ -10,6 +10,10 @@
 //   lspi20  — N = 20, +1 at states 1 and 20;
 //   lspi50  — N = 50, +1 at states 10 and 41.
 // Parameters: chain_walk_spec() in the .cc (names, defaults, units, meanings).
+// requires: those of Domain (core/mdp/domain.h): states of state_dim() entries, actions in
+//           [0, num_actions()); Options within the ranges validate() states.
+// ensures:  those of Domain; tabular() is the exact MDP of the same dynamics; from_params + validate() throw ConfigError naming domain.<parameter>
+//           for an unknown parameter or a value out of range.
 #pragma once
 
 #include <vector>

@@ -7,6 +7,10 @@
 //   A terminal state absorbs: stepping from it returns it with reward 0.
 //   Initial states: θ, θ̇ ~ U(−init_range, init_range), init_range = 0.2 (or a fixed state).
 // Parameters: inverted_pendulum_spec() in the .cc (names, defaults, units, meanings).
+// requires: those of Domain (core/mdp/domain.h): states of state_dim() entries, actions in
+//           [0, num_actions()); Options within the ranges validate() states.
+// ensures:  those of Domain; from_params + validate() throw ConfigError naming domain.<parameter>
+//           for an unknown parameter or a value out of range.
 #pragma once
 
 #include <cmath>

@@ -8,6 +8,10 @@
 // is the mean of the trees'. Defaults are Ernst et al.'s: M = 50, n_min = 2, K = every input.
 // Tree m draws from its own stream (seed, m), and the trees are grown in parallel: the ensemble
 // does not depend on the thread count.
+// requires: X n × inputs with n ≥ 1, y of n entries, all finite; settings valid for `inputs`;
+//           x of inputs() entries.
+// ensures:  the same ensemble (and predict bits) for the same seed whatever the thread count;
+//           predict(x) is the mean of the trees' leaf means, within [min y, max y].
 #pragma once
 
 #include <cstdint>

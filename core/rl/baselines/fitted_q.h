@@ -4,6 +4,8 @@
 // term). The inputs are the raw state's variables and the action index. Iteration k's trees draw
 // from streams derived from (seed, k); the targets are computed in parallel into their own slots,
 // so Q_N does not depend on the thread count.
+// requires: a non-empty data set with actions in [0, num_actions); γ in [0, 1); settings valid.
+// ensures:  settings.iterations records in order; Q_N independent of the thread count.
 #pragma once
 
 #include <memory>

@@ -10,6 +10,10 @@
 //                    w = σ = 1 (thesis lines 8107-8112), and the grids of the other domains.
 // Both read the raw state a policy acts on (Domain::acting_state), components `variables`.
 //   LinearQFunction  the QFunction of a basis and a weight vector; greedy ties to the lowest action.
+// requires: variables index the domain's raw state; degree ≥ 1; RBF widths > 0, one centre grid
+//           per variable; states of the domain's state_dim().
+// ensures:  values(s) has size() entries; LinearQFunction(s) = (w_a ᵀ φ_S(s))_a, greedy ties to the
+//           lowest action; describe() is one line that identifies the basis.
 #pragma once
 
 #include <memory>

@@ -10,6 +10,9 @@
 // under stochastic transitions (thesis §2.8); it is the plain least-squares baseline.
 // Stops when the greedy actions at the next states are unchanged (then the next iteration would
 // return the same w), when ‖w_k − w_{k−1}‖ ≤ tolerance (dlib's test), or after max_iterations.
+// requires: a non-empty data set of the basis' domain; γ in [0, 1); settings valid.
+// ensures:  at most max_iterations records; the last w solves (A + λI) w = b for the last policy;
+//           stop names the rule that ended the run.
 #pragma once
 
 #include <memory>

@@ -4,6 +4,9 @@
 // same online.explore_* keys), the greedy action of the learner's current Q on the acting state,
 // and a policy period of online.policy_period steps at which the learner improves its policy and
 // the caller is told (on_report). A learner sees every transition once, in order (observe).
+// requires: options valid; a learner over the domain's actions.
+// ensures:  the learner observes every transition once, in order; on_report after every policy
+//           period and at the last step; returns the episodes started.
 #pragma once
 
 #include <functional>

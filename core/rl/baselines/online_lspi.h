@@ -3,6 +3,9 @@
 // b = Σ φ_t r_t, with h the greedy policy current when the transition arrived; every policy period
 // (K_θ = online.policy_period) the policy is improved: w = A⁻¹b, h = greedy(w). A⁻¹ is kept by
 // Sherman–Morrison rank-one updates from A₀⁻¹ = I/λ, so a step costs O(r²), r the number of weights.
+// requires: λ > 0; transitions of the basis' domain.
+// ensures:  a_inverse() = (λI + Σ φ(φ − γφ')ᵀ)⁻¹ to rounding (Sherman–Morrison); q() greedy on
+//           w = A⁻¹b after improve().
 #pragma once
 
 #include <memory>

@@ -9,6 +9,9 @@
 // Linear Q-learning can diverge (off-policy with function approximation, thesis lines 1436-1441):
 // an update that would make w non-finite is not applied, learning stops there, and diverged_at()
 // reports the transition (the run's summary and manifest say so).
+// requires: settings valid; transitions of the basis' domain.
+// ensures:  weights() finite always (a diverging update is not applied: diverged_at() > 0 names it);
+//           the same rng gives the same replay draws and weights.
 #pragma once
 
 #include <deque>
