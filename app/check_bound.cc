@@ -78,7 +78,8 @@ int check_bound(const Args& args) {
   manifest["request_config_hash"] = config_of(args, true).hash();  // before --max-k set api.iterations (apibrm config's hash)
   manifest[result_docs().seed.name] = setup.seed;
   const theory::BoundDocs& d = theory::bound_docs();
-  manifest["results"] = {{"rows", rows}, {d.holds_fms.name, all_fms}, {d.holds_thesis.name, all_thesis}, {"r_max", r_max}};
+  const experiments::CheckResultFields& f = experiments::check_result_fields();
+  manifest["results"] = {{f.rows.name, rows}, {d.holds_fms.name, all_fms}, {d.holds_thesis.name, all_thesis}, {f.r_max.name, r_max}};
   const std::string written = write_check_folder(args, "bound-seed" + std::to_string(setup.seed), {{"bound.csv", csv.str()}}, manifest);
   std::cout << summary.str() << "  wrote " << written << "\n";
   return 0;

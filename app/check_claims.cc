@@ -2,10 +2,11 @@
 #include <iostream>
 
 #include "app/check_common.h"
-#include "core/rl/result_columns.h"
 #include "app/command.h"
 #include "app/config_flags.h"
 #include "claims/ledger.h"
+#include "core/rl/result_columns.h"
+#include "experiments/run_results.h"
 
 namespace apibrm::app {
 
@@ -26,7 +27,7 @@ int check_claims(const Args& args) {
     for (const theory::ReadingVerdict& r : c.by_reading) row["by_reading"][r.reading] = to_string(r.verdict);
     verdicts.push_back(row);
   }
-  manifest["results"] = {{"claims", verdicts}};
+  manifest["results"] = {{experiments::check_result_fields().claims.name, verdicts}};
   const std::string written = write_check_folder(
       args, "claims",
       {{"claims.md", theory::ledger_markdown(claims, recorded, APIBRM_VERSION)}, {"claims.csv", theory::ledger_csv(claims)},

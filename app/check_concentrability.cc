@@ -150,7 +150,8 @@ int check_concentrability(const Args& args) {
   manifest[result_docs().seed.name] = setup.seed;
   manifest["options"] = {{"policy", policy_name}, {"m_max", m_max}, {"trajectories", trajectories}, {"nu_samples", nu_samples}, {"bins", bins}, {"bootstrap", bootstrap}};
   if (model) manifest["options"]["model"] = args.text("--model");  // π = greedy(saved Q̂), not --policy
-  manifest["results"] = {{"rows", rows}, {"discounted_series_finest", series}};
+  const experiments::CheckResultFields& f = experiments::check_result_fields();
+  manifest["results"] = {{f.rows.name, rows}, {f.discounted_series_finest.name, series}};
   const std::string written = write_check_folder(args, "concentrability-seed" + std::to_string(setup.seed),
                                                  {{"concentrability.csv", csv.str()}}, manifest);
   std::cout << summary.str() << "  wrote " << written << "\n";

@@ -53,7 +53,7 @@ int check_mixing(const Args& args) {
                          {"level", o.level}, {"columns", columns}, {"interval", theory::to_string(o.interval)}};
   manifest[result_docs().seed.name] = o.seed;
   nlohmann::json results = experiments::json_of(theory::mixing_fit_table().cells(fit_row));
-  results["variables"] = path.cols();
+  results[experiments::check_result_fields().variables.name] = path.cols();
   manifest["results"] = results;
   const std::string written = write_check_folder(args, "mixing-" + std::filesystem::path(input).stem().string(),
                                                  {{"mixing.csv", table}, {"mixing_fit.csv", fit}}, manifest);

@@ -12,6 +12,7 @@
 #include "config/setup.h"
 #include "core/error.h"
 #include "core/text.h"
+#include "experiments/run_results.h"
 #include "theory_checks/rate_sweep.h"
 #include "theory_checks/rate_tables.h"
 
@@ -103,10 +104,12 @@ nlohmann::json rate_manifest(const Args& args, const theory::RateSweep& s, const
                          {"reference_box", args.text("--reference-box")}, {"reference_nodes", args.integer("--reference-nodes")},
                          {"reference_draws", o.reference_draws}, {"loss_states", o.loss_states}, {"loss_rollouts", o.loss_rollouts}};
   const auto& br = s.residual_fit;
-  manifest["results"] = {{"bellman_residual_slope", br[0]}, {"bellman_residual_slope_ci", {br[1], br[2]}}, {"exact_residuals", s.finite}};
-  if (s.finite || s.reference) manifest["results"]["loss_slope"] = s.loss_fit[0];
-  if (s.reference) manifest["results"]["reference_error"] = s.reference_error;
-  if (!std::isnan(s.h_norm2)) manifest["results"]["h_norm2"] = s.h_norm2;
+  const experiments::CheckResultFields& f = experiments::check_result_fields();
+  nlohmann::json& results = manifest["results"];
+  results = {{f.bellman_residual_slope.name, br[0]}, {f.bellman_residual_slope_ci.name, {br[1], br[2]}}, {f.exact_residuals.name, s.finite}};
+  if (s.finite || s.reference) results[f.loss_slope.name] = s.loss_fit[0];
+  if (s.reference) results[f.reference_error.name] = s.reference_error;
+  if (!std::isnan(s.h_norm2)) results[f.h_norm2.name] = s.h_norm2;
   return manifest;
 }
 

@@ -64,6 +64,24 @@ const TimingFields& timing_fields() {
   return t;
 }
 
+const CheckResultFields& check_result_fields() {
+  static const CheckResultFields c{
+      {"rows", "", "check bound, concentrability: one object per row of the check's CSV, keyed by its columns (check "
+                   "coverage's results are that array itself)"},
+      {"claims", "", "check claims: one object per claim (claim, statement, verdict: claims.csv's names)"},
+      {"variables", "", "check mixing: the path's columns (mixing_fit.csv's fields beside it)"},
+      {"r_max", "", "check bound: R_max, the largest |reward| (1 when every reward is 0)"},
+      {"discounted_series_finest", "", "check concentrability: Σ_m γ^m ĉ(m) at the finest partition (a lower bound)"},
+      {"bellman_residual_slope", "", "check rate: rate_fit.csv's bellman_residual_l2 slope"},
+      {"bellman_residual_slope_ci", "", "check rate: its interval, [ci_low, ci_high]"},
+      {"exact_residuals", "", "check rate: whether the residuals are exact (a finite domain)"},
+      {"loss_slope", "", "check rate: rate_fit.csv's loss slope, where the loss is measured"},
+      {"reference_error", "", "check rate with --reference-nodes: mean |Q*_grid − Q*_coarse| over ρ"},
+      {"h_norm2", "", "check rate: ‖Q^{π₀}‖²_H of the λ_n rule"},
+  };
+  return c;
+}
+
 std::vector<ColumnDoc> result_field_list() {
   const ResultFields& f = result_fields();
   return {f.learned_policy, f.optimal_policy, f.loss, f.max_abs_q_error, f.max_abs_q_error_at, f.score, f.balancing_steps,
@@ -96,11 +114,23 @@ nlohmann::json json_of(const std::vector<std::pair<std::string, Cell>>& cells) {
   return out;
 }
 
+namespace {
+std::string check_results_markdown() {
+  const CheckResultFields& c = check_result_fields();
+  return table_markdown({"manifest.json: results of the checks",
+                         "The check commands' results besides their CSV's fields (check mixing: mixing_fit.csv's fields; "
+                         "check capacity: one object per kernel, capacity_fit.csv's row).",
+                         {c.rows, c.claims, c.variables, c.r_max, c.discounted_series_finest, c.bellman_residual_slope, c.bellman_residual_slope_ci,
+                          c.exact_residuals, c.loss_slope, c.reference_error, c.h_norm2}});
+}
+}  // namespace
+
 std::string results_markdown() {
   const TimingFields& t = timing_fields();
   return table_markdown({"manifest.json: results", "The headline results of a run; each field only where it applies.", result_field_list()}) +
          table_markdown({"manifest.json: timings", "Where a run's wall time went (excluded from the byte-identical promise).",
-                         {t.wall_s, t.sampling_s, t.learning_s, t.kernel_build_s, t.svr_solve_s, t.peak_memory_kb}});
+                         {t.wall_s, t.sampling_s, t.learning_s, t.kernel_build_s, t.svr_solve_s, t.peak_memory_kb}}) +
+         check_results_markdown();
 }
 
 }  // namespace apibrm::experiments

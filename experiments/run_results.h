@@ -36,6 +36,13 @@ struct TimingFields {
 };
 const TimingFields& timing_fields();
 
+// The check commands' manifest results besides their tables' rows (`rows`: one object per CSV row).
+struct CheckResultFields {
+  ColumnDoc rows, claims, variables, r_max, discounted_series_finest;
+  ColumnDoc bellman_residual_slope, bellman_residual_slope_ci, exact_residuals, loss_slope, reference_error, h_norm2;
+};
+const CheckResultFields& check_result_fields();
+
 // results[field.name] = value.
 template <class T>
 void put(nlohmann::json& results, const ColumnDoc& field, const T& value) {

@@ -57,6 +57,8 @@ OTHER_FACT = {
     ("failed", "theory_checks/coverage_table.cc"): "replications without an interval (summary.csv's failed counts runs)",
     ("estimator", "theory_checks/coverage_table.cc"): "the check whose intervals are measured (mixing_fit.csv's is the mixing estimator)",
     ("coverage", "app/check_coverage.cc"): "the command's name, check coverage",
+    ("claims", "app/check_claims.cc"): "the command's name, check claims",
+    ("variables", "experiments/model_file.cc"): "linear_model.json's basis variables (the raw state's components used)",
     ("iterations", "app/reference_command.cc"): "the reference controller's value-iteration sweeps or Riccati iterations",
     ("loss", "theory_checks/rate_tables.cc"): "Theorem 4.4's loss as the rate sweep measures it (with --reference-nodes against a grid Q*)",
     ("mass", "python/theory_samples.cc"): "a key of the sample dicts Python passes in (an input)",
