@@ -236,8 +236,10 @@ TEST(Domains, SharedChecksOnEveryRegisteredDomain) {
         sb = rb.next_state;
       }
     }
-    if (name != "chain_walk") {
+    if (name != "chain_walk" && name != "circle") {  // the two without terminal states
       EXPECT_GT(terminals, 0) << "random actions should end some episodes";
+    } else {
+      EXPECT_EQ(terminals, 0) << "a domain without terminal states ended an episode";
     }
   }
 }

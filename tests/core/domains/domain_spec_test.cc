@@ -16,7 +16,7 @@ namespace {
 
 TEST(DomainSpec, EveryDomainIsRegistered) {
   const std::vector<std::string> expected = {"bicycle_balance", "bicycle_ride", "car_on_hill", "cart_pole", "chain_walk",
-                                             "inverted_pendulum"};
+                                             "circle", "inverted_pendulum"};
   EXPECT_EQ(domain_names(), expected);
   for (const DomainSpec& s : domain_specs()) {
     EXPECT_FALSE(s.citation.empty()) << s.name;
