@@ -38,12 +38,6 @@ std::string short_type(KeyType t) {
   return "?";
 }
 
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char ch : text) out += ch == '|' ? std::string("\\|") : std::string(1, ch);
-  return out;
-}
-
 std::string joined(const std::vector<std::string>& items) {
   std::string out;
   for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
@@ -65,7 +59,7 @@ void domain_section(std::ostringstream& out, const DomainSpec& s) {
       << ".\n\n| parameter | default | unit | meaning |\n|---|---|---|---|\n";
   for (const ParameterSpec& p : s.parameters)
     out << "| `domain." << p.name << "` | " << (p.fallback.empty() ? "–" : "`" + p.fallback + "`") << " | " << p.unit << " | "
-        << escape(p.meaning) << " |\n";
+        << markdown_cell(p.meaning) << " |\n";
   if (s.outputs) {
     const OutputDefaults& o = *s.outputs;
     out << "\nEvaluation defaults: grid " << numbers(o.evaluation.low) << " .. " << numbers(o.evaluation.high) << " with "
@@ -83,7 +77,7 @@ std::string keys_markdown() {
   for (const std::string section : {"experiment", "domain", "sampling", "kernel", "api", "svr", "online", "evaluation", "output"})
     for (const KeySpec& k : config_keys())
       if (k.key.rfind(section + ".", 0) == 0)
-        out << "| `" << k.key << "` | " << short_type(k.type) << " | `" << toml_text(k.fallback) << "` | " << escape(k.meaning)
+        out << "| `" << k.key << "` | " << short_type(k.type) << " | `" << toml_text(k.fallback) << "` | " << markdown_cell(k.meaning)
             << " |\n";
   out << "| `domain.<parameter>` | | | a parameter of the domain (see Domains) |\n";
   return out.str();

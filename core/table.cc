@@ -19,13 +19,13 @@ std::string number_text(double v, NumberText numbers) {
   }
   return fmt(v);
 }
+}  // namespace
 
-std::string escaped(const std::string& text) {
+std::string markdown_cell(const std::string& text) {
   std::string out;
   for (char ch : text) out += ch == '|' ? std::string("\\|") : std::string(1, ch);
   return out;
 }
-}  // namespace
 
 std::string cell_text(const Cell& c, NumberText numbers) {
   if (std::holds_alternative<long>(c)) return std::to_string(std::get<long>(c));
@@ -37,7 +37,7 @@ std::string cell_text(const Cell& c, NumberText numbers) {
 std::string table_markdown(const TableDoc& doc) {
   std::string out = "#### `" + doc.file + "`\n\n" + doc.what + "\n\n| column | unit | meaning |\n|---|---|---|\n";
   for (const ColumnDoc& c : doc.columns)
-    out += "| `" + c.name + "` | " + escaped(c.unit) + " | " + escaped(c.meaning) + " |\n";
+    out += "| `" + c.name + "` | " + markdown_cell(c.unit) + " | " + markdown_cell(c.meaning) + " |\n";
   return out + "\n";
 }
 

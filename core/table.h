@@ -127,6 +127,9 @@ std::vector<Column<Row>> concat_columns(std::vector<std::vector<Column<Row>>> pa
   return out;
 }
 
+// A Markdown table cell: '|' escaped (every generated table of REFERENCE uses it).
+std::string markdown_cell(const std::string& text);
+
 // REFERENCE's table of one output file: "#### `file`", what, then | column | unit | meaning |.
 std::string table_markdown(const TableDoc& doc);
 
