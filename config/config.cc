@@ -227,7 +227,7 @@ std::string Config::hash() const {
     const char* refines;
   };
   static const Added kAdded[] = {{"online", "landmarks", "arrival", "rank"}, {"kernel", "type", "rbf", "sigma"},
-                                 {"sampling", "next_state_draws", 1.0, "steps"}};
+                                 {"sampling", "next_state_draws", 1.0, "steps"}, {"sampling", "next_state", "sampled", "steps"}};
   for (const Added& a : kAdded)
     if (j.contains(a.section) && j[a.section].contains(a.name) &&
         (j[a.section][a.name] == a.fallback || !j[a.section].contains(a.refines)))

@@ -45,6 +45,8 @@ OnlineOptions online_options(const Config& c, bool finite) {
   for (const auto& f : evaluation_fields()) f.read(c, o.evaluation);
   read_low_rank(c, o.low_rank);
   o.evaluation.formulation = formulation_of(c, finite);
+  if (o.evaluation.readings.next_term != NextStateTerm::sampled)
+    throw ConfigError("sampling.next_state = \"expectation\": offline API-BRM only (experiment.method = offline, api.iterations = 1)");
   o.validate();
   return o;
 }

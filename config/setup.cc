@@ -14,11 +14,11 @@ constexpr NameTable<KernelType, 2> kKernelTypes{{{KernelType::rbf, "rbf", "§5.4
 
 KernelType parse_kernel_type(const std::string& s) { return parse_name(kKernelTypes, s, "kernel.type"); }
 
-BaseKernel make_base_kernel(const Config& config, int state_dim, int dim) {
+BaseKernel make_base_kernel(const Config& config, int state_dim, int dim, double law_variance) {
   if (parse_kernel_type(config.string("kernel.type")) == KernelType::periodic) {
     const long terms = config.integer("kernel.terms");
     require(terms >= 1 && terms <= 1000000, "kernel.terms", static_cast<double>(terms), "an integer in [1, 1e6]");
-    return StateActionPeriodic(state_dim, dim, PeriodicKernel(config.number("kernel.b"), static_cast<int>(terms)));
+    return StateActionPeriodic(state_dim, dim, PeriodicKernel(config.number("kernel.b"), static_cast<int>(terms)), law_variance);
   }
   const std::vector<double>& weights = config.list("kernel.weights");
   const SigmaReading reading = parse_sigma_reading(config.string("kernel.sigma_reading"));
@@ -50,9 +50,23 @@ Setup make_setup(const Config& config) {
   s.seed = config.integer("experiment.seed");
   require(s.seed >= 0, "experiment.seed", static_cast<double>(s.seed), ">= 0");
   s.domain = make_domain(config.string("domain.name"), config.domain_params());
-  s.map = std::make_unique<StateActionMap>(*s.domain, parse_action_encoding(config.string("kernel.action_encoding")));
-  s.kernel = std::make_unique<BaseKernel>(make_base_kernel(config, s.map->state_dim(), s.map->dim()));
+  const double law_variance = next_state_law_variance(config, *s.domain);
+  s.map = std::make_unique<StateActionMap>(*s.domain, parse_action_encoding(config.string("kernel.action_encoding")), law_variance > 0.0);
+  s.kernel = std::make_unique<BaseKernel>(make_base_kernel(config, s.map->state_dim(), s.map->dim(), law_variance));
   return s;
+}
+
+double next_state_law_variance(const Config& config, const Domain& domain) {
+  if (parse_next_state_term(config.string("sampling.next_state")) == NextStateTerm::sampled) return 0.0;
+  const std::string key = "sampling.next_state = \"expectation\": ";
+  if (parse_kernel_type(config.string("kernel.type")) != KernelType::periodic)
+    throw ConfigError(key + "needs kernel.type = \"periodic\" (the kernel whose mean embedding of the step noise is known)");
+  const auto law = domain.next_state_law(State::Zero(domain.state_dim()), 0);
+  if (!law) throw ConfigError(key + "domain \"" + domain.name() + "\" has no closed-form next-state law (the circle has)");
+  if (next_state_draws(config) != 1) throw ConfigError(key + "sampling.next_state_draws must be 1 (the expectation replaces the draws)");
+  if (config.integer("api.iterations") != 1)
+    throw ConfigError(key + "api.iterations must be 1 (from iteration 2 the next-state policy depends on the state)");
+  return law->variance;
 }
 
 namespace {

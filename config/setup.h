@@ -28,7 +28,14 @@ enum class KernelType { rbf, periodic };
 KernelType parse_kernel_type(const std::string& s);
 // The base kernel of kernel.* on z of dim components, the first state_dim of them φ(s);
 // ConfigError naming the key (kernel.sigma, kernel.weights, kernel.b, kernel.terms).
-BaseKernel make_base_kernel(const Config& config, int state_dim, int dim);
+// law_variance > 0: the periodic kernel with law points of that variance (sampling.next_state).
+BaseKernel make_base_kernel(const Config& config, int state_dim, int dim, double law_variance = 0.0);
+
+// sampling.next_state = "expectation": the variance of the domain's next-state law (the map and the
+// kernel get law points), after its checks (kernel.type = "periodic", a domain with
+// next_state_law, sampling.next_state_draws = 1, api.iterations = 1: ConfigError naming the key);
+// 0 for "sampled".
+double next_state_law_variance(const Config& config, const Domain& domain);
 
 // One line for a run's summary: "RBF, sigma 1" or "periodic, b 2 (closed form)".
 std::string describe_kernel(const Config& config);

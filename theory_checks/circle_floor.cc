@@ -33,23 +33,26 @@ Dataset quadrature_data(const Circle& circle, int states, int nodes) {
 
 std::vector<FloorRow> circle_floor(const Config& config, long n, int states, int nodes) {
   if (n < 1 || states < 8 || nodes < 2) throw std::invalid_argument("circle_floor: n >= 1, states >= 8, nodes >= 2");
-  const Setup setup = make_setup(config);
-  const std::optional<CircleReference> ref = circle_reference(setup);
-  if (!ref) throw ConfigError("kernel.type: the floor needs the circle with kernel.type = \"periodic\"");
-  const auto& circle = dynamic_cast<const Circle&>(*setup.domain);
-  const Dataset data = quadrature_data(circle, states, nodes);
-  const double lambda = std::pow(1.0 / (static_cast<double>(n) * ref->h_norm2), 1.0 / (1.0 + 2.0 * ref->alpha));
+  Config sampled = config, exact = config;
+  sampled.set("api.iterations=1");
+  exact.set("api.iterations=1");
+  sampled.set("sampling.next_state=sampled");
+  exact.set("sampling.next_state=expectation");
   std::vector<FloorRow> rows;
-  for (const auto& [name, form, samples] : {std::tuple{"one sample", "per_transition", data.size()},
-                                            {"expectation", "merged_sa", data.size() / static_cast<size_t>(nodes)}}) {
-    Config c = config;
-    const double C = 1.0 / (2.0 * static_cast<double>(samples) * lambda);
-    c.set("svr.C=" + fmt(C));
-    c.set("api.formulation=" + std::string(form));
-    c.set("api.iterations=1");
-    const ApiBrmResult res = offline_api_brm(data, *setup.map, *setup.kernel, circle.discount(), api_options(c, false));
-    const CircleMeasure m = circle_measure(*ref, setup, res);
-    rows.push_back({name, n, lambda, C, m.residual, m.q_error});
+  for (const auto& [name, c, m] : {std::tuple{"one sample", &sampled, nodes}, {"expectation", &exact, 1}}) {
+    const Setup setup = make_setup(*c);
+    const std::optional<CircleReference> ref = circle_reference(setup);
+    if (!ref) throw ConfigError("kernel.type: the floor needs the circle with kernel.type = \"periodic\"");
+    const auto& circle = dynamic_cast<const Circle&>(*setup.domain);
+    const Dataset data = quadrature_data(circle, states, m);  // "expectation": one (ignored) s′ per (x_i, a)
+    const double lambda = std::pow(1.0 / (static_cast<double>(n) * ref->h_norm2), 1.0 / (1.0 + 2.0 * ref->alpha));
+    const double C = 1.0 / (2.0 * static_cast<double>(data.size()) * lambda);  // every quadrature sample has weight 1/|data|
+    Config ci = *c;
+    ci.set("svr.C=" + fmt(C));
+    ci.set("api.formulation=per_transition");
+    const ApiBrmResult res = offline_api_brm(data, *setup.map, *setup.kernel, circle.discount(), api_options(ci, false));
+    const CircleMeasure meas = circle_measure(*ref, setup, res);
+    rows.push_back({name, n, lambda, C, meas.residual, meas.q_error});
   }
   return rows;
 }

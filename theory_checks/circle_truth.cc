@@ -22,13 +22,19 @@ void check_distribution(const Vector& p, int actions, const char* what) {
 }
 
 CircleFunction zeros(int actions, long L) {
-  return {std::vector<std::vector<Complex>>(static_cast<size_t>(actions), std::vector<Complex>(static_cast<size_t>(L) + 1)), 0.0};
+  return {std::vector<std::vector<Complex>>(static_cast<size_t>(actions), std::vector<Complex>(static_cast<size_t>(L) + 1)), {}};
 }
 
 Complex coefficient(const CircleFunction& f, int a, long j) {
   return j <= f.frequencies() ? f.c[static_cast<size_t>(a)][static_cast<size_t>(j)] : Complex{};
 }
 }  // namespace
+
+double CircleFunction::tail(const Vector& nu) const {
+  double t = 0.0;
+  for (size_t a = 0; a < tail2.size(); ++a) t += nu(static_cast<Index>(a)) * tail2[a];
+  return t;
+}
 
 double CircleFunction::value(double x, Action a) const {
   const std::vector<Complex>& ca = c[static_cast<size_t>(a)];
@@ -92,9 +98,14 @@ CircleFunction CircleTruth::bellman_image(const CircleFunction& f) const {
     for (int a = 0; a < na; ++a)
       out.c[static_cast<size_t>(a)][static_cast<size_t>(j)] = coefficient(r, a, j) + domain_.discount() * multiplier(a, j) * pf;
   }
-  // Beyond L_f the image has only the reward's frequencies and γ m_{a,j} times f's tail, whose
-  // |m_{a,j}| ≤ 1: the tail bound carries over.
-  out.tail_bound2 = domain_.discount() * domain_.discount() * f.tail_bound2;
+  // Beyond L the image is γ m_{a,j} Σ_b p_b c_b(j) (the reward has no frequency there), so
+  // |.|² ≤ γ² |m_{a,j}|² Σ_b p_b |c_b(j)|² (Jensen) with |m_{a,j}| ≤ e^{−2π²σ²(L+1)²}.
+  if (!f.tail2.empty()) {
+    const double sigma = domain_.options().noise, m = std::exp(-0.5 * kTwoPi * kTwoPi * sigma * sigma * double(L + 1) * double(L + 1));
+    double pt = 0.0;
+    for (int a = 0; a < na; ++a) pt += p_(a) * f.tail2[static_cast<size_t>(a)];
+    out.tail2.assign(static_cast<size_t>(na), domain_.discount() * domain_.discount() * m * m * pt);
+  }
   return out;
 }
 
@@ -148,7 +159,7 @@ double distance2(const CircleFunction& f, const CircleFunction& g, const Vector&
     for (long j = 1; j <= L; ++j) sa += 2.0 * std::norm(coefficient(f, static_cast<int>(a), j) - coefficient(g, static_cast<int>(a), j));
     s += nu(a) * sa;
   }
-  const double tail = std::sqrt(f.tail_bound2) + std::sqrt(g.tail_bound2);  // ‖(f − g)_tail‖ ≤ ‖f_tail‖ + ‖g_tail‖
+  const double tail = std::sqrt(f.tail(nu)) + std::sqrt(g.tail(nu));  // ‖(f − g)_tail‖ ≤ ‖f_tail‖ + ‖g_tail‖
   return s + tail * tail;
 }
 
@@ -172,8 +183,65 @@ std::vector<int> point_actions(const Matrix& points, const StateActionMap& map) 
   const int fd = map.state_dim();
   for (Index u = 0; u < points.rows(); ++u)
     for (int a = 0; a < map.num_actions() && act[static_cast<size_t>(u)] < 0; ++a)
-      if (points.row(u).tail(map.dim() - fd).transpose() == map.action_part(a)) act[static_cast<size_t>(u)] = a;
+      if (points.row(u).segment(fd, map.action_dim()).transpose() == map.action_part(a)) act[static_cast<size_t>(u)] = a;
   return act;
+}
+// Σ_{u,v ∈ a, observed} α_u α_v (k_{2b}(x_u − x_v) − 1) per action, in fixed row blocks each summed
+// with Kahan's compensation and combined in block order (the same bits on any thread count).
+std::vector<double> full_sums(const KernelQFunction& q, const StateActionMap& map, const std::vector<int>& act, double b) {
+  const PeriodicKernel k2b(2.0 * b, 1);
+  const int na = map.num_actions();
+  std::vector<std::vector<std::pair<double, double>>> pts(static_cast<size_t>(na));  // (x, α) of observed points
+  for (Index u = 0; u < q.points().rows(); ++u)
+    if (q.alpha()(u) != 0.0 && (!map.law_points() || q.points()(u, map.dim() - 1) == 0.0))
+      pts[static_cast<size_t>(act[static_cast<size_t>(u)])].push_back({q.points()(u, 0), q.alpha()(u)});
+  std::vector<double> out(static_cast<size_t>(na), 0.0);
+  for (int a = 0; a < na; ++a) {
+    const auto& p = pts[static_cast<size_t>(a)];
+    const long blocks = (static_cast<long>(p.size()) + 255) / 256;
+    std::vector<double> part(static_cast<size_t>(blocks), 0.0);
+    parallel_for(blocks, [&](long blk) {
+      double sum = 0.0, comp = 0.0;
+      for (size_t u = static_cast<size_t>(blk) * 256; u < std::min(p.size(), static_cast<size_t>(blk + 1) * 256); ++u)
+        for (size_t v = 0; v <= u; ++v) {
+          const double term = (u == v ? 1.0 : 2.0) * p[u].second * p[v].second * (k2b(p[u].first - p[v].first) - 1.0) - comp;
+          const double t = sum + term;
+          comp = (t - sum) - term;
+          sum = t;
+        }
+      part[static_cast<size_t>(blk)] = sum;
+    });
+    for (double x : part) out[static_cast<size_t>(a)] += x;
+  }
+  return out;
+}
+
+// tail2 of fourier_of in closed form: the observed points' exact tail (full − head, with the head
+// 2 Σ_{j≤L} j^{−2b} |S_j|² of their own coefficients), and the law points' bound, combined by the
+// triangle inequality.
+std::vector<double> exact_tails(const KernelQFunction& q, const StateActionMap& map, const std::vector<int>& act, const CircleFunction& obs,
+                                double b, double v) {
+  const long L = obs.frequencies();
+  const int na = map.num_actions();
+  std::vector<double> law_mass(static_cast<size_t>(na), 0.0);
+  for (Index u = 0; u < q.points().rows(); ++u)
+    if (map.law_points() && q.points()(u, map.dim() - 1) != 0.0) law_mass[static_cast<size_t>(act[static_cast<size_t>(u)])] += std::abs(q.alpha()(u));
+  const std::vector<double> full = full_sums(q, map, act, b);
+  double law_tail = 0.0;  // Σ_{j>L} j^{−2b} e^{−4π²vj²}, summed until its terms underflow
+  for (long j = L + 1; v > 0.0 && j <= L + 1000000; ++j) {
+    const double jd = static_cast<double>(j), t = std::pow(jd, -2.0 * b) * std::exp(-kTwoPi * kTwoPi * v * jd * jd);
+    law_tail += t;
+    if (t < 1e-300) break;
+  }
+  std::vector<double> tail(static_cast<size_t>(na));
+  for (int a = 0; a < na; ++a) {
+    double head = 0.0;  // obs holds j^{−b} S_j: |.|² = j^{−2b} |S_j|²
+    for (long j = 1; j <= L; ++j) head += 2.0 * std::norm(obs.c[static_cast<size_t>(a)][static_cast<size_t>(j)]);
+    const double exact = std::max(0.0, full[static_cast<size_t>(a)] - head);
+    const double law = 2.0 * law_mass[static_cast<size_t>(a)] * law_mass[static_cast<size_t>(a)] * law_tail;
+    tail[static_cast<size_t>(a)] = std::pow(std::sqrt(exact) + std::sqrt(law), 2);
+  }
+  return tail;
 }
 }  // namespace
 
@@ -184,13 +252,11 @@ CircleFunction fourier_of(const KernelQFunction& q, const StateActionMap& map, l
   if (!kb.closed_form()) L = std::min<long>(L, kb.terms());  // the truncated kernel has no higher frequency
   const std::vector<int> act = point_actions(q.points(), map);
   const int na = map.num_actions();
-  CircleFunction f = zeros(na, L);
-  std::vector<double> mass(static_cast<size_t>(na), 0.0);  // Σ |α_u| per action
+  CircleFunction f = zeros(na, L), obs = zeros(na, kb.closed_form() ? L : 0);  // obs: the observed points' part
   for (Index u = 0; u < q.points().rows(); ++u) {
     const int a = act[static_cast<size_t>(u)];
     if (a < 0) throw std::invalid_argument("fourier_of: a point of Q-hat has no action");
     f.c[static_cast<size_t>(a)][0] += q.alpha()(u);
-    mass[static_cast<size_t>(a)] += std::abs(q.alpha()(u));
   }
   for (int a = 0; a < na; ++a) f.c[static_cast<size_t>(a)][0] += q.bias();
   // c_a(j) = Σ_{u: a_u = a} α_u j^{−b} e^{−2πij x_u}, in blocks of kTrigReseed frequencies (each block
@@ -204,13 +270,31 @@ CircleFunction fourier_of(const KernelQFunction& q, const StateActionMap& map, l
       const double t = static_cast<double>(j0) * x;
       Complex e = std::polar(1.0, -kTwoPi * (t - std::floor(t)));
       std::vector<Complex>& ca = f.c[static_cast<size_t>(act[static_cast<size_t>(u)])];
-      for (long j = j0; j <= j1; ++j, e *= step) ca[static_cast<size_t>(j)] += alpha * e;
+      const double m = map.law_points() ? q.points()(u, map.dim() - 1) : 0.0;
+      if (m == 0.0) {
+        if (obs.frequencies() == 0) {
+          for (long j = j0; j <= j1; ++j, e *= step) ca[static_cast<size_t>(j)] += alpha * e;
+          continue;
+        }
+        std::vector<Complex>& oa = obs.c[static_cast<size_t>(act[static_cast<size_t>(u)])];
+        for (long j = j0; j <= j1; ++j, e *= step) {
+          ca[static_cast<size_t>(j)] += alpha * e;
+          oa[static_cast<size_t>(j)] += alpha * e;
+        }
+        continue;
+      }
+      // a law point: its embedding's coefficients carry E e^{−2πijξ} = e^{−c j²}, c = 2π² v m, by
+      // g_{j+1} = g_j r_j, r_j = e^{−c(2j+1)}, r_{j+1} = r_j e^{−2c} (reseeded every block)
+      const double c = 0.5 * kTwoPi * kTwoPi * k->law_variance() * m, jd = static_cast<double>(j0);
+      double g = std::exp(-c * jd * jd), r = std::exp(-c * (2.0 * jd + 1.0));
+      const double r2 = std::exp(-2.0 * c);
+      for (long j = j0; j <= j1 && g > 0.0; ++j, e *= step, g *= r, r *= r2) ca[static_cast<size_t>(j)] += alpha * g * e;
     }
   });
-  for (auto& ca : f.c)
-    for (long j = 1; j <= L; ++j) ca[static_cast<size_t>(j)] *= std::pow(static_cast<double>(j), -kb.b());
-  if (kb.closed_form())
-    for (double m : mass) f.tail_bound2 += 2.0 * m * m * std::pow(static_cast<double>(L), 1.0 - 2.0 * kb.b()) / (2.0 * kb.b() - 1.0);
+  for (CircleFunction* g : {&f, &obs})
+    for (auto& ca : g->c)
+      for (long j = 1; j <= g->frequencies(); ++j) ca[static_cast<size_t>(j)] *= std::pow(static_cast<double>(j), -kb.b());
+  if (kb.closed_form()) f.tail2 = exact_tails(q, map, act, obs, kb.b(), k->law_variance());
   return f;
 }
 
@@ -242,7 +326,7 @@ void step_coefficients(const Circle& domain, const Vector& p, std::vector<Comple
 
 // The density Σ_j c(j) e^{2πijx} at the grid points: a one-action CircleFunction's values.
 Vector density(const std::vector<Complex>& c, int N) {
-  const CircleFunction f{{c}, 0.0};
+  const CircleFunction f{{c}, {}};
   Vector out(N);
   for (int i = 0; i < N; ++i) out(i) = f.value(static_cast<double>(i) / N, 0);
   return out;

@@ -21,6 +21,7 @@
 #pragma once
 
 #include <complex>
+#include <Eigen/Core>
 #include <vector>
 
 #include "core/domains/circle/circle.h"
@@ -33,8 +34,10 @@ using Complex = std::complex<double>;
 
 struct CircleFunction {
   std::vector<std::vector<Complex>> c;  // c[a][j], j = 0..L (the same L for every action)
-  // Σ_a ν_a Σ_{j>L} 2|c_a(j)|² is at most this (0: exact; the coefficients a truncation left out).
-  double tail_bound2 = 0.0;
+  // Per action, Σ_{j>L} 2|c_a(j)|², or a bound of it (empty: no frequency beyond L).
+  std::vector<double> tail2;
+
+  double tail(const Vector& nu) const;  // Σ_a ν_a tail2[a]
 
   long frequencies() const { return c.empty() ? 0 : static_cast<long>(c.front().size()) - 1; }  // L
   double value(double x, Action a) const;
@@ -83,8 +86,13 @@ double rkhs_norm2(const CircleFunction& f, double b);
 
 // Q̂ = Σ_u α_u κ(·, z_u) + b on the periodic kernel in Fourier form, frequencies 0..L (at most the
 // kernel's terms when it is truncated: then exact); c_a(0) = b + Σ_{u∈a} α_u and
-// c_a(j) = j^{−b} Σ_{u∈a} α_u e^{−2πij x_u}. In closed form the frequencies beyond L are bounded:
-// tail_bound2 = Σ_a 2 (Σ_{u∈a} |α_u|)² L^{1−2b} / (2b − 1). O(points · L), on every core.
+// c_a(j) = j^{−b} Σ_{u∈a} α_u e^{−2πij x_u} (times e^{−2π² v j²} for a law point u of the map,
+// the embedding of the wrapped Gaussian N(x_u, v): periodic_kernel.h). In closed form (b even)
+// the frequencies beyond L are summed exactly for the observed points through the kernel k_{2b}
+// (coefficients j^{−2b}: Σ_{j≥1} 2 j^{−2b} |S_j|² = Σ_{u,v} α_u α_v (k_{2b}(x_u − x_v) − 1), minus the
+// frequencies up to L), plus a bound for the law points' (2 (Σ|α_u|)² Σ_{j>L} j^{−2b} e^{−4π²vj²}),
+// by the triangle inequality: tail2 is then exact up to rounding (~1e-14) and that bound.
+// O(points · L + points²/A), on every core, the same bits on any number of threads.
 //   requires: q on a StateActionPeriodic with one state component; its points' action parts ψ(a).
 CircleFunction fourier_of(const KernelQFunction& q, const StateActionMap& map, long L);
 

@@ -180,15 +180,18 @@ RateRow measure(const Setup& setup, const std::optional<TabularMdp>& mdp, const 
   return m;
 }
 
-// n = n_min, 2 n_min, .. ≤ n_max, the C of each (svr.C, or Theorem 4.2's λ_n: C = 1/(2nλ_n)) and
-// its ε (svr.epsilon, or with --epsilon-rule sqrt svr.epsilon·√(100/n)).
+// n = n_min, 2 n_min, .. ≤ n_max, the C of each (svr.C, or Theorem 4.2's λ_n: C = 1/(2nMλ_n) for
+// the n·M transitions of M = sampling.next_state_draws, so that each of the n merged (s, a)
+// samples has the box M·C = 1/(2nλ_n)) and its ε (svr.epsilon, or with --epsilon-rule sqrt
+// svr.epsilon·√(100/n)).
 std::vector<Size> sizes_and_boxes(const Config& base, const RateSweepOptions& o, const RateSweep& sweep) {
   std::vector<Size> sizes;
+  const double draws = next_state_draws(base);
   for (long n = o.n_min; n <= o.n_max; n *= 2) {
     double C = base.number("svr.C");
     if (o.c_rule == "lambda") {
       const double lambda = std::pow(1.0 / (static_cast<double>(n) * sweep.h_norm2), 1.0 / (1.0 + 2.0 * sweep.alpha));
-      C = 1.0 / (2.0 * static_cast<double>(n) * lambda);
+      C = 1.0 / (2.0 * static_cast<double>(n) * draws * lambda);
     }
     const double eps = base.number("svr.epsilon") * (o.epsilon_rule == "sqrt" ? std::sqrt(100.0 / static_cast<double>(n)) : 1.0);
     sizes.push_back({n, C, eps});

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 
 #include "core/error.h"
@@ -119,17 +120,47 @@ double PeriodicKernel::series(double b, long terms, double t) {
   return 1.0 + trig_series(w.data(), nullptr, terms, t);
 }
 
-StateActionPeriodic::StateActionPeriodic(int state_dim, int dim, PeriodicKernel k)
-    : state_dim_(state_dim), dim_(dim), k_(std::move(k)) {
-  if (state_dim < 1 || dim <= state_dim)
+std::vector<double> PeriodicKernel::smoothed_weights(double w) const {
+  require(w > 0.0 && std::isfinite(w), "sampling.next_state = \"expectation\": the law's variance", w, "> 0 and finite");
+  const double c = 2.0 * std::numbers::pi * std::numbers::pi * w;
+  const long cap = closed_form() ? 1000000 : terms_;
+  std::vector<double> out;
+  for (long j = 1; j <= cap; ++j) {
+    const double jd = static_cast<double>(j), g = std::exp(-c * jd * jd);
+    // the rest after j − 1 is at most 2 e^{−c j²} / (1 − e^{−2cj}) (ratios e^{−c(2i+1)} ≤ e^{−2cj})
+    if (2.0 * g / (1.0 - std::exp(-2.0 * c * jd)) < 1e-17) break;
+    out.push_back(2.0 * std::pow(jd, -b_) * g);
+  }
+  return out;
+}
+
+StateActionPeriodic::StateActionPeriodic(int state_dim, int dim, PeriodicKernel k, double law_variance)
+    : state_dim_(state_dim), dim_(dim), k_(std::move(k)), law_variance_(law_variance) {
+  const int law = law_points() ? 1 : 0;
+  if (state_dim < 1 || dim <= state_dim + law)
     throw ConfigError("kernel.type = \"periodic\": z = (phi(s), psi(a)) needs at least one state and one action component");
+  require(law_variance >= 0.0 && std::isfinite(law_variance), "sampling.next_state = \"expectation\": the law's variance", law_variance,
+          ">= 0 and finite");
+  if (law_points()) {
+    smooth1_ = k_.smoothed_weights(law_variance);
+    smooth2_ = k_.smoothed_weights(2.0 * law_variance);
+  }
+}
+
+double StateActionPeriodic::smoothed(double t, int m) const {
+  if (m == 0) return k_(t);
+  const std::vector<double>& w = m == 1 ? smooth1_ : smooth2_;
+  if (m < 0 || m > 2 || !law_points()) throw std::invalid_argument("StateActionPeriodic: a law point without law_variance");
+  return 1.0 + trig_series(w.data(), nullptr, static_cast<long>(w.size()), t);
 }
 
 double StateActionPeriodic::operator()(const Eigen::Ref<const Vector>& z1, const Eigen::Ref<const Vector>& z2) const {
-  for (int i = state_dim_; i < dim_; ++i)
+  const int action_end = law_points() ? dim_ - 1 : dim_;
+  for (int i = state_dim_; i < action_end; ++i)
     if (z1(i) != z2(i)) return 0.0;
+  const int m = law_points() ? static_cast<int>(z1(dim_ - 1) + z2(dim_ - 1)) : 0;
   double v = 1.0;
-  for (int i = 0; i < state_dim_; ++i) v *= k_(z1(i) - z2(i));
+  for (int i = 0; i < state_dim_; ++i) v *= smoothed(z1(i) - z2(i), m);
   return v;
 }
 

@@ -54,6 +54,14 @@ class Domain {
   // Whether s is absorbing: a step from it returns s, terminal, with reward 0 (absorbing below).
   // False for every state of a domain without terminal states (the chain walk).
   virtual bool is_terminal(const State&) const { return false; }
+  // The law of s' given (s, a) when it is the mean plus a wrapped Gaussian N(0, variance) per
+  // state feature, independent of s beyond the mean (the circle); std::nullopt for every other
+  // domain. The exact expectation of the next-state term rests on it (sampling.next_state).
+  struct GaussianLaw {
+    State mean;
+    double variance = 0.0;
+  };
+  virtual std::optional<GaussianLaw> next_state_law(const State&, Action) const { return std::nullopt; }
   // The exact model, for finite domains; std::nullopt for continuous ones.
   virtual std::optional<TabularMdp> tabular() const { return std::nullopt; }
   // For finite domains: the raw state of tabular index i (inverse of tabular_index).

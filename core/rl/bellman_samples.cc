@@ -13,6 +13,8 @@ constexpr NameTable<Formulation, 2> kFormulations{{{Formulation::merged_sa, "mer
 constexpr NameTable<BiasCoefficient, 2> kBiasCoefficients{
     {{BiasCoefficient::absorbing, "absorbing", "1 - gamma(1 - d_t)"}, {BiasCoefficient::thesis, "thesis", "1 - gamma"}}};
 constexpr NameTable<TerminalReading, 2> kTerminalReadings{{{TerminalReading::absorbing, "absorbing"}, {TerminalReading::bootstrap, "bootstrap"}}};
+constexpr NameTable<NextStateTerm, 2> kNextStateTerms{
+    {{NextStateTerm::sampled, "sampled", "the thesis"}, {NextStateTerm::expectation, "expectation", "exact, the circle"}}};
 constexpr NameTable<NextStatePolicy, 2> kNextStatePolicies{{{NextStatePolicy::greedy, "greedy"}, {NextStatePolicy::epsilon_greedy, "epsilon_greedy"}}};
 }  // namespace
 
@@ -49,6 +51,10 @@ TerminalReading parse_terminal_reading(const std::string& name) { return parse_n
 std::string to_string(BiasCoefficient b) { return name_of(kBiasCoefficients, b); }
 std::string to_string(TerminalReading t) { return name_of(kTerminalReadings, t); }
 
+NextStateTerm parse_next_state_term(const std::string& name) { return parse_name(kNextStateTerms, name, "sampling.next_state"); }
+
+std::string to_string(NextStateTerm t) { return name_of(kNextStateTerms, t); }
+
 NextStatePolicy parse_next_state_policy(const std::string& name) { return parse_name(kNextStatePolicies, name, "api.next_state_policy"); }
 
 std::string to_string(NextStatePolicy p) { return name_of(kNextStatePolicies, p); }
@@ -58,10 +64,37 @@ std::unique_ptr<Policy> BellmanReadings::next_policy(std::shared_ptr<const QFunc
   return std::make_unique<EpsilonGreedyPolicy>(std::move(q), num_actions, next_state_epsilon);
 }
 
+namespace {
+// The constant π of the exact expectation, after the checks NextStateTerm::expectation needs.
+Vector expectation_policy(const StateActionMap& map, const Policy& next_policy) {
+  const std::string key = "sampling.next_state = \"expectation\": ";
+  if (!map.law_points()) throw ConfigError(key + "needs kernel.type = \"periodic\" with law points (make_setup builds them)");
+  const std::optional<Vector> pi = next_policy.constant_distribution();
+  if (!pi)
+    throw ConfigError(key + "the next-state policy depends on the state (API iteration 2 on), so E Φ(s', pi(s')) has no closed form; "
+                      "set api.iterations = 1 (pi_0 = greedy(Q_0 = 0) = action 0)");
+  return *pi;
+}
+
+// The next-state terms of one transition, coefficient −γ π(a′)·w each, at s′ or at the law of s′.
+void append_next_terms(const Transition& tr, const StateActionMap& map, const Vector& pi, double gamma, double w, bool law,
+                       BellmanExpansionBuilder& builder, std::vector<std::pair<Index, double>>& terms) {
+  std::optional<Domain::GaussianLaw> g;
+  if (law) {
+    g = map.domain().next_state_law(tr.state, tr.action);
+    if (!g) throw ConfigError("sampling.next_state = \"expectation\": domain \"" + map.domain().name() + "\" has no closed-form next-state law");
+  }
+  for (int a = 0; a < map.num_actions(); ++a)
+    if (pi(a) > 0.0) terms.emplace_back(builder.point(law ? map.law_point(g->mean, a) : map(tr.next_state, a)), -gamma * pi(a) * w);
+}
+}  // namespace
+
 BellmanSamples build_bellman_samples(const Dataset& data, const StateActionMap& map, const Policy& next_policy,
                                      double gamma, Formulation formulation, const BellmanReadings& readings) {
   if (data.empty()) throw ConfigError("api: empty data set: at least one transition is needed");
   require(gamma >= 0.0 && gamma < 1.0, "domain.gamma", gamma, "in [0, 1)");
+  const bool law = readings.next_term == NextStateTerm::expectation;
+  const Vector law_pi = law ? expectation_policy(map, next_policy) : Vector();
   // Group transitions: by the whole transition (per_transition) or by (s, a) (merged_sa).
   std::unordered_map<std::string, size_t> group_of;
   std::vector<std::vector<size_t>> groups;
@@ -73,7 +106,7 @@ BellmanSamples build_bellman_samples(const Dataset& data, const StateActionMap& 
     key.append(reinterpret_cast<const char*>(&tr.action), sizeof tr.action);
     if (formulation == Formulation::per_transition) {
       key.append(reinterpret_cast<const char*>(&tr.reward), sizeof tr.reward);
-      append_bytes(key, tr.next_state);
+      if (!law) append_bytes(key, tr.next_state);  // the exact term does not depend on s′_t
       key.push_back(tr.terminal ? 'T' : 'N');
     }
     auto [it, inserted] = group_of.try_emplace(std::move(key), groups.size());
@@ -101,13 +134,15 @@ BellmanSamples build_bellman_samples(const Dataset& data, const StateActionMap& 
       reward_sum += tr.reward;
       if (!readings.bootstraps(tr.terminal)) continue;  // Q(terminal, ·) = 0: no bootstrap term
       ++bootstrapped;
+      if (law) {
+        append_next_terms(tr, map, law_pi, gamma, w, true, builder, terms);
+        continue;
+      }
       std::string skey;
       append_bytes(skey, tr.next_state);
       auto it = pi_cache.find(skey);
       if (it == pi_cache.end()) it = pi_cache.emplace(std::move(skey), next_policy.distribution(tr.next_state)).first;
-      const Vector& pi = it->second;
-      for (int a = 0; a < map.num_actions(); ++a)
-        if (pi(a) > 0.0) terms.emplace_back(builder.point(map(tr.next_state, a)), -gamma * pi(a) * w);
+      append_next_terms(tr, map, it->second, gamma, w, false, builder, terms);
     }
     // per_transition groups hold identical transitions: the average is the transition itself.
     out.target(static_cast<Index>(g)) = reward_sum * w;

@@ -8,7 +8,9 @@
 // The bias coefficient of every sample is the sum of its expansion coefficients (1 − γ(1 − d_t),
 // or its average over a merged group), or 1 − γ under the thesis reading (BellmanReadings).
 //   requires: a non-empty data set of the map's domain; γ in [0, 1); the next-state policy over
-//             the domain's actions.
+//             the domain's actions; for NextStateTerm::expectation a map with law points, a domain
+//             with next_state_law and a constant next-state policy (ConfigError naming
+//             sampling.next_state otherwise).
 //   ensures:  one sample per distinct transition (per_transition) or per distinct (s, a)
 //             (merged_sa), count ≥ 1 each, Σ count = n; target, bias_coef, count of the
 //             expansion's size; bias_coef > 0 for γ < 1; problem(C) has C_t = count_t·C.
@@ -46,11 +48,22 @@ std::string to_string(TerminalReading t);
 NextStatePolicy parse_next_state_policy(const std::string& name);  // "greedy" | "epsilon_greedy"
 std::string to_string(NextStatePolicy p);
 
+// The next-state term of Ψ̂ (sampling.next_state; docs/DEVIATIONS.md T15):
+//   sampled     — Σ_a′ π(a′|s′_t) Φ(s′_t, a′) at the transition's sampled s′_t (the thesis);
+//   expectation — its conditional expectation given (s_t, a_t), exactly: Σ_a′ π(a′) E Φ(s′, a′)
+//                 through the map's law points (Domain::next_state_law, periodic_kernel.h), for a
+//                 next-state policy that does not depend on the state (Policy::constant_distribution);
+//                 the sampled s′_t are then left out of the samples (and of their grouping).
+enum class NextStateTerm { sampled, expectation };
+NextStateTerm parse_next_state_term(const std::string& name);  // "sampled" | "expectation"
+std::string to_string(NextStateTerm t);
+
 struct BellmanReadings {
   BiasCoefficient bias = BiasCoefficient::thesis;  // as printed (DEVIATIONS K1)
   TerminalReading terminal = TerminalReading::absorbing;
   NextStatePolicy next_state = NextStatePolicy::greedy;
   double next_state_epsilon = 0.1;  // for epsilon_greedy
+  NextStateTerm next_term = NextStateTerm::sampled;  // sampling.next_state
   // c_t of a sample of which a fraction `bootstrapped` of its transitions keep the next-state term:
   // absorbing gives 1 − γ·bootstrapped, the sum of the expansion's coefficients in exact arithmetic
   // (Σ_a′ π(a′|s′) = 1), computed from the count so that rounding in the π weights cannot make

@@ -26,6 +26,13 @@ Vector GreedyPolicy::distribution(const State& s) const {
   return p;
 }
 
+std::optional<Vector> GreedyPolicy::constant_distribution() const {
+  if (dynamic_cast<const ZeroQFunction*>(q_.get()) == nullptr) return std::nullopt;
+  Vector p = Vector::Zero(num_actions_);
+  p(0) = 1.0;  // argmax_lowest of Q ≡ 0
+  return p;
+}
+
 EpsilonGreedyPolicy::EpsilonGreedyPolicy(std::shared_ptr<const QFunction> q, int num_actions, double epsilon)
     : greedy_(std::move(q), num_actions), epsilon_(epsilon) {
   require(epsilon >= 0.0 && epsilon <= 1.0, "epsilon-greedy epsilon", epsilon, "in [0, 1]");
@@ -35,6 +42,12 @@ Vector EpsilonGreedyPolicy::distribution(const State& s) const {
   Vector p = Vector::Constant(num_actions(), epsilon_ / num_actions());
   p(greedy_.action(s)) += 1.0 - epsilon_;
   return p;
+}
+
+std::optional<Vector> EpsilonGreedyPolicy::constant_distribution() const {
+  std::optional<Vector> g = greedy_.constant_distribution();
+  if (!g) return std::nullopt;
+  return Vector((1.0 - epsilon_) * *g + Vector::Constant(num_actions(), epsilon_ / num_actions()));
 }
 
 Action EpsilonGreedyPolicy::sample(const State& s, Rng& rng) const {

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "core/rl/q_function.h"
 
@@ -21,6 +22,9 @@ class Policy {
   // π(·|s), one probability per action.
   virtual Vector distribution(const State& s) const = 0;
   virtual Action sample(const State& s, Rng& rng) const;
+  // π(·|s) when it is known not to depend on s (the uniform policy; a greedy one of Q ≡ 0, which
+  // ties to action 0), else std::nullopt.
+  virtual std::optional<Vector> constant_distribution() const { return std::nullopt; }
 };
 
 class GreedyPolicy final : public Policy {
@@ -30,6 +34,7 @@ class GreedyPolicy final : public Policy {
   Action action(const State& s) const;
   Vector distribution(const State& s) const override;
   Action sample(const State& s, Rng&) const override { return action(s); }
+  std::optional<Vector> constant_distribution() const override;
 
  private:
   std::shared_ptr<const QFunction> q_;
@@ -42,6 +47,7 @@ class EpsilonGreedyPolicy final : public Policy {
   int num_actions() const override { return greedy_.num_actions(); }
   Vector distribution(const State& s) const override;
   Action sample(const State& s, Rng& rng) const override;
+  std::optional<Vector> constant_distribution() const override;
 
  private:
   GreedyPolicy greedy_;
@@ -54,6 +60,7 @@ class UniformPolicy final : public Policy {
   int num_actions() const override { return num_actions_; }
   Vector distribution(const State&) const override;
   Action sample(const State&, Rng& rng) const override;
+  std::optional<Vector> constant_distribution() const override { return distribution(State()); }
 
  private:
   int num_actions_;

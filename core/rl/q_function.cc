@@ -1,6 +1,7 @@
 #include "core/rl/q_function.h"
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <unordered_map>
 
@@ -9,9 +10,22 @@
 
 namespace apibrm {
 
-StateActionMap::StateActionMap(const Domain& domain, ActionEncoding encoding)
+StateActionMap::StateActionMap(const Domain& domain, ActionEncoding encoding, bool law_points)
     : domain_(&domain),
-      encoder_(domain.feature_dim(), domain.num_actions(), encoding) {}
+      encoder_(domain.feature_dim(), domain.num_actions(), encoding),
+      law_points_(law_points) {}
+
+Vector StateActionMap::with_law(Vector z, double m) const {
+  if (!law_points_) return z;
+  z.conservativeResize(z.size() + 1);
+  z(z.size() - 1) = m;
+  return z;
+}
+
+Vector StateActionMap::law_point(const State& mean, Action a) const {
+  if (!law_points_) throw std::invalid_argument("StateActionMap::law_point: the map has no law component");
+  return with_law(encoder_.encode(domain_->features(mean), a), 1.0);
+}
 
 // Once per solve (every Q̂ a solver's solution becomes): a non-finite weight stops the run where it starts.
 void KernelQFunction::check_finite_weights() const {

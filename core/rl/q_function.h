@@ -23,20 +23,28 @@
 namespace apibrm {
 
 // z(s, a) = (φ(s), ψ(a)) for a domain.
+// With law_points (sampling.next_state = "expectation", periodic_kernel.h) z gains a last
+// component, 0 for z(s, a) and 1 for law_point(mean, a): the point stands for the law of the
+// domain's next state around that mean (Domain::next_state_law), through the kernel's embedding.
 class StateActionMap {
  public:
-  StateActionMap(const Domain& domain, ActionEncoding encoding = ActionEncoding::index);
-  Vector operator()(const State& s, Action a) const { return encoder_.encode(domain_->features(s), a); }
-  int dim() const { return encoder_.dim(); }
+  StateActionMap(const Domain& domain, ActionEncoding encoding = ActionEncoding::index, bool law_points = false);
+  Vector operator()(const State& s, Action a) const { return with_law(encoder_.encode(domain_->features(s), a), 0.0); }
+  Vector law_point(const State& mean, Action a) const;
+  int dim() const { return encoder_.dim() + (law_points_ ? 1 : 0); }
   int num_actions() const { return encoder_.num_actions(); }
   int state_dim() const { return encoder_.state_dim(); }  // components of z that come from φ(s)
-  // ψ(a): the components of z that come from the action.
-  Vector action_part(Action a) const { return encoder_.encode(Vector::Zero(state_dim()), a).tail(dim() - state_dim()); }
+  int action_dim() const { return encoder_.dim() - encoder_.state_dim(); }
+  bool law_points() const { return law_points_; }
+  // ψ(a): the components of z that come from the action (after φ(s), before the law component).
+  Vector action_part(Action a) const { return encoder_.encode(Vector::Zero(state_dim()), a).tail(action_dim()); }
   const Domain& domain() const { return *domain_; }
 
  private:
+  Vector with_law(Vector z, double m) const;
   const Domain* domain_;
   StateActionEncoder encoder_;
+  bool law_points_;
 };
 
 class QFunction {

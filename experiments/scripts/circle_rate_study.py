@@ -5,7 +5,9 @@
     the periodic kernel's b in {2, 3, 4}            (alpha = 1/b),
     the reward's decay q at the edge of H and inside (edge: (b + 1)/2 + 0.05, inside: (b + 1)/2 + 0.5;
                                                       ||Q^pi||_H is finite iff q > (b + 1)/2),
-    next-state draws per transition in {1, 8}        (1: the single-sample loss; 8: its bias / 8),
+    the next-state term: 1 or 8 draws per transition (1: the single-sample loss; 8: its bias / 8), or
+      "ex", the exact expectation (sampling.next_state = expectation, svr.epsilon = 1e-5: without
+      next-state noise in the loss the tube would be the only floor),
     the solver: the exact dual (SMO; n up to ~12 800) or, suffix _lr, the low-rank primal (1000
       pivoted-Cholesky landmarks, l_{eps,Delta} with Delta - eps = 1e-4; n up to 102 400), which gives
       the dual's Q-hat to 0.2 % at n <= 4000 (tests/theory_checks/circle_solvers_test.cc) and, on the
@@ -39,6 +41,8 @@ CONFIG = os.path.join(ROOT, "experiments", "configs", "checks", "circle.toml")
 TABLES = ["rate.csv", "rate_fit.csv", "rate_local.csv", "manifest.json"]
 N_MIN = 100
 LOW_RANK = ["api.solver=low_rank", "online.rank=1000", "online.rank_tolerance=1e-10", "svr.delta=0.0101"]
+EXACT = ["sampling.next_state=expectation", "svr.epsilon=1e-5"]
+LOW_RANK_EXACT = LOW_RANK[:-1] + ["svr.delta=0.00011"]
 
 
 def cells():
@@ -46,11 +50,12 @@ def cells():
     out = {}
     for b in (2, 3, 4):
         for where, q in (("edge", (b + 1) / 2 + 0.05), ("inside", (b + 1) / 2 + 0.5)):
-            for draws in (1, 8):
-                for solver, extra in (("", []), ("_lr", LOW_RANK)):
-                    name = f"b{b}_q{q:g}_d{draws}{solver}"
+            for draws in (1, 8, "ex"):
+                term = EXACT if draws == "ex" else [f"sampling.next_state_draws={draws}"]
+                for solver, extra in (("", []), ("_lr", LOW_RANK_EXACT if draws == "ex" else LOW_RANK)):
+                    name = f"b{b}_q{q:g}_{'ex' if draws == 'ex' else f'd{draws}'}{solver}"
                     out[name] = {"b": b, "q": q, "where": where, "draws": draws,
-                                 "sets": [f"kernel.b={b}", f"domain.reward_decay={q:g}", f"sampling.next_state_draws={draws}"] + extra}
+                                 "sets": [f"kernel.b={b}", f"domain.reward_decay={q:g}"] + term + extra}
     return out
 
 

@@ -76,6 +76,34 @@ TEST(Setup, PeriodicKernelOnTheCircle) {
   }
 }
 
+// sampling.next_state = "expectation": the map and the kernel gain the law component (variance
+// noise²); every combination it cannot serve is refused naming the key, and "sampled" (the
+// default) leaves the hash of the runs recorded before the key alone.
+TEST(Setup, ExactExpectationNeedsTheCirclesPeriodicKernel) {
+  Config c = Config::defaults();
+  for (const std::string kv : {"domain.name=circle", "kernel.type=periodic", "api.iterations=1", "sampling.next_state=expectation"}) c.set(kv);
+  const apibrm::Setup s = make_setup(c);
+  EXPECT_EQ(s.map->dim(), 3);
+  ASSERT_NE(s.kernel->periodic(), nullptr);
+  EXPECT_DOUBLE_EQ(s.kernel->periodic()->law_variance(), 0.05 * 0.05);
+  for (const std::string kv : {"kernel.type=rbf", "domain.name=chain_walk", "sampling.next_state_draws=2", "api.iterations=2",
+                               "sampling.next_state=mean"}) {
+    Config bad = c;
+    if (kv == "domain.name=chain_walk") bad.set("kernel.type=rbf");
+    bad.set(kv);
+    try {
+      make_setup(bad);
+      ADD_FAILURE() << kv;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("sampling.next_state"), std::string::npos) << kv << ": " << e.what();
+    }
+  }
+  Config d = Config::defaults();
+  const std::string h = d.hash();
+  d.set("sampling.next_state=sampled");
+  EXPECT_EQ(d.hash(), h);
+}
+
 TEST(Setup, KernelTypeLeavesTheRbfRunsHashAlone) {
   Config c = Config::defaults();
   const std::string h = c.hash();

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <utility>
 
 #include "core/kernels/base_kernel.h"
 #include "core/rl/q_function.h"
@@ -197,6 +198,47 @@ TEST(CircleTruth, FourierFormOfQHatIsQHat) {
     const Matrix g = on_grid(f, N);  // the inverse FFT at the grid points
     for (int i = 0; i < N; i += N / 16)
       for (int a = 0; a < 3; ++a) EXPECT_NEAR(g(i, a), f.value(static_cast<double>(i) / N, a), 1e-10) << "b " << b;
+  }
+}
+
+// With law points (sampling.next_state = "expectation") Q̂'s Fourier form carries the step noise's
+// factor e^{−2π²σ²j²} on them: it is still Q̂ at every point.
+TEST(CircleTruth, FourierFormOfQHatWithLawPointsIsQHat) {
+  const Circle circle(Circle::Options{});
+  const StateActionMap map(circle, ActionEncoding::index, true);
+  const double v = circle.options().noise * circle.options().noise;
+  for (const auto& [b, terms] : {std::pair{4.0, 1}, {3.0, 300}}) {
+    const BaseKernel kernel = StateActionPeriodic(1, 3, PeriodicKernel(b, terms), v);
+    Rng rng(4);
+    std::uniform_real_distribution<double> u(0.0, 1.0), w(-1.0, 1.0);
+    Matrix z(200, map.dim());
+    Vector alpha(200);
+    for (int i = 0; i < 200; ++i) {
+      const State x = State::Constant(1, u(rng));
+      z.row(i) = (i % 2 == 0 ? map(x, i % 3) : map.law_point(x, i % 3)).transpose();
+      alpha(i) = 0.05 * w(rng);
+    }
+    const KernelQFunction q(map, kernel, z, alpha, 0.3);
+    const CircleFunction f = fourier_of(q, map, 20000);
+    for (double x : {0.0, 0.137, 0.5, 0.91})
+      for (int a = 0; a < 3; ++a) EXPECT_NEAR(f.value(x, a), q.value(State::Constant(1, x), a), 1e-6) << "b " << b;
+  }
+}
+
+// In closed form the frequencies beyond L are summed exactly: the tail at L = 100 is the
+// coefficients 100 < j ≤ 50 000 plus the tail at 50 000 (b = 2, whose tail decays only as L^{−3}).
+TEST(CircleTruth, FourierTailBeyondLIsExact) {
+  const Circle circle(Circle::Options{});
+  const StateActionMap map(circle);
+  const KernelQFunction q = random_q(circle, map, StateActionPeriodic(1, 2, PeriodicKernel(2.0, 1)), 300, 5);
+  const CircleFunction f = fourier_of(q, map, 100), big = fourier_of(q, map, 50000);
+  ASSERT_EQ(f.tail2.size(), 3u);
+  for (int a = 0; a < 3; ++a) {
+    double mid = 0.0;
+    for (long j = 101; j <= 50000; ++j) mid += 2.0 * std::norm(big.c[static_cast<size_t>(a)][static_cast<size_t>(j)]);
+    EXPECT_NEAR(f.tail2[static_cast<size_t>(a)], mid + big.tail2[static_cast<size_t>(a)], 1e-13) << "a " << a;
+    EXPECT_GT(f.tail2[static_cast<size_t>(a)], 1e-9);
+    EXPECT_LT(big.tail2[static_cast<size_t>(a)], 1e-3 * f.tail2[static_cast<size_t>(a)]);
   }
 }
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "core/error.h"
@@ -131,6 +132,42 @@ TEST(RateSweep, LambdaRuleSetsC) {
   for (const RateRow& r : s.rows) {
     const double lambda = std::pow(1.0 / (static_cast<double>(r.n) * s.h_norm2), 0.5);
     EXPECT_NEAR(r.C, 1.0 / (2.0 * static_cast<double>(r.n) * lambda), 1e-9 * r.C);
+  }
+}
+
+// With M next-state draws the n·M transitions share the λ_n objective: C = 1/(2nMλ_n), so that each
+// merged (s, a) sample's box M·C is 1/(2nλ_n).
+TEST(RateSweep, LambdaRuleCountsTheDraws) {
+  RateSweepOptions o = small();
+  o.c_rule = "lambda";
+  Config c = circle_config();
+  c.set("sampling.next_state_draws=4");
+  c.set("api.iterations=1");
+  const RateSweep s = rate_sweep(c, o);
+  for (const RateRow& r : s.rows) {
+    const double lambda = std::pow(1.0 / (static_cast<double>(r.n) * s.h_norm2), 0.5);
+    EXPECT_NEAR(r.C, 1.0 / (2.0 * 4.0 * static_cast<double>(r.n) * lambda), 1e-12 * r.C);
+  }
+}
+
+// sampling.next_state = "expectation" (DEVIATIONS T15): without the single-sample bias the residual
+// falls far below the one-sample loss's at the same n, λ_n and ε (n = 800, ε = 1e-5, 100 reward
+// terms: measured 0.0095, 0.0086, 0.0084 against 0.134, 0.123, 0.122 on the sweep's seeds).
+TEST(RateSweep, ExactExpectationRemovesTheSingleSampleFloor) {
+  RateSweepOptions o = small();
+  o.c_rule = "lambda";
+  o.n_min = o.n_max = 800;
+  Config c = circle_config();
+  c.set("api.iterations=1");
+  c.set("svr.epsilon=1e-5");
+  const RateSweep sampled = rate_sweep(c, o);
+  c.set("sampling.next_state=expectation");
+  const RateSweep exact = rate_sweep(c, o);
+  ASSERT_EQ(exact.rows.size(), sampled.rows.size());
+  for (size_t i = 0; i < exact.rows.size(); ++i) {
+    EXPECT_EQ(exact.rows[i].C, sampled.rows[i].C);
+    EXPECT_LT(exact.rows[i].residual, 0.25 * sampled.rows[i].residual) << "rep " << i;
+    std::printf("n 800 rep %zu: residual %.4g sampled, %.4g exact\n", i, sampled.rows[i].residual, exact.rows[i].residual);
   }
 }
 

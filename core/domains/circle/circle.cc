@@ -116,6 +116,13 @@ StepResult Circle::transition(const State& s, Action a, Rng& rng) const {
   return out;
 }
 
+std::optional<Domain::GaussianLaw> Circle::next_state_law(const State& s, Action a) const {
+  check_step_input(s, a);
+  State mean(1);
+  mean(0) = wrap01(s(0) + drift_of(a));
+  return GaussianLaw{mean, o_.noise * o_.noise};
+}
+
 DomainSpec circle_spec() {
   // S₀: 20 states evenly over the circle, 10 runs each, 200 steps (γ^200 ≈ 7e-10 at γ = 0.9); the
   // slice: 200 points.

@@ -46,6 +46,8 @@ class Circle final : public Domain {
   std::vector<std::string> state_names() const override { return {"x"}; }
   State initial_state(Rng& rng) const override;
   StepResult transition(const State& s, Action a, Rng& rng) const override;
+  // x' = (x + d_a mod 1) + ξ, ξ ~ N(0, noise²) wrapped: its mean on the circle and variance.
+  std::optional<GaussianLaw> next_state_law(const State& s, Action a) const override;
 
   const Options& options() const { return o_; }
   double drift_of(Action a) const;

@@ -64,6 +64,29 @@ TEST(Circle, StepsWrapOntoTheCircleWithTheirDrift) {
   EXPECT_NEAR(std::atan2(sin_sum, cos_sum) / (2.0 * std::numbers::pi), 0.1, 5e-4);
 }
 
+// next_state_law: the mean x + d_a on the circle and the variance noise², which the simulated
+// steps reproduce through E cos 2πj(x′ − mean) = e^{−2π²σ²j²} and E sin … = 0 (j = 1, 3).
+TEST(Circle, TheNextStateLawIsTheStepsLaw) {
+  const Circle d = circle();
+  const State s = State::Constant(1, 0.95);
+  const auto law = d.next_state_law(s, 2);
+  ASSERT_TRUE(law.has_value());
+  EXPECT_NEAR(law->mean(0), 0.05, 1e-15);  // 0.95 + 0.1, wrapped
+  EXPECT_DOUBLE_EQ(law->variance, 0.05 * 0.05);
+  Rng rng(11);
+  const int M = 40000;
+  for (int j : {1, 3}) {
+    double c = 0.0, sn = 0.0;
+    for (int t = 0; t < M; ++t) {
+      const double u = 2.0 * std::numbers::pi * j * (d.step(s, 2, rng).next_state(0) - law->mean(0));
+      c += std::cos(u) / M;
+      sn += std::sin(u) / M;
+    }
+    EXPECT_NEAR(c, std::exp(-2.0 * std::numbers::pi * std::numbers::pi * law->variance * j * j), 4.0 / std::sqrt(M)) << "j " << j;
+    EXPECT_NEAR(sn, 0.0, 4.0 / std::sqrt(M)) << "j " << j;
+  }
+}
+
 TEST(Circle, TheVonMisesInitialLawHasItsMeanAndConcentration) {
   Circle::Options o;
   o.init_concentration = 2.0;

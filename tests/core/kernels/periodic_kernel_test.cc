@@ -6,9 +6,11 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <random>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -121,6 +123,54 @@ TEST(StateActionPeriodic, PerActionIndependentAndPositiveSemiDefinite) {
   EXPECT_EQ(kappa.type(), "periodic");
 }
 
+// E k_b(t + ξ), ξ ~ N(0, v) wrapped, by the trapezoidal rule on N nodes against the density
+// p(u) = 1 + 2 Σ_j e^{−2π²vj²} cos 2πju (exact for the periodic integrand up to aliases of order
+// N^{−b}, the kink's for b = 2).
+double convolved(const std::function<double(double)>& f, double v, double t, int N) {
+  double s = 0.0;
+  for (int i = 0; i < N; ++i) {
+    const double u = static_cast<double>(i) / N;
+    double p = 1.0;
+    for (int j = 1; j <= 200; ++j) p += 2.0 * std::exp(-2.0 * std::numbers::pi * std::numbers::pi * v * j * j) * std::cos(2.0 * std::numbers::pi * j * u);
+    s += f(t + u) * p;
+  }
+  return s / N;
+}
+
+TEST(StateActionPeriodic, LawPointsAreTheStepNoisesMeanEmbeddings) {
+  const double v = 0.05 * 0.05;
+  for (const auto& [b, terms, tol] : {std::tuple{4.0, 1, 1e-12}, {2.0, 1, 2e-7}, {3.0, 400, 1e-9}}) {
+    const PeriodicKernel k(b, terms);
+    const StateActionPeriodic kappa(1, 3, k, v);  // z = (x, a, m)
+    const auto k1 = [&](double t) { return kappa.smoothed(t, 1); };
+    for (double t : {0.0, 0.03, 0.31, 0.77}) {
+      const double once = convolved([&](double y) { return k(y); }, v, t, 1 << 14);
+      EXPECT_NEAR(kappa.smoothed(t, 1), once, tol) << "b " << b << " t " << t;
+      EXPECT_NEAR(kappa.smoothed(t, 2), convolved(k1, v, t, 1 << 12), 1e-12) << "b " << b << " t " << t;
+      Vector z1(3), z2(3);
+      z1 << 0.2, 1.0, 0.0;
+      z2 << 0.2 - t, 1.0, 1.0;
+      EXPECT_EQ(kappa(z1, z2), kappa.smoothed(t, 1));
+      z1(2) = 1.0;
+      EXPECT_EQ(kappa(z1, z2), kappa.smoothed(t, 2));
+      z1(2) = 0.0;
+      z2(2) = 0.0;
+      EXPECT_EQ(kappa(z1, z2), k(t));  // observed points: the kernel itself
+      z2(1) = 2.0;
+      EXPECT_EQ(kappa(z1, z2), 0.0);  // another action
+    }
+  }
+  // the Gram matrix of observed and law points is positive semi-definite
+  const StateActionPeriodic kappa(1, 3, PeriodicKernel(2.0, 1), v);
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Matrix pts(60, 3);
+  for (Index i = 0; i < pts.rows(); ++i) pts.row(i) << u(rng), static_cast<double>(i % 2), static_cast<double>((i / 2) % 2);
+  Matrix G(pts.rows(), pts.rows());
+  for (Index i = 0; i < pts.rows(); ++i) kappa.row(pts.row(i).transpose(), pts, G.col(i));
+  EXPECT_GT(Eigen::SelfAdjointEigenSolver<Matrix>(G).eigenvalues().minCoeff(), -1e-10);
+}
+
 TEST(PeriodicKernel, RefusesBadParametersNamingThem) {
   auto names = [](auto make, const std::string& key) {
     try {
@@ -135,6 +185,8 @@ TEST(PeriodicKernel, RefusesBadParametersNamingThem) {
   EXPECT_TRUE(names([] { PeriodicKernel(std::nan(""), 10); }, "kernel.b"));
   EXPECT_TRUE(names([] { PeriodicKernel(3.0, 0); }, "kernel.terms"));
   EXPECT_TRUE(names([] { StateActionPeriodic(1, 1, PeriodicKernel(2.0, 1)); }, "kernel.type"));
+  EXPECT_TRUE(names([] { StateActionPeriodic(1, 2, PeriodicKernel(2.0, 1), 0.01); }, "kernel.type"));  // no room for the law component
+  EXPECT_TRUE(names([] { StateActionPeriodic(1, 3, PeriodicKernel(2.0, 1), -1.0); }, "sampling.next_state"));
 }
 
 }  // namespace

@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <string>
 
 #include "core/domains/chain_walk/chain_walk.h"
+#include "core/domains/circle/circle.h"
+#include "core/error.h"
 #include "core/rl/bellman_samples.h"
 #include "core/rl/policy.h"
 
@@ -79,6 +82,44 @@ TEST(BellmanSamples, MergedSaAveragesTheGroup) {
   }
   EXPECT_NEAR(on_own_point, 1 - gamma / 6, 1e-15);
   EXPECT_NEAR(total_next, -gamma * 5.0 / 6, 1e-15);
+}
+
+// sampling.next_state = "expectation": the next-state term of each transition is the law point of
+// (x + d_a, a′) with coefficient −γ π(a′), whatever s′ was sampled, so transitions that differ
+// only in s′ merge; a state-dependent next-state policy or a map without law points is refused.
+TEST(BellmanSamples, ExpectationUsesTheLawPointAndIgnoresTheSampledNextState) {
+  const Circle circle(Circle::Options{});
+  const StateActionMap map(circle, ActionEncoding::index, true);
+  const GreedyPolicy pi0(std::make_shared<ZeroQFunction>(3), 3);  // action 0 everywhere
+  BellmanReadings ex;
+  ex.next_term = NextStateTerm::expectation;
+  const double gamma = 0.9;
+  const Dataset d = {tr(0.25, 2, 0.5, 0.41), tr(0.25, 2, 0.5, 0.29), tr(0.95, 0, -0.1, 0.88)};
+  const BellmanSamples s = build_bellman_samples(d, map, pi0, gamma, Formulation::per_transition, ex);
+  ASSERT_EQ(s.expansion.size(), 2);  // the first two merged
+  EXPECT_EQ(s.count[0], 2);
+  const auto term = [&](Index t, Index k) { return s.expansion.points.row(s.expansion.point[static_cast<size_t>(s.expansion.offsets[static_cast<size_t>(t)] + k)]); };
+  ASSERT_EQ(s.expansion.offsets[1], 2);
+  EXPECT_EQ(term(0, 0).transpose(), map(State::Constant(1, 0.25), 2).transpose());
+  EXPECT_NEAR(term(0, 1)(0), 0.35, 1e-15);  // x + d_2 = 0.25 + 0.1
+  EXPECT_EQ(term(0, 1)(1), map.action_part(0)(0));  // a′ = 0
+  EXPECT_EQ(term(0, 1)(2), 1.0);            // a law point
+  EXPECT_NEAR(s.expansion.coef[1], -gamma, 1e-15);
+  EXPECT_NEAR(term(1, 1)(0), 0.85, 1e-15);  // 0.95 − 0.1
+  const auto refused = [&](const StateActionMap& m, const Policy& p) {
+    try {
+      build_bellman_samples(d, m, p, gamma, Formulation::per_transition, ex);
+    } catch (const ConfigError& e) {
+      return std::string(e.what()).find("sampling.next_state") != std::string::npos;
+    }
+    return false;
+  };
+  EXPECT_TRUE(refused(StateActionMap(circle), pi0));
+  struct Varies final : QFunction {
+    Vector values(const State& s) const override { return Vector::Constant(3, s(0)); }
+  };
+  EXPECT_TRUE(refused(map, GreedyPolicy(std::make_shared<Varies>(), 3)));
+  EXPECT_TRUE(build_bellman_samples(d, map, UniformPolicy(3), gamma, Formulation::merged_sa, ex).expansion.size() == 2);
 }
 
 }  // namespace
