@@ -50,6 +50,9 @@ struct Claim {
   std::vector<ReadingVerdict> by_reading{};  // Chapter 5 rows: one verdict per reading
   std::string reference{};                   // Chapter 5 rows: the reference controller's numbers
   std::vector<ReadingVerdict> tuned{};       // Chapter 5 rows: the verdict at the grid search's confirmed cell(s)
+  // Thm 4.2, eqs. 4.17/4.20, Thm 4.3: the verdict on the circle testbed (recorded/circle), one per
+  // reading of the loss (one sampled next state, the exact expectation).
+  std::vector<ReadingVerdict> testbed{};
 };
 
 // What every row reads: the defaults, the chain-walk run with K = 10, Q*, the recorded studies.

@@ -32,7 +32,11 @@ Claim claim_thm_4_3(const LedgerContext& c) {
           all_fms && all_thesis ? Verdict::holds : Verdict::fails,
           "holds for every K in the FMS 2010 and the printed form; largest loss/bound ratio " + num(max_ratio, 3) +
               "; at K = 10 loss " + num(loss_k) + ", bound " + num(rhs_k) + " (vacuous: a loss is at most R_max/(1 − γ) = " +
-              num(r_max / (1 - mdp.gamma())) + ")"};
+              num(r_max / (1 - mdp.gamma())) + ")",
+          {},
+          {},
+          {},
+          {{"one sample", Verdict::not_run, "`apibrm check bound` does not run on the circle yet (C_PI for the von Mises ρ is exact there)"}}};
 }
 
 }  // namespace apibrm::theory

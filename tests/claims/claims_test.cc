@@ -13,6 +13,8 @@
 #include "claims/ledger.h"
 #include "claims/reading_study.h"
 #include "claims/tuned.h"
+#include "theory_checks/rate_tables.h"
+#include "theory_checks/truth_tables.h"
 
 namespace apibrm::theory {
 namespace {
@@ -160,6 +162,46 @@ TEST(Claims, TheBicycleIsJudgedAtItsFullLengthUnderTheLowRankReading) {
   judge_exact_rows_by_reading(all, context);
   ASSERT_EQ(all[0].by_reading.size(), 1u);  // Thm 2.1 under the defaults only
   std::filesystem::remove_all(dir);
+}
+
+// The testbed column of Theorem 4.2 (claims/thm_4_2.cc) from a recorded circle study: a floor that
+// does not fall with N and a measured mean on it fail the one-sample reading; local slopes of an
+// _ex cell steeper than the printed exponent hold the expectation reading, one slower is undecided;
+// nothing recorded is "not run".
+TEST(Claims, Thm42TestbedVerdictsReadTheCircleStudy) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("claims_circle_" + std::to_string(getpid()));
+  const fs::path circle = dir / "circle";
+  fs::create_directories(circle / "floor");
+  fs::create_directories(circle / "b2_q2_d1");
+  fs::create_directories(circle / "b2_q2_ex");
+  const auto write = [](const fs::path& f, const std::string& text) { std::ofstream(f) << text; };
+  const std::string res = rate_columns().residual.name;
+  write(circle / "floor" / "floor_n100.csv", truth_floor_table().header() + "one sample,100,0.1,1,0.10,0.3\nexpectation,100,0.1,1,0.01,0.02\n");
+  write(circle / "floor" / "floor_n100000.csv", truth_floor_table().header() + "one sample,100000,0.003,1,0.08,0.3\n");
+  write(circle / "b2_q2_d1" / "rate.csv", rate_table().header() + "100,0,1,0.01,0.15,0,1,0.3,1,50\n6400,0,1,0.01,0.085,0,1,0.3,1,50\n6400,1,1,0.01,0.087,0,1,0.3,1,50\n");
+  const auto ex = [&](double last_high) {
+    write(circle / "b2_q2_ex" / "rate.csv", rate_table().header() + "800,0,1,1e-05,0.01,0,1,0.01,1,50\n1600,0,1,1e-05,0.002,0,1,0.01,1,50\n");
+    write(circle / "b2_q2_ex" / "rate_fit.csv", rate_fit_table().header() + res + ",1,-2,-2.1,-1.9,0,4.2,-0.5,-0.25,-0.333,0.01,\n");
+    write(circle / "b2_q2_ex" / "rate_local.csv", rate_local_table().header() + res + ",1,200,400,0.1,-0.2,0.4\n" + res +
+                                                      ",1,400,800,-2,-2.2,-1.8\n" + res + ",1,800,1600,-1," + std::to_string(last_high - 0.3) + "," +
+                                                      std::to_string(last_high) + "\n");
+  };
+  ex(-0.7);
+  const LedgerContext context(Config::defaults(), dir.string());
+  Claim c = claim_thm_4_2(context);
+  ASSERT_EQ(c.testbed.size(), 2u);
+  EXPECT_EQ(to_string(c.testbed[0].verdict), "fails") << c.testbed[0].numbers;  // 0.08 > 0.1·(1000)^{−½}, mean 0.086 ≥ 0.9·0.08
+  EXPECT_NE(c.testbed[0].numbers.find("measured mean 0.086 at n = 6400"), std::string::npos) << c.testbed[0].numbers;
+  EXPECT_EQ(to_string(c.testbed[1].verdict), "holds") << c.testbed[1].numbers;  // the 200-400 slope is before n = 400
+  ex(-0.4);  // the last local slope's interval reaches above −0.5
+  c = claim_thm_4_2(context);
+  EXPECT_EQ(to_string(c.testbed[1].verdict), "undecided") << c.testbed[1].numbers;
+  fs::remove_all(circle);
+  c = claim_thm_4_2(context);
+  EXPECT_EQ(to_string(c.testbed[0].verdict), "not run");
+  EXPECT_EQ(to_string(c.testbed[1].verdict), "not run");
+  fs::remove_all(dir);
 }
 
 }  // namespace
