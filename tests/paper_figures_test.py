@@ -50,7 +50,7 @@ def main():
         if f.headline:
             check(os.path.exists(os.path.join(args.src, "docs", "figures", f.stem + ".png")), f"docs/figures/{f.stem}.png")
     expected = [f"5.{k}" for k in list(range(2, 9)) + list(range(10, 21)) + list(range(22, 26))] + \
-        ["mixing", "rate", "concentrability", "capacity", "bound"]
+        ["mixing", "rate", "concentrability", "capacity", "bound", "circle"]
     check(sorted(f.number for f in figures) == sorted(expected), f"the registry has every figure: {[f.number for f in figures]}")
     for f in figures:
         png = os.path.join(out, f.stem + ".png")

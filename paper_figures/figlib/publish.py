@@ -48,7 +48,7 @@ def readme_text(figures):
     for f in figures:
         thumb = f"thumbnails/{f.stem}.png"
         image = f"![{f.stem}]({thumb})" if os.path.exists(os.path.join(os.path.dirname(os.path.dirname(__file__)), thumb)) else "-"
-        runs = "<br>".join(spec.describe or spec.key for spec in f.runs(False).values())
+        runs = "<br>".join(dict.fromkeys(spec.describe or spec.key for spec in f.runs(False).values()))  # each description once
         name = f"Fig. {f.number}" if f.number[0].isdigit() else f.number
         rows.append(f"| {name}: `{f.stem}` | {image} | {runs} | {f.shows} |")
     return HEADER + "\n".join(rows) + "\n"
