@@ -100,7 +100,7 @@ TEST(BellmanSamples, ExpectationUsesTheLawPointAndIgnoresTheSampledNextState) {
   EXPECT_EQ(s.count[0], 2);
   const auto term = [&](Index t, Index k) { return s.expansion.points.row(s.expansion.point[static_cast<size_t>(s.expansion.offsets[static_cast<size_t>(t)] + k)]); };
   ASSERT_EQ(s.expansion.offsets[1], 2);
-  EXPECT_EQ(term(0, 0).transpose(), map(State::Constant(1, 0.25), 2).transpose());
+  EXPECT_TRUE(term(0, 0) == map(State::Constant(1, 0.25), 2).transpose());
   EXPECT_NEAR(term(0, 1)(0), 0.35, 1e-15);  // x + d_2 = 0.25 + 0.1
   EXPECT_EQ(term(0, 1)(1), map.action_part(0)(0));  // a′ = 0
   EXPECT_EQ(term(0, 1)(2), 1.0);            // a law point
