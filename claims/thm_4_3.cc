@@ -1,12 +1,62 @@
 // Theorem 4.3 (thesis lines 6528-6580), error propagation:
 //   ‖Q* − Q^{π_K}‖_{1,ρ} ≤ 2γ/(1 − γ)² [C_PI^{1/2} E(ε) + γ^{K−1} R_max],
 // on the chain-walk run's iterations K = 1..10, with exact concentrability and residuals.
+// Its testbed verdicts read the recorded `apibrm check bound` runs on the circle (recorded/circle/
+// bound/*/bound.csv; theory_checks/circle_bound.h), by the reading of the run's manifest
+// (sampling.next_state): holds when the loss is within both forms of the bound for every K of every
+// run of that reading (C_PI along the run's policies, at most the theorem's: decisive), undecided
+// when the FMS form fails there (the theorem's sup could still hold), not run without a run.
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "theory_checks/bounds.h"
 #include "claims/ledger.h"
+#include "claims/recorded.h"
+#include "core/domains/circle/circle.h"
+#include "theory_checks/bound_table.h"
 
 namespace apibrm::theory {
+
+namespace {
+namespace fs = std::filesystem;
+
+// The recorded circle runs of one reading ("sampled" or "expectation"): the verdict and its numbers.
+ReadingVerdict circle_bound_verdict(const fs::path& folder, const std::string& next_state, const std::string& reading) {
+  const auto& cols = bound_table().columns();  // K, loss, residual_l2_last, rhs_fms, …
+  const std::string loss = cols[1].name, rhs_fms = cols[3].name, rhs_thesis = cols[7].name;
+  std::vector<fs::path> runs;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(folder, ec)) runs.push_back(e.path());
+  std::sort(runs.begin(), runs.end());
+  bool any = false, fms = true, thesis = true;
+  std::string numbers;
+  for (const fs::path& run : runs) {
+    std::ifstream m(run / "manifest.json");
+    const nlohmann::json j = nlohmann::json::parse(m, nullptr, false);
+    if (j.is_discarded() || j["config"]["sampling"]["next_state"] != next_state) continue;
+    double worst = 0.0, K = 0.0;
+    for (const auto& row : read_table(run / "bound.csv")) {
+      const double l = std::stod(row.at(loss)), f = std::stod(row.at(rhs_fms)), t = std::stod(row.at(rhs_thesis));
+      fms = fms && l <= f;
+      thesis = thesis && l <= t;
+      worst = std::max(worst, l / f);
+      K = std::max(K, std::stod(row.at(cols[0].name)));
+      any = true;
+    }
+    const nlohmann::json& d = j["config"]["domain"];
+    numbers += "; " + run.filename().string() + " (γ = " + num(d.value("gamma", Circle::Options().gamma)) + ", von Mises κ = " +
+               num(d.value("init_concentration", Circle::Options().init_concentration)) + ", K = 1.." + num(K) + "): largest loss/bound " +
+               num(worst, 3);
+  }
+  if (!any) return {reading, Verdict::not_run, "no recorded `apibrm check bound` run on the circle at " + folder.string()};
+  return {reading, fms && thesis ? Verdict::holds : Verdict::undecided,
+          std::string(fms && thesis ? "within both forms at every K" : "above the FMS form along the run's policies") +
+              ", C_PI along the run's policies, ρ the initial law, ν the data's" + numbers};
+}
+}  // namespace
 
 Claim claim_thm_4_3(const LedgerContext& c) {
   const TabularMdp& mdp = c.run.mdp;
@@ -36,7 +86,8 @@ Claim claim_thm_4_3(const LedgerContext& c) {
           {},
           {},
           {},
-          {{"one sample", Verdict::not_run, "`apibrm check bound` does not run on the circle yet (C_PI for the von Mises ρ is exact there)"}}};
+          {circle_bound_verdict(fs::path(c.recorded) / "circle" / "bound", "sampled", "one sample"),
+           circle_bound_verdict(fs::path(c.recorded) / "circle" / "bound", "expectation", "expectation")}};
 }
 
 }  // namespace apibrm::theory

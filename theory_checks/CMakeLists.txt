@@ -34,7 +34,8 @@ add_library(apibrm_theory
   circle_grid.cc
   truth_tables.cc
   circle_rate.cc
-  circle_floor.cc)
+  circle_floor.cc
+  circle_bound.cc)
 add_library(apibrm::theory ALIAS apibrm_theory)
 set_target_properties(apibrm_theory PROPERTIES EXPORT_NAME theory OUTPUT_NAME apibrm_theory)
 target_link_libraries(apibrm_theory PUBLIC apibrm::config PRIVATE apibrm_warnings)

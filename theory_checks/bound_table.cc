@@ -10,7 +10,8 @@ std::vector<Column<R>> form_columns(const std::string& form, const std::string& 
   const auto of = [side](const R& r) -> const BoundSide& { return r.check.*side; };
   return {{"rhs_" + form, "", "the bound's right-hand side (" + who + ")", [of](const R& r) { return Cell{of(r).rhs}; }},
           {"r_" + form, "", "the r ∈ [0, 1] minimising it (" + who + ")", [of](const R& r) { return Cell{of(r).r}; }},
-          {"c_pi_" + form, "", "its concentrability coefficient at that r (" + who + ")", [of](const R& r) { return Cell{of(r).concentrability}; }},
+          {"c_pi_" + form, "", "its concentrability coefficient C_PI at that r (" + who +
+           "; the sup over deterministic policies on a finite domain, the run's own policies on the circle)", [of](const R& r) { return Cell{of(r).concentrability}; }},
           {"residual_part_" + form, "", "its residual term: rhs minus the horizon part (" + who + ")",
            [of](const R& r) { return Cell{of(r).rhs - r.lead * of(r).horizon_term}; }}};
 }
@@ -32,10 +33,10 @@ const BoundDocs& bound_docs() {
 const Table<BoundRow>& bound_table() {
   static const Table<R> t{
       "bound.csv",
-      "apibrm check bound: Theorem 4.3 for K = 1..max-k on a finite domain, every quantity exact (fms: Farahmand, Munos and "
-      "Szepesvári 2010's form; thesis: eq. 4.17's form).",
+      "apibrm check bound: Theorem 4.3 for K = 1..max-k, every quantity exact, on a finite domain or on the circle's grid "
+      "(fms: Farahmand, Munos and Szepesvári 2010's form; thesis: eq. 4.15's printed form).",
       concat_columns<R>({{{"K", "", "the policy iterations K", [](const R& r) { return Cell{static_cast<long>(r.check.K)}; }},
-                          {"loss", "", "‖Q* − Q^{π_K}‖_{1,ρ}, ρ uniform over state-action pairs", [](const R& r) { return Cell{r.check.loss}; }},
+                          {"loss", "", "‖Q* − Q^{π_K}‖_{1,ρ}, ρ uniform over state-action pairs (the circle: its initial law × uniform actions)", [](const R& r) { return Cell{r.check.loss}; }},
                           {"residual_l2_last", "", "‖ε_{K−1}‖_{2,ν}, the last evaluation's Bellman residual",
                            [](const R& r) { return Cell{r.check.residual_l2.back()}; }}},
                          form_columns("fms", "FMS 2010", &BoundCheck::fms),

@@ -33,24 +33,31 @@ BoundCheck check_api_bound(const TabularMdp& mdp, const std::vector<Matrix>& q, 
   const TabularPolicy pi_star = TabularMdp::to_stochastic(pi_opt.policy, na);
   std::vector<double> rs;
   for (int i = 0; i < r_grid; ++i) rs.push_back(static_cast<double>(i) / (r_grid - 1));
-  const double lead = 2 * gamma / ((1 - gamma) * (1 - gamma)), horizon = std::pow(gamma, K - 1) * r_max;
   for (ConcentrabilityForm form : {ConcentrabilityForm::fms2010, ConcentrabilityForm::thesis}) {
-    const std::vector<CpiResult> cs = concentrability_cpi(mdp, rho, nu, pi_star, K, rs, form);
-    BoundSide best;
-    best.rhs = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < rs.size(); ++i) {
-      double e = 0.0;
-      for (int k = 0; k < K; ++k) {
-        const double w = std::pow(error_propagation_weight(gamma, K, k), 2 * rs[i]), eps = out.residual_l2[static_cast<size_t>(k)];
-        e += form == ConcentrabilityForm::fms2010 ? w * eps * eps : w * eps;
-      }
-      const double e_term = form == ConcentrabilityForm::fms2010 ? std::sqrt(e) : e;
-      const double rhs = lead * (std::sqrt(cs[i].value) * e_term + horizon);
-      if (rhs < best.rhs) best = {rhs, rs[i], cs[i].value, e_term, horizon};
-    }
-    (form == ConcentrabilityForm::fms2010 ? out.fms : out.thesis) = best;
+    std::vector<double> cpi;
+    for (const CpiResult& c : concentrability_cpi(mdp, rho, nu, pi_star, K, rs, form)) cpi.push_back(c.value);
+    (form == ConcentrabilityForm::fms2010 ? out.fms : out.thesis) = best_bound_side(form, gamma, out.residual_l2, rs, cpi, r_max);
   }
   return out;
+}
+
+BoundSide best_bound_side(ConcentrabilityForm form, double gamma, const std::vector<double>& residual_l2, const std::vector<double>& rs,
+                          const std::vector<double>& cpi, double r_max) {
+  const int K = static_cast<int>(residual_l2.size());
+  const double lead = 2 * gamma / ((1 - gamma) * (1 - gamma)), horizon = std::pow(gamma, K - 1) * r_max;
+  BoundSide best;
+  best.rhs = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < rs.size(); ++i) {
+    double e = 0.0;
+    for (int k = 0; k < K; ++k) {
+      const double w = std::pow(error_propagation_weight(gamma, K, k), 2 * rs[i]), eps = residual_l2[static_cast<size_t>(k)];
+      e += form == ConcentrabilityForm::fms2010 ? w * eps * eps : w * eps;
+    }
+    const double e_term = form == ConcentrabilityForm::fms2010 ? std::sqrt(e) : e;
+    const double rhs = lead * (std::sqrt(cpi[i]) * e_term + horizon);
+    if (rhs < best.rhs) best = {rhs, rs[i], cpi[i], e_term, horizon};
+  }
+  return best;
 }
 
 }  // namespace apibrm::theory

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/mdp/tabular_mdp.h"
+#include "theory_checks/concentrability.h"
 
 namespace apibrm::theory {
 
@@ -37,5 +38,10 @@ struct BoundCheck {
 // state-action pairs (index s·|A| + a); r_grid points on [0, 1].
 BoundCheck check_api_bound(const TabularMdp& mdp, const std::vector<Matrix>& q, const std::vector<TabularPolicy>& pis,
                            const Vector& rho, const Vector& nu, double r_max, int r_grid = 21);
+
+// One side of the bound at its best r: rs the grid of r, cpi[i] = C_PI(K, rs[i]) in that form,
+// residual_l2 = ‖ε_k‖_{2,ν} for k = 0..K−1 (K = its size).
+BoundSide best_bound_side(ConcentrabilityForm form, double gamma, const std::vector<double>& residual_l2, const std::vector<double>& rs,
+                          const std::vector<double>& cpi, double r_max);
 
 }  // namespace apibrm::theory

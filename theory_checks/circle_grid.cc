@@ -32,13 +32,18 @@ CircleGrid::CircleGrid(const Circle& domain, int points) : domain_(domain), n_(p
   }
 }
 
-Vector CircleGrid::apply(Action a, const Vector& v) const {
+Vector CircleGrid::apply(Action a, const Vector& v) const { return multiply(a, v, false); }
+
+Vector CircleGrid::push(Action a, const Vector& w) const { return multiply(a, w, true); }
+
+Vector CircleGrid::multiply(Action a, const Vector& v, bool conjugate) const {
   thread_local Eigen::FFT<double> fft;  // its plans (twiddles) kept per thread: apply runs in parallel sweeps
   thread_local std::vector<double> in, out;
   thread_local std::vector<std::complex<double>> spec;
   in.assign(v.data(), v.data() + v.size());
   fft.fwd(spec, in);
-  for (size_t k = 0; k < spec.size(); ++k) spec[k] *= m_[static_cast<size_t>(a)][k];
+  const auto& m = m_[static_cast<size_t>(a)];
+  for (size_t k = 0; k < spec.size(); ++k) spec[k] *= conjugate ? std::conj(m[k]) : m[k];
   fft.inv(out, spec);
   return Eigen::Map<const Vector>(out.data(), static_cast<Index>(out.size()));
 }
@@ -66,5 +71,16 @@ Matrix CircleGrid::q_of_policy(const Matrix& policy, double tolerance) const {
 }
 
 Matrix CircleGrid::q_star(double tolerance) const { return iterate(nullptr, tolerance); }
+
+Matrix greedy_on_grid(const Matrix& q) {
+  Matrix greedy = Matrix::Zero(q.rows(), q.cols());
+  for (Index i = 0; i < q.rows(); ++i) {
+    Index best = 0;
+    for (Index a = 1; a < q.cols(); ++a)
+      if (q(i, a) > q(i, best)) best = a;
+    greedy(i, best) = 1.0;
+  }
+  return greedy;
+}
 
 }  // namespace apibrm::theory

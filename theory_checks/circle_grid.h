@@ -24,20 +24,29 @@ class CircleGrid {
   CircleGrid(const Circle& domain, int points);
 
   int points() const { return n_; }
+  double discount() const { return domain_.discount(); }
   double x(int i) const { return static_cast<double>(i) / n_; }
   const Matrix& reward() const { return r_; }            // N × |A|
   Vector apply(Action a, const Vector& v) const;          // (P_a v) at the grid points
+  // The adjoint: weights w of a measure on the grid points carried one step under action a,
+  // Σ_i w_i p_a(x_i, ·) at the grid points (the multipliers conjugated, x' − x − d_a for x − x' − d_a).
+  Vector push(Action a, const Vector& w) const;
   Matrix q_of_policy(const Matrix& policy, double tolerance = 1e-12) const;  // Q^π
   Matrix q_star(double tolerance = 1e-12) const;                            // Q*
   int last_iterations() const { return iterations_; }
 
  private:
   Matrix iterate(const Matrix* policy, double tolerance) const;  // nullptr: the max
+  Vector multiply(Action a, const Vector& v, bool conjugate) const;
   const Circle& domain_;
   int n_;
   Matrix r_;
   std::vector<std::vector<std::complex<double>>> m_;  // m[a][bin]
   mutable int iterations_ = 0;
 };
+
+// The greedy policy of a grid function q (N × |A|) as rows of probabilities: argmax_a, ties to the
+// lowest action (as QFunction::argmax_lowest).
+Matrix greedy_on_grid(const Matrix& q);
 
 }  // namespace apibrm::theory

@@ -2,20 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace apibrm::theory {
-
-namespace {
-// ρ's weights at the grid points: the initial law's density, normalised (uniform when κ = 0).
-Vector rho_weights(const Circle& circle, int N) {
-  const double kappa = circle.options().init_concentration, mean = circle.options().init_mean;
-  Vector w(N);
-  for (int i = 0; i < N; ++i)
-    w(i) = kappa == 0.0 ? 1.0 : std::exp(kappa * (std::cos(2.0 * std::numbers::pi * (static_cast<double>(i) / N - mean)) - 1.0));
-  return w / w.sum();
-}
-}  // namespace
 
 std::optional<CircleReference> circle_reference(const Setup& setup) {
   const auto* circle = dynamic_cast<const Circle*>(setup.domain.get());
@@ -32,7 +20,7 @@ std::optional<CircleReference> circle_reference(const Setup& setup) {
   while (N <= 2 * r.frequencies) N *= 2;
   r.grid = std::make_shared<const CircleGrid>(*circle, N);
   r.q_star = r.grid->q_star();
-  r.rho = rho_weights(*circle, N);
+  r.rho = circle_initial_weights(*circle, N);
   r.alpha = 1.0 / k->periodic().b();
   r.h_norm2 = rkhs_norm2(r.q_pi0, k->periodic().b());
   return r;
@@ -44,16 +32,9 @@ CircleMeasure circle_measure(const CircleReference& ref, const Setup& setup, con
   const CircleFunction q1 = fourier_of(*res.iterations.front().q, *setup.map, ref.frequencies);
   m.residual = std::sqrt(distance2(q1, ref.truth->bellman_image(q1), nu));
   m.q_error = std::sqrt(distance2(q1, ref.q_pi0, nu));
-  const int N = ref.grid->points(), na = setup.domain->num_actions();
+  const int N = ref.grid->points();
   const Matrix qk = on_grid(fourier_of(*res.q, *setup.map, ref.frequencies), N);
-  Matrix greedy = Matrix::Zero(N, na);
-  for (int i = 0; i < N; ++i) {
-    Index best = 0;
-    for (Index a = 1; a < na; ++a)
-      if (qk(i, a) > qk(i, best)) best = a;  // the lowest index among ties, as QFunction::argmax_lowest
-    greedy(i, best) = 1.0;
-  }
-  const Matrix q_pik = ref.grid->q_of_policy(greedy);
+  const Matrix q_pik = ref.grid->q_of_policy(greedy_on_grid(qk));
   m.loss = ref.rho.dot((ref.q_star - q_pik).cwiseAbs().rowwise().mean());
   return m;
 }

@@ -333,17 +333,39 @@ Vector density(const std::vector<Complex>& c, int N) {
 }
 }  // namespace
 
+namespace {
+// ν's state law by its coefficients j = 0..L: the mean of the episode's step laws.
+std::vector<Complex> data_coefficients(const Circle& domain, int steps, long L) {
+  const Vector uniform = Vector::Constant(domain.num_actions(), 1.0 / domain.num_actions());
+  std::vector<Complex> g = initial_coefficients(domain, L), nu(g.size());
+  for (int t = 0; t < steps; ++t) {
+    for (size_t j = 0; j < g.size(); ++j) nu[j] += g[j] / static_cast<double>(steps);
+    step_coefficients(domain, uniform, g);
+  }
+  return nu;
+}
+}  // namespace
+
+Vector circle_initial_weights(const Circle& domain, int N) {
+  if (N < 64) throw std::invalid_argument("circle_initial_weights: N >= 64");
+  const double kappa = domain.options().init_concentration, mean = domain.options().init_mean;
+  Vector w(N);
+  for (int i = 0; i < N; ++i) w(i) = kappa == 0.0 ? 1.0 : std::exp(kappa * (std::cos(kTwoPi * (static_cast<double>(i) / N - mean)) - 1.0));
+  return w / w.sum();
+}
+
+Vector circle_data_weights(const Circle& domain, int steps, int N) {
+  if (N < 64 || steps < 1) throw std::invalid_argument("circle_data_weights: N >= 64, steps >= 1");
+  const Vector g = density(data_coefficients(domain, steps, N / 4), N);
+  return g / g.sum();
+}
+
 double circle_concentrability(const Circle& domain, const Vector& policy, long m, int steps, int quadrature) {
   if (m < 0 || steps < 1 || quadrature < 256) throw std::invalid_argument("circle_concentrability: m >= 0, steps >= 1, quadrature >= 256");
   const int na = domain.num_actions();
   check_distribution(policy, na, "the policy");
   const long L = quadrature / 4;
-  const Vector uniform = Vector::Constant(na, 1.0 / na);
-  std::vector<Complex> g = initial_coefficients(domain, L), nu(g.size());
-  for (int t = 0; t < steps; ++t) {  // ν's state law: the mean of the episode's step laws
-    for (size_t j = 0; j < g.size(); ++j) nu[j] += g[j] / static_cast<double>(steps);
-    step_coefficients(domain, uniform, g);
-  }
+  const std::vector<Complex> nu = data_coefficients(domain, steps, L);
   std::vector<Complex> f = initial_coefficients(domain, L);
   for (long k = 0; k < m; ++k) step_coefficients(domain, policy, f);
   const Vector fx = density(f, quadrature), gx = density(nu, quadrature);

@@ -75,6 +75,14 @@ class CircleTruth {
 //   ensures:  c(m) ≥ √(|A| Σ_a π(a)²) ≥ 1; with κ = 0 exactly that for every m.
 double circle_concentrability(const Circle& domain, const Vector& policy, long m, int steps, int quadrature = 4096);
 
+// The laws of check bound and check rate at the N grid points i/N, as weights summing to 1: ρ, the
+// initial law (the von Mises density e^{κ(cos 2π(x − mean) − 1)}, or uniform), and ν's state law, that
+// of the offline data (1/T) Σ_{t<T} ρ P_u^t (episodes of T = steps uniform actions from ρ; the ν of
+// circle_concentrability, by the same Fourier coefficients).
+//   requires: N ≥ 64, steps ≥ 1, κ ≤ 500.
+Vector circle_initial_weights(const Circle& domain, int N);
+Vector circle_data_weights(const Circle& domain, int steps, int N);
+
 // f at the N grid points i/N, every action (N × |A|), by one inverse FFT per action.
 //   requires: N a power of two > 2 L.
 Matrix on_grid(const CircleFunction& f, int N);

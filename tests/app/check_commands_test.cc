@@ -100,6 +100,25 @@ TEST(CheckCommands, Bound) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);  // header + K = 1..3
 }
 
+// On the circle: a von Mises ρ, the data's ν, C_PI along the run (theory_checks/circle_bound.h); the
+// same files on one thread and two; data read from a file are refused (their law is unknown).
+TEST(CheckCommands, BoundOnTheCircle) {
+  const std::string circle = std::string(APIBRM_SOURCE_DIR) + "/experiments/configs/checks/circle.toml";
+  const std::vector<std::string> a = {circle, "--max-k", "2", "--set", "domain.reward_terms=50", "--set", "domain.init_concentration=3",
+                                      "--set", "sampling.episodes=10"};
+  set_threads(1);
+  const Ran r = run("check bound", a, "bound_circle1");
+  set_threads(2);
+  const Ran r2 = run("check bound", a, "bound_circle2");
+  set_threads(0);
+  const std::string csv = slurp(r.dir / "bound.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);  // header + K = 1, 2
+  EXPECT_EQ(csv, slurp(r2.dir / "bound.csv"));
+  EXPECT_NE(r.out.find("C_PI along the run's policies"), std::string::npos) << r.out;
+  const nlohmann::json m = nlohmann::json::parse(slurp(r.dir / "manifest.json"));
+  EXPECT_TRUE(m["results"]["holds_fms"].get<bool>());  // vacuous at γ = 0.9: the horizon term alone is ~90
+}
+
 TEST(CheckCommands, RateIsReproducible) {
   const std::vector<std::string> a = {"--n-min", "40", "--n-max", "80", "--reps", "2", "--bootstrap", "10"};
   set_threads(1);
@@ -246,6 +265,15 @@ TEST(CheckCommands, MixingCalibrationPrintsItsTable) {
   EXPECT_EQ(c->run(Args(c->name, c->flags, c->positional, {"--max-n", "1000"})), 0);
   const std::string out = testing::internal::GetCapturedStdout();
   EXPECT_NE(out.find("| 10^3 |"), std::string::npos) << out;
+}
+
+TEST(CheckCommands, BoundOnTheCircleRefusesDataOfUnknownLaw) {
+  const std::string circle = std::string(APIBRM_SOURCE_DIR) + "/experiments/configs/checks/circle.toml";
+  const fs::path out = scratch("bound_circle_file");
+  EXPECT_EQ(exit_code_of("check bound", {circle, "--set", "sampling.transitions=\"/nonexistent.csv\"", "--out", out.string()}), 2);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(exit_code_of("check bound", {std::string(APIBRM_SOURCE_DIR) + "/experiments/configs/checks/inverted_pendulum_rate.toml", "--out", out.string()}), 2);
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace

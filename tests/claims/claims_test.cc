@@ -13,6 +13,7 @@
 #include "claims/ledger.h"
 #include "claims/reading_study.h"
 #include "claims/tuned.h"
+#include "theory_checks/bound_table.h"
 #include "theory_checks/rate_tables.h"
 #include "theory_checks/truth_tables.h"
 
@@ -201,6 +202,35 @@ TEST(Claims, Thm42TestbedVerdictsReadTheCircleStudy) {
   c = claim_thm_4_2(context);
   EXPECT_EQ(to_string(c.testbed[0].verdict), "not run");
   EXPECT_EQ(to_string(c.testbed[1].verdict), "not run");
+  fs::remove_all(dir);
+}
+
+// Thm 4.3's testbed column reads the recorded circle bound runs by their manifests' reading: holds
+// within both forms at every K; undecided when a run's loss is above the FMS form (C_PI along the
+// run's policies is below the theorem's sup); not run without runs.
+TEST(Claims, Thm43TestbedVerdictsReadTheCircleBoundRuns) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("claims_bound_" + std::to_string(getpid()));
+  const fs::path bound = dir / "circle" / "bound";
+  const auto write = [](const fs::path& f, const std::string& text) { std::ofstream(f) << text; };
+  const auto plant = [&](const std::string& name, const std::string& next_state, double loss) {
+    fs::create_directories(bound / name);
+    write(bound / name / "manifest.json",
+          R"({"config": {"domain": {"gamma": 0.5, "name": "circle"}, "sampling": {"next_state": ")" + next_state + R"("}}})");
+    write(bound / name / "bound.csv", bound_table().header() + "1,0.1,0.05,2,0,1,1,3,1,1,1,1,1,1\n2," + std::to_string(loss) +
+                                          ",0.05,2,0,1,1,3,1,1,1,1,1,1\n");
+  };
+  plant("a", "sampled", 0.5);
+  plant("b", "expectation", 2.5);  // above the FMS form (2), below the thesis' (3)
+  const LedgerContext context(Config::defaults(), dir.string());
+  Claim c = claim_thm_4_3(context);
+  ASSERT_EQ(c.testbed.size(), 2u);
+  EXPECT_EQ(to_string(c.testbed[0].verdict), "holds") << c.testbed[0].numbers;
+  EXPECT_NE(c.testbed[0].numbers.find("a (γ = 0.5, von Mises κ = 0, K = 1..2): largest loss/bound 0.25"), std::string::npos) << c.testbed[0].numbers;
+  EXPECT_EQ(to_string(c.testbed[1].verdict), "undecided") << c.testbed[1].numbers;
+  fs::remove_all(bound / "a");
+  c = claim_thm_4_3(context);
+  EXPECT_EQ(to_string(c.testbed[0].verdict), "not run");
   fs::remove_all(dir);
 }
 
