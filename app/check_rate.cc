@@ -27,11 +27,12 @@ namespace {
 // The settings a run's row depends on besides its config, n, rep and C: a folder made with others
 // cannot be continued.
 const char* const kRowSettings[] = {"c_rule", "epsilon_rule", "points", "draws", "reference_box", "reference_nodes", "reference_draws",
-                                    "loss_states", "loss_rollouts"};
+                                    "loss_states", "loss_rollouts", "seed_stream"};
 
 nlohmann::json row_settings(const theory::RateSweepOptions& o, const std::string& box, long nodes) {
   return {{"c_rule", o.c_rule}, {"epsilon_rule", o.epsilon_rule}, {"points", o.points}, {"draws", o.draws}, {"reference_box", box}, {"reference_nodes", nodes},
-          {"reference_draws", o.reference_draws}, {"loss_states", o.loss_states}, {"loss_rollouts", o.loss_rollouts}};
+          {"reference_draws", o.reference_draws}, {"loss_states", o.loss_states}, {"loss_rollouts", o.loss_rollouts},
+          {"seed_stream", o.seed_stream}};
 }
 
 // --resume DIR: the rows of DIR/rate.csv, which DIR/manifest.json says this apibrm made for the
@@ -45,6 +46,7 @@ void resume_from(const std::string& dir, theory::RateSweepOptions& o, const nloh
   if (m.value("apibrm_version", "") != APIBRM_VERSION)
     throw ConfigError("--resume " + dir + ": made by apibrm " + m.value("apibrm_version", "?") + ", this is " + APIBRM_VERSION);
   if (!m["options"].contains("epsilon_rule")) m["options"]["epsilon_rule"] = "fixed";  // made before --epsilon-rule
+  if (!m["options"].contains("seed_stream")) m["options"]["seed_stream"] = 0;          // made before --seed-stream
   for (const char* key : kRowSettings)
     if (!m["options"].contains(key) || m["options"][key] != settings[key])
       throw ConfigError("--resume " + dir + ": its runs had " + key + " = " + (m["options"].contains(key) ? m["options"][key].dump() : "?") +
@@ -69,6 +71,9 @@ theory::RateSweepOptions sweep_options(const Args& args, const Config& base) {
   o.reference_draws = args.integer("--reference-draws");
   o.loss_states = args.integer("--loss-states");
   o.loss_rollouts = args.integer("--loss-rollouts");
+  const long stream = args.integer("--seed-stream");
+  require_option(stream >= 0, "seed_stream", static_cast<double>(stream), ">= 0");
+  o.seed_stream = static_cast<std::uint64_t>(stream);
   o.validate();
   if (args.given("--resume"))
     resume_from(args.text("--resume"), o, row_settings(o, args.text("--reference-box"), args.integer("--reference-nodes")),
@@ -209,6 +214,7 @@ const RegisterCommand registered({
      {"--reference-draws", "D", std::to_string(kRate.reference_draws), "next-state draws per grid node and action"},
      {"--loss-states", "S", std::to_string(kRate.loss_states), "initial states of rho for the loss"},
      {"--loss-rollouts", "R", std::to_string(kRate.loss_rollouts), "Monte-Carlo rollouts per state and action for Q^pi_K"},
+     {"--seed-stream", "S", "0", "0: run (n, rep) has the seed 1000 n + rep + 1; S > 0: that seed hashed with S, fresh data sets for a confirmation"},
      {"--resume", "DIR", "", "continue the sweep in DIR (a check rate folder of the same config and settings): its runs are taken, not made again"},
      out_flag("runs/rate"),
      overwrite_flag(),

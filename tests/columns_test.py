@@ -43,6 +43,7 @@ OTHER_FACT = {
     ("runs", "app/sweep_command.cc"): "the default output folder runs/",
     ("runs", "experiments/comparison.cc"): "the runs/ folder of a comparison",
     ("m", "core/domains/bicycle/bicycle.cc"): "a domain parameter (a mass)",
+    ("lambda", "theory_checks/coverage_rate.cc"): "check rate's --c-rule lambda, an option value",
     ("m", "core/domains/car_on_hill/car_on_hill.cc"): "a domain parameter (a mass)",
     ("m", "core/domains/cart_pole/cart_pole.cc"): "a domain parameter (a mass)",
     ("m", "core/domains/inverted_pendulum/inverted_pendulum.cc"): "a domain parameter (a mass)",

@@ -50,6 +50,8 @@ std::vector<CoverageRow> measure_coverage(const CoverageCase& c, int case_index,
     throw InputError("--n " + std::to_string(n) + ": the case '" + c.name + "' of " + c.estimator + " is defined for n in [" +
                      std::to_string(c.min_n) + ", " + std::to_string(c.max_n) + "]");
   const size_t P = c.parameters.size();
+  const std::vector<double> truth = c.truth_at ? c.truth_at(n) : c.truth;
+  if (truth.size() != P) throw std::logic_error("coverage: the case " + c.name + " has the wrong number of true values");
   std::vector<std::vector<IntervalDraw>> draws(static_cast<size_t>(reps));
   parallel_for(reps, [&](long r) {
     Rng rng = replication_stream(seed, case_index, n, r);
@@ -59,7 +61,7 @@ std::vector<CoverageRow> measure_coverage(const CoverageCase& c, int case_index,
   std::vector<CoverageRow> rows(P);
   for (size_t p = 0; p < P; ++p) {
     CoverageRow& row = rows[p];
-    row = {c.estimator, c.name, c.parameters[p], n, reps, 0, 0, nominal, c.truth[p]};
+    row = {c.estimator, c.name, c.parameters[p], n, reps, 0, 0, nominal, truth[p]};
     double width = 0, bias = 0;
     for (const std::vector<IntervalDraw>& d : draws) {
       const IntervalDraw& x = d[p];
@@ -67,9 +69,9 @@ std::vector<CoverageRow> measure_coverage(const CoverageCase& c, int case_index,
         ++row.failed;
         continue;
       }
-      if (x.low <= c.truth[p] && c.truth[p] <= x.high) ++row.covered;
+      if (x.low <= truth[p] && truth[p] <= x.high) ++row.covered;
       width += x.high - x.low;
-      bias += x.estimate - c.truth[p];
+      bias += x.estimate - truth[p];
     }
     const long ok = reps - row.failed;
     row.coverage = static_cast<double>(row.covered) / static_cast<double>(reps);

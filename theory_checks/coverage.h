@@ -37,6 +37,9 @@ struct CoverageCase {
   // One independent sample of size n and its intervals at `level`, one per parameter.
   std::function<std::vector<IntervalDraw>(long n, double level, Rng& rng)> replicate;
   long min_n = 100, max_n = 100000000;  // the sizes the case is defined for
+  // When set, the true values at size n in place of `truth` (computed once per n, before the
+  // replications): a case whose parameter depends on n, e.g. a slope over the range n/32..n.
+  std::function<std::vector<double>(long n)> truth_at;
   std::string size_meaning;             // what n counts (steps of the path, points, ...)
 };
 

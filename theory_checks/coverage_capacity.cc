@@ -3,9 +3,21 @@
 // whose Mercer eigenvalues are 1 and j^{−b} (each twice), so the entropy exponent is α = 1/b.
 // The Gram matrix is built from the feature map (cos, sin of 2π j x), K = Φ W Φᵀ. The estimator is
 // the check's: a dense n × n eigenproblem and 50 half-sample refits, so n is at most 2000 here.
+// And the circle testbed as `check capacity` sees it: the base Gram matrix of the periodic kernel on
+// state-action pairs (per action independent, kernel.b = b) over n transitions of the behaviour chain
+// collected as the check collects them (episodes of sampling.steps = 20 from a uniform start, uniform
+// actions), whose operator under ν = uniform × uniform has the eigenvalues 1/|A| and j^{−b}/|A| (each
+// twice) per action: α = 1/b again, on a dependent sample of pairs.
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <random>
+
+#include "config/config.h"
+#include "config/setup.h"
+#include "core/rl/policy.h"
+#include "core/rl/sampling.h"
+#include "theory_checks/capacity_grams.h"
 
 #include "theory_checks/capacity.h"
 #include "theory_checks/capacity_tables.h"
@@ -51,8 +63,31 @@ CoverageCase fourier_case(double b) {
   return c;
 }
 
+CoverageCase circle_case(double b) {
+  CoverageCase c;
+  c.estimator = "capacity";
+  c.name = "circle (x; a) periodic b = " + std::to_string(static_cast<int>(b));
+  c.size_meaning = "transitions of the behaviour chain (a dense n x n eigenproblem)";
+  c.min_n = 200;
+  c.max_n = 2000;
+  c.parameters = {capacity_alpha_doc().name};
+  c.truth = {1.0 / b};
+  Config config = Config::defaults();
+  for (const std::string& kv : {std::string("domain.name=\"circle\""), std::string("kernel.type=\"periodic\""), "kernel.b=" + std::to_string(b)})
+    config.set(kv);
+  const auto setup = std::make_shared<const Setup>(make_setup(config));
+  const int steps = static_cast<int>(config.integer("sampling.steps"));
+  c.replicate = [setup, steps](long n, double level, Rng& rng) {
+    const Dataset data = collect_transitions(*setup->domain, UniformPolicy(setup->domain->num_actions()), n, steps, rng);
+    const Matrix K = capacity_grams(*setup, data).base;
+    const CapacityEstimate e = estimate_capacity(K.rows(), [&K](const std::vector<Index>& idx) { return Matrix(K(idx, idx)); }, 50, rng(), level);
+    return std::vector<IntervalDraw>{{e.fit.alpha, e.alpha_low, e.alpha_high}};
+  };
+  return c;
+}
+
 }  // namespace
 
-std::vector<CoverageCase> capacity_coverage_cases() { return {fourier_case(2.0), fourier_case(3.0)}; }
+std::vector<CoverageCase> capacity_coverage_cases() { return {fourier_case(2.0), fourier_case(3.0), circle_case(2.0), circle_case(3.0)}; }
 
 }  // namespace apibrm::theory

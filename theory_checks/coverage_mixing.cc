@@ -2,9 +2,17 @@
 // values, with the estimator's defaults (MixingOptions: the chain interval) except max_lag = 4. The
 // three finite chains get the plug-in estimator; the two Gaussian AR(1) get the histogram estimator
 // twice: with the bins rule k = ⌊n^{1/4}⌋ (the default), and undersmoothed with k = ⌊n^{1/3}⌋
-// (`--bins`), where the discretisation's downward bias is smaller than the interval.
+// (`--bins`), where the discretisation's downward bias is smaller than the interval. And the circle
+// testbed's behaviour chain Z_t = (x_t, a_t) (core/domains/circle; the defaults: three drifts ±0.1, 0,
+// noise 0.05), one stationary path (x_0 uniform, uniform actions), the columns x and a, against its
+// exact β(1..4) from the Fourier multipliers (circle_truth.h): the histogram estimator on a
+// real-valued and a discrete column, with both bin rules.
 #include <cmath>
+#include <memory>
 #include <random>
+
+#include "core/domains/circle/circle.h"
+#include "theory_checks/circle_truth.h"
 
 #include "theory_checks/coverage_cases.h"
 #include "theory_checks/mixing.h"
@@ -43,6 +51,49 @@ CoverageCase mixing_case(const CalibrationProcess& p, bool undersmoothed, bool p
   return c;
 }
 
+Matrix circle_path(const Circle& circle, long n, Rng& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::uniform_int_distribution<int> action(0, circle.num_actions() - 1);
+  Matrix path(n, 2);
+  State x = State::Constant(1, u(rng));
+  for (long t = 0; t < n; ++t) {
+    const Action a = action(rng);
+    path(t, 0) = x(0);
+    path(t, 1) = a;
+    x = circle.transition(x, a, rng).next_state;
+  }
+  return path;
+}
+
+CoverageCase circle_case(bool undersmoothed, bool percentile) {
+  CoverageCase c;
+  c.estimator = "mixing";
+  c.name = std::string("circle behaviour chain (x; a)") + (undersmoothed ? " (bins n^1/3)" : "");
+  c.size_meaning = "steps of the path";
+  c.min_n = 1000;
+  const auto circle = std::make_shared<const Circle>(Circle::Options{});
+  const Vector uniform = Vector::Constant(circle->num_actions(), 1.0 / circle->num_actions());
+  const CircleTruth truth(*circle, uniform, uniform);
+  for (int a = 1; a <= kLags; ++a) {
+    c.parameters.push_back("beta(" + std::to_string(a) + ")");
+    c.truth.push_back(truth.beta(a));
+  }
+  c.replicate = [circle, undersmoothed, percentile](long n, double level, Rng& rng) {
+    const Matrix path = circle_path(*circle, n, rng);
+    MixingOptions o;
+    o.max_lag = kLags;
+    o.level = level;
+    o.seed = rng();
+    if (percentile) o.interval = MixingInterval::percentile;
+    if (undersmoothed) o.bins = static_cast<int>(std::floor(std::cbrt(static_cast<double>(n)) + 1e-9));
+    const MixingEstimate e = estimate_mixing(path, o);
+    std::vector<IntervalDraw> d;
+    for (int a = 0; a < kLags; ++a) d.push_back({e.beta(a), e.ci_low(a), e.ci_high(a)});
+    return d;
+  };
+  return c;
+}
+
 }  // namespace
 
 std::vector<CoverageCase> mixing_coverage_cases(bool percentile) {
@@ -50,6 +101,7 @@ std::vector<CoverageCase> mixing_coverage_cases(bool percentile) {
   for (const CalibrationProcess& p : calibration_processes()) cases.push_back(mixing_case(p, false, percentile));
   for (const CalibrationProcess& p : calibration_processes())
     if (p.P.size() == 0) cases.push_back(mixing_case(p, true, percentile));
+  for (bool undersmoothed : {false, true}) cases.push_back(circle_case(undersmoothed, percentile));
   return cases;
 }
 

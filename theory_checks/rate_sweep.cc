@@ -131,9 +131,19 @@ struct Size {
   double C, epsilon;
 };
 
+// 1000 n + rep + 1, or (another stream) its SplitMix64 hash with the stream in [1, 10⁹].
+std::uint64_t run_seed(long n, long rep, std::uint64_t stream) {
+  std::uint64_t z = static_cast<std::uint64_t>(1000 * n + rep + 1);
+  if (stream == 0) return z;
+  z ^= stream * 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return 1 + (z ^ (z >> 31)) % 1000000000ULL;
+}
+
 RateRow measure(const Setup& setup, const std::optional<TabularMdp>& mdp, const Reference& ref, const RateSweepOptions& o,
                 const Config& base, long n, long rep, double C, double eps) {
-  const std::uint64_t seed = static_cast<std::uint64_t>(1000 * n + rep + 1);
+  const std::uint64_t seed = run_seed(n, rep, o.seed_stream);
   Config c = base;
   c.set("svr.C=" + fmt(C));
   c.set("svr.epsilon=" + exact_number(eps));

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,6 +44,9 @@ struct RateSweepOptions {
   double h_norm2 = std::numeric_limits<double>::quiet_NaN();  // ‖Q^{π₀}‖²_H (finite: computed when NaN)
   std::optional<GridSpec> reference;        // continuous: the reference grid's box and nodes
   long reference_draws = 10, loss_states = 100, loss_rollouts = 10;
+  // 0: every run's seed is 1000 n + rep + 1; otherwise that number hashed with this stream (SplitMix64,
+  // reduced to [1, 10⁹], the range of experiment.seed): check coverage's independent sweeps.
+  std::uint64_t seed_stream = 0;
   // --resume: rows of an earlier sweep of the same config (its config_hash); a run (n, rep) whose
   // row is here with the same C is taken from it instead of made again (every run has its own
   // seeds, so the result is the one a sweep from scratch gives).

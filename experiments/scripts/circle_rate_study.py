@@ -25,7 +25,9 @@ usage: circle_rate_study.py [--bin build/release/apibrm] [--cells b2_q2_d1,b2_q2
                             [--results docs/results/circle] [--smoke] [--list] [--table]
 
 --table prints the recorded cells' slopes as a markdown table (docs/results/circle/README.md) and runs
-nothing.
+nothing. A cell name with the suffix _sN (N >= 1), e.g. b2_q2_ex_s2, is that cell on `check rate
+--seed-stream N`: data sets that took no part in any choice, for confirming one (by default --table
+lists every recorded folder, confirmations included).
 """
 import csv
 import argparse
@@ -75,9 +77,16 @@ def record(src, dst):
         os.replace(os.path.join(dst, t) + ".tmp", os.path.join(dst, t))
 
 
+def split_stream(name):
+    """("b2_q2_ex", 2) for "b2_q2_ex_s2" (a confirmation on check rate's --seed-stream 2), (name, 0) otherwise."""
+    base, _, tail = name.rpartition("_s")
+    return (base, int(tail)) if base and tail.isdigit() and int(tail) > 0 else (name, 0)
+
+
 def run_cell(args, name, cell):
     """Grows the cell's recorded sweep one n at a time up to --n-max."""
     dst = os.path.join(args.results, name)
+    stream = split_stream(name)[1]
     n_min = 40 if args.smoke else N_MIN
     n = max(recorded_n_max(dst), n_min)
     sets = cell["sets"] + ["api.iterations=1"] + (["domain.reward_terms=50", "kernel.terms=100"] if args.smoke else [])
@@ -86,7 +95,7 @@ def run_cell(args, name, cell):
         out = os.path.join(args.work, name, f"n{n}")
         cmd = [args.bin, "check", "rate", CONFIG, "--c-rule", "lambda", "--n-min", str(n_min), "--n-max", str(n),
                "--reps", str(args.reps), "--bootstrap", str(args.bootstrap), "--threads", str(args.threads),
-               "--out", out, "--overwrite"]
+               "--out", out, "--overwrite", "--seed-stream", str(stream)]
         for s in sets:
             cmd += ["--set", s]
         if recorded_n_max(dst):
@@ -114,11 +123,15 @@ def table(args, names):
 
     lines = ["| cell | α | Q^π in H | draws | solver | n | residual slope | power law (p, from n) | residual² slope "
              "| q_error slope | printed | squared reading | minimax |", "|" + "---|" * 13]
+    recorded = sorted(os.listdir(args.results)) if os.path.isdir(args.results) else []
+    shown = []
     for name in names:
+        shown += [name] + [f for f in recorded if f.startswith(name + "_s") and split_stream(f)[0] == name and split_stream(f)[1] > 0]
+    for name in shown:
         folder = os.path.join(args.results, name)
         if not os.path.exists(os.path.join(folder, "rate_fit.csv")):
             continue
-        cell, fits = cells()[name], fit_rows(folder)
+        cell, fits = cells()[split_stream(name)[0]], fit_rows(folder)
         res, sq, qe = fits[("bellman_residual_l2", 1)], fits.get(("bellman_residual_l2", 2)), fits[("q_error", 1)]
         b = cell["b"]
         lines.append(f"| {name} | 1/{b} | {cell['where']} (q = {cell['q']:g}) | {cell['draws']} | "
@@ -145,11 +158,11 @@ def main():
     known = cells()
     names = args.cells.split(",")
     for name in names:
-        if name not in known:
-            raise SystemExit(f"circle_rate_study.py: --cells {name}: not a cell (--list shows them)")
+        if split_stream(name)[0] not in known:
+            raise SystemExit(f"circle_rate_study.py: --cells {name}: not a cell (--list shows them; a suffix _sN: on --seed-stream N)")
     if args.list:
         for name in names:
-            print(name, " ".join(known[name]["sets"]))
+            print(name, " ".join(known[split_stream(name)[0]]["sets"]))
         return
     if args.table:
         print(table(args, names))
@@ -157,7 +170,7 @@ def main():
     if args.smoke:
         args.bootstrap = min(args.bootstrap, 20)
     for name in names:
-        run_cell(args, name, known[name])
+        run_cell(args, name, known[split_stream(name)[0]])
 
 
 if __name__ == "__main__":

@@ -17,13 +17,17 @@ import sys
 
 # (label, estimator, case predicate): the summary rows, in order.
 GROUPS = [
-    ("β-mixing, finite chains (plug-in, chain bootstrap)", "mixing", lambda c: "chain" in c or "ring" in c),
+    ("β-mixing, finite chains (plug-in, chain bootstrap)", "mixing", lambda c: ("chain" in c or "ring" in c) and "circle" not in c),
     ("β-mixing, AR(1), bins ⌊n^{1/4}⌋ (histogram, chain bootstrap)", "mixing", lambda c: "AR(1)" in c and "bins" not in c),
     ("β-mixing, AR(1), bins ⌊n^{1/3}⌋ (undersmoothed)", "mixing", lambda c: "AR(1)" in c and "bins" in c),
+    ("β-mixing, circle chain (x; a), bins ⌊n^{1/4}⌋", "mixing", lambda c: "circle" in c and "bins" not in c),
+    ("β-mixing, circle chain (x; a), bins ⌊n^{1/3}⌋", "mixing", lambda c: "circle" in c and "bins" in c),
     ("‖BR‖²₂,ν and ‖BR‖₂,ν, chain walk Q̂₁ (normal)", "residual", lambda c: True),
     ("c(m), chain walk, m = 0, 1, 2, 5 (basic bootstrap)", "concentrability", lambda c: True),
-    ("α, Fourier kernels b = 2, 3 (half-sample)", "capacity", lambda c: True),
-    ("log-log slope, known exponent −1 (studentised)", "rate", lambda c: True),
+    ("α, Fourier kernels b = 2, 3 (half-sample)", "capacity", lambda c: "Fourier" in c),
+    ("α, circle's periodic kernel on (x; a), b = 2, 3", "capacity", lambda c: "circle" in c),
+    ("log-log slope, known exponent −1 (studentised)", "rate", lambda c: "circle" not in c),
+    ("log-log slope, circle, a reference's range slope", "rate", lambda c: "circle" in c),
 ]
 
 

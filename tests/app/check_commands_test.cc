@@ -276,5 +276,26 @@ TEST(CheckCommands, BoundOnTheCircleRefusesDataOfUnknownLaw) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// --seed-stream S: other data sets (other rows), the same ones again for the same S, and a folder
+// of one stream cannot be continued under another.
+TEST(CheckCommands, RateSeedStreamGivesFreshDataSets) {
+  const std::vector<std::string> b = {"--n-min", "40", "--n-max", "80", "--reps", "2", "--bootstrap", "10"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = b;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  const Ran own = run("check rate", b, "stream0");
+  const Ran s3 = run("check rate", with({"--seed-stream", "3"}), "stream3");
+  const Ran again = run("check rate", with({"--seed-stream", "3"}), "stream3b");
+  EXPECT_NE(slurp(own.dir / "rate.csv"), slurp(s3.dir / "rate.csv"));
+  EXPECT_EQ(slurp(s3.dir / "rate.csv"), slurp(again.dir / "rate.csv"));
+  EXPECT_EQ(nlohmann::json::parse(slurp(s3.dir / "manifest.json"))["options"]["seed_stream"], 3);
+  const fs::path out = scratch("stream_resume");
+  EXPECT_EQ(exit_code_of("check rate", with({"--resume", s3.dir.string(), "--out", out.string()})), 2);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(exit_code_of("check rate", with({"--seed-stream", "-1", "--out", out.string()})), 2);
+}
+
 }  // namespace
 }  // namespace apibrm::app

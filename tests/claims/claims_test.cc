@@ -234,5 +234,28 @@ TEST(Claims, Thm43TestbedVerdictsReadTheCircleBoundRuns) {
   fs::remove_all(dir);
 }
 
+// Eqs. 4.17/4.20's testbed column reads the circle's loss sweeps: not checkable (the horizon term),
+// with the loss slope placed against both exponents and the last local slope's floor test.
+TEST(Claims, Eq417420TestbedReadsTheCircleLossSweeps) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("claims_loss_" + std::to_string(getpid()));
+  const fs::path cell = dir / "circle" / "loss_b2_q2_K4";
+  fs::create_directories(cell);
+  const auto write = [](const fs::path& f, const std::string& text) { std::ofstream(f) << text; };
+  const std::string loss = rate_columns().loss.name;
+  write(cell / "rate_fit.csv", rate_fit_table().header() + loss + ",1,-0.3,-0.45,-0.2,0,4.4,-0.25,-0.25,-0.333,0.5,100\n");
+  write(cell / "rate_local.csv", rate_local_table().header() + loss + ",1,3200,6400,-0.1,-0.3,0.1\n");
+  const LedgerContext context(Config::defaults(), dir.string());
+  Claim c = claim_eq_4_17_4_20(context);
+  ASSERT_EQ(c.testbed.size(), 2u);
+  EXPECT_EQ(to_string(c.testbed[0].verdict), "not checkable") << c.testbed[0].numbers;
+  EXPECT_NE(c.testbed[0].numbers.find("loss slope -0.3 [-0.45, -0.2] against -0.25 (4.17) and -0.5 (4.20): consistent with (4.17)"),
+            std::string::npos) << c.testbed[0].numbers;
+  EXPECT_NE(c.testbed[0].numbers.find("a floor is not excluded"), std::string::npos) << c.testbed[0].numbers;
+  fs::remove_all(dir);
+  c = claim_eq_4_17_4_20(context);
+  EXPECT_EQ(to_string(c.testbed[0].verdict), "not run");
+}
+
 }  // namespace
 }  // namespace apibrm::theory

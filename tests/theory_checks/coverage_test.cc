@@ -11,6 +11,7 @@
 #include "theory_checks/capacity.h"
 #include "theory_checks/concentrability_histogram.h"
 #include "theory_checks/coverage.h"
+#include "theory_checks/coverage_cases.h"
 #include "theory_checks/mixing.h"
 #include "theory_checks/mixing_calibration.h"
 #include "theory_checks/slopes.h"
@@ -38,7 +39,8 @@ TEST(Coverage, EveryEstimatorHasCasesWithTruths) {
     for (const CoverageCase& c : cases) {
       EXPECT_EQ(c.parameters.size(), c.truth.size()) << c.name;
       EXPECT_EQ(c.name.find_first_of(",\"\n"), std::string::npos) << c.name;  // a plain CSV cell
-      for (double t : c.truth) EXPECT_TRUE(std::isfinite(t)) << c.name;
+      if (!c.truth_at)
+        for (double t : c.truth) EXPECT_TRUE(std::isfinite(t)) << c.name;
     }
   }
   EXPECT_THROW(coverage_cases("mixin"), ConfigError);
@@ -153,6 +155,23 @@ TEST(Coverage, ConcentrabilityIntervalHoldsTheEstimate) {
   EXPECT_GE(ci[1], c);
   EXPECT_TRUE(std::isnan(histogram_concentrability_interval(mu, nu, cells, 20, 0, 7)[0]));
   EXPECT_THROW(histogram_concentrability_interval(mu, nu, cells, 0, 10, 7), ConfigError);
+}
+
+// The circle's rate case (coverage_rate.cc): its truth is a reference sweep's range slope, computed
+// per n (here with 2 repetitions per size instead of 200), and a replication is check rate's own
+// sweep on other seeds, whose interval brackets its estimate; both slopes fall with n.
+TEST(Coverage, CircleRateCaseTakesItsTruthFromAReferenceSweep) {
+  const CoverageCase c = circle_rate_coverage_case(2);
+  ASSERT_TRUE(static_cast<bool>(c.truth_at));
+  const std::vector<double> truth = c.truth_at(800);
+  ASSERT_EQ(truth.size(), 1u);
+  EXPECT_LT(truth[0], -0.3);
+  Rng rng(4);
+  const IntervalDraw d = c.replicate(800, 0.95, rng)[0];
+  EXPECT_LT(d.estimate, -0.3);
+  EXPECT_LE(d.low, d.estimate);
+  EXPECT_GE(d.high, d.estimate);
+  EXPECT_NE(d.estimate, truth[0]);  // other seeds
 }
 
 }  // namespace
