@@ -8,6 +8,7 @@
 // exact β(1..4) from the Fourier multipliers (circle_truth.h): the histogram estimator on a
 // real-valued and a discrete column, with both bin rules.
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <random>
 
@@ -24,19 +25,20 @@ namespace {
 
 constexpr int kLags = 4;
 
-CoverageCase mixing_case(const CalibrationProcess& p, bool undersmoothed, bool percentile) {
+// A case of `check mixing`'s defaults (max_lag = 4) on the paths `simulate` draws, with β(1..4) = exact.
+CoverageCase path_case(const std::string& name, const Vector& exact, std::function<Matrix(long, Rng&)> simulate, bool undersmoothed,
+                       bool percentile) {
   CoverageCase c;
   c.estimator = "mixing";
-  c.name = p.name + (undersmoothed ? " (bins n^1/3)" : "");
+  c.name = name + (undersmoothed ? " (bins n^1/3)" : "");
   c.size_meaning = "steps of the path";
   c.min_n = 1000;
-  const Vector exact = exact_beta(p, kLags);
   for (int a = 1; a <= kLags; ++a) {
     c.parameters.push_back("beta(" + std::to_string(a) + ")");
     c.truth.push_back(exact(a - 1));
   }
-  c.replicate = [p, undersmoothed, percentile](long n, double level, Rng& rng) {
-    const Matrix path = simulate_path(p, n, rng);
+  c.replicate = [simulate, undersmoothed, percentile](long n, double level, Rng& rng) {
+    const Matrix path = simulate(n, rng);
     MixingOptions o;
     o.max_lag = kLags;
     o.level = level;
@@ -51,6 +53,11 @@ CoverageCase mixing_case(const CalibrationProcess& p, bool undersmoothed, bool p
   return c;
 }
 
+CoverageCase mixing_case(const CalibrationProcess& p, bool undersmoothed, bool percentile) {
+  return path_case(p.name, exact_beta(p, kLags), [p](long n, Rng& rng) { return simulate_path(p, n, rng); }, undersmoothed, percentile);
+}
+
+// One stationary path of the circle's behaviour chain: x_0 uniform, uniform actions; columns x, a.
 Matrix circle_path(const Circle& circle, long n, Rng& rng) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::uniform_int_distribution<int> action(0, circle.num_actions() - 1);
@@ -66,32 +73,13 @@ Matrix circle_path(const Circle& circle, long n, Rng& rng) {
 }
 
 CoverageCase circle_case(bool undersmoothed, bool percentile) {
-  CoverageCase c;
-  c.estimator = "mixing";
-  c.name = std::string("circle behaviour chain (x; a)") + (undersmoothed ? " (bins n^1/3)" : "");
-  c.size_meaning = "steps of the path";
-  c.min_n = 1000;
   const auto circle = std::make_shared<const Circle>(Circle::Options{});
   const Vector uniform = Vector::Constant(circle->num_actions(), 1.0 / circle->num_actions());
   const CircleTruth truth(*circle, uniform, uniform);
-  for (int a = 1; a <= kLags; ++a) {
-    c.parameters.push_back("beta(" + std::to_string(a) + ")");
-    c.truth.push_back(truth.beta(a));
-  }
-  c.replicate = [circle, undersmoothed, percentile](long n, double level, Rng& rng) {
-    const Matrix path = circle_path(*circle, n, rng);
-    MixingOptions o;
-    o.max_lag = kLags;
-    o.level = level;
-    o.seed = rng();
-    if (percentile) o.interval = MixingInterval::percentile;
-    if (undersmoothed) o.bins = static_cast<int>(std::floor(std::cbrt(static_cast<double>(n)) + 1e-9));
-    const MixingEstimate e = estimate_mixing(path, o);
-    std::vector<IntervalDraw> d;
-    for (int a = 0; a < kLags; ++a) d.push_back({e.beta(a), e.ci_low(a), e.ci_high(a)});
-    return d;
-  };
-  return c;
+  Vector exact(kLags);
+  for (int a = 1; a <= kLags; ++a) exact(a - 1) = truth.beta(a);
+  return path_case("circle behaviour chain (x; a)", exact, [circle](long n, Rng& rng) { return circle_path(*circle, n, rng); }, undersmoothed,
+                   percentile);
 }
 
 }  // namespace
