@@ -8,6 +8,7 @@
 // interval holds 0).
 #include <algorithm>
 #include <filesystem>
+#include <map>
 
 #include "claims/ledger.h"
 #include "claims/recorded.h"
@@ -41,6 +42,18 @@ std::string loss_cell(const fs::path& cell) {
       last = "; last local slope (n = " + row.at(lc[2].name) + ".." + row.at(lc[3].name) + ") " + interval(std::stod(row.at(lc[4].name)), lo, hi) +
              (lo <= 0.0 && 0.0 <= hi ? ": a floor is not excluded" : ": still falling");
     }
+  // The mean loss at the smallest and the largest n.
+  const RateColumns& rc = rate_columns();
+  std::map<double, std::pair<double, double>> by_n;  // n → (sum, count)
+  for (const auto& row : read_table(cell / "rate.csv")) {
+    if (!row.count(loss) || row.at(loss).empty()) continue;
+    auto& [sum, count] = by_n[std::stod(row.at(rc.n.name))];
+    sum += std::stod(row.at(loss));
+    count += 1.0;
+  }
+  if (!by_n.empty())
+    out += "; mean loss " + num(by_n.begin()->second.first / by_n.begin()->second.second, 3) + " at n = " + num(by_n.begin()->first) + ", " +
+           num(by_n.rbegin()->second.first / by_n.rbegin()->second.second, 3) + " at n = " + num(by_n.rbegin()->first);
   return out + last;
 }
 }  // namespace
