@@ -131,7 +131,7 @@ const RegisterCommand registered({
     "For every estimator, ground-truth case and n: R replications, each a fresh sample and its 95% interval; the "
     "fraction that holds the exact value, with its Wilson interval, the mean width and the mean bias of the point "
     "estimate. The cases and what n counts in each: docs/REFERENCE.md, 'apibrm check coverage in detail'. The defaults "
-    "take 1-3 minutes on 2 cores; README's study (--n 1000,10000,100000 --seed 2) about 35 minutes. Writes coverage.csv "
+    "take 1-3 minutes on 2 cores; README's study (--n 1000,10000,100000 --seed 2) about 70 minutes. Writes coverage.csv "
     "and manifest.json.",
     check_coverage,
 });
