@@ -241,10 +241,10 @@ bad "check capacity: --n too small" "--n" check capacity --n 5 --out badrun
 bad "check capacity: unknown option" "--bins" check capacity --bins 3 --out badrun
 
 # --- apibrm check coverage
-"$bin" check coverage --estimator rate,residual --n 1000 --reps 20 --out cov1 --threads 1 > cov.txt 2> err.txt; rc=$?
+"$bin" check coverage --estimator rate,residual --n 640 --reps 20 --out cov1 --threads 1 > cov.txt 2> err.txt; rc=$?
 check "check coverage exits 0" '[ $rc -eq 0 ] && [ ! -s err.txt ]'
 check "check coverage: coverage.csv header and 3 rows" '[ "$(head -1 cov1/coverage.csv)" = "estimator,case,parameter,n,nominal,reps,truth,coverage,wilson_low,wilson_high,mean_width,mean_bias,failed" ] && [ $(wc -l < cov1/coverage.csv) -eq 4 ]'
-"$bin" check coverage --estimator rate,residual --n 1000 --reps 20 --out cov2 --threads 2 > /dev/null 2>&1
+"$bin" check coverage --estimator rate,residual --n 640 --reps 20 --out cov2 --threads 2 > /dev/null 2>&1
 check "check coverage: the same files for 1 and 2 threads" 'cmp -s cov1/coverage.csv cov2/coverage.csv && cmp -s cov1/manifest.json cov2/manifest.json'
 "$bin" check coverage --estimator capacity --n 100000 --reps 2 --out cov3 > cov3.txt 2> err.txt; rc=$?
 check "check coverage: a size beyond every case exits 2" '[ $rc -eq 2 ] && grep -q -- "--n 100000" err.txt && [ ! -e cov3 ]'
