@@ -123,7 +123,7 @@ BoundCheck check_circle_bound(const CircleGrid& grid, const std::vector<Matrix>&
   }
   std::vector<Matrix> run = pis;
   run.push_back(greedy_on_grid(q.back()));  // π_K
-  out.loss = rho.cwiseProduct((q_star - grid.q_of_policy(run.back())).cwiseAbs()).sum();
+  out.loss = grid.loss(q_star, laws.rho, run.back());
   const Matrix pi_star = greedy_on_grid(q_star);
   std::vector<double> rs;
   for (int i = 0; i < r_grid; ++i) rs.push_back(static_cast<double>(i) / (r_grid - 1));

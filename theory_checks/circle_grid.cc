@@ -72,6 +72,10 @@ Matrix CircleGrid::q_of_policy(const Matrix& policy, double tolerance) const {
 
 Matrix CircleGrid::q_star(double tolerance) const { return iterate(nullptr, tolerance); }
 
+double CircleGrid::loss(const Matrix& q_star, const Vector& rho, const Matrix& policy) const {
+  return rho.dot((q_star - q_of_policy(policy)).cwiseAbs().rowwise().mean());
+}
+
 Matrix greedy_on_grid(const Matrix& q) {
   Matrix greedy = Matrix::Zero(q.rows(), q.cols());
   for (Index i = 0; i < q.rows(); ++i) {

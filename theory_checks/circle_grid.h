@@ -33,6 +33,8 @@ class CircleGrid {
   Vector push(Action a, const Vector& w) const;
   Matrix q_of_policy(const Matrix& policy, double tolerance = 1e-12) const;  // Q^π
   Matrix q_star(double tolerance = 1e-12) const;                            // Q*
+  // ‖Q* − Q^π‖_{1,ρ}: Q^π by q_of_policy, ρ = state weights rho (sum 1) × uniform actions.
+  double loss(const Matrix& q_star, const Vector& rho, const Matrix& policy) const;
   int last_iterations() const { return iterations_; }
 
  private:

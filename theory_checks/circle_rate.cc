@@ -34,8 +34,7 @@ CircleMeasure circle_measure(const CircleReference& ref, const Setup& setup, con
   m.q_error = std::sqrt(distance2(q1, ref.q_pi0, nu));
   const int N = ref.grid->points();
   const Matrix qk = on_grid(fourier_of(*res.q, *setup.map, ref.frequencies), N);
-  const Matrix q_pik = ref.grid->q_of_policy(greedy_on_grid(qk));
-  m.loss = ref.rho.dot((ref.q_star - q_pik).cwiseAbs().rowwise().mean());
+  m.loss = ref.grid->loss(ref.q_star, ref.rho, greedy_on_grid(qk));
   return m;
 }
 

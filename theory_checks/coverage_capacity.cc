@@ -9,6 +9,7 @@
 // actions), whose operator under ν = uniform × uniform has the eigenvalues 1/|A| and j^{−b}/|A| (each
 // twice) per action: α = 1/b again, on a dependent sample of pairs.
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <numbers>
 #include <random>
@@ -43,47 +44,45 @@ Matrix fourier_gram(const Vector& x, double b) {
   return phi * w.asDiagonal() * phi.transpose();
 }
 
-CoverageCase fourier_case(double b) {
+// A case of α = 1/b whose replication draws a Gram matrix of size n with `gram` and fits it as the check does.
+CoverageCase alpha_case(const std::string& name, const std::string& meaning, double b, std::function<Matrix(long, Rng&)> gram) {
   CoverageCase c;
   c.estimator = "capacity";
-  c.name = "Fourier kernel b = " + std::to_string(static_cast<int>(b));
-  c.size_meaning = "points of the sample (a dense n x n eigenproblem)";
+  c.name = name;
+  c.size_meaning = meaning;
   c.min_n = 200;
   c.max_n = 2000;
   c.parameters = {capacity_alpha_doc().name};
   c.truth = {1.0 / b};
-  c.replicate = [b](long n, double level, Rng& rng) {
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    Vector x(n);
-    for (Index i = 0; i < n; ++i) x(i) = u(rng);
-    const Matrix K = fourier_gram(x, b);
-    const CapacityEstimate e = estimate_capacity(n, [&K](const std::vector<Index>& idx) { return Matrix(K(idx, idx)); }, 50, rng(), level);
+  c.replicate = [gram](long n, double level, Rng& rng) {
+    const Matrix K = gram(n, rng);
+    const CapacityEstimate e = estimate_capacity(K.rows(), [&K](const std::vector<Index>& idx) { return Matrix(K(idx, idx)); }, 50, rng(), level);
     return std::vector<IntervalDraw>{{e.fit.alpha, e.alpha_low, e.alpha_high}};
   };
   return c;
 }
 
+CoverageCase fourier_case(double b) {
+  return alpha_case("Fourier kernel b = " + std::to_string(static_cast<int>(b)), "points of the sample (a dense n x n eigenproblem)", b,
+                    [b](long n, Rng& rng) {
+                      std::uniform_real_distribution<double> u(0.0, 1.0);
+                      Vector x(n);
+                      for (Index i = 0; i < n; ++i) x(i) = u(rng);
+                      return fourier_gram(x, b);
+                    });
+}
+
 CoverageCase circle_case(double b) {
-  CoverageCase c;
-  c.estimator = "capacity";
-  c.name = "circle (x; a) periodic b = " + std::to_string(static_cast<int>(b));
-  c.size_meaning = "transitions of the behaviour chain (a dense n x n eigenproblem)";
-  c.min_n = 200;
-  c.max_n = 2000;
-  c.parameters = {capacity_alpha_doc().name};
-  c.truth = {1.0 / b};
   Config config = Config::defaults();
   for (const std::string& kv : {std::string("domain.name=\"circle\""), std::string("kernel.type=\"periodic\""), "kernel.b=" + std::to_string(b)})
     config.set(kv);
   const auto setup = std::make_shared<const Setup>(make_setup(config));
   const int steps = static_cast<int>(config.integer("sampling.steps"));
-  c.replicate = [setup, steps](long n, double level, Rng& rng) {
-    const Dataset data = collect_transitions(*setup->domain, UniformPolicy(setup->domain->num_actions()), n, steps, rng);
-    const Matrix K = capacity_grams(*setup, data).base;
-    const CapacityEstimate e = estimate_capacity(K.rows(), [&K](const std::vector<Index>& idx) { return Matrix(K(idx, idx)); }, 50, rng(), level);
-    return std::vector<IntervalDraw>{{e.fit.alpha, e.alpha_low, e.alpha_high}};
-  };
-  return c;
+  return alpha_case("circle (x; a) periodic b = " + std::to_string(static_cast<int>(b)),
+                    "transitions of the behaviour chain (a dense n x n eigenproblem)", b, [setup, steps](long n, Rng& rng) {
+                      const Dataset data = collect_transitions(*setup->domain, UniformPolicy(setup->domain->num_actions()), n, steps, rng);
+                      return capacity_grams(*setup, data).base;
+                    });
 }
 
 }  // namespace
