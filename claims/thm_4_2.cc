@@ -5,13 +5,17 @@
 //   one sample  — fails when the one-sample population minimiser's residual (floor/floor_nN.csv,
 //                 ε = svr.epsilon) at the largest N is above what the bound's exponent allows from
 //                 the smallest N, and the measured mean of cell b2_q2_d1 at its largest n is on it
-//                 (≥ 0.9 × the smallest floor): a positive limit no c·n^{−r} stays above;
+//                 (≥ 0.9 × the smallest floor; of b2_q2_d1 or b2_q2_d1_lr, whichever reaches the larger
+//                 n): a positive limit no c·n^{−r} stays above;
 //   expectation — holds (consistent) when, in every recorded `_ex` cell, each local slope of the
 //                 residual from n = 400 on is steeper than the printed exponent (its interval's upper
-//                 end below it), undecided otherwise.
+//                 end below it), undecided otherwise. ε = 10⁻⁵ of these cells was chosen from their
+//                 results, so a cell is judged on its confirmation `_ex_sN` (`check rate --seed-stream
+//                 N`, fresh data sets) where one is recorded, and said to be unconfirmed otherwise.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <tuple>
 
 #include "claims/ledger.h"
 #include "claims/recorded.h"
@@ -62,7 +66,10 @@ std::pair<double, double> last_mean(const fs::path& cell) {
 
 ReadingVerdict one_sample_verdict(const fs::path& circle) {
   const auto floors = one_sample_floors(circle);
-  const auto [n, mean] = last_mean(circle / "b2_q2_d1");
+  std::error_code ec;
+  const bool low_rank = fs::exists(circle / "b2_q2_d1_lr" / "rate.csv", ec);
+  auto [n, mean] = fs::exists(circle / "b2_q2_d1" / "rate.csv", ec) ? last_mean(circle / "b2_q2_d1") : std::pair<double, double>{0.0, 0.0};
+  if (low_rank && last_mean(circle / "b2_q2_d1_lr").first > n) std::tie(n, mean) = last_mean(circle / "b2_q2_d1_lr");
   if (floors.size() < 2 || n == 0.0) return {"one sample", Verdict::not_run, "no recorded floors or cell b2_q2_d1 under " + circle.string()};
   std::string f;
   double lowest = floors.front().second;
@@ -75,17 +82,35 @@ ReadingVerdict one_sample_verdict(const fs::path& circle) {
               " (b = 2, q = 2): the residual tends to a positive limit, eq. 3.26's Jensen bias (DEVIATIONS T15)"};
 }
 
+// The `_ex` cells to judge, each with its label: its confirmation `_ex_sN` (the largest N) where one
+// is recorded, else the cell itself, said to be unconfirmed.
+std::vector<std::pair<fs::path, std::string>> judged_ex_cells(const fs::path& circle) {
+  std::vector<fs::path> cells;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(circle, ec))
+    if (e.path().filename().string().ends_with("_ex")) cells.push_back(e.path());
+  std::sort(cells.begin(), cells.end());
+  std::vector<std::pair<fs::path, std::string>> out;
+  for (const fs::path& cell : cells) {
+    const std::string name = cell.filename().string();
+    fs::path confirmation;
+    for (int stream = 2; stream < 100; ++stream)
+      if (fs::exists(circle / (name + "_s" + std::to_string(stream)) / "rate_local.csv", ec))
+        confirmation = circle / (name + "_s" + std::to_string(stream));
+    if (confirmation.empty())
+      out.push_back({cell, name + " (unconfirmed: ε chosen on these seeds)"});
+    else
+      out.push_back({confirmation, confirmation.filename().string() + " (confirms " + name + " on fresh seeds)"});
+  }
+  return out;
+}
+
 ReadingVerdict expectation_verdict(const fs::path& circle) {
   const auto& cols = rate_local_table().columns();  // quantity, power, n_low, n_high, local_slope, ci_low, ci_high
   const RateFitColumns& fc = rate_fit_columns();
   std::string numbers;
   bool all = true, any = false;
-  std::error_code ec;
-  std::vector<fs::path> cells;
-  for (const auto& e : fs::directory_iterator(circle, ec))
-    if (e.path().filename().string().ends_with("_ex")) cells.push_back(e.path());
-  std::sort(cells.begin(), cells.end());
-  for (const fs::path& cell : cells) {
+  for (const auto& [cell, label] : judged_ex_cells(circle)) {
     double bound = -0.5;
     for (const auto& r : read_table(cell / "rate_fit.csv"))
       if (r.at(fc.quantity.name) == rate_columns().residual.name && r.at(fc.power.name) == "1") bound = std::stod(r.at(fc.bound_exponent.name));
@@ -97,7 +122,7 @@ ReadingVerdict expectation_verdict(const fs::path& circle) {
       all = all && high < bound;
     }
     const auto [n, mean] = last_mean(cell);
-    numbers += (numbers.empty() ? "" : "; ") + cell.filename().string() + ": " + num(mean, 3) + " at n = " + num(n, 7) + ", local slopes from n = 400 " +
+    numbers += (numbers.empty() ? "" : "; ") + label + ": " + num(mean, 3) + " at n = " + num(n, 7) + ", local slopes from n = 400 " +
                num(steepest, 3) + " … " + num(slowest, 3) + " against " + num(bound, 3);
   }
   if (!any) return {"expectation", Verdict::not_run, "no recorded _ex cell under " + circle.string()};

@@ -5,9 +5,11 @@
 //   q_error   ‖Q̂₁ − Q^{π₀}‖_{2,ν}, the evaluation error itself (Q^{π₀} by its Fourier blocks);
 //   loss      ‖Q* − Q^{π_K}‖_{1,ρ}  on the grid: Q* by spectral value iteration, π_K greedy for
 //             Q̂_K at the grid points, Q^{π_K} by grid policy evaluation, ρ the initial law
-//             (uniform, or the von Mises law of domain.init_concentration) times uniform actions.
-// Q̂'s frequencies beyond `frequencies` enter through fourier_of's tail bound (added to the
-// squared norms: an upper bound, at most 2(Σ|α|)² L^{1−2b}/(2b − 1)).
+//             (uniform, or the von Mises law of domain.init_concentration, which check rate refuses:
+//             its data's law would not be ν) times uniform actions.
+// Q̂'s frequencies beyond `frequencies` enter through fourier_of's tails (added to the squared
+// norms): exact for the observed points in closed form (even b), bounded for law points; a truncated
+// kernel (odd b) has none beyond its terms.
 //   requires: setup of the circle with kernel.type = "periodic"; results of offline_api_brm on it.
 //   ensures:  residual, q_error, loss ≥ 0; the same numbers on any number of threads.
 #pragma once

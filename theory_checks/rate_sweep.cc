@@ -269,6 +269,9 @@ RateSweep rate_sweep(Config base, const RateSweepOptions& o) {
   sweep.reference = !sweep.finite && o.reference.has_value();
   std::optional<CircleReference> circle = sweep.finite ? std::nullopt : circle_reference(setup);
   sweep.circle = circle.has_value();
+  if (const auto* c = dynamic_cast<const Circle*>(setup.domain.get()); sweep.circle && c->options().init_concentration > 0.0)
+    throw ConfigError("domain.init_concentration: check rate on the circle measures under the behaviour chain's stationary law "
+                      "(uniform), which a von Mises initial law does not give its data; check bound measures under the data's law");
   if (sweep.circle && o.reference)
     throw ConfigError("--reference-nodes: the circle with kernel.type = \"periodic\" has its exact Q*; the reference grid is for other continuous domains");
   sweep.alpha = std::isnan(o.alpha) && circle ? circle->alpha : o.alpha;

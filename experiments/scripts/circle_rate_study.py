@@ -9,9 +9,9 @@
       "ex", the exact expectation (sampling.next_state = expectation, svr.epsilon = 1e-5: without
       next-state noise in the loss the tube would be the only floor),
     the solver: the exact dual (SMO; n up to ~12 800) or, suffix _lr, the low-rank primal (1000
-      pivoted-Cholesky landmarks, l_{eps,Delta} with Delta - eps = 1e-4; n up to 102 400), which gives
-      the dual's Q-hat to 0.2 % at n <= 4000 (tests/theory_checks/circle_solvers_test.cc) and, on the
-      same seeds, the dual cells' rows,
+      pivoted-Cholesky landmarks for b = 2, 400 for b = 3, 4, whose spectra fall faster;
+      l_{eps,Delta} with Delta - eps = 1e-4; n up to 102 400), which gives the dual's Q-hat to 0.2 % at
+      n <= 4000 (tests/theory_checks/circle_solvers_test.cc) and, on the same seeds, the dual cells' rows,
 with Theorem 4.2's lambda_n rule (alpha and ||Q^pi0||_H^2 from the truth), api.iterations = 1 (Q-hat_1
 of the evaluated policy pi_0), n = 100, 200, ... and 20 repetitions per n.
 
@@ -42,9 +42,13 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 CONFIG = os.path.join(ROOT, "experiments", "configs", "checks", "circle.toml")
 TABLES = ["rate.csv", "rate_fit.csv", "rate_local.csv", "manifest.json"]
 N_MIN = 100
-LOW_RANK = ["api.solver=low_rank", "online.rank=1000", "online.rank_tolerance=1e-10", "svr.delta=0.0101"]
 EXACT = ["sampling.next_state=expectation", "svr.epsilon=1e-5"]
-LOW_RANK_EXACT = LOW_RANK[:-1] + ["svr.delta=0.00011"]
+
+
+def low_rank(b, exact):
+    """The low-rank primal's overrides: its rank by b (400 landmarks give b = 3, 4 what 1000 give b = 2)."""
+    return ["api.solver=low_rank", f"online.rank={1000 if b == 2 else 400}", "online.rank_tolerance=1e-10",
+            "svr.delta=" + ("0.00011" if exact else "0.0101")]
 
 
 def cells():
@@ -54,7 +58,7 @@ def cells():
         for where, q in (("edge", (b + 1) / 2 + 0.05), ("inside", (b + 1) / 2 + 0.5)):
             for draws in (1, 8, "ex"):
                 term = EXACT if draws == "ex" else [f"sampling.next_state_draws={draws}"]
-                for solver, extra in (("", []), ("_lr", LOW_RANK_EXACT if draws == "ex" else LOW_RANK)):
+                for solver, extra in (("", []), ("_lr", low_rank(b, draws == "ex"))):
                     name = f"b{b}_q{q:g}_{'ex' if draws == 'ex' else f'd{draws}'}{solver}"
                     out[name] = {"b": b, "q": q, "where": where, "draws": draws,
                                  "sets": [f"kernel.b={b}", f"domain.reward_decay={q:g}"] + term + extra}

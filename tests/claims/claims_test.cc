@@ -195,9 +195,19 @@ TEST(Claims, Thm42TestbedVerdictsReadTheCircleStudy) {
   EXPECT_EQ(to_string(c.testbed[0].verdict), "fails") << c.testbed[0].numbers;  // 0.08 > 0.1·(1000)^{−½}, mean 0.086 ≥ 0.9·0.08
   EXPECT_NE(c.testbed[0].numbers.find("measured mean 0.086 at n = 6400"), std::string::npos) << c.testbed[0].numbers;
   EXPECT_EQ(to_string(c.testbed[1].verdict), "holds") << c.testbed[1].numbers;  // the 200-400 slope is before n = 400
+  EXPECT_NE(c.testbed[1].numbers.find("b2_q2_ex (unconfirmed"), std::string::npos) << c.testbed[1].numbers;
   ex(-0.4);  // the last local slope's interval reaches above −0.5
   c = claim_thm_4_2(context);
   EXPECT_EQ(to_string(c.testbed[1].verdict), "undecided") << c.testbed[1].numbers;
+  fs::copy(circle / "b2_q2_ex", circle / "b2_q2_ex_s2");  // a confirmation on fresh seeds is judged instead
+  ex(-0.7);
+  c = claim_thm_4_2(context);
+  EXPECT_EQ(to_string(c.testbed[1].verdict), "undecided") << c.testbed[1].numbers;
+  EXPECT_NE(c.testbed[1].numbers.find("b2_q2_ex_s2 (confirms b2_q2_ex on fresh seeds)"), std::string::npos) << c.testbed[1].numbers;
+  fs::create_directories(circle / "b2_q2_d1_lr");  // the low-rank cell reaching a larger n gives the measured mean
+  write(circle / "b2_q2_d1_lr" / "rate.csv", rate_table().header() + "100,0,1,0.01,0.15,0,1,0.3,1,50\n102400,0,1,0.01,0.084,0,1,0.3,1,50\n");
+  c = claim_thm_4_2(context);
+  EXPECT_NE(c.testbed[0].numbers.find("measured mean 0.084 at n = 102400"), std::string::npos) << c.testbed[0].numbers;
   fs::remove_all(circle);
   c = claim_thm_4_2(context);
   EXPECT_EQ(to_string(c.testbed[0].verdict), "not run");

@@ -66,6 +66,9 @@ TEST(RateSweep, CircleIsExact) {
   RateSweepOptions grid = small();
   grid.reference = GridSpec{Vector::Zero(1), Vector::Ones(1), {11}};
   EXPECT_THROW(rate_sweep(circle_config(), grid), ConfigError);  // its own Q* is exact
+  Config von_mises = circle_config();
+  von_mises.set("domain.init_concentration=4");  // the data's law is then not the uniform ν it measures under
+  EXPECT_THROW(rate_sweep(von_mises, small()), ConfigError);
 }
 
 // --epsilon-rule sqrt: ε_n = svr.epsilon·√(100/n) on every row; fixed: svr.epsilon.
