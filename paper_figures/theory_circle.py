@@ -28,16 +28,18 @@ def study():
 
 
 def recorded(cells):
-    """The recorded dual cells with one draw or the exact expectation: {name: (cell, n_max, folder)}."""
+    """The recorded cells with one draw or the exact expectation, each by its dual name, from the dual's
+    folder or the low-rank one (_lr), whichever reaches the larger n: {name: (cell, n_max, folder, run name)}."""
     out = {}
-    for name, cell in cells.items():
+    for name, cell in sorted(cells.items()):
         folder = os.path.join(ROOT, "docs", "results", "circle", name)
-        if name.endswith("_lr") or cell["draws"] == 8 or not os.path.exists(os.path.join(folder, "manifest.json")):
+        if cell["draws"] == 8 or not os.path.exists(os.path.join(folder, "manifest.json")):
             continue
         with open(os.path.join(folder, "manifest.json")) as f:
             n_max = int(json.load(f)["options"]["n_max"])
-        if n_max >= 400:
-            out[name] = (cell, n_max, folder)
+        base = name[:-3] if name.endswith("_lr") else name
+        if n_max >= 400 and (base not in out or n_max > out[base][1]):
+            out[base] = (cell, n_max, folder, name)
     return out
 
 
@@ -55,10 +57,11 @@ def runs(quick):
                                  describe="apibrm check truth circle.toml --floor-n 400 --floor-grid 64,8")}
     cells = study().cells()
     out = {}
-    for name, (cell, n_max, folder) in recorded(cells).items():
-        out[name] = RunSpec(f"circle_rate.{name}.n{n_max}", ("check", "rate"), CONFIG, sets=tuple(cell["sets"]) + ("api.iterations=1",),
+    for name, (cell, n_max, folder, run) in recorded(cells).items():
+        out[name] = RunSpec(f"circle_rate.{run}.n{n_max}", ("check", "rate"), CONFIG, sets=tuple(cell["sets"]) + ("api.iterations=1",),
                             flags=("--c-rule", "lambda", "--n-min", "100", "--n-max", str(n_max), "--reps", "20", "--resume", folder),
-                            describe="check rate --resume docs/results/circle/CELL for each recorded dual cell (its runs, none made)")
+                            describe="check rate --resume docs/results/circle/CELL for each recorded cell, the dual's or the low-rank one "
+                                     "reaching the larger n (its runs, none made)")
     out["floor"] = RunSpec("circle_floor.409600", ("check", "truth"), CONFIG, flags=("--floor-n", "409600", "--floor-grid", "400,16"),
                            threads=False, describe="apibrm check truth circle.toml --floor-n 409600 --floor-grid 400,16")
     return out
