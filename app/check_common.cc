@@ -1,5 +1,7 @@
 #include "app/check_common.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -46,27 +48,31 @@ void probe_check_folder(const Args& args) {
   const experiments::RunFolder probe(experiments::output_path("--out", args.text("--out")), args.on("--overwrite"));
 }
 
-Matrix read_path_csv(const std::string& file, const std::vector<std::string>& columns) {
+namespace {
+
+// The header of a path CSV, and the index of each named column (InputError naming a missing one).
+std::vector<std::string> read_header(const std::string& file, std::ifstream& in) {
   require_file(file, "a CSV of the path");
-  std::ifstream in(file);
   if (!in) throw InputError(file + ": cannot open");
   std::string line;
   if (!std::getline(in, line)) throw InputError(file + ": empty file (needs a header row and one row per time step)");
-  const std::vector<std::string> header = split(line, ',');
+  std::vector<std::string> header = split(line, ',');
   if (static_cast<long>(header.size()) > limits::kMaxDimension) throw InputError(file + ":1: more than 1e6 columns (docs/REFERENCE.md, \"Errors, limits and fuzzing\")");
-  std::vector<size_t> pick;
-  if (columns.empty()) {
-    for (size_t c = 0; c < header.size(); ++c) pick.push_back(c);
-  } else {
-    for (const std::string& name : columns) {
-      size_t c = 0;
-      while (c < header.size() && header[c] != name) ++c;
-      if (c == header.size()) throw InputError(file + ": no column '" + name + "' in the header");
-      pick.push_back(c);
-    }
-  }
+  return header;
+}
+
+size_t column_index(const std::string& file, const std::vector<std::string>& header, const std::string& name, const std::string& flag) {
+  size_t c = 0;
+  while (c < header.size() && header[c] != name) ++c;
+  if (c == header.size()) throw InputError(file + ": no column '" + name + "' in the header" + (flag.empty() ? "" : " (" + flag + ")"));
+  return c;
+}
+
+// The rows' cells of the picked columns, each a finite number.
+Matrix read_rows(const std::string& file, std::ifstream& in, const std::vector<std::string>& header, const std::vector<size_t>& pick) {
   std::vector<std::vector<double>> rows;
   long lineno = 1;
+  std::string line;
   while (std::getline(in, line)) {
     ++lineno;
     if (line.empty()) continue;
@@ -89,6 +95,51 @@ Matrix read_path_csv(const std::string& file, const std::vector<std::string>& co
   for (size_t t = 0; t < rows.size(); ++t)
     for (size_t c = 0; c < pick.size(); ++c) m(static_cast<Index>(t), static_cast<Index>(c)) = rows[t][c];
   return m;
+}
+
+}  // namespace
+
+Matrix read_path_csv(const std::string& file, const std::vector<std::string>& columns) {
+  std::ifstream in(file);
+  const std::vector<std::string> header = read_header(file, in);
+  std::vector<size_t> pick;
+  for (size_t c = 0; c < header.size(); ++c)
+    if (columns.empty()) pick.push_back(c);
+  for (const std::string& name : columns) pick.push_back(column_index(file, header, name, ""));
+  return read_rows(file, in, header, pick);
+}
+
+SamplePath read_sample_path(const std::string& file, const std::vector<std::string>& columns, const std::string& episode_column) {
+  std::ifstream in(file);
+  const std::vector<std::string> header = read_header(file, in);
+  SamplePath p;
+  const std::string& episode = result_docs().episode.name;
+  const bool has_default = std::find(header.begin(), header.end(), episode) != header.end();
+  p.episode_column = episode_column == "none" ? "" : !episode_column.empty() ? episode_column : has_default ? episode : "";
+  const bool has_draw = std::find(header.begin(), header.end(), result_docs().draw.name) != header.end();
+  std::vector<size_t> pick;
+  for (size_t c = 0; c < header.size(); ++c)
+    if (columns.empty() && header[c] != p.episode_column && header[c] != episode && header[c] != result_docs().draw.name) pick.push_back(c);
+  for (const std::string& name : columns) pick.push_back(column_index(file, header, name, "--columns"));
+  if (pick.empty()) throw InputError(file + ": no column to estimate from (--columns)");
+  const Index values = static_cast<Index>(pick.size());
+  if (!p.episode_column.empty()) pick.push_back(column_index(file, header, p.episode_column, "--episode-column"));
+  if (has_draw) pick.push_back(column_index(file, header, result_docs().draw.name, ""));
+  const Matrix all = read_rows(file, in, header, pick);
+  std::vector<Index> keep;  // the draw-0 rows: a further next state of the generative model is no step of the path
+  for (Index t = 0; t < all.rows(); ++t)
+    if (!has_draw || all(t, all.cols() - 1) == 0.0) keep.push_back(t);
+  p.skipped_draws = all.rows() - static_cast<Index>(keep.size());
+  p.values.resize(static_cast<Index>(keep.size()), values);
+  for (size_t i = 0; i < keep.size(); ++i) {
+    p.values.row(static_cast<Index>(i)) = all.row(keep[i]).head(values);
+    if (!p.episode_column.empty()) p.episode.push_back(std::lround(all(keep[i], values)));
+  }
+  if (std::all_of(p.episode.begin(), p.episode.end(), [](long e) { return e == -1; }) && !p.episode.empty()) {
+    p.episode.clear();  // every label −1: a file whose episodes are not known
+    p.unknown_episodes = true;
+  }
+  return p;
 }
 
 }  // namespace apibrm::app

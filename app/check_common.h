@@ -26,7 +26,22 @@ std::string write_check_folder(const Args& args, const std::string& default_name
 void probe_check_folder(const Args& args);
 
 // A numeric CSV with a header row; `columns` selects by name (all columns when empty). InputError
-// names the file, line and column of a bad cell.
+// names the file, line and column of a bad cell (episode labels too: they must be numbers).
 Matrix read_path_csv(const std::string& file, const std::vector<std::string>& columns);
+
+// A sample path for check mixing: the values of `columns` (default: every column but the episode and
+// draw columns), their rows' episode labels, from episode_column ("" : the column `episode` when the
+// header has it; "none": no episodes; else that column, InputError naming --episode-column when
+// missing). A file with a `draw` column (transitions.csv) gives its draw-0 rows only: the further
+// next states of sampling.next_state_draws are not steps of the path. Labels all −1 (a
+// transitions.csv read from a file without episodes) are no episodes (unknown_episodes).
+struct SamplePath {
+  Matrix values;
+  std::vector<long> episode;  // one per row of values, or empty
+  std::string episode_column;
+  long skipped_draws = 0;
+  bool unknown_episodes = false;
+};
+SamplePath read_sample_path(const std::string& file, const std::vector<std::string>& columns, const std::string& episode_column);
 
 }  // namespace apibrm::app

@@ -36,13 +36,32 @@ theory::MixingOptions mixing_options(const Args& args) {
   return o;
 }
 
+// How the path was read: its episodes, the rows left out, and whether it looks stationary.
+std::string path_summary(const SamplePath& sample, const theory::MixingEstimate& e) {
+  std::string out = "  ";
+  if (e.segments > 1)
+    out += std::to_string(e.segments) + " episodes (column " + sample.episode_column + "): pairs within an episode only, the bootstrap " +
+           (e.segments >= theory::kMinPieces ? "resampling episodes" : "drawing blocks inside them");
+  else
+    out += sample.unknown_episodes ? "one path (the episode column is -1 throughout: episodes not known)" : "one path (no episode column used)";
+  if (sample.skipped_draws > 0) out += "; " + std::to_string(sample.skipped_draws) + " rows with draw > 0 left out (not steps of the path)";
+  const theory::StationarityTest& st = e.stationarity;
+  out += "\n  stationarity: first against second halves of " + std::to_string(st.pieces) + (st.episodes ? " episodes" : " pieces of the path") +
+         ", sign-flip p = " + fmt(st.p_value) +
+         (st.p_value < 0.05 ? ": the path looks non-stationary (its start is not the stationary law?), so beta_hat mixes the transient in"
+                            : ": no evidence against stationarity") +
+         "\n";
+  return out;
+}
+
 int check_mixing(const Args& args) {
   const std::string input = args.text("--input");
   const std::vector<std::string> columns = args.given("--columns") ? split(args.text("--columns"), ',') : std::vector<std::string>{};
   const theory::MixingOptions o = mixing_options(args);
   if (input.empty()) throw ConfigError("--input: 'apibrm check mixing' needs a trajectory CSV");
-  const Matrix path = read_path_csv(input, columns);
-  const theory::MixingEstimate e = theory::estimate_mixing(path, o);
+  const SamplePath sample = read_sample_path(input, columns, args.text("--episode-column"));
+  const Matrix& path = sample.values;
+  const theory::MixingEstimate e = theory::estimate_mixing(path, o, sample.episode);
   std::string table = theory::mixing_lags_table().header();
   for (size_t l = 0; l < e.lags.size(); ++l) table += theory::mixing_lags_table().row({e, l});
   const theory::MixingFitRow fit_row{e, o.memory, path.rows()};
@@ -50,7 +69,8 @@ int check_mixing(const Args& args) {
   nlohmann::json manifest = check_manifest("mixing");
   manifest["input"] = input;
   manifest["options"] = {{"max_lag", o.max_lag}, {"memory", o.memory}, {"bins", o.bins}, {"bootstrap", o.bootstrap},
-                         {"level", o.level}, {"columns", columns}, {"interval", theory::to_string(o.interval)}};
+                         {"level", o.level}, {"columns", columns}, {"interval", theory::to_string(o.interval)},
+                         {"episode_column", sample.episode_column}};
   manifest[result_docs().seed.name] = o.seed;
   nlohmann::json results = experiments::json_of(theory::mixing_fit_table().cells(fit_row));
   results[experiments::check_result_fields().variables.name] = path.cols();
@@ -59,7 +79,7 @@ int check_mixing(const Args& args) {
                                                  {{"mixing.csv", table}, {"mixing_fit.csv", fit}}, manifest);
   std::cout << "apibrm check mixing: " << input << ", " << path.rows() << " steps x " << path.cols() << " variables, "
             << (e.finite ? "plug-in estimator on the path's values" : "histogram estimator, " + std::to_string(e.bins) + " bins per variable")
-            << ", memory " << o.memory << "\n  lag  beta_hat   " << std::to_string(static_cast<int>(o.level * 100)) << "% interval ("
+            << ", memory " << o.memory << "\n" << path_summary(sample, e) << "  lag  beta_hat   " << std::to_string(static_cast<int>(o.level * 100)) << "% interval ("
             << (o.bootstrap > 0 ? theory::to_string(e.interval) : std::string("none")) << " bootstrap)\n";
   for (size_t l = 0; l < e.lags.size(); ++l) {
     char buf[160];
@@ -128,7 +148,9 @@ const RegisterCommand registered_mixing({
     "beta-mixing coefficients of a trajectory, with bootstrap intervals and an exponential rate fit",
     "",
     {{"--input", "PATH.csv", "", "the trajectory: a header row, one row per time step, one column per state variable (required)"},
-     {"--columns", "A,B,...", "", "the columns to use (default: all), e.g. the state columns of trials.csv"},
+     {"--columns", "A,B,...", "", "the columns to use (default: all but the episode and draw columns), e.g. the state columns of trials.csv"},
+     {"--episode-column", "NAME|none", "", "the column of episode labels: pairs are taken within an episode only (default: `episode` "
+                                           "when the file has it, as transitions.csv and trials.csv do; none: one path)"},
      // The defaults are MixingOptions' (tests/app/check_commands_test.cc compares them).
      {"--max-lag", "L", std::to_string(kMixing.max_lag), "the largest lag a"},
      {"--memory", "D", std::to_string(kMixing.memory), "the block length d of the estimator"},
@@ -141,7 +163,8 @@ const RegisterCommand registered_mixing({
       "percentile: the block bootstrap's quantiles"},
      out_flag("runs/mixing-<input name>"), overwrite_flag(),
      threads_flag()},
-    "A path with at most 64 values per column uses the plug-in estimator, otherwise the histogram estimator. Writes "
+    "A path with at most 64 values per column uses the plug-in estimator, otherwise the histogram estimator. A file with a draw "
+    "column (transitions.csv) gives its draw-0 rows only. Writes "
     "mixing.csv (beta_hat per lag), mixing_fit.csv (the exponential rate) and manifest.json; their columns: docs/REFERENCE.md, "
     "\"Output files\".",
     check_mixing,

@@ -37,7 +37,7 @@ Table<TrialRow> trials_table(const std::vector<std::string>& state_names) {
           "variables, x_b and y_b included).",
           concat_columns<R>({{bound<R>(d.step, [](const R& r) { return r.transition.step; }),
                               bound<R>(d.sim_time_s, [](const R& r) { return r.sim_time_s; }),
-                              {"episode", "", "the learning trial, 0-based", [](const R& r) { return Cell{r.transition.episode}; }}},
+                              bound<R>(d.episode, [](const R& r) { return static_cast<long>(r.transition.episode); })},
                              state_columns<R>(state_names, "", "a state variable where the action was taken",
                                               [](const R& r) -> const State& { return *r.transition.state; }),
                              {bound<R>(d.action, [](const R& r) { return static_cast<long>(r.transition.action); }),

@@ -12,6 +12,8 @@
 #include "core/error.h"
 #include "core/mdp/tabular_mdp.h"
 #include "core/rl/tabulate.h"
+#include <optional>
+
 #include "python/bindings.h"
 #include "python/convert.h"
 #include "theory_checks/bellman_residual.h"
@@ -27,13 +29,13 @@ namespace apibrm::python {
 
 namespace {
 
-py::dict mixing(const py::object& path, const theory::MixingOptions& o, Threads threads) {
+py::dict mixing(const py::object& path, const theory::MixingOptions& o, const std::vector<long>& episodes, Threads threads) {
   const MatrixArg p(path, "path");
   theory::MixingEstimate e;
   {
     const ThreadScope scope(threads);
     const py::gil_scoped_release release;
-    e = theory::estimate_mixing(p.view(), o);
+    e = theory::estimate_mixing(p.view(), o, episodes);
   }
   // mixing.csv's columns as arrays, then mixing_fit.csv's fields (theory_checks/mixing_tables.h).
   py::dict d;
@@ -151,7 +153,7 @@ void bind_mixing(py::module_& m) {
   m.def(
       "mixing",
       [](const py::object& path, int max_lag, int memory, int bins, int bootstrap, std::uint64_t seed, double level,
-         const std::string& interval, Threads threads) {
+         const std::string& interval, Threads threads, const std::optional<std::vector<long>>& episodes) {
         theory::MixingOptions o;
         o.max_lag = max_lag;
         o.memory = memory;
@@ -160,15 +162,16 @@ void bind_mixing(py::module_& m) {
         o.seed = seed;
         o.level = level;
         o.interval = theory::parse_mixing_interval(interval);
-        return mixing(path, o, threads);
+        return mixing(path, o, episodes.value_or(std::vector<long>{}), threads);
       },
       py::arg("path"), py::arg("max_lag") = k.max_lag, py::arg("memory") = k.memory, py::arg("bins") = k.bins,
       py::arg("bootstrap") = k.bootstrap, py::arg("seed") = k.seed, py::arg("level") = k.level,
-      py::arg("interval") = theory::to_string(k.interval), py::arg("threads") = py::none(),
+      py::arg("interval") = theory::to_string(k.interval), py::arg("threads") = py::none(), py::arg("episodes") = py::none(),
       "beta-mixing coefficients of a stationary path (Assumption 4.2, eq. 4.2), as 'apibrm check mixing': path is T (1-D) or "
-      "T x D, one row per step (float64 in Fortran order, or 1-D, is read in place). Returns mixing.csv's columns (lag, beta_hat, "
+      "T x D, one row per step (float64 in Fortran order, or 1-D, is read in place); episodes: one label per row (e.g. "
+      "transitions.csv's episode column), pairs then taken within an episode only. Returns mixing.csv's columns (lag, beta_hat, "
       "ci_low, ci_high) as arrays and mixing_fit.csv's values (beta0, beta1 of beta(a) <= beta0 exp(-beta1 a), its interval, "
-      "lags_used, noise_floor, estimator, bins, n, interval).");
+      "lags_used, noise_floor, estimator, bins, n, interval, segments, stationarity_p, stationarity_pieces).");
   m.def("beta_ar1", [](double phi, int max_lag) {
         require(std::abs(phi) < 1, "phi", phi, "in (-1, 1)");
         Vector b(max_lag);

@@ -2,6 +2,7 @@
 add_library(apibrm_theory
   bellman_residual.cc
   mixing.cc
+  stationarity.cc
   mixing_calibration.cc
   mixing_tables.cc
   statistics.cc

@@ -6,13 +6,19 @@
 // testbed's behaviour chain Z_t = (x_t, a_t) (core/domains/circle; the defaults: three drifts ±0.1, 0,
 // noise 0.05), one stationary path (x_0 uniform, uniform actions), the columns x and a, against its
 // exact β(1..4) from the Fourier multipliers (circle_truth.h): the histogram estimator on a
-// real-valued and a discrete column, with both bin rules.
+// real-valued and a discrete column, with both bin rules. And the chain walk's own data as
+// `apibrm run` collects them (core/rl/sampling.h: episodes of sampling.steps = 20 uniform-behaviour
+// steps, each from the uniform initial state, which is the behaviour chain's stationary law): the
+// states of transitions.csv with its episode column, against the behaviour chain's exact β(1..4).
 #include <cmath>
 #include <functional>
 #include <memory>
 #include <random>
 
 #include "core/domains/circle/circle.h"
+#include "core/domains/registry.h"
+#include "core/rl/policy.h"
+#include "core/rl/sampling.h"
 #include "theory_checks/circle_truth.h"
 
 #include "theory_checks/coverage_cases.h"
@@ -25,8 +31,13 @@ namespace {
 
 constexpr int kLags = 4;
 
+struct SimulatedPath {
+  Matrix path;
+  std::vector<long> episodes;  // empty: one path
+};
+
 // A case of `check mixing`'s defaults (max_lag = 4) on the paths `simulate` draws, with β(1..4) = exact.
-CoverageCase path_case(const std::string& name, const Vector& exact, std::function<Matrix(long, Rng&)> simulate, bool undersmoothed,
+CoverageCase path_case(const std::string& name, const Vector& exact, std::function<SimulatedPath(long, Rng&)> simulate, bool undersmoothed,
                        bool percentile) {
   CoverageCase c;
   c.estimator = "mixing";
@@ -38,14 +49,14 @@ CoverageCase path_case(const std::string& name, const Vector& exact, std::functi
     c.truth.push_back(exact(a - 1));
   }
   c.replicate = [simulate, undersmoothed, percentile](long n, double level, Rng& rng) {
-    const Matrix path = simulate(n, rng);
+    const SimulatedPath p = simulate(n, rng);
     MixingOptions o;
     o.max_lag = kLags;
     o.level = level;
     o.seed = rng();
     if (percentile) o.interval = MixingInterval::percentile;
     if (undersmoothed) o.bins = static_cast<int>(std::floor(std::cbrt(static_cast<double>(n)) + 1e-9));
-    const MixingEstimate e = estimate_mixing(path, o);
+    const MixingEstimate e = estimate_mixing(p.path, o, p.episodes);
     std::vector<IntervalDraw> d;
     for (int a = 0; a < kLags; ++a) d.push_back({e.beta(a), e.ci_low(a), e.ci_high(a)});
     return d;
@@ -54,7 +65,8 @@ CoverageCase path_case(const std::string& name, const Vector& exact, std::functi
 }
 
 CoverageCase mixing_case(const CalibrationProcess& p, bool undersmoothed, bool percentile) {
-  return path_case(p.name, exact_beta(p, kLags), [p](long n, Rng& rng) { return simulate_path(p, n, rng); }, undersmoothed, percentile);
+  return path_case(p.name, exact_beta(p, kLags), [p](long n, Rng& rng) { return SimulatedPath{simulate_path(p, n, rng), {}}; }, undersmoothed,
+                   percentile);
 }
 
 // One stationary path of the circle's behaviour chain: x_0 uniform, uniform actions; columns x, a.
@@ -78,8 +90,28 @@ CoverageCase circle_case(bool undersmoothed, bool percentile) {
   const CircleTruth truth(*circle, uniform, uniform);
   Vector exact(kLags);
   for (int a = 1; a <= kLags; ++a) exact(a - 1) = truth.beta(a);
-  return path_case("circle behaviour chain (x; a)", exact, [circle](long n, Rng& rng) { return circle_path(*circle, n, rng); }, undersmoothed,
-                   percentile);
+  return path_case("circle behaviour chain (x; a)", exact, [circle](long n, Rng& rng) { return SimulatedPath{circle_path(*circle, n, rng), {}}; },
+                   undersmoothed, percentile);
+}
+
+// The chain walk's transitions as `apibrm run` collects them: the states and their episodes.
+CoverageCase chain_walk_case(bool percentile) {
+  const std::shared_ptr<const Domain> domain = make_domain("chain_walk");
+  const TabularMdp mdp = *domain->tabular();
+  Matrix P = Matrix::Zero(mdp.num_states(), mdp.num_states());
+  for (int a = 0; a < mdp.num_actions(); ++a) P += mdp.transition(a) / mdp.num_actions();
+  const Vector exact = exact_beta_finite_chain(P, kLags);
+  return path_case("chain walk transitions.csv (episodes of 20)", exact,
+                   [domain](long n, Rng& rng) {
+                     const Dataset data = collect_transitions(*domain, UniformPolicy(domain->num_actions()), n, 20, rng);
+                     SimulatedPath p{Matrix(n, 1), {}};
+                     for (long t = 0; t < n; ++t) {
+                       p.path(t, 0) = data[static_cast<size_t>(t)].state(0);
+                       p.episodes.push_back(data[static_cast<size_t>(t)].episode);
+                     }
+                     return p;
+                   },
+                   false, percentile);
 }
 
 }  // namespace
@@ -90,6 +122,7 @@ std::vector<CoverageCase> mixing_coverage_cases(bool percentile) {
   for (const CalibrationProcess& p : calibration_processes())
     if (p.P.size() == 0) cases.push_back(mixing_case(p, true, percentile));
   for (bool undersmoothed : {false, true}) cases.push_back(circle_case(undersmoothed, percentile));
+  cases.push_back(chain_walk_case(percentile));
   return cases;
 }
 

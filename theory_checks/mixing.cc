@@ -14,6 +14,7 @@
 #include "core/names.h"
 #include "core/error.h"
 #include "core/parallel.h"
+#include "theory_checks/stationarity.h"
 #include "theory_checks/statistics.h"
 
 namespace apibrm::theory {
@@ -24,9 +25,7 @@ constexpr long kMaxChainStates = 256;
 
 double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::numbers::sqrt2); }
 
-struct Segment {
-  long start, length;
-};
+using Segment = PathSegment;
 
 // β̂ at one lag from the memory-d blocks of `ids` (ids[s] = the block starting at s), counting only
 // pairs (first block ending at t, second block starting at t + lag) inside one segment.
@@ -183,34 +182,68 @@ RateFit fit_exponential_rate(const Vector& beta, double floor) {
 
 namespace {
 
-// The moving-block bootstrap (blocks of max(10 (lag + d), n^{1/3}) steps): replicates of β̂(1..L).
-std::vector<Vector> block_replicates(const std::vector<long>& ids, long num_ids, long n, const MixingOptions& o) {
-  const long len = std::min(n, std::max<long>(10L * (o.max_lag + o.memory), static_cast<long>(std::ceil(std::cbrt(static_cast<double>(n))))));
-  const long blocks = (n + len - 1) / len;
+// The resampled segment lists of the nonparametric bootstrap, one per replicate, drawn in order
+// from one stream: with at least kMinPieces episodes, the episodes resampled with replacement
+// (as many as there are); else moving blocks of max(10 (lag + d), n^{1/3}) steps, inside one
+// segment each (a segment drawn in proportion to its length, the block uniformly inside it, a
+// whole segment when shorter), until they hold n steps. One segment: the path's moving blocks.
+std::vector<std::vector<Segment>> block_draws(const std::vector<Segment>& segs, long n, const MixingOptions& o) {
   Rng rng(o.seed);
-  std::uniform_int_distribution<long> start(0, n - len);
-  // The block starts are drawn in replicate order from one stream; the replicates then run in
-  // parallel into their own slots, so the intervals do not depend on --threads.
   std::vector<std::vector<Segment>> draws(static_cast<size_t>(o.bootstrap));
-  for (std::vector<Segment>& segs : draws)
-    for (long j = 0; j < blocks; ++j) segs.push_back({start(rng), len});
+  if (static_cast<long>(segs.size()) >= kMinPieces) {
+    std::uniform_int_distribution<size_t> pick(0, segs.size() - 1);
+    for (std::vector<Segment>& d : draws)
+      for (size_t j = 0; j < segs.size(); ++j) d.push_back(segs[pick(rng)]);
+    return draws;
+  }
+  const long len = std::min(n, std::max<long>(10L * (o.max_lag + o.memory), static_cast<long>(std::ceil(std::cbrt(static_cast<double>(n))))));
+  if (segs.size() == 1) {
+    const long blocks = (n + len - 1) / len;
+    std::uniform_int_distribution<long> start(0, n - len);
+    for (std::vector<Segment>& d : draws)
+      for (long j = 0; j < blocks; ++j) d.push_back({start(rng), len});
+    return draws;
+  }
+  std::vector<double> weights;
+  for (const Segment& sg : segs) weights.push_back(static_cast<double>(sg.length));
+  std::discrete_distribution<size_t> which(weights.begin(), weights.end());
+  for (std::vector<Segment>& d : draws)
+    for (long held = 0; held < n;) {
+      const Segment& sg = segs[which(rng)];
+      const long l = std::min(len, sg.length);
+      const long at = sg.start + std::uniform_int_distribution<long>(0, sg.length - l)(rng);
+      d.push_back({at, l});
+      held += l;
+    }
+  return draws;
+}
+
+std::vector<Vector> block_replicates(const std::vector<long>& ids, long num_ids, const std::vector<Segment>& segs, long n,
+                                     const MixingOptions& o) {
+  // The draws are made first, in replicate order; the replicates then run in parallel into their
+  // own slots, so the intervals do not depend on --threads.
+  const std::vector<std::vector<Segment>> draws = block_draws(segs, n, o);
   std::vector<Vector> bbs(draws.size());
   parallel_for(o.bootstrap, [&](long b) { bbs[static_cast<size_t>(b)] = betas(ids, num_ids, draws[static_cast<size_t>(b)], o.max_lag, o.memory); });
   return bbs;
 }
 
-// The fitted chain of the block ids: P̂(u, v) = the frequency of id v after id u (an id never left
-// moves to the path's marginal). Empty when its stationary law is not a distribution (P̂ reducible).
+// The fitted chain of the block ids: P̂(u, v) = the frequency of id v after id u within a segment
+// (an id never left moves to the path's marginal). Empty when its stationary law is not a
+// distribution (P̂ reducible).
 struct FittedChain {
   Matrix P;
   Vector pi;
 };
 
-FittedChain fit_block_chain(const std::vector<long>& ids, long num_ids, long n, int d) {
+FittedChain fit_block_chain(const std::vector<long>& ids, long num_ids, const std::vector<Segment>& segs, int d) {
   FittedChain c{Matrix::Zero(num_ids, num_ids), Vector()};
   Vector marginal = Vector::Zero(num_ids);
-  for (long s = 0; s + d <= n; ++s) marginal(ids[static_cast<size_t>(s)]) += 1;
-  for (long s = 0; s + d < n; ++s) c.P(ids[static_cast<size_t>(s)], ids[static_cast<size_t>(s + 1)]) += 1;
+  for (const Segment& sg : segs) {
+    const long end = sg.start + sg.length;
+    for (long s = sg.start; s + d <= end; ++s) marginal(ids[static_cast<size_t>(s)]) += 1;
+    for (long s = sg.start; s + d < end; ++s) c.P(ids[static_cast<size_t>(s)], ids[static_cast<size_t>(s + 1)]) += 1;
+  }
   marginal /= marginal.sum();
   for (Index u = 0; u < num_ids; ++u) {
     const double r = c.P.row(u).sum();
@@ -223,13 +256,14 @@ FittedChain fit_block_chain(const std::vector<long>& ids, long num_ids, long n, 
   return c;
 }
 
-// The parametric bootstrap from the fitted chain: paths of n − d + 1 block ids from P̂, started
-// from its stationary law, each estimated as the data were.
-std::vector<Vector> chain_replicates(const FittedChain& c, long n, const MixingOptions& o) {
+// The parametric bootstrap from the fitted chain: for each segment of the data, a path of its
+// length − d + 1 block ids from P̂, started from its stationary law (the world of Assumption 4.2;
+// whether the data's episodes start there is the stationarity test's question), each replicate
+// estimated as the data were.
+std::vector<Vector> chain_replicates(const FittedChain& c, const std::vector<Segment>& segs, long n, const MixingOptions& o) {
   Rng rng(o.seed);
   std::vector<std::uint64_t> seeds(static_cast<size_t>(o.bootstrap));
   for (std::uint64_t& s : seeds) s = rng();
-  const long m = n - o.memory + 1;
   std::vector<std::discrete_distribution<long>> rows;
   for (Index u = 0; u < c.P.rows(); ++u) {
     const Vector row = c.P.row(u).transpose();
@@ -242,9 +276,14 @@ std::vector<Vector> chain_replicates(const FittedChain& c, long n, const MixingO
     std::vector<std::discrete_distribution<long>> row = rows;  // a distribution's state is per replicate
     std::discrete_distribution<long> start = first;
     std::vector<long> path(static_cast<size_t>(n), 0);
-    path[0] = start(r);
-    for (long t = 1; t < m; ++t) path[static_cast<size_t>(t)] = row[static_cast<size_t>(path[static_cast<size_t>(t - 1)])](r);
-    bbs[static_cast<size_t>(b)] = betas(path, c.P.rows(), {{0, m + o.memory - 1}}, o.max_lag, o.memory);
+    for (const Segment& sg : segs) {
+      const long m = sg.length - o.memory + 1;
+      if (m < 1) continue;
+      path[static_cast<size_t>(sg.start)] = start(r);
+      for (long t = sg.start + 1; t < sg.start + m; ++t)
+        path[static_cast<size_t>(t)] = row[static_cast<size_t>(path[static_cast<size_t>(t - 1)])](r);
+    }
+    bbs[static_cast<size_t>(b)] = betas(path, c.P.rows(), segs, o.max_lag, o.memory);
   });
   return bbs;
 }
@@ -274,21 +313,34 @@ void intervals_of(const std::vector<Vector>& bbs, const Vector& world, const Mix
   est.beta1_high = quantile(rates, hi);
 }
 
-void bootstrap_intervals(const std::vector<long>& ids, long num_ids, long n, const MixingOptions& o, MixingEstimate& est) {
+void bootstrap_intervals(const std::vector<long>& ids, long num_ids, const std::vector<Segment>& segs, long n, const MixingOptions& o,
+                         MixingEstimate& est) {
   if (o.interval == MixingInterval::chain && num_ids <= kMaxChainStates) {
-    if (const FittedChain c = fit_block_chain(ids, num_ids, n, o.memory); c.P.size() > 0) {
+    if (const FittedChain c = fit_block_chain(ids, num_ids, segs, o.memory); c.P.size() > 0) {
       const Vector exact = exact_beta_finite_chain(c.P, o.max_lag + o.memory - 1).tail(o.max_lag);
       est.interval = MixingInterval::chain;
-      return intervals_of(chain_replicates(c, n, o), exact, o, est);
+      return intervals_of(chain_replicates(c, segs, n, o), exact, o, est);
     }
   }
   est.interval = o.interval == MixingInterval::percentile ? MixingInterval::percentile : MixingInterval::basic;
-  intervals_of(block_replicates(ids, num_ids, n, o), est.beta, o, est);
+  intervals_of(block_replicates(ids, num_ids, segs, n, o), est.beta, o, est);
+}
+
+// The episodes' segments: maximal runs of equal labels; no labels, one segment.
+std::vector<Segment> segments_of(const std::vector<long>& episodes, long n) {
+  if (episodes.empty()) return {{0, n}};
+  if (static_cast<long>(episodes.size()) != n)
+    throw InputError("mixing: " + std::to_string(episodes.size()) + " episode labels for a path of " + std::to_string(n) + " steps");
+  std::vector<Segment> segs;
+  for (long t = 0; t < n; ++t)
+    if (t == 0 || episodes[static_cast<size_t>(t)] != episodes[static_cast<size_t>(t - 1)]) segs.push_back({t, 1});
+    else ++segs.back().length;
+  return segs;
 }
 
 }  // namespace
 
-MixingEstimate estimate_mixing(const Eigen::Ref<const Matrix>& path, const MixingOptions& o) {
+MixingEstimate estimate_mixing(const Eigen::Ref<const Matrix>& path, const MixingOptions& o, const std::vector<long>& episodes) {
   const long n = static_cast<long>(path.rows());
   const int D = static_cast<int>(path.cols());
   if (n == 0 || D == 0) throw InputError("mixing: the path is empty");
@@ -300,7 +352,14 @@ MixingEstimate estimate_mixing(const Eigen::Ref<const Matrix>& path, const Mixin
   require_option(o.level > 0 && o.level < 1, "level", o.level, "in (0, 1)");
   if (n < 4L * (o.max_lag + o.memory))
     throw InputError("mixing: the path has " + std::to_string(n) + " steps, too few for lag " + std::to_string(o.max_lag));
+  const std::vector<Segment> segs = segments_of(episodes, n);
+  long longest = 0;
+  for (const Segment& sg : segs) longest = std::max(longest, sg.length);
+  if (longest < o.max_lag + 2L * o.memory)
+    throw InputError("mixing: no episode has more than " + std::to_string(longest) + " steps, too few for a pair at lag " +
+                     std::to_string(o.max_lag) + " within one (--max-lag)");
   MixingEstimate est;
+  est.segments = static_cast<long>(segs.size());
   // Symbols: the path's own values when every column is finite-valued, else equal-frequency bins.
   bool finite = true;
   for (int c = 0; c < D && finite; ++c) {
@@ -335,14 +394,15 @@ MixingEstimate estimate_mixing(const Eigen::Ref<const Matrix>& path, const Mixin
   }
   long num_ids = 0;
   const std::vector<long> ids = block_ids(symbols, o.memory, num_ids);
-  est.beta = betas(ids, num_ids, {{0, n}}, o.max_lag, o.memory);
+  est.beta = betas(ids, num_ids, segs, o.max_lag, o.memory);
+  est.stationarity = test_stationarity(symbols, segs, o.stationarity_flips, o.seed ^ 0x5eed5eedULL);
   for (int a = 1; a <= o.max_lag; ++a) est.lags.push_back(a);
   // Noise floor: the estimator on blocks n/2 apart, i.e. nearly independent pairs.
   est.noise_floor = beta_of_segments(ids, num_ids, {{0, n}}, static_cast<int>(n / 2), o.memory);
   est.fit = fit_exponential_rate(est.beta, est.noise_floor);
   est.ci_low = est.ci_high = Vector::Constant(o.max_lag, std::nan(""));
   est.beta1_low = est.beta1_high = std::nan("");
-  if (o.bootstrap > 0) bootstrap_intervals(ids, num_ids, n, o, est);
+  if (o.bootstrap > 0) bootstrap_intervals(ids, num_ids, segs, n, o, est);
   return est;
 }
 

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "core/types.h"
+#include "theory_checks/stationarity.h"
 
 namespace apibrm::theory {
 
@@ -65,6 +66,7 @@ struct MixingOptions {
   std::uint64_t seed = 1;
   MixingInterval interval = MixingInterval::chain;
   int finite_max_values = 64;  // a path whose every column has at most this many values is finite
+  int stationarity_flips = 999;  // sign flips of the stationarity test (stationarity.h)
 };
 
 struct RateFit {
@@ -81,6 +83,8 @@ struct MixingEstimate {
   int bins = 0;          // per variable (histogram)
   RateFit fit;
   double beta1_low = 0.0, beta1_high = 0.0;  // bootstrap interval of β̄₁
+  long segments = 1;                         // the episodes the pairs were taken within
+  StationarityTest stationarity;             // first against second halves of the pieces
 };
 
 // Symbols: one integer per time step (a finite-state path, or a discretised one).
@@ -88,8 +92,14 @@ struct MixingEstimate {
 Vector plugin_beta(const std::vector<long>& symbols, int max_lag, int memory = 1);
 
 // path: T × D (one row per time step; a column-major view, so a NumPy array in Fortran order or a
-// 1-D one is read in place). Throws InputError on an empty, too short or non-finite path.
-MixingEstimate estimate_mixing(const Eigen::Ref<const Matrix>& path, const MixingOptions& options);
+// 1-D one is read in place); episodes: one label per row (maximal runs of one label are the
+// segments, e.g. the episodes of transitions.csv) or empty (one path). Pairs are taken within a
+// segment only; the bootstrap resamples segments (episodes) or blocks inside them, the chain
+// bootstrap simulates segments of the data's lengths from the fitted chain's stationary law. Throws InputError
+// on an empty, too short or non-finite path, on labels not one per row, and when no segment holds a
+// pair at max_lag.
+MixingEstimate estimate_mixing(const Eigen::Ref<const Matrix>& path, const MixingOptions& options,
+                               const std::vector<long>& episodes = {});
 
 RateFit fit_exponential_rate(const Vector& beta, double floor);
 

@@ -57,7 +57,14 @@ const Table<MixingFitRow>& mixing_fit_table() {
        bound<R>(check_docs().bins, [](const R& r) { return static_cast<long>(r.estimate.bins); }),
        {"memory", "", "the block length d of the blocks compared (--memory)", [](const R& r) { return Cell{static_cast<long>(r.memory)}; }},
        bound<R>(d.n, [](const R& r) { return static_cast<long>(r.n); }),
-       {"interval", "", "the bootstrap interval used: percentile, basic or chain", [](const R& r) { return Cell{to_string(r.estimate.interval)}; }}}};
+       {"interval", "", "the bootstrap interval used: percentile, basic or chain", [](const R& r) { return Cell{to_string(r.estimate.interval)}; }},
+       {"segments", "", "the episodes (segments) whose within-episode pairs were counted (1: one path)",
+        [](const R& r) { return Cell{r.estimate.segments}; }},
+       {"stationarity_p", "", "the p-value of the sign-flip test that the first and second halves of the pieces have one marginal "
+                              "(theory_checks/stationarity.h; small: the path looks non-stationary)",
+        [](const R& r) { return Cell{r.estimate.stationarity.p_value}; }},
+       {"stationarity_pieces", "", "the test's pieces: the episodes when there are at least 20, else 20 cut from the path",
+        [](const R& r) { return Cell{r.estimate.stationarity.pieces}; }}}};
   return t;
 }
 

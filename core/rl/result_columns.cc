@@ -22,6 +22,10 @@ const ResultDocs& result_docs() {
       {"action", "", "the action index a (domain's action order)"},
       {"reward", "", "the reward r of the transition"},
       {"terminal", "", "1 when the transition ended the episode, else 0"},
+      {"episode", "", "the episode the transition belongs to, 0-based (online runs: the learning trial; −1: not known, a file written "
+                      "without the column)"},
+      {"draw", "", "0 for the behaviour's step; m = 1..M−1 for the generative model's further next states of the same (s, a) "
+                   "(sampling.next_state_draws = M), which are not steps of the path"},
       {"greedy", "", "the greedy action argmax_a Q̂(s, a) (ties: the lowest index)"},
       {"v", "", "V̂(s) = max_a Q̂(s, a)"},
   };

@@ -19,7 +19,7 @@ namespace apibrm {
 struct ResultDocs {
   ColumnDoc seed, config_hash, iteration, transitions, samples, step, sim_time_s, wall_s, exploration, loss;
   ColumnDoc score, balancing_steps, survived_fraction, goal_fraction;
-  ColumnDoc state, action, reward, terminal, greedy, v;  // a transition's and a greedy policy's columns
+  ColumnDoc state, action, reward, terminal, episode, draw, greedy, v;  // a transition's and a greedy policy's columns
 };
 const ResultDocs& result_docs();
 

@@ -7,8 +7,9 @@
 // the single-sample bias of BRM, eq. 3.26); the episode continues from the first draw.
 //   requires: episodes, steps ≥ 1 (n ≥ 0), next_state_draws ≥ 1; a behaviour over the domain's actions.
 //   ensures:  episodes·steps·M transitions at most (n·M exactly for collect_transitions), in episode
-//             order, each checked by Domain::step (finite reward and next state); M = 1 draws the
-//             same stream as before the option existed.
+//             order, each checked by Domain::step (finite reward and next state), each with its
+//             episode (0-based) and draw (0: the behaviour's step); M = 1 draws the same stream as
+//             before the option existed.
 #pragma once
 
 #include "core/mdp/domain.h"

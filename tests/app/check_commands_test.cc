@@ -13,8 +13,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/check_common.h"
 #include "app/command.h"
+#include "config/config.h"
 #include "core/error.h"
+#include "experiments/offline_experiment.h"
 #include "theory_checks/mixing.h"
 #include "theory_checks/rate_sweep.h"
 #include "core/parallel.h"
@@ -252,6 +255,41 @@ TEST(CheckCommands, Mixing) {
   const std::string csv = slurp(r.dir / "mixing.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "lag,beta_hat,ci_low,ci_high");
   EXPECT_EQ(csv, slurp(r2.dir / "mixing.csv"));
+}
+
+// check mixing on the transitions.csv that a run writes: the episodes of its column by default (the
+// estimate that of the within-episode pairs), one path with --episode-column none, and the draw > 0
+// rows of sampling.next_state_draws left out; the pendulum's episodes (from near upright to the
+// fall) are flagged as non-stationary, the chain walk's (from the uniform, stationary law) are not.
+TEST(CheckCommands, MixingRespectsTheEpisodesOfARunsTransitions) {
+  const fs::path chain = scratch("chain_transitions.csv");
+  std::ofstream(chain) << experiments::run_offline_experiment(Config::defaults()).files.at("transitions.csv");
+  const std::vector<std::string> a = {"--input", chain.string(), "--columns", "state", "--max-lag", "4", "--bootstrap", "0"};
+  const Ran r = run("check mixing", a, "mixing_episodes");
+  EXPECT_NE(r.out.find("50 episodes (column episode): pairs within an episode only"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no evidence against stationarity"), std::string::npos) << r.out;
+  const SamplePath p = read_sample_path(chain.string(), {"state"}, "");
+  theory::MixingOptions o;
+  o.max_lag = 4;
+  o.bootstrap = 0;
+  const theory::MixingEstimate within = theory::estimate_mixing(p.values, o, p.episode), one = theory::estimate_mixing(p.values, o);
+  const std::string csv = slurp(r.dir / "mixing.csv");
+  char row[64];
+  std::snprintf(row, sizeof row, "\n1,%.12g,", within.beta(0));
+  EXPECT_NE(csv.find(row), std::string::npos) << csv;
+  EXPECT_GT(within.beta(3), one.beta(3));  // a pair across a restart is independent: one path is biased down
+  std::vector<std::string> none = a;
+  none.insert(none.end(), {"--episode-column", "none"});
+  EXPECT_NE(run("check mixing", none, "mixing_one").out.find("one path"), std::string::npos);
+  EXPECT_THROW(read_sample_path(chain.string(), {"state"}, "trial"), InputError);  // no such column
+  Config pendulum = Config::from_file(kPendulum);
+  for (const std::string s : {"sampling.episodes=60", "sampling.next_state_draws=2", "evaluation.runs=1"}) pendulum.set(s);
+  const fs::path pend = scratch("pendulum_transitions.csv");
+  std::ofstream(pend) << experiments::run_offline_experiment(pendulum).files.at("transitions.csv");
+  const Ran rp = run("check mixing", {"--input", pend.string(), "--columns", "theta,theta_dot", "--max-lag", "3", "--bootstrap", "0"},
+                     "mixing_pendulum");
+  EXPECT_NE(rp.out.find("rows with draw > 0 left out"), std::string::npos) << rp.out;
+  EXPECT_NE(rp.out.find("looks non-stationary"), std::string::npos) << rp.out;
 }
 
 TEST(CheckCommands, Claims) {

@@ -1,5 +1,6 @@
 // transitions.csv (experiments/transitions_csv.h): written and read back it gives the same doubles,
-// a run that learns from it (sampling.transitions) reproduces the run that wrote it, and bad files
+// a run that learns from it (sampling.transitions) reproduces the run that wrote it, each row
+// carries its episode and draw, a file written without those columns is still read, and bad files
 // are refused with the file and line named.
 #include <gtest/gtest.h>
 
@@ -39,7 +40,34 @@ TEST(TransitionsCsv, ExactRoundTrip) {
     EXPECT_EQ(back[i].action, data[i].action);
     EXPECT_EQ(back[i].reward, data[i].reward);
     EXPECT_EQ(back[i].terminal, data[i].terminal);
+    EXPECT_EQ(back[i].episode, data[i].episode);
+    EXPECT_EQ(back[i].draw, data[i].draw);
   }
+  fs::remove(p);
+}
+
+// collect_episodes labels each transition with its episode (0-based, in order) and draw; the
+// further next states of sampling.next_state_draws share their step's episode and state.
+TEST(TransitionsCsv, EpisodesAndDraws) {
+  const auto domain = make_domain("inverted_pendulum");
+  Rng rng(5);
+  const Dataset data = collect_episodes(*domain, UniformPolicy(3), 7, 30, rng, 3);
+  EXPECT_EQ(data.front().episode, 0);
+  EXPECT_EQ(data.back().episode, 6);
+  for (size_t i = 1; i < data.size(); ++i) {
+    EXPECT_GE(data[i].episode, data[i - 1].episode);
+    EXPECT_EQ(data[i].draw, static_cast<int>(i % 3));  // every step: its draw 0, then 1, 2
+    if (data[i].draw > 0) EXPECT_EQ(data[i].state, data[i - 1].state);
+  }
+  // A file written before the columns existed: read, every episode −1.
+  std::string old;
+  for (const Transition& t : data) old += std::to_string(t.state(0)) + "," + std::to_string(t.state(1)) + "," + std::to_string(t.action) + ",0," +
+                                          std::to_string(t.next_state(0)) + "," + std::to_string(t.next_state(1)) + ",0\n";
+  const fs::path p = write_temp("old.csv", "theta,theta_dot,action,reward,next_theta,next_theta_dot,terminal\n" + old);
+  const Dataset back = read_transitions_csv(p.string(), *domain);
+  ASSERT_EQ(back.size(), data.size());
+  EXPECT_EQ(back[5].episode, -1);
+  EXPECT_EQ(back[5].draw, 0);
   fs::remove(p);
 }
 
@@ -75,6 +103,10 @@ TEST(TransitionsCsv, BadFilesNameFileAndLine) {
   EXPECT_NE(message(head + "0,0,1,0,0,0,2\n").find("terminal"), std::string::npos);
   EXPECT_NE(message(head + "nan,0,1,0,0,0,0\n").find("not a finite number"), std::string::npos);
   EXPECT_NE(message(head).find("no transitions"), std::string::npos);
+  const std::string full = "p,p_dot,action,reward,next_p,next_p_dot,terminal,episode,draw\n";
+  EXPECT_NE(message(full + "0,0,1,0,0,0,0,0.5,0\n").find("episode '0.5'"), std::string::npos);
+  EXPECT_NE(message(full + "0,0,1,0,0,0,0,0,-1\n").find("draw '-1'"), std::string::npos);
+  EXPECT_NE(message(full + "0,0,1,0,0,0,0\n").find("has 7 columns, the header 9"), std::string::npos);
   EXPECT_THROW(read_transitions_csv("/nonexistent/t.csv", *domain), InputError);
 }
 

@@ -31,6 +31,21 @@ def write_path(path, columns, names):
             f.write(",".join(f"{v:.17g}" for v in row) + "\n")
 
 
+def test_mixing_takes_the_episodes_of_a_run_s_transitions(apibrm, cli, tmp_path):
+    cli("run", "--out", "run")
+    table = read_csv(tmp_path / "run/transitions.csv")
+    states = np.array([float(row["state"]) for row in table])
+    episodes = [int(row["episode"]) for row in table]
+    cli("check", "mixing", "--input", "run/transitions.csv", "--columns", "state", "--bootstrap", 0, "--max-lag", 4, "--out", "m")
+    r = apibrm.mixing(states, max_lag=4, bootstrap=0, episodes=episodes)
+    assert [row["beta_hat"] for row in read_csv(tmp_path / "m/mixing.csv")] == [g12(v) for v in r["beta_hat"]]
+    assert r["segments"] == 50
+    one = apibrm.mixing(states, max_lag=4, bootstrap=0)
+    assert one["segments"] == 1 and one["beta_hat"][3] < r["beta_hat"][3]
+    with pytest.raises(ValueError, match="episode labels"):
+        apibrm.mixing(states, max_lag=4, bootstrap=0, episodes=episodes[:10])
+
+
 @pytest.mark.parametrize("kind", ["ar1", "chain", "two_columns"])
 def test_mixing_gives_check_mixing_s_tables(apibrm, cli, tmp_path, kind):
     if kind == "ar1":

@@ -1,7 +1,8 @@
 // β-mixing: exact values against closed forms and brute-force integration; the plug-in and
 // histogram estimators against the exact β(a), a = 1..10, at n = 10⁵ (three finite chains within
 // 0.02, two Gaussian AR(1) processes within 0.05); the rate fit;
-// bootstrap intervals; bad paths.
+// bootstrap intervals; bad paths; episodes (pairs within an episode, the segments' bootstrap, the
+// stationarity test).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -167,6 +168,92 @@ TEST(Mixing, VectorPathAndBadInput) {
   bad(10, 0) = std::nan("");
   EXPECT_THROW(estimate_mixing(bad, o), InputError);
   EXPECT_THROW(estimate_mixing(x.topRows(20), o), InputError);  // too short for lag 10
+}
+
+// Episodes of `len` steps of the chain P, each started from `start` (the stationary law when empty),
+// one after another: the path and its labels.
+std::pair<Matrix, std::vector<long>> episodes_path(const Matrix& P, long episodes, long len, const Vector& start, std::uint64_t seed) {
+  Rng rng(seed);
+  const Vector law = start.size() ? start : stationary_distribution(P);
+  std::discrete_distribution<int> first(law.data(), law.data() + law.size());
+  std::vector<std::discrete_distribution<int>> rows;
+  for (Index i = 0; i < P.rows(); ++i) {
+    const Vector r = P.row(i).transpose();
+    rows.emplace_back(r.data(), r.data() + r.size());
+  }
+  Matrix path(episodes * len, 1);
+  std::vector<long> label;
+  for (long e = 0; e < episodes; ++e) {
+    int x = first(rng);
+    for (long t = 0; t < len; ++t, x = rows[static_cast<size_t>(x)](rng)) {
+      path(e * len + t, 0) = x;
+      label.push_back(e);
+    }
+  }
+  return {path, label};
+}
+
+// Episodes of 20 steps restarting from the stationary law: treated as one path, β̂(a) estimates
+// (20 − a)/20 · β(a) (a pair across a restart is independent); within episodes, β(a) itself, and the
+// intervals of both bootstraps cover it. A restart from one state is flagged as non-stationary.
+TEST(Mixing, EpisodesArePairedWithinThemselves) {
+  Matrix P(3, 3);
+  P << 0.9, 0.07, 0.03, 0.05, 0.9, 0.05, 0.03, 0.07, 0.9;
+  const Vector exact = exact_beta_finite_chain(P, 10);
+  ASSERT_GT(exact(9), 0.1);
+  const auto [path, label] = episodes_path(P, 5000, 20, Vector(), 3);
+  MixingOptions o;
+  o.bootstrap = 200;
+  const MixingEstimate one = estimate_mixing(path, o), within = estimate_mixing(path, o, label);
+  EXPECT_EQ(one.segments, 1);
+  EXPECT_EQ(within.segments, 5000);
+  for (int a = 1; a <= 10; ++a) {
+    EXPECT_NEAR(one.beta(a - 1), (20.0 - a) / 20.0 * exact(a - 1), 0.015) << a;
+    EXPECT_NEAR(within.beta(a - 1), exact(a - 1), 0.015) << a;
+  }
+  EXPECT_LT(one.beta(9), exact(9) - 0.04);  // lag 10: half the pairs cross a restart
+  for (MixingInterval interval : {MixingInterval::chain, MixingInterval::basic}) {
+    o.interval = interval;
+    const MixingEstimate e = estimate_mixing(path, o, label);
+    EXPECT_EQ(e.interval, interval);
+    int covered = 0;
+    for (int a = 0; a < 10; ++a) covered += e.ci_low(a) <= exact(a) && exact(a) <= e.ci_high(a);
+    EXPECT_GE(covered, 8) << to_string(interval);
+  }
+  EXPECT_GT(within.stationarity.p_value, 0.01);
+  EXPECT_TRUE(within.stationarity.episodes);
+  Vector from0 = Vector::Zero(3);
+  from0(0) = 1.0;
+  const auto [drift, drift_label] = episodes_path(P, 5000, 20, from0, 4);
+  const MixingEstimate d = estimate_mixing(drift, o, drift_label);
+  EXPECT_LT(d.stationarity.p_value, 0.01);
+  EXPECT_EQ(d.stationarity.pieces, 5000);
+  // Labels not one per row; episodes too short for the largest lag.
+  EXPECT_THROW(estimate_mixing(path, o, std::vector<long>(10, 0)), InputError);
+  std::vector<long> short_label(label.size());
+  for (size_t t = 0; t < short_label.size(); ++t) short_label[t] = static_cast<long>(t / 10);
+  EXPECT_THROW(estimate_mixing(path, o, short_label), InputError);
+  o.max_lag = 5;  // 10 steps hold a pair at lag 5 and no more
+  EXPECT_EQ(estimate_mixing(path, o, short_label).segments, 10000);
+}
+
+// A stationary path cut into pieces has a p-value of the sign-flip test that is not small; a path
+// whose second half drifts has one near 1/(B + 1).
+TEST(Mixing, StationarityTestOfOnePath) {
+  Matrix P(2, 2);
+  P << 0.8, 0.2, 0.35, 0.65;
+  const Matrix x = chain_path(P, 20000, 9);
+  std::vector<long> sym(static_cast<size_t>(x.rows()));
+  for (size_t t = 0; t < sym.size(); ++t) sym[t] = static_cast<long>(x(static_cast<Index>(t), 0));
+  const StationarityTest s = test_stationarity(sym, {{0, 20000}}, 999, 1);
+  EXPECT_FALSE(s.episodes);
+  EXPECT_EQ(s.pieces, kMinPieces);
+  EXPECT_GT(s.p_value, 0.01);
+  std::vector<long> drift = sym;  // within every piece, the second half all 1
+  for (long piece = 0; piece < kMinPieces; ++piece)
+    for (long t = piece * 1000 + 500; t < (piece + 1) * 1000; ++t) drift[static_cast<size_t>(t)] = 1;
+  EXPECT_NEAR(test_stationarity(drift, {{0, 20000}}, 999, 1).p_value, 0.001, 1e-12);
+  EXPECT_EQ(test_stationarity(sym, {{0, 20000}}, 999, 1).p_value, s.p_value);  // the seed fixes it
 }
 
 }  // namespace
