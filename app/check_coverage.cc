@@ -7,6 +7,7 @@
 #include "core/limits.h"
 #include "core/rl/result_columns.h"
 #include "core/text.h"
+#include "experiments/progress.h"
 #include "experiments/run_results.h"
 #include "theory_checks/coverage.h"
 #include "theory_checks/coverage_table.h"
@@ -97,7 +98,12 @@ int check_coverage(const Args& args) {
                     << cases[k].max_n << "])\n";
           continue;
         }
-        for (const theory::CoverageRow& r : theory::measure_coverage(cases[k], static_cast<int>(k), n, reps, seed)) {
+        experiments::ProgressBar bar(reps);
+        const std::string label = estimator + " " + cases[k].name + ", n = " + std::to_string(n) + ": replication ";
+        const auto report = [&](long done) { bar.update(done, label + std::to_string(done) + "/" + std::to_string(reps)); };
+        const std::vector<theory::CoverageRow> measured = theory::measure_coverage(cases[k], static_cast<int>(k), n, reps, seed, 0.95, report);
+        bar.finish();
+        for (const theory::CoverageRow& r : measured) {
           csv << theory::coverage_table().row(r);
           std::cout << summary_row(r) << std::flush;
           rows.push_back(experiments::json_of(theory::coverage_table().cells(r)));

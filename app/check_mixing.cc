@@ -4,6 +4,7 @@
 #include "core/error.h"
 #include "core/rl/result_columns.h"
 #include "core/text.h"
+#include "experiments/progress.h"
 #include "experiments/run_results.h"
 #include "theory_checks/mixing.h"
 #include "theory_checks/mixing_calibration.h"
@@ -61,7 +62,11 @@ int check_mixing(const Args& args) {
   if (input.empty()) throw ConfigError("--input: 'apibrm check mixing' needs a trajectory CSV");
   const SamplePath sample = read_sample_path(input, columns, args.text("--episode-column"));
   const Matrix& path = sample.values;
-  const theory::MixingEstimate e = theory::estimate_mixing(path, o, sample.episode);
+  experiments::ProgressBar bar(o.bootstrap);
+  theory::MixingOptions with_bar = o;
+  with_bar.progress = [&](long done, long total) { bar.update(done, "bootstrap replicate " + std::to_string(done) + "/" + std::to_string(total)); };
+  const theory::MixingEstimate e = theory::estimate_mixing(path, with_bar, sample.episode);
+  bar.finish();
   std::string table = theory::mixing_lags_table().header();
   for (size_t l = 0; l < e.lags.size(); ++l) table += theory::mixing_lags_table().row({e, l});
   const theory::MixingFitRow fit_row{e, o.memory, path.rows()};

@@ -1,5 +1,7 @@
 #include "theory_checks/coverage.h"
 
+#include <mutex>
+
 #include <cmath>
 #include <random>
 
@@ -44,7 +46,8 @@ bool has_interval(const IntervalDraw& d) { return std::isfinite(d.low) && std::i
 
 }  // namespace
 
-std::vector<CoverageRow> measure_coverage(const CoverageCase& c, int case_index, long n, long reps, std::uint64_t seed, double nominal) {
+std::vector<CoverageRow> measure_coverage(const CoverageCase& c, int case_index, long n, long reps, std::uint64_t seed, double nominal,
+                                          const std::function<void(long done)>& progress) {
   require_option(reps >= 1, "reps", static_cast<double>(reps), ">= 1");
   if (n < c.min_n || n > c.max_n)
     throw InputError("--n " + std::to_string(n) + ": the case '" + c.name + "' of " + c.estimator + " is defined for n in [" +
@@ -53,10 +56,16 @@ std::vector<CoverageRow> measure_coverage(const CoverageCase& c, int case_index,
   const std::vector<double> truth = c.truth_at ? c.truth_at(n) : c.truth;
   if (truth.size() != P) throw std::logic_error("coverage: the case " + c.name + " has the wrong number of true values");
   std::vector<std::vector<IntervalDraw>> draws(static_cast<size_t>(reps));
+  std::mutex reporting;
+  long done = 0;
   parallel_for(reps, [&](long r) {
     Rng rng = replication_stream(seed, case_index, n, r);
     draws[static_cast<size_t>(r)] = c.replicate(n, nominal, rng);
     if (draws[static_cast<size_t>(r)].size() != P) throw std::logic_error("coverage: a replication of " + c.name + " returned the wrong count");
+    if (progress) {
+      const std::lock_guard<std::mutex> lock(reporting);
+      progress(++done);
+    }
   });
   std::vector<CoverageRow> rows(P);
   for (size_t p = 0; p < P; ++p) {

@@ -63,8 +63,10 @@ std::vector<CoverageCase> coverage_cases(const std::string& estimator, CoverageI
 
 // `reps` replications of `c` at size n (InputError outside [c.min_n, c.max_n]); `case_index`
 // enters the streams so that two cases never share one.
+// progress, when set, is called after each replication with the number done so far (one call at
+// a time, from whichever thread finished it; for a progress bar).
 std::vector<CoverageRow> measure_coverage(const CoverageCase& c, int case_index, long n, long reps, std::uint64_t seed,
-                                          double nominal = 0.95);
+                                          double nominal = 0.95, const std::function<void(long done)>& progress = {});
 
 
 }  // namespace apibrm::theory

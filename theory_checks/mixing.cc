@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <numbers>
 #include <random>
 #include <set>
@@ -218,13 +219,33 @@ std::vector<std::vector<Segment>> block_draws(const std::vector<Segment>& segs, 
   return draws;
 }
 
+// Reports one more finished bootstrap replicate to o.progress (one call at a time).
+class ReplicateCounter {
+ public:
+  explicit ReplicateCounter(const MixingOptions& o) : o_(o) {}
+  void done() {
+    if (!o_.progress) return;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    o_.progress(++done_, o_.bootstrap);
+  }
+
+ private:
+  const MixingOptions& o_;
+  std::mutex mutex_;
+  long done_ = 0;
+};
+
 std::vector<Vector> block_replicates(const std::vector<long>& ids, long num_ids, const std::vector<Segment>& segs, long n,
                                      const MixingOptions& o) {
   // The draws are made first, in replicate order; the replicates then run in parallel into their
   // own slots, so the intervals do not depend on --threads.
   const std::vector<std::vector<Segment>> draws = block_draws(segs, n, o);
   std::vector<Vector> bbs(draws.size());
-  parallel_for(o.bootstrap, [&](long b) { bbs[static_cast<size_t>(b)] = betas(ids, num_ids, draws[static_cast<size_t>(b)], o.max_lag, o.memory); });
+  ReplicateCounter counter(o);
+  parallel_for(o.bootstrap, [&](long b) {
+    bbs[static_cast<size_t>(b)] = betas(ids, num_ids, draws[static_cast<size_t>(b)], o.max_lag, o.memory);
+    counter.done();
+  });
   return bbs;
 }
 
@@ -271,6 +292,7 @@ std::vector<Vector> chain_replicates(const FittedChain& c, const std::vector<Seg
   }
   const std::discrete_distribution<long> first(c.pi.data(), c.pi.data() + c.pi.size());
   std::vector<Vector> bbs(seeds.size());
+  ReplicateCounter counter(o);
   parallel_for(o.bootstrap, [&](long b) {
     Rng r(seeds[static_cast<size_t>(b)]);
     std::vector<std::discrete_distribution<long>> row = rows;  // a distribution's state is per replicate
@@ -284,6 +306,7 @@ std::vector<Vector> chain_replicates(const FittedChain& c, const std::vector<Seg
         path[static_cast<size_t>(t)] = row[static_cast<size_t>(path[static_cast<size_t>(t - 1)])](r);
     }
     bbs[static_cast<size_t>(b)] = betas(path, c.P.rows(), segs, o.max_lag, o.memory);
+    counter.done();
   });
   return bbs;
 }

@@ -26,6 +26,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,8 @@ struct MixingOptions {
   MixingInterval interval = MixingInterval::chain;
   int finite_max_values = 64;  // a path whose every column has at most this many values is finite
   int stationarity_flips = 999;  // sign flips of the stationarity test (stationarity.h)
+  // When set, called after each bootstrap replicate with (done, bootstrap), one call at a time.
+  std::function<void(long done, long total)> progress;
 };
 
 struct RateFit {

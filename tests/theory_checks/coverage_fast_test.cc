@@ -39,5 +39,18 @@ TEST(CoverageFast, CapacityIsDocumentedNotToCover) {
   EXPECT_GT(-r.mean_bias, r.mean_width);  // the bias, not the width, decides
 }
 
+// The progress callback of measure_coverage (check coverage's bar) sees every replication once, one
+// call at a time, and leaves the measurement as it is.
+TEST(CoverageFast, ProgressSeesEveryReplication) {
+  const CoverageCase c = coverage_cases("rate")[0];
+  std::vector<long> seen;
+  const CoverageRow with = measure_coverage(c, 0, 1000, 30, 1, 0.95, [&](long done) { seen.push_back(done); })[0];
+  const CoverageRow without = measure_coverage(c, 0, 1000, 30, 1)[0];
+  ASSERT_EQ(seen.size(), 30u);
+  for (size_t i = 0; i < seen.size(); ++i) EXPECT_EQ(seen[i], static_cast<long>(i + 1));
+  EXPECT_EQ(with.covered, without.covered);
+  EXPECT_EQ(with.mean_width, without.mean_width);
+}
+
 }  // namespace
 }  // namespace apibrm::theory

@@ -256,5 +256,28 @@ TEST(Mixing, StationarityTestOfOnePath) {
   EXPECT_EQ(test_stationarity(sym, {{0, 20000}}, 999, 1).p_value, s.p_value);  // the seed fixes it
 }
 
+// The progress callback (check mixing's bar) sees every bootstrap replicate once, one call at a
+// time, for both bootstraps, and leaves the estimate as it is.
+TEST(Mixing, ProgressSeesEveryReplicate) {
+  Matrix P(2, 2);
+  P << 0.8, 0.2, 0.35, 0.65;
+  const Matrix x = chain_path(P, 5000, 9);
+  for (MixingInterval interval : {MixingInterval::chain, MixingInterval::basic}) {
+    MixingOptions o;
+    o.bootstrap = 40;
+    o.interval = interval;
+    const MixingEstimate plain = estimate_mixing(x, o);
+    std::vector<long> seen;
+    o.progress = [&](long done, long total) {
+      EXPECT_EQ(total, 40);
+      seen.push_back(done);
+    };
+    const MixingEstimate reported = estimate_mixing(x, o);
+    ASSERT_EQ(seen.size(), 40u);
+    EXPECT_EQ(seen.back(), 40);
+    EXPECT_EQ(reported.ci_low, plain.ci_low);
+  }
+}
+
 }  // namespace
 }  // namespace apibrm::theory
