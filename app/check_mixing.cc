@@ -34,6 +34,10 @@ theory::MixingOptions mixing_options(const Args& args) {
   o.seed = static_cast<std::uint64_t>(args.integer("--seed"));
   o.level = args.number("--level");
   o.interval = theory::parse_mixing_interval(args.text("--interval"));
+  if (args.given("--test-rate")) {
+    o.test_rate = theory::parse_mixing_rate_null(args.text("--test-rate"));
+    if (o.bootstrap == 0) throw ConfigError("--test-rate: needs the bootstrap's replicates (--bootstrap > 0)");
+  }
   return o;
 }
 
@@ -75,7 +79,7 @@ int check_mixing(const Args& args) {
   manifest["input"] = input;
   manifest["options"] = {{"max_lag", o.max_lag}, {"memory", o.memory}, {"bins", o.bins}, {"bootstrap", o.bootstrap},
                          {"level", o.level}, {"columns", columns}, {"interval", theory::to_string(o.interval)},
-                         {"episode_column", sample.episode_column}};
+                         {"episode_column", sample.episode_column}, {"test_rate", args.text("--test-rate")}};
   manifest[result_docs().seed.name] = o.seed;
   nlohmann::json results = experiments::json_of(theory::mixing_fit_table().cells(fit_row));
   results[experiments::check_result_fields().variables.name] = path.cols();
@@ -93,6 +97,12 @@ int check_mixing(const Args& args) {
     std::cout << buf;
   }
   std::cout << "  noise floor (blocks n/2 apart) " << fmt(e.noise_floor) << "\n";
+  if (e.rate_test.run) {
+    const theory::MixingRateTest& t = e.rate_test;
+    std::cout << "  test of H0 beta(a) <= " << fmt(t.null.beta0) << " exp(-" << fmt(t.null.b) << " a^" << fmt(t.null.kappa) << "), a = 1.." << o.max_lag
+              << ": p = " << fmt(t.p_value) << (t.p_value < 1 - o.level ? ", rejected" : ", not rejected") << " at "
+              << std::to_string(static_cast<int>(std::round((1 - o.level) * 100))) << "% (furthest above the bound at lag " << t.worst_lag << ")\n";
+  }
   if (e.fit.lags_used > 0)
     std::cout << "  result: beta(a) <= " << fmt(e.fit.beta0) << " exp(-" << fmt(e.fit.beta1) << " a), rate interval [" << fmt(e.beta1_low)
               << ", " << fmt(e.beta1_high) << "], from " << e.fit.lags_used << " lags above twice the noise floor\n";
@@ -162,6 +172,8 @@ const RegisterCommand registered_mixing({
      {"--bins", "K", std::to_string(kMixing.bins), "histogram bins per variable (0: the rule of theory_checks/mixing.h)"},
      {"--bootstrap", "B", std::to_string(kMixing.bootstrap), "bootstrap replicates of the intervals (0: none)"},
      {"--seed", "N", std::to_string(kMixing.seed), "the bootstrap's seed"},
+     {"--test-rate", "B0,B,KAPPA", "", "test H0: beta(a) <= B0 exp(-B a^KAPPA) at every lag (one-sided, simultaneous; the size is "
+                                       "1 - --level), from the bootstrap's replicates"},
      {"--level", "P", fmt(kMixing.level), "the confidence level of the bootstrap intervals, in (0, 1)"},
      {"--interval", "chain|basic|percentile", theory::to_string(kMixing.interval),
       "chain: parametric bootstrap from the fitted chain of a finite path (basic elsewhere); basic: bias-corrected block bootstrap; "

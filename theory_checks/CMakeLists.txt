@@ -3,6 +3,7 @@ add_library(apibrm_theory
   bellman_residual.cc
   mixing.cc
   stationarity.cc
+  mixing_rate_test.cc
   mixing_calibration.cc
   mixing_tables.cc
   statistics.cc

@@ -27,10 +27,12 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/types.h"
+#include "theory_checks/mixing_rate_test.h"
 #include "theory_checks/stationarity.h"
 
 namespace apibrm::theory {
@@ -70,6 +72,8 @@ struct MixingOptions {
   int stationarity_flips = 999;  // sign flips of the stationarity test (stationarity.h)
   // When set, called after each bootstrap replicate with (done, bootstrap), one call at a time.
   std::function<void(long done, long total)> progress;
+  // When set (and bootstrap > 0): the test of H₀ β(a) ≤ β₀ exp(−b a^κ) (mixing_rate_test.h).
+  std::optional<MixingRateNull> test_rate;
 };
 
 struct RateFit {
@@ -88,6 +92,7 @@ struct MixingEstimate {
   double beta1_low = 0.0, beta1_high = 0.0;  // bootstrap interval of β̄₁
   long segments = 1;                         // the episodes the pairs were taken within
   StationarityTest stationarity;             // first against second halves of the pieces
+  MixingRateTest rate_test;                  // run when options.test_rate is set
 };
 
 // Symbols: one integer per time step (a finite-state path, or a discretised one).

@@ -64,7 +64,12 @@ const Table<MixingFitRow>& mixing_fit_table() {
                               "(theory_checks/stationarity.h; small: the path looks non-stationary)",
         [](const R& r) { return Cell{r.estimate.stationarity.p_value}; }},
        {"stationarity_pieces", "", "the test's pieces: the episodes when there are at least 20, else 20 cut from the path",
-        [](const R& r) { return Cell{r.estimate.stationarity.pieces}; }}}};
+        [](const R& r) { return Cell{r.estimate.stationarity.pieces}; }},
+       {"rate_test_p", "", "--test-rate B0,B,KAPPA: the p-value of H0 beta(a) <= B0 exp(-B a^KAPPA) at every lag (mixing_rate_test.h; empty "
+                           "without the test)",
+        [](const R& r) { return r.estimate.rate_test.run ? Cell{r.estimate.rate_test.p_value} : Cell{}; }},
+       {"rate_test_lag", "", "the lag where the estimate is furthest above the null's bound, in standard deviations (empty without the test)",
+        [](const R& r) { return r.estimate.rate_test.run ? Cell{static_cast<long>(r.estimate.rate_test.worst_lag)} : Cell{}; }}}};
   return t;
 }
 

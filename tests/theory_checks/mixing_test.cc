@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 
@@ -254,6 +255,38 @@ TEST(Mixing, StationarityTestOfOnePath) {
     for (long t = piece * 1000 + 500; t < (piece + 1) * 1000; ++t) drift[static_cast<size_t>(t)] = 1;
   EXPECT_NEAR(test_stationarity(drift, {{0, 20000}}, 999, 1).p_value, 0.001, 1e-12);
   EXPECT_EQ(test_stationarity(sym, {{0, 20000}}, 999, 1).p_value, s.p_value);  // the seed fixes it
+}
+
+// --test-rate on the two-state chain, whose β(a) = 2π₀π₁ |λ|^a exactly: at the true rate (H₀ on its
+// boundary at every lag) the test rejects at about its level over independent paths; at a faster
+// rate than the chain's it rejects; bad nulls are refused.
+TEST(Mixing, RateTestOfTheExponentialAssumption) {
+  Matrix P(2, 2);
+  P << 0.8, 0.2, 0.35, 0.65;
+  const Vector pi = stationary_distribution(P);
+  const MixingRateNull truth{2 * pi(0) * pi(1), -std::log(0.45), 1.0};
+  MixingOptions o;
+  o.max_lag = 4;
+  o.bootstrap = 200;
+  int rejected = 0;
+  const int paths = 60;
+  for (int k = 0; k < paths; ++k) {
+    o.seed = 100 + k;
+    o.test_rate = truth;
+    const MixingEstimate e = estimate_mixing(chain_path(P, 20000, 1000 + k), o);
+    ASSERT_TRUE(e.rate_test.run);
+    rejected += e.rate_test.p_value < 0.05;
+    if (k == 0) {
+      o.test_rate = MixingRateNull{truth.beta0, 1.5 * truth.b, 1.0};  // faster than the chain mixes
+      EXPECT_LT(estimate_mixing(chain_path(P, 20000, 1000), o).rate_test.p_value, 0.01);
+    }
+  }
+  std::printf("two-state chain at its own rate: rejected %d of %d paths at 5 %%\n", rejected, paths);
+  EXPECT_LE(rejected, 9) << rejected << " of " << paths;  // nominal 3; a binomial(60, 0.05) exceeds 9 with p < 0.002
+  EXPECT_THROW(parse_mixing_rate_null("1,2"), ConfigError);
+  EXPECT_THROW(parse_mixing_rate_null("0,1,1"), ConfigError);
+  EXPECT_THROW(parse_mixing_rate_null("1,x,1"), ConfigError);
+  EXPECT_EQ(parse_mixing_rate_null("0.5,0.2,1").b, 0.2);
 }
 
 // The progress callback (check mixing's bar) sees every bootstrap replicate once, one call at a
