@@ -44,6 +44,13 @@ def test_mixing_takes_the_episodes_of_a_run_s_transitions(apibrm, cli, tmp_path)
     assert one["segments"] == 1 and one["beta_hat"][3] < r["beta_hat"][3]
     with pytest.raises(ValueError, match="episode labels"):
         apibrm.mixing(states, max_lag=4, bootstrap=0, episodes=episodes[:10])
+    cli("check", "mixing", "--input", "run/transitions.csv", "--columns", "state", "--bootstrap", 50, "--max-lag", 4,
+        "--test-rate", "0.8,0.12,1", "--out", "t")
+    t = apibrm.mixing(states, max_lag=4, bootstrap=50, episodes=episodes, test_rate="0.8,0.12,1")
+    fit = read_csv(tmp_path / "t/mixing_fit.csv")[0]
+    assert fit["rate_test_p"] == g12(t["rate_test_p"]) and t["rate_test_p"] < 0.05  # beta(1) = 0.75 > 0.8 exp(-0.12)
+    with pytest.raises(ValueError, match="test_rate"):
+        apibrm.mixing(states, max_lag=4, bootstrap=0, test_rate="0.8,0.12,1")
 
 
 @pytest.mark.parametrize("kind", ["ar1", "chain", "two_columns"])
