@@ -101,11 +101,14 @@ int check_mixing(const Args& args) {
     const theory::MixingRateTest& t = e.rate_test;
     std::cout << "  test of H0 beta(a) <= " << fmt(t.null.beta0) << " exp(-" << fmt(t.null.b) << " a^" << fmt(t.null.kappa) << "), a = 1.." << o.max_lag
               << ": p = " << fmt(t.p_value) << (t.p_value < 1 - o.level ? ", rejected" : ", not rejected") << " at "
-              << std::to_string(static_cast<int>(std::round((1 - o.level) * 100))) << "% (furthest above the bound at lag " << t.worst_lag << ")\n";
+              << std::to_string(static_cast<int>(std::round((1 - o.level) * 100))) << "% (furthest above the bound at lag " << t.worst_lag
+              << "); the rates not rejected with this B0, KAPPA: B <= " << fmt(t.rate_upper) << "\n";
   }
   if (e.fit.lags_used > 0)
-    std::cout << "  result: beta(a) <= " << fmt(e.fit.beta0) << " exp(-" << fmt(e.fit.beta1) << " a), rate interval [" << fmt(e.beta1_low)
-              << ", " << fmt(e.beta1_high) << "], from " << e.fit.lags_used << " lags above twice the noise floor\n";
+    std::cout << "  result: fitted beta(a) ~ " << fmt(e.fit.beta0) << " exp(-" << fmt(e.fit.beta1) << " a) over " << e.fit.lags_used
+              << " lags above twice the noise floor, a description; its bootstrap spread [" << fmt(e.beta1_low) << ", " << fmt(e.beta1_high)
+              << "] is not a confidence interval for the asymptotic rate (on AR(1) it holds -log phi in 0-38 % of paths: DEVIATIONS T20; "
+                 "--test-rate tests a rate)\n";
   else
     std::cout << "  result: no lag is above twice the noise floor: the rate is not identifiable from this path\n";
   std::cout << "  wrote " << written << "\n";

@@ -10,6 +10,10 @@
 // `apibrm run` collects them (core/rl/sampling.h: episodes of sampling.steps = 20 uniform-behaviour
 // steps, each from the uniform initial state, which is the behaviour chain's stationary law): the
 // states of transitions.csv with its episode column, against the behaviour chain's exact β(1..4).
+// And the rate: on the 2-state chain, whose β(a) = 2π₀π₁|λ|^a exactly, the rate b = −log|λ| against
+// `--test-rate`'s upper bound (β₀ = 2π₀π₁, κ = 1 given; the bound covers b exactly when the test at
+// the true rate does not reject, so its coverage is 1 − the test's size) and against the descriptive
+// fit's interval of β̄₁; on the two AR(1), −log φ (the asymptotic rate) against the fit's interval.
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -114,6 +118,37 @@ CoverageCase chain_walk_case(bool percentile) {
                    false, percentile);
 }
 
+// The exponential rate of process p: the fit's interval of β̄₁ (and on a 2-state chain --test-rate's
+// upper bound) against −log|λ| (chain) or −log φ (AR(1)).
+CoverageCase rate_case(const CalibrationProcess& p, bool percentile) {
+  CoverageCase c;
+  c.estimator = "mixing";
+  c.name = p.name + ": exponential rate";
+  c.size_meaning = "steps of the path";
+  c.min_n = 1000;
+  const bool chain = p.P.size() > 0;
+  const double rate = chain ? -std::log(std::abs(p.P(0, 0) + p.P(1, 1) - 1.0)) : -std::log(p.phi);
+  const double beta0 = chain ? 2.0 * stationary_distribution(p.P)(0) * stationary_distribution(p.P)(1) : 0.0;
+  if (chain) c.parameters.push_back("b (--test-rate bound)"), c.truth.push_back(rate);
+  c.parameters.push_back("beta1 (the fit)");
+  c.truth.push_back(rate);
+  c.replicate = [p, chain, rate, beta0, percentile](long n, double level, Rng& rng) {
+    const Matrix path = simulate_path(p, n, rng);
+    MixingOptions o;
+    o.max_lag = kLags;
+    o.level = level;
+    o.seed = rng();
+    if (percentile) o.interval = MixingInterval::percentile;
+    if (chain) o.test_rate = MixingRateNull{beta0, rate, 1.0};
+    const MixingEstimate e = estimate_mixing(path, o);
+    std::vector<IntervalDraw> d;
+    if (chain) d.push_back({e.fit.beta1, 0.0, e.rate_test.rate_upper});
+    d.push_back({e.fit.beta1, e.beta1_low, e.beta1_high});
+    return d;
+  };
+  return c;
+}
+
 }  // namespace
 
 std::vector<CoverageCase> mixing_coverage_cases(bool percentile) {
@@ -123,6 +158,8 @@ std::vector<CoverageCase> mixing_coverage_cases(bool percentile) {
     if (p.P.size() == 0) cases.push_back(mixing_case(p, true, percentile));
   for (bool undersmoothed : {false, true}) cases.push_back(circle_case(undersmoothed, percentile));
   cases.push_back(chain_walk_case(percentile));
+  for (const CalibrationProcess& p : calibration_processes())
+    if (p.P.rows() == 2 || p.P.size() == 0) cases.push_back(rate_case(p, percentile));
   return cases;
 }
 

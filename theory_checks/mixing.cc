@@ -334,7 +334,7 @@ void intervals_of(const std::vector<Vector>& bbs, const Vector& world, const Mix
   }
   est.beta1_low = quantile(rates, lo);
   est.beta1_high = quantile(rates, hi);
-  if (o.test_rate) est.rate_test = test_mixing_rate(bbs, world, est.beta, *o.test_rate);
+  if (o.test_rate) est.rate_test = test_mixing_rate(bbs, world, est.beta, *o.test_rate, o.level);
 }
 
 void bootstrap_intervals(const std::vector<long>& ids, long num_ids, const std::vector<Segment>& segs, long n, const MixingOptions& o,

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <functional>
 #include <stdexcept>
+#include <tuple>
 
 #include "core/error.h"
 #include "core/text.h"
@@ -25,7 +27,33 @@ MixingRateNull parse_mixing_rate_null(const std::string& text) {
   return {v[0], v[1], v[2]};
 }
 
-MixingRateTest test_mixing_rate(const std::vector<Vector>& replicates, const Vector& world, const Vector& beta, const MixingRateNull& null) {
+namespace {
+// T(b) = max_a (β̂(a) − β₀ exp(−b a^κ)) / s_a and its lag.
+std::pair<double, int> max_t(const Vector& beta, const Vector& sd, double beta0, double b, double kappa) {
+  std::pair<double, int> out{-std::numeric_limits<double>::infinity(), 0};
+  for (Index a = 0; a < beta.size(); ++a) {
+    const double bound = beta0 * std::exp(-b * std::pow(static_cast<double>(a + 1), kappa));
+    if (const double z = (beta(a) - bound) / sd(a); z > out.first) out = {z, static_cast<int>(a + 1)};
+  }
+  return out;
+}
+
+// The largest b with T(b) ≤ c (T increasing in b).
+double largest_accepted_rate(const Vector& beta, const Vector& sd, double beta0, double kappa, double c) {
+  if (max_t(beta, sd, beta0, 0.0, kappa).first > c) return 0.0;
+  if ((beta.array() / sd.array()).maxCoeff() <= c) return std::numeric_limits<double>::infinity();
+  double lo = 0.0, hi = 1.0;
+  while (max_t(beta, sd, beta0, hi, kappa).first <= c) lo = hi, hi *= 2.0;
+  for (int k = 0; k < 100 && hi - lo > 1e-12 * hi; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (max_t(beta, sd, beta0, mid, kappa).first <= c ? lo : hi) = mid;
+  }
+  return lo;
+}
+}  // namespace
+
+MixingRateTest test_mixing_rate(const std::vector<Vector>& replicates, const Vector& world, const Vector& beta, const MixingRateNull& null,
+                                double level) {
   if (replicates.empty() || world.size() != beta.size()) throw std::invalid_argument("test_mixing_rate: replicates and one world per lag");
   const Index L = beta.size();
   Vector mean = Vector::Zero(L), sd = Vector::Zero(L);
@@ -36,14 +64,17 @@ MixingRateTest test_mixing_rate(const std::vector<Vector>& replicates, const Vec
   MixingRateTest t;
   t.run = true;
   t.null = null;
-  t.statistic = -std::numeric_limits<double>::infinity();
-  for (Index a = 0; a < L; ++a) {
-    const double bound = null.beta0 * std::exp(-null.b * std::pow(static_cast<double>(a + 1), null.kappa));
-    if (const double z = (beta(a) - bound) / sd(a); z > t.statistic) t.statistic = z, t.worst_lag = static_cast<int>(a + 1);
-  }
+  std::tie(t.statistic, t.worst_lag) = max_t(beta, sd, null.beta0, null.b, null.kappa);
+  std::vector<double> star;
+  for (const Vector& r : replicates) star.push_back((r - world).cwiseQuotient(sd).maxCoeff());
   long above = 0;
-  for (const Vector& r : replicates) above += ((r - world).cwiseQuotient(sd).maxCoeff() >= t.statistic);
+  for (double s : star) above += s >= t.statistic;
   t.p_value = static_cast<double>(1 + above) / static_cast<double>(1 + replicates.size());
+  // c: the smallest statistic the test rejects, p < 1 − level ⇔ #{T* ≥ T} < (1 − level)(1 + R) − 1.
+  std::sort(star.begin(), star.end(), std::greater<double>());
+  const long k = static_cast<long>(std::ceil((1.0 - level) * static_cast<double>(1 + star.size()) - 1.0));  // rejections allow k − 1 above
+  const double c = k >= 1 && k <= static_cast<long>(star.size()) ? star[static_cast<size_t>(k - 1)] : std::numeric_limits<double>::infinity();
+  t.rate_upper = largest_accepted_rate(beta, sd, null.beta0, null.kappa, c);
   return t;
 }
 

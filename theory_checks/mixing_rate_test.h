@@ -6,12 +6,16 @@
 //   T*_r = max_a (β̂*_r(a) − β_w(a)) / s_a, with β_w(a) the β of the law the replicates are drawn
 //        from (the fitted chain's exact β for the chain bootstrap, β̂ itself for the block bootstrap);
 //   p = (1 + #{r: T*_r ≥ T}) / (1 + R).
+// Its dual: for the given β₀ and κ, rate_upper = the largest b the test does not reject at `level`
+// (T(b) is increasing in b; found by bisection), an upper confidence bound for the rate: +∞ when no
+// b is rejected, 0 when b = 0 already is.
 // Under H₀, β̂(a) − B(a) ≤ β̂(a) − β(a) at every lag, so T is below the max-t statistic of the
 // estimator's errors, whose law the replicates approximate: the size is at most the nominal one
 // where that approximation holds (asymptotically exact when β(a) = B(a) at the lag that decides),
 // conservative where β is strictly below B. Where the plug-in sits on a kink (a cell with
 // P^a(x, y) = π(y) exactly) the bootstrap misses its bias and the test is too liberal (DEVIATIONS T19).
-//   requires: replicates non-empty, each of beta's size; world and beta of one size; beta0 > 0, b ≥ 0, kappa > 0.
+//   requires: replicates non-empty, each of beta's size; world and beta of one size; beta0 > 0, b ≥ 0, kappa > 0;
+//             level in (0, 1).
 //   ensures:  p in (0, 1]; worst_lag the lag of the maximum in T (1-based).
 #pragma once
 
@@ -32,8 +36,10 @@ struct MixingRateTest {
   MixingRateNull null;
   double statistic = 0.0, p_value = 1.0;
   int worst_lag = 0;
+  double rate_upper = 0.0;
 };
 
-MixingRateTest test_mixing_rate(const std::vector<Vector>& replicates, const Vector& world, const Vector& beta, const MixingRateNull& null);
+MixingRateTest test_mixing_rate(const std::vector<Vector>& replicates, const Vector& world, const Vector& beta, const MixingRateNull& null,
+                                double level);
 
 }  // namespace apibrm::theory

@@ -69,7 +69,10 @@ const Table<MixingFitRow>& mixing_fit_table() {
                            "without the test)",
         [](const R& r) { return r.estimate.rate_test.run ? Cell{r.estimate.rate_test.p_value} : Cell{}; }},
        {"rate_test_lag", "", "the lag where the estimate is furthest above the null's bound, in standard deviations (empty without the test)",
-        [](const R& r) { return r.estimate.rate_test.run ? Cell{static_cast<long>(r.estimate.rate_test.worst_lag)} : Cell{}; }}}};
+        [](const R& r) { return r.estimate.rate_test.run ? Cell{static_cast<long>(r.estimate.rate_test.worst_lag)} : Cell{}; }},
+       {"rate_test_upper", "", "the largest rate B the test does not reject with the given B0 and KAPPA: an upper confidence bound for the "
+                               "rate (inf: none rejected; empty without the test)",
+        [](const R& r) { return r.estimate.rate_test.run ? Cell{r.estimate.rate_test.rate_upper} : Cell{}; }}}};
   return t;
 }
 

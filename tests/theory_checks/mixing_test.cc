@@ -276,6 +276,7 @@ TEST(Mixing, RateTestOfTheExponentialAssumption) {
     const MixingEstimate e = estimate_mixing(chain_path(P, 20000, 1000 + k), o);
     ASSERT_TRUE(e.rate_test.run);
     rejected += e.rate_test.p_value < 0.05;
+    EXPECT_EQ(e.rate_test.p_value >= 0.05, e.rate_test.rate_upper >= truth.b) << k;  // the test and its dual bound agree
     if (k == 0) {
       o.test_rate = MixingRateNull{truth.beta0, 1.5 * truth.b, 1.0};  // faster than the chain mixes
       EXPECT_LT(estimate_mixing(chain_path(P, 20000, 1000), o).rate_test.p_value, 0.01);
