@@ -175,7 +175,7 @@ void bind_mixing(py::module_& m) {
       "transitions.csv's episode column), pairs then taken within an episode only; test_rate: \"B0,B,KAPPA\", the test of "
       "H0 beta(a) <= B0 exp(-B a^KAPPA) at every lag. Returns mixing.csv's columns (lag, beta_hat, "
       "ci_low, ci_high) as arrays and mixing_fit.csv's values (beta0, beta1 of beta(a) <= beta0 exp(-beta1 a), its interval, "
-      "lags_used, noise_floor, estimator, bins, n, interval, segments, stationarity_p, stationarity_pieces, rate_test_p, rate_test_lag).");
+      "lags_used, noise_floor, estimator, bins, n, interval, segments, stationarity_p, stationarity_pieces, rate_test_p, rate_test_lag, rate_test_upper).");
   m.def("beta_ar1", [](double phi, int max_lag) {
         require(std::abs(phi) < 1, "phi", phi, "in (-1, 1)");
         Vector b(max_lag);
