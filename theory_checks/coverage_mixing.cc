@@ -13,7 +13,8 @@
 // And the rate: on the 2-state chain, whose β(a) = 2π₀π₁|λ|^a exactly, the rate b = −log|λ| against
 // `--test-rate`'s upper bound (β₀ = 2π₀π₁, κ = 1 given; the bound covers b exactly when the test at
 // the true rate does not reject, so its coverage is 1 − the test's size) and against the descriptive
-// fit's interval of β̄₁; on the two AR(1), −log φ (the asymptotic rate) against the fit's interval.
+// fit's interval of β̄₁; on the two AR(1), −log φ (the asymptotic rate) against both, β₀ the least
+// with β(a) ≤ β₀ φ^a at every lag.
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -128,21 +129,26 @@ CoverageCase rate_case(const CalibrationProcess& p, bool percentile) {
   c.min_n = 1000;
   const bool chain = p.P.size() > 0;
   const double rate = chain ? -std::log(std::abs(p.P(0, 0) + p.P(1, 1) - 1.0)) : -std::log(p.phi);
-  const double beta0 = chain ? 2.0 * stationary_distribution(p.P)(0) * stationary_distribution(p.P)(1) : 0.0;
-  if (chain) c.parameters.push_back("b (--test-rate bound)"), c.truth.push_back(rate);
+  // β₀: the chain's exact 2π₀π₁; for AR(1) the least β₀ with β(a) ≤ β₀ φ^a at a = 1..4 (H₀ on its
+  // boundary at one lag, where the test is the most liberal it can be on this null).
+  double beta0 = 0.0;
+  if (chain) beta0 = 2.0 * stationary_distribution(p.P)(0) * stationary_distribution(p.P)(1);
+  for (int a = 1; !chain && a <= kLags; ++a) beta0 = std::max(beta0, exact_beta_gaussian_ar1(p.phi, a) * std::exp(rate * a));
+  c.parameters.push_back("b (--test-rate bound)");
+  c.truth.push_back(rate);
   c.parameters.push_back("beta1 (the fit)");
   c.truth.push_back(rate);
-  c.replicate = [p, chain, rate, beta0, percentile](long n, double level, Rng& rng) {
+  c.replicate = [p, rate, beta0, percentile](long n, double level, Rng& rng) {
     const Matrix path = simulate_path(p, n, rng);
     MixingOptions o;
     o.max_lag = kLags;
     o.level = level;
     o.seed = rng();
     if (percentile) o.interval = MixingInterval::percentile;
-    if (chain) o.test_rate = MixingRateNull{beta0, rate, 1.0};
+    o.test_rate = MixingRateNull{beta0, rate, 1.0};
     const MixingEstimate e = estimate_mixing(path, o);
     std::vector<IntervalDraw> d;
-    if (chain) d.push_back({e.fit.beta1, 0.0, e.rate_test.rate_upper});
+    d.push_back({e.fit.beta1, 0.0, e.rate_test.rate_upper});
     d.push_back({e.fit.beta1, e.beta1_low, e.beta1_high});
     return d;
   };
