@@ -69,7 +69,8 @@ ReadingVerdict one_sample_verdict(const fs::path& circle) {
   std::error_code ec;
   const bool low_rank = fs::exists(circle / "b2_q2_d1_lr" / "rate.csv", ec);
   auto [n, mean] = fs::exists(circle / "b2_q2_d1" / "rate.csv", ec) ? last_mean(circle / "b2_q2_d1") : std::pair<double, double>{0.0, 0.0};
-  if (low_rank && last_mean(circle / "b2_q2_d1_lr").first > n) std::tie(n, mean) = last_mean(circle / "b2_q2_d1_lr");
+  if (low_rank)
+    if (const auto lr = last_mean(circle / "b2_q2_d1_lr"); lr.first > n) std::tie(n, mean) = lr;
   if (floors.size() < 2 || n == 0.0) return {"one sample", Verdict::not_run, "no recorded floors or cell b2_q2_d1 under " + circle.string()};
   std::string f;
   double lowest = floors.front().second;

@@ -140,6 +140,8 @@ bad "every_iteration not a boolean" "evaluation.every_iteration" run --set evalu
 check "online runs take the epsilon-greedy next-state policy" '"$bin" run "$src/experiments/configs/chain_walk_8_online.toml" --set api.next_state_policy=epsilon_greedy --out oneps > /dev/null 2>&1 && [ -s oneps/q_values.csv ]'
 bad "missing transitions file" "nowhere.csv" run --set sampling.transitions=nowhere.csv --out badrun
 check "offline run writes transitions.csv" '[ $(($(wc -l < default/transitions.csv) - 1)) -eq 1000 ] && head -1 default/transitions.csv | grep -q "^state,action,reward,next_state,terminal,episode,draw$"'
+bad "check mixing: no such episode column" "--episode-column" check mixing --input default/transitions.csv --columns state --episode-column trial --out badrun
+bad "check mixing: a bad --test-rate" "--test-rate 1,2" check mixing --input default/transitions.csv --columns state --test-rate 1,2 --out badrun
 "$bin" run --set domain.name=inverted_pendulum --set sampling.episodes=20 --set sampling.steps=50 --set api.iterations=2 --set evaluation.runs=1 --set evaluation.max_steps=20 --set output.trajectory_steps=20 --out offpend > offpend.txt 2> err.txt; rc=$?
 check "offline pendulum run is scored" '[ $rc -eq 0 ] && [ -s offpend/evaluation.csv ] && [ -s offpend/q_grid.csv ] && [ -s offpend/trajectory.csv ] && grep -q "\"score\"" offpend/manifest.json && grep -q "^  result: score" offpend.txt'
 check "offline pendulum: iterations.csv has a row per iteration" '[ $(wc -l < offpend/iterations.csv) -eq 3 ]'
