@@ -3,7 +3,7 @@
 //   beta_ar1, beta_chain  the exact β(a) of a Gaussian AR(1) and of a finite chain;
 //   bellman_residual ‖Q − T^π Q‖ (eq. 3.23): exact on a finite domain, else the U-statistic through
 //                    the generative model, as `apibrm check rate` measures it;
-//   capacity         α̂ from the eigenvalue decay of a Gram matrix (Assumption 4.3, eq. 3.3);
+//   capacity         α̂ of a Gram matrix from its effective dimension or eigenvalue decay (Assumption 4.3, eq. 3.3);
 //   capacity_grams   the base and Bellman Gram matrices of a data set (eq. 3.40);
 //   rate_fit         the log-log slope of an error against n with its studentised interval (Thm 4.2, 4.4).
 #include <map>
@@ -20,6 +20,7 @@
 #include "theory_checks/capacity.h"
 #include "theory_checks/capacity_grams.h"
 #include "theory_checks/capacity_tables.h"
+#include "theory_checks/effective_dimension.h"
 #include "theory_checks/mixing.h"
 #include "theory_checks/mixing_tables.h"
 #include "theory_checks/rate_tables.h"
@@ -100,22 +101,31 @@ py::dict bellman_residual(const Domain& d, const py::object& q, const py::object
   return out;
 }
 
-py::dict capacity(const py::object& gram, int replicates, std::uint64_t seed, double level, Threads threads) {
+py::dict capacity(const py::object& gram, const std::string& method, int replicates, std::uint64_t seed, double level, Index max_rank,
+                  Threads threads) {
   const MatrixArg g(gram, "gram");
   if (g.rows() != g.cols()) throw InputError("gram: a square n x n Gram matrix is needed");
+  if (method != "effective-dimension" && method != "window") throw ConfigError("method = " + method + ": must be effective-dimension or window");
   require(replicates >= 0 && replicates <= 10000, "replicates", replicates, "in [0, 10000]");
+  require(max_rank >= 8, "max_rank", static_cast<double>(max_rank), ">= 8");
   const Matrix G = g.view();
-  theory::CapacityEstimate e;
+  theory::CapacityEstimate w;
+  theory::DimensionEstimate e;
   {
     const ThreadScope scope(threads);
     const py::gil_scoped_release release;
-    e = theory::estimate_capacity(G.rows(), [&G](const std::vector<Index>& idx) { return G(idx, idx).eval(); }, replicates, seed, level);
+    if (method == "window")
+      w = theory::estimate_capacity(G.rows(), [&G](const std::vector<Index>& idx) { return G(idx, idx).eval(); }, replicates, seed, level);
+    else
+      e = theory::estimate_effective_dimension(theory::pivoted_cholesky(DenseKernelMatrix(G), max_rank, theory::effective_dimension_tolerance(G.rows())),
+                                               seed, level);
   }
-  // capacity_fit.csv's fit columns (theory_checks/capacity_tables.h; after kernel and size), the spectrum.
+  // capacity_fit.csv's columns (theory_checks/capacity_tables.h; after kernel and size), the spectrum.
   const std::string kernel;
   const auto& columns = theory::capacity_fit_table().columns();
-  py::dict d = dict_of<theory::CapacityFitRow>({columns.begin() + 2, columns.end()}, {kernel, G.rows(), &e});
-  d["spectrum"] = e.spectrum;
+  const bool window = method == "window";
+  py::dict d = dict_of<theory::CapacityFitRow>({columns.begin() + 2, columns.end()}, {kernel, G.rows(), window ? &w : nullptr, window ? nullptr : &e});
+  d["spectrum"] = window ? w.spectrum : e.fit.spectrum;
   return d;
 }
 
@@ -226,9 +236,12 @@ void bind_theory(py::module_& m) {
         "model with `draws` next states per point, the unbiased U-statistic of ||BR||^2_2,nu and its half-width (l2_squared, "
         "l2_squared_half, l2, naive_l2_squared, sup, l1), drawn from apibrm.Rng(seed). policy: None (greedy of q), 'uniform', "
         "'pi0', a QHat or a table.");
-  m.def("capacity", &capacity, py::arg("gram"), py::arg("replicates") = 50, py::arg("seed") = 1, py::arg("level") = 0.95, py::arg("threads") = py::none(),
-        "The capacity exponent alpha (Assumption 4.3, eq. 3.3) from the eigenvalue decay lambda_i ~ i^-b of gram/n, alpha = 1/b, "
-        "over the window of 'apibrm check capacity', with its half-sample spread (alpha_ci_low, alpha_ci_high).");
+  m.def("capacity", &capacity, py::arg("gram"), py::arg("method") = "effective-dimension", py::arg("replicates") = 50, py::arg("seed") = 1,
+        py::arg("level") = 0.95, py::arg("max_rank") = 2000, py::arg("threads") = py::none(),
+        "The capacity exponent alpha (Assumption 4.3, eq. 3.3) of gram as 'apibrm check capacity' computes it: method "
+        "'effective-dimension' (the slope of N(lambda) = tr K(K + n lambda)^-1 over lambda in [log n/n, 10 log n/n] from a pivoted "
+        "Cholesky factor of at most max_rank pivots, its block-jackknife 95% interval and the verdict) or 'window' (the eigenvalue-decay "
+        "fit lambda_i ~ i^-b, alpha = 1/b, with its half-sample spread over `replicates`).");
   m.def("capacity_grams", [](const py::object& transitions, const py::object& config) {
         const Config c = config_arg(config);
         const Setup setup = make_setup(c);

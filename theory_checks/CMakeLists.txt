@@ -19,6 +19,9 @@ add_library(apibrm_theory
   concentrability_histogram.cc
   concentrability_table.cc
   capacity.cc
+  pivoted_cholesky.cc
+  effective_dimension.cc
+  fourier_kernel.cc
   capacity_grams.cc
   capacity_tables.cc
   bounds.cc

@@ -235,10 +235,16 @@ bad "check rate: reference box of the wrong dimension" "--reference-box" check r
 bad "check rate: no reference grid on a finite domain" "--reference-nodes" check rate --reference-nodes 11 --out badrun
 
 # --- apibrm check capacity
-"$bin" check capacity --n 200 --replicates 5 --out cap1 > cap.txt 2> err.txt; rc=$?
+"$bin" check capacity --n 200 --out cap1 > cap.txt 2> err.txt; rc=$?
 check "check capacity exits 0" '[ $rc -eq 0 ] && [ ! -s err.txt ]'
-check "check capacity: a fit for the base and the Bellman Gram matrix" 'grep -q "^base,200," cap1/capacity_fit.csv && grep -q "^bellman," cap1/capacity_fit.csv'
-check "check capacity: 200 base eigenvalues, descending" '[ $(grep -c "^base," cap1/capacity_spectrum.csv) -eq 200 ] && grep "^base," cap1/capacity_spectrum.csv | cut -d, -f3 | sort -g -r -c'
+check "check capacity: an effective-dimension fit for the base Gram matrix, a row for the Bellman one" 'grep -q "^base,200,effective-dimension," cap1/capacity_fit.csv && grep -q "^bellman," cap1/capacity_fit.csv'
+check "check capacity: as many base eigenvalues as pivots, descending" '[ $(grep -c "^base," cap1/capacity_spectrum.csv) -eq $(grep "^base," cap1/capacity_fit.csv | cut -d, -f13) ] && grep "^base," cap1/capacity_spectrum.csv | cut -d, -f3 | sort -g -r -c'
+check "check capacity: N(lambda) at 9 points per kernel below n = 2048" '[ $(grep -c "^base,200," cap1/capacity_dimension.csv) -eq 9 ] && grep -q "not judged" cap1/capacity_fit.csv'
+"$bin" check capacity --method window --n 200 --replicates 5 --out cap2 > /dev/null 2> err.txt; rc=$?
+check "check capacity --method window: 200 base eigenvalues, descending, a spread" '[ $rc -eq 0 ] && [ $(grep -c "^base," cap2/capacity_spectrum.csv) -eq 200 ] && grep "^base," cap2/capacity_spectrum.csv | cut -d, -f3 | sort -g -r -c && grep -q "^base,200,window,.*,spread," cap2/capacity_fit.csv'
+bad "check capacity: an unknown method" "--method" check capacity --method dense --out badrun
+bad "check capacity: --n beyond the window's dense eigenproblem" "--n" check capacity --method window --n 30000 --out badrun
+bad "check capacity: --max-rank out of range" "--max-rank" check capacity --max-rank 4 --out badrun
 bad "check capacity: --n too small" "--n" check capacity --n 5 --out badrun
 bad "check capacity: unknown option" "--bins" check capacity --bins 3 --out badrun
 
@@ -248,8 +254,8 @@ check "check coverage exits 0" '[ $rc -eq 0 ] && [ ! -s err.txt ]'
 check "check coverage: coverage.csv header and 3 rows" '[ "$(head -1 cov1/coverage.csv)" = "estimator,case,parameter,n,nominal,reps,truth,coverage,wilson_low,wilson_high,mean_width,mean_bias,failed" ] && [ $(wc -l < cov1/coverage.csv) -eq 4 ]'
 "$bin" check coverage --estimator rate,residual --n 640 --reps 20 --out cov2 --threads 2 > /dev/null 2>&1
 check "check coverage: the same files for 1 and 2 threads" 'cmp -s cov1/coverage.csv cov2/coverage.csv && cmp -s cov1/manifest.json cov2/manifest.json'
-"$bin" check coverage --estimator capacity --n 100000 --reps 2 --out cov3 > cov3.txt 2> err.txt; rc=$?
-check "check coverage: a size beyond every case exits 2" '[ $rc -eq 2 ] && grep -q -- "--n 100000" err.txt && [ ! -e cov3 ]'
+"$bin" check coverage --estimator capacity --n 1000000 --reps 2 --out cov3 > cov3.txt 2> err.txt; rc=$?
+check "check coverage: a size beyond every case exits 2" '[ $rc -eq 2 ] && grep -q -- "--n 1000000" err.txt && [ ! -e cov3 ]'
 bad "check coverage: unknown estimator" "--estimator" check coverage --estimator mixin --out badrun
 bad "check coverage: reps out of range" "--reps" check coverage --estimator rate --reps 0 --out badrun
 bad "check coverage: unknown intervals" "--intervals" check coverage --estimator rate --intervals bca --out badrun

@@ -131,19 +131,24 @@ def test_estimated_residual_and_rate_fit_give_check_rate_s(apibrm, cli, tmp_path
 
 def test_capacity_gives_check_capacity_s_fit(apibrm, cli, tmp_path, src):
     toml = os.path.join(src, RATE_TOML)
-    cli("check", "capacity", toml, "--n", 120, "--replicates", 10, "--out", "cap")
+    cli("check", "capacity", toml, "--n", 120, "--out", "cap")
+    cli("check", "capacity", toml, "--n", 120, "--method", "window", "--replicates", 10, "--out", "win")
     d = apibrm.make_domain("inverted_pendulum")
     base, bellman = apibrm.capacity_grams(apibrm.collect_transitions(d, 120, steps=300, seed=1), toml)
     assert base.shape == (120, 120) and bellman.shape == (120, 120)
-    fits = {r["kernel"]: r for r in read_csv(tmp_path / "cap/capacity_fit.csv")}
-    for name, gram in (("base", base), ("bellman", bellman)):
-        c = apibrm.capacity(gram, replicates=10, seed=1)
-        row = fits[name]
-        assert (g12(c["b"]), g12(c["alpha"]), g12(c["alpha_ci_low"]), g12(c["alpha_ci_high"])) == \
-            (row["b"], row["alpha"], row["alpha_ci_low"], row["alpha_ci_high"])
-        assert (str(c["window_first"]), str(c["window_last"])) == (row["window_first"], row["window_last"])
-    spectrum = [r for r in read_csv(tmp_path / "cap/capacity_spectrum.csv") if r["kernel"] == "base"]
-    assert [r["eigenvalue"] for r in spectrum] == [g12(v) for v in apibrm.capacity(base, replicates=0)["spectrum"]]
+    for folder, method in (("cap", "effective-dimension"), ("win", "window")):
+        fits = {r["kernel"]: r for r in read_csv(tmp_path / folder / "capacity_fit.csv")}
+        for name, gram in (("base", base), ("bellman", bellman)):
+            c = apibrm.capacity(gram, method=method, replicates=10, seed=1)
+            row = fits[name]
+            assert c["fit_method"] == method == row["fit_method"]
+            assert (g12(c["alpha"]), g12(c["alpha_ci_low"]), g12(c["alpha_ci_high"])) == (row["alpha"], row["alpha_ci_low"], row["alpha_ci_high"])
+            if method == "window":
+                assert (str(c["window_first"]), str(c["window_last"]), g12(c["b"])) == (row["window_first"], row["window_last"], row["b"])
+            else:
+                assert (str(c["factor_rank"]), c["capacity_verdict"]) == (row["factor_rank"], row["capacity_verdict"])
+        spectrum = [r for r in read_csv(tmp_path / folder / "capacity_spectrum.csv") if r["kernel"] == "base"]
+        assert [r["eigenvalue"] for r in spectrum] == [g12(v) for v in apibrm.capacity(base, method=method, replicates=0)["spectrum"]]
 
 
 def test_concentrability_gives_check_concentrability_s_table(apibrm, cli, tmp_path, src):
@@ -179,6 +184,8 @@ def test_theory_input_errors(apibrm):
         apibrm.rate_fit([], [])
     with pytest.raises(ValueError, match="gram: a square"):
         apibrm.capacity(np.zeros((4, 5)))
+    with pytest.raises(ValueError, match="method = dense"):
+        apibrm.capacity(np.eye(100), method="dense")
     with pytest.raises(ValueError, match="err: length 2, 3 is needed"):
         apibrm.rate_fit([1, 2, 3], [1.0, 2.0])
     d = apibrm.make_domain("inverted_pendulum")

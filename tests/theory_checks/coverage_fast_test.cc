@@ -1,9 +1,12 @@
 // The fast coverage check: 200 replications at n = 10⁴ of the cheapest ground-truth case
 // of every estimator whose interval is documented to cover (README "Coverage of the intervals"); a
 // coverage below 0.90 fails. Fixed seeds, so the numbers are the same on every machine. The
-// capacity interval is documented not to cover (its window bias exceeds its width): the test pins
-// that, so a change that fixes it also updates the README.
+// capacity window fit's interval is documented not to cover (its window bias exceeds its width):
+// the test pins that, so a change that fixes it also updates the README.
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 
 #include "theory_checks/coverage.h"
 
@@ -32,9 +35,23 @@ TEST(CoverageFast, Concentrability) { expect_covers("concentrability", "chain wa
 
 TEST(CoverageFast, RateSlope) { expect_covers("rate", "mean of n normals", 10000); }
 
-TEST(CoverageFast, CapacityIsDocumentedNotToCover) {
-  const CoverageCase c = coverage_cases("capacity")[0];
-  const CoverageRow r = measure_coverage(c, 0, 400, 20, 1)[0];
+// The effective dimension's jackknife interval is near nominal but not yet at it (DEVIATIONS T21: 179 of
+// 200 on this seed, 0.930 on seed 3), so check capacity labels it a spread: pinned in [0.85, 0.99].
+TEST(CoverageFast, CapacityEffectiveDimensionIsNearNominal) {
+  const std::vector<CoverageCase> cases = coverage_cases("capacity");
+  const auto k = std::find_if(cases.begin(), cases.end(), [](const CoverageCase& c) { return c.name == "Gaussian kernel on normal inputs"; });
+  ASSERT_NE(k, cases.end());
+  const CoverageRow r = measure_coverage(*k, static_cast<int>(k - cases.begin()), 10000, 200, 1)[0];
+  EXPECT_GE(r.coverage, 0.85);
+  EXPECT_LE(r.coverage, 0.99);
+  EXPECT_LT(std::abs(r.mean_bias), 0.25 * r.mean_width);  // the jackknife removes the bias; the width is what is short
+}
+
+TEST(CoverageFast, CapacityWindowIsDocumentedNotToCover) {
+  const std::vector<CoverageCase> cases = coverage_cases("capacity");
+  const auto k = std::find_if(cases.begin(), cases.end(), [](const CoverageCase& c) { return c.name == "Fourier kernel b = 2 (window)"; });
+  ASSERT_NE(k, cases.end());
+  const CoverageRow r = measure_coverage(*k, static_cast<int>(k - cases.begin()), 400, 20, 1)[0];
   EXPECT_LT(r.coverage, 0.5);
   EXPECT_GT(-r.mean_bias, r.mean_width);  // the bias, not the width, decides
 }

@@ -39,12 +39,15 @@ TEST(Coverage, EveryEstimatorHasCasesWithTruths) {
     for (const CoverageCase& c : cases) {
       EXPECT_EQ(c.parameters.size(), c.truth.size()) << c.name;
       EXPECT_EQ(c.name.find_first_of(",\"\n"), std::string::npos) << c.name;  // a plain CSV cell
-      if (!c.truth_at)
+      if (!c.truth_at) {
         for (double t : c.truth) EXPECT_TRUE(std::isfinite(t)) << c.name;
+      }
     }
   }
   EXPECT_THROW(coverage_cases("mixin"), ConfigError);
-  EXPECT_NEAR(coverage_cases("capacity")[0].truth[0], 0.5, 1e-15);  // the Fourier kernel, b = 2
+  EXPECT_NEAR(coverage_cases("capacity")[0].truth_at(10000)[0], 0.479, 0.001);  // the Fourier kernel, b = 2: α_n below 1/b (N ≈ πλ^{-1/2} − 1)
+  EXPECT_LT(coverage_cases("capacity")[2].truth_at(10000)[0], coverage_cases("capacity")[2].truth_at(1000)[0] * 0.85);  // Gaussian: α_n falls
+  EXPECT_NEAR(coverage_cases("capacity")[3].truth_at(10000)[0], 0.5, 0.03);  // the circle's pairs, b = 2
   EXPECT_EQ(coverage_cases("rate")[0].truth[0], -1.0);
   const Vector beta = exact_beta(calibration_processes()[0], 4);
   EXPECT_EQ(coverage_cases("mixing")[0].truth[3], beta(3));
