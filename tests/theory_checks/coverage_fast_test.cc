@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "theory_checks/coverage.h"
 
@@ -24,6 +25,14 @@ void expect_covers(const std::string& estimator, const std::string& name, long n
   FAIL() << "no case " << name << " of " << estimator;
 }
 
+// The first row of the capacity case of that name at n, reps replications, seed 1.
+CoverageRow capacity_row(const std::string& name, long n, long reps) {
+  const std::vector<CoverageCase> cases = coverage_cases("capacity");
+  const auto k = std::find_if(cases.begin(), cases.end(), [&](const CoverageCase& c) { return c.name == name; });
+  if (k == cases.end()) throw std::logic_error("no capacity case " + name);
+  return measure_coverage(*k, static_cast<int>(k - cases.begin()), n, reps, 1)[0];
+}
+
 TEST(CoverageFast, MixingOnFiniteChains) {
   expect_covers("mixing", "2-state chain", 10000);
   expect_covers("mixing", "3-state chain", 10000);
@@ -38,20 +47,14 @@ TEST(CoverageFast, RateSlope) { expect_covers("rate", "mean of n normals", 10000
 // The effective dimension's jackknife interval is near nominal but not yet at it (DEVIATIONS T21: 179 of
 // 200 on this seed, 0.930 on seed 3), so check capacity labels it a spread: pinned in [0.85, 0.99].
 TEST(CoverageFast, CapacityEffectiveDimensionIsNearNominal) {
-  const std::vector<CoverageCase> cases = coverage_cases("capacity");
-  const auto k = std::find_if(cases.begin(), cases.end(), [](const CoverageCase& c) { return c.name == "Gaussian kernel on normal inputs"; });
-  ASSERT_NE(k, cases.end());
-  const CoverageRow r = measure_coverage(*k, static_cast<int>(k - cases.begin()), 10000, 200, 1)[0];
+  const CoverageRow r = capacity_row("Gaussian kernel on normal inputs", 10000, 200);
   EXPECT_GE(r.coverage, 0.85);
   EXPECT_LE(r.coverage, 0.99);
   EXPECT_LT(std::abs(r.mean_bias), 0.25 * r.mean_width);  // the jackknife removes the bias; the width is what is short
 }
 
 TEST(CoverageFast, CapacityWindowIsDocumentedNotToCover) {
-  const std::vector<CoverageCase> cases = coverage_cases("capacity");
-  const auto k = std::find_if(cases.begin(), cases.end(), [](const CoverageCase& c) { return c.name == "Fourier kernel b = 2 (window)"; });
-  ASSERT_NE(k, cases.end());
-  const CoverageRow r = measure_coverage(*k, static_cast<int>(k - cases.begin()), 400, 20, 1)[0];
+  const CoverageRow r = capacity_row("Fourier kernel b = 2 (window)", 400, 20);
   EXPECT_LT(r.coverage, 0.5);
   EXPECT_GT(-r.mean_bias, r.mean_width);  // the bias, not the width, decides
 }
