@@ -34,6 +34,8 @@ theory::MixingOptions mixing_options(const Args& args) {
   o.seed = static_cast<std::uint64_t>(args.integer("--seed"));
   o.level = args.number("--level");
   o.interval = theory::parse_mixing_interval(args.text("--interval"));
+  o.real = theory::parse_real_estimator(args.text("--real-estimator"));
+  o.order = args.number("--order");
   if (args.given("--test-rate")) {
     o.test_rate = theory::parse_mixing_rate_null(args.text("--test-rate"));
     if (o.bootstrap == 0) throw ConfigError("--test-rate: needs the bootstrap's replicates (--bootstrap > 0)");
@@ -59,6 +61,13 @@ std::string path_summary(const SamplePath& sample, const theory::MixingEstimate&
   return out;
 }
 
+std::string estimator_summary(const theory::MixingEstimate& e) {
+  if (e.finite) return "plug-in estimator on the path's values";
+  if (e.extrapolated)
+    return "bin sweep extrapolated to zero width (" + std::to_string(2 * e.bins) + " and " + std::to_string(e.bins) + " bins per real column)";
+  return "histogram estimator, " + std::to_string(e.bins) + " bins per real column (the binned path's beta)";
+}
+
 int check_mixing(const Args& args) {
   const std::string input = args.text("--input");
   const std::vector<std::string> columns = args.given("--columns") ? split(args.text("--columns"), ',') : std::vector<std::string>{};
@@ -78,7 +87,7 @@ int check_mixing(const Args& args) {
   nlohmann::json manifest = check_manifest("mixing");
   manifest["input"] = input;
   manifest["options"] = {{"max_lag", o.max_lag}, {"memory", o.memory}, {"bins", o.bins}, {"bootstrap", o.bootstrap},
-                         {"level", o.level}, {"columns", columns}, {"interval", theory::to_string(o.interval)},
+                         {"level", o.level}, {"columns", columns}, {"interval", theory::to_string(o.interval)}, {"real_estimator", theory::to_string(o.real)}, {"order", o.order},
                          {"episode_column", sample.episode_column}, {"test_rate", args.text("--test-rate")}};
   manifest[result_docs().seed.name] = o.seed;
   nlohmann::json results = experiments::json_of(theory::mixing_fit_table().cells(fit_row));
@@ -87,15 +96,16 @@ int check_mixing(const Args& args) {
   const std::string written = write_check_folder(args, "mixing-" + std::filesystem::path(input).stem().string(),
                                                  {{"mixing.csv", table}, {"mixing_fit.csv", fit}}, manifest);
   std::cout << "apibrm check mixing: " << input << ", " << path.rows() << " steps x " << path.cols() << " variables, "
-            << (e.finite ? "plug-in estimator on the path's values" : "histogram estimator, " + std::to_string(e.bins) + " bins per variable")
+            << estimator_summary(e)
             << ", memory " << o.memory << "\n" << path_summary(sample, e) << "  lag  beta_hat   " << std::to_string(static_cast<int>(o.level * 100)) << "% interval ("
-            << (o.bootstrap > 0 ? theory::to_string(e.interval) : std::string("none")) << " bootstrap)\n";
+            << (o.bootstrap > 0 ? theory::to_string(e.interval) : std::string("none")) << " bootstrap)  bias-corrected\n";
   for (size_t l = 0; l < e.lags.size(); ++l) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "  %3d  %.5f  [%.5f, %.5f]\n", e.lags[l], e.beta(static_cast<Index>(l)), e.ci_low(static_cast<Index>(l)),
-                  e.ci_high(static_cast<Index>(l)));
+    const Index i = static_cast<Index>(l);
+    std::snprintf(buf, sizeof buf, "  %3d  %.5f  [%.5f, %.5f]          %.5f\n", e.lags[l], e.beta(i), e.ci_low(i), e.ci_high(i), e.beta_corrected(i));
     std::cout << buf;
   }
+  if (o.bootstrap > 0) std::cout << "  the intervals are " << theory::mixing_interval_note(e) << "\n";
   std::cout << "  noise floor (blocks n/2 apart) " << fmt(e.noise_floor) << "\n";
   if (e.rate_test.run) {
     const theory::MixingRateTest& t = e.rate_test;
@@ -172,7 +182,11 @@ const RegisterCommand registered_mixing({
      // The defaults are MixingOptions' (tests/app/check_commands_test.cc compares them).
      {"--max-lag", "L", std::to_string(kMixing.max_lag), "the largest lag a"},
      {"--memory", "D", std::to_string(kMixing.memory), "the block length d of the estimator"},
-     {"--bins", "K", std::to_string(kMixing.bins), "histogram bins per variable (0: the rule of theory_checks/mixing.h)"},
+     {"--bins", "K", std::to_string(kMixing.bins), "bins per real-valued column (0: the rule of theory_checks/mixing.h)"},
+     {"--real-estimator", "extrapolated|histogram", theory::to_string(kMixing.real),
+      "real-valued columns: extrapolated counts 2K and K bins and extrapolates to zero width (the path's own beta); histogram counts "
+      "K bins (the binned path's beta, below the path's own)"},
+     {"--order", "R", fmt(kMixing.order), "the extrapolation's order: the binned beta's deficit falls as K^-R (1.5 on Gaussian paths)"},
      {"--bootstrap", "B", std::to_string(kMixing.bootstrap), "bootstrap replicates of the intervals (0: none)"},
      {"--seed", "N", std::to_string(kMixing.seed), "the bootstrap's seed"},
      {"--test-rate", "B0,B,KAPPA", "", "test H0: beta(a) <= B0 exp(-B a^KAPPA) at every lag (one-sided, simultaneous; the size is "
@@ -183,7 +197,7 @@ const RegisterCommand registered_mixing({
       "percentile: the block bootstrap's quantiles"},
      out_flag("runs/mixing-<input name>"), overwrite_flag(),
      threads_flag()},
-    "A path with at most 64 values per column uses the plug-in estimator, otherwise the histogram estimator. A file with a draw "
+    "A column with at most 64 values keeps them (a path of such columns: the plug-in estimator); the others are binned. A file with a draw "
     "column (transitions.csv) gives its draw-0 rows only. Writes "
     "mixing.csv (beta_hat per lag), mixing_fit.csv (the exponential rate) and manifest.json; their columns: docs/REFERENCE.md, "
     "\"Output files\".",

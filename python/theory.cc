@@ -164,7 +164,7 @@ void bind_mixing(py::module_& m) {
       "mixing",
       [](const py::object& path, int max_lag, int memory, int bins, int bootstrap, std::uint64_t seed, double level,
          const std::string& interval, Threads threads, const std::optional<std::vector<long>>& episodes,
-         const std::optional<std::string>& test_rate) {
+         const std::optional<std::string>& test_rate, const std::string& real_estimator, double order) {
         theory::MixingOptions o;
         o.max_lag = max_lag;
         o.memory = memory;
@@ -173,6 +173,8 @@ void bind_mixing(py::module_& m) {
         o.seed = seed;
         o.level = level;
         o.interval = theory::parse_mixing_interval(interval);
+        o.real = theory::parse_real_estimator(real_estimator);
+        o.order = order;
         if (test_rate) o.test_rate = theory::parse_mixing_rate_null(*test_rate);
         if (test_rate && bootstrap == 0) throw ConfigError("test_rate: needs the bootstrap's replicates (bootstrap > 0)");
         return mixing(path, o, episodes.value_or(std::vector<long>{}), threads);
@@ -180,10 +182,12 @@ void bind_mixing(py::module_& m) {
       py::arg("path"), py::arg("max_lag") = k.max_lag, py::arg("memory") = k.memory, py::arg("bins") = k.bins,
       py::arg("bootstrap") = k.bootstrap, py::arg("seed") = k.seed, py::arg("level") = k.level,
       py::arg("interval") = theory::to_string(k.interval), py::arg("threads") = py::none(), py::arg("episodes") = py::none(), py::arg("test_rate") = py::none(),
+      py::arg("real_estimator") = theory::to_string(k.real), py::arg("order") = k.order,
       "beta-mixing coefficients of a stationary path (Assumption 4.2, eq. 4.2), as 'apibrm check mixing': path is T (1-D) or "
       "T x D, one row per step (float64 in Fortran order, or 1-D, is read in place); episodes: one label per row (e.g. "
       "transitions.csv's episode column), pairs then taken within an episode only; test_rate: \"B0,B,KAPPA\", the test of "
-      "H0 beta(a) <= B0 exp(-B a^KAPPA) at every lag. Returns mixing.csv's columns (lag, beta_hat, "
+      "H0 beta(a) <= B0 exp(-B a^KAPPA) at every lag; real_estimator: extrapolated (2 bins and bins, extrapolated to zero width "
+      "with order) or histogram, for real-valued columns. Returns mixing.csv's columns (lag, beta_hat, "
       "ci_low, ci_high) as arrays and mixing_fit.csv's values (beta0, beta1 of beta(a) <= beta0 exp(-beta1 a), its interval, "
       "lags_used, noise_floor, estimator, bins, n, interval, segments, stationarity_p, stationarity_pieces, rate_test_p, rate_test_lag, rate_test_upper).");
   m.def("beta_ar1", [](double phi, int max_lag) {

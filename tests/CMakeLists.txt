@@ -45,7 +45,7 @@ foreach(t config_test option_fields_test setup_test evaluation_settings_test bas
   apibrm_test(${t} config/${t}.cc unit apibrm::config)
 endforeach()
 # theory_checks/
-foreach(t mixing_test mixing_calibration_test bellman_residual_test concentrability_test concentrability_histogram_test
+foreach(t mixing_test mixing_symbols_test mixing_calibration_test bellman_residual_test concentrability_test concentrability_histogram_test
           capacity_test effective_dimension_test capacity_grams_test bounds_test grid_value_iteration_test interpolant_test slopes_test
           finite_run_test rate_sweep_test lqr_test reference_controllers_test coverage_test statistics_test
           circle_truth_test circle_solvers_test rate_analysis_test circle_floor_test circle_bound_test)

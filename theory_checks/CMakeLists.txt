@@ -2,6 +2,7 @@
 add_library(apibrm_theory
   bellman_residual.cc
   mixing.cc
+  mixing_symbols.cc
   stationarity.cc
   mixing_rate_test.cc
   mixing_calibration.cc

@@ -109,28 +109,54 @@ CircleFunction CircleTruth::bellman_image(const CircleFunction& f) const {
   return out;
 }
 
-double CircleTruth::beta(long lag, int quadrature) const {
+namespace {
+
+// ½ ∫ |f(y) − 1| dy for the density f of Fourier coefficients coef(j), j = 1..L (f(0) = 1), by the
+// trapezoid rule on `quadrature` points.
+double tv_from_uniform(const std::vector<Complex>& coef, long L, int quadrature) {
+  std::vector<double> cp(static_cast<size_t>(L)), sp(static_cast<size_t>(L));
+  for (long j = 1; j <= L; ++j) {
+    cp[static_cast<size_t>(j - 1)] = 2.0 * coef[static_cast<size_t>(j)].real();
+    sp[static_cast<size_t>(j - 1)] = 2.0 * coef[static_cast<size_t>(j)].imag();  // the density at y: conj(coefficient) e^{2πijy}
+  }
+  double tv = 0.0;
+  for (int i = 0; i < quadrature; ++i) tv += std::abs(trig_series(cp.data(), sp.data(), L, static_cast<double>(i) / quadrature));
+  return 0.5 * tv / quadrature;
+}
+
+}  // namespace
+
+// The frequencies kept: |coefficient j| ≤ e^{−2π²σ²j² lag}, so those beyond e^{−40} of it are left out.
+long CircleTruth::beta_frequencies(long lag, int quadrature) const {
   if (lag < 1 || quadrature < 64) throw std::invalid_argument("CircleTruth::beta: lag >= 1 and quadrature >= 64");
-  const int na = domain_.num_actions();
   const double sigma = domain_.options().noise;
-  // |coefficient j| ≤ e^{−2π²σ²j² lag}: frequencies beyond e^{−40} of it are left out.
-  const long L = std::min<long>(quadrature / 4, 1 + static_cast<long>(std::sqrt(40.0 / (0.5 * kTwoPi * kTwoPi * sigma * sigma * lag))));
+  return std::min<long>(quadrature / 4, 1 + static_cast<long>(std::sqrt(40.0 / (0.5 * kTwoPi * kTwoPi * sigma * sigma * lag))));
+}
+
+std::vector<Complex> CircleTruth::mean_multipliers(long L) const {
   std::vector<Complex> mu(static_cast<size_t>(L) + 1);
   for (long j = 0; j <= L; ++j)
-    for (int a = 0; a < na; ++a) mu[static_cast<size_t>(j)] += nu_(a) * multiplier(a, j);
+    for (int a = 0; a < domain_.num_actions(); ++a) mu[static_cast<size_t>(j)] += nu_(a) * multiplier(a, j);
+  return mu;
+}
+
+double CircleTruth::beta(long lag, int quadrature) const {
+  const long L = beta_frequencies(lag, quadrature);
+  const std::vector<Complex> mu = mean_multipliers(L);
   double beta = 0.0;
-  std::vector<double> cp(static_cast<size_t>(L)), sp(static_cast<size_t>(L));
-  for (int a0 = 0; a0 < na; ++a0) {
-    for (long j = 1; j <= L; ++j) {
-      const Complex c = multiplier(a0, j) * std::pow(mu[static_cast<size_t>(j)], static_cast<double>(lag - 1));
-      cp[static_cast<size_t>(j - 1)] = 2.0 * c.real();
-      sp[static_cast<size_t>(j - 1)] = 2.0 * c.imag();  // the density of x_k − x_0 at y: conj(coefficient) e^{2πijy}
-    }
-    double tv = 0.0;
-    for (int i = 0; i < quadrature; ++i) tv += std::abs(trig_series(cp.data(), sp.data(), L, static_cast<double>(i) / quadrature));
-    beta += nu_(a0) * 0.5 * tv / quadrature;
+  std::vector<Complex> coef(static_cast<size_t>(L) + 1);
+  for (int a0 = 0; a0 < domain_.num_actions(); ++a0) {
+    for (long j = 1; j <= L; ++j) coef[static_cast<size_t>(j)] = multiplier(a0, j) * std::pow(mu[static_cast<size_t>(j)], static_cast<double>(lag - 1));
+    beta += nu_(a0) * tv_from_uniform(coef, L, quadrature);
   }
   return std::min(1.0, beta);
+}
+
+double CircleTruth::position_beta(long lag, int quadrature) const {
+  const long L = beta_frequencies(lag, quadrature);
+  std::vector<Complex> coef = mean_multipliers(L);
+  for (Complex& c : coef) c = std::pow(c, static_cast<double>(lag));
+  return std::min(1.0, tv_from_uniform(coef, L, quadrature));
 }
 
 Matrix on_grid(const CircleFunction& f, int N) {

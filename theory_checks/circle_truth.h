@@ -56,10 +56,16 @@ class CircleTruth {
   CircleFunction q_pi() const;                 // L = J
   CircleFunction bellman_image(const CircleFunction& f) const;  // T^π f, L = max(L_f, J)
   double beta(long lag, int quadrature = 4096) const;
+  // β of the position x_t alone, itself a Markov chain under ν_A: its lag-k transition has the Fourier
+  // coefficients μ_j^k, so β_x(k) = ½ ∫ |f_k(y) − 1| dy (≤ β(k): x_t is a function of Z_t).
+  double position_beta(long lag, int quadrature = 4096) const;
   const Vector& policy() const { return p_; }
   const Vector& behaviour() const { return nu_; }
 
  private:
+  long beta_frequencies(long lag, int quadrature) const;
+  std::vector<Complex> mean_multipliers(long L) const;  // μ_j = Σ_a ν_a m_{a,j}, j = 0..L
+
   const Circle& domain_;
   Vector p_, nu_;
 };

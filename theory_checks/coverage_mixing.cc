@@ -1,12 +1,13 @@
 // Coverage cases of `check mixing`: the processes of mixing_calibration.h, β(1..4) against the exact
 // values, with the estimator's defaults (MixingOptions: the chain interval) except max_lag = 4. The
-// three finite chains get the plug-in estimator; the two Gaussian AR(1) get the histogram estimator
-// twice: with the bins rule k = ⌊n^{1/4}⌋ (the default), and undersmoothed with k = ⌊n^{1/3}⌋
-// (`--bins`), where the discretisation's downward bias is smaller than the interval. And the circle
-// testbed's behaviour chain Z_t = (x_t, a_t) (core/domains/circle; the defaults: three drifts ±0.1, 0,
-// noise 0.05), one stationary path (x_0 uniform, uniform actions), the columns x and a, against its
-// exact β(1..4) from the Fourier multipliers (circle_truth.h): the histogram estimator on a
-// real-valued and a discrete column, with both bin rules. And the chain walk's own data as
+// three finite chains get the plug-in estimator; the two Gaussian AR(1) get the real-valued
+// estimators twice: the bin sweep extrapolated to zero width (the default) and the histogram
+// (`--real-estimator histogram`), both at the bins rule k = ⌊n^{1/4}⌋. And the circle testbed's
+// behaviour chain Z_t = (x_t, a_t) (core/domains/circle; the defaults: three drifts ±0.1, 0, noise
+// 0.05), one stationary path (x_0 uniform, uniform actions), the columns x and a, against its exact
+// β(1..4) from the Fourier multipliers (circle_truth.h): a real-valued and a discrete column; and its
+// position x alone, a nonlinear real-valued Markov chain (a wrapped random walk with a three-point
+// drift), against its exact β_x(1..4); both estimators on each. And the chain walk's own data as
 // `apibrm run` collects them (core/rl/sampling.h: episodes of sampling.steps = 20 uniform-behaviour
 // steps, each from the uniform initial state, which is the behaviour chain's stationary law): the
 // states of transitions.csv with its episode column, against the behaviour chain's exact β(1..4).
@@ -42,25 +43,25 @@ struct SimulatedPath {
 };
 
 // A case of `check mixing`'s defaults (max_lag = 4) on the paths `simulate` draws, with β(1..4) = exact.
-CoverageCase path_case(const std::string& name, const Vector& exact, std::function<SimulatedPath(long, Rng&)> simulate, bool undersmoothed,
+CoverageCase path_case(const std::string& name, const Vector& exact, std::function<SimulatedPath(long, Rng&)> simulate, bool histogram,
                        bool percentile) {
   CoverageCase c;
   c.estimator = "mixing";
-  c.name = name + (undersmoothed ? " (bins n^1/3)" : "");
+  c.name = name + (histogram ? " (histogram)" : "");
   c.size_meaning = "steps of the path";
   c.min_n = 1000;
   for (int a = 1; a <= kLags; ++a) {
     c.parameters.push_back("beta(" + std::to_string(a) + ")");
     c.truth.push_back(exact(a - 1));
   }
-  c.replicate = [simulate, undersmoothed, percentile](long n, double level, Rng& rng) {
+  c.replicate = [simulate, histogram, percentile](long n, double level, Rng& rng) {
     const SimulatedPath p = simulate(n, rng);
     MixingOptions o;
     o.max_lag = kLags;
     o.level = level;
     o.seed = rng();
     if (percentile) o.interval = MixingInterval::percentile;
-    if (undersmoothed) o.bins = static_cast<int>(std::floor(std::cbrt(static_cast<double>(n)) + 1e-9));
+    if (histogram) o.real = RealEstimator::histogram;
     const MixingEstimate e = estimate_mixing(p.path, o, p.episodes);
     std::vector<IntervalDraw> d;
     for (int a = 0; a < kLags; ++a) d.push_back({e.beta(a), e.ci_low(a), e.ci_high(a)});
@@ -69,8 +70,8 @@ CoverageCase path_case(const std::string& name, const Vector& exact, std::functi
   return c;
 }
 
-CoverageCase mixing_case(const CalibrationProcess& p, bool undersmoothed, bool percentile) {
-  return path_case(p.name, exact_beta(p, kLags), [p](long n, Rng& rng) { return SimulatedPath{simulate_path(p, n, rng), {}}; }, undersmoothed,
+CoverageCase mixing_case(const CalibrationProcess& p, bool histogram, bool percentile) {
+  return path_case(p.name, exact_beta(p, kLags), [p](long n, Rng& rng) { return SimulatedPath{simulate_path(p, n, rng), {}}; }, histogram,
                    percentile);
 }
 
@@ -89,14 +90,19 @@ Matrix circle_path(const Circle& circle, long n, Rng& rng) {
   return path;
 }
 
-CoverageCase circle_case(bool undersmoothed, bool percentile) {
+// The circle's behaviour chain (x; a), or its position x alone (position = true).
+CoverageCase circle_case(bool position, bool histogram, bool percentile) {
   const auto circle = std::make_shared<const Circle>(Circle::Options{});
   const Vector uniform = Vector::Constant(circle->num_actions(), 1.0 / circle->num_actions());
   const CircleTruth truth(*circle, uniform, uniform);
   Vector exact(kLags);
-  for (int a = 1; a <= kLags; ++a) exact(a - 1) = truth.beta(a);
-  return path_case("circle behaviour chain (x; a)", exact, [circle](long n, Rng& rng) { return SimulatedPath{circle_path(*circle, n, rng), {}}; },
-                   undersmoothed, percentile);
+  for (int a = 1; a <= kLags; ++a) exact(a - 1) = position ? truth.position_beta(a) : truth.beta(a);
+  return path_case(position ? "circle position x" : "circle behaviour chain (x; a)", exact,
+                   [circle, position](long n, Rng& rng) {
+                     const Matrix z = circle_path(*circle, n, rng);
+                     return SimulatedPath{position ? Matrix(z.col(0)) : z, {}};
+                   },
+                   histogram, percentile);
 }
 
 // The chain walk's transitions as `apibrm run` collects them: the states and their episodes.
@@ -162,7 +168,8 @@ std::vector<CoverageCase> mixing_coverage_cases(bool percentile) {
   for (const CalibrationProcess& p : calibration_processes()) cases.push_back(mixing_case(p, false, percentile));
   for (const CalibrationProcess& p : calibration_processes())
     if (p.P.size() == 0) cases.push_back(mixing_case(p, true, percentile));
-  for (bool undersmoothed : {false, true}) cases.push_back(circle_case(undersmoothed, percentile));
+  for (bool position : {false, true})
+    for (bool histogram : {false, true}) cases.push_back(circle_case(position, histogram, percentile));
   cases.push_back(chain_walk_case(percentile));
   for (const CalibrationProcess& p : calibration_processes())
     if (p.P.rows() == 2 || p.P.size() == 0) cases.push_back(rate_case(p, percentile));

@@ -6,7 +6,6 @@
 #include <mutex>
 #include <numbers>
 #include <random>
-#include <set>
 #include <unordered_map>
 
 #include <Eigen/LU>
@@ -15,6 +14,7 @@
 #include "core/names.h"
 #include "core/error.h"
 #include "core/parallel.h"
+#include "theory_checks/mixing_symbols.h"
 #include "theory_checks/stationarity.h"
 #include "theory_checks/statistics.h"
 
@@ -84,6 +84,31 @@ Vector betas(const std::vector<long>& ids, long num_ids, const std::vector<Segme
   for (int a = 1; a <= max_lag; ++a) b(a - 1) = beta_of_segments(ids, num_ids, segs, a, d);
   return b;
 }
+
+// The estimator as a function of a path of fine block ids (mixing_symbols.h): β̂ of the fine ids,
+// or the extrapolation from the fine and the coarse ids (merge: fine id → coarse id).
+struct BetaFunctional {
+  long fine_ids = 0, coarse_ids = 0;
+  std::vector<long> merge;
+  double step = 0.0;
+  int memory = 1;
+
+  std::vector<long> coarse(const std::vector<long>& ids) const {
+    std::vector<long> c(ids.size());
+    for (size_t s = 0; s < ids.size(); ++s) c[s] = merge[static_cast<size_t>(ids[s])];
+    return c;
+  }
+  Vector operator()(const std::vector<long>& ids, const std::vector<Segment>& segs, int first_lag, int lags) const {
+    auto of = [&](const std::vector<long>& x, long m) {
+      Vector b(lags);
+      for (int a = 0; a < lags; ++a) b(a) = beta_of_segments(x, m, segs, first_lag + a, memory);
+      return b;
+    };
+    const Vector fine = of(ids, fine_ids);
+    return step == 0.0 ? fine : extrapolate_beta(fine, of(coarse(ids), coarse_ids), step);
+  }
+  Vector operator()(const std::vector<long>& ids, const std::vector<Segment>& segs, int max_lag) const { return (*this)(ids, segs, 1, max_lag); }
+};
 
 }  // namespace
 
@@ -235,7 +260,7 @@ class ReplicateCounter {
   long done_ = 0;
 };
 
-std::vector<Vector> block_replicates(const std::vector<long>& ids, long num_ids, const std::vector<Segment>& segs, long n,
+std::vector<Vector> block_replicates(const std::vector<long>& ids, const BetaFunctional& beta, const std::vector<Segment>& segs, long n,
                                      const MixingOptions& o) {
   // The draws are made first, in replicate order; the replicates then run in parallel into their
   // own slots, so the intervals do not depend on --threads.
@@ -243,7 +268,7 @@ std::vector<Vector> block_replicates(const std::vector<long>& ids, long num_ids,
   std::vector<Vector> bbs(draws.size());
   ReplicateCounter counter(o);
   parallel_for(o.bootstrap, [&](long b) {
-    bbs[static_cast<size_t>(b)] = betas(ids, num_ids, draws[static_cast<size_t>(b)], o.max_lag, o.memory);
+    bbs[static_cast<size_t>(b)] = beta(ids, draws[static_cast<size_t>(b)], o.max_lag);
     counter.done();
   });
   return bbs;
@@ -281,7 +306,8 @@ FittedChain fit_block_chain(const std::vector<long>& ids, long num_ids, const st
 // length − d + 1 block ids from P̂, started from its stationary law (the world of Assumption 4.2;
 // whether the data's episodes start there is the stationarity test's question), each replicate
 // estimated as the data were.
-std::vector<Vector> chain_replicates(const FittedChain& c, const std::vector<Segment>& segs, long n, const MixingOptions& o) {
+std::vector<Vector> chain_replicates(const FittedChain& c, const BetaFunctional& beta, const std::vector<Segment>& segs, long n,
+                                     const MixingOptions& o) {
   Rng rng(o.seed);
   std::vector<std::uint64_t> seeds(static_cast<size_t>(o.bootstrap));
   for (std::uint64_t& s : seeds) s = rng();
@@ -305,7 +331,7 @@ std::vector<Vector> chain_replicates(const FittedChain& c, const std::vector<Seg
       for (long t = sg.start + 1; t < sg.start + m; ++t)
         path[static_cast<size_t>(t)] = row[static_cast<size_t>(path[static_cast<size_t>(t - 1)])](r);
     }
-    bbs[static_cast<size_t>(b)] = betas(path, c.P.rows(), segs, o.max_lag, o.memory);
+    bbs[static_cast<size_t>(b)] = beta(path, segs, o.max_lag);
     counter.done();
   });
   return bbs;
@@ -325,6 +351,9 @@ void intervals_of(const std::vector<Vector>& bbs, const Vector& world, const Mix
   for (int a = 0; a < o.max_lag; ++a) {
     const std::vector<double>& r = reps[static_cast<size_t>(a)];
     const double qlo = quantile(r, lo), qhi = quantile(r, hi), b = est.beta(a);
+    double mean = 0.0;
+    for (double x : r) mean += x / static_cast<double>(r.size());
+    est.beta_corrected(a) = std::clamp(b - (mean - world(a)), 0.0, 1.0);
     if (o.interval == MixingInterval::percentile) {
       est.ci_low(a) = qlo, est.ci_high(a) = qhi;
     } else {  // basic: β̂ − (β̂* − β_world) has the law of β̂ − β
@@ -337,17 +366,25 @@ void intervals_of(const std::vector<Vector>& bbs, const Vector& world, const Mix
   if (o.test_rate) est.rate_test = test_mixing_rate(bbs, world, est.beta, *o.test_rate, o.level);
 }
 
-void bootstrap_intervals(const std::vector<long>& ids, long num_ids, const std::vector<Segment>& segs, long n, const MixingOptions& o,
-                         MixingEstimate& est) {
-  if (o.interval == MixingInterval::chain && num_ids <= kMaxChainStates) {
-    if (const FittedChain c = fit_block_chain(ids, num_ids, segs, o.memory); c.P.size() > 0) {
-      const Vector exact = exact_beta_finite_chain(c.P, o.max_lag + o.memory - 1).tail(o.max_lag);
+// The fitted chain's exact value of the estimator's target: β of its fine ids, extrapolated with β
+// of the same chain seen through the merging (mixing_symbols.h), at the lags a + d − 1 of blocks.
+Vector chain_world(const FittedChain& c, const BetaFunctional& beta, const MixingOptions& o) {
+  const Vector fine = exact_beta_finite_chain(c.P, o.max_lag + o.memory - 1).tail(o.max_lag);
+  if (beta.step == 0.0) return fine;
+  const Vector coarse = exact_beta_merged(c.P, beta.merge, beta.coarse_ids, o.max_lag + o.memory - 1).tail(o.max_lag);
+  return extrapolate_beta(fine, coarse, beta.step);
+}
+
+void bootstrap_intervals(const std::vector<long>& ids, const BetaFunctional& beta, const std::vector<Segment>& segs, long n,
+                         const MixingOptions& o, MixingEstimate& est) {
+  if (o.interval == MixingInterval::chain && beta.fine_ids <= kMaxChainStates) {
+    if (const FittedChain c = fit_block_chain(ids, beta.fine_ids, segs, o.memory); c.P.size() > 0) {
       est.interval = MixingInterval::chain;
-      return intervals_of(chain_replicates(c, segs, n, o), exact, o, est);
+      return intervals_of(chain_replicates(c, beta, segs, n, o), chain_world(c, beta, o), o, est);
     }
   }
   est.interval = o.interval == MixingInterval::percentile ? MixingInterval::percentile : MixingInterval::basic;
-  intervals_of(block_replicates(ids, num_ids, segs, n, o), est.beta, o, est);
+  intervals_of(block_replicates(ids, beta, segs, n, o), est.beta, o, est);
 }
 
 // The episodes' segments: maximal runs of equal labels; no labels, one segment.
@@ -384,49 +421,28 @@ MixingEstimate estimate_mixing(const Eigen::Ref<const Matrix>& path, const Mixin
                      std::to_string(o.max_lag) + " within one (--max-lag)");
   MixingEstimate est;
   est.segments = static_cast<long>(segs.size());
-  // Symbols: the path's own values when every column is finite-valued, else equal-frequency bins.
-  bool finite = true;
-  for (int c = 0; c < D && finite; ++c) {
-    std::set<double> values(path.col(c).data(), path.col(c).data() + n);
-    finite = static_cast<int>(values.size()) <= o.finite_max_values;
-  }
-  est.finite = finite && o.bins == 0;
-  std::vector<long> symbols(static_cast<size_t>(n), 0);
-  if (est.finite) {
-    std::map<std::vector<double>, long> index;
-    for (long t = 0; t < n; ++t) {
-      std::vector<double> row;
-      for (int c = 0; c < D; ++c) row.push_back(path(t, c));
-      symbols[static_cast<size_t>(t)] = index.emplace(std::move(row), static_cast<long>(index.size())).first->second;
-    }
-  } else {
-    const int k = o.bins > 0 ? o.bins
-                             : std::max(2, static_cast<int>(std::floor(std::pow(static_cast<double>(n), 1.0 / (2.0 * o.memory * D + 2.0)))));
-    est.bins = k;
-    long radix = 1;
-    for (int c = 0; c < D; ++c) {
-      std::vector<double> sorted(path.col(c).data(), path.col(c).data() + n);
-      std::sort(sorted.begin(), sorted.end());
-      std::vector<double> edges;  // k − 1 inner edges at the quantiles j/k
-      for (int j = 1; j < k; ++j) edges.push_back(sorted[static_cast<size_t>(static_cast<double>(j) * static_cast<double>(n) / k)]);
-      for (long t = 0; t < n; ++t) {
-        const long bin = std::upper_bound(edges.begin(), edges.end(), path(t, c)) - edges.begin();
-        symbols[static_cast<size_t>(t)] += bin * radix;
-      }
-      radix *= k;
-    }
-  }
-  long num_ids = 0;
-  const std::vector<long> ids = block_ids(symbols, o.memory, num_ids);
-  est.beta = betas(ids, num_ids, segs, o.max_lag, o.memory);
-  est.stationarity = test_stationarity(symbols, segs, o.stationarity_flips, o.seed ^ 0x5eed5eedULL);
+  require_option(o.order > 0, "order", o.order, "> 0");
+  const PathSymbols symbols = symbolise_path(path, o.memory, o.bins, o.real, o.order, o.finite_max_values);
+  est.finite = symbols.real_columns == 0;
+  est.bins = symbols.bins;
+  est.real = o.real;
+  est.extrapolated = symbols.step > 0;
+  BetaFunctional beta;
+  beta.memory = o.memory;
+  beta.step = symbols.step;
+  const std::vector<long> ids = block_ids(symbols.fine, o.memory, beta.fine_ids);
+  const std::vector<long> coarse_ids = block_ids(symbols.coarse, o.memory, beta.coarse_ids);
+  beta.merge.assign(static_cast<size_t>(beta.fine_ids), 0);
+  for (size_t s = 0; s + static_cast<size_t>(o.memory) <= ids.size(); ++s) beta.merge[static_cast<size_t>(ids[s])] = coarse_ids[s];
+  est.beta = beta(ids, segs, o.max_lag);
+  est.stationarity = test_stationarity(symbols.fine, segs, o.stationarity_flips, o.seed ^ 0x5eed5eedULL);
   for (int a = 1; a <= o.max_lag; ++a) est.lags.push_back(a);
   // Noise floor: the estimator on blocks n/2 apart, i.e. nearly independent pairs.
-  est.noise_floor = beta_of_segments(ids, num_ids, {{0, n}}, static_cast<int>(n / 2), o.memory);
+  est.noise_floor = beta(ids, {{0, n}}, static_cast<int>(n / 2), 1)(0);
   est.fit = fit_exponential_rate(est.beta, est.noise_floor);
-  est.ci_low = est.ci_high = Vector::Constant(o.max_lag, std::nan(""));
+  est.ci_low = est.ci_high = est.beta_corrected = Vector::Constant(o.max_lag, std::nan(""));
   est.beta1_low = est.beta1_high = std::nan("");
-  if (o.bootstrap > 0) bootstrap_intervals(ids, num_ids, segs, n, o, est);
+  if (o.bootstrap > 0) bootstrap_intervals(ids, beta, segs, n, o, est);
   return est;
 }
 

@@ -8,9 +8,11 @@
 // Estimators: the plug-in estimator on a finite state space,
 //   β̂(a) = ½ Σ_{u,v} |p̂_a(u, v) − p̂(u) p̂'(v)|  over the pairs (B_t, B'_{t+a}) of memory-d blocks
 //   B_t = (X_{t−d+1}, ..., X_t), B'_{t+a} = (X_{t+a}, ..., X_{t+a+d−1});
-// and the histogram estimator for real-valued (scalar or vector) paths: the same on the path
-// discretised into k equal-frequency bins per variable, k = max(2, ⌊n^{1/(2dD+2)}⌋) for D variables
-// and memory d (the rule; `bins` overrides it). Its sampling bias is measured by the same estimator
+// and on real-valued (scalar or vector) paths the same on the path discretised into equal-frequency
+// bins per real column (a column of at most 64 values keeps them), k = max(2, ⌊n^{1/(2dD+2)}⌋) for
+// D columns and memory d (the rule; `bins` overrides it): the extrapolated estimator (default) counts
+// 2k and k bins and extrapolates to zero width, the histogram estimator counts k (mixing_symbols.h,
+// DEVIATIONS T22). Its sampling bias is measured by the same estimator
 // on pairs of far-apart blocks (the `noise_floor`), and the exponential rate β(a) ≤ β̄₀ exp(−β̄₁ a)
 // is fitted by least squares on log β̂(a) over the lags where β̂(a) > 2 × noise_floor, with
 // moving-block bootstrap confidence intervals (blocks of max(10 L, n^{1/3}) steps; pairs never
@@ -18,7 +20,7 @@
 // requires: P row-stochastic and irreducible (stationary_distribution, exact_beta_finite_chain);
 //             |φ| < 1 (AR(1)); lags ≥ 1; s1, s2 > 0; a non-empty, finite path of
 //             T ≥ 4·(max_lag + memory) rows (InputError otherwise); options valid (max_lag ≥ 1,
-//             memory ≥ 1, bins ≥ 0, bootstrap ≥ 0, level in (0, 1); ConfigError naming the option).
+//             memory ≥ 1, bins ≥ 0, bootstrap ≥ 0, level in (0, 1), order > 0; ConfigError naming the option).
 //   ensures:  β̂(a) ∈ [0, 1] for a = 1..max_lag, with ci_low ≤ ci_high (NaN without bootstrap);
 //             exact β ∈ [0, 1], non-increasing in the lag; fit.lags_used = 0 when no lag exceeds
 //             twice the noise floor (the rate is then not identifiable, beta0/beta1 meaningless);
@@ -33,6 +35,7 @@
 
 #include "core/types.h"
 #include "theory_checks/mixing_rate_test.h"
+#include "theory_checks/mixing_symbols.h"
 #include "theory_checks/stationarity.h"
 
 namespace apibrm::theory {
@@ -68,7 +71,11 @@ struct MixingOptions {
   double level = 0.95;
   std::uint64_t seed = 1;
   MixingInterval interval = MixingInterval::chain;
-  int finite_max_values = 64;  // a path whose every column has at most this many values is finite
+  int finite_max_values = 64;  // a column with at most this many values keeps them; a path of such columns is finite
+  // Real-valued columns (mixing_symbols.h): the bin sweep extrapolated to zero width (default), or the
+  // histogram at k bins; `order` is the r of the extrapolation's deficit C k^{−r}.
+  RealEstimator real = RealEstimator::extrapolated;
+  double order = 1.5;
   int stationarity_flips = 999;  // sign flips of the stationarity test (stationarity.h)
   // When set, called after each bootstrap replicate with (done, bootstrap), one call at a time.
   std::function<void(long done, long total)> progress;
@@ -84,10 +91,13 @@ struct RateFit {
 struct MixingEstimate {
   std::vector<int> lags;
   Vector beta, ci_low, ci_high;
+  Vector beta_corrected;  // β̂ − (mean β̂* − β_world), the bootstrap's bias-corrected estimate (NaN without bootstrap)
   double noise_floor = 0.0;
   MixingInterval interval = MixingInterval::basic;  // the interval used (chain falls back to basic on large state spaces)
-  bool finite = false;   // plug-in on the path's own values (true) or histogram (false)
-  int bins = 0;          // per variable (histogram)
+  bool finite = false;   // plug-in on the path's own values (true) or on bins of its real columns (false)
+  int bins = 0;          // k per real column (the extrapolated estimator counts 2k and k)
+  RealEstimator real = RealEstimator::extrapolated;
+  bool extrapolated = false;  // the bin sweep's extrapolation was made (a real column and real = extrapolated)
   RateFit fit;
   double beta1_low = 0.0, beta1_high = 0.0;  // bootstrap interval of β̄₁
   long segments = 1;                         // the episodes the pairs were taken within

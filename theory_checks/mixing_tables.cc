@@ -14,7 +14,8 @@ const MixingDocs& docs() {
       {"beta_hat", "", "β̂(a): the estimated β-mixing coefficient at lag a"},
       check_docs().ci_low,
       check_docs().ci_high,
-      {"estimator", "", "plug_in (on the path's own values, a finite state space) or histogram (real-valued states)"},
+      {"estimator", "", "plug_in (on the path's own values, a finite state space), extrapolated (real-valued states: the bin sweep "
+                        "extrapolated to zero width, the default) or histogram (real-valued states at `bins` bins)"},
       check_docs().n,
   };
   return d;
@@ -22,7 +23,21 @@ const MixingDocs& docs() {
 Cell at(const Vector& v, Index i) { return Cell{v(i)}; }
 }  // namespace
 
-const char* estimator_name(const MixingEstimate& e) { return e.finite ? "plug_in" : "histogram"; }
+const char* estimator_name(const MixingEstimate& e) { return e.finite ? "plug_in" : e.extrapolated ? "extrapolated" : "histogram"; }
+
+const char* mixing_interval_kind(const MixingEstimate& e) { return e.finite && e.interval == MixingInterval::chain ? "confidence" : "spread"; }
+
+std::string mixing_interval_note(const MixingEstimate& e) {
+  if (e.finite && e.interval == MixingInterval::chain)
+    return "confidence intervals: 0.915-0.965 coverage on three finite chains at n >= 10^4; a spread at a lag where a cell of P^a equals pi "
+           "exactly (the plug-in's kink: the chain walk's lag 3 covers 0.875; DEVIATIONS T19)";
+  if (e.finite) return "spreads, not confidence intervals: the block bootstrap misses the plug-in's bias (DEVIATIONS T9)";
+  if (e.extrapolated)
+    return "spreads, not confidence intervals: on AR(1) they hold the path's beta in 0.885-0.935 of paths at n = 10^4, on the circle's "
+           "position 0.14-0.955 (the binned path is not the fitted chain, and the bias correction's own variance is left out; DEVIATIONS T22)";
+  return "spreads for the binned path's beta, below the path's own (data processing): they miss it where the bins are coarse "
+         "(AR(1) phi = 0.8, lag 1: 0.305 at n = 10^4; DEVIATIONS T9, T22)";
+}
 
 const Table<MixingLagRow>& mixing_lags_table() {
   using R = MixingLagRow;
@@ -33,7 +48,11 @@ const Table<MixingLagRow>& mixing_lags_table() {
                           {bound<R>(d.lag, [](const R& r) { return static_cast<long>(r.estimate.lags[r.lag_index]); }),
                            {d.beta_hat.name, d.beta_hat.unit, d.beta_hat.meaning, [i](const R& r) { return at(r.estimate.beta, i(r)); }},
                            {d.ci_low.name, d.ci_low.unit, d.ci_low.meaning, [i](const R& r) { return at(r.estimate.ci_low, i(r)); }},
-                           {d.ci_high.name, d.ci_high.unit, d.ci_high.meaning, [i](const R& r) { return at(r.estimate.ci_high, i(r)); }}}};
+                           {d.ci_high.name, d.ci_high.unit, d.ci_high.meaning, [i](const R& r) { return at(r.estimate.ci_high, i(r)); }},
+                           {"beta_corrected", "",
+                            "β̂(a) − (mean β̂*(a) − β_world(a)): the bootstrap's bias-corrected estimate, the point the basic and chain intervals "
+                            "are built around (empty without the bootstrap)",
+                            [i](const R& r) { return at(r.estimate.beta_corrected, i(r)); }}}};
   return t;
 }
 
@@ -58,6 +77,9 @@ const Table<MixingFitRow>& mixing_fit_table() {
        {"memory", "", "the block length d of the blocks compared (--memory)", [](const R& r) { return Cell{static_cast<long>(r.memory)}; }},
        bound<R>(d.n, [](const R& r) { return static_cast<long>(r.n); }),
        {"interval", "", "the bootstrap interval used: percentile, basic or chain", [](const R& r) { return Cell{to_string(r.estimate.interval)}; }},
+       {"interval_kind", "", "confidence (measured near nominal: the plug-in with the chain bootstrap) or spread (real-valued paths, the block "
+                             "bootstraps: DEVIATIONS T9, T22)",
+        [](const R& r) { return Cell{std::string(mixing_interval_kind(r.estimate))}; }},
        {"segments", "", "the episodes (segments) whose within-episode pairs were counted (1: one path)",
         [](const R& r) { return Cell{r.estimate.segments}; }},
        {"stationarity_p", "", "the p-value of the sign-flip test that the first and second halves of the pieces have one marginal "

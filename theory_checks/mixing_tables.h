@@ -14,8 +14,13 @@
 
 namespace apibrm::theory {
 
-// "plug_in" (on the path's own values) or "histogram": the estimator e used.
+// "plug_in" (on the path's own values), "extrapolated" or "histogram": the estimator e used.
 const char* estimator_name(const MixingEstimate& e);
+// "confidence" where the interval's measured coverage is near nominal (the plug-in with the chain
+// bootstrap: 0.915-0.965 on three finite chains at n ≥ 10⁴, DEVIATIONS T9), else "spread" (real-valued
+// paths, T22; the block bootstraps, T9), with the reason in one line (mixing_interval_note).
+const char* mixing_interval_kind(const MixingEstimate& e);
+std::string mixing_interval_note(const MixingEstimate& e);
 
 struct MixingLagRow {
   const MixingEstimate& estimate;

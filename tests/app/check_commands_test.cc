@@ -253,7 +253,7 @@ TEST(CheckCommands, Mixing) {
   const Ran r2 = run("check mixing", a, "mixing2");
   set_threads(0);
   const std::string csv = slurp(r.dir / "mixing.csv");
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "lag,beta_hat,ci_low,ci_high");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "lag,beta_hat,ci_low,ci_high,beta_corrected");
   EXPECT_EQ(csv, slurp(r2.dir / "mixing.csv"));
 }
 

@@ -194,7 +194,7 @@ awk 'BEGIN { srand(3); x = 0; for (t = 0; t < 4000; t++) { s = 0; for (k = 0; k 
 "$bin" check mixing --input ar.csv --columns x --max-lag 4 --bootstrap 20 --out mix1 > mix.txt 2> err.txt; rc=$?
 check "check mixing exits 0" '[ $rc -eq 0 ] && [ ! -s err.txt ]'
 check "check mixing writes mixing.csv, mixing_fit.csv, manifest.json" '[ -s mix1/mixing.csv ] && [ -s mix1/mixing_fit.csv ] && [ -s mix1/manifest.json ]'
-check "mixing.csv header and one row per lag" '[ "$(head -1 mix1/mixing.csv)" = "lag,beta_hat,ci_low,ci_high" ] && [ $(wc -l < mix1/mixing.csv) -eq 5 ]'
+check "mixing.csv header and one row per lag" '[ "$(head -1 mix1/mixing.csv)" = "lag,beta_hat,ci_low,ci_high,beta_corrected" ] && [ $(wc -l < mix1/mixing.csv) -eq 5 ]'
 check "check mixing summary has a result line" 'grep -q "^  result: " mix.txt'
 "$bin" check mixing --input ar.csv --columns x --max-lag 4 --bootstrap 20 --out mix2 > /dev/null
 check "check mixing: same seed, same files" 'cmp -s mix1/mixing.csv mix2/mixing.csv && cmp -s mix1/mixing_fit.csv mix2/mixing_fit.csv'

@@ -71,12 +71,12 @@ def test_mixing_gives_check_mixing_s_tables(apibrm, cli, tmp_path, kind):
     r = apibrm.mixing(path, max_lag=6, bootstrap=40, seed=5)
     table = read_csv(tmp_path / "m/mixing.csv")
     assert [row["lag"] for row in table] == [str(a) for a in r["lag"]]
-    for col in ("beta_hat", "ci_low", "ci_high"):
+    for col in ("beta_hat", "ci_low", "ci_high", "beta_corrected"):
         assert [row[col] for row in table] == [g12(v) for v in r[col]], col
     fit = read_csv(tmp_path / "m/mixing_fit.csv")[0]
     for key in ("beta0", "beta1", "beta1_ci_low", "beta1_ci_high", "noise_floor"):
-        assert fit[key] == g12(r[key]), key
-    for key in ("lags_used", "estimator", "bins", "n", "interval", "memory"):
+        assert fit[key] == ("" if r[key] is None else g12(r[key])), key
+    for key in ("lags_used", "estimator", "bins", "n", "interval", "interval_kind", "memory"):
         assert fit[key] == str(r[key]), key
     if kind == "two_columns":  # a C-ordered array (copied) and a Fortran-ordered one (read in place) agree
         f = apibrm.mixing(np.asfortranarray(path), max_lag=6, bootstrap=40, seed=5)

@@ -100,6 +100,38 @@ TEST(CircleTruth, BetaEqualsTheWrappedGaussiansDistanceFromUniform) {
   }
 }
 
+// The position alone under the default three drifts: x_k − x_0 is a mixture over the 3^k drift sums
+// of N(Σ d, kσ²) wrapped; β_x(k) is its distance from uniform, at most β(k) of (x; a).
+TEST(CircleTruth, PositionBetaIsTheDriftMixturesDistanceFromUniform) {
+  const Circle circle(Circle::Options{});
+  const int na = circle.num_actions();
+  const CircleTruth truth(circle, uniform(na), uniform(na));
+  std::vector<double> drift;
+  for (int a = 0; a < na; ++a) drift.push_back(circle.drift_of(a));
+  for (long k : {1L, 2L, 3L}) {
+    const double s = circle.options().noise * std::sqrt(static_cast<double>(k));
+    std::vector<double> sums{0.0};
+    for (long step = 0; step < k; ++step) {
+      std::vector<double> next;
+      for (double x : sums)
+        for (double d : drift) next.push_back(x + d);
+      sums = next;
+    }
+    double tv = 0.0;
+    const int M = 20000;
+    for (int i = 0; i < M; ++i) {
+      const double y = (i + 0.5) / M - 0.5;
+      double f = 0.0;
+      for (double mu : sums)
+        for (int m = -20; m <= 20; ++m)
+          f += std::exp(-0.5 * (y - mu + m) * (y - mu + m) / (s * s)) / (s * std::sqrt(2.0 * std::numbers::pi)) / static_cast<double>(sums.size());
+      tv += 0.5 * std::abs(f - 1.0) / M;
+    }
+    EXPECT_NEAR(truth.position_beta(k, 8192), tv, 2e-6) << "lag " << k;
+    EXPECT_LE(truth.position_beta(k), truth.beta(k) + 1e-12) << "lag " << k;
+  }
+}
+
 // With drifts: the characteristic function of x_k − x_0 (what β is computed from) and the binned
 // distance from uniform, against simulated chains of the behaviour.
 TEST(CircleTruth, BetaAgreesWithSimulation) {

@@ -119,6 +119,7 @@ TEST(Mixing, HistogramEstimatorRecoversTwoGaussianAr1) {
   for (double phi : {0.5, 0.8}) {
     MixingOptions o;
     o.bootstrap = 0;
+    o.real = RealEstimator::histogram;
     const MixingEstimate e = estimate_mixing(ar1_path(phi, 100000, 3), o);
     EXPECT_FALSE(e.finite);
     EXPECT_EQ(e.bins, 17);  // ⌊(10⁵)^{1/4}⌋
