@@ -15,7 +15,7 @@
 // `--test-rate`'s upper bound (β₀ = 2π₀π₁, κ = 1 given; the bound covers b exactly when the test at
 // the true rate does not reject, so its coverage is 1 − the test's size) and against the descriptive
 // fit's interval of β̄₁; on the two AR(1), −log φ (the asymptotic rate) against both, β₀ the least
-// with β(a) ≤ β₀ φ^a at every lag.
+// with β(a) ≤ β₀ φ^a at every lag. And the test's power: 1.5 b against the same bound (a false null).
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -144,6 +144,10 @@ CoverageCase rate_case(const CalibrationProcess& p, bool percentile) {
   c.truth.push_back(rate);
   c.parameters.push_back("beta1 (the fit)");
   c.truth.push_back(rate);
+  // Power: H₀ at 1.5 times the rate is false (the process mixes slower than it states); the bound
+  // holds 1.5 b exactly when the test of that null does not reject, so this coverage is 1 − power.
+  c.parameters.push_back("1.5 b (coverage = 1 - power)");
+  c.truth.push_back(1.5 * rate);
   c.replicate = [p, rate, beta0, percentile](long n, double level, Rng& rng) {
     const Matrix path = simulate_path(p, n, rng);
     MixingOptions o;
@@ -156,6 +160,7 @@ CoverageCase rate_case(const CalibrationProcess& p, bool percentile) {
     std::vector<IntervalDraw> d;
     d.push_back({e.fit.beta1, 0.0, e.rate_test.rate_upper});
     d.push_back({e.fit.beta1, e.beta1_low, e.beta1_high});
+    d.push_back({e.fit.beta1, 0.0, e.rate_test.rate_upper});
     return d;
   };
   return c;

@@ -64,9 +64,13 @@ MixingRateTest test_mixing_rate(const std::vector<Vector>& replicates, const Vec
   MixingRateTest t;
   t.run = true;
   t.null = null;
-  std::tie(t.statistic, t.worst_lag) = max_t(beta, sd, null.beta0, null.b, null.kappa);
+  // The bias-corrected estimate against the replicates centred at their mean: at every lag the
+  // bootstrap's bias (mean − world) is removed from both sides, so the maximum is not taken over lags
+  // whose noise bias differs (which on AR(1) made the largest-bias lag set the critical value).
+  const Vector corrected = beta - (mean - world);
+  std::tie(t.statistic, t.worst_lag) = max_t(corrected, sd, null.beta0, null.b, null.kappa);
   std::vector<double> star;
-  for (const Vector& r : replicates) star.push_back((r - world).cwiseQuotient(sd).maxCoeff());
+  for (const Vector& r : replicates) star.push_back((r - mean).cwiseQuotient(sd).maxCoeff());
   long above = 0;
   for (double s : star) above += s >= t.statistic;
   t.p_value = static_cast<double>(1 + above) / static_cast<double>(1 + replicates.size());
@@ -74,7 +78,7 @@ MixingRateTest test_mixing_rate(const std::vector<Vector>& replicates, const Vec
   std::sort(star.begin(), star.end(), std::greater<double>());
   const long k = static_cast<long>(std::ceil((1.0 - level) * static_cast<double>(1 + star.size()) - 1.0));  // rejections allow k − 1 above
   const double c = k >= 1 && k <= static_cast<long>(star.size()) ? star[static_cast<size_t>(k - 1)] : std::numeric_limits<double>::infinity();
-  t.rate_upper = largest_accepted_rate(beta, sd, null.beta0, null.kappa, c);
+  t.rate_upper = largest_accepted_rate(corrected, sd, null.beta0, null.kappa, c);
   return t;
 }
 

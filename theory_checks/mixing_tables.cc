@@ -33,8 +33,8 @@ std::string mixing_interval_note(const MixingEstimate& e) {
            "exactly (the plug-in's kink: the chain walk's lag 3 covers 0.875; DEVIATIONS T19)";
   if (e.finite) return "spreads, not confidence intervals: the block bootstrap misses the plug-in's bias (DEVIATIONS T9)";
   if (e.extrapolated)
-    return "spreads, not confidence intervals: on AR(1) they hold the path's beta in 0.885-0.935 of paths at n = 10^4, on the circle's "
-           "position 0.14-0.955 (the binned path is not the fitted chain, and the bias correction's own variance is left out; DEVIATIONS T22)";
+    return "spreads, not confidence intervals: on AR(1) they hold the path's beta in 0.865-0.935 of paths at n = 10^4 and 0.90-0.955 "
+           "at 10^5, on the circle's position 0.14-0.955 at 10^4 (the binned path is not the fitted chain, and the bias correction's own variance is left out; DEVIATIONS T22)";
   return "spreads for the binned path's beta, below the path's own (data processing): they miss it where the bins are coarse "
          "(AR(1) phi = 0.8, lag 1: 0.305 at n = 10^4; DEVIATIONS T9, T22)";
 }

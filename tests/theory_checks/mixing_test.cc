@@ -291,6 +291,43 @@ TEST(Mixing, RateTestOfTheExponentialAssumption) {
   EXPECT_EQ(parse_mixing_rate_null("0.5,0.2,1").b, 0.2);
 }
 
+// test_mixing_rate on synthetic replicates whose bias differs by lag (0 at lags 1-2, 5 and 10 sd at
+// lags 3, 4, as the plug-in's noise bias grows where β is small): β̂ = β + bias + s z, the replicates
+// world + bias + s z*. With H₀ on its boundary at every lag the test rejects at about its nominal
+// 5 %. With H₀ on its boundary at lag 1 only (β 1 sd below the bound at lags 2-4, as on AR(1)) the
+// max-t test is conservative, but lag 1 still decides: uncentred replicates let lag 4's bias set the
+// critical value and the test rejected in 12 of the 2000 trials (AR(1)'s size near 0).
+int rate_test_rejections(double gap_sd, int trials) {
+  const int L = 4, R = 200;
+  const MixingRateNull null{0.5, 0.4, 1.0};
+  const double s = 0.004;
+  Vector world(L), bias(L);
+  for (int a = 0; a < L; ++a) world(a) = null.beta0 * std::exp(-null.b * (a + 1)) - (a > 0 ? gap_sd * s : 0.0);
+  bias << 0.0, 0.0, 5 * s, 10 * s;
+  Rng rng(21);
+  std::normal_distribution<double> z;
+  int rejected = 0;
+  for (int k = 0; k < trials; ++k) {
+    Vector beta(L);
+    for (int a = 0; a < L; ++a) beta(a) = world(a) + bias(a) + s * z(rng);
+    std::vector<Vector> reps(R, Vector(L));
+    for (Vector& r : reps)
+      for (int a = 0; a < L; ++a) r(a) = world(a) + bias(a) + s * z(rng);
+    rejected += test_mixing_rate(reps, world, beta, null, 0.95).p_value < 0.05;
+  }
+  return rejected;
+}
+
+TEST(Mixing, RateTestCentresTheReplicatesAtEveryLag) {
+  const int boundary = rate_test_rejections(0.0, 600);
+  EXPECT_GE(boundary, 12) << boundary << " of 600";  // nominal 30; binomial(600, 0.05) is outside [12, 52] with p < 0.001
+  EXPECT_LE(boundary, 52) << boundary << " of 600";
+  // One lag on the boundary: about P(z > the 95 % point of a max of four) ≈ 1.7 %, 34 of 2000.
+  const int one_lag = rate_test_rejections(1.0, 2000);
+  EXPECT_GE(one_lag, 18) << one_lag << " of 2000";  // uncentred: 12
+  EXPECT_LE(one_lag, 100) << one_lag << " of 2000";
+}
+
 // The progress callback (check mixing's bar) sees every bootstrap replicate once, one call at a
 // time, for both bootstraps, and leaves the estimate as it is.
 TEST(Mixing, ProgressSeesEveryReplicate) {
