@@ -186,7 +186,7 @@ const RegisterCommand registered_mixing({
      {"--real-estimator", "extrapolated|histogram", theory::to_string(kMixing.real),
       "real-valued columns: extrapolated counts 2K and K bins and extrapolates to zero width (the path's own beta); histogram counts "
       "K bins (the binned path's beta, below the path's own)"},
-     {"--order", "R", fmt(kMixing.order), "the extrapolation's order: the binned beta's deficit falls as K^-R (1.5 on Gaussian paths)"},
+     {"--order", "R", fmt(kMixing.order), "the extrapolation's order: the binned beta's deficit falls as K^-R (2 on bounded densities, 1.5 on Gaussian paths)"},
      {"--bootstrap", "B", std::to_string(kMixing.bootstrap), "bootstrap replicates of the intervals (0: none)"},
      {"--seed", "N", std::to_string(kMixing.seed), "the bootstrap's seed"},
      {"--test-rate", "B0,B,KAPPA", "", "test H0: beta(a) <= B0 exp(-B a^KAPPA) at every lag (one-sided, simultaneous; the size is "

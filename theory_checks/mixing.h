@@ -75,7 +75,7 @@ struct MixingOptions {
   // Real-valued columns (mixing_symbols.h): the bin sweep extrapolated to zero width (default), or the
   // histogram at k bins; `order` is the r of the extrapolation's deficit C k^{−r}.
   RealEstimator real = RealEstimator::extrapolated;
-  double order = 1.5;
+  double order = 2.0;
   int stationarity_flips = 999;  // sign flips of the stationarity test (stationarity.h)
   // When set, called after each bootstrap replicate with (done, bootstrap), one call at a time.
   std::function<void(long done, long total)> progress;

@@ -5,7 +5,8 @@
 // Cutting is a function of the state, so the binned path's β_k is below the path's own β (data
 // processing) and rises to it as the bins shrink; on a smooth joint density its deficit falls as
 // C k^{−r}: r = 1.5 on the Gaussian AR(1) (its copula density is unbounded in two corners; the
-// deficit at k = 8, 16, 32, 64 is measured in T22), r = 2 where the density is bounded. The
+// deficit at k = 8, 16, 32, 64 is measured in T22), r = 2 to 3 where the density is bounded (the
+// circle). The default r = 2 over-corrects neither: it removes 61 % of AR(1)'s deficit at 2k. The
 // extrapolated estimator counts the path at 2k bins (the fine symbols) and at k (each real column's
 // bins merged in pairs: the coarse symbols, equal-frequency again) and returns the Richardson step
 //   β̂_∞(a) = β̂_2k(a) + (β̂_2k(a) − β̂_k(a)) / (2^r − 1),

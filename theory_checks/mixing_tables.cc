@@ -6,7 +6,7 @@ namespace apibrm::theory {
 
 namespace {
 struct MixingDocs {
-  ColumnDoc lag, beta_hat, ci_low, ci_high, estimator, n;  // ci_low, ci_high, n: check_docs()
+  ColumnDoc lag, beta_hat, ci_low, ci_high, estimator, n, beta_corrected;  // ci_low, ci_high, n: check_docs()
 };
 const MixingDocs& docs() {
   static const MixingDocs d{
@@ -17,6 +17,9 @@ const MixingDocs& docs() {
       {"estimator", "", "plug_in (on the path's own values, a finite state space), extrapolated (real-valued states: the bin sweep "
                         "extrapolated to zero width, the default) or histogram (real-valued states at `bins` bins)"},
       check_docs().n,
+      {"beta_corrected", "",
+       "β̂(a) − (mean β̂*(a) − β_world(a)): the bootstrap's bias-corrected estimate, the point the basic and chain intervals are built "
+       "around (empty without the bootstrap)"},
   };
   return d;
 }
@@ -33,8 +36,8 @@ std::string mixing_interval_note(const MixingEstimate& e) {
            "exactly (the plug-in's kink: the chain walk's lag 3 covers 0.875; DEVIATIONS T19)";
   if (e.finite) return "spreads, not confidence intervals: the block bootstrap misses the plug-in's bias (DEVIATIONS T9)";
   if (e.extrapolated)
-    return "spreads, not confidence intervals: on AR(1) they hold the path's beta in 0.865-0.935 of paths at n = 10^4 and 0.90-0.955 "
-           "at 10^5, on the circle's position 0.14-0.955 at 10^4 (the binned path is not the fitted chain, and the bias correction's own variance is left out; DEVIATIONS T22)";
+    return "spreads, not confidence intervals: on AR(1) they hold the path's beta in 0.880-0.930 of paths at n = 10^4, on the circle's "
+           "position 0.705-0.925 (the binned path is not the fitted chain, and the bias correction's own variance is left out; DEVIATIONS T22)";
   return "spreads for the binned path's beta, below the path's own (data processing): they miss it where the bins are coarse "
          "(AR(1) phi = 0.8, lag 1: 0.305 at n = 10^4; DEVIATIONS T9, T22)";
 }
@@ -49,9 +52,7 @@ const Table<MixingLagRow>& mixing_lags_table() {
                            {d.beta_hat.name, d.beta_hat.unit, d.beta_hat.meaning, [i](const R& r) { return at(r.estimate.beta, i(r)); }},
                            {d.ci_low.name, d.ci_low.unit, d.ci_low.meaning, [i](const R& r) { return at(r.estimate.ci_low, i(r)); }},
                            {d.ci_high.name, d.ci_high.unit, d.ci_high.meaning, [i](const R& r) { return at(r.estimate.ci_high, i(r)); }},
-                           {"beta_corrected", "",
-                            "β̂(a) − (mean β̂*(a) − β_world(a)): the bootstrap's bias-corrected estimate, the point the basic and chain intervals "
-                            "are built around (empty without the bootstrap)",
+                           {d.beta_corrected.name, d.beta_corrected.unit, d.beta_corrected.meaning,
                             [i](const R& r) { return at(r.estimate.beta_corrected, i(r)); }}}};
   return t;
 }
@@ -111,6 +112,8 @@ const Table<CalibrationRow>& calibration_table() {
        {d.beta_hat.name, d.beta_hat.unit, d.beta_hat.meaning, [](const R& r) { return at(r.estimate.beta, r.lag_index); }},
        {d.ci_low.name, d.ci_low.unit, d.ci_low.meaning, [](const R& r) { return r.bootstrap ? at(r.estimate.ci_low, r.lag_index) : Cell{}; }},
        {d.ci_high.name, d.ci_high.unit, d.ci_high.meaning, [](const R& r) { return r.bootstrap ? at(r.estimate.ci_high, r.lag_index) : Cell{}; }},
+       {d.beta_corrected.name, d.beta_corrected.unit, d.beta_corrected.meaning,
+        [](const R& r) { return r.bootstrap ? at(r.estimate.beta_corrected, r.lag_index) : Cell{}; }},
        bound<R>(d.estimator, [](const R& r) { return std::string(estimator_name(r.estimate)); })}};
   return t;
 }

@@ -1,8 +1,9 @@
 // The effective-dimension capacity estimate (effective_dimension.h) and its pivoted Cholesky factor
 // (pivoted_cholesky.h): the factor reproduces a low-rank kernel matrix exactly and brackets a full
 // one's N(λ); α̂ recovers the population slope of a Fourier kernel with a known spectrum within its
-// interval; the verdict says "power law" there and "super-polynomial" for a Gaussian kernel; every
-// number is the same on 1 and 2 threads; bad input is refused.
+// interval; a factor cut short widens it (conservative); the verdict says "power law" there and
+// "super-polynomial" for a Gaussian kernel; every number is the same on 1 and 2 threads; bad input
+// is refused.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -92,6 +93,28 @@ TEST(EffectiveDimension, RecoversAFourierKernelsSlope) {
     ASSERT_EQ(e.nested.size(), 2u);
     EXPECT_EQ(e.nested[0].points, n / 16);
   }
+}
+
+// A factor stopped at too few pivots (40 of the 601 of a 300-term Fourier kernel, b = 2) leaves a
+// large trace out: the bound alpha_truncation exceeds a tenth of the half-width, so the interval is
+// widened by it on both sides, marked conservative, still holds the population slope, and the
+// truncated factor makes no verdict of "power law".
+TEST(EffectiveDimension, WidensTheIntervalOfATruncatedFactor) {
+  const Index n = 4096;
+  const double b = 2.0;
+  const FeatureGram gram(fourier_features(uniform(n, 8), b, kFourierTerms));
+  const DimensionEstimate full = estimate_effective_dimension(pivoted_cholesky(gram, 700, effective_dimension_tolerance(n)), 5);
+  const DimensionEstimate cut = estimate_effective_dimension(pivoted_cholesky(gram, 40, effective_dimension_tolerance(n)), 5);
+  EXPECT_FALSE(full.fit.conservative);
+  EXPECT_EQ(cut.rank, 40);
+  EXPECT_GT(cut.residual_trace, full.residual_trace);
+  EXPECT_TRUE(cut.fit.conservative);
+  EXPECT_GT(cut.fit.alpha_truncation, 0.1 * 0.5 * (full.fit.alpha_high - full.fit.alpha_low));
+  EXPECT_GE(cut.fit.alpha_high - cut.fit.alpha_low, 2 * cut.fit.alpha_truncation);
+  const double truth = population_slope(b, n, kFourierTerms);
+  EXPECT_LE(cut.fit.alpha_low, truth);
+  EXPECT_GE(cut.fit.alpha_high, truth);
+  EXPECT_NE(cut.verdict, "power law");
 }
 
 TEST(EffectiveDimension, CallsAGaussianKernelSuperPolynomial) {
