@@ -136,9 +136,10 @@ const RegisterCommand registered({
      out_flag("runs/coverage-seed<N>"), overwrite_flag(), threads_flag()},
     "For every estimator, ground-truth case and n: R replications, each a fresh sample and its 95% interval; the "
     "fraction that holds the exact value, with its Wilson interval, the mean width and the mean bias of the point "
-    "estimate. The cases and what n counts in each: docs/REFERENCE.md, 'apibrm check coverage in detail'. The defaults "
-    "take 1-3 minutes on 2 cores; README's study (--n 1000,10000,100000 --seed 2) about 70 minutes. Writes coverage.csv "
-    "and manifest.json.",
+    "estimate. The cases and what n counts in each: docs/REFERENCE.md, 'apibrm check coverage in detail'. Times on 2 "
+    "cores at the default n = 10^4 and 200 replications: about 25 s per mixing case, but about 5 minutes per replication "
+    "for each capacity case on the circle (some 17 hours for the two: pick cases with --estimator or --case); at n = 10^5 a "
+    "real-valued mixing case takes 10-20 minutes. Writes coverage.csv and manifest.json.",
     check_coverage,
 });
 
