@@ -5,10 +5,9 @@
 #include <map>
 #include <set>
 
-#include <Eigen/LU>
-
 #include "core/error.h"
 #include "core/names.h"
+#include "theory_checks/mixing.h"
 
 namespace apibrm::theory {
 
@@ -97,15 +96,7 @@ Vector extrapolate_beta(const Vector& fine, const Vector& coarse, double step) {
 Vector exact_beta_merged(const Matrix& P, const std::vector<long>& merge, long merged, int max_lag) {
   const Index m = P.rows();
   if (static_cast<Index>(merge.size()) != m) throw InputError("exact_beta_merged: one merged state per state of P");
-  // π as a row vector: the rows of P are distributions, so π P^a is the law a steps on.
-  Eigen::RowVectorXd pi = Eigen::RowVectorXd::Zero(m);
-  {
-    Matrix A = P.transpose() - Matrix::Identity(m, m);
-    A.row(m - 1).setOnes();
-    Vector b = Vector::Zero(m);
-    b(m - 1) = 1.0;
-    pi = A.fullPivLu().solve(b).transpose();
-  }
+  const Eigen::RowVectorXd pi = stationary_distribution(P).transpose();
   Matrix M = Matrix::Zero(m, merged);  // the merging as a 0/1 matrix
   for (Index u = 0; u < m; ++u) M(u, merge[static_cast<size_t>(u)]) = 1.0;
   const Eigen::RowVectorXd pi_m = pi * M;

@@ -112,6 +112,8 @@ bad "run: 1e8 transitions exceeded" "sampling.episodes x sampling.steps" run --s
 bad "run: an LSPI grid beyond 1e7 nodes" "lspi.rbf_counts (their product)" run --set experiment.algorithm=lspi --set 'lspi.basis="rbf_grid"' --set 'lspi.rbf_counts=[10000,10000]' --set 'lspi.rbf_low=[0,0]' --set 'lspi.rbf_high=[1,1]' --out badrun
 bad "reference: a grid beyond 1e7 nodes" "--nodes 10000,10000" reference "$src/experiments/configs/inverted_pendulum_online.toml" --nodes 10000,10000 --out badrun
 bad "check mixing: level out of range" "--level" check mixing --input "$src/tests/golden/ar1.csv" --level 1.5 --out badrun
+bad "check mixing: order 0" "--order = 0" check mixing --input "$src/tests/golden/ar1.csv" --order 0 --out badrun
+bad "check mixing: unknown real estimator" "--real-estimator kde" check mixing --input "$src/tests/golden/ar1.csv" --real-estimator kde --out badrun
 bad "check concentrability: nu samples beyond the limit" "--nu-samples" check concentrability --nu-samples 1000000000 --out badrun
 bad "basis variable out of range" "lspi.variables" run --set experiment.algorithm=lspi --set "lspi.variables=[4]" --out badrun
 bad "unknown online solver" "online.solver" run "$src/experiments/configs/chain_walk_8_online.toml" --set online.solver=fast --out badrun
