@@ -74,8 +74,18 @@ std::string result_line(const nlohmann::json& rows) {
   return line + "\n";
 }
 
+// --list: one line per case of the estimators, "estimator<TAB>case<TAB>min n<TAB>max n" (for scripts
+// that split a study into cells, experiments/scripts/coverage_study.py).
+int list_cases(const std::vector<std::string>& estimators, theory::CoverageIntervals intervals) {
+  for (const std::string& estimator : estimators)
+    for (const theory::CoverageCase& c : theory::coverage_cases(estimator, intervals))
+      std::cout << estimator << '\t' << c.name << '\t' << c.min_n << '\t' << c.max_n << '\n';
+  return 0;
+}
+
 int check_coverage(const Args& args) {
   const std::vector<std::string> estimators = estimators_of(args.text("--estimator"));
+  if (args.on("--list")) return list_cases(estimators, theory::parse_coverage_intervals(args.text("--intervals")));
   const std::vector<long> sizes = sizes_of(args.text("--n"));
   const long reps = args.integer("--reps");
   require_option(reps >= 1 && reps <= 1000000, "reps", static_cast<double>(reps), "in [1, 1e6]");
@@ -133,6 +143,7 @@ const RegisterCommand registered({
      {"--intervals", "shipped|percentile", "shipped",
       "shipped: the checks' own intervals; percentile: the percentile bootstrap instead (mixing, concentrability, rate), to compare"},
      {"--seed", "N", "1", "the seed of the replications' streams"},
+     {"--list", "", "", "print the cases, one per line (estimator, case, smallest and largest n, tab-separated), and exit"},
      out_flag("runs/coverage-seed<N>"), overwrite_flag(), threads_flag()},
     "For every estimator, ground-truth case and n: R replications, each a fresh sample and its 95% interval; the "
     "fraction that holds the exact value, with its Wilson interval, the mean width and the mean bias of the point "

@@ -146,6 +146,11 @@ add_test(NAME circle_rate_study_smoke COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR
          --bin $<TARGET_FILE:apibrm> --work ${CMAKE_CURRENT_BINARY_DIR}/circle_rate_study_smoke)
 set_tests_properties(circle_rate_study_smoke PROPERTIES LABELS smoke)
 
+# The coverage study, small: cells recorded, not run again, merged into one coverage.csv.
+add_test(NAME coverage_study_smoke COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/coverage_study_test.py
+         --bin $<TARGET_FILE:apibrm> --work ${CMAKE_CURRENT_BINARY_DIR}/coverage_study_smoke)
+set_tests_properties(coverage_study_smoke PROPERTIES LABELS smoke)
+
 # The solver study, small: the chain walk's 30 runs, the offline pendulum on 50 trials (every solver).
 set(ss_dir ${CMAKE_CURRENT_BINARY_DIR}/solver_study_smoke)
 add_test(NAME solver_study_smoke COMMAND sh -c "rm -rf '${ss_dir}' && python3 '${PROJECT_SOURCE_DIR}/experiments/scripts/solver_study.py' --bin '$<TARGET_FILE:apibrm>' --smoke --threads 1 --work '${ss_dir}/work' --results '${ss_dir}/results'")

@@ -64,8 +64,8 @@ CoverageCase dimension_case(const std::string& name, const std::string& meaning,
   c.replicate = [draw](long n, double level, Rng& rng) {
     const std::unique_ptr<KernelMatrix> K = draw(n, rng);
     const PivotedCholesky f = pivoted_cholesky(*K, 2000, effective_dimension_tolerance(n));
-    const DimensionEstimate e = estimate_effective_dimension(f, rng(), level);
-    return std::vector<IntervalDraw>{{e.fit.alpha, e.fit.alpha_low, e.fit.alpha_high}};
+    const DimensionFit e = fit_effective_dimension(f, level);  // the interval only: no nested fits
+    return std::vector<IntervalDraw>{{e.alpha, e.alpha_low, e.alpha_high}};
   };
   return c;
 }

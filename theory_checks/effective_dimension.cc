@@ -9,6 +9,7 @@
 #include <random>
 
 #include "core/error.h"
+#include "core/parallel.h"
 
 namespace apibrm::theory {
 
@@ -56,12 +57,12 @@ DimensionFit fit_rows(const PivotedCholesky& f, const std::vector<Index>& rows, 
   const std::vector<double> w = slope_weights(fit.lambdas);
   for (size_t j = 0; j < w.size(); ++j) fit.alpha_truncation += std::abs(w[j]) * std::log(fit.dims_upper[j] / fit.dims[j]);
   std::vector<double> leave_out(kBlocks);
-  for (int k = 0; k < kBlocks; ++k) {
+  parallel_for(kBlocks, [&](long k) {  // slot k only: the same numbers on every thread count
     const size_t lo = rows.size() * static_cast<size_t>(k) / kBlocks, hi = rows.size() * static_cast<size_t>(k + 1) / kBlocks;
     const std::vector<Index> block(rows.begin() + static_cast<long>(lo), rows.begin() + static_cast<long>(hi));
     const Vector mu = eigenvalues_of((gram - coordinate_gram(f, block)) / static_cast<double>(n - static_cast<Index>(block.size())));
     leave_out[static_cast<size_t>(k)] = effective_dimension_slope(fit.lambdas, effective_dimension(mu, fit.lambdas));
-  }
+  });
   const double mean = std::accumulate(leave_out.begin(), leave_out.end(), 0.0) / kBlocks;
   double ss = 0;
   for (double a : leave_out) ss += (a - mean) * (a - mean);
@@ -110,18 +111,25 @@ double effective_dimension_slope(const std::vector<double>& lambdas, const std::
 
 double effective_dimension_tolerance(Index n) { return 1e-2 * std::log(static_cast<double>(n)); }
 
-DimensionEstimate estimate_effective_dimension(const PivotedCholesky& factor, std::uint64_t seed, double level) {
+DimensionFit fit_effective_dimension(const PivotedCholesky& factor, double level) {
   require(level > 0 && level < 1, "level", level, "in (0, 1)");
   const Index n = factor.residual.size();
   if (n < 64) throw InputError("effective dimension: at least 64 samples are needed, got " + std::to_string(n));
   if (factor.rank < 8) throw InputError("effective dimension: the kernel matrix has rank " + std::to_string(factor.rank) + " < 8");
+  std::vector<Index> all(static_cast<size_t>(n));
+  std::iota(all.begin(), all.end(), Index{0});
+  return fit_rows(factor, all, level);
+}
+
+DimensionEstimate estimate_effective_dimension(const PivotedCholesky& factor, std::uint64_t seed, double level) {
   DimensionEstimate e;
+  e.fit = fit_effective_dimension(factor, level);
+  const Index n = factor.residual.size();
   e.rank = factor.rank;
   e.residual_trace = factor.residual_trace() / static_cast<double>(n);
   std::vector<Index> all(static_cast<size_t>(n));
   std::iota(all.begin(), all.end(), Index{0});
   Rng rng(seed);
-  e.fit = fit_rows(factor, all, level);
   if (n < kNestedFrom) {
     e.verdict = "not judged";
     return e;

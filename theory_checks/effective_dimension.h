@@ -61,6 +61,10 @@ struct DimensionEstimate {
   std::string verdict;          // super-polynomial, power law, undecided, not judged
 };
 
+// α̂ and its interval from a factor of K over all its samples [0, n) in sample order (the fit
+// estimate_effective_dimension reports as `fit`, without the nested sub-samples of the verdict).
+DimensionFit fit_effective_dimension(const PivotedCholesky& factor, double level = 0.95);
+
 // α̂ from a factor of K over its samples [0, n) in sample order; the seed draws the nested sub-samples.
 DimensionEstimate estimate_effective_dimension(const PivotedCholesky& factor, std::uint64_t seed, double level = 0.95);
 

@@ -15,20 +15,50 @@ import argparse
 import csv
 import sys
 
-# (label, estimator, case predicate): the summary rows, in order.
+# (label, estimator, predicate on (case, parameter)): the summary rows, in order, for the cases since
+# DEVIATIONS T22 (real-valued columns: the bin sweep extrapolated to zero width, the histogram an option).
 GROUPS = [
-    ("β-mixing, finite chains (plug-in, chain bootstrap)", "mixing", lambda c: ("chain" in c or "ring" in c) and "circle" not in c),
-    ("β-mixing, AR(1), bins ⌊n^{1/4}⌋ (histogram, chain bootstrap)", "mixing", lambda c: "AR(1)" in c and "bins" not in c),
-    ("β-mixing, AR(1), bins ⌊n^{1/3}⌋ (undersmoothed)", "mixing", lambda c: "AR(1)" in c and "bins" in c),
-    ("β-mixing, circle chain (x; a), bins ⌊n^{1/4}⌋", "mixing", lambda c: "circle" in c and "bins" not in c),
-    ("β-mixing, circle chain (x; a), bins ⌊n^{1/3}⌋", "mixing", lambda c: "circle" in c and "bins" in c),
-    ("‖BR‖²₂,ν and ‖BR‖₂,ν, chain walk Q̂₁ (normal)", "residual", lambda c: True),
-    ("c(m), chain walk, m = 0, 1, 2, 5 (basic bootstrap)", "concentrability", lambda c: True),
-    ("α, Fourier kernels b = 2, 3 (half-sample)", "capacity", lambda c: "Fourier" in c),
-    ("α, circle's periodic kernel on (x; a), b = 2, 3", "capacity", lambda c: "circle" in c),
-    ("log-log slope, known exponent −1 (studentised)", "rate", lambda c: "circle" not in c),
-    ("log-log slope, circle, a reference's range slope", "rate", lambda c: "circle" in c),
+    ("β-mixing, finite chains (plug-in, chain bootstrap)", "mixing",
+     lambda c, p: ("chain" in c or "ring" in c) and not any(w in c for w in ("circle", "transitions", "rate"))),
+    ("β-mixing, chain walk's transitions.csv, episodes of 20 (segments)", "mixing", lambda c, p: "transitions" in c),
+    ("β-mixing, AR(1), bin sweep to zero width (default)", "mixing", lambda c, p: c.startswith("AR(1)") and "histogram" not in c and "rate" not in c),
+    ("β-mixing, AR(1), histogram ⌊n^{1/4}⌋ bins (option)", "mixing", lambda c, p: c.startswith("AR(1)") and "histogram" in c),
+    ("β-mixing, circle position x, bin sweep (default)", "mixing", lambda c, p: c == "circle position x"),
+    ("β-mixing, circle position x, histogram (option)", "mixing", lambda c, p: c == "circle position x (histogram)"),
+    ("β-mixing, circle chain (x; a), bin sweep (default)", "mixing", lambda c, p: c == "circle behaviour chain (x; a)"),
+    ("β-mixing, circle chain (x; a), histogram (option)", "mixing", lambda c, p: c == "circle behaviour chain (x; a) (histogram)"),
+    ("--test-rate's bound holds the true rate (1 − size)", "mixing", lambda c, p: "rate" in c and p.startswith("b ")),
+    ("--test-rate's bound holds 1.5 × rate (1 − power: low is good)", "mixing", lambda c, p: "rate" in c and p.startswith("1.5")),
+    ("β̄₁, the descriptive fit, holds the asymptotic rate", "mixing", lambda c, p: "rate" in c and p.startswith("beta1")),
+    ("‖BR‖²₂,ν and ‖BR‖₂,ν, chain walk Q̂₁ (normal)", "residual", lambda c, p: True),
+    ("c(m), chain walk, m = 0, 1, 2, 5 (basic bootstrap)", "concentrability", lambda c, p: True),
+    ("α from N(λ), Fourier kernels b = 2, 3 (block jackknife)", "capacity", lambda c, p: c.startswith("Fourier") and "window" not in c),
+    ("α from N(λ), Gaussian kernel (the population's slope)", "capacity", lambda c, p: c.startswith("Gaussian")),
+    ("α from N(λ), circle's periodic kernel on (x; a), b = 2, 3", "capacity", lambda c, p: c.startswith("circle") and "window" not in c),
+    ("α, the window fit (option), Fourier and circle kernels", "capacity", lambda c, p: "window" in c),
+    ("log-log slope, known exponent −1 (studentised)", "rate", lambda c, p: "circle" not in c),
+    ("log-log slope, circle, a reference's range slope", "rate", lambda c, p: "circle" in c),
 ]
+
+# The same for the cases before T22 (coverage_seed2.csv, coverage_seed3_reps1000.csv): a real-valued
+# column was then always binned, ⌊n^{1/4}⌋ bins by default or ⌊n^{1/3}⌋ ("(bins n^1/3)").
+GROUPS_BEFORE_T22 = [
+    ("β-mixing, finite chains (plug-in, chain bootstrap)", "mixing", lambda c, p: ("chain" in c or "ring" in c) and "circle" not in c),
+    ("β-mixing, AR(1), bins ⌊n^{1/4}⌋ (histogram, chain bootstrap)", "mixing", lambda c, p: "AR(1)" in c and "bins" not in c),
+    ("β-mixing, AR(1), bins ⌊n^{1/3}⌋ (undersmoothed)", "mixing", lambda c, p: "AR(1)" in c and "bins" in c),
+    ("β-mixing, circle chain (x; a), bins ⌊n^{1/4}⌋", "mixing", lambda c, p: "circle" in c and "bins" not in c),
+    ("β-mixing, circle chain (x; a), bins ⌊n^{1/3}⌋", "mixing", lambda c, p: "circle" in c and "bins" in c),
+    ("‖BR‖²₂,ν and ‖BR‖₂,ν, chain walk Q̂₁ (normal)", "residual", lambda c, p: True),
+    ("c(m), chain walk, m = 0, 1, 2, 5 (basic bootstrap)", "concentrability", lambda c, p: True),
+    ("α, Fourier kernels b = 2, 3 (half-sample)", "capacity", lambda c, p: "Fourier" in c),
+    ("α, circle's periodic kernel on (x; a), b = 2, 3", "capacity", lambda c, p: "circle" in c),
+    ("log-log slope, known exponent −1 (studentised)", "rate", lambda c, p: "circle" not in c),
+    ("log-log slope, circle, a reference's range slope", "rate", lambda c, p: "circle" in c),
+]
+
+
+def groups_of(rows):
+    return GROUPS_BEFORE_T22 if any(r["case"].endswith("(bins n^1/3)") for r in rows) else GROUPS
 
 
 def exponent(n):
@@ -38,10 +68,10 @@ def exponent(n):
 def summary(rows):
     sizes = sorted({int(r["n"]) for r in rows})
     out = ["| interval | " + " | ".join("n = " + exponent(n) for n in sizes) + " |", "|---" * (len(sizes) + 1) + "|"]
-    for label, estimator, pick in GROUPS:
+    for label, estimator, pick in groups_of(rows):
         cells = []
         for n in sizes:
-            group = [r for r in rows if r["estimator"] == estimator and pick(r["case"]) and int(r["n"]) == n]
+            group = [r for r in rows if r["estimator"] == estimator and pick(r["case"], r["parameter"]) and int(r["n"]) == n]
             if not group:
                 cells.append("n/a")
                 continue
@@ -50,7 +80,8 @@ def summary(rows):
             meets = sum(float(r["wilson_low"]) <= 0.97 and float(r["wilson_high"]) >= 0.93 for r in group)
             span = f"{min(cov):.3f}" if min(cov) == max(cov) else f"{min(cov):.3f}-{max(cov):.3f}"
             cells.append(f"{span} ({inside}, {meets}/{len(cov)})")
-        out.append(f"| {label} | " + " | ".join(cells) + " |")
+        if any(cell != "n/a" for cell in cells):  # a group with no case in the file: no row
+            out.append(f"| {label} | " + " | ".join(cells) + " |")
     return out
 
 

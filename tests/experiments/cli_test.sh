@@ -259,6 +259,8 @@ check "check coverage: the same files for 1 and 2 threads" 'cmp -s cov1/coverage
 "$bin" check coverage --estimator capacity --n 1000000 --reps 2 --out cov3 > cov3.txt 2> err.txt; rc=$?
 check "check coverage: a size beyond every case exits 2" '[ $rc -eq 2 ] && grep -q -- "--n 1000000" err.txt && [ ! -e cov3 ]'
 bad "check coverage: unknown estimator" "--estimator" check coverage --estimator mixin --out badrun
+"$bin" check coverage --list --estimator rate --out covlist > list.txt 2> err.txt; rc=$?
+check "check coverage --list: the rate cases, tab-separated, and no folder" '[ $rc -eq 0 ] && [ ! -s err.txt ] && [ ! -e covlist ] && grep -q "^rate	mean of n normals	640	" list.txt && [ $(wc -l < list.txt) -eq 2 ]'
 bad "check coverage: reps out of range" "--reps" check coverage --estimator rate --reps 0 --out badrun
 bad "check coverage: unknown intervals" "--intervals" check coverage --estimator rate --intervals bca --out badrun
 bad "check coverage: unknown case" "--case" check coverage --estimator rate --case nothing --n 1000 --reps 2 --out badrun

@@ -139,6 +139,19 @@ TEST(EffectiveDimension, DoesNotDependOnTheThreadCount) {
   EXPECT_EQ(runs[0].nested[1].alpha, runs[1].nested[1].alpha);
 }
 
+// The fit alone (check coverage's replications) is the estimate's fit, to the last bit.
+TEST(EffectiveDimension, FitAloneIsTheEstimatesFit) {
+  const Index n = 2500;
+  const PivotedCholesky f = pivoted_cholesky(FeatureGram(fourier_features(uniform(n, 9), 3.0, kTerms)), 700, effective_dimension_tolerance(n));
+  const DimensionFit alone = fit_effective_dimension(f, 0.9);
+  const DimensionEstimate e = estimate_effective_dimension(f, 3, 0.9);
+  EXPECT_EQ(alone.alpha, e.fit.alpha);
+  EXPECT_EQ(alone.alpha_low, e.fit.alpha_low);
+  EXPECT_EQ(alone.alpha_high, e.fit.alpha_high);
+  EXPECT_EQ(alone.dims, e.fit.dims);
+  EXPECT_THROW(fit_effective_dimension(f, 1.0), ConfigError);
+}
+
 TEST(EffectiveDimension, RefusesBadInput) {
   const FeatureGram small(fourier_features(uniform(40, 9), 2.0));
   EXPECT_THROW(estimate_effective_dimension(pivoted_cholesky(small, 100, 0.0), 1), InputError);

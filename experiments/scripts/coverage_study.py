@@ -1,0 +1,188 @@
+#!/usr/bin/python3
+"""README's coverage study (`apibrm check coverage` at n = 10^3, 10^4, 10^5, 200 replications), run as
+cells that a later session or machine continues.
+
+A cell is one (estimator, case, n): one `check coverage --case` run, whose coverage.csv rows are
+those of the whole study's run (each case draws its replications from its own streams, seeded by the
+case's index, n and the replication). A finished cell is copied atomically to
+RESULTS/<estimator>/<case>_n<N>.csv with its seconds in RESULTS/cells.csv; a cell already there is not
+run again, so the study continues from what was committed. The cheap cells run first (n ascending,
+the list's order within an n, the cases named by --last after all others).
+
+  --hours H      start no cell after H hours (a running one finishes); 0: no limit
+  --status       print each cell (done with its seconds, or missing) and exit
+  --merge FILE   write the done cells as one coverage.csv (the study's order) and exit, for
+                 coverage_table.py; it names the missing cells on stderr
+
+usage: coverage_study.py [--bin build/release/apibrm] [--results docs/results/coverage/study_seed4]
+                         [--seed 4] [--n 1000,10000,100000] [--reps 200] [--estimator all]
+                         [--case NAME] [--last PATTERN] [--hours 0] [--status | --merge FILE]
+"""
+import argparse
+import csv
+import io
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+CELLS = "cells.csv"
+STUDY = "study.json"
+
+
+def parse():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0], formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--bin", default=os.path.join(ROOT, "build", "release", "apibrm"))
+    ap.add_argument("--results", default=os.path.join(ROOT, "docs", "results", "coverage", "study_seed4"))
+    ap.add_argument("--seed", type=int, default=4)
+    ap.add_argument("--n", default="1000,10000,100000")
+    ap.add_argument("--reps", type=int, default=200)
+    ap.add_argument("--estimator", default="all")
+    ap.add_argument("--case", default="")
+    ap.add_argument("--last", default="circle (x; a) periodic", help="cases containing this text run after all others")
+    ap.add_argument("--hours", type=float, default=0.0)
+    ap.add_argument("--status", action="store_true")
+    ap.add_argument("--merge", metavar="FILE")
+    return ap.parse_args()
+
+
+def fail(message):
+    print(f"coverage_study.py: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def cases(a):
+    """(estimator, case, min n, max n) from `check coverage --list`."""
+    out = subprocess.run([a.bin, "check", "coverage", "--list", "--estimator", a.estimator], capture_output=True, text=True)
+    if out.returncode != 0:
+        fail(f"{a.bin} check coverage --list: {out.stderr.strip()}")
+    rows = [line.split("\t") for line in out.stdout.splitlines() if line]
+    return [(e, c, int(lo), int(hi)) for e, c, lo, hi in rows if not a.case or c == a.case]
+
+
+def cells_of(a):
+    """The study's cells in the order they run: n ascending, the --last cases after all others."""
+    sizes = sorted(int(s) for s in a.n.split(","))
+    listed = cases(a)
+    if not listed:
+        fail(f"--case {a.case}: no case of {a.estimator} has that name")
+    cells = [(e, c, n) for n in sizes for e, c, lo, hi in listed if lo <= n <= hi]
+    return [x for x in cells if a.last not in x[1]] + [x for x in cells if a.last in x[1]]
+
+
+def cell_path(results, cell):
+    estimator, case, n = cell
+    slug = re.sub(r"[^A-Za-z0-9.=-]+", "_", case).strip("_")
+    return os.path.join(results, estimator, f"{slug}_n{n}.csv")
+
+
+def check_study(a):
+    """The folder's study.json (seed, reps) written once; a folder of another seed or reps is refused."""
+    os.makedirs(a.results, exist_ok=True)
+    path = os.path.join(a.results, STUDY)
+    mine = {"seed": a.seed, "reps": a.reps}
+    if os.path.exists(path):
+        with open(path) as f:
+            theirs = json.load(f)
+        if theirs != mine:
+            fail(f"{a.results}: a study of {theirs}, not {mine} (choose another --results)")
+        return
+    write_atomic(path, json.dumps(mine) + "\n")
+
+
+def write_atomic(path, text):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with tempfile.NamedTemporaryFile("w", dir=os.path.dirname(path), delete=False) as f:
+        f.write(text)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(f.name, path)
+
+
+def seconds_of(results):
+    path = os.path.join(results, CELLS)
+    if not os.path.exists(path):
+        return {}
+    with open(path, newline="") as f:
+        return {(r["estimator"], r["case"], int(r["n"])): float(r["seconds"]) for r in csv.DictReader(f)}
+
+
+def record_seconds(results, cell, seconds):
+    table = seconds_of(results)
+    table[cell] = seconds
+    out = io.StringIO()
+    w = csv.writer(out, lineterminator="\n")
+    w.writerow(["estimator", "case", "n", "seconds"])
+    for (e, c, n), s in sorted(table.items()):
+        w.writerow([e, c, n, f"{s:.1f}"])
+    write_atomic(os.path.join(results, CELLS), out.getvalue())
+
+
+def run_cell(a, cell):
+    estimator, case, n = cell
+    work = tempfile.mkdtemp(prefix="coverage_cell_")
+    try:
+        cmd = [a.bin, "check", "coverage", "--estimator", estimator, "--case", case, "--n", str(n), "--reps", str(a.reps),
+               "--seed", str(a.seed), "--out", os.path.join(work, "out")]
+        start = time.monotonic()
+        done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        if done.returncode != 0:
+            fail(f"{estimator} '{case}' n = {n}: {done.stderr.strip()}")
+        with open(os.path.join(work, "out", "coverage.csv")) as f:
+            write_atomic(cell_path(a.results, cell), f.read())
+        record_seconds(a.results, cell, time.monotonic() - start)
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+def merge(a, cells, target):
+    header, rows, missing = None, [], []
+    for cell in cells:
+        path = cell_path(a.results, cell)
+        if not os.path.exists(path):
+            missing.append(cell)
+            continue
+        with open(path) as f:
+            lines = f.read().splitlines()
+        header = header or lines[0]
+        rows += lines[1:]
+    if header is None:
+        fail(f"{a.results}: no cell is done")
+    write_atomic(os.path.abspath(target), "\n".join([header] + rows) + "\n")
+    for e, c, n in missing:
+        print(f"coverage_study.py: missing: {e} '{c}' n = {n}", file=sys.stderr)
+    print(f"coverage_study.py: wrote {target} ({len(cells) - len(missing)} of {len(cells)} cells)")
+
+
+def main():
+    a = parse()
+    cells = cells_of(a)
+    if a.merge:
+        return merge(a, cells, a.merge)
+    seconds = seconds_of(a.results)
+    if a.status:
+        for cell in cells:
+            state = f"done in {seconds[cell]:.0f} s" if cell in seconds and os.path.exists(cell_path(a.results, cell)) else "missing"
+            print(f"{cell[0]}\t{cell[1]}\t{cell[2]}\t{state}")
+        return 0
+    check_study(a)
+    start = time.monotonic()
+    for cell in cells:
+        if os.path.exists(cell_path(a.results, cell)):
+            continue
+        if a.hours > 0 and time.monotonic() - start > 3600 * a.hours:
+            print(f"coverage_study.py: --hours {a.hours} reached; the rest is left for the next run")
+            return 0
+        print(f"coverage_study.py: {cell[0]} '{cell[1]}' n = {cell[2]} ...", flush=True)
+        run_cell(a, cell)
+    print("coverage_study.py: every cell is done")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
