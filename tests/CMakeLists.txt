@@ -220,6 +220,14 @@ if(APIBRM_HAVE_PYTHON)
   add_test(NAME python_mixing_bench_smoke COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/python_mixing.py
     --bin $<TARGET_FILE:apibrm> --n 20000 --repeats 1 --bootstrap 20)
   set_tests_properties(python_example_ar1 python_example_pendulum python_mixing_bench_smoke PROPERTIES LABELS python ENVIRONMENT "${_py_env}")
+  # DEVIATIONS T22's numbers: the binning deficit (its β(1) the coverage case's exact 0.385556) and
+  # the interval diagnosis, small.
+  add_test(NAME binning_deficit COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/experiments/scripts/binning_deficit.py)
+  set_tests_properties(binning_deficit PROPERTIES LABELS python
+    PASS_REGULAR_EXPRESSION "beta\\(1\\) = 0\\.385556.* 8  0\\.366766  0\\.01879.* 64  0\\.384739  0\\.00082  2\\.97")
+  add_test(NAME mixing_interval_diagnosis_smoke COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/experiments/scripts/mixing_interval_diagnosis.py
+    --module ${PROJECT_BINARY_DIR}/python --n 2000 --paths 3)
+  set_tests_properties(mixing_interval_diagnosis_smoke PROPERTIES LABELS python PASS_REGULAR_EXPRESSION "\n  4  0\\.01996  ")
   # cmake --install puts the module where Debian's Python finds it under the prefix.
   set(_py_inst ${CMAKE_CURRENT_BINARY_DIR}/python_install)
   add_test(NAME python_install COMMAND sh -c "rm -rf '${_py_inst}' && '${CMAKE_COMMAND}' --install '${PROJECT_BINARY_DIR}' --prefix '${_py_inst}' --component python >/dev/null && cd / && PYTHONPATH='${_py_inst}/${APIBRM_PYTHON_INSTALL_DIR}' '${Python3_EXECUTABLE}' -c 'import apibrm, sys; sys.exit(0 if apibrm.__file__.startswith(\"${_py_inst}\") else 1)'")
