@@ -7,7 +7,8 @@ those of the whole study's run (each case draws its replications from its own st
 case's index, n and the replication). A finished cell is copied atomically to
 RESULTS/<estimator>/<case>_n<N>.csv with its seconds in RESULTS/cells.csv; a cell already there is not
 run again, so the study continues from what was committed. The cheap cells run first (n ascending,
-the list's order within an n, the cases named by --last after all others).
+the list's order within an n, the cases named by --last after all others). The cells of REDUCED
+run fewer replications, a cost stated where the table is shown.
 
   --hours H      start no cell after H hours (a running one finishes); 0: no limit
   --status       print each cell (done with its seconds, or missing) and exit
@@ -33,6 +34,13 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 CELLS = "cells.csv"
 STUDY = "study.json"
+# Cells whose --reps replications cost more than a session, run with fewer: (estimator, text in the
+# case's name, from this n, replications). Measured on 2 cores: a Fourier b = 2 replication at
+# n = 10^5 takes 161 s on one thread and 1.5 GB (the factor stops at its 2000 pivots), a circle (x; a)
+# one at 10^4 about 90 s; 200 of each would be 4-5 hours per case and n. 50 replications give a
+# coverage of 0.95 a Wilson interval of about +-0.06. The replications kept are the first 50 of the
+# 200 (each replication's stream is its own).
+REDUCED = [("capacity", "circle (x; a) periodic", 10000, 50), ("capacity", "", 100000, 50)]
 
 
 def parse():
@@ -75,6 +83,14 @@ def cells_of(a):
     return [x for x in cells if a.last not in x[1]] + [x for x in cells if a.last in x[1]]
 
 
+def reps_of(a, cell):
+    estimator, case, n = cell
+    for e, text, lo, reps in REDUCED:
+        if estimator == e and text in case and n >= lo:
+            return min(reps, a.reps)
+    return a.reps
+
+
 def cell_path(results, cell):
     estimator, case, n = cell
     slug = re.sub(r"[^A-Za-z0-9.=-]+", "_", case).strip("_")
@@ -85,7 +101,7 @@ def check_study(a):
     """The folder's study.json (seed, reps) written once; a folder of another seed or reps is refused."""
     os.makedirs(a.results, exist_ok=True)
     path = os.path.join(a.results, STUDY)
-    mine = {"seed": a.seed, "reps": a.reps}
+    mine = {"seed": a.seed, "reps": a.reps, "reduced": [list(r) for r in REDUCED if r[3] < a.reps]}
     if os.path.exists(path):
         with open(path) as f:
             theirs = json.load(f)
@@ -127,7 +143,7 @@ def run_cell(a, cell):
     estimator, case, n = cell
     work = tempfile.mkdtemp(prefix="coverage_cell_")
     try:
-        cmd = [a.bin, "check", "coverage", "--estimator", estimator, "--case", case, "--n", str(n), "--reps", str(a.reps),
+        cmd = [a.bin, "check", "coverage", "--estimator", estimator, "--case", case, "--n", str(n), "--reps", str(reps_of(a, cell)),
                "--seed", str(a.seed), "--out", os.path.join(work, "out")]
         start = time.monotonic()
         done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)

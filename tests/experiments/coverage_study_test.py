@@ -44,7 +44,7 @@ def main():
     r = study(a, "--merge", merged)
     assert "missing: residual 'chain walk Q1' n = 200" in r.stderr and "1 of 2 cells" in r.stdout, r.stderr + r.stdout
     r = study(a, reps=4, check=False)
-    assert r.returncode == 2 and "not {'seed': 5, 'reps': 4}" in r.stderr, r.stderr
+    assert r.returncode == 2 and "'reps': 4" in r.stderr and "a study of {'seed': 5, 'reps': 3" in r.stderr, r.stderr
     print("coverage_study_test.py: ok")
     return 0
 
