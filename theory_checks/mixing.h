@@ -10,7 +10,7 @@
 //   B_t = (X_{t−d+1}, ..., X_t), B'_{t+a} = (X_{t+a}, ..., X_{t+a+d−1});
 // and on real-valued (scalar or vector) paths the same on the path discretised into equal-frequency
 // bins per real column (a column of at most 64 values keeps them), k = max(2, ⌊n^{1/(2dD+2)}⌋) for
-// D columns and memory d (the rule; `bins` overrides it): the extrapolated estimator (default) counts
+// D real columns and memory d (the rule; `bins` overrides it): the extrapolated estimator (default) counts
 // 2k and k bins and extrapolates to zero width, the histogram estimator counts k (mixing_symbols.h,
 // DEVIATIONS T22). Its sampling bias is measured by the same estimator
 // on pairs of far-apart blocks (the `noise_floor`), and the exponential rate β(a) ≤ β̄₀ exp(−β̄₁ a)

@@ -60,7 +60,7 @@ PathSymbols symbolise_path(const Eigen::Ref<const Matrix>& path, int memory, int
   }
   const bool extrapolate = estimator == RealEstimator::extrapolated && s.real_columns > 0;
   if (s.real_columns > 0)
-    s.bins = bins > 0 ? bins : std::max(2, static_cast<int>(std::floor(std::pow(static_cast<double>(n), 1.0 / (2.0 * memory * D + 2.0)))));
+    s.bins = bins > 0 ? bins : std::max(2, static_cast<int>(std::floor(std::pow(static_cast<double>(n), 1.0 / (2.0 * memory * s.real_columns + 2.0)))));
   s.step = extrapolate ? 1.0 / (std::pow(2.0, order) - 1.0) : 0.0;
   s.fine.assign(static_cast<size_t>(n), 0);
   s.coarse.assign(static_cast<size_t>(n), 0);

@@ -11,7 +11,8 @@
 // bins merged in pairs: the coarse symbols, equal-frequency again) and returns the Richardson step
 //   β̂_∞(a) = β̂_2k(a) + (β̂_2k(a) − β̂_k(a)) / (2^r − 1),
 // whose deficit is o(k^{−r}) where the expansion holds. The histogram estimator is β̂_k alone.
-// With `bins` > 0, k = bins; else the rule k = max(2, ⌊n^{1/(2dD+2)}⌋) for D columns and memory d.
+// With `bins` > 0, k = bins; else the rule k = max(2, ⌊n^{1/(2dD+2)}⌋) for D real columns and memory d
+// (a kept discrete column does not count: its values multiply the cells by a constant, not a power of n).
 //   requires: path finite (checked by the caller); finite_max_values ≥ 1; bins ≥ 0; order > 0.
 //   ensures:  fine, coarse: one symbol per row; coarse = fine on a path with no real column (then
 //             bins = 0); the fine symbol determines the coarse one.

@@ -12,6 +12,7 @@ zero width, apibrm.mixing) and its chain-bootstrap interval, per lag a = 1..4:
 An interval of nominal coverage needs boot sd ≈ sd(β̃) and bias(β̃) small against it.
 
 usage: mixing_interval_diagnosis.py [--module build/release/python] [--phi 0.5] [--n 10000] [--paths 100] [--seed 1]
+                                   [--interval chain]
 """
 import argparse
 import os
@@ -42,6 +43,7 @@ def main():
     ap.add_argument("--n", type=int, default=10000)
     ap.add_argument("--paths", type=int, default=100)
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--interval", default="chain", help="check mixing's --interval: chain, basic or percentile")
     a = ap.parse_args()
     sys.path.insert(0, a.module)
     import apibrm  # noqa: E402  (the build's module)
@@ -50,14 +52,14 @@ def main():
     truth = np.array([beta_exact(a.phi ** k) for k in range(1, lags + 1)])
     raw, corrected, half, covered = [], [], [], []
     for p in range(a.paths):
-        d = apibrm.mixing(ar1(a.phi, a.n, rng), max_lag=lags, seed=a.seed * 100000 + p, threads=1)
+        d = apibrm.mixing(ar1(a.phi, a.n, rng), max_lag=lags, seed=a.seed * 100000 + p, threads=1, interval=a.interval)
         lo, hi = np.asarray(d["ci_low"]), np.asarray(d["ci_high"])
         raw.append(d["beta_hat"])
         corrected.append(d["beta_corrected"])
         half.append((hi - lo) / 2)
         covered.append((lo <= truth) & (truth <= hi))
     raw, corrected, half, covered = map(np.asarray, (raw, corrected, half, covered))
-    print(f"AR(1) phi = {a.phi}, n = {a.n}, {a.paths} paths, seed {a.seed}")
+    print(f"AR(1) phi = {a.phi}, n = {a.n}, {a.paths} paths, seed {a.seed}, --interval {a.interval}")
     print("lag  beta(a)   sd(raw)  boot sd  sd(corr)  bias(corr)  coverage")
     for k in range(lags):
         print(f"{k + 1:3d}  {truth[k]:.5f}  {raw[:, k].std(ddof=1):.5f}  {half[:, k].mean() / 1.96:.5f}  "

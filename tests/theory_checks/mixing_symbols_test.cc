@@ -1,6 +1,6 @@
 // The symbols of the β-mixing plug-in and the bin sweep's extrapolation (theory_checks/mixing_symbols.h):
 // the merged chain's exact β against the unmerged one and against a lumped chain; discrete columns
-// keep their values; the coarse bins are the equal-frequency bins at k; the Richardson step removes a
+// keep their values and do not count in the bins rule; the coarse bins are the equal-frequency bins at k; the Richardson step removes a
 // C k^{−r} deficit exactly; the extrapolated interval's centre on AR(1) at n = 2·10⁴ is closer to the
 // path's own β at lag 1 than the histogram's.
 #include <gtest/gtest.h>
@@ -64,6 +64,19 @@ TEST(MixingSymbols, DiscreteColumnsKeepTheirValuesAndCoarseBinsAreEqualFrequency
   EXPECT_EQ(finite.real_columns, 0);
   EXPECT_EQ(finite.bins, 0);
   EXPECT_EQ(finite.step, 0.0);
+}
+
+// The bins rule counts the real columns only: a kept action beside the state does not coarsen it.
+TEST(MixingSymbols, TheBinsRuleCountsRealColumnsOnly) {
+  Rng rng(6);
+  std::normal_distribution<double> g;
+  const long n = 10000;
+  Matrix path(n, 3);
+  for (long t = 0; t < n; ++t) path.row(t) << g(rng), static_cast<double>(t % 3), g(rng);
+  EXPECT_EQ(symbolise_path(path.leftCols(1), 1, 0, RealEstimator::histogram, 2.0, 64).bins, 10);  // ⌊10⁴^{1/4}⌋
+  EXPECT_EQ(symbolise_path(path.leftCols(2), 1, 0, RealEstimator::histogram, 2.0, 64).bins, 10);
+  EXPECT_EQ(symbolise_path(path, 1, 0, RealEstimator::histogram, 2.0, 64).bins, 4);  // two real columns: ⌊10⁴^{1/6}⌋
+  EXPECT_EQ(symbolise_path(path.leftCols(2), 2, 0, RealEstimator::histogram, 2.0, 64).bins, 4);  // memory 2: ⌊10⁴^{1/6}⌋
 }
 
 TEST(MixingSymbols, TheRichardsonStepRemovesAPowerLawDeficit) {
