@@ -148,9 +148,11 @@ const RegisterCommand registered({
     "For every estimator, ground-truth case and n: R replications, each a fresh sample and its 95% interval; the "
     "fraction that holds the exact value, with its Wilson interval, the mean width and the mean bias of the point "
     "estimate. The cases and what n counts in each: docs/REFERENCE.md, 'apibrm check coverage in detail'. Times on 2 "
-    "cores at the default n = 10^4 and 200 replications: about 25 s per mixing case, but about 5 minutes per replication "
-    "for each capacity case on the circle (some 17 hours for the two: pick cases with --estimator or --case); at n = 10^5 a "
-    "real-valued mixing case takes 10-20 minutes. Writes coverage.csv and manifest.json.",
+    "cores at the default n = 10^4 and 200 replications: about 25 s per mixing case, but a capacity case on the circle takes "
+    "about 90 s per replication on one core (some 2.5 hours per case: pick cases with --estimator or --case, list them with "
+    "--list); at n = 10^5 a real-valued mixing case takes 10-20 minutes and a capacity replication 161 s and 1.5 GB (Fourier "
+    "b = 2). A study split into cells that a later run continues: experiments/scripts/coverage_study.py. Writes coverage.csv "
+    "and manifest.json.",
     check_coverage,
 });
 
