@@ -116,11 +116,13 @@ int check_mixing(const Args& args) {
   }
   if (e.fit.lags_used > 0)
     std::cout << "  result: fitted beta(a) ~ " << fmt(e.fit.beta0) << " exp(-" << fmt(e.fit.beta1) << " a) over " << e.fit.lags_used
-              << " lags above twice the noise floor, a description; its bootstrap spread [" << fmt(e.beta1_low) << ", " << fmt(e.beta1_high)
-              << "] is not a confidence interval for the asymptotic rate (on AR(1) it holds -log phi in 0-38 % of paths: DEVIATIONS T20; "
-                 "--test-rate tests a rate)\n";
+              << (o.bootstrap > 0 ? " lags whose interval excludes 0 (bias-corrected)" : " lags above twice the noise floor")
+              << ", a description; its bootstrap spread [" << fmt(e.beta1_low) << ", " << fmt(e.beta1_high)
+              << "] is not a confidence interval for the asymptotic rate (on AR(1) phi = 0.8 it holds -log phi in 0-23 % of paths, its "
+                 "beta not yet exponential at lags 1-4: DEVIATIONS T20; --test-rate tests a rate)\n";
   else
-    std::cout << "  result: no lag is above twice the noise floor: the rate is not identifiable from this path\n";
+    std::cout << "  result: " << (o.bootstrap > 0 ? "no lag's interval excludes 0" : "no lag is above twice the noise floor")
+              << ": the rate is not identifiable from this path\n";
   std::cout << "  wrote " << written << "\n";
   return 0;
 }

@@ -177,33 +177,35 @@ Vector plugin_beta(const std::vector<long>& symbols, int max_lag, int memory) {
   return betas(ids, k, {{0, static_cast<long>(symbols.size())}}, max_lag, memory);
 }
 
-RateFit fit_exponential_rate(const Vector& beta, double floor) {
-  std::vector<double> a, y;
-  for (Index i = 0; i < beta.size(); ++i)
-    if (beta(i) > 2 * floor && beta(i) > 0) {
-      a.push_back(static_cast<double>(i + 1));
-      y.push_back(std::log(beta(i)));
-    }
+RateFit fit_exponential_rate_over(const Vector& beta, const std::vector<int>& lags) {
   RateFit f;
-  f.lags_used = static_cast<int>(a.size());
-  if (a.empty()) return f;
-  if (a.size() == 1) {  // one point: through β̄₀ = 1
+  f.lags_used = static_cast<int>(lags.size());
+  if (lags.empty()) return f;
+  if (lags.size() == 1) {  // one point: through β̄₀ = 1
     f.beta0 = 1.0;
-    f.beta1 = -y[0] / a[0];
+    f.beta1 = -std::log(beta(lags[0])) / (lags[0] + 1.0);
     return f;
   }
-  const double n = static_cast<double>(a.size());
+  const double n = static_cast<double>(lags.size());
   double sa = 0, sy = 0, saa = 0, say = 0;
-  for (size_t i = 0; i < a.size(); ++i) {
-    sa += a[i];
-    sy += y[i];
-    saa += a[i] * a[i];
-    say += a[i] * y[i];
+  for (int i : lags) {
+    const double a = i + 1.0, y = std::log(beta(i));
+    sa += a;
+    sy += y;
+    saa += a * a;
+    say += a * y;
   }
   const double slope = (n * say - sa * sy) / (n * saa - sa * sa);
   f.beta1 = -slope;
   f.beta0 = std::exp((sy - slope * sa) / n);
   return f;
+}
+
+RateFit fit_exponential_rate(const Vector& beta, double floor) {
+  std::vector<int> lags;
+  for (Index i = 0; i < beta.size(); ++i)
+    if (beta(i) > 2 * floor && beta(i) > 0) lags.push_back(static_cast<int>(i));
+  return fit_exponential_rate_over(beta, lags);
 }
 
 namespace {
@@ -337,16 +339,40 @@ std::vector<Vector> chain_replicates(const FittedChain& c, const BetaFunctional&
   return bbs;
 }
 
+// The descriptive fit on the bias-corrected β̃(a) over the lags whose interval excludes 0, and its
+// interval: each replicate corrected by the same per-lag bias (mean β̂* − β_world) and fitted over
+// the same lags, against the fit of β_world (basic), or the replicates' fits' quantiles (percentile).
+// A replicate with a corrected value ≤ 0 at a used lag has no log and is left out.
+void corrected_fit(const std::vector<Vector>& bbs, const Vector& world, const MixingOptions& o, MixingEstimate& est) {
+  std::vector<int> used;
+  for (int a = 0; a < o.max_lag; ++a)
+    if (est.ci_low(a) > 0 && est.beta_corrected(a) > 0) used.push_back(a);
+  est.fit = fit_exponential_rate_over(est.beta_corrected, used);
+  if (used.empty()) return;
+  const Vector bias = est.beta - est.beta_corrected;  // mean β̂* − β_world, before the clamp at 0 and 1 only where it bit
+  std::vector<double> rates;
+  for (const Vector& bb : bbs) {
+    const Vector c = bb - bias;
+    if (std::all_of(used.begin(), used.end(), [&c](int a) { return c(a) > 0; })) rates.push_back(fit_exponential_rate_over(c, used).beta1);
+  }
+  if (rates.empty()) return;
+  const double lo = 0.5 * (1 - o.level), hi = 1 - lo;
+  if (o.interval == MixingInterval::percentile) {
+    est.beta1_low = quantile(rates, lo), est.beta1_high = quantile(rates, hi);
+    return;
+  }
+  const double w = std::all_of(used.begin(), used.end(), [&world](int a) { return world(a) > 0; })
+                       ? fit_exponential_rate_over(world, used).beta1 : est.fit.beta1;
+  est.beta1_low = est.fit.beta1 - (quantile(rates, hi) - w);
+  est.beta1_high = est.fit.beta1 - (quantile(rates, lo) - w);
+}
+
 // The intervals of β̂(a) and β̄₁ from the replicates; `world[a]`: β(a) of the law the replicates
 // are drawn from (the fitted chain's exact β; the empirical law's β̂ for the block bootstrap).
 void intervals_of(const std::vector<Vector>& bbs, const Vector& world, const MixingOptions& o, MixingEstimate& est) {
   std::vector<std::vector<double>> reps(static_cast<size_t>(o.max_lag));
-  std::vector<double> rates;
-  for (const Vector& bb : bbs) {
+  for (const Vector& bb : bbs)
     for (int a = 0; a < o.max_lag; ++a) reps[static_cast<size_t>(a)].push_back(bb(a));
-    const RateFit f = fit_exponential_rate(bb, est.noise_floor);
-    if (f.lags_used > 0) rates.push_back(f.beta1);
-  }
   const double lo = 0.5 * (1 - o.level), hi = 1 - lo;
   for (int a = 0; a < o.max_lag; ++a) {
     const std::vector<double>& r = reps[static_cast<size_t>(a)];
@@ -361,8 +387,7 @@ void intervals_of(const std::vector<Vector>& bbs, const Vector& world, const Mix
       est.ci_high(a) = std::max(0.0, b - (qlo - world(a)));
     }
   }
-  est.beta1_low = quantile(rates, lo);
-  est.beta1_high = quantile(rates, hi);
+  corrected_fit(bbs, world, o, est);
   if (o.test_rate) est.rate_test = test_mixing_rate(bbs, world, est.beta, *o.test_rate, o.level);
 }
 

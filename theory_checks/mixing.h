@@ -13,17 +13,20 @@
 // D real columns and memory d (the rule; `bins` overrides it): the extrapolated estimator (default) counts
 // 2k and k bins and extrapolates to zero width, the histogram estimator counts k (mixing_symbols.h,
 // DEVIATIONS T22). Its sampling bias is measured by the same estimator
-// on pairs of far-apart blocks (the `noise_floor`), and the exponential rate β(a) ≤ β̄₀ exp(−β̄₁ a)
-// is fitted by least squares on log β̂(a) over the lags where β̂(a) > 2 × noise_floor, with
-// moving-block bootstrap confidence intervals (blocks of max(10 L, n^{1/3}) steps; pairs never
-// straddle two blocks).
+// on pairs of far-apart blocks (the `noise_floor`). The exponential rate β(a) ≈ β̄₀ exp(−β̄₁ a), a
+// description (DEVIATIONS T20), is fitted by least squares on log β̃(a), the bootstrap's bias-corrected
+// estimates, over the lags whose interval excludes 0, with the bootstrap's interval of the same fit
+// on each replicate corrected alike; without a bootstrap, on log β̂(a) over the lags where
+// β̂(a) > 2 × noise_floor. Intervals: the chain or the moving-block bootstrap (below; blocks of
+// max(10 L, n^{1/3}) steps; pairs never straddle two blocks).
 // requires: P row-stochastic and irreducible (stationary_distribution, exact_beta_finite_chain);
 //             |φ| < 1 (AR(1)); lags ≥ 1; s1, s2 > 0; a non-empty, finite path of
 //             T ≥ 4·(max_lag + memory) rows (InputError otherwise); options valid (max_lag ≥ 1,
 //             memory ≥ 1, bins ≥ 0, bootstrap ≥ 0, level in (0, 1), order > 0; ConfigError naming the option).
 //   ensures:  β̂(a) ∈ [0, 1] for a = 1..max_lag, with ci_low ≤ ci_high (NaN without bootstrap);
-//             exact β ∈ [0, 1], non-increasing in the lag; fit.lags_used = 0 when no lag exceeds
-//             twice the noise floor (the rate is then not identifiable, beta0/beta1 meaningless);
+//             exact β ∈ [0, 1], non-increasing in the lag; fit.lags_used = 0 when no lag's interval
+//             excludes 0 (no lag exceeds twice the noise floor, without a bootstrap): the rate is then
+//             not identifiable, beta0/beta1 meaningless;
 //             the same estimate for the same seed whatever the thread count.
 #pragma once
 
@@ -85,7 +88,7 @@ struct MixingOptions {
 
 struct RateFit {
   double beta0 = 0.0, beta1 = 0.0;  // β(a) ≈ β̄₀ exp(−β̄₁ a)
-  int lags_used = 0;                // 0: no lag above the noise floor (rate not identifiable)
+  int lags_used = 0;                // 0: no lag's interval excludes 0 (rate not identifiable)
 };
 
 struct MixingEstimate {
@@ -119,6 +122,10 @@ Vector plugin_beta(const std::vector<long>& symbols, int max_lag, int memory = 1
 MixingEstimate estimate_mixing(const Eigen::Ref<const Matrix>& path, const MixingOptions& options,
                                const std::vector<long>& episodes = {});
 
+// Least squares of log β(a) on a over the lags of index i ∈ lags (lag i + 1; β(i) > 0 there); one
+// lag: the line through β̄₀ = 1. No lag: lags_used = 0.
+RateFit fit_exponential_rate_over(const Vector& beta, const std::vector<int>& lags);
+// The same over the lags where β(a) > 2 × floor (the fit without a bootstrap).
 RateFit fit_exponential_rate(const Vector& beta, double floor);
 
 }  // namespace apibrm::theory

@@ -63,14 +63,15 @@ const Table<MixingFitRow>& mixing_fit_table() {
   const auto fitted = [](const R& r) { return r.estimate.fit.lags_used > 0; };
   static const Table<R> t{
       "mixing_fit.csv",
-      "apibrm check mixing: the fit β(a) ≤ β̄₀ exp(−β̄₁ a) over the lags above twice the noise floor (one row; the "
+      "apibrm check mixing: the descriptive fit β(a) ≈ β̄₀ exp(−β̄₁ a) of the bias-corrected β̃ over the lags whose interval excludes 0 "
+      "(without a bootstrap: of β̂ over the lags above twice the noise floor) (one row; the "
       "manifest's results are these fields).",
-      {{"beta0", "", "β̄₀ (empty when no lag is above the floor)", [fitted](const R& r) { return fitted(r) ? Cell{r.estimate.fit.beta0} : Cell{}; }},
-       {"beta1", "", "β̄₁, the exponential rate (empty when no lag is above the floor)",
+      {{"beta0", "", "β̄₀ (empty when no lag is used)", [fitted](const R& r) { return fitted(r) ? Cell{r.estimate.fit.beta0} : Cell{}; }},
+       {"beta1", "", "β̄₁, the exponential rate (empty when no lag is used)",
         [fitted](const R& r) { return fitted(r) ? Cell{r.estimate.fit.beta1} : Cell{}; }},
-       {"beta1_ci_low", "", "the bootstrap interval of β̄₁: lower end", [](const R& r) { return Cell{r.estimate.beta1_low}; }},
+       {"beta1_ci_low", "", "the bootstrap interval of β̄₁ (basic; percentile with --interval percentile): lower end", [](const R& r) { return Cell{r.estimate.beta1_low}; }},
        {"beta1_ci_high", "", "its upper end", [](const R& r) { return Cell{r.estimate.beta1_high}; }},
-       {"lags_used", "", "the lags above twice the noise floor (0: the rate is not identifiable)",
+       {"lags_used", "", "the lags fitted (0: the rate is not identifiable)",
         [](const R& r) { return Cell{static_cast<long>(r.estimate.fit.lags_used)}; }},
        {"noise_floor", "", "β̂ between blocks n/2 apart: the estimator's floor", [](const R& r) { return Cell{r.estimate.noise_floor}; }},
        bound<R>(d.estimator, [](const R& r) { return std::string(estimator_name(r.estimate)); }),

@@ -153,6 +153,33 @@ TEST(Mixing, RateFitAndBootstrap) {
   }
 }
 
+// With a bootstrap the descriptive fit is of the bias-corrected β̃ over the lags whose interval
+// excludes 0: on AR(1) at n = 10⁴ the raw extrapolated β̂ lies under twice its noise floor at every
+// lag (no fit), while β̃ is fitted over the lags that the intervals separate from 0.
+TEST(Mixing, TheFitDescribesTheBiasCorrectedEstimates) {
+  MixingOptions o;
+  o.max_lag = 4;
+  o.bootstrap = 100;
+  const Matrix path = ar1_path(0.5, 10000, 12);
+  const MixingEstimate e = estimate_mixing(path, o);
+  std::vector<int> used;
+  for (int a = 0; a < 4; ++a)
+    if (e.ci_low(a) > 0) used.push_back(a);
+  ASSERT_GE(used.size(), 2u);
+  const RateFit f = fit_exponential_rate_over(e.beta_corrected, used);
+  EXPECT_EQ(e.fit.lags_used, static_cast<int>(used.size()));
+  EXPECT_DOUBLE_EQ(e.fit.beta1, f.beta1);
+  EXPECT_DOUBLE_EQ(e.fit.beta0, f.beta0);
+  EXPECT_LT(e.beta1_low, e.beta1_high);
+  o.bootstrap = 0;
+  EXPECT_EQ(estimate_mixing(path, o).fit.lags_used, 0);  // the raw β̂ under twice the floor
+  Vector b(3);
+  b << 0.5, 0.2, 0.1;
+  EXPECT_DOUBLE_EQ(fit_exponential_rate_over(b, {0, 1, 2}).beta1, fit_exponential_rate(b, 0.0).beta1);
+  EXPECT_DOUBLE_EQ(fit_exponential_rate_over(b, {1}).beta1, -std::log(0.2) / 2);  // one lag: through β̄₀ = 1
+  EXPECT_EQ(fit_exponential_rate_over(b, {}).lags_used, 0);
+}
+
 TEST(Mixing, VectorPathAndBadInput) {
   // A vector path whose two columns encode one finite chain gives the scalar chain's estimate.
   Matrix P(2, 2);
