@@ -5,7 +5,7 @@ cells that a later session or machine continues.
 A cell is one (estimator, case, n): one `check coverage --case` run, whose coverage.csv rows are
 those of the whole study's run (each case draws its replications from its own streams, seeded by the
 case's index, n and the replication). A finished cell is copied atomically to
-RESULTS/<estimator>/<case>_n<N>.csv with its seconds in RESULTS/cells.csv; a cell already there is not
+RESULTS/<estimator>/<case>_n<N>.csv with its seconds and the repository's commit in RESULTS/cells.csv; a cell already there is not
 run again, so the study continues from what was committed. The cheap cells run first (n ascending,
 the list's order within an n, the cases named by --last after all others). The cells of REDUCED
 run fewer replications, a cost stated where the table is shown.
@@ -120,23 +120,34 @@ def write_atomic(path, text):
     os.replace(f.name, path)
 
 
-def seconds_of(results):
+def cells_table(results):
+    """cells.csv: (estimator, case, n) -> (seconds, the commit of the build that ran it, when known)."""
     path = os.path.join(results, CELLS)
     if not os.path.exists(path):
         return {}
     with open(path, newline="") as f:
-        return {(r["estimator"], r["case"], int(r["n"])): float(r["seconds"]) for r in csv.DictReader(f)}
+        return {(r["estimator"], r["case"], int(r["n"])): (float(r["seconds"]), r.get("commit") or "") for r in csv.DictReader(f)}
 
 
-def record_seconds(results, cell, seconds):
-    table = seconds_of(results)
-    table[cell] = seconds
+def record_cell(results, cell, seconds, commit):
+    table = cells_table(results)
+    table[cell] = (seconds, commit)
     out = io.StringIO()
     w = csv.writer(out, lineterminator="\n")
-    w.writerow(["estimator", "case", "n", "seconds"])
-    for (e, c, n), s in sorted(table.items()):
-        w.writerow([e, c, n, f"{s:.1f}"])
+    w.writerow(["estimator", "case", "n", "seconds", "commit"])
+    for (e, c, n), (secs, sha) in sorted(table.items()):
+        w.writerow([e, c, n, f"{secs:.1f}", sha])
     write_atomic(os.path.join(results, CELLS), out.getvalue())
+
+
+def head_commit():
+    """The repository's commit, with -dirty for local changes outside docs/results (where the study
+    itself writes): the build --bin is assumed to be of it."""
+    sha = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short=10", "HEAD"], capture_output=True, text=True)
+    if sha.returncode != 0:
+        return ""
+    clean = subprocess.run(["git", "-C", ROOT, "diff", "--quiet", "HEAD", "--", ".", ":(exclude)docs/results"]).returncode == 0
+    return sha.stdout.strip() + ("" if clean else "-dirty")
 
 
 def run_cell(a, cell):
@@ -151,7 +162,7 @@ def run_cell(a, cell):
             fail(f"{estimator} '{case}' n = {n}: {done.stderr.strip()}")
         with open(os.path.join(work, "out", "coverage.csv")) as f:
             write_atomic(cell_path(a.results, cell), f.read())
-        record_seconds(a.results, cell, time.monotonic() - start)
+        record_cell(a.results, cell, time.monotonic() - start, a.commit)
     finally:
         shutil.rmtree(work, ignore_errors=True)
 
@@ -180,13 +191,14 @@ def main():
     cells = cells_of(a)
     if a.merge:
         return merge(a, cells, a.merge)
-    seconds = seconds_of(a.results)
+    seconds = {cell: v[0] for cell, v in cells_table(a.results).items()}
     if a.status:
         for cell in cells:
             state = f"done in {seconds[cell]:.0f} s" if cell in seconds and os.path.exists(cell_path(a.results, cell)) else "missing"
             print(f"{cell[0]}\t{cell[1]}\t{cell[2]}\t{state}")
         return 0
     check_study(a)
+    a.commit = head_commit()
     start = time.monotonic()
     for cell in cells:
         if os.path.exists(cell_path(a.results, cell)):
