@@ -349,7 +349,7 @@ void corrected_fit(const std::vector<Vector>& bbs, const Vector& world, const Mi
     if (est.ci_low(a) > 0 && est.beta_corrected(a) > 0) used.push_back(a);
   est.fit = fit_exponential_rate_over(est.beta_corrected, used);
   if (used.empty()) return;
-  const Vector bias = est.beta - est.beta_corrected;  // mean β̂* − β_world, before the clamp at 0 and 1 only where it bit
+  const Vector bias = est.beta - est.beta_corrected;  // mean β̂* − β_world (exact where β̃ was not clamped: every used lag)
   std::vector<double> rates;
   for (const Vector& bb : bbs) {
     const Vector c = bb - bias;
