@@ -189,9 +189,9 @@ add_test(NAME low_rank_agreement_tables COMMAND python3 ${PROJECT_SOURCE_DIR}/ex
          --results ${PROJECT_SOURCE_DIR}/docs/results/low_rank_agreement --check ${PROJECT_SOURCE_DIR}/docs/RESULTS.md)
 # README's and REFERENCE's coverage tables are the recorded study's (regenerate: coverage_table.py, README "Coverage").
 add_test(NAME coverage_tables COMMAND python3 ${PROJECT_SOURCE_DIR}/experiments/scripts/coverage_table.py
-         ${PROJECT_SOURCE_DIR}/docs/results/coverage/coverage_seed2.csv --check ${PROJECT_SOURCE_DIR}/README.md)
+         ${PROJECT_SOURCE_DIR}/docs/results/coverage/coverage_seed4.csv --check ${PROJECT_SOURCE_DIR}/README.md)
 add_test(NAME coverage_tables_detail COMMAND python3 ${PROJECT_SOURCE_DIR}/experiments/scripts/coverage_table.py
-         ${PROJECT_SOURCE_DIR}/docs/results/coverage/coverage_seed2.csv --detail --check ${PROJECT_SOURCE_DIR}/docs/REFERENCE.md)
+         ${PROJECT_SOURCE_DIR}/docs/results/coverage/coverage_seed4.csv --detail --check ${PROJECT_SOURCE_DIR}/docs/REFERENCE.md)
 add_test(NAME coverage_tables_1000 COMMAND python3 ${PROJECT_SOURCE_DIR}/experiments/scripts/coverage_table.py
          ${PROJECT_SOURCE_DIR}/docs/results/coverage/coverage_seed3_reps1000.csv --detail --check ${PROJECT_SOURCE_DIR}/docs/REFERENCE.md)
 set_tests_properties(reference_docs columns docs_stand_alone results_tables sweep_tables sweep_tables_cases solver_tables low_rank_agreement_tables
