@@ -106,18 +106,18 @@ int check_mixing(const Args& args) {
     std::cout << buf;
   }
   if (o.bootstrap > 0) std::cout << "  the intervals are " << theory::mixing_interval_note(e) << "\n";
-  std::cout << "  noise floor (blocks n/2 apart) " << fmt(e.noise_floor) << "\n";
+  std::cout << "  noise floor (blocks n/2 apart) " << fmt_printed(e.noise_floor) << "\n";
   if (e.rate_test.run) {
     const theory::MixingRateTest& t = e.rate_test;
-    std::cout << "  test of H0 beta(a) <= " << fmt(t.null.beta0) << " exp(-" << fmt(t.null.b) << " a^" << fmt(t.null.kappa) << "), a = 1.." << o.max_lag
-              << ": p = " << fmt(t.p_value) << (t.p_value < 1 - o.level ? ", rejected" : ", not rejected") << " at "
+    std::cout << "  test of H0 beta(a) <= " << fmt_printed(t.null.beta0) << " exp(-" << fmt_printed(t.null.b) << " a^" << fmt_printed(t.null.kappa) << "), a = 1.." << o.max_lag
+              << ": p = " << fmt_printed(t.p_value) << (t.p_value < 1 - o.level ? ", rejected" : ", not rejected") << " at "
               << std::to_string(static_cast<int>(std::round((1 - o.level) * 100))) << "% (furthest above the bound at lag " << t.worst_lag
-              << "); the rates not rejected with this B0, KAPPA: B <= " << fmt(t.rate_upper) << "\n";
+              << "); the rates not rejected with this B0, KAPPA: B <= " << fmt_printed(t.rate_upper) << "\n";
   }
   if (e.fit.lags_used > 0)
-    std::cout << "  result: fitted beta(a) ~ " << fmt(e.fit.beta0) << " exp(-" << fmt(e.fit.beta1) << " a) over " << e.fit.lags_used
+    std::cout << "  result: fitted beta(a) ~ " << fmt_printed(e.fit.beta0) << " exp(-" << fmt_printed(e.fit.beta1) << " a) over " << e.fit.lags_used
               << (o.bootstrap > 0 ? " lags whose interval excludes 0 (bias-corrected)" : " lags above twice the noise floor")
-              << ", a description; its bootstrap spread [" << fmt(e.beta1_low) << ", " << fmt(e.beta1_high)
+              << ", a description; its bootstrap spread [" << fmt_printed(e.beta1_low) << ", " << fmt_printed(e.beta1_high)
               << "] is not a confidence interval for the asymptotic rate (on AR(1) phi = 0.8 it holds -log phi in 0-23 % of paths, its "
                  "beta not yet exponential at lags 1-4: DEVIATIONS T20; --test-rate tests a rate)\n";
   else

@@ -139,17 +139,17 @@ std::string rate_summary(const theory::RateSweep& s, const theory::RateSweepOpti
   }
   const auto& br = s.residual_fit;
   const auto& lf = s.loss_fit;
-  summary << "  result: Bellman-residual slope " << fmt(br[0]) << " [" << csv_number(br[1]) << ", " << csv_number(br[2]) << "]"
-          << (std::isnan(e42) ? "" : " against -1/(1+2 alpha) = " + fmt(e42)) << "; loss slope "
-          << (loss ? csv_number(lf[0]) + " [" + csv_number(lf[1]) + ", " + csv_number(lf[2]) + "]" +
-                         (std::isnan(e44) ? "" : " against -1/(2(1+2 alpha)) = " + fmt(e44))
+  summary << "  result: Bellman-residual slope " << fmt_printed(br[0]) << " [" << fmt_printed(br[1]) << ", " << fmt_printed(br[2]) << "]"
+          << (std::isnan(e42) ? "" : " against -1/(1+2 alpha) = " + fmt_printed(e42)) << "; loss slope "
+          << (loss ? fmt_printed(lf[0]) + " [" + fmt_printed(lf[1]) + ", " + fmt_printed(lf[2]) + "]" +
+                         (std::isnan(e44) ? "" : " against -1/(2(1+2 alpha)) = " + fmt_printed(e44))
                    : std::string("not checkable (Q* of a continuous domain is unknown; see --reference-nodes)"))
           << "\n";
   const theory::RateAnalysis& r = s.analyses.front();  // the residual's norm
   double lo = r.local.empty() ? std::nan("") : r.local.front().slope, hi = lo;
   for (const theory::LocalSlope& l : r.local) lo = std::min(lo, l.slope), hi = std::max(hi, l.slope);
-  summary << "  power law? the residual's local slopes run from " << fmt(lo) << " to " << fmt(hi) << "; lack-of-fit p = "
-          << csv_number(r.law.p_value) << " over n >= " << fmt(o.n0) << ", "
+  summary << "  power law? the residual's local slopes run from " << fmt_printed(lo) << " to " << fmt_printed(hi) << "; lack-of-fit p = "
+          << fmt_printed(r.law.p_value) << " over n >= " << fmt(o.n0) << ", "
           << (std::isnan(r.from) ? std::string("no n from which a power law fits") : "a power law fits from n = " + fmt(r.from))
           << " (rate_fit.csv, rate_local.csv)\n";
   return summary.str();

@@ -13,6 +13,12 @@ std::string fmt(double v) {
   return buf;
 }
 
+std::string fmt_printed(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.5g", v);
+  return buf;
+}
+
 std::string csv_number(double v) { return std::isnan(v) ? "" : fmt(v); }
 
 std::string exact_number(double v) {

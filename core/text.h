@@ -8,6 +8,8 @@ namespace apibrm {
 
 // A number with 12 significant digits (%.12g): the format of every CSV cell.
 std::string fmt(double v);
+// A number in a summary a person reads: 5 significant digits (%.5g); the files keep fmt's 12.
+std::string fmt_printed(double v);
 // A CSV cell: fmt(v), or empty for NaN.
 std::string csv_number(double v);
 // The shortest text that reads back as exactly v (std::to_chars), or empty for NaN: for tables

@@ -78,7 +78,7 @@ def main():
     if args.publish:
         from figlib import publish
 
-        missing = publish.publish(figures, args.out, SOURCE)
+        missing = publish.publish(figures, args.out, SOURCE, registry.all_figures())
         print(f"figures: published {len(figures) - len(missing)} thumbnails and paper_figures/README.md; "
               f"not drawn in {args.out}: {', '.join(missing) or 'none'}")
         return 0

@@ -2,7 +2,7 @@
 """`apibrm figures --quick` end to end, and the committed paper_figures/README.md, thumbnails and
 headline figures against the figure table. Every figure of the registry is drawn as a PNG of at least
 600 × 400 pixels, a PDF and a sidecar whose checksums match the run files it names; a second call
-keeps every run (they are current) and redraws the same series; a changed request or config hash
+keeps every run (they are current) and redraws the same series; --publish --only keeps every README row; a changed request or config hash
 makes a run stale; an unknown figure is one line on stderr and exit 2.
 
 usage: paper_figures_test.py --bin build/release/apibrm --src SOURCE"""
@@ -46,6 +46,15 @@ def main():
     committed = open(os.path.join(args.src, "paper_figures", "README.md")).read()
     check(committed == publish.readme_text(figures),
           "paper_figures/README.md is what the figure table writes (figures.py --publish after a full run)")
+    staged = tempfile.mkdtemp(prefix="paper_figures_publish_")  # --publish --only 5.3 into a copy: every row kept
+    os.makedirs(os.path.join(staged, "paper_figures"))
+    one = registry.select(figures, "5.3")
+    publish.publish(one, out, staged, figures)
+    check(open(os.path.join(staged, "paper_figures", "README.md")).read() == publish.readme_text(figures),
+          "--publish --only 5.3 rewrites the README with every figure's row, not only the selected one")
+    check(sorted(os.listdir(os.path.join(staged, "paper_figures", "thumbnails"))) == [one[0].stem + ".png"],
+          "--publish --only 5.3 makes the selected figure's thumbnail only")
+    shutil.rmtree(staged)
     for f in figures:
         if f.headline:
             check(os.path.exists(os.path.join(args.src, "docs", "figures", f.stem + ".png")), f"docs/figures/{f.stem}.png")

@@ -54,7 +54,9 @@ def readme_text(figures):
     return HEADER + "\n".join(rows) + "\n"
 
 
-def publish(figures, out_dir, source):
+def publish(figures, out_dir, source, every_figure):
+    """Thumbnails (and headline copies) of `figures`, the selected ones; the README lists every_figure,
+    so that --only publishes some thumbnails without dropping the other figures' rows."""
     import matplotlib.image
 
     here = os.path.join(source, "paper_figures")
@@ -70,6 +72,10 @@ def publish(figures, out_dir, source):
         if f.headline:
             shutil.copyfile(png, os.path.join(source, "docs", "figures", f.stem + ".png"))
             shutil.copyfile(os.path.join(out_dir, f.stem + ".json"), os.path.join(source, "docs", "figures", f.stem + ".json"))
-    with open(os.path.join(here, "README.md"), "w") as out:
-        out.write(readme_text(figures))
+    readme = os.path.join(here, "README.md")
+    with open(readme + ".tmp", "w") as out:
+        out.write(readme_text(every_figure))
+        out.flush()
+        os.fsync(out.fileno())
+    os.replace(readme + ".tmp", readme)
     return missing

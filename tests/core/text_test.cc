@@ -1,4 +1,4 @@
-// core/text.h: CSV numbers with 12 significant digits, NaN as an empty cell, comma lists.
+// core/text.h: CSV numbers with 12 significant digits, printed ones with 5, NaN as an empty cell, comma lists.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +14,14 @@ TEST(Text, Numbers) {
   EXPECT_EQ(fmt(-2.5e-12), "-2.5e-12");
   EXPECT_EQ(csv_number(std::nan("")), "");
   EXPECT_EQ(csv_number(3.0), "3");
+}
+
+TEST(Text, PrintedNumbersHaveFiveDigits) {
+  EXPECT_EQ(fmt_printed(0.748576003484), "0.74858");
+  EXPECT_EQ(fmt_printed(-0.0927347304373), "-0.092735");
+  EXPECT_EQ(fmt_printed(3.0), "3");
+  EXPECT_EQ(fmt_printed(std::nan("")), "nan");
+  EXPECT_EQ(fmt_printed(-INFINITY), "-inf");
 }
 
 TEST(Text, Split) {
