@@ -8,7 +8,8 @@ case's index, n and the replication). A finished cell is copied atomically to
 RESULTS/<estimator>/<case>_n<N>.csv with its seconds and the repository's commit in RESULTS/cells.csv; a cell already there is not
 run again, so the study continues from what was committed. The cheap cells run first (n ascending,
 the list's order within an n, the cases named by --last after all others). The cells of REDUCED
-run fewer replications, a cost stated where the table is shown.
+run fewer replications, a cost stated where the table is shown; the cells of SKIPPED are not run,
+for the reason given with each, which --status prints.
 
   --hours H      start no cell after H hours (a running one finishes); 0: no limit
   --status       print each cell (done with its seconds, or missing) and exit
@@ -41,6 +42,11 @@ STUDY = "study.json"
 # coverage of 0.95 a Wilson interval of about +-0.06. The replications kept are the first 50 of the
 # 200 (each replication's stream is its own).
 REDUCED = [("capacity", "circle (x; a) periodic", 10000, 50), ("capacity", "", 100000, 50)]
+# Cells not run, and why: (estimator, case, n, reason). Their coverage is known before they run.
+SKIPPED = [("capacity", "circle (x; a) periodic b = 2", 100000,
+            "the factor's 2000 pivots leave the j^-2 tail of the periodic b = 2 kernel out, and the interval is widened by the "
+            "truncation bound: at n = 10^4 its mean width is 0.080 against 0.00056 for b = 3 (2 replications, seed 4), so it "
+            "holds alpha by construction, at 10^5 more so; 50 replications would take about 2.5 hours")]
 
 
 def parse():
@@ -79,8 +85,16 @@ def cells_of(a):
     listed = cases(a)
     if not listed:
         fail(f"--case {a.case}: no case of {a.estimator} has that name")
-    cells = [(e, c, n) for n in sizes for e, c, lo, hi in listed if lo <= n <= hi]
+    skipped = {cell for cell, why in skipped_of(a, listed)}
+    cells = [(e, c, n) for n in sizes for e, c, lo, hi in listed if lo <= n <= hi and (e, c, n) not in skipped]
     return [x for x in cells if a.last not in x[1]] + [x for x in cells if a.last in x[1]]
+
+
+def skipped_of(a, listed):
+    """The cells of SKIPPED that this study (its estimators, cases and sizes) would have run, with why."""
+    sizes = {int(s) for s in a.n.split(",")}
+    names = {(e, c) for e, c, lo, hi in listed}
+    return [((e, c, n), why) for e, c, n, why in SKIPPED if (e, c) in names and n in sizes]
 
 
 def reps_of(a, cell):
@@ -101,7 +115,8 @@ def check_study(a):
     """The folder's study.json (seed, reps) written once; a folder of another seed or reps is refused."""
     os.makedirs(a.results, exist_ok=True)
     path = os.path.join(a.results, STUDY)
-    mine = {"seed": a.seed, "reps": a.reps, "reduced": [list(r) for r in REDUCED if r[3] < a.reps]}
+    mine = {"seed": a.seed, "reps": a.reps, "reduced": [list(r) for r in REDUCED if r[3] < a.reps],
+            "skipped": [[e, c, n] for e, c, n, why in SKIPPED]}
     if os.path.exists(path):
         with open(path) as f:
             theirs = json.load(f)
@@ -196,6 +211,8 @@ def main():
         for cell in cells:
             state = f"done in {seconds[cell]:.0f} s" if cell in seconds and os.path.exists(cell_path(a.results, cell)) else "missing"
             print(f"{cell[0]}\t{cell[1]}\t{cell[2]}\t{state}")
+        for (e, c, n), why in skipped_of(a, cases(a)):
+            print(f"{e}\t{c}\t{n}\tskipped: {why}")
         return 0
     check_study(a)
     a.commit = head_commit()

@@ -2,7 +2,8 @@
 """experiments/scripts/coverage_study.py, small: two cells (the residual case at n = 100 and 200,
 3 replications) run and are recorded; run again it makes nothing; a cell's rows are those of the
 same case in one `check coverage` run over both n; --merge writes them as one coverage.csv and
-names a missing cell; a folder of another --reps is refused with exit 2.
+names a missing cell; a folder of another --reps is refused with exit 2; a SKIPPED cell is not among
+the cells and is named with its reason.
 
 usage: coverage_study_test.py --bin build/release/apibrm --work DIR
 """
@@ -43,6 +44,13 @@ def main():
     os.remove(os.path.join(a.work, "results", "residual", "chain_walk_Q1_n200.csv"))
     r = study(a, "--merge", merged)
     assert "missing: residual 'chain walk Q1' n = 200" in r.stderr and "1 of 2 cells" in r.stdout, r.stderr + r.stdout
+    sys.path.insert(0, os.path.dirname(SCRIPT))
+    import coverage_study
+    skip = argparse.Namespace(bin=a.bin, estimator="capacity", case="", n="10000,100000", last="circle (x; a) periodic")
+    (cell, why), = coverage_study.skipped_of(skip, coverage_study.cases(skip))
+    assert cell == ("capacity", "circle (x; a) periodic b = 2", 100000) and "truncation bound" in why, (cell, why)
+    cells = coverage_study.cells_of(skip)
+    assert cell not in cells and ("capacity", "circle (x; a) periodic b = 2", 10000) in cells, cells
     r = study(a, reps=4, check=False)
     assert r.returncode == 2 and "'reps': 4" in r.stderr and "a study of {'seed': 5, 'reps': 3" in r.stderr, r.stderr
     print("coverage_study_test.py: ok")
