@@ -92,8 +92,10 @@ int check_coverage(const Args& args) {
   const std::uint64_t seed = static_cast<std::uint64_t>(args.integer("--seed"));
   const std::string only = args.text("--case");
   const theory::CoverageIntervals intervals = theory::parse_coverage_intervals(args.text("--intervals"));
-  std::ostringstream csv;
+  const bool each = args.on("--replications");
+  std::ostringstream csv, replications_csv;
   csv << theory::coverage_table().header();
+  if (each) replications_csv << theory::replications_table().header();
   std::cout << "apibrm check coverage: " << reps << " replications per case and n, seed " << seed
             << "; coverage of the nominal 95% interval [its Wilson 95% interval]\n"
             << "  estimator        case                         parameter           n  coverage               mean width mean bias\n";
@@ -111,8 +113,11 @@ int check_coverage(const Args& args) {
         experiments::ProgressBar bar(reps);
         const std::string label = estimator + " " + cases[k].name + ", n = " + std::to_string(n) + ": replication ";
         const auto report = [&](long done) { bar.update(done, label + std::to_string(done) + "/" + std::to_string(reps)); };
-        const std::vector<theory::CoverageRow> measured = theory::measure_coverage(cases[k], static_cast<int>(k), n, reps, seed, 0.95, report);
+        std::vector<theory::CoverageReplication> draws;
+        const std::vector<theory::CoverageRow> measured =
+            theory::measure_coverage(cases[k], static_cast<int>(k), n, reps, seed, 0.95, report, each ? &draws : nullptr);
         bar.finish();
+        for (const theory::CoverageReplication& d : draws) replications_csv << theory::replications_table().row(d);
         for (const theory::CoverageRow& r : measured) {
           csv << theory::coverage_table().row(r);
           std::cout << summary_row(r) << std::flush;
@@ -125,10 +130,13 @@ int check_coverage(const Args& args) {
   if (rows.empty()) throw ConfigError("--n " + args.text("--n") + ": no case of " + args.text("--estimator") + " is defined at these sizes");
   nlohmann::json manifest = check_manifest("coverage");
   manifest[result_docs().seed.name] = seed;
-  manifest["options"] = {{"estimators", estimators}, {"n", sizes}, {"reps", reps}, {"case", only}, {"intervals", args.text("--intervals")}};
+  manifest["options"] = {{"estimators", estimators}, {"n", sizes}, {"reps", reps}, {"case", only}, {"intervals", args.text("--intervals")},
+                         {"replications", each}};
+  std::vector<std::pair<std::string, std::string>> files{{"coverage.csv", csv.str()}};
+  if (each) files.emplace_back("replications.csv", replications_csv.str());
   manifest["results"] = rows;
   std::cout << "  UNDER / OVER: the Wilson interval lies wholly below 0.93 / above 0.97\n" << result_line(rows) << "  wrote "
-            << write_check_folder(args, "coverage-seed" + std::to_string(seed), {{"coverage.csv", csv.str()}}, manifest) << "\n";
+            << write_check_folder(args, "coverage-seed" + std::to_string(seed), files, manifest) << "\n";
   return 0;
 }
 
@@ -144,6 +152,7 @@ const RegisterCommand registered({
       "shipped: the checks' own intervals; percentile: the percentile bootstrap instead (mixing, concentrability, rate), to compare"},
      {"--seed", "N", "1", "the seed of the replications' streams"},
      {"--list", "", "", "print the cases, one per line (estimator, case, smallest and largest n, tab-separated), and exit"},
+     {"--replications", "", "", "also write replications.csv: every replication's estimate, interval and (capacity) standard error"},
      out_flag("runs/coverage-seed<N>"), overwrite_flag(), threads_flag()},
     "For every estimator, ground-truth case and n: R replications, each a fresh sample and its 95% interval; the "
     "fraction that holds the exact value, with its Wilson interval, the mean width and the mean bias of the point "
@@ -152,7 +161,8 @@ const RegisterCommand registered({
     "about 90 s per replication on one core (some 2.5 hours per case: pick cases with --estimator or --case, list them with "
     "--list); at n = 10^5 a real-valued mixing case takes 10-20 minutes and a capacity replication 161 s and 1.5 GB (Fourier "
     "b = 2). A study split into cells that a later run continues: experiments/scripts/coverage_study.py. Writes coverage.csv "
-    "and manifest.json.",
+    "and manifest.json (and replications.csv with --replications: experiments/scripts/replication_spread.py sets the "
+    "estimates' spread against the intervals' standard errors).",
     check_coverage,
 });
 

@@ -114,6 +114,7 @@ std::vector<TableDoc> output_table_docs() {
           theory::mixing_fit_table().doc(),
           theory::calibration_table().doc(),
           theory::coverage_table().doc(),
+          theory::replications_table().doc(),
           theory::rate_table().doc(),
           theory::rate_fit_table().doc(),
           theory::rate_local_table().doc(),

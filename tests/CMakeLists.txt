@@ -150,6 +150,9 @@ set_tests_properties(circle_rate_study_smoke PROPERTIES LABELS smoke)
 add_test(NAME coverage_study_smoke COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/coverage_study_test.py
          --bin $<TARGET_FILE:apibrm> --work ${CMAKE_CURRENT_BINARY_DIR}/coverage_study_smoke)
 set_tests_properties(coverage_study_smoke PROPERTIES LABELS smoke)
+add_test(NAME replication_spread_smoke COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/replication_spread_test.py
+         --bin $<TARGET_FILE:apibrm> --work ${CMAKE_CURRENT_BINARY_DIR}/replication_spread_smoke)
+set_tests_properties(replication_spread_smoke PROPERTIES LABELS smoke)
 
 # The solver study, small: the chain walk's 30 runs, the offline pendulum on 50 trials (every solver).
 set(ss_dir ${CMAKE_CURRENT_BINARY_DIR}/solver_study_smoke)

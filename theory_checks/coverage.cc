@@ -47,7 +47,7 @@ bool has_interval(const IntervalDraw& d) { return std::isfinite(d.low) && std::i
 }  // namespace
 
 std::vector<CoverageRow> measure_coverage(const CoverageCase& c, int case_index, long n, long reps, std::uint64_t seed, double nominal,
-                                          const std::function<void(long done)>& progress) {
+                                          const std::function<void(long done)>& progress, std::vector<CoverageReplication>* each) {
   require_option(reps >= 1, "reps", static_cast<double>(reps), ">= 1");
   if (n < c.min_n || n > c.max_n)
     throw InputError("--n " + std::to_string(n) + ": the case '" + c.name + "' of " + c.estimator + " is defined for n in [" +
@@ -90,6 +90,12 @@ std::vector<CoverageRow> measure_coverage(const CoverageCase& c, int case_index,
     row.mean_width = ok > 0 ? width / static_cast<double>(ok) : std::nan("");
     row.mean_bias = ok > 0 ? bias / static_cast<double>(ok) : std::nan("");
   }
+  if (each)
+    for (long r = 0; r < reps; ++r)
+      for (size_t p = 0; p < P; ++p) {
+        const IntervalDraw& x = draws[static_cast<size_t>(r)][p];
+        each->push_back({rows[p], r, x, has_interval(x) && x.low <= truth[p] && truth[p] <= x.high});
+      }
   return rows;
 }
 

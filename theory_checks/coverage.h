@@ -10,13 +10,16 @@
 //   requires: reps ≥ 1, n in [c.min_n, c.max_n], nominal in (0, 1); an estimator name of
 //             coverage_estimators().
 //   ensures:  one row per parameter; covered + failed ≤ reps; coverage = covered/reps with its
-//             Wilson interval ⊆ [0, 1]; the same rows whatever the thread count.
+//             Wilson interval ⊆ [0, 1]; the same rows whatever the thread count; `each` gets
+//             reps × parameters draws whose covered flags sum to each row's covered.
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/types.h"
@@ -24,9 +27,18 @@
 
 namespace apibrm::theory {
 
-// One replication's interval of one parameter (NaN bounds: no interval).
+// One replication's interval of one parameter (NaN bounds: no interval). An estimator whose interval
+// is estimate ± t·se, widened by a bound, also gives se, the widening and the interval's kind (as its
+// check prints it), so that replications.csv can set the replications' own spread against them.
 struct IntervalDraw {
+  IntervalDraw() = default;
+  IntervalDraw(double estimate_, double low_, double high_, double se = std::numeric_limits<double>::quiet_NaN(), double widened = 0.0,
+               std::string kind_ = "")
+      : estimate(estimate_), low(low_), high(high_), standard_error(se), widened_by(widened), kind(std::move(kind_)) {}
   double estimate = 0.0, low = 0.0, high = 0.0;
+  double standard_error = std::numeric_limits<double>::quiet_NaN();  // NaN: the interval has none
+  double widened_by = 0.0;                                            // added to each end beyond t·se
+  std::string kind;                                                   // e.g. jackknife, conservative; "" unstated
 };
 
 struct CoverageCase {
@@ -50,6 +62,14 @@ struct CoverageRow {
   double mean_width = 0.0, mean_bias = 0.0;  // over the replications with an interval
 };
 
+// One replication's draw of one parameter, with its row's identity (replications.csv).
+struct CoverageReplication {
+  CoverageRow row;  // the estimator, case, parameter, n and truth it counts toward
+  long replication = 0;
+  IntervalDraw draw;
+  bool covered = false;
+};
+
 // The estimators `check coverage` knows, in order.
 std::vector<std::string> coverage_estimators();
 // The intervals the cases use: the checks' own (`shipped`), or the percentile bootstrap in place of
@@ -64,9 +84,11 @@ std::vector<CoverageCase> coverage_cases(const std::string& estimator, CoverageI
 // `reps` replications of `c` at size n (InputError outside [c.min_n, c.max_n]); `case_index`
 // enters the streams so that two cases never share one.
 // progress, when set, is called after each replication with the number done so far (one call at
-// a time, from whichever thread finished it; for a progress bar).
+// a time, from whichever thread finished it; for a progress bar). each, when set, receives every
+// replication's draw of every parameter (replication-major; NaN bounds for a failed one).
 std::vector<CoverageRow> measure_coverage(const CoverageCase& c, int case_index, long n, long reps, std::uint64_t seed,
-                                          double nominal = 0.95, const std::function<void(long done)>& progress = {});
+                                          double nominal = 0.95, const std::function<void(long done)>& progress = {},
+                                          std::vector<CoverageReplication>* each = nullptr);
 
 
 }  // namespace apibrm::theory

@@ -65,7 +65,8 @@ CoverageCase dimension_case(const std::string& name, const std::string& meaning,
     const std::unique_ptr<KernelMatrix> K = draw(n, rng);
     const PivotedCholesky f = pivoted_cholesky(*K, 2000, effective_dimension_tolerance(n));
     const DimensionFit e = fit_effective_dimension(f, level);  // the interval only: no nested fits
-    return std::vector<IntervalDraw>{{e.alpha, e.alpha_low, e.alpha_high}};
+    return std::vector<IntervalDraw>{{e.alpha, e.alpha_low, e.alpha_high, e.standard_error, e.conservative ? e.alpha_truncation : 0.0,
+                                      e.conservative ? "conservative" : "jackknife"}};
   };
   return c;
 }
@@ -123,7 +124,7 @@ CoverageCase window_case(const std::string& name, const std::string& meaning, do
   c.replicate = [gram](long n, double level, Rng& rng) {
     const Matrix K = gram(n, rng);
     const CapacityEstimate e = estimate_capacity(K.rows(), [&K](const std::vector<Index>& idx) { return Matrix(K(idx, idx)); }, 50, rng(), level);
-    return std::vector<IntervalDraw>{{e.fit.alpha, e.alpha_low, e.alpha_high}};
+    return std::vector<IntervalDraw>{{e.fit.alpha, e.alpha_low, e.alpha_high, std::nan(""), 0.0, "spread"}};
   };
   return c;
 }

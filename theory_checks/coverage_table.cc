@@ -33,4 +33,26 @@ const Table<CoverageRow>& coverage_table() {
   return t;
 }
 
+const Table<CoverageReplication>& replications_table() {
+  using R = CoverageReplication;
+  const CoverageColumns& c = coverage_columns();
+  const auto row = [](const R& r) -> const CoverageRow& { return r.row; };
+  static const Table<R> t{
+      "replications.csv",
+      "apibrm check coverage --replications: one row per estimator, case, parameter, n and replication.",
+      {via<R>(c.estimator, row), via<R>(c.case_name, row), via<R>(c.parameter, row), via<R>(c.n, row),
+       {"replication", "", "the replication r (its stream is that of seed, case, n and r)", [](const R& r) { return Cell{r.replication}; }},
+       via<R>(c.truth, row),
+       {"estimate", "", "the replication's point estimate", [](const R& r) { return Cell{r.draw.estimate}; }},
+       bound<R>(check_docs().ci_low, [](const R& r) { return r.draw.low; }), bound<R>(check_docs().ci_high, [](const R& r) { return r.draw.high; }),
+       {"covered", "", "1 when the interval holds the truth, else 0", [](const R& r) { return Cell{static_cast<long>(r.covered)}; }},
+       {"standard_error", "", "the interval's own standard error, when it is estimate ± t·se (empty: it has none)",
+        [](const R& r) { return Cell{r.draw.standard_error}; }},
+       {"widened_by", "", "what was added to each end beyond t·se (capacity: alpha_truncation when conservative)",
+        [](const R& r) { return Cell{r.draw.widened_by}; }},
+       {"interval_type", "", "the interval's kind as its check labels it (capacity: jackknife, conservative or spread; empty where unstated)",
+        [](const R& r) { return Cell{r.draw.kind}; }}}};
+  return t;
+}
+
 }  // namespace apibrm::theory

@@ -1,5 +1,5 @@
-// `apibrm check coverage`'s coverage.csv, described once (core/table.h); the manifest's results are
-// its rows.
+// `apibrm check coverage`'s coverage.csv and replications.csv, described once (core/table.h); the
+// manifest's results are coverage.csv's rows.
 // requires: a row's references valid while the row is written (rows are views of the result).
 // ensures:  each function returns the same static table on every call (built on first use; per
 //           domain for the tables with state columns); every getter total on such a row, NaN or
@@ -17,5 +17,7 @@ struct CoverageColumns {
 };
 const CoverageColumns& coverage_columns();
 const Table<CoverageRow>& coverage_table();
+// replications.csv (`check coverage --replications`): one row per replication and parameter.
+const Table<CoverageReplication>& replications_table();
 
 }  // namespace apibrm::theory

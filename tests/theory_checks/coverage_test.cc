@@ -78,6 +78,48 @@ TEST(Coverage, ReplicationsDoNotDependOnThreads) {
   EXPECT_THROW(measure_coverage(c, 0, 10, 12, 5), InputError);  // below the case's smallest n
 }
 
+// replications.csv's draws are the rows' replications: reps × parameters of them, in replication
+// order, whose covered flags sum to each row's covered, the rows unchanged by asking for them.
+TEST(Coverage, EachReplicationIsTheRowsDraws) {
+  const CoverageCase c = coverage_cases("residual")[0];
+  std::vector<CoverageReplication> each;
+  const std::vector<CoverageRow> with = measure_coverage(c, 0, 400, 12, 5, 0.95, {}, &each);
+  const std::vector<CoverageRow> without = measure_coverage(c, 0, 400, 12, 5);
+  ASSERT_EQ(each.size(), 12 * with.size());
+  for (size_t p = 0; p < with.size(); ++p) {
+    long covered = 0;
+    double bias = 0;
+    for (size_t r = 0; r < 12; ++r) {
+      const CoverageReplication& d = each[r * with.size() + p];
+      EXPECT_EQ(d.replication, static_cast<long>(r));
+      EXPECT_EQ(d.row.parameter, with[p].parameter);
+      covered += d.covered;
+      bias += d.draw.estimate - with[p].truth;
+    }
+    EXPECT_EQ(covered, with[p].covered);
+    EXPECT_NEAR(bias / 12, with[p].mean_bias, 1e-12);
+    EXPECT_EQ(with[p].covered, without[p].covered);
+    EXPECT_EQ(with[p].mean_width, without[p].mean_width);
+  }
+}
+
+// A capacity replication names its interval's kind and standard error: the interval is
+// estimate ± t₁₉·se, widened by widened_by exactly when conservative.
+TEST(Coverage, CapacityDrawsGiveTheirStandardError) {
+  const std::vector<CoverageCase> cases = coverage_cases("capacity");
+  std::vector<CoverageReplication> each;
+  measure_coverage(cases[1], 1, 2048, 3, 5, 0.95, {}, &each);  // Fourier b = 3
+  ASSERT_EQ(each.size(), 3u);
+  for (const CoverageReplication& d : each) {
+    ASSERT_TRUE(d.draw.kind == "jackknife" || d.draw.kind == "conservative") << d.draw.kind;
+    EXPECT_GT(d.draw.standard_error, 0.0);
+    EXPECT_EQ(d.draw.widened_by > 0.0, d.draw.kind == "conservative");
+    const double half = (d.draw.high - d.draw.low) / 2;
+    EXPECT_NEAR(half - d.draw.widened_by, 2.093024054408 * d.draw.standard_error, 1e-9);  // t_19 at 0.975
+    EXPECT_NEAR((d.draw.high + d.draw.low) / 2, d.draw.estimate, 1e-12);
+  }
+}
+
 TEST(Coverage, TheNumbersDeviationsQuotes) {
   // T13: the least-squares window fit on the exact Fourier spectrum (1, then j^{-b} twice, J = 300)
   // over the rule's window at n = 1000 (i = 2..250) is already below 1/b.
