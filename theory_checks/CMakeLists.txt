@@ -8,6 +8,7 @@ add_library(apibrm_theory
   mixing_calibration.cc
   mixing_tables.cc
   statistics.cc
+  sequential_confirmation.cc
   check_columns.cc
   coverage.cc
   coverage_table.cc
