@@ -47,7 +47,7 @@ endforeach()
 # theory_checks/
 foreach(t mixing_test mixing_symbols_test mixing_calibration_test bellman_residual_test concentrability_test concentrability_histogram_test
           capacity_test effective_dimension_test capacity_grams_test bounds_test grid_value_iteration_test interpolant_test slopes_test
-          finite_run_test rate_sweep_test lqr_test reference_controllers_test coverage_test statistics_test sequential_confirmation_test
+          finite_run_test rate_sweep_test lqr_test reference_controllers_test coverage_test statistics_test sequential_confirmation_test seed_statistics_test
           circle_truth_test circle_solvers_test rate_analysis_test circle_floor_test circle_bound_test)
   apibrm_test(${t} theory_checks/${t}.cc unit apibrm::theory)
 endforeach()

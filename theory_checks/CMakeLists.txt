@@ -9,6 +9,7 @@ add_library(apibrm_theory
   mixing_tables.cc
   statistics.cc
   sequential_confirmation.cc
+  seed_statistics.cc
   check_columns.cc
   coverage.cc
   coverage_table.cc
