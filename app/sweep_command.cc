@@ -1,6 +1,7 @@
 // `apibrm sweep [CONFIG.toml] --grid KEY=V1,V2,... --seeds LIST`: a parameter search of normal runs
 // on a local pool of processes or MPI ranks, resumable, with held-out confirmation
 // (experiments/sweep.h).
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -10,10 +11,12 @@
 #include "app/config_flags.h"
 #include "core/error.h"
 #include "core/limits.h"
+#include "core/text.h"
 #include "core/interrupt.h"
 #include "experiments/comparison.h"
 #include "experiments/run_folder.h"
 #include "experiments/sweep.h"
+#include "theory_checks/sequential_confirmation.h"
 
 namespace apibrm::app {
 
@@ -23,6 +26,33 @@ namespace fs = std::filesystem;
 using namespace experiments;
 
 int cores() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
+
+// --confirm-looks N,N,... with --threshold, --correction, --metric-range and --alpha.
+void sequential_of(const Args& args, SweepSettings& s) {
+  const bool any = args.given("--threshold") || args.given("--metric-range") || args.given("--correction") || args.given("--alpha");
+  if (!args.given("--confirm-looks")) {
+    if (any) throw ConfigError("--threshold, --correction, --metric-range and --alpha go with --confirm-looks");
+    return;
+  }
+  for (const std::string& item : split(args.text("--confirm-looks"), ',')) {
+    const double n = parse_number("--confirm-looks", item);
+    if (n != std::floor(n) || n < 2 || n > 1e6) throw ConfigError("--confirm-looks " + args.text("--confirm-looks") + ": seed counts from 2, e.g. 10,20,40");
+    s.plan.looks.push_back(static_cast<int>(n));
+  }
+  if (!args.given("--threshold")) throw ConfigError("--confirm-looks needs --threshold (the claim's value the interval must exclude)");
+  s.threshold = args.number("--threshold");
+  s.plan.correction = theory::parse_look_correction(args.text("--correction"));
+  s.plan.alpha = args.number("--alpha");
+  require_option(s.plan.alpha > 0 && s.plan.alpha < 1, "alpha", s.plan.alpha, "in (0, 1)");
+  const std::vector<std::string> range = split(args.text("--metric-range"), ':');
+  if (range.size() != 2) throw ConfigError("--metric-range " + args.text("--metric-range") + ": LOW:HIGH, e.g. 0:1");
+  s.plan.lower = parse_number("--metric-range", range[0]);
+  s.plan.upper = parse_number("--metric-range", range[1]);
+  if (!(s.plan.lower < s.plan.upper)) throw ConfigError("--metric-range " + args.text("--metric-range") + ": LOW must be below HIGH");
+  if (s.selections.empty()) throw ConfigError("--confirm-looks needs --select (the cells it confirms)");
+  theory::SequentialPlan check = s.plan;
+  theory::confirm_sequentially(check, {}, s.threshold);  // the plan's own checks (increasing looks, at least 2 seeds first)
+}
 
 SweepSettings settings_of(const Args& args, int slots) {
   SweepSettings s;
@@ -49,6 +79,7 @@ SweepSettings settings_of(const Args& args, int slots) {
   s.skip_failed_cells = args.on("--skip-failed-cells");
   s.status_only = args.on("--status");
   s.binary = self_binary();
+  sequential_of(args, s);
   return s;
 }
 
@@ -105,6 +136,13 @@ const RegisterCommand registered({
      {"--seeds", "LIST", "1-3", "the screening seeds (ranges and lists like 1-3 or 1,4,7-9); every cell runs every seed"},
      {"--select", "SPEC", "", "METRIC[:max|:min][/TIE...][,METRIC<BOUND ...]: the cell with the best screening mean of a result (default :max; equal means go to TIE, then to the first cell) among those whose constraint means hold, e.g. 'survived_fraction,support_fraction_last<0.05'", true},
      {"--confirm-seeds", "LIST", "", "the seeds that judge each selected cell (none of the screening seeds)"},
+     {"--confirm-looks", "N,N,...", "", "confirm in batches: the first N of --confirm-seeds, then up to the next N, ...; a cell gets its next "
+                                        "batch only while its metric's corrected interval contains --threshold (e.g. 10,20,40)"},
+     {"--threshold", "X", "", "with --confirm-looks: the claim's value; a look decides when its interval lies above or below it"},
+     {"--correction", "bonferroni|betting", "bonferroni", "the correction for looking more than once: Student t at alpha/looks per look, or the "
+                                                          "betting confidence sequence of a metric bounded by --metric-range (valid for bimodal seeds)"},
+     {"--metric-range", "LOW:HIGH", "0:1", "the metric's bounds (betting), e.g. 0:1 for survived_fraction"},
+     {"--alpha", "A", "0.05", "the error rate over all looks together"},
      {"--screen-set", "KEY=VALUE", "", "a --set for the screening runs only (e.g. evaluation.every=0: the final policy scored only)", true},
      config_set_flag(),
      {"--jobs", "N", "0", "runs at a time on this machine (0: every core); under mpirun every rank but 0 makes one run at a time"},
@@ -118,7 +156,8 @@ const RegisterCommand registered({
     "DIR/confirm/ for the confirmation), its log beside it. Every run's config is checked before any run starts. sweep.csv "
     "(a row per run: the grid's keys, seed, status, error, every result of its manifest, wall time) and summary.csv (per cell: "
     "mean and 95 % interval of each result) are rewritten atomically after every run; selection.csv gives each --select's cell "
-    "with its screening mean and its confirmation interval. Running the same command on the same DIR makes only the missing "
+    "with its screening mean and its confirmation interval (with --confirm-looks also the look that decided the metric against "
+    "--threshold, or, undecided at the cap, the effect the cap could detect and the seeds a decision would need). Running the same command on the same DIR makes only the missing "
     "runs: a row of DIR/sweep.csv with the planned config_hash counts as made (a failed or timed-out one too, unless "
     "--retry-failed), so a recorded table resumes on another machine with the same records. Under "
     "`mpirun -np N apibrm sweep ...` rank 0 schedules and the other N - 1 ranks run. Exit code 0 when every planned run finished, 3 when some failed, timed out or "

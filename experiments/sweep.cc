@@ -215,6 +215,8 @@ void write_request(const SweepSettings& s, const Executor& ex) {
   const nlohmann::json j = {{"apibrm_version", APIBRM_VERSION}, {"command", s.command_line}, {"config", s.request.config_path},
                             {"set", s.request.base_sets}, {"screen_set", s.request.screen_sets}, {"grid", axes},
                             {"seeds", s.request.seeds}, {"confirm_seeds", s.request.confirm_seeds}, {"select", sel},
+                            {"confirm_looks", s.plan.looks}, {"threshold", s.threshold}, {"correction", theory::to_string(s.plan.correction)},
+                            {"metric_range", {s.plan.lower, s.plan.upper}}, {"error_rate", s.plan.alpha},
                             {"timeout_s", s.timeout_s}, {"skip_failed_cells", s.skip_failed_cells}, {"threads_per_run", s.threads_per_run}, {"executor", ex.describe()}};
   write_file_atomic(s.out / "sweep.json", j.dump(2) + "\n");
 }
@@ -238,11 +240,47 @@ std::optional<size_t> next_launch(std::vector<size_t>& left, const std::vector<s
   return std::nullopt;
 }
 
+namespace {
+
+// The confirmation runs of the chosen cells: every seed at once, or (--confirm-looks) the seeds of
+// one look at a time for the cells with a selection still pending after the look before.
+void confirm_chosen(Running& st, const SweepSettings& s, Executor& executor, const std::vector<size_t>& cells, std::vector<Chosen>& chosen) {
+  const std::vector<long>& seeds = s.request.confirm_seeds;
+  const std::vector<int>& looks = s.plan.looks;
+  if (looks.empty()) {
+    std::vector<RunSpec> confirm;
+    for (const size_t c : cells)
+      for (const long seed : seeds) confirm.push_back(make_run(s.request, Phase::confirm, c, seed));
+    st.execute(st.add(confirm), executor, "confirmation");
+    return;
+  }
+  std::set<size_t> open(cells.begin(), cells.end());
+  size_t from = 0;
+  for (size_t k = 0; k < looks.size() && !open.empty(); ++k) {
+    std::vector<RunSpec> batch;
+    for (const size_t c : open)
+      for (size_t i = from; i < static_cast<size_t>(looks[k]); ++i) batch.push_back(make_run(s.request, Phase::confirm, c, seeds[i]));
+    st.execute(st.add(batch), executor, "confirmation, look " + std::to_string(k + 1) + "/" + std::to_string(looks.size()));
+    from = static_cast<size_t>(looks[k]);
+    open.clear();
+    for (Chosen& c : chosen) {
+      if (!c.cell) continue;
+      judge_sequentially(st.tables, s.plan, s.threshold, c);
+      if (c.verdict && c.verdict->pending) open.insert(*c.cell);
+    }
+  }
+}
+
+}  // namespace
+
 SweepResult run_sweep(const SweepSettings& s, Executor& executor) {
   for (const long seed : s.request.confirm_seeds)
     if (std::find(s.request.seeds.begin(), s.request.seeds.end(), seed) != s.request.seeds.end())
       throw ConfigError("--confirm-seeds: seed " + std::to_string(seed) + " is also a screening seed (a selection is confirmed on other seeds)");
   if (!s.selections.empty() && s.request.confirm_seeds.empty()) throw ConfigError("--select needs --confirm-seeds (the seeds that judge the chosen cell)");
+  if (!s.plan.looks.empty() && s.request.confirm_seeds.size() < static_cast<size_t>(s.plan.looks.back()))
+    throw ConfigError("--confirm-looks: the last look needs " + std::to_string(s.plan.looks.back()) + " seeds, --confirm-seeds gives " +
+                      std::to_string(s.request.confirm_seeds.size()));
   const std::vector<RunSpec> screening = screening_runs(s.request);  // validates every run's config first
   std::optional<FolderLock> lock;
   if (!s.status_only) {
@@ -260,11 +298,8 @@ SweepResult run_sweep(const SweepSettings& s, Executor& executor) {
     if (out.chosen.back().cell && std::find(cells.begin(), cells.end(), *out.chosen.back().cell) == cells.end())
       cells.push_back(*out.chosen.back().cell);
   }
-  std::vector<RunSpec> confirm;
-  for (const size_t c : cells)
-    for (const long seed : s.request.confirm_seeds) confirm.push_back(make_run(s.request, Phase::confirm, c, seed));
-  st.execute(st.add(confirm), executor, "confirmation");
   for (size_t i = 0; i < out.chosen.size(); ++i) out.chosen[i].selection = &s.selections[i];
+  confirm_chosen(st, s, executor, cells, out.chosen);
   if (!s.selections.empty() && !s.status_only) write_file_atomic(s.out / "selection.csv", selection_csv(st.tables, out.chosen));
   out.tables = std::move(st.tables);
   out.made = st.made;

@@ -8,7 +8,10 @@
 //      more screening runs of a cell that has a failed one, which could not be selected); sweep.csv and summary.csv
 //      are rewritten atomically after every run, so a killed sweep keeps what finished;
 //   3. each --select picks its cell on the screening runs (sweep_table.h); the chosen cells run on
-//      the confirmation seeds; selection.csv holds both, and the confirmation is the result.
+//      the confirmation seeds, all at once or, with --confirm-looks, batch by batch until each
+//      selection's metric is decided against --threshold or the cap is reached (the seeds are
+//      taken in the order given, so a resumed or repeated sweep makes the same batches);
+//      selection.csv holds both, and the confirmation is the result.
 #pragma once
 
 #include <filesystem>
@@ -35,6 +38,11 @@ struct SweepSettings {
   bool retry_failed = false;
   bool skip_failed_cells = false;  // --skip-failed-cells: a screening cell with a failed or timed-out run makes no more runs
   bool status_only = false;   // --status: read the records, report, run and write nothing
+  // --confirm-looks: the confirmation seeds in batches, each chosen cell's next batch made only
+  // while its metric's sequential interval (theory_checks/sequential_confirmation.h) contains
+  // `threshold`; plan.looks empty: every confirmation seed at once.
+  theory::SequentialPlan plan{{}, 0.05, theory::LookCorrection::bonferroni, 0.0, 1.0};
+  double threshold = 0.0;
   std::string binary;         // the apibrm that makes each run
   std::string command_line;   // as typed, for sweep.json
 };

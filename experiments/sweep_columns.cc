@@ -96,6 +96,27 @@ Table<SummaryRow> summary_table(const std::vector<std::string>& axis_keys, const
                              stats})};
 }
 
+namespace {
+
+// A metric row of a selection judged sequentially (or refused for it).
+bool sequential(const SelectionRow& r) { return !r.constraint && r.chosen.cell && (r.chosen.verdict || !r.chosen.not_judged.empty()); }
+
+const theory::Look* last_look(const SelectionRow& r) {
+  return sequential(r) && r.chosen.verdict && !r.chosen.verdict->looks.empty() ? &r.chosen.verdict->looks.back() : nullptr;
+}
+
+bool capped(const SelectionRow& r) {
+  return sequential(r) && r.chosen.verdict && r.chosen.verdict->decided_at == 0 && !r.chosen.verdict->pending;
+}
+
+}  // namespace
+
+std::string decision_text(const Chosen& c) {
+  if (!c.not_judged.empty()) return "not judged";
+  if (!c.verdict) return "";
+  return c.verdict->pending ? "pending" : theory::to_string(c.verdict->decision);
+}
+
 const Table<SelectionRow>& selection_table() {
   using R = SelectionRow;
   const auto chosen = [](const R& r) { return r.chosen.cell.has_value(); };
@@ -124,7 +145,22 @@ const Table<SelectionRow>& selection_table() {
        {"confirm_holds", "", "a constraint: 1 when the confirmation mean meets it, else 0",
         [chosen](const R& r) {
           return chosen(r) && r.constraint && r.confirm.seeds > 0 ? Value{r.constraint->holds(r.confirm.mean) ? 1L : 0L} : Value{};
-        }}}};
+        }},
+       {"decision", "", "--confirm-looks, the metric's row: above or below --threshold, undecided at the cap, pending (more seeds to run) "
+                        "or not judged (sequential_note)",
+        [](const R& r) { return sequential(r) ? Value{decision_text(r.chosen)} : Value{}; }},
+       {"decided_at", "", "the look that decided it (1-based; empty when undecided)",
+        [](const R& r) { return sequential(r) && r.chosen.verdict && r.chosen.verdict->decided_at > 0 ? Value{static_cast<long>(r.chosen.verdict->decided_at)} : Value{}; }},
+       {"look_n", "", "the seeds of the last look made", [](const R& r) { return last_look(r) ? Value{static_cast<long>(last_look(r)->seeds)} : Value{}; }},
+       {"look_low", "", "that look's interval of the mean, corrected for the looks (--correction): lower end",
+        [](const R& r) { return last_look(r) ? Value{last_look(r)->low} : Value{}; }},
+       {"look_high", "", "its upper end", [](const R& r) { return last_look(r) ? Value{last_look(r)->high} : Value{}; }},
+       {"cap_half_width", "", "undecided at the cap: the half-width of its interval, the least effect the cap could detect",
+        [](const R& r) { return capped(r) ? Value{r.chosen.verdict->cap_half_width} : Value{}; }},
+       {"seeds_needed", "", "undecided at the cap: the seeds a Bonferroni-t decision would need at the observed mean and sd",
+        [](const R& r) { return capped(r) ? Value{r.chosen.verdict->seeds_needed} : Value{}; }},
+       {"sequential_note", "", "why the metric was not judged sequentially (a confirmation run that did not finish)",
+        [](const R& r) { return sequential(r) && !r.chosen.not_judged.empty() ? Value{r.chosen.not_judged} : Value{}; }}}};
   return t;
 }
 

@@ -47,5 +47,8 @@ struct SelectionRow {
   theory::Estimate confirm;                // its confirmation estimate
 };
 const Table<SelectionRow>& selection_table();
+// A chosen cell's sequential decision as selection.csv and the report print it: above, below,
+// undecided, pending, not judged, or "" without --confirm-looks.
+std::string decision_text(const Chosen& c);
 
 }  // namespace apibrm::experiments

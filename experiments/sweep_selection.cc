@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/error.h"
 #include "core/text.h"
 #include "experiments/sweep_columns.h"
 #include "experiments/sweep_table.h"
@@ -78,6 +79,24 @@ Chosen choose(const SweepTables& t, const Selection& s) {
   return c;
 }
 
+void judge_sequentially(const SweepTables& t, const theory::SequentialPlan& plan, double threshold, Chosen& c) {
+  c.verdict.reset();
+  c.not_judged.clear();
+  c.threshold = threshold;
+  c.looks = static_cast<int>(plan.looks.size());
+  c.correction = plan.correction;
+  for (size_t i = 0; i < t.runs.size(); ++i)
+    if (t.runs[i].phase == Phase::confirm && t.runs[i].cell == *c.cell && did_not_finish(t.records[i].status)) {
+      c.not_judged = "the confirmation run of seed " + std::to_string(t.runs[i].seed) + " did not finish: not judged sequentially";
+      return;
+    }
+  try {
+    c.verdict = theory::confirm_sequentially(plan, cell_values(t, Phase::confirm, *c.cell, c.selection->metric), threshold);
+  } catch (const InputError&) {
+    c.not_judged = "a confirmation value of " + c.selection->metric + " lies outside --metric-range: not judged sequentially";
+  }
+}
+
 std::string selection_csv(const SweepTables& t, const std::vector<Chosen>& chosen) {
   std::string out = selection_table().header();
   for (const Chosen& c : chosen) {
@@ -111,6 +130,26 @@ void best_cells(std::ostringstream& out, const SweepTables& t, const Selection& 
   }
 }
 
+namespace {
+
+// "against 0.686 (bonferroni over 3 looks): above at look 1, 10 seeds, 0.74 [0.71, 0.77]".
+std::string sequential_text(const Chosen& c) {
+  std::ostringstream out;
+  out << "against " << fmt_printed(c.threshold) << " (" << theory::to_string(c.correction) << " over " << c.looks << " looks): ";
+  if (!c.not_judged.empty()) return out.str() + c.not_judged;
+  const theory::SequentialVerdict& v = *c.verdict;
+  if (v.looks.empty()) return out.str() + "pending, no look made yet";
+  const theory::Look& l = v.looks.back();
+  const std::string at = "look " + std::to_string(l.look) + ", " + std::to_string(l.seeds) + " seeds, " + fmt_printed(l.mean) + " [" +
+                         fmt_printed(l.low) + ", " + fmt_printed(l.high) + "]";
+  if (v.decided_at > 0) return out.str() + theory::to_string(v.decision) + " at " + at;
+  if (v.pending) return out.str() + "pending after " + at;
+  return out.str() + "undecided at the cap, " + at + ": it could detect an effect of " + fmt_printed(v.cap_half_width) +
+         "; a Bonferroni-t look would need about " + fmt_printed(v.seeds_needed) + " seeds at this mean and spread";
+}
+
+}  // namespace
+
 std::string sweep_report(const SweepTables& t, const std::vector<Chosen>& chosen) {
   std::ostringstream out;
   for (const Phase phase : {Phase::screen, Phase::confirm}) {
@@ -142,6 +181,7 @@ std::string sweep_report(const SweepTables& t, const std::vector<Chosen>& chosen
     out << ": " << c.eligible << " of " << t.request->cells.size() << " cells eligible; best " << cell_label(cell) << "\n    " << s.metric
         << ": screening " << fmt(mean_of(cell_values(t, Phase::screen, *c.cell, s.metric))) << ", confirmation "
         << interval_text(theory::estimate_of(cell_values(t, Phase::confirm, *c.cell, s.metric))) << "\n";
+    if (c.verdict || !c.not_judged.empty()) out << "    " << sequential_text(c) << "\n";
     for (const Constraint& k : s.constraints)
       out << "    " << k.metric << ": screening " << fmt(mean_of(cell_values(t, Phase::screen, *c.cell, k.metric))) << ", confirmation "
           << interval_text(theory::estimate_of(cell_values(t, Phase::confirm, *c.cell, k.metric))) << "\n";

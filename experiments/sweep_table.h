@@ -10,7 +10,9 @@
 //   summary.csv  one row per (phase, cell): runs, ok, failed, and for each numeric result its
 //                mean with a 95 % Student-t interval over the finished runs.
 //   selection.csv  per selection, the chosen cell, its screening mean, and its confirmation mean
-//                and interval, for the metric and each constraint.
+//                and interval, for the metric and each constraint; with --confirm-looks, the
+//                metric's sequential verdict against --threshold (the look that decided it, or
+//                the cap's half-width and the seeds a decision would need).
 #pragma once
 
 #include <filesystem>
@@ -23,6 +25,7 @@
 
 #include "experiments/run_status.h"
 #include "experiments/sweep_plan.h"
+#include "theory_checks/sequential_confirmation.h"
 
 namespace apibrm::experiments {
 
@@ -64,11 +67,22 @@ struct Chosen {
   std::optional<size_t> cell;   // none when no cell is eligible
   size_t eligible = 0;
   std::string why;              // why none is eligible
+  // --confirm-looks: the sequential verdict on the selection's metric against --threshold (looks
+  // made so far), or why the cell was not judged (a confirmation run that did not finish).
+  std::optional<theory::SequentialVerdict> verdict;
+  std::string not_judged;
+  double threshold = 0.0;  // the plan it was judged under
+  int looks = 0;
+  theory::LookCorrection correction = theory::LookCorrection::bonferroni;
 };
 
 // The best eligible cell on the screening runs (ties: the first in grid order).
 Chosen choose(const SweepTables& t, const Selection& s);
 std::string selection_csv(const SweepTables& t, const std::vector<Chosen>& chosen);
+// c.verdict: the sequential looks over the chosen cell's finished confirmation values of the
+// selection's metric (in seed order); or c.not_judged when a confirmation run of the cell failed
+// or timed out (the later seeds would stand in for it, and the looks' seeds are fixed).
+void judge_sequentially(const SweepTables& t, const theory::SequentialPlan& plan, double threshold, Chosen& c);
 // Human-readable: the best screening cells and each selection's confirmation.
 std::string sweep_report(const SweepTables& t, const std::vector<Chosen>& chosen);
 

@@ -104,7 +104,12 @@ Look look_at(const SequentialPlan& plan, const std::vector<double>& values, int 
 
 SequentialVerdict confirm_sequentially(const SequentialPlan& plan, const std::vector<double>& values, double threshold) {
   SequentialVerdict v;
+  check_plan(plan);
   for (int k = 1; k <= static_cast<int>(plan.looks.size()); ++k) {
+    if (static_cast<int>(values.size()) < plan.looks[static_cast<size_t>(k - 1)]) {
+      v.pending = true;
+      return v;
+    }
     v.looks.push_back(look_at(plan, values, k, threshold));
     if (v.looks.back().decision != Side::undecided) {
       v.decision = v.looks.back().decision;

@@ -17,7 +17,7 @@
 //   requires: looks strictly increasing, looks[0] ≥ 2; alpha in (0, 1); for betting lower < upper
 //             and every value in [lower, upper].
 //   ensures:  at most one decided look, the first; low ≤ mean ≤ high at every look; the looks made
-//             are those up to the decision or the cap, and no further value is read.
+//             are those up to the decision, the cap or the values' end, and no further value is read.
 #pragma once
 
 #include <string>
@@ -48,7 +48,8 @@ struct Look {
 struct SequentialVerdict {
   std::vector<Look> looks;  // the looks made, the last the deciding one or the cap
   Side decision = Side::undecided;
-  int decided_at = 0;       // the deciding look, 0 when undecided at the cap
+  int decided_at = 0;       // the deciding look, 0 when undecided
+  bool pending = false;     // undecided, and the next look needs more values than were given
   double cap_half_width = 0.0;  // undecided: the interval's half-width at the cap (the effect it could detect)
   double seeds_needed = 0.0;    // undecided: the seeds a Bonferroni-t decision would need at the observed mean and sd
 };
@@ -56,8 +57,9 @@ struct SequentialVerdict {
 // The interval of the mean of values[0, n) at look k (1-based) of the plan.
 Look look_at(const SequentialPlan& plan, const std::vector<double>& values, int k, double threshold);
 
-// The looks in turn over `values` (at least plan.looks.back() of them, in seed order) until one
-// decides; the values past the deciding look are not read.
+// The looks in turn over `values` (in seed order) until one decides, the cap is reached, or the next
+// look needs more values than there are (pending: a sweep runs the next batch and asks again); the
+// values past the deciding look are not read.
 SequentialVerdict confirm_sequentially(const SequentialPlan& plan, const std::vector<double>& values, double threshold);
 
 // The hedged-capital confidence sequence of x in [0, 1] after each of its values (running

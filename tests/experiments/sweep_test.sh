@@ -3,7 +3,8 @@
 # --jobs 1 and --jobs 2 (and under mpirun -np 3 with "mpi"), run folders byte for byte what
 # `apibrm run` writes, a killed sweep re-run makes only the missing runs, a recorded sweep.csv
 # resumes without the run folders, failed and timed-out runs are recorded and do not stop the
-# others, selection with held-out confirmation, and bad input (exit 2, nothing written).
+# others, selection with held-out confirmation (all at once, or in --confirm-looks batches until the
+# threshold is decided), and bad input (exit 2, nothing written).
 # Usage: sweep_test.sh APIBRM SOURCE_DIR WORKDIR [mpi]
 set -u
 bin=$1 src=$2 work=$3 mode=${4:-local}
@@ -121,10 +122,21 @@ check "a run past --timeout is killed and recorded" 'grep -q "^screen,1,timeout,
 # Selection on the screening seeds, confirmation on others.
 "$bin" sweep "$cfg" "${grid[@]}" --select 'loss:min' --select 'max_abs_q_error:min,n_support_last<=16' --select 'loss:min,support_fraction_last<0.5' --confirm-seeds 3-4 --out a > s.txt 2>&1; rc=$?
 check "selection exits 0 and reuses the screening runs" '[ $rc -eq 0 ] && grep -q "made [24] runs now" s.txt'
-check "selection.csv: metric and constraint rows with the confirmation" '[ $(( $(wc -l < a/selection.csv) - 1 )) -eq 5 ] && grep -q "^\"max_abs_q_error:min,n_support_last<=16\",constraint,n_support_last<=16,svr.C=[0-9]*,3,2,16,2,16,16,16,1$" a/selection.csv'
+check "selection.csv: metric and constraint rows with the confirmation" '[ $(( $(wc -l < a/selection.csv) - 1 )) -eq 5 ] && grep -q "^\"max_abs_q_error:min,n_support_last<=16\",constraint,n_support_last<=16,svr.C=[0-9]*,3,2,16,2,16,16,16,1,,,,,,,,$" a/selection.csv'
 check "a constraint no cell meets is said so" 'grep -q "support_fraction_last<0.5: no cell has every screening run finished" s.txt'
 check "confirmation runs on seeds 3-4 only" '[ -n "$(ls -d a/confirm/*/seed-3 a/confirm/*/seed-4)" ] && [ -z "$(ls -d a/confirm/*/seed-1 2>/dev/null)" ]'
 check "the report gives the confirmation" 'grep -q "confirmation .*(2 seeds)" s.txt'
+
+# Sequential confirmation: batches of 5, 10, 20 seeds while the interval holds the threshold.
+seq=(--grid 'svr.C=1,10' --seeds 1-2 --select 'loss:min' --confirm-seeds 3-30 --confirm-looks 5,10,20)
+"$bin" sweep "$cfg" "${seq[@]}" --threshold 0.5 --out q1 > q1.txt 2>&1
+check "--confirm-looks: far from the threshold, decided at look 1 on its 5 seeds" '[ "$(ls q1/confirm/*/ | grep -c "^seed-[0-9]*$")" -eq 5 ] && grep -q "^loss:min,metric,loss,svr.C=1,.*,below,1,5," q1/selection.csv && grep -q "below at look 1, 5 seeds" q1.txt'
+"$bin" sweep "$cfg" "${seq[@]}" --threshold 0.02 --out q2 > q2.txt 2>&1
+check "--confirm-looks: near it, the second batch is made and decides" '[ "$(ls q2/confirm/*/ | grep -c "^seed-[0-9]*$")" -eq 10 ] && grep -q ",below,2,10," q2/selection.csv'
+"$bin" sweep "$cfg" "${seq[@]}" --threshold 0.02 --out q2 > q3.txt 2>&1
+check "--confirm-looks: the same command again makes nothing and decides the same" 'grep -q "made 0 runs now" q3.txt && grep -q "below at look 2, 10 seeds" q3.txt'
+"$bin" sweep "$cfg" "${seq[@]}" --threshold 0.2 --correction betting --metric-range 0:3 --out q4 > q4.txt 2>&1
+check "--confirm-looks: undecided at the cap says what the cap could detect" 'grep -q "undecided at the cap, look 3, 20 seeds" q4.txt && grep -q ",undecided,,20,0,[0-9.e-]*,[0-9.e-]*,[0-9.e+-]*,$" q4/selection.csv'
 
 # Two sweeps on one folder: the second is refused while the first runs.
 "$bin" sweep "$src/experiments/configs/chain_walk_8_online.toml" "${slow[@]}" --jobs 1 --out busy > /dev/null 2>&1 &
@@ -147,4 +159,10 @@ check "a checkpoint setting out of range" 'bad --grid "svr.C=1" --set checkpoint
 check "confirmation seeds among the screening seeds" 'bad --grid "svr.C=1" --seeds 1-2 --select loss:min --confirm-seeds 2-3 && grep -q -- "--confirm-seeds" bad.err'
 check "a selection without confirmation seeds" 'bad --grid "svr.C=1" --select loss:min && grep -q -- "--select" bad.err'
 check "a malformed selection" 'bad --grid "svr.C=1" --select "loss:up" --confirm-seeds 5 && grep -q -- "--select" bad.err'
+check "--confirm-looks without --threshold" 'bad --grid "svr.C=1" --select loss:min --confirm-seeds 4-13 --confirm-looks 5,10 && grep -q -- "--threshold" bad.err'
+check "--threshold without --confirm-looks" 'bad --grid "svr.C=1" --select loss:min --confirm-seeds 4-13 --threshold 0.1 && grep -q -- "--confirm-looks" bad.err'
+check "looks that need more seeds than --confirm-seeds" 'bad --grid "svr.C=1" --select loss:min --confirm-seeds 4-13 --confirm-looks 5,20 --threshold 0.1 && grep -q "needs 20 seeds" bad.err'
+check "looks that do not increase" 'bad --grid "svr.C=1" --select loss:min --confirm-seeds 4-13 --confirm-looks 5,5 --threshold 0.1 && grep -q "increasing" bad.err'
+check "a malformed --metric-range" 'bad --grid "svr.C=1" --select loss:min --confirm-seeds 4-13 --confirm-looks 5,10 --threshold 0.1 --metric-range 1 && grep -q -- "--metric-range" bad.err'
+check "an unknown --correction" 'bad --grid "svr.C=1" --select loss:min --confirm-seeds 4-13 --confirm-looks 5,10 --threshold 0.1 --correction holm && grep -q -- "--correction" bad.err'
 exit $fail

@@ -103,7 +103,11 @@ TEST(SequentialConfirmation, BadPlansAndValuesAreRefused) {
   plan.looks = {1, 4};
   EXPECT_THROW(confirm_sequentially(plan, std::vector<double>(4, 0.5), 0.5), ConfigError);
   plan.looks = {10, 20};
-  EXPECT_THROW(confirm_sequentially(plan, std::vector<double>(15, 0.5), 0.5), InputError);  // undecided at 10; 20 needed
+  const SequentialVerdict part = confirm_sequentially(plan, std::vector<double>(15, 0.5), 0.5);  // undecided at 10; 20 needed
+  EXPECT_TRUE(part.pending);
+  EXPECT_EQ(part.looks.size(), 1u);
+  EXPECT_EQ(part.decision, Side::undecided);
+  EXPECT_THROW(look_at(plan, std::vector<double>(15, 0.5), 2, 0.5), InputError);
   plan.correction = LookCorrection::betting;
   EXPECT_THROW(confirm_sequentially(plan, std::vector<double>(20, 1.5), 0.5), InputError);  // outside [0, 1]
   EXPECT_EQ(parse_look_correction("betting"), LookCorrection::betting);
