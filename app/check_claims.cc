@@ -6,6 +6,7 @@
 #include "app/config_flags.h"
 #include "claims/ledger.h"
 #include "core/rl/result_columns.h"
+#include "core/text.h"
 #include "experiments/run_results.h"
 
 namespace apibrm::app {
@@ -16,6 +17,13 @@ int check_claims(const Args& args) {
   const std::string recorded = args.text("--recorded");
   const theory::LedgerContext context(Config::defaults(), recorded);
   std::vector<theory::Claim> claims = theory::run_ledger(context);
+  if (args.on("--thresholds")) {
+    for (const theory::Claim& c : claims)
+      if (c.threshold)
+        std::cout << c.id << "\t" << c.threshold->config << "\t" << c.threshold->statistic << "\t" << fmt(c.threshold->value) << "\t"
+                  << (c.threshold->binary ? 1 : 0) << "\n";
+    return 0;
+  }
   theory::judge_exact_rows_by_reading(claims, context);
   nlohmann::json manifest = check_manifest("claims", &context.base);
   manifest[result_docs().seed.name] = context.run.setup.seed;
@@ -42,6 +50,8 @@ const RegisterCommand registered({
     "the claims ledger: every checkable statement of the thesis with its computation and verdict (docs/CLAIMS.md)",
     "",
     {{"--recorded", "DIR", "docs/results", "folder of the recorded studies; the Chapter 5 rows read its readings/ matrix"},
+     {"--thresholds", "", "", "print the Chapter 5 performance claims' thresholds (claim, config, statistic, threshold, binary; "
+                              "tab-separated: what parameter_study.py --sequential decides against) and exit"},
      out_flag("runs/claims"),
      overwrite_flag(),
      threads_flag()},

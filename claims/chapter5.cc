@@ -8,6 +8,8 @@
 //              typical trajectory").
 // A verdict is decided only when the 95 % interval over the seeds lies on one side (Student t for
 // the survived fraction, Clopper-Pearson for the 0/1 goal outcome of each seed).
+#include <cmath>
+
 #include "claims/ledger.h"
 #include "claims/reading_study.h"
 #include "claims/tuned.h"
@@ -31,17 +33,36 @@ const std::string kFullBicycle = "low_rank_500s";
 
 // The verdict at the cell the grid search chose for the claim's metric, confirmed on its own seeds
 // (and, when the sparsity-constrained selection chose another cell, that cell's verdict beside it).
+// A sequentially confirmed cell's verdict is its deciding look's (selection.csv), said with the look;
+// one confirmed on all its seeds at once is judged by the 95 % interval over them.
+Verdict tuned_verdict(const TunedCell& c, const Estimate& e, double threshold, std::string& numbers) {
+  if (c.decision.empty()) return threshold_verdict(e, threshold, true);
+  const std::string look = " [" + num(c.look_low, 3) + ", " + num(c.look_high, 3) + "] at " + std::to_string(c.look_n) + " seeds";
+  if (c.decision == "above" || c.decision == "below") {
+    numbers += "; decided at look " + std::to_string(c.decided_at) + " of the sequential confirmation," + look;
+    return c.decision == "above" ? Verdict::holds : Verdict::fails;
+  }
+  if (c.decision == "undecided")
+    numbers += "; undecided at the sequential confirmation's cap," + look + ": it could detect an effect of " + num(c.cap_half_width, 2) +
+               ", a decision at this mean would need " +
+               (std::isfinite(c.seeds_needed) ? "about " + std::to_string(static_cast<long>(c.seeds_needed)) + " seeds" : "more seeds than any cap (the mean is the threshold)");
+  else
+    numbers += "; the sequential confirmation is " + c.decision + " (more seeds to run, or a run that did not finish)";
+  return Verdict::undecided;
+}
+
 ReadingVerdict tuned_performance(const LedgerContext& ctx, const Performance& p, const TunedSetup& t, double threshold) {
   const auto alone = tuned_cell(ctx.recorded, t.setup, false, p.statistic);
   if (!alone || alone->cell.empty()) return {t.column, Verdict::not_run, ""};
   const Estimate e = estimate_of(alone->values, p.binary);
   std::string numbers = "at " + cell_text(alone->cell) + ": " + p.label + " " + e.text();
+  const Verdict verdict = alone->metric == p.statistic ? tuned_verdict(*alone, e, threshold, numbers) : threshold_verdict(e, threshold, true);
   const auto sparse = tuned_cell(ctx.recorded, t.setup, true, p.statistic);
   if (sparse && !sparse->cell.empty() && sparse->cell != alone->cell) {
     const Estimate s = estimate_of(sparse->values, p.binary);
     numbers += "; under the sparsity claim, at " + cell_text(sparse->cell) + ": " + to_string(threshold_verdict(s, threshold, true)) + ", " + p.label + " " + s.text();
   }
-  return {t.column, threshold_verdict(e, threshold, true), numbers};
+  return {t.column, verdict, numbers};
 }
 
 Claim performance_claim(const LedgerContext& ctx, const Performance& p) {
@@ -58,6 +79,7 @@ Claim performance_claim(const LedgerContext& ctx, const Performance& p) {
     c.numbers = "no reference controller recorded (readings_study.py --readings reference)";
     return c;
   }
+  c.threshold = Claim::Threshold{p.config, p.statistic, threshold, p.binary};
   judge_by_reading(c, ctx.recorded, [&](const std::string& reading) {
     const Estimate e = recorded_estimate(ctx.recorded, reading, p.config, p.statistic, binary);
     return ReadingVerdict{reading, threshold_verdict(e, threshold, true), e.seeds ? p.label + " " + e.text() : e.text()};

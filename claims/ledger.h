@@ -53,6 +53,14 @@ struct Claim {
   // Thm 4.2, eqs. 4.17/4.20, Thm 4.3: the verdict on the circle testbed (recorded/circle), one per
   // reading of the loss (one sampled next state, the exact expectation).
   std::vector<ReadingVerdict> testbed{};
+  // Chapter 5's performance rows: the value a statistic of a config's runs must reach (the value the
+  // sweeps' sequential confirmation decides against: `check claims --thresholds`).
+  struct Threshold {
+    std::string config, statistic;
+    double value = 0.0;
+    bool binary = false;  // a 0/1 outcome per seed
+  };
+  std::optional<Threshold> threshold{};
 };
 
 // What every row reads: the defaults, the chain-walk run with K = 10, Q*, the recorded studies.

@@ -32,18 +32,43 @@ std::vector<TunedSetup> tuned_setups(const std::string& config) {
   return it == table.end() ? std::vector<TunedSetup>{} : it->second;
 }
 
+namespace {
+
+double number_or_zero(const std::map<std::string, std::string>& row, const std::string& key) {
+  const std::string v = field(row, key);
+  return v.empty() ? 0.0 : std::stod(v);
+}
+
+// The sequential columns of a selection.csv metric row (empty without --confirm-looks).
+void read_sequential(const std::map<std::string, std::string>& row, TunedCell& t) {
+  const experiments::SweepDocs& d = experiments::sweep_docs();
+  t.decision = field(row, d.decision.name);
+  if (t.decision.empty()) return;
+  t.decided_at = static_cast<int>(number_or_zero(row, d.decided_at.name));
+  t.look_n = static_cast<int>(number_or_zero(row, d.look_n.name));
+  t.look_low = number_or_zero(row, d.look_low.name);
+  t.look_high = number_or_zero(row, d.look_high.name);
+  t.cap_half_width = number_or_zero(row, d.cap_half_width.name);
+  t.seeds_needed = number_or_zero(row, d.seeds_needed.name);
+}
+
+}  // namespace
+
 std::optional<TunedCell> tuned_cell(const std::string& recorded, const std::string& setup, bool sparse, const std::string& statistic) {
   const std::string folder = recorded + "/sweeps/" + setup;
   std::optional<std::string> cell;
   std::string metric;
   const experiments::SweepDocs& d = experiments::sweep_docs();
+  std::map<std::string, std::string> row;
   for (const auto& s : read_table(folder + "/selection.csv"))
     if (field(s, d.role.name) == "metric" && (field(s, d.selection.name).find(',') != std::string::npos) == sparse) {
       cell = field(s, d.cell.name);
       metric = field(s, check_docs().quantity.name);
+      row = s;
     }
   if (!cell) return std::nullopt;
   TunedCell t{*cell, metric, {}, {}};
+  read_sequential(row, t);
   if (cell->empty()) return t;
   const std::string prefix = "confirm/" + *cell + "/";
   for (const auto& r : read_table(folder + "/sweep.csv")) {

@@ -23,6 +23,11 @@ struct TunedCell {
   std::string metric;          // the metric the selection maximised ("survived_fraction")
   std::vector<double> values;  // the statistic on each finished confirmation run
   std::vector<long> seeds;     // their seeds
+  // A sequential confirmation (apibrm sweep --confirm-looks; selection.csv): above, below, undecided,
+  // pending or not judged; empty when the cell was confirmed on all its seeds at once.
+  std::string decision;
+  int decided_at = 0, look_n = 0;
+  double look_low = 0.0, look_high = 0.0, cap_half_width = 0.0, seeds_needed = 0.0;
 };
 
 // The baselines of a set-up run on the confirmation seeds (apibrm compare, parameter_study.py):

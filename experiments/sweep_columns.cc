@@ -38,6 +38,14 @@ const SweepDocs& sweep_docs() {
       {"selection", "", "the --select text"},
       {"role", "", "metric or constraint"},
       {"cell", "", "the chosen cell's name (empty: none eligible)"},
+      {"decision", "", "--confirm-looks, the metric's row: above or below --threshold, undecided at the cap, pending (more seeds to run) "
+                       "or not judged (sequential_note)"},
+      {"decided_at", "", "the look that decided it (1-based; empty when undecided)"},
+      {"look_n", "", "the seeds of the last look made"},
+      {"look_low", "", "that look's interval of the mean, corrected for the looks (--correction): lower end"},
+      {"look_high", "", "its upper end"},
+      {"cap_half_width", "", "undecided at the cap: the half-width of its interval, the least effect the cap could detect"},
+      {"seeds_needed", "", "undecided at the cap: the seeds a Bonferroni-t decision would need at the observed mean and sd"},
   };
   return d;
 }
@@ -146,19 +154,15 @@ const Table<SelectionRow>& selection_table() {
         [chosen](const R& r) {
           return chosen(r) && r.constraint && r.confirm.seeds > 0 ? Value{r.constraint->holds(r.confirm.mean) ? 1L : 0L} : Value{};
         }},
-       {"decision", "", "--confirm-looks, the metric's row: above or below --threshold, undecided at the cap, pending (more seeds to run) "
-                        "or not judged (sequential_note)",
-        [](const R& r) { return sequential(r) ? Value{decision_text(r.chosen)} : Value{}; }},
-       {"decided_at", "", "the look that decided it (1-based; empty when undecided)",
-        [](const R& r) { return sequential(r) && r.chosen.verdict && r.chosen.verdict->decided_at > 0 ? Value{static_cast<long>(r.chosen.verdict->decided_at)} : Value{}; }},
-       {"look_n", "", "the seeds of the last look made", [](const R& r) { return last_look(r) ? Value{static_cast<long>(last_look(r)->seeds)} : Value{}; }},
-       {"look_low", "", "that look's interval of the mean, corrected for the looks (--correction): lower end",
-        [](const R& r) { return last_look(r) ? Value{last_look(r)->low} : Value{}; }},
-       {"look_high", "", "its upper end", [](const R& r) { return last_look(r) ? Value{last_look(r)->high} : Value{}; }},
-       {"cap_half_width", "", "undecided at the cap: the half-width of its interval, the least effect the cap could detect",
-        [](const R& r) { return capped(r) ? Value{r.chosen.verdict->cap_half_width} : Value{}; }},
-       {"seeds_needed", "", "undecided at the cap: the seeds a Bonferroni-t decision would need at the observed mean and sd",
-        [](const R& r) { return capped(r) ? Value{r.chosen.verdict->seeds_needed} : Value{}; }},
+       bound<R>(sweep_docs().decision, [](const R& r) { return sequential(r) ? Value{decision_text(r.chosen)} : Value{}; }),
+       bound<R>(sweep_docs().decided_at, [](const R& r) {
+         return sequential(r) && r.chosen.verdict && r.chosen.verdict->decided_at > 0 ? Value{static_cast<long>(r.chosen.verdict->decided_at)} : Value{};
+       }),
+       bound<R>(sweep_docs().look_n, [](const R& r) { return last_look(r) ? Value{static_cast<long>(last_look(r)->seeds)} : Value{}; }),
+       bound<R>(sweep_docs().look_low, [](const R& r) { return last_look(r) ? Value{last_look(r)->low} : Value{}; }),
+       bound<R>(sweep_docs().look_high, [](const R& r) { return last_look(r) ? Value{last_look(r)->high} : Value{}; }),
+       bound<R>(sweep_docs().cap_half_width, [](const R& r) { return capped(r) ? Value{r.chosen.verdict->cap_half_width} : Value{}; }),
+       bound<R>(sweep_docs().seeds_needed, [](const R& r) { return capped(r) ? Value{r.chosen.verdict->seeds_needed} : Value{}; }),
        {"sequential_note", "", "why the metric was not judged sequentially (a confirmation run that did not finish)",
         [](const R& r) { return sequential(r) && !r.chosen.not_judged.empty() ? Value{r.chosen.not_judged} : Value{}; }}}};
   return t;

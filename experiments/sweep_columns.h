@@ -20,6 +20,7 @@ inline const std::vector<std::string> kAxisKey{"<axis key>"}, kResultField{"<res
 struct SweepDocs {
   ColumnDoc phase, status, error, folder, config_hash;
   ColumnDoc selection, role, cell;  // selection.csv's, which the claims ledger reads back
+  ColumnDoc decision, decided_at, look_n, look_low, look_high, cap_half_width, seeds_needed;  // --confirm-looks
 };
 const SweepDocs& sweep_docs();
 

@@ -21,7 +21,7 @@ so that the ledger compares them with the confirmed cell on the same seeds.
 
 usage: parameter_study.py --bin build/release/apibrm [--setups pendulum,cart_pole,...] [--jobs 2] [--threads 0]
                           [--work /tmp/parameter_study] [--results docs/results/sweeps]
-                          [--print] [--record]
+                          [--print] [--record] [--sequential]
 """
 import argparse
 import filecmp
@@ -40,6 +40,13 @@ EPSILON_VALUES = "0.001,0.01,0.1"
 SIGMA_FACTORS = [0.5, 1, 2, 4]
 SCREEN_SEEDS = "1-3"
 CONFIRM_SEEDS = "11-20"
+# --sequential (docs/RESULTS.md §7): a chosen cell's confirmation continues in batches, 10 -> 20 -> 40
+# seeds, while its metric's interval holds the claim's threshold (`apibrm check claims --thresholds`).
+# The first look is the recorded confirmation (seeds 11-20); the later seeds, 101-130, are used
+# nowhere else in the project's studies (the readings 1-10, screening 1-3, the solver studies 21-30,
+# 41-43, 51-60). The correction is the betting confidence sequence over the metric's range [0, 1]
+# (valid for the bimodal seeds of the pendulum, where a t interval is not: sequential_confirmation.h).
+SEQUENTIAL = {"seeds": "11-20,101-130", "looks": "10,20,40", "correction": "betting", "range": "0:1"}
 # The bicycle at 50 s of its 500 s (docs/RESULTS.md §3), as in the readings matrix.
 SHORT_BICYCLE = ["online.steps=5000", "online.explore_end_step=2000", "evaluation.every=0"]
 ABSORBING = ["svr.bias_coefficient=\"absorbing\""]
@@ -92,7 +99,26 @@ SETUPS = {
 TABLES = ["sweep.json", "sweep.csv", "summary.csv", "selection.csv"]
 
 
-def sweep_command(binary, name, jobs, work, threads=0):
+def thresholds(binary, results):
+    """{config: (statistic, threshold)} of the Chapter 5 performance claims, from the ledger."""
+    out = subprocess.run([binary, "check", "claims", "--thresholds", "--recorded", os.path.dirname(os.path.abspath(results))],
+                         capture_output=True, text=True, check=True).stdout
+    rows = [line.split("\t") for line in out.splitlines() if line]
+    return {config: (statistic, float(value)) for claim, config, statistic, value, binary in rows}
+
+
+def sequential_flags(name, claims):
+    """The sweep's flags of --sequential for a set-up, or None when no claim has a threshold on its metric."""
+    u = SETUPS[name]
+    config = os.path.basename(u["config"])
+    statistic = u["metric"].split("/")[0]
+    if config not in claims or claims[config][0] != statistic:
+        return None
+    return ["--confirm-seeds", SEQUENTIAL["seeds"], "--confirm-looks", SEQUENTIAL["looks"], "--threshold", f"{claims[config][1]:.12g}",
+            "--correction", SEQUENTIAL["correction"], "--metric-range", SEQUENTIAL["range"]]
+
+
+def sweep_command(binary, name, jobs, work, threads=0, sequential=None):
     u = SETUPS[name]
     g = u["grid"]
     sigmas = ",".join(f"{f * u['sigma']:g}" for f in g["sigma_factors"])
@@ -104,8 +130,9 @@ def sweep_command(binary, name, jobs, work, threads=0):
     for s in u["screen_sets"]:
         cmd += ["--screen-set", s]
     metric = u["metric"]
-    cmd += ["--select", metric, "--select", f"{metric},support_fraction_last<{u['sparsity']:g}", "--confirm-seeds", CONFIRM_SEEDS,
-            "--timeout", str(u["timeout"]), "--skip-failed-cells", "--jobs", str(jobs), "--threads", str(threads), "--out", os.path.join(work, name)]
+    cmd += ["--select", metric, "--select", f"{metric},support_fraction_last<{u['sparsity']:g}"]
+    cmd += sequential if sequential else ["--confirm-seeds", CONFIRM_SEEDS]
+    cmd += ["--timeout", str(u["timeout"]), "--skip-failed-cells", "--jobs", str(jobs), "--threads", str(threads), "--out", os.path.join(work, name)]
     return cmd
 
 
@@ -171,13 +198,20 @@ def main():
     ap.add_argument("--record", action="store_true",
                     help="copy the tables written so far to --results, regenerate RESULTS §7 and docs/CLAIMS.md, and run nothing")
     ap.add_argument("--baselines-only", action="store_true", help="run only the baselines on the confirmation seeds")
+    ap.add_argument("--sequential", action="store_true",
+                    help="continue each chosen cell's confirmation in batches (SEQUENTIAL) until its claim's threshold is decided")
     args = ap.parse_args()
     names = args.setups.split(",")
     for n in names:
         if n not in SETUPS:
             sys.exit(f"parameter_study.py: --setups {n}: must be one of {', '.join(SETUPS)}")
+    claims = thresholds(os.path.abspath(args.bin), args.results) if args.sequential else {}
     for n in names:
-        cmd = sweep_command(os.path.abspath(args.bin), n, args.jobs, args.work, args.threads)
+        flags = sequential_flags(n, claims) if args.sequential else None
+        if args.sequential and flags is None:
+            print(f"== {n}: no Chapter 5 claim has a threshold on its metric; not continued sequentially", flush=True)
+            continue
+        cmd = sweep_command(os.path.abspath(args.bin), n, args.jobs, args.work, args.threads, flags)
         if args.print:
             print(" ".join(f"'{c}'" if any(ch in c for ch in "<>\"/ ") else c for c in cmd))
             continue

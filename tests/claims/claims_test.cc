@@ -125,6 +125,24 @@ TEST(Claims, ChapterFiveFromAPlantedReadingsMatrix) {
       << "\"survived_fraction,support_fraction_last<0.05\",metric,survived_fraction,\n";
   EXPECT_EQ(to_string(claim_sparsity_pendulum(context).tuned[0].verdict), "fails");  // no eligible cell
   EXPECT_EQ(to_string(claim_pendulum_balancing(context).tuned[0].verdict), "holds");
+  // A sequential confirmation (sweep --confirm-looks): the verdict is the deciding look's, not the
+  // 95 % interval over the seeds; undecided at the cap says what the cap could detect.
+  const std::string seq_header = "selection,role,quantity,cell,decision,decided_at,look_n,look_low,look_high,cap_half_width,seeds_needed\n";
+  std::ofstream(dir / "sweeps" / "pendulum" / "selection.csv")
+      << seq_header << "survived_fraction,metric,survived_fraction,kernel.sigma=1+svr.C=10,below,2,20,0.5,0.8,,\n";
+  const Claim decided = claim_pendulum_balancing(context);
+  EXPECT_EQ(to_string(decided.tuned[0].verdict), "fails") << decided.tuned[0].numbers;
+  EXPECT_NE(decided.tuned[0].numbers.find("decided at look 2 of the sequential confirmation, [0.5, 0.8] at 20 seeds"), std::string::npos)
+      << decided.tuned[0].numbers;
+  std::ofstream(dir / "sweeps" / "pendulum" / "selection.csv")
+      << seq_header << "survived_fraction,metric,survived_fraction,kernel.sigma=1+svr.C=10,undecided,,40,0.85,0.95,0.05,120\n";
+  const Claim capped = claim_pendulum_balancing(context);
+  EXPECT_EQ(to_string(capped.tuned[0].verdict), "undecided") << capped.tuned[0].numbers;
+  EXPECT_NE(capped.tuned[0].numbers.find("it could detect an effect of 0.05, a decision at this mean would need about 120 seeds"), std::string::npos)
+      << capped.tuned[0].numbers;
+  ASSERT_TRUE(decided.threshold.has_value());  // what parameter_study.py --sequential decides against
+  EXPECT_EQ(decided.threshold->config, "inverted_pendulum_online");
+  EXPECT_DOUBLE_EQ(decided.threshold->value, 0.9);  // 0.9 × the reference's 1
   // The exact rows are recomputed under each recorded reading (its switches applied to chain walk).
   std::ofstream(m / "readings.csv") << "reading,switches\ndefaults,api.formulation=auto\nper,api.formulation=per_transition\n";
   std::vector<Claim> all = run_ledger(context);

@@ -1,0 +1,39 @@
+#!/usr/bin/python3
+"""experiments/scripts/parameter_study.py --print: the sweeps' commands, and with --sequential each
+set-up's confirmation continued in the stated batches against its claim's threshold as the ledger
+gives it (`apibrm check claims --thresholds`); a set-up whose metric has no threshold claim is said
+to be skipped; the later seeds are none of the screening or first confirmation seeds.
+
+usage: parameter_study_test.py --bin build/release/apibrm
+"""
+import argparse
+import os
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+SCRIPT = os.path.join(ROOT, "experiments", "scripts", "parameter_study.py")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--bin", required=True)
+    a = ap.parse_args()
+    plain = subprocess.run([sys.executable, SCRIPT, "--bin", a.bin, "--print"], capture_output=True, text=True, check=True).stdout
+    assert plain.count("--confirm-seeds 11-20 ") == 8 and "--confirm-looks" not in plain, plain
+    seq = subprocess.run([sys.executable, SCRIPT, "--bin", a.bin, "--print", "--sequential"], capture_output=True, text=True,
+                         check=True).stdout.splitlines()
+    claims = subprocess.run([a.bin, "check", "claims", "--thresholds"], capture_output=True, text=True, check=True, cwd=ROOT).stdout
+    pendulum = [float(row.split("\t")[3]) for row in claims.splitlines() if row.split("\t")[1] == "inverted_pendulum_online"][0]
+    commands = [line for line in seq if "sweep" in line]
+    assert len(commands) == 7 and any("lagoudakis_parr: no Chapter 5 claim" in line for line in seq), seq
+    first = commands[0]
+    assert "inverted_pendulum_online.toml" in first and f"--threshold {pendulum:.12g} " in first, first
+    for c in commands:
+        assert "--confirm-seeds 11-20,101-130 --confirm-looks 10,20,40" in c and "--correction betting --metric-range 0:1" in c, c
+    print("parameter_study_test.py: ok")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
