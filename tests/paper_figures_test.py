@@ -59,7 +59,7 @@ def main():
         if f.headline:
             check(os.path.exists(os.path.join(args.src, "docs", "figures", f.stem + ".png")), f"docs/figures/{f.stem}.png")
     expected = [f"5.{k}" for k in list(range(2, 9)) + list(range(10, 21)) + list(range(22, 26))] + \
-        ["mixing", "rate", "concentrability", "capacity", "bound", "circle"]
+        ["mixing", "rate", "concentrability", "capacity", "bound", "circle", "profiles"]
     check(sorted(f.number for f in figures) == sorted(expected), f"the registry has every figure: {[f.number for f in figures]}")
     for f in figures:
         png = os.path.join(out, f.stem + ".png")
@@ -74,7 +74,7 @@ def main():
         problems = sidecar.verify_sidecar(car, out)
         check(not problems, f"{f.stem}.json matches its runs: {problems}")
         record = json.load(open(car))
-        check(record["runs"] and all(r["files"] for r in record["runs"]), f"{f.stem}.json names the files it read")
+        check((record["runs"] and all(r["files"] for r in record["runs"])) or record.get("recorded"), f"{f.stem}.json names the files it read")
     before = open(os.path.join(out, "fig5_3_chain_walk_api_brm.json")).read()
     again = subprocess.run([args.bin, "figures", "--quick", "--out", out, "--only", "5.3"], capture_output=True, text=True)
     check(again.returncode == 0 and "current, kept" in again.stderr and "running" not in again.stderr,

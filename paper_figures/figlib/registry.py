@@ -1,4 +1,4 @@
-"""The figure table: every fig<N>_*.py and theory_*.py module of paper_figures/ defines
+"""The figure table: every fig<N>_*.py, theory_*.py and results_*.py module of paper_figures/ defines
 FIGURE = Figure(...), found here.
 
 A Figure has the thesis' figure number (or a theory name), a file stem (fig5_6_pendulum_policies),
@@ -23,13 +23,14 @@ class Figure:
     runs: Callable         # runs(quick: bool) -> {name: RunSpec}
     draw: Callable         # draw(runs: {name: RunFolder}, fig) -> {series label: list of numbers}
     headline: bool = False  # committed under docs/figures/ and shown in README's gallery
+    recorded: Callable = None  # a figure drawn from the recorded studies: () -> {path: SHA-256} of the files its last draw read
 
 
 def all_figures():
     here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     found = []
     for info in pkgutil.iter_modules([here]):
-        if re.match(r"^(fig\d|theory_)", info.name):
+        if re.match(r"^(fig\d|theory_|results_)", info.name):
             module = importlib.import_module(info.name)
             found.append(module.FIGURE)
     return sorted(found, key=_order)

@@ -1,5 +1,5 @@
 """A figure's sidecar <stem>.json: the run folders it read with their manifests' config hashes and
-apibrm versions, the SHA-256 of every file it read, and the SHA-256 of every plotted series (the
+apibrm versions, the SHA-256 of every file it read (and of the recorded tables under docs/results it read), and the SHA-256 of every plotted series (the
 series as float64 values, little-endian), so that a figure can be traced to the exact runs and
 numbers behind it, and checked against them (tests/paper_figures_test.py)."""
 import hashlib
@@ -7,6 +7,7 @@ import json
 import os
 import struct
 
+from . import recorded
 from .tables import sha256_file
 
 
@@ -23,6 +24,7 @@ def write_sidecar(path, figure, runs, series, out_dir):
         "thesis_line": figure.thesis_line,
         "shows": figure.shows,
         "runs": [],
+        "recorded": dict(sorted(figure.recorded().items())) if figure.recorded else {},
         "series": {label: {"points": len(list(v)), "sha256": series_checksum(v)} for label, v in series.items()},
     }
     for name, folder in sorted(runs.items()):
@@ -57,6 +59,7 @@ def verify_sidecar(path, out_dir):
             p = os.path.join(folder, name)
             if not os.path.exists(p) or sha256_file(p) != digest:
                 problems.append(f"{p}: not the file the figure read")
+    problems += recorded.verify(record.get("recorded", {}))
     if not record["series"]:
         problems.append("no plotted series")
     return problems

@@ -24,6 +24,8 @@ def new_figure(figure, rows=1, cols=1, **kw):
 def _heading(figure):
     if figure.number[0].isdigit():
         return f"Fig. {figure.number} (apibrm reproduction): {figure.title}"
+    if figure.stem.startswith("results_"):
+        return f"Results ({figure.number}): {figure.title}"
     return f"Theory check ({figure.number}): {figure.title}"
 
 
@@ -40,7 +42,8 @@ def finish(fig, figure, runs, out_dir, version):
     wrapped = "\n".join(textwrap.fill(part, 170) for part in text.split("\n"))
     lines = wrapped.count("\n") + 1
     names = ", ".join(sorted(runs))
-    footer = f"apibrm {version} · runs: {names if len(names) < 120 else f'{len(runs)} (named in the sidecar)'} · sidecar {figure.stem}.json"
+    source = f"runs: {names if len(names) < 120 else f'{len(runs)} (named in the sidecar)'}" if runs else "the recorded studies under docs/results (named in the sidecar)"
+    footer = f"apibrm {version} · {source} · sidecar {figure.stem}.json"
     bottom = 0.04 + 0.022 * (lines + 1)
     bars = getattr(fig, "_apibrm_colorbars", [])
     fig.tight_layout(rect=(0, bottom, 0.9 if bars else 1, 0.95))
