@@ -12,8 +12,9 @@ usage: coverage_table.py coverage.csv [--detail] [--check FILE]
   --check FILE: exit 1 unless FILE (README.md, or docs/REFERENCE.md with --detail) holds the table as printed.
 """
 import argparse
-import csv
 import sys
+
+from study_common import read_command_table
 
 # (label, estimator, predicate on (case, parameter)): the summary rows, in order, for the cases since
 # DEVIATIONS T22 (real-valued columns: the bin sweep extrapolated to zero width, the histogram an option).
@@ -98,15 +99,7 @@ def main():
     ap.add_argument("--detail", action="store_true")
     ap.add_argument("--check", metavar="FILE")
     a = ap.parse_args()
-    try:
-        with open(a.csv, newline="") as f:
-            rows = list(csv.DictReader(f))
-    except OSError as e:
-        print(f"coverage_table.py: {a.csv}: {e.strerror}", file=sys.stderr)
-        return 2
-    if not rows or "coverage" not in rows[0]:
-        print(f"coverage_table.py: {a.csv}: not a coverage.csv of 'apibrm check coverage'", file=sys.stderr)
-        return 2
+    rows = read_command_table("coverage_table.py", a.csv, "coverage", "coverage.csv of 'apibrm check coverage'")
     table = "\n".join(detail(rows) if a.detail else summary(rows))
     if a.check:
         with open(a.check) as f:

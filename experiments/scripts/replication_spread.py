@@ -10,11 +10,12 @@ widened_by), the share of each interval_type.
 
 usage: replication_spread.py replications.csv
 """
-import csv
 import math
 import statistics
 import sys
 from collections import Counter, OrderedDict
+
+from study_common import read_command_table
 
 
 def groups(rows):
@@ -51,15 +52,8 @@ def main():
     if len(sys.argv) != 2:
         print(__doc__.strip().splitlines()[-1], file=sys.stderr)
         return 2
-    try:
-        with open(sys.argv[1], newline="") as f:
-            rows = list(csv.DictReader(f))
-    except OSError as e:
-        print(f"replication_spread.py: {sys.argv[1]}: {e.strerror}", file=sys.stderr)
-        return 2
-    if not rows or "standard_error" not in rows[0]:
-        print(f"replication_spread.py: {sys.argv[1]}: not a replications.csv of 'apibrm check coverage --replications'", file=sys.stderr)
-        return 2
+    rows = read_command_table("replication_spread.py", sys.argv[1], "standard_error",
+                              "replications.csv of 'apibrm check coverage --replications'")
     print("estimator\tcase\tparameter\tn\treps\tcoverage\tbias\tsd\tmean_se\tse/sd\thalf\twidened\tinterval_type")
     for key, group in groups(rows).items():
         print(line(key, group))

@@ -1,8 +1,11 @@
-"""What the solver studies share (low_rank_agreement.py, solver_study.py): their command line, and
-the recorded tables that a study continues from and copies back."""
+"""What the studies share (low_rank_agreement.py, solver_study.py, coverage_table.py,
+replication_spread.py): their command line, the recorded tables that a study continues from and
+copies back, and reading a table of a command with a clear error."""
 import argparse
+import csv
 import os
 import shutil
+import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
@@ -75,3 +78,18 @@ def write_block(path, name, text, check=False):
         f.write(new)
     os.replace(path + ".tmp", path)
     print(f"{path}: {name} block updated")
+
+
+def read_command_table(script, path, column, what):
+    """The rows of the CSV at path, or exit 2 with one line naming the file when it cannot be read or
+    is not a `what` (it has no rows or no `column`)."""
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except OSError as e:
+        print(f"{script}: {path}: {e.strerror}", file=sys.stderr)
+        sys.exit(2)
+    if not rows or column not in rows[0]:
+        print(f"{script}: {path}: not a {what}", file=sys.stderr)
+        sys.exit(2)
+    return rows
