@@ -7,7 +7,10 @@
 //                     baseline does not depend on API-BRMε's readings).
 // The statistic is paired by seed, d_s = API-BRMε's − the baseline's (the other way round when
 // lower is better). "API-BRMε does better" holds when the 95 % t interval of the mean of d lies
-// above 0, fails when it lies below, and is undecided when it straddles 0.
+// above 0, fails when it lies below, and is undecided when it straddles 0. Beside it, as Agarwal et
+// al. (2021) report RL results: the probability that a seed of API-BRMε does better than one of the
+// baseline, with a stratified bootstrap interval, and the interquartile mean where a few seeds
+// dominate a mean.
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -18,6 +21,7 @@
 #include "claims/tuned.h"
 #include "core/rl/result_columns.h"
 #include "experiments/run_results.h"
+#include "theory_checks/seed_statistics.h"
 
 namespace apibrm::theory {
 
@@ -50,6 +54,24 @@ std::vector<double> values_of(const BySeed& m) {
   return v;
 }
 
+// The mean's text, and the interquartile mean beside it where a few seeds dominate the mean: where
+// trimming the ⌊n/4⌋ lowest and highest seeds moves it by more than half its interval's half-width.
+std::string with_iqm(const std::vector<double>& v) {
+  const Estimate e = estimate_of(v);
+  if (v.size() < 4) return e.text();
+  const double iqm = interquartile_mean(v);
+  return std::abs(iqm - e.mean) > 0.5 * (e.high - e.mean) ? e.text() + ", IQM " + num(iqm, 3) : e.text();
+}
+
+// rliable's probability of improvement over the seeds (unpaired: every seed of one against every
+// seed of the other), with its stratified bootstrap interval (theory_checks/seed_statistics.h).
+std::string improvement_text(const std::vector<double>& ours, const std::vector<double>& theirs, const Comparative& p) {
+  if (ours.size() < 2 || theirs.size() < 2) return "";
+  const BootstrapEstimate e = p.higher_is_better ? probability_of_improvement_interval(ours, theirs, 2000, 1)
+                                                 : probability_of_improvement_interval(theirs, ours, 2000, 1);
+  return ", P(API-BRMε better) " + num(e.value, 2) + " [" + num(e.low, 2) + ", " + num(e.high, 2) + "]";
+}
+
 ReadingVerdict paired(const std::string& reading, const BySeed& ours, const BySeed& theirs, const Comparative& p) {
   std::vector<double> d, a, b;
   for (const auto& [seed, x] : ours)
@@ -62,8 +84,8 @@ ReadingVerdict paired(const std::string& reading, const BySeed& ours, const BySe
   const Estimate e = estimate_of(d);
   const Verdict verdict = e.low > 0 ? Verdict::holds : e.high < 0 ? Verdict::fails : Verdict::undecided;
   return {reading, verdict,
-          p.label + " API-BRMε " + estimate_of(a).text() + " against " + p.baseline + " " + estimate_of(b).text() + ", paired difference " +
-              e.text()};
+          p.label + " API-BRMε " + with_iqm(a) + " against " + p.baseline + " " + with_iqm(b) + ", paired difference " + e.text() +
+              improvement_text(a, b, p)};
 }
 
 // API-BRMε at the grid search's cell, on its confirmation seeds, against the baseline run on the

@@ -78,6 +78,7 @@ TEST(Claims, ChapterFiveFromAPlantedReadingsMatrix) {
       << "seed,support_fraction_last,margin_fraction_last,survived_fraction,score\n1,0.03,0.01,0.95,-0.2\n2,0.035,0.01,0.97,-0.25\n3,0.04,0.01,0.99,-0.15\n";
   const Claim q = claim_cmp_pendulum_q_learning(context);
   EXPECT_EQ(to_string(q.verdict), "holds") << q.numbers;                  // differences 0.3, 0.35, 0.25
+  EXPECT_NE(q.by_reading[0].numbers.find("P(API-BRMε better) 1 [1, 1]"), std::string::npos) << q.by_reading[0].numbers;  // every seed above every other
   EXPECT_EQ(to_string(q.by_reading[1].verdict), "not run") << q.numbers;   // bias_absorbing has no score column
   const std::vector<Claim> rows = {sparse, balance};
   const std::string md = ledger_markdown(rows, dir.string(), "x");
