@@ -14,6 +14,7 @@
 #include "claims/reading_study.h"
 #include "claims/tuned.h"
 #include "experiments/run_results.h"
+#include "theory_checks/seed_statistics.h"
 
 namespace apibrm::theory {
 
@@ -33,6 +34,16 @@ const std::string kFullBicycle = "low_rank_500s";
 
 // The verdict at the cell the grid search chose for the claim's metric, confirmed on its own seeds
 // (and, when the sparsity-constrained selection chose another cell, that cell's verdict beside it).
+// Mixed seed outcomes (some seeds reach the threshold, some do not) said as such: "on k of n seeds
+// [Clopper-Pearson 95 %], X on those", beside the mean with its wide interval.
+std::string success_text(const std::vector<double>& v, double threshold, bool binary) {
+  if (binary || v.empty()) return "";
+  const SuccessSummary s = success_summary(v, threshold);
+  if (s.successes == 0 || s.successes == s.seeds) return "";
+  return "; at or above the threshold on " + std::to_string(s.successes) + " of " + std::to_string(s.seeds) + " seeds [" + num(s.low, 2) +
+         ", " + num(s.high, 2) + "], " + num(s.success_mean, 3) + " on those";
+}
+
 // A sequentially confirmed cell's verdict is its deciding look's (selection.csv), said with the look;
 // one confirmed on all its seeds at once is judged by the 95 % interval over them.
 Verdict tuned_verdict(const TunedCell& c, const Estimate& e, double threshold, std::string& numbers) {
@@ -55,7 +66,7 @@ ReadingVerdict tuned_performance(const LedgerContext& ctx, const Performance& p,
   const auto alone = tuned_cell(ctx.recorded, t.setup, false, p.statistic);
   if (!alone || alone->cell.empty()) return {t.column, Verdict::not_run, ""};
   const Estimate e = estimate_of(alone->values, p.binary);
-  std::string numbers = "at " + cell_text(alone->cell) + ": " + p.label + " " + e.text();
+  std::string numbers = "at " + cell_text(alone->cell) + ": " + p.label + " " + e.text() + success_text(alone->values, threshold, p.binary);
   const Verdict verdict = alone->metric == p.statistic ? tuned_verdict(*alone, e, threshold, numbers) : threshold_verdict(e, threshold, true);
   const auto sparse = tuned_cell(ctx.recorded, t.setup, true, p.statistic);
   if (sparse && !sparse->cell.empty() && sparse->cell != alone->cell) {
@@ -81,8 +92,9 @@ Claim performance_claim(const LedgerContext& ctx, const Performance& p) {
   }
   c.threshold = Claim::Threshold{p.config, p.statistic, threshold, p.binary};
   judge_by_reading(c, ctx.recorded, [&](const std::string& reading) {
-    const Estimate e = recorded_estimate(ctx.recorded, reading, p.config, p.statistic, binary);
-    return ReadingVerdict{reading, threshold_verdict(e, threshold, true), e.seeds ? p.label + " " + e.text() : e.text()};
+    const std::vector<double> v = recorded_values(ctx.recorded, reading, p.config, p.statistic, binary);
+    const Estimate e = estimate_of(v, binary);
+    return ReadingVerdict{reading, threshold_verdict(e, threshold, true), e.seeds ? p.label + " " + e.text() + success_text(v, threshold, binary) : e.text()};
   });
   if (!p.judged_at.empty()) judge_at_reading(c, p.judged_at, "at 500 s under the low-rank solver");
   for (const TunedSetup& t : tuned_setups(p.config)) c.tuned.push_back(tuned_performance(ctx, p, t, threshold));

@@ -38,6 +38,11 @@ std::vector<std::pair<std::string, std::string>> study_reading_switches(const st
 
 Estimate recorded_estimate(const std::string& recorded, const std::string& reading, const std::string& config,
                            const std::string& statistic, bool binary) {
+  return estimate_of(recorded_values(recorded, reading, config, statistic, binary), binary);
+}
+
+std::vector<double> recorded_values(const std::string& recorded, const std::string& reading, const std::string& config,
+                                    const std::string& statistic, bool binary) {
   std::vector<double> v;
   for (const auto& row : read_table(study_file(recorded, reading, config))) {
     const auto it = row.find(statistic);
@@ -47,7 +52,7 @@ Estimate recorded_estimate(const std::string& recorded, const std::string& readi
     for (double x : v)
       if (x != 0.0 && x != 1.0)
         throw InputError(study_file(recorded, reading, config).string() + ": " + statistic + " = " + num(x) + " is not 0 or 1");
-  return estimate_of(v, binary);
+  return v;
 }
 
 

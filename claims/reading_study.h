@@ -26,6 +26,9 @@ std::vector<std::pair<std::string, std::string>> study_reading_switches(const st
 // binary: the column is a 0/1 outcome per seed (InputError if a value is neither).
 Estimate recorded_estimate(const std::string& recorded, const std::string& reading, const std::string& config,
                            const std::string& statistic, bool binary = false);
+// Its values, one per seed in the file's order.
+std::vector<double> recorded_values(const std::string& recorded, const std::string& reading, const std::string& config,
+                                    const std::string& statistic, bool binary = false);
 
 
 // "holds" when the interval lies at or above (at_least) / below (!at_least) the threshold, "fails"

@@ -59,6 +59,10 @@ TEST(Claims, ChapterFiveFromAPlantedReadingsMatrix) {
   const Claim balance = claim_pendulum_balancing(context);
   EXPECT_EQ(to_string(balance.verdict), "holds");                      // 0.97 ± 0.05 ≥ 0.9 × 1
   EXPECT_EQ(to_string(balance.by_reading[1].verdict), "undecided");    // 0.5 ± 5.1 contains 0.9
+  // Mixed outcomes are said as such: one seed at 0.9, one at 0.1.
+  EXPECT_NE(balance.by_reading[1].numbers.find("at or above the threshold on 1 of 2 seeds [0.013, 0.99], 0.9 on those"), std::string::npos)
+      << balance.by_reading[1].numbers;
+  EXPECT_EQ(balance.by_reading[0].numbers.find("at or above the threshold"), std::string::npos);  // every seed above
   EXPECT_EQ(to_string(claim_car_top(context).by_reading[0].verdict), "not run");
   // A 0/1 outcome per seed gets the exact binomial interval: 0 of 5 is [0, 0.52], undecided
   // against 1/2; 0 of 10 is [0, 0.31], fails.
