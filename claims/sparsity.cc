@@ -31,6 +31,11 @@ ReadingVerdict tuned_sparsity(const LedgerContext& ctx, const Sparsity& st, cons
   if (!sv) return {t.column, Verdict::not_run, ""};
   if (sv->cell.empty()) return {t.column, Verdict::fails, "no cell of the grid is below " + num(100 * st.claim) + " % on the screening seeds"};
   const Estimate e = estimate_of(sv->values);
+  if (e.seeds > 0 && e.high == 0.0)  // no support vector on any confirmation seed: Q̂ is its bias term alone
+    return {t.column, Verdict::not_checkable,
+            "degenerate: the chosen cell " + cell_text(sv->cell) + " has no support vector on any of its " + std::to_string(e.seeds) +
+                " confirmation seeds (Q̂ is the bias alone), so it is not a sparse solution; parameter_study.py's sparse selection "
+                "now requires n_support_last >= 1"};
   const Estimate margin = estimate_of(tuned_cell(ctx.recorded, t.setup, true, experiments::result_fields().margin_fraction_last.name)->values);
   Verdict verdict = threshold_verdict(e, st.claim, false);
   if (verdict != Verdict::holds && threshold_verdict(margin, st.claim, false) == Verdict::holds) verdict = Verdict::holds_for_margin_only;

@@ -130,7 +130,8 @@ def sweep_command(binary, name, jobs, work, threads=0, sequential=None):
     for s in u["screen_sets"]:
         cmd += ["--screen-set", s]
     metric = u["metric"]
-    cmd += ["--select", metric, "--select", f"{metric},support_fraction_last<{u['sparsity']:g}"]
+    # The sparse selection needs a support vector: a cell with none is degenerate (Q̂ its bias alone), not sparse.
+    cmd += ["--select", metric, "--select", f"{metric},support_fraction_last<{u['sparsity']:g},n_support_last>=1"]
     cmd += sequential if sequential else ["--confirm-seeds", CONFIRM_SEEDS]
     cmd += ["--timeout", str(u["timeout"]), "--skip-failed-cells", "--jobs", str(jobs), "--threads", str(threads), "--out", os.path.join(work, name)]
     return cmd

@@ -116,6 +116,18 @@ TEST(Claims, ChapterFiveFromAPlantedReadingsMatrix) {
   const Claim tuned_sparse = claim_sparsity_pendulum(context);
   // The sparse cell: |S ∪ E|/n 0.015 ± 0.012 lies below 5 %.
   EXPECT_EQ(to_string(tuned_sparse.tuned[0].verdict), "holds") << tuned_sparse.tuned[0].numbers;
+  // A sparse cell without a support vector on any seed is degenerate, not sparse.
+  std::filesystem::create_directories(dir / "sweeps" / "pendulum_absorbing");
+  std::ofstream(dir / "sweeps" / "pendulum_absorbing" / "selection.csv")
+      << "selection,role,quantity,cell\n\"survived_fraction,support_fraction_last<0.05\",metric,survived_fraction,kernel.sigma=0.25+svr.C=1\n";
+  std::ofstream(dir / "sweeps" / "pendulum_absorbing" / "sweep.csv")
+      << "phase,seed,status,folder,survived_fraction,support_fraction_last,margin_fraction_last\n"
+      << "confirm,11,ok,confirm/kernel.sigma=0.25+svr.C=1/seed-11,0,0,0\nconfirm,12,ok,confirm/kernel.sigma=0.25+svr.C=1/seed-12,0,0,0\n";
+  const Claim degenerate = claim_sparsity_pendulum(context);
+  EXPECT_EQ(to_string(degenerate.tuned[1].verdict), "not checkable") << degenerate.tuned[1].numbers;
+  EXPECT_NE(degenerate.tuned[1].numbers.find("degenerate: the chosen cell σ 0.25, C 1 has no support vector on any of its 2"), std::string::npos)
+      << degenerate.tuned[1].numbers;
+  std::filesystem::remove_all(dir / "sweeps" / "pendulum_absorbing");
   // The comparative claim at the tuned cell pairs its confirmation seeds with the baselines' run on
   // the same seeds (differences 0.3, 0.35, 0.25), the absorbing set-up sharing the defaults' file.
   EXPECT_EQ(to_string(claim_cmp_pendulum_q_learning(context).tuned[0].verdict), "not run");  // no baselines on seeds 11-20
