@@ -8,12 +8,15 @@
 //              typical trajectory").
 // A verdict is decided only when the 95 % interval over the seeds lies on one side (Student t for
 // the survived fraction, Clopper-Pearson for the 0/1 goal outcome of each seed).
+#include <algorithm>
 #include <cmath>
 
 #include "claims/ledger.h"
 #include "claims/reading_study.h"
 #include "claims/tuned.h"
+#include "claims/recorded.h"
 #include "experiments/run_results.h"
+#include "experiments/sweep_columns.h"
 #include "theory_checks/seed_statistics.h"
 
 namespace apibrm::theory {
@@ -76,6 +79,43 @@ ReadingVerdict tuned_performance(const LedgerContext& ctx, const Performance& p,
   return {t.column, verdict, numbers};
 }
 
+// The ok rows' `column` of a recorded sweep.csv, in row order (of one phase, when given).
+std::vector<std::string> sweep_column(const std::string& file, const std::string& column, const std::string& phase = "") {
+  std::vector<std::string> out;
+  const experiments::SweepDocs& d = experiments::sweep_docs();
+  for (const auto& row : read_table(file)) {
+    const auto status = row.find(d.status.name), v = row.find(column), ph = row.find(d.phase.name);
+    if (!phase.empty() && (ph == row.end() || ph->second != phase)) continue;
+    if (status != row.end() && status->second == "ok" && v != row.end() && !v->second.empty()) out.push_back(v->second);
+  }
+  return out;
+}
+
+// What the bicycle's 500 s verdicts rest on (docs/RESULTS.md §8): the low-rank solver's greedy policy
+// against the exact solver's at the thesis' σ (measured on the balancing task), and, for balancing,
+// the exact solver's own verdict at σ × ¼, where the two solvers agree.
+std::string low_rank_basis(const LedgerContext& ctx, const Performance& p, double threshold) {
+  const experiments::ResultFields& f = experiments::result_fields();
+  const std::string folder = ctx.recorded + "/low_rank_agreement/";
+  const std::vector<std::string> ranks = sweep_column(folder + "bicycle/sweep.csv", f.rank_last.name);
+  const std::vector<std::string> agree = sweep_column(folder + "bicycle/sweep.csv", f.exact_agreement_last.name);
+  if (ranks.empty() || ranks.size() != agree.size()) return "";
+  std::string out = "; the 500 s verdict rests on the low-rank solver, whose greedy action is the exact solver's on a fraction of the "
+                    "evaluation states at the thesis' σ of";
+  for (size_t i = 0; i < ranks.size(); ++i) out += std::string(i ? "," : "") + " " + num(100 * std::stod(agree[i]), 2) + " % (m = " + ranks[i] + ")";
+  out += " (balancing, docs/results/low_rank_agreement/bicycle)";
+  if (p.statistic != f.survived_fraction.name) return out;
+  std::vector<double> quarter;
+  for (const std::string& v : sweep_column(folder + "bicycle_sigma_quarter_exact/sweep.csv", f.survived_fraction.name)) quarter.push_back(std::stod(v));
+  if (quarter.empty()) return out;
+  double lo = 1, hi = 0;
+  for (const std::string& v : sweep_column(folder + "bicycle_sigma_quarter/sweep.csv", f.exact_agreement_last.name, "confirm"))
+    lo = std::min(lo, std::stod(v)), hi = std::max(hi, std::stod(v));
+  const Estimate e = estimate_of(quarter);
+  return out + "; the exact solver at σ × ¼ (500 s" + (hi >= lo ? ", where its low-rank run agrees on " + num(100 * lo, 3) + "-" + num(100 * hi, 3) + " %" : std::string()) +
+         "): survived " + e.text() + ", " + to_string(threshold_verdict(e, threshold, true));
+}
+
 Claim performance_claim(const LedgerContext& ctx, const Performance& p) {
   const bool binary = p.binary;
   const Estimate ref = recorded_estimate(ctx.recorded, "reference", p.config, p.statistic, binary);
@@ -96,7 +136,10 @@ Claim performance_claim(const LedgerContext& ctx, const Performance& p) {
     const Estimate e = estimate_of(v, binary);
     return ReadingVerdict{reading, threshold_verdict(e, threshold, true), e.seeds ? p.label + " " + e.text() + success_text(v, threshold, binary) : e.text()};
   });
-  if (!p.judged_at.empty()) judge_at_reading(c, p.judged_at, "at 500 s under the low-rank solver");
+  if (!p.judged_at.empty()) {
+    judge_at_reading(c, p.judged_at, "at 500 s under the low-rank solver");
+    c.numbers += low_rank_basis(ctx, p, threshold);
+  }
   for (const TunedSetup& t : tuned_setups(p.config)) c.tuned.push_back(tuned_performance(ctx, p, t, threshold));
   return c;
 }

@@ -192,6 +192,20 @@ TEST(Claims, TheBicycleIsJudgedAtItsFullLengthUnderTheLowRankReading) {
   EXPECT_EQ(to_string(at500.verdict), "holds") << at500.numbers;  // 0.97 ± 0.05 ≥ 0.9 × 1
   EXPECT_EQ(at500.numbers.rfind("judged at 500 s under the low-rank solver (low_rank_500s): survived 0.97", 0), 0u) << at500.numbers;
   EXPECT_NE(at500.numbers.find("defaults: survived 0 "), std::string::npos) << at500.numbers;
+  EXPECT_EQ(at500.numbers.find("rests on the low-rank solver"), std::string::npos);  // no agreement recorded: nothing said
+  // What the 500 s verdict rests on: the low-rank solver's agreement with the exact one, and the exact
+  // solver's verdict at σ × ¼.
+  const std::filesystem::path agree = dir / "low_rank_agreement";
+  for (const char* sub : {"bicycle", "bicycle_sigma_quarter", "bicycle_sigma_quarter_exact"}) std::filesystem::create_directories(agree / sub);
+  std::ofstream(agree / "bicycle" / "sweep.csv") << "phase,seed,status,rank_last,exact_agreement_last\nscreen,1,ok,200,0.012\nscreen,1,ok,800,0.02\n";
+  std::ofstream(agree / "bicycle_sigma_quarter" / "sweep.csv")
+      << "phase,seed,status,exact_agreement_last\nscreen,1,ok,0.86\nconfirm,11,ok,0.996\nconfirm,12,ok,1\n";
+  std::ofstream(agree / "bicycle_sigma_quarter_exact" / "sweep.csv") << "phase,seed,status,survived_fraction\nscreen,11,ok,0\nscreen,12,ok,0\n";
+  const Claim rests = claim_bicycle_balancing(context);
+  EXPECT_NE(rests.numbers.find("the exact solver's on a fraction of the evaluation states at the thesis' σ of 1.2 % (m = 200), 2 % (m = 800)"),
+            std::string::npos) << rests.numbers;
+  EXPECT_NE(rests.numbers.find("the exact solver at σ × ¼ (500 s, where its low-rank run agrees on 99.6-100 %): survived 0 ± 0 (n = 2), fails"),
+            std::string::npos) << rests.numbers;
   EXPECT_EQ(to_string(claim_bicycle_riding(context).verdict), "not run");  // neither reading has the riding file
   EXPECT_EQ(study_reading_switches(dir.string()).size(), 1u);
   std::vector<Claim> all = run_ledger(context);
