@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <tuple>
 
+#include <map>
 #include "claims/ledger.h"
 #include "claims/recorded.h"
 #include "theory_checks/rate_tables.h"
@@ -25,15 +26,34 @@
 namespace apibrm::theory {
 
 namespace {
-std::string pendulum_sweep(const std::string& recorded) {
-  const std::string file = recorded + "/inverted_pendulum_rate_lambda_fit.csv";
-  std::string out = "; no recorded pendulum sweep at " + file;
+// The residual's fitted slope in a recorded pendulum sweep's _fit.csv, "slope [low, high]", or "".
+std::string recorded_slope(const std::string& recorded, const std::string& name, double* bound = nullptr) {
   const RateFitColumns& c = rate_fit_columns();
-  for (const auto& row : read_table(std::filesystem::path(recorded) / "inverted_pendulum_rate_lambda_fit.csv"))
-    if (row.count(c.quantity.name) && row.at(c.quantity.name) == rate_columns().residual.name)
-      out = "; the recorded pendulum sweep with the λ_n rule (" + file + "): slope " + num(std::stod(row.at(c.slope.name)), 3) +
-            " [" + num(std::stod(row.at(c.ci_low.name)), 3) + ", " + num(std::stod(row.at(c.ci_high.name)), 3) + "] against " +
-            num(std::stod(row.at(c.bound_exponent.name)), 3);
+  const auto value = [](const std::map<std::string, std::string>& row, const std::string& key) {
+    const auto it = row.find(key);
+    return it == row.end() || it->second.empty() ? std::nan("") : std::stod(it->second);
+  };
+  for (const auto& row : read_table(std::filesystem::path(recorded) / name))
+    if (row.count(c.quantity.name) && row.at(c.quantity.name) == rate_columns().residual.name && !std::isnan(value(row, c.slope.name))) {
+      if (bound) *bound = value(row, c.bound_exponent.name);
+      return num(value(row, c.slope.name), 3) + " [" + num(value(row, c.ci_low.name), 3) + ", " + num(value(row, c.ci_high.name), 3) + "]";
+    }
+  return "";
+}
+
+// The recorded pendulum sweeps (docs/RESULTS.md, "Theorem 4.2 rate on the inverted pendulum"), each
+// named by its bias form (DEVIATIONS K1): the λ_n and fixed-C sweeps under the absorbing form, and the
+// fixed-C sweep under the printed form, today's default.
+std::string pendulum_sweep(const std::string& recorded) {
+  double bound = 0;
+  const std::string lambda = recorded_slope(recorded, "inverted_pendulum_rate_lambda_fit.csv", &bound);
+  if (lambda.empty()) return "; no recorded pendulum sweep at " + recorded + "/inverted_pendulum_rate_lambda_fit.csv";
+  std::string out = "; the recorded pendulum sweeps (" + recorded + "/inverted_pendulum_rate_*_fit.csv), under the absorbing bias form (K1): "
+                    "the λ_n rule, slope " + lambda + " against " + num(bound, 3);
+  const std::string fixed = recorded_slope(recorded, "inverted_pendulum_rate_fixed_fit.csv");
+  if (!fixed.empty()) out += ", fixed C " + fixed;
+  const std::string printed = recorded_slope(recorded, "inverted_pendulum_rate_fixed_thesis_bias_fit.csv");
+  if (!printed.empty()) out += "; under the printed bias form (the default), fixed C " + printed + ": the residual does not decay";
   return out;
 }
 namespace fs = std::filesystem;

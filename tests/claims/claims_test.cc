@@ -40,6 +40,12 @@ TEST(Claims, TableAndVerdicts) {
   EXPECT_NE(ledger_markdown(claims, "/nonexistent", "x").find("| Thm 2.1 |"), std::string::npos);
   const std::string csv = ledger_csv(claims);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 25);
+  // Theorem 4.2's pendulum numbers name their bias form, both of them (the recorded sweeps).
+  const LedgerContext recorded(Config::defaults(), std::string(APIBRM_SOURCE_DIR) + "/docs/results");
+  const Claim thm42 = claim_thm_4_2(recorded);
+  EXPECT_NE(thm42.numbers.find("under the absorbing bias form (K1): the λ_n rule, slope -0.0945 [-0.101, -0.0881]"), std::string::npos)
+      << thm42.numbers;
+  EXPECT_NE(thm42.numbers.find("under the printed bias form (the default), fixed C 0.0578 [0.0418, 0.0701]"), std::string::npos) << thm42.numbers;
 }
 
 TEST(Claims, ChapterFiveFromAPlantedReadingsMatrix) {
