@@ -2,17 +2,33 @@
 """experiments/scripts/parameter_study.py --print: the sweeps' commands, and with --sequential each
 set-up's confirmation continued in the stated batches against its claim's threshold as the ledger
 gives it (`apibrm check claims --thresholds`); a set-up whose metric has no threshold claim is said
-to be skipped; the later seeds are none of the screening or first confirmation seeds.
+to be skipped; the later seeds (101-130) are used by no recorded study under docs/results but the
+sweeps' own confirmations.
 
 usage: parameter_study_test.py --bin build/release/apibrm
 """
 import argparse
+import csv
 import os
 import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCRIPT = os.path.join(ROOT, "experiments", "scripts", "parameter_study.py")
+
+
+def recorded_seeds():
+    """(file, seed, phase) of every recorded run under docs/results that names its seed."""
+    for folder, _, files in os.walk(os.path.join(ROOT, "docs", "results")):
+        for name in files:
+            if not name.endswith(".csv"):
+                continue
+            path = os.path.join(folder, name)
+            with open(path, newline="") as f:
+                for row in csv.DictReader(f):
+                    seed = row.get("seed", "")
+                    if seed and seed.isdigit():
+                        yield os.path.relpath(path, ROOT), int(seed), row.get("phase", "")
 
 
 def main():
@@ -31,6 +47,10 @@ def main():
     assert "inverted_pendulum_online.toml" in first and f"--threshold {pendulum:.12g} " in first, first
     for c in commands:
         assert "--confirm-seeds 11-20,101-130 --confirm-looks 10,20,40" in c and "--correction betting --metric-range 0:1" in c, c
+    later = set(range(101, 131))  # SEQUENTIAL's seeds after the first look
+    for where, seed, phase in recorded_seeds():
+        assert seed not in later or (where.startswith(os.path.join("docs", "results", "sweeps")) and phase == "confirm"), \
+            f"{where}: seed {seed} ({phase}) is one of the sequential confirmation's seeds 101-130"
     print("parameter_study_test.py: ok")
     return 0
 
