@@ -67,7 +67,9 @@ std::optional<TunedCell> tuned_cell(const std::string& recorded, const std::stri
       row = s;
     }
   if (!cell) return std::nullopt;
-  TunedCell t{*cell, metric, {}, {}};
+  TunedCell t;
+  t.cell = *cell;
+  t.metric = metric;
   read_sequential(row, t);
   if (cell->empty()) return t;
   const std::string prefix = "confirm/" + *cell + "/";
