@@ -43,15 +43,13 @@ void sequential_of(const Args& args, SweepSettings& s) {
   s.threshold = args.number("--threshold");
   s.plan.correction = theory::parse_look_correction(args.text("--correction"));
   s.plan.alpha = args.number("--alpha");
-  require_option(s.plan.alpha > 0 && s.plan.alpha < 1, "alpha", s.plan.alpha, "in (0, 1)");
   const std::vector<std::string> range = split(args.text("--metric-range"), ':');
   if (range.size() != 2) throw ConfigError("--metric-range " + args.text("--metric-range") + ": LOW:HIGH, e.g. 0:1");
   s.plan.lower = parse_number("--metric-range", range[0]);
   s.plan.upper = parse_number("--metric-range", range[1]);
   if (!(s.plan.lower < s.plan.upper)) throw ConfigError("--metric-range " + args.text("--metric-range") + ": LOW must be below HIGH");
   if (s.selections.empty()) throw ConfigError("--confirm-looks needs --select (the cells it confirms)");
-  theory::SequentialPlan check = s.plan;
-  theory::confirm_sequentially(check, {}, s.threshold);  // the plan's own checks (increasing looks, at least 2 seeds first)
+  theory::require_plan(s.plan);
 }
 
 SweepSettings settings_of(const Args& args, int slots) {

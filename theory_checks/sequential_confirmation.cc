@@ -22,13 +22,6 @@ constexpr NameTable<LookCorrection, 3> kCorrections{
     {{LookCorrection::bonferroni, "bonferroni"}, {LookCorrection::betting, "betting"}, {LookCorrection::none, "none"}}};
 constexpr NameTable<Side, 3> kSides{{{Side::above, "above"}, {Side::below, "below"}, {Side::undecided, "undecided"}}};
 
-void check_plan(const SequentialPlan& p) {
-  if (p.looks.empty() || p.looks[0] < 2) throw ConfigError("sequential plan: the first look needs at least 2 seeds");
-  for (size_t k = 1; k < p.looks.size(); ++k)
-    if (p.looks[k] <= p.looks[k - 1]) throw ConfigError("sequential plan: the looks must be strictly increasing seed counts");
-  require_option(p.alpha > 0 && p.alpha < 1, "alpha", p.alpha, "in (0, 1)");
-  if (p.correction == LookCorrection::betting && !(p.lower < p.upper)) throw ConfigError("sequential plan: betting needs lower < upper");
-}
 
 double mean_of(const std::vector<double>& v, int n) { return std::accumulate(v.begin(), v.begin() + n, 0.0) / n; }
 
@@ -46,6 +39,14 @@ std::pair<double, double> t_interval(const std::vector<double>& v, int n, double
 }
 
 }  // namespace
+
+void require_plan(const SequentialPlan& p) {
+  if (p.looks.empty() || p.looks[0] < 2) throw ConfigError("sequential plan: the first look needs at least 2 seeds");
+  for (size_t k = 1; k < p.looks.size(); ++k)
+    if (p.looks[k] <= p.looks[k - 1]) throw ConfigError("sequential plan: the looks must be strictly increasing seed counts");
+  require_option(p.alpha > 0 && p.alpha < 1, "alpha", p.alpha, "in (0, 1)");
+  if (p.correction == LookCorrection::betting && !(p.lower < p.upper)) throw ConfigError("sequential plan: betting needs lower < upper");
+}
 
 LookCorrection parse_look_correction(const std::string& s) { return parse_name(kCorrections, s, "--correction"); }
 std::string to_string(LookCorrection c) { return std::string(name_of(kCorrections, c)); }
@@ -82,7 +83,7 @@ std::vector<std::pair<double, double>> betting_sequence(const std::vector<double
 }
 
 Look look_at(const SequentialPlan& plan, const std::vector<double>& values, int k, double threshold) {
-  check_plan(plan);
+  require_plan(plan);
   if (k < 1 || k > static_cast<int>(plan.looks.size())) throw std::logic_error("look_at: no such look");
   const int n = plan.looks[static_cast<size_t>(k - 1)];
   if (static_cast<int>(values.size()) < n) throw InputError("sequential confirmation: look " + std::to_string(k) + " needs " + std::to_string(n) + " seeds");
@@ -104,7 +105,7 @@ Look look_at(const SequentialPlan& plan, const std::vector<double>& values, int 
 
 SequentialVerdict confirm_sequentially(const SequentialPlan& plan, const std::vector<double>& values, double threshold) {
   SequentialVerdict v;
-  check_plan(plan);
+  require_plan(plan);
   for (int k = 1; k <= static_cast<int>(plan.looks.size()); ++k) {
     if (static_cast<int>(values.size()) < plan.looks[static_cast<size_t>(k - 1)]) {
       v.pending = true;

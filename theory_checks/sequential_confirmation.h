@@ -54,6 +54,10 @@ struct SequentialVerdict {
   double seeds_needed = 0.0;    // undecided: the seeds a Bonferroni-t decision would need at the observed mean and sd
 };
 
+// ConfigError unless the plan meets its requirements (looks strictly increasing from at least 2
+// seeds, alpha in (0, 1), lower < upper for betting).
+void require_plan(const SequentialPlan& plan);
+
 // The interval of the mean of values[0, n) at look k (1-based) of the plan.
 Look look_at(const SequentialPlan& plan, const std::vector<double>& values, int k, double threshold);
 
