@@ -7,7 +7,9 @@
 //   the goal:  the final greedy trajectory reaches the goal in at least half of the seeds ("a
 //              typical trajectory").
 // A verdict is decided only when the 95 % interval over the seeds lies on one side (Student t for
-// the survived fraction, Clopper-Pearson for the 0/1 goal outcome of each seed).
+// the survived fraction, Clopper-Pearson for the 0/1 goal outcome of each seed). A reading whose
+// seeds were continued sequentially (READING/CONFIG.sequential.json, readings_study.py
+// --sequential) is judged at the plan's looks instead, like a tuned cell, and says at which look.
 #include <algorithm>
 #include <cmath>
 
@@ -63,6 +65,32 @@ Verdict tuned_verdict(const TunedCell& c, const Estimate& e, double threshold, s
   else
     numbers += "; the sequential confirmation is " + c.decision + " (more seeds to run, or a run that did not finish)";
   return Verdict::undecided;
+}
+
+// A reading's seeds run sequentially (readings_study.py --sequential) are judged like a tuned cell's:
+// the plan's looks in seed order, the verdict the deciding look's.
+TunedCell sequential_cell(const SequentialPlan& plan, const std::vector<double>& v, double threshold) {
+  const SequentialVerdict s = confirm_sequentially(plan, v, threshold);
+  TunedCell c;
+  c.decision = s.pending ? "pending" : to_string(s.decision);
+  c.decided_at = s.decided_at;
+  c.look_n = s.looks.empty() ? 0 : s.looks.back().seeds;
+  c.look_low = s.looks.empty() ? 0.0 : s.looks.back().low;
+  c.look_high = s.looks.empty() ? 0.0 : s.looks.back().high;
+  c.cap_half_width = s.cap_half_width;
+  c.seeds_needed = s.seeds_needed;
+  return c;
+}
+
+ReadingVerdict reading_performance(const LedgerContext& ctx, const Performance& p, const std::string& reading, double threshold) {
+  const std::vector<double> v = recorded_values(ctx.recorded, reading, p.config, p.statistic, p.binary);
+  const Estimate e = estimate_of(v, p.binary);
+  if (!e.seeds) return ReadingVerdict{reading, Verdict::not_run, e.text()};
+  std::string numbers = p.label + " " + e.text() + success_text(v, threshold, p.binary);
+  const auto plan = reading == "reference" ? std::nullopt : recorded_plan(ctx.recorded, reading, p.config);
+  if (!plan || static_cast<int>(v.size()) < plan->looks.front()) return ReadingVerdict{reading, threshold_verdict(e, threshold, true), numbers};
+  const Verdict verdict = tuned_verdict(sequential_cell(*plan, v, threshold), e, threshold, numbers);
+  return ReadingVerdict{reading, verdict, numbers};
 }
 
 ReadingVerdict tuned_performance(const LedgerContext& ctx, const Performance& p, const TunedSetup& t, double threshold) {
@@ -131,11 +159,7 @@ Claim performance_claim(const LedgerContext& ctx, const Performance& p) {
     return c;
   }
   c.threshold = Claim::Threshold{p.config, p.statistic, threshold, p.binary};
-  judge_by_reading(c, ctx.recorded, [&](const std::string& reading) {
-    const std::vector<double> v = recorded_values(ctx.recorded, reading, p.config, p.statistic, binary);
-    const Estimate e = estimate_of(v, binary);
-    return ReadingVerdict{reading, threshold_verdict(e, threshold, true), e.seeds ? p.label + " " + e.text() + success_text(v, threshold, binary) : e.text()};
-  });
+  judge_by_reading(c, ctx.recorded, [&](const std::string& reading) { return reading_performance(ctx, p, reading, threshold); });
   if (!p.judged_at.empty()) {
     judge_at_reading(c, p.judged_at, "at 500 s under the low-rank solver");
     c.numbers += low_rank_basis(ctx, p, threshold);

@@ -10,10 +10,15 @@
 // above 0, fails when it lies below, and is undecided when it straddles 0. Beside it, as Agarwal et
 // al. (2021) report RL results: the probability that a seed of API-BRMε does better than one of the
 // baseline, with a stratified bootstrap interval, and the interquartile mean where a few seeds
-// dominate a mean.
+// dominate a mean. At a tuned cell confirmed sequentially (apibrm sweep --confirm-looks) the seeds
+// the pair has were set by the threshold claim's looks, so the difference is judged at the same
+// looks with a Bonferroni t interval (level 1 − α/K at each of the K looks: valid whichever look
+// the threshold claim stopped at) and the row says at which look it was decided.
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
+#include <tuple>
 
 #include "claims/ledger.h"
 #include "claims/reading_study.h"
@@ -72,7 +77,21 @@ std::string improvement_text(const std::vector<double>& ours, const std::vector<
   return ", P(API-BRMε better) " + num(e.value, 2) + " [" + num(e.low, 2) + ", " + num(e.high, 2) + "]";
 }
 
-ReadingVerdict paired(const std::string& reading, const BySeed& ours, const BySeed& theirs, const Comparative& p) {
+// The paired difference judged at the looks of a sequential plan, Bonferroni-corrected: the verdict
+// and the words that say where it was decided.
+std::pair<Verdict, std::string> sequential_difference(const std::vector<double>& d, SequentialPlan plan) {
+  plan.correction = LookCorrection::bonferroni;
+  const SequentialVerdict v = confirm_sequentially(plan, d, 0.0);
+  const Look& last = v.looks.back();
+  const std::string at = num(last.mean, 3) + " [" + num(last.low, 3) + ", " + num(last.high, 3) + "] at " + std::to_string(last.seeds) + " seeds";
+  const std::string of = " of " + std::to_string(plan.looks.size()) + " (Bonferroni t over the confirmation's looks)";
+  if (v.decision != Side::undecided)
+    return {v.decision == Side::above ? Verdict::holds : Verdict::fails, "; the difference decided at look " + std::to_string(v.decided_at) + of + ", " + at};
+  return {Verdict::undecided, "; the difference undecided at look " + std::to_string(last.look) + of + ", " + at};
+}
+
+ReadingVerdict paired(const std::string& reading, const BySeed& ours, const BySeed& theirs, const Comparative& p,
+                      const std::optional<SequentialPlan>& plan = std::nullopt) {
   std::vector<double> d, a, b;
   for (const auto& [seed, x] : ours)
     if (theirs.count(seed)) {
@@ -82,10 +101,12 @@ ReadingVerdict paired(const std::string& reading, const BySeed& ours, const BySe
     }
   if (d.empty()) return {reading, Verdict::not_run, "not run"};
   const Estimate e = estimate_of(d);
-  const Verdict verdict = e.low > 0 ? Verdict::holds : e.high < 0 ? Verdict::fails : Verdict::undecided;
+  Verdict verdict = e.low > 0 ? Verdict::holds : e.high < 0 ? Verdict::fails : Verdict::undecided;
+  std::string looks;
+  if (plan && d.size() >= static_cast<size_t>(plan->looks.front())) std::tie(verdict, looks) = sequential_difference(d, *plan);
   return {reading, verdict,
           p.label + " API-BRMε " + with_iqm(a) + " against " + p.baseline + " " + with_iqm(b) + ", paired difference " + e.text() +
-              improvement_text(a, b, p)};
+              improvement_text(a, b, p) + looks};
 }
 
 // API-BRMε at the grid search's cell, on its confirmation seeds, against the baseline run on the
@@ -96,7 +117,8 @@ ReadingVerdict tuned_comparison(const LedgerContext& ctx, const Comparative& p, 
   if (!cell || cell->cell.empty()) return {t.column, Verdict::not_run, ""};
   BySeed ours;
   for (size_t i = 0; i < cell->values.size(); ++i) ours[cell->seeds[i]] = cell->values[i];
-  ReadingVerdict v = paired(t.column, ours, column(tuned_baselines_file(ctx.recorded, t.setup), p.statistic, p.baseline), p);
+  ReadingVerdict v =
+      paired(t.column, ours, column(tuned_baselines_file(ctx.recorded, t.setup), p.statistic, p.baseline), p, tuned_plan(ctx.recorded, t.setup));
   if (v.verdict != Verdict::not_run) v.numbers = "at " + cell_text(cell->cell) + ": " + v.numbers;
   return v;
 }

@@ -55,6 +55,10 @@ std::vector<double> recorded_values(const std::string& recorded, const std::stri
   return v;
 }
 
+std::optional<SequentialPlan> recorded_plan(const std::string& recorded, const std::string& reading, const std::string& config) {
+  return recorded_plan_file(std::filesystem::path(recorded) / "readings" / reading / (config + ".sequential.json"), "looks",
+                            LookCorrection::betting);
+}
 
 Verdict threshold_verdict(const Estimate& e, double threshold, bool at_least) {
   if (e.seeds == 0) return Verdict::not_run;

@@ -7,10 +7,12 @@
 // lies on one side of it.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "claims/ledger.h"
+#include "theory_checks/sequential_confirmation.h"
 #include "theory_checks/statistics.h"
 
 namespace apibrm::theory {
@@ -30,6 +32,10 @@ Estimate recorded_estimate(const std::string& recorded, const std::string& readi
 std::vector<double> recorded_values(const std::string& recorded, const std::string& reading, const std::string& config,
                                     const std::string& statistic, bool binary = false);
 
+// A reading continued sequentially (readings_study.py --sequential): the plan its seeds were run
+// under, from READING/CONFIG.sequential.json (looks, error_rate, correction, metric_range); none
+// when its seeds were run at once. The seeds.csv rows are in the order they were run.
+std::optional<SequentialPlan> recorded_plan(const std::string& recorded, const std::string& reading, const std::string& config);
 
 // "holds" when the interval lies at or above (at_least) / below (!at_least) the threshold, "fails"
 // when it lies on the other side, "undecided" when it straddles it, "not run" without data.

@@ -2,6 +2,9 @@
 
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
 #include "core/text.h"
 
 namespace apibrm::theory {
@@ -20,6 +23,29 @@ std::vector<std::map<std::string, std::string>> read_table(const std::filesystem
     rows.push_back(std::move(row));
   }
   return rows;
+}
+
+std::optional<SequentialPlan> recorded_plan_file(const std::filesystem::path& file, const std::string& looks_key,
+                                                 LookCorrection correction) {
+  std::ifstream in(file);
+  if (!in) return std::nullopt;
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded()) throw InputError(file.string() + ": not JSON");
+  if (!j.contains(looks_key) || j[looks_key].empty()) return std::nullopt;
+  SequentialPlan plan;
+  plan.looks = j[looks_key].get<std::vector<int>>();
+  plan.alpha = j.value("error_rate", plan.alpha);
+  plan.correction = j.contains("correction") ? parse_look_correction(j["correction"].get<std::string>()) : correction;
+  if (j.contains("metric_range")) {
+    plan.lower = j["metric_range"][0].get<double>();
+    plan.upper = j["metric_range"][1].get<double>();
+  }
+  try {
+    require_plan(plan);
+  } catch (const ConfigError& e) {
+    throw ConfigError(file.string() + ": " + e.what());
+  }
+  return plan;
 }
 
 }  // namespace apibrm::theory

@@ -84,6 +84,10 @@ std::optional<TunedCell> tuned_cell(const std::string& recorded, const std::stri
   return t;
 }
 
+std::optional<SequentialPlan> tuned_plan(const std::string& recorded, const std::string& setup) {
+  return recorded_plan_file(recorded + "/sweeps/" + setup + "/sweep.json", "confirm_looks", LookCorrection::bonferroni);
+}
+
 std::string tuned_baselines_file(const std::string& recorded, const std::string& setup) {
   const std::string suffix = "_absorbing";
   std::string base = setup;

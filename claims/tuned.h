@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "theory_checks/sequential_confirmation.h"
+
 namespace apibrm::theory {
 
 struct TunedSetup {
@@ -39,6 +41,10 @@ std::string tuned_baselines_file(const std::string& recorded, const std::string&
 // sparsity constraint (sparse = true), with the statistic's confirmation values; an empty cell
 // when no cell was eligible; none when the selection is not recorded.
 std::optional<TunedCell> tuned_cell(const std::string& recorded, const std::string& setup, bool sparse, const std::string& statistic);
+
+// The sequential plan the set-up's confirmation ran under (sweep.json's confirm_looks, error_rate,
+// correction and metric_range); none when its cells were confirmed on all their seeds at once.
+std::optional<SequentialPlan> tuned_plan(const std::string& recorded, const std::string& setup);
 
 // "σ 1, C 10, ε 0.1" from a cell name.
 std::string cell_text(const std::string& cell);

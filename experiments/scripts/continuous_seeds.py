@@ -104,6 +104,28 @@ def reference_one(args, seed):
     return row
 
 
+def write_seeds(path, rows):
+    """seeds.csv: one row per seed, written whole (a temporary file renamed over it)."""
+    with open(path + ".tmp", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    os.replace(path + ".tmp", path)
+
+
+def summary_text(name, seeds_text, sets, rows):
+    """summary.md: mean ± 95 % t half-width, min and max of every quantity over the rows' seeds."""
+    lines = [f"{name}: {len(rows)} seeds ({seeds_text}){' with ' + ' '.join(sets) if sets else ''}", "",
+             "| quantity | mean ± 95% CI | min | max |", "|---|---|---|---|"]
+    for key, label in FIELDS:
+        vals = [float(r[key]) for r in rows if r.get(key, "") != ""]
+        if not vals:
+            continue
+        m, h = mean_ci(vals)
+        lines.append(f"| {label} | {m:.4g} ± {h:.2g} | {min(vals):.4g} | {max(vals):.4g} |")
+    return "\n".join(lines) + "\n"
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--bin", required=True)
@@ -125,20 +147,9 @@ def main():
     else:
         with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
             rows = list(pool.map(lambda s: reference_one(args, s), seeds))
-    with open(os.path.join(args.out, "seeds.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-        w.writeheader()
-        w.writerows(rows)
+    write_seeds(os.path.join(args.out, "seeds.csv"), rows)
     name = os.path.basename(args.config).removesuffix(".toml")
-    lines = [f"{name}: {len(seeds)} seeds ({args.seeds}){' with ' + ' '.join(args.set) if args.set else ''}", "",
-             "| quantity | mean ± 95% CI | min | max |", "|---|---|---|---|"]
-    for key, label in FIELDS:
-        vals = [r[key] for r in rows if r[key] != ""]
-        if not vals:
-            continue
-        m, h = mean_ci(vals)
-        lines.append(f"| {label} | {m:.4g} ± {h:.2g} | {min(vals):.4g} | {max(vals):.4g} |")
-    text = "\n".join(lines) + "\n"
+    text = summary_text(name, args.seeds, args.set, rows)
     with open(os.path.join(args.out, "summary.md"), "w") as f:
         f.write(text)
     sys.stdout.write(text)

@@ -24,7 +24,9 @@ usage: parameter_study.py --bin build/release/apibrm [--setups pendulum,cart_pol
                           [--print] [--record] [--sequential]
 """
 import argparse
+import csv
 import filecmp
+import io
 import os
 import shutil
 import subprocess
@@ -68,14 +70,16 @@ ONLINE_BASELINES = "lspi,q_learning"
 
 
 def setup(config, sigma, metric, sparsity, sets=(), screen_sets=("evaluation.every=0",), timeout=900, grid=None,
-          baselines=ONLINE_BASELINES):
+          baselines=ONLINE_BASELINES, retry_failed=False):
     """A set-up: its config, printed σ, the claim's metric (with tie-breakers), the sparsity bound,
     the --set of every run and --screen-set of the screening, the per-run timeout (s) that bounds
-    a dense cell, and its grid (the full one unless given)."""
+    a dense cell, its grid (the full one unless given), and whether its sweep makes the runs that
+    failed or timed out again (under the timeout given here, longer than the one they were killed at)."""
     g = {"sigma_factors": SIGMA_FACTORS, "C": C_VALUES, "epsilon": EPSILON_VALUES}
     g.update(grid or {})
     return {"config": config, "sigma": sigma, "metric": metric, "sparsity": sparsity, "sets": list(sets),
-            "screen_sets": list(screen_sets), "timeout": timeout, "grid": g, "baselines": baselines}
+            "screen_sets": list(screen_sets), "timeout": timeout, "grid": g, "baselines": baselines,
+            "retry_failed": retry_failed}
 
 
 BALANCE = "survived_fraction/score"
@@ -93,8 +97,11 @@ SETUPS = {
     # A baseline does not depend on API-BRMε's bias form: the absorbing set-ups share the defaults'.
     "pendulum_absorbing": setup("inverted_pendulum_online", 0.5, BALANCE, 0.05, sets=ABSORBING, timeout=1800, grid=COARSE,
                                 baselines=""),
-    "cart_pole_absorbing": setup("cart_pole_online", 1.0, BALANCE, 0.10, sets=ABSORBING, timeout=1800, grid=COARSE,
-                                 baselines=""),
+    # Its σ 2, C 10, ε 0.01 cell timed out at 1800 s on screening seed 2 (seed 1: 1239 s); it is made
+    # again under 3600 s, at most 2 CPU hours for seeds 2 and 3 (docs/RESULTS.md §7). The cart-pole's
+    # σ × 4 cells at ε 0.001 and 0.01 are not: 18 runs past 1200 s each (RESULTS states their cost).
+    "cart_pole_absorbing": setup("cart_pole_online", 1.0, BALANCE, 0.10, sets=ABSORBING, timeout=3600, grid=COARSE,
+                                 baselines="", retry_failed=True),
 }
 TABLES = ["sweep.json", "sweep.csv", "summary.csv", "selection.csv"]
 
@@ -133,27 +140,65 @@ def sweep_command(binary, name, jobs, work, threads=0, sequential=None):
     # The sparse selection needs a support vector: a cell with none is degenerate (Q̂ its bias alone), not sparse.
     cmd += ["--select", metric, "--select", f"{metric},support_fraction_last<{u['sparsity']:g},n_support_last>=1"]
     cmd += sequential if sequential else ["--confirm-seeds", CONFIRM_SEEDS]
+    cmd += ["--retry-failed"] if u["retry_failed"] else []
     cmd += ["--timeout", str(u["timeout"]), "--skip-failed-cells", "--jobs", str(jobs), "--threads", str(threads), "--out", os.path.join(work, name)]
     return cmd
 
 
+def confirmed_seeds(work, name):
+    """The seeds of the set-up's confirmation runs that finished (its working sweep.csv), in order:
+    CONFIRM_SEEDS, and the later looks' seeds where --sequential ran them."""
+    path = os.path.join(work, name, "sweep.csv")
+    if not os.path.exists(path):
+        return []
+    with open(path, newline="") as f:
+        seeds = {int(r["seed"]) for r in csv.DictReader(f) if r["phase"] == "confirm" and r["status"] == "ok"}
+    return sorted(seeds)
+
+
 def baselines(binary, name, jobs, work, results):
     """The set-up's baselines on the confirmation seeds (apibrm compare, the same data and scoring),
-    so that the ledger pairs them by seed with the confirmed cell: RESULTS/SETUP/baselines.comparison.csv."""
+    so that the ledger pairs them by seed with the confirmed cell: RESULTS/SETUP/baselines.comparison.csv.
+    A sequential confirmation's later seeds are added to the recorded table (its rows are kept)."""
     u = SETUPS[name]
     dst = os.path.join(results, name, "baselines.comparison.csv")
-    if not u["baselines"] or os.path.exists(dst):
+    if not u["baselines"]:
+        return
+    have, header, rows = set(), None, []
+    if os.path.exists(dst):
+        with open(dst, newline="") as f:
+            lines = f.read().splitlines()
+        header, rows = lines[0], lines[1:]
+        have = {int(r["seed"]) for r in csv.DictReader(io.StringIO("\n".join(lines)))}
+    wanted = sorted(set(parse_seed_list(CONFIRM_SEEDS)) | set(confirmed_seeds(work, name)))
+    missing = [x for x in wanted if x not in have]
+    if not missing:
         return
     out = os.path.join(work, name + ".baselines")
-    cmd = [binary, "compare", os.path.join(CONFIGS, u["config"] + ".toml"), "--algorithms", u["baselines"], "--seeds", CONFIRM_SEEDS,
+    seeds = ",".join(str(x) for x in missing)
+    cmd = [binary, "compare", os.path.join(CONFIGS, u["config"] + ".toml"), "--algorithms", u["baselines"], "--seeds", seeds,
            "--out", out, "--overwrite", "--threads", str(jobs)]
     for s in u["sets"]:
         cmd += ["--set", s]
-    print(f"== {name}: baselines {u['baselines']} on seeds {CONFIRM_SEEDS}", flush=True)
+    print(f"== {name}: baselines {u['baselines']} on seeds {seeds}", flush=True)
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=dict(os.environ, APIBRM_NO_PROGRESS="1"))
+    with open(os.path.join(out, "comparison.csv")) as f:
+        made = f.read().splitlines()
+    if header is not None and made[0] != header:
+        sys.exit(f"parameter_study.py: {dst}: its columns differ from apibrm compare's; move it aside to remake it")
     os.makedirs(os.path.dirname(dst), exist_ok=True)
-    shutil.copyfile(os.path.join(out, "comparison.csv"), dst + ".tmp")
+    with open(dst + ".tmp", "w") as f:
+        f.write("\n".join([made[0]] + rows + made[1:]) + "\n")
     os.replace(dst + ".tmp", dst)
+
+
+def parse_seed_list(text):
+    """'11-20,101-130' as the list of its seeds."""
+    out = []
+    for part in text.split(","):
+        lo, _, hi = part.partition("-")
+        out += range(int(lo), int(hi or lo) + 1)
+    return out
 
 
 def record(name, work, results):

@@ -78,6 +78,18 @@ TEST(Claims, ChapterFiveFromAPlantedReadingsMatrix) {
   EXPECT_NE(car5.by_reading[0].numbers.find("0/5 [0, 0.52]"), std::string::npos) << car5.by_reading[0].numbers;
   std::ofstream(m / "defaults" / "car_on_hill_online.seeds.csv") << "seed,trajectory_goal\n1,0\n2,0\n3,0\n4,0\n5,0\n6,0\n7,0\n8,0\n9,0\n10,0\n";
   EXPECT_EQ(to_string(claim_car_top(context).verdict), "fails");
+  // A reading continued sequentially is judged at its plan's looks: 10 goals in 10 decide at look 1
+  // of the betting sequence; 5 in 10 with a second look to come are pending, not undecided at a cap.
+  std::ofstream(m / "defaults" / "car_on_hill_online.sequential.json") << R"({"looks": [10, 20], "correction": "betting", "metric_range": [0, 1]})";
+  std::ofstream(m / "defaults" / "car_on_hill_online.seeds.csv") << "seed,trajectory_goal\n1,1\n2,1\n3,1\n4,1\n5,1\n6,1\n7,1\n8,1\n9,1\n10,1\n";
+  const Claim car_seq = claim_car_top(context);
+  EXPECT_EQ(to_string(car_seq.verdict), "holds") << car_seq.by_reading[0].numbers;
+  EXPECT_NE(car_seq.by_reading[0].numbers.find("decided at look 1 of the sequential confirmation"), std::string::npos) << car_seq.by_reading[0].numbers;
+  std::ofstream(m / "defaults" / "car_on_hill_online.seeds.csv") << "seed,trajectory_goal\n1,1\n2,0\n3,1\n4,0\n5,1\n6,0\n7,1\n8,0\n9,1\n10,0\n";
+  const Claim car_open = claim_car_top(context);
+  EXPECT_EQ(to_string(car_open.verdict), "undecided") << car_open.by_reading[0].numbers;
+  EXPECT_NE(car_open.by_reading[0].numbers.find("the sequential confirmation is pending"), std::string::npos) << car_open.by_reading[0].numbers;
+  std::filesystem::remove(m / "defaults" / "car_on_hill_online.sequential.json");
   EXPECT_EQ(to_string(claim_cart_pole_balancing(context).verdict), "not checkable");  // no reference recorded
   // A comparative claim pairs API-BRMε's seeds (the matrix) with the baseline's (the comparison).
   EXPECT_EQ(to_string(claim_cmp_pendulum_q_learning(context).verdict), "not checkable");  // no comparison recorded
@@ -142,6 +154,21 @@ TEST(Claims, ChapterFiveFromAPlantedReadingsMatrix) {
   const Claim tuned_q = claim_cmp_pendulum_q_learning(context);
   EXPECT_EQ(to_string(tuned_q.tuned[0].verdict), "holds") << tuned_q.tuned[0].numbers;
   EXPECT_NE(tuned_q.tuned[0].numbers.find("at σ 1, C 10: score API-BRMε"), std::string::npos) << tuned_q.tuned[0].numbers;
+  // Confirmed sequentially (sweep.json's looks 2, 3): the difference is judged at the looks with a
+  // Bonferroni t (α/2 each): at 2 seeds 0.325 ± 0.63 straddles 0, at 3 seeds 0.3 ± 0.18 does not.
+  std::ofstream(dir / "sweeps" / "pendulum" / "sweep.json")
+      << R"({"confirm_looks": [2, 3], "error_rate": 0.05, "correction": "betting", "metric_range": [0, 1]})";
+  const Claim seq_q = claim_cmp_pendulum_q_learning(context);
+  EXPECT_EQ(to_string(seq_q.tuned[0].verdict), "holds") << seq_q.tuned[0].numbers;
+  EXPECT_NE(seq_q.tuned[0].numbers.find("the difference decided at look 2 of 2 (Bonferroni t over the confirmation's looks), 0.3 [0.12"),
+            std::string::npos)
+      << seq_q.tuned[0].numbers;
+  // Looks 2, 4 with 3 seeds paired: the first look cannot decide and the second is not reached.
+  std::ofstream(dir / "sweeps" / "pendulum" / "sweep.json") << R"({"confirm_looks": [2, 4]})";
+  const Claim open_q = claim_cmp_pendulum_q_learning(context);
+  EXPECT_EQ(to_string(open_q.tuned[0].verdict), "undecided") << open_q.tuned[0].numbers;
+  EXPECT_NE(open_q.tuned[0].numbers.find("the difference undecided at look 1 of 2"), std::string::npos) << open_q.tuned[0].numbers;
+  std::filesystem::remove(dir / "sweeps" / "pendulum" / "sweep.json");
   EXPECT_EQ(tuned_baselines_file("R", "pendulum_absorbing"), "R/sweeps/pendulum/baselines.comparison.csv");
   std::ofstream(dir / "sweeps" / "pendulum" / "selection.csv")
       << "selection,role,quantity,cell\nsurvived_fraction,metric,survived_fraction,kernel.sigma=1+svr.C=10\n"

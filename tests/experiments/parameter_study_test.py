@@ -3,7 +3,9 @@
 set-up's confirmation continued in the stated batches against its claim's threshold as the ledger
 gives it (`apibrm check claims --thresholds`); a set-up whose metric has no threshold claim is said
 to be skipped; the later seeds (101-130) are used by no recorded study under docs/results but the
-sweeps' own confirmations.
+sweeps' own confirmations. experiments/scripts/readings_sequential.py --print: the readings' undecided
+threshold cells it continues are those whose runs cost under --max-run-s, and its seeds (201-230)
+appear only in the readings it continued (those with a CONFIG.sequential.json).
 
 usage: parameter_study_test.py --bin build/release/apibrm
 """
@@ -31,6 +33,25 @@ def recorded_seeds():
                         yield os.path.relpath(path, ROOT), int(seed), row.get("phase", "")
 
 
+def check_readings_sequential(a):
+    script = os.path.join(ROOT, "experiments", "scripts", "readings_sequential.py")
+    out = subprocess.run([sys.executable, script, "--bin", a.bin, "--print", "--max-run-s", "60"], capture_output=True, text=True,
+                         check=True).stdout.splitlines()
+    for line in out:
+        kind, claim, reading, config, cost = line.split("\t")
+        seconds = float(cost.split()[0])
+        assert (kind == "continue") == (seconds < 60), line
+    later = set(range(201, 231))
+    for where, seed, _ in recorded_seeds():
+        if seed in later:
+            stem = where.removesuffix(".seeds.csv")
+            assert where.endswith(".seeds.csv") and os.path.exists(os.path.join(ROOT, stem + ".sequential.json")), \
+                f"{where}: seed {seed} is one of the readings' sequential seeds 201-230"
+    sys.path.insert(0, os.path.dirname(script))
+    from readings_sequential import seeds_text
+    assert seeds_text([{"seed": s} for s in [1, 2, 3, 201, 202, 205]]) == "1-3, 201-202, 205"
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--bin", required=True)
@@ -51,6 +72,8 @@ def main():
     for where, seed, phase in recorded_seeds():
         assert seed not in later or (where.startswith(os.path.join("docs", "results", "sweeps")) and phase == "confirm"), \
             f"{where}: seed {seed} ({phase}) is one of the sequential confirmation's seeds 101-130"
+    assert "--retry-failed --timeout 3600" in commands[-1] and "--retry-failed" not in " ".join(commands[:-1]), commands
+    check_readings_sequential(a)
     print("parameter_study_test.py: ok")
     return 0
 

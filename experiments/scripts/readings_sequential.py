@@ -1,0 +1,161 @@
+#!/usr/bin/python3
+"""The readings matrix's undecided Chapter 5 cells continued sequentially (docs/RESULTS.md §5).
+
+A reading's verdict on a threshold claim (the pendulum, cart-pole and bicycle balancing, the car's
+and the bicycle's goal: `apibrm check claims --thresholds`) is undecided when the interval over its
+seeds holds the threshold. For each such (reading, config) of the recorded matrix whose runs cost
+under --max-run-s on average (the recorded wall times), the seeds continue in looks of 10, 20 and
+40: the recorded seeds 1-10 are the first look, then seeds 201-210 and 211-230, which no other
+study of the project uses (the readings 1-10, the grid search's screening 1-3 and confirmation
+11-20 and 101-130, the solver studies 21-30, 41-43, 51-60). The correction for looking three
+times is the betting confidence sequence over the metric's range [0, 1]
+(theory_checks/sequential_confirmation.h), valid for 0/1 and bimodal outcomes; the ledger judges
+such a reading at its looks (RESULTS/READING/CONFIG.sequential.json holds the plan) and says at
+which look it was decided, or what the cap could detect. After each look the ledger is asked
+again, and the next look runs only while it is pending.
+
+Each look is one continuous_seeds.py (an `apibrm sweep` of its seeds, resumable) under --work;
+its rows are appended to RESULTS/READING/CONFIG.seeds.csv in seed order and summary.md is rewritten
+from all of them (both atomically), so an interrupted study resumes from what was recorded.
+
+usage: readings_sequential.py --bin build/release/apibrm [--jobs 2] [--max-run-s 300] [--print]
+                              [--results docs/results] [--work /tmp/readings_sequential]
+"""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+from continuous_seeds import summary_text, write_seeds
+from readings_study import CONFIGS, READING_CONFIGS, REFERENCE, ROOT, HERE, configs_of, reading_sets, stem
+
+SEEDS = list(range(1, 11)) + list(range(201, 231))
+PLAN = {"looks": [10, 20, 40], "error_rate": 0.05, "correction": "betting", "metric_range": [0, 1]}
+
+
+def ledger(binary, results):
+    """{(claim, reading): verdict} and the threshold claims {claim: config} of the recorded ledger."""
+    rec = os.path.relpath(results, ROOT)
+    out = subprocess.run([binary, "check", "claims", "--thresholds", "--recorded", rec], capture_output=True, text=True,
+                         check=True, cwd=ROOT).stdout
+    claims = {row[0]: row[1] for row in (line.split("\t") for line in out.splitlines() if line)}
+    with tempfile.TemporaryDirectory() as tmp:
+        subprocess.run([binary, "check", "claims", "--recorded", rec, "--out", os.path.join(tmp, "c")], check=True,
+                       stdout=subprocess.DEVNULL, cwd=ROOT)
+        with open(os.path.join(tmp, "c", "claims_by_reading.csv"), newline="") as f:
+            verdicts = {(r["claim"], r["reading"]): (r["verdict"], r["numbers"]) for r in csv.DictReader(f)}
+    return claims, verdicts
+
+
+def config_key(reading, name):
+    """The readings study's config (offline/... included) whose file stem is `name`."""
+    for key in configs_of(reading):
+        if stem(key) == name:
+            return key
+    return None
+
+
+def read_rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def candidates(args, claims, verdicts):
+    """The undecided (claim, reading, config) cells of the matrix, with the reason a cell is left out."""
+    out, left = [], []
+    for (claim, reading), (verdict, _) in sorted(verdicts.items()):
+        if claim not in claims or verdict != "undecided" or reading == REFERENCE or reading.startswith("tuned"):
+            continue
+        key = config_key(reading, claims[claim])
+        seeds_csv = os.path.join(args.results, "readings", reading, f"{claims[claim]}.seeds.csv")
+        if key is None or not os.path.exists(seeds_csv):
+            continue
+        walls = [float(r["wall_s"]) for r in read_rows(seeds_csv) if r.get("wall_s")]
+        cost = sum(walls) / len(walls) if walls else float("inf")
+        (out if cost < args.max_run_s else left).append((claim, reading, key, cost))
+    return out, left
+
+
+def run_look(args, reading, key, seeds):
+    """continuous_seeds.py on `seeds` (one range) with the reading's switches; its rows."""
+    work = os.path.join(args.work, reading, stem(key) + f".{seeds[0]}-{seeds[-1]}")
+    cmd = [sys.executable, os.path.join(HERE, "continuous_seeds.py"), "--bin", args.bin,
+           "--config", os.path.join(ROOT, "experiments", "configs", key + ".toml"),
+           "--seeds", f"{seeds[0]}-{seeds[-1]}", "--jobs", str(args.jobs), "--out", work]
+    for s in reading_sets(reading) + configs_of(reading)[key]:
+        cmd += ["--set", s]
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    return read_rows(os.path.join(work, "seeds.csv"))
+
+
+def continue_cell(args, claim, reading, key):
+    """The looks of one cell until the ledger decides it or the cap is reached."""
+    folder = os.path.join(args.results, "readings", reading)
+    seeds_csv = os.path.join(folder, f"{stem(key)}.seeds.csv")
+    plan_json = os.path.join(folder, f"{stem(key)}.sequential.json")
+    rows = read_rows(seeds_csv)
+    have = [int(r["seed"]) for r in rows]
+    if have != SEEDS[:len(have)]:
+        sys.exit(f"readings_sequential.py: {seeds_csv}: seeds {have} are not a prefix of the plan's {SEEDS[0]}-10, 201-230")
+    with open(plan_json + ".tmp", "w") as f:
+        json.dump(dict(PLAN, seeds="1-10,201-230", claim=claim), f, indent=2)
+        f.write("\n")
+    os.replace(plan_json + ".tmp", plan_json)
+    for look in PLAN["looks"]:
+        verdict, numbers = ledger(args.bin, args.results)[1][(claim, reading)]
+        if "pending" not in numbers:
+            print(f"== {claim} / {reading}: {verdict} at {len(rows)} seeds: {numbers}", flush=True)
+            return
+        if len(rows) >= look:
+            continue
+        batch = SEEDS[len(rows):look]
+        print(f"== {claim} / {reading}: seeds {batch[0]}-{batch[-1]}", flush=True)
+        rows += run_look(args, reading, key, batch)
+        write_seeds(seeds_csv, rows)
+        text = summary_text(stem(key), seeds_text(rows), reading_sets(reading) + configs_of(reading)[key], rows)
+        with open(os.path.join(folder, f"{stem(key)}.summary.md.tmp"), "w") as f:
+            f.write(text)
+        os.replace(os.path.join(folder, f"{stem(key)}.summary.md.tmp"), os.path.join(folder, f"{stem(key)}.summary.md"))
+    verdict, numbers = ledger(args.bin, args.results)[1][(claim, reading)]
+    print(f"== {claim} / {reading}: {verdict} at {len(rows)} seeds: {numbers}", flush=True)
+
+
+def seeds_text(rows):
+    """'1-10, 201-220' for the rows' seeds."""
+    seeds = [int(r["seed"]) for r in rows]
+    parts, start = [], seeds[0]
+    for a, b in zip(seeds, seeds[1:] + [None]):
+        if b != a + 1:
+            parts.append(f"{start}-{a}" if a != start else f"{a}")
+            start = b
+    return ", ".join(parts)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--bin", default=os.path.join(ROOT, "build", "release", "apibrm"))
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--max-run-s", type=float, default=300.0, help="continue only the cells whose runs cost less on average")
+    ap.add_argument("--results", default=os.path.join(ROOT, "docs", "results"))
+    ap.add_argument("--work", default="/tmp/readings_sequential")
+    ap.add_argument("--print", action="store_true", help="list the cells it would continue, and those it leaves out, and run nothing")
+    args = ap.parse_args()
+    args.bin = os.path.abspath(args.bin)
+    args.results = os.path.abspath(args.results)
+    claims, verdicts = ledger(args.bin, args.results)
+    todo, left = candidates(args, claims, verdicts)
+    for claim, reading, key, cost in todo:
+        print(f"continue\t{claim}\t{reading}\t{key}\t{cost:.0f} s a run")
+    for claim, reading, key, cost in left:
+        print(f"left out\t{claim}\t{reading}\t{key}\t{cost:.0f} s a run (at least --max-run-s {args.max_run_s:g})")
+    if args.print:
+        return
+    for claim, reading, key, _ in todo:
+        continue_cell(args, claim, reading, key)
+
+
+if __name__ == "__main__":
+    main()
