@@ -24,6 +24,13 @@ int check_claims(const Args& args) {
                   << (c.threshold->binary ? 1 : 0) << "\n";
     return 0;
   }
+  if (args.on("--comparisons")) {
+    for (const theory::Claim& c : claims)
+      if (c.comparison)
+        std::cout << c.id << "\t" << c.comparison->config << "\t" << c.comparison->statistic << "\t" << c.comparison->baseline << "\t"
+                  << (c.comparison->higher_is_better ? 1 : 0) << "\n";
+    return 0;
+  }
   theory::judge_exact_rows_by_reading(claims, context);
   nlohmann::json manifest = check_manifest("claims", &context.base);
   manifest[result_docs().seed.name] = context.run.setup.seed;
@@ -52,6 +59,8 @@ const RegisterCommand registered({
     {{"--recorded", "DIR", "docs/results", "folder of the recorded studies; the Chapter 5 rows read its readings/ matrix"},
      {"--thresholds", "", "", "print the Chapter 5 performance claims' thresholds (claim, config, statistic, threshold, binary; "
                               "tab-separated: what parameter_study.py --sequential decides against) and exit"},
+     {"--comparisons", "", "", "print the Chapter 5 comparative claims (claim, config, statistic, baseline, higher is better; "
+                               "tab-separated: what readings_sequential.py continues) and exit"},
      out_flag("runs/claims"),
      overwrite_flag(),
      threads_flag()},

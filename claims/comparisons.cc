@@ -13,7 +13,8 @@
 // dominate a mean. At a tuned cell confirmed sequentially (apibrm sweep --confirm-looks) the seeds
 // the pair has were set by the threshold claim's looks, so the difference is judged at the same
 // looks with a Bonferroni t interval (level 1 − α/K at each of the K looks: valid whichever look
-// the threshold claim stopped at) and the row says at which look it was decided.
+// the threshold claim stopped at) and the row says at which look it was decided; so is a reading
+// continued sequentially (READING/CONFIG.sequential.json, readings_sequential.py).
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -87,7 +88,8 @@ std::pair<Verdict, std::string> sequential_difference(const std::vector<double>&
   const std::string of = " of " + std::to_string(plan.looks.size()) + " (Bonferroni t over the confirmation's looks)";
   if (v.decision != Side::undecided)
     return {v.decision == Side::above ? Verdict::holds : Verdict::fails, "; the difference decided at look " + std::to_string(v.decided_at) + of + ", " + at};
-  return {Verdict::undecided, "; the difference undecided at look " + std::to_string(last.look) + of + ", " + at};
+  if (v.pending) return {Verdict::undecided, "; the difference's sequential confirmation is pending after look " + std::to_string(last.look) + of + ", " + at};
+  return {Verdict::undecided, "; the difference undecided at the cap, look " + std::to_string(last.look) + of + ", " + at};
 }
 
 ReadingVerdict paired(const std::string& reading, const BySeed& ours, const BySeed& theirs, const Comparative& p,
@@ -130,6 +132,7 @@ Claim comparative_claim(const LedgerContext& ctx, const Comparative& p) {
           "API-BRMε (readings matrix of `" + p.config + "`) against " + p.baseline + " (apibrm compare, " + table.filename().string() +
               "), " + p.label + " paired by seed, 95 % t interval of the difference" + (p.higher_is_better ? "" : " (lower is better)"),
           Verdict::not_run, "", {}, p.baseline + " " + estimate_of(values_of(theirs)).text()};
+  c.comparison = Claim::Comparison{p.config, p.statistic, p.baseline, p.higher_is_better};
   if (theirs.empty()) {
     c.verdict = Verdict::not_checkable;
     c.numbers = "no recorded comparison at " + table.string() + " (apibrm compare, docs/RESULTS.md §6)";
@@ -139,7 +142,7 @@ Claim comparative_claim(const LedgerContext& ctx, const Comparative& p) {
     const fs::path study = fs::path(ctx.recorded) / "readings" / reading / (p.config + ".seeds.csv");
     BySeed ours = p.defaults_only ? BySeed{} : column(study, p.statistic);
     if (ours.empty() && reading == "defaults") ours = column(table, p.statistic, "api_brm");
-    return paired(reading, ours, theirs, p);
+    return paired(reading, ours, theirs, p, recorded_plan(ctx.recorded, reading, p.config));
   });
   for (const TunedSetup& t : tuned_setups(p.config)) c.tuned.push_back(tuned_comparison(ctx, p, t));
   if (c.verdict == Verdict::not_run) {

@@ -61,6 +61,13 @@ struct Claim {
     bool binary = false;  // a 0/1 outcome per seed
   };
   std::optional<Threshold> threshold{};
+  // Chapter 5's comparative rows: the config, statistic and baseline the paired difference is of
+  // (what readings_sequential.py continues: `check claims --comparisons`).
+  struct Comparison {
+    std::string config, statistic, baseline;
+    bool higher_is_better = true;
+  };
+  std::optional<Comparison> comparison{};
 };
 
 // What every row reads: the defaults, the chain-walk run with K = 10, Q*, the recorded studies.

@@ -3,26 +3,32 @@
 
 A reading's verdict on a threshold claim (the pendulum, cart-pole and bicycle balancing, the car's
 and the bicycle's goal: `apibrm check claims --thresholds`) is undecided when the interval over its
-seeds holds the threshold. For each such (reading, config) of the recorded matrix whose runs cost
+seeds holds the threshold; on a comparative claim (`check claims --comparisons`) when the interval
+of its paired difference with the baseline holds 0. For each such (reading, config) of the recorded matrix whose runs cost
 under --max-run-s on average (the recorded wall times), the seeds continue in looks of 10, 20 and
 40: the recorded seeds 1-10 are the first look, then seeds 201-210 and 211-230, which no other
 study of the project uses (the readings 1-10, the grid search's screening 1-3 and confirmation
 11-20 and 101-130, the solver studies 21-30, 41-43, 51-60). The correction for looking three
 times is the betting confidence sequence over the metric's range [0, 1]
-(theory_checks/sequential_confirmation.h), valid for 0/1 and bimodal outcomes; the ledger judges
+(theory_checks/sequential_confirmation.h), valid for 0/1 and bimodal outcomes, and for a paired
+difference a Bonferroni t (level 1 − α/3 at each look); the ledger judges
 such a reading at its looks (RESULTS/READING/CONFIG.sequential.json holds the plan) and says at
 which look it was decided, or what the cap could detect. After each look the ledger is asked
 again, and the next look runs only while it is pending.
 
 Each look is one continuous_seeds.py (an `apibrm sweep` of its seeds, resumable) under --work;
 its rows are appended to RESULTS/READING/CONFIG.seeds.csv in seed order and summary.md is rewritten
-from all of them (both atomically), so an interrupted study resumes from what was recorded.
+from all of them (both atomically), so an interrupted study resumes from what was recorded. For a comparative cell the baseline runs on the same seeds (`apibrm
+compare`, with the recorded table's --set: COMPARE_SETS) and its rows are appended to
+RESULTS/comparisons/CONFIG.comparison.csv; its first call remakes one recorded seed and stops unless
+that seed's score is the recorded one to the last digit (the table's conditions are reproduced).
 
 usage: readings_sequential.py --bin build/release/apibrm [--jobs 2] [--max-run-s 300] [--print]
                               [--results docs/results] [--work /tmp/readings_sequential]
 """
 import argparse
 import csv
+import io
 import json
 import os
 import subprocess
@@ -30,18 +36,26 @@ import sys
 import tempfile
 
 from continuous_seeds import summary_text, write_seeds
-from readings_study import CONFIGS, READING_CONFIGS, REFERENCE, ROOT, HERE, configs_of, reading_sets, stem
+from readings_study import HERE, REFERENCE, ROOT, configs_of, reading_sets, stem
 
 SEEDS = list(range(1, 11)) + list(range(201, 231))
 PLAN = {"looks": [10, 20, 40], "error_rate": 0.05, "correction": "betting", "metric_range": [0, 1]}
+# The --set of the recorded comparison tables (docs/RESULTS.md §6) beyond the config's own.
+COMPARE_SETS = {"offline/inverted_pendulum_lagoudakis_parr": ["output.trajectory_start=[0,0]"]}
+
+
+def claim_table(binary, rec, flag):
+    """The rows of `apibrm check claims --thresholds` or `--comparisons`, split at the tabs."""
+    out = subprocess.run([binary, "check", "claims", flag, "--recorded", rec], capture_output=True, text=True, check=True, cwd=ROOT).stdout
+    return [line.split("\t") for line in out.splitlines() if line]
 
 
 def ledger(binary, results):
-    """{(claim, reading): verdict} and the threshold claims {claim: config} of the recorded ledger."""
+    """The claims it continues {claim: (config, baseline or None)} and {(claim, reading): (verdict,
+    numbers)} of the recorded ledger."""
     rec = os.path.relpath(results, ROOT)
-    out = subprocess.run([binary, "check", "claims", "--thresholds", "--recorded", rec], capture_output=True, text=True,
-                         check=True, cwd=ROOT).stdout
-    claims = {row[0]: row[1] for row in (line.split("\t") for line in out.splitlines() if line)}
+    claims = {row[0]: (row[1], None) for row in claim_table(binary, rec, "--thresholds")}
+    claims.update({row[0]: (row[1], row[3]) for row in claim_table(binary, rec, "--comparisons")})
     with tempfile.TemporaryDirectory() as tmp:
         subprocess.run([binary, "check", "claims", "--recorded", rec, "--out", os.path.join(tmp, "c")], check=True,
                        stdout=subprocess.DEVNULL, cwd=ROOT)
@@ -69,13 +83,13 @@ def candidates(args, claims, verdicts):
     for (claim, reading), (verdict, _) in sorted(verdicts.items()):
         if claim not in claims or verdict != "undecided" or reading == REFERENCE or reading.startswith("tuned"):
             continue
-        key = config_key(reading, claims[claim])
-        seeds_csv = os.path.join(args.results, "readings", reading, f"{claims[claim]}.seeds.csv")
+        key = config_key(reading, claims[claim][0])
+        seeds_csv = os.path.join(args.results, "readings", reading, f"{claims[claim][0]}.seeds.csv")
         if key is None or not os.path.exists(seeds_csv):
             continue
         walls = [float(r["wall_s"]) for r in read_rows(seeds_csv) if r.get("wall_s")]
         cost = sum(walls) / len(walls) if walls else float("inf")
-        (out if cost < args.max_run_s else left).append((claim, reading, key, cost))
+        (out if cost < args.max_run_s else left).append((claim, reading, key, cost, claims[claim][1]))
     return out, left
 
 
@@ -91,8 +105,11 @@ def run_look(args, reading, key, seeds):
     return read_rows(os.path.join(work, "seeds.csv"))
 
 
-def continue_cell(args, claim, reading, key):
-    """The looks of one cell until the ledger decides it or the cap is reached."""
+def continue_cell(args, claim, reading, key, claims):
+    """The looks of one cell until the ledger decides it or the cap is reached. Every baseline a
+    comparative claim on the config pairs with runs on the new seeds too: the plan judges all the
+    reading's rows of the config, so none is left pending for want of a baseline seed."""
+    baselines = sorted({b for config, b in claims.values() if b and config == stem(key)})
     folder = os.path.join(args.results, "readings", reading)
     seeds_csv = os.path.join(folder, f"{stem(key)}.seeds.csv")
     plan_json = os.path.join(folder, f"{stem(key)}.sequential.json")
@@ -105,22 +122,56 @@ def continue_cell(args, claim, reading, key):
         f.write("\n")
     os.replace(plan_json + ".tmp", plan_json)
     for look in PLAN["looks"]:
+        if len(rows) < look:
+            batch = SEEDS[len(rows):look]
+            print(f"== {claim} / {reading}: seeds {batch[0]}-{batch[-1]}", flush=True)
+            for baseline in baselines:
+                add_baseline(args, key, baseline, batch)
+            rows += run_look(args, reading, key, batch)
+            write_seeds(seeds_csv, rows)
+            text = summary_text(stem(key), seeds_text(rows), reading_sets(reading) + configs_of(reading)[key], rows)
+            with open(os.path.join(folder, f"{stem(key)}.summary.md.tmp"), "w") as f:
+                f.write(text)
+            os.replace(os.path.join(folder, f"{stem(key)}.summary.md.tmp"), os.path.join(folder, f"{stem(key)}.summary.md"))
         verdict, numbers = ledger(args.bin, args.results)[1][(claim, reading)]
         if "pending" not in numbers:
-            print(f"== {claim} / {reading}: {verdict} at {len(rows)} seeds: {numbers}", flush=True)
-            return
-        if len(rows) >= look:
-            continue
-        batch = SEEDS[len(rows):look]
-        print(f"== {claim} / {reading}: seeds {batch[0]}-{batch[-1]}", flush=True)
-        rows += run_look(args, reading, key, batch)
-        write_seeds(seeds_csv, rows)
-        text = summary_text(stem(key), seeds_text(rows), reading_sets(reading) + configs_of(reading)[key], rows)
-        with open(os.path.join(folder, f"{stem(key)}.summary.md.tmp"), "w") as f:
-            f.write(text)
-        os.replace(os.path.join(folder, f"{stem(key)}.summary.md.tmp"), os.path.join(folder, f"{stem(key)}.summary.md"))
-    verdict, numbers = ledger(args.bin, args.results)[1][(claim, reading)]
+            break
     print(f"== {claim} / {reading}: {verdict} at {len(rows)} seeds: {numbers}", flush=True)
+
+
+def add_baseline(args, key, baseline, seeds):
+    """The baseline's rows of `seeds` appended to the recorded comparison table (seeds it has are
+    not made again); the first call also remakes its first recorded seed and checks its score."""
+    table = os.path.join(args.results, "comparisons", f"{stem(key)}.comparison.csv")
+    with open(table, newline="") as f:
+        text = f.read()
+    recorded = [r for r in csv.DictReader(io.StringIO(text)) if r["algorithm"] == baseline]
+    have = {int(r["seed"]) for r in recorded}
+    missing = [x for x in seeds if x not in have]
+    if not missing:
+        return
+    probe = [] if (key, baseline) in args.probed else [int(recorded[0]["seed"])]
+    out = os.path.join(args.work, "compare", stem(key) + f".{missing[0]}-{missing[-1]}")
+    cmd = [args.bin, "compare", os.path.join(ROOT, "experiments", "configs", key + ".toml"), "--algorithms", baseline,
+           "--seeds", ",".join(str(x) for x in probe + missing), "--out", out, "--overwrite"]
+    for s in COMPARE_SETS.get(key, []):
+        cmd += ["--set", s]
+    print(f"== {baseline} on {stem(key)}: seeds {missing[0]}-{missing[-1]}", flush=True)
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=dict(os.environ, APIBRM_NO_PROGRESS="1"))
+    with open(os.path.join(out, "comparison.csv")) as f:
+        made = f.read().splitlines()
+    rows = list(csv.DictReader(io.StringIO("\n".join(made))))
+    if made[0] != text.splitlines()[0]:
+        sys.exit(f"readings_sequential.py: {table}: its columns differ from apibrm compare's")
+    for r in rows:
+        if probe and int(r["seed"]) == probe[0] and r["score"] != recorded[0]["score"]:
+            sys.exit(f"readings_sequential.py: {baseline} seed {probe[0]} scores {r['score']}, the recorded table "
+                     f"{recorded[0]['score']}: the table's conditions are not reproduced (COMPARE_SETS)")
+    args.probed.add((key, baseline))
+    lines = [line for line, r in zip(made[1:], rows) if int(r["seed"]) in missing]
+    with open(table + ".tmp", "w") as f:
+        f.write(text.rstrip("\n") + "\n" + "\n".join(lines) + "\n")
+    os.replace(table + ".tmp", table)
 
 
 def seeds_text(rows):
@@ -145,16 +196,17 @@ def main():
     args = ap.parse_args()
     args.bin = os.path.abspath(args.bin)
     args.results = os.path.abspath(args.results)
+    args.probed = set()  # (config, baseline) whose recorded table add_baseline has reproduced
     claims, verdicts = ledger(args.bin, args.results)
     todo, left = candidates(args, claims, verdicts)
-    for claim, reading, key, cost in todo:
+    for claim, reading, key, cost, _ in todo:
         print(f"continue\t{claim}\t{reading}\t{key}\t{cost:.0f} s a run")
-    for claim, reading, key, cost in left:
+    for claim, reading, key, cost, _ in left:
         print(f"left out\t{claim}\t{reading}\t{key}\t{cost:.0f} s a run (at least --max-run-s {args.max_run_s:g})")
     if args.print:
         return
-    for claim, reading, key, _ in todo:
-        continue_cell(args, claim, reading, key)
+    for claim, reading, key, _, _ in todo:
+        continue_cell(args, claim, reading, key, claims)
 
 
 if __name__ == "__main__":

@@ -102,6 +102,13 @@ TEST(Claims, ChapterFiveFromAPlantedReadingsMatrix) {
   EXPECT_EQ(to_string(q.verdict), "holds") << q.numbers;                  // differences 0.3, 0.35, 0.25
   EXPECT_NE(q.by_reading[0].numbers.find("P(API-BRMε better) 1 [1, 1]"), std::string::npos) << q.by_reading[0].numbers;  // every seed above every other
   EXPECT_EQ(to_string(q.by_reading[1].verdict), "not run") << q.numbers;   // bias_absorbing has no score column
+  ASSERT_TRUE(q.comparison.has_value());  // what readings_sequential.py continues
+  EXPECT_EQ(q.comparison->baseline, "q_learning");
+  // A reading continued sequentially judges its paired difference at the plan's looks (Bonferroni t).
+  std::ofstream(m / "defaults" / "inverted_pendulum_online.sequential.json") << R"({"looks": [2, 3], "correction": "betting"})";
+  const Claim q_seq = claim_cmp_pendulum_q_learning(context);
+  EXPECT_NE(q_seq.by_reading[0].numbers.find("the difference decided at look 2 of 2"), std::string::npos) << q_seq.by_reading[0].numbers;
+  std::filesystem::remove(m / "defaults" / "inverted_pendulum_online.sequential.json");
   const std::vector<Claim> rows = {sparse, balance};
   const std::string md = ledger_markdown(rows, dir.string(), "x");
   EXPECT_NE(md.find("## Every claim under each reading"), std::string::npos);
@@ -167,7 +174,7 @@ TEST(Claims, ChapterFiveFromAPlantedReadingsMatrix) {
   std::ofstream(dir / "sweeps" / "pendulum" / "sweep.json") << R"({"confirm_looks": [2, 4]})";
   const Claim open_q = claim_cmp_pendulum_q_learning(context);
   EXPECT_EQ(to_string(open_q.tuned[0].verdict), "undecided") << open_q.tuned[0].numbers;
-  EXPECT_NE(open_q.tuned[0].numbers.find("the difference undecided at look 1 of 2"), std::string::npos) << open_q.tuned[0].numbers;
+  EXPECT_NE(open_q.tuned[0].numbers.find("the difference's sequential confirmation is pending after look 1 of 2"), std::string::npos) << open_q.tuned[0].numbers;
   std::filesystem::remove(dir / "sweeps" / "pendulum" / "sweep.json");
   EXPECT_EQ(tuned_baselines_file("R", "pendulum_absorbing"), "R/sweeps/pendulum/baselines.comparison.csv");
   std::ofstream(dir / "sweeps" / "pendulum" / "selection.csv")
