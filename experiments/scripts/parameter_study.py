@@ -202,11 +202,12 @@ def parse_seed_list(text):
 
 
 def record(name, work, results):
-    """Copies the set-up's tables when its sweep.csv has changed: a resumed sweep that made no run
-    leaves the recorded tables as they are (its summary, rebuilt from the 12-digit CSV, can differ in
-    the last digit, and its sweep.json names this sitting's --jobs)."""
+    """Copies the set-up's tables when its sweep.csv or selection.csv has changed: a resumed sweep
+    that made no run and chose as before leaves the recorded tables as they are (its summary, rebuilt
+    from the 12-digit CSV, can differ in the last digit, and its sweep.json names this sitting's
+    --jobs); one that chose or judged anew (--sequential's looks, a changed selection) records all."""
     src, dst = os.path.join(work, name), os.path.join(results, name)
-    if filecmp_same(os.path.join(src, "sweep.csv"), os.path.join(dst, "sweep.csv")):
+    if all(filecmp_same(os.path.join(src, t), os.path.join(dst, t)) for t in ("sweep.csv", "selection.csv")):
         return
     os.makedirs(dst, exist_ok=True)
     for t in TABLES:

@@ -28,6 +28,13 @@ sys.path.insert(0, os.path.join(ROOT, "paper_figures"))
 from figlib.stats import t975  # noqa: E402  (the one Python copy of the t quantiles)
 
 
+def timeout_text(timeouts, planned):
+    """The timeouts the runs were killed at, from their error ("timeout: killed after 1800 s"), or
+    the set-up's planned one when none timed out."""
+    killed = sorted({int(r["error"].split("after ")[1].split()[0]) for r in timeouts if "after " in r["error"]})
+    return " and ".join(str(k) for k in killed) if killed else str(planned)
+
+
 def mean_ci(values):
     values = [v for v in values if v is not None]
     if not values:
@@ -114,7 +121,7 @@ def section(name, results):
     out = [f"### {name}: `{u['config']}`" + (f" with {' '.join(u['sets'])}" if u["sets"] else ""), "", f"Reading: {reading}.", "",
            f"Grid: " + "; ".join(f"{a['key']} ∈ {{{', '.join(a['values'])}}}" for a in request["grid"]) +
            f" ({len(cells)} cells); screening seeds {request['seeds'][0]}-{request['seeds'][-1]}, "
-           f"{len(done)} of {len(screen)} runs finished ({len(timeouts)} timed out at {u['timeout']} s{lost}); "
+           f"{len(done)} of {len(screen)} runs finished ({len(timeouts)} timed out at {timeout_text(timeouts, u['timeout'])} s{lost}); "
            f"{wall / 3600:.1f} CPU hours" + (" so far" if any(r["status"] == "pending" for r in runs) else ", confirmation included") +
            f". Metric: {u['metric']} (ties in that order); sparsity: "
            f"support_fraction_last < {u['sparsity']:g}.", ""]
