@@ -1,7 +1,8 @@
 """Results figure: the score over seeds of each Chapter 5 set-up as a performance profile (Agarwal et
 al. 2021, "Deep Reinforcement Learning at the Edge of the Statistical Precipice": the fraction of
 seeds whose score exceeds τ, for every τ), API-BRMε at the thesis' printed parameters (the readings
-matrix's defaults, seeds 1-10) and at the grid search's confirmed cell (seeds 11-20), LSPI and
+matrix's defaults, seeds 1-10 and 201-230 where the sequential confirmation continued them) and at
+the grid search's confirmed cell (seeds 11-20, and 101-130 where it continued), LSPI and
 Q-learning on the same data as the printed runs (apibrm compare, seeds 1-10), and the reference
 controller. A profile shows what a mean with a wide interval hides: whether the seeds split into
 those that balance and those that fail.
@@ -100,7 +101,7 @@ FIGURE = Figure(
     caption="§5.6-5.9: online API-BRMε balances the pendulum, the cart-pole and the bicycle, drives the car to the top of the hill "
             "and rides the bicycle to the goal.",
     thesis_line=8136,
-    shows="for each set-up the fraction of seeds whose evaluation score exceeds τ: API-BRMε at the printed cell (seeds 1-10) and "
-          "at the grid search's confirmed cell (seeds 11-20), LSPI and Q-learning on the printed runs' data, and the reference "
+    shows="for each set-up the fraction of seeds whose evaluation score exceeds τ: API-BRMε at the printed cell (seeds 1-10, "
+          "201-230 where continued sequentially) and at the grid search's confirmed cell (seeds 11-20, 101-130 where continued), LSPI and Q-learning on the printed runs' data, and the reference "
           "controller; from the recorded studies (docs/results), no run made",
     runs=runs, draw=draw, recorded=lambda: dict(_last.read))

@@ -152,6 +152,8 @@ add_test(NAME coverage_study_smoke COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/e
 set_tests_properties(coverage_study_smoke PROPERTIES LABELS smoke)
 add_test(NAME parameter_study_print COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/parameter_study_test.py --bin $<TARGET_FILE:apibrm>)
 set_tests_properties(parameter_study_print PROPERTIES LABELS smoke)
+add_test(NAME run_cost_smoke COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/run_cost_test.py --bin $<TARGET_FILE:apibrm>)
+set_tests_properties(run_cost_smoke PROPERTIES LABELS smoke)
 add_test(NAME replication_spread_smoke COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/replication_spread_test.py
          --bin $<TARGET_FILE:apibrm> --work ${CMAKE_CURRENT_BINARY_DIR}/replication_spread_smoke)
 set_tests_properties(replication_spread_smoke PROPERTIES LABELS smoke)

@@ -119,7 +119,7 @@ def section(name, results):
     reading = "the absorbing bias form (svr.bias_coefficient = absorbing), the other readings at their defaults" \
         if reading_of(name) == "bias_absorbing" else "the default readings (DEVIATIONS: bias (1 − γ)b, terminal absorbing, σ a weight, per-transition samples, greedy next state)"
     out = [f"### {name}: `{u['config']}`" + (f" with {' '.join(u['sets'])}" if u["sets"] else ""), "", f"Reading: {reading}.", "",
-           f"Grid: " + "; ".join(f"{a['key']} ∈ {{{', '.join(a['values'])}}}" for a in request["grid"]) +
+           "Grid: " + "; ".join(f"{a['key']} ∈ {{{', '.join(a['values'])}}}" for a in request["grid"]) +
            f" ({len(cells)} cells); screening seeds {request['seeds'][0]}-{request['seeds'][-1]}, "
            f"{len(done)} of {len(screen)} runs finished ({len(timeouts)} timed out at {timeout_text(timeouts, u['timeout'])} s{lost}); "
            f"{wall / 3600:.1f} CPU hours" + (" so far" if any(r["status"] == "pending" for r in runs) else ", confirmation included") +
