@@ -159,7 +159,8 @@ def confirmed_seeds(work, name):
 def baselines(binary, name, jobs, work, results):
     """The set-up's baselines on the confirmation seeds (apibrm compare, the same data and scoring),
     so that the ledger pairs them by seed with the confirmed cell: RESULTS/SETUP/baselines.comparison.csv.
-    A sequential confirmation's later seeds are added to the recorded table (its rows are kept)."""
+    A sequential confirmation's later seeds, its own and its absorbing twin's, are added to the
+    recorded table (its rows are kept): run the twin first for its seeds to be among them."""
     u = SETUPS[name]
     dst = os.path.join(results, name, "baselines.comparison.csv")
     if not u["baselines"]:
@@ -170,7 +171,8 @@ def baselines(binary, name, jobs, work, results):
             lines = f.read().splitlines()
         header, rows = lines[0], lines[1:]
         have = {int(r["seed"]) for r in csv.DictReader(io.StringIO("\n".join(lines)))}
-    wanted = sorted(set(parse_seed_list(CONFIRM_SEEDS)) | set(confirmed_seeds(work, name)))
+    # The absorbing set-up shares these baselines (claims/tuned.h): its confirmation seeds count too.
+    wanted = sorted(set(parse_seed_list(CONFIRM_SEEDS)) | set(confirmed_seeds(work, name)) | set(confirmed_seeds(work, name + "_absorbing")))
     missing = [x for x in wanted if x not in have]
     if not missing:
         return

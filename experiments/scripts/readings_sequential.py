@@ -23,7 +23,7 @@ compare`, with the recorded table's --set: COMPARE_SETS) and its rows are append
 RESULTS/comparisons/CONFIG.comparison.csv; its first call remakes one recorded seed and stops unless
 that seed's score is the recorded one to the last digit (the table's conditions are reproduced).
 
-usage: readings_sequential.py --bin build/release/apibrm [--jobs 2] [--max-run-s 300] [--print]
+usage: readings_sequential.py --bin build/release/apibrm [--jobs 2] [--max-run-s 300] [--configs A,B] [--print]
                               [--results docs/results] [--work /tmp/readings_sequential]
 """
 import argparse
@@ -192,6 +192,7 @@ def main():
     ap.add_argument("--max-run-s", type=float, default=300.0, help="continue only the cells whose runs cost less on average")
     ap.add_argument("--results", default=os.path.join(ROOT, "docs", "results"))
     ap.add_argument("--work", default="/tmp/readings_sequential")
+    ap.add_argument("--configs", default="", help="continue only the cells of these configs (file stems, comma-separated)")
     ap.add_argument("--print", action="store_true", help="list the cells it would continue, and those it leaves out, and run nothing")
     args = ap.parse_args()
     args.bin = os.path.abspath(args.bin)
@@ -199,6 +200,9 @@ def main():
     args.probed = set()  # (config, baseline) whose recorded table add_baseline has reproduced
     claims, verdicts = ledger(args.bin, args.results)
     todo, left = candidates(args, claims, verdicts)
+    if args.configs:
+        keep = set(args.configs.split(","))
+        todo, left = [c for c in todo if stem(c[2]) in keep], [c for c in left if stem(c[2]) in keep]
     for claim, reading, key, cost, _ in todo:
         print(f"continue\t{claim}\t{reading}\t{key}\t{cost:.0f} s a run")
     for claim, reading, key, cost, _ in left:
