@@ -83,7 +83,36 @@ int list_cases(const std::vector<std::string>& estimators, theory::CoverageInter
   return 0;
 }
 
+// --merge-replications A,B,...: the rows of the replications in the files (a cell's chunks, each
+// run with --first-replication and --replications), as one run of them all would give them.
+int merge_replications(const Args& args) {
+  std::vector<theory::CoverageReplication> all;
+  std::vector<std::string> files = split(args.text("--merge-replications"), ',');
+  for (const std::string& f : files) {
+    const std::vector<theory::CoverageReplication> part = theory::read_replications(f);
+    all.insert(all.end(), part.begin(), part.end());
+  }
+  std::stable_sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.replication < b.replication; });
+  const std::vector<theory::CoverageRow> measured = theory::coverage_rows(all);
+  std::string csv = theory::coverage_table().header(), replications_csv = theory::replications_table().header();
+  for (const theory::CoverageReplication& d : all) replications_csv += theory::replications_table().row(d);
+  nlohmann::json rows = nlohmann::json::array();
+  std::cout << "apibrm check coverage: the rows of " << all.size() << " replication draws from " << files.size() << " files\n";
+  for (const theory::CoverageRow& r : measured) {
+    csv += theory::coverage_table().row(r);
+    std::cout << summary_row(r);
+    rows.push_back(experiments::json_of(theory::coverage_table().cells(r)));
+  }
+  nlohmann::json manifest = check_manifest("coverage");
+  manifest["options"] = {{"merge_replications", files}};
+  manifest["results"] = rows;
+  std::cout << result_line(rows) << "  wrote "
+            << write_check_folder(args, "coverage-merged", {{"coverage.csv", csv}, {"replications.csv", replications_csv}}, manifest) << "\n";
+  return 0;
+}
+
 int check_coverage(const Args& args) {
+  if (!args.text("--merge-replications").empty()) return merge_replications(args);
   const std::vector<std::string> estimators = estimators_of(args.text("--estimator"));
   if (args.on("--list")) return list_cases(estimators, theory::parse_coverage_intervals(args.text("--intervals")));
   const std::vector<long> sizes = sizes_of(args.text("--n"));
@@ -93,6 +122,8 @@ int check_coverage(const Args& args) {
   const std::string only = args.text("--case");
   const theory::CoverageIntervals intervals = theory::parse_coverage_intervals(args.text("--intervals"));
   const bool each = args.on("--replications");
+  const long first = args.integer("--first-replication");
+  require_option(first >= 0 && first <= 1000000, "first_replication", static_cast<double>(first), "in [0, 1e6]");
   std::ostringstream csv, replications_csv;
   csv << theory::coverage_table().header();
   if (each) replications_csv << theory::replications_table().header();
@@ -115,7 +146,7 @@ int check_coverage(const Args& args) {
         const auto report = [&](long done) { bar.update(done, label + std::to_string(done) + "/" + std::to_string(reps)); };
         std::vector<theory::CoverageReplication> draws;
         const std::vector<theory::CoverageRow> measured =
-            theory::measure_coverage(cases[k], static_cast<int>(k), n, reps, seed, 0.95, report, each ? &draws : nullptr);
+            theory::measure_coverage(cases[k], static_cast<int>(k), n, reps, seed, 0.95, report, each ? &draws : nullptr, first);
         bar.finish();
         for (const theory::CoverageReplication& d : draws) replications_csv << theory::replications_table().row(d);
         for (const theory::CoverageRow& r : measured) {
@@ -130,7 +161,7 @@ int check_coverage(const Args& args) {
   if (rows.empty()) throw ConfigError("--n " + args.text("--n") + ": no case of " + args.text("--estimator") + " is defined at these sizes");
   nlohmann::json manifest = check_manifest("coverage");
   manifest[result_docs().seed.name] = seed;
-  manifest["options"] = {{"estimators", estimators}, {"n", sizes}, {"reps", reps}, {"case", only}, {"intervals", args.text("--intervals")},
+  manifest["options"] = {{"estimators", estimators}, {"n", sizes}, {"reps", reps}, {"first_replication", first}, {"case", only}, {"intervals", args.text("--intervals")},
                          {"replications", each}};
   std::vector<std::pair<std::string, std::string>> files{{"coverage.csv", csv.str()}};
   if (each) files.emplace_back("replications.csv", replications_csv.str());
@@ -153,6 +184,9 @@ const RegisterCommand registered({
      {"--seed", "N", "1", "the seed of the replications' streams"},
      {"--list", "", "", "print the cases, one per line (estimator, case, smallest and largest n, tab-separated), and exit"},
      {"--replications", "", "", "also write replications.csv: every replication's estimate, interval and (capacity) standard error"},
+     {"--first-replication", "R0", "0", "run replications R0 .. R0 + R − 1 (each its own stream): a chunk of a longer cell"},
+     {"--merge-replications", "FILE,...", "", "the coverage rows of these replications.csv files (a cell's chunks) as one run of them "
+                                                "all gives them, and the merged replications.csv; runs nothing"},
      out_flag("runs/coverage-seed<N>"), overwrite_flag(), threads_flag()},
     "For every estimator, ground-truth case and n: R replications, each a fresh sample and its 95% interval; the "
     "fraction that holds the exact value, with its Wilson interval, the mean width and the mean bias of the point "
@@ -162,7 +196,8 @@ const RegisterCommand registered({
     "--list); at n = 10^5 a real-valued mixing case takes 10-20 minutes and a capacity replication 161 s and 1.5 GB (Fourier "
     "b = 2). A study split into cells that a later run continues: experiments/scripts/coverage_study.py. Writes coverage.csv "
     "and manifest.json (and replications.csv with --replications: experiments/scripts/replication_spread.py sets the "
-    "estimates' spread against the intervals' standard errors).",
+    "estimates' spread against the intervals' standard errors). A cell too long for one sitting runs as chunks "
+    "(--first-replication R0 --reps R --replications), merged by --merge-replications into the rows one run would give.",
     check_coverage,
 });
 

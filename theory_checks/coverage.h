@@ -86,9 +86,18 @@ std::vector<CoverageCase> coverage_cases(const std::string& estimator, CoverageI
 // progress, when set, is called after each replication with the number done so far (one call at
 // a time, from whichever thread finished it; for a progress bar). each, when set, receives every
 // replication's draw of every parameter (replication-major; NaN bounds for a failed one).
+// first: the replications are first .. first + reps − 1, each its own stream, so that a cell split
+// into chunks of replications (coverage_study.py) draws what one run of them all would.
 std::vector<CoverageRow> measure_coverage(const CoverageCase& c, int case_index, long n, long reps, std::uint64_t seed,
                                           double nominal = 0.95, const std::function<void(long done)>& progress = {},
-                                          std::vector<CoverageReplication>* each = nullptr);
+                                          std::vector<CoverageReplication>* each = nullptr, long first = 0);
+
+// The rows of a set of replications' draws (`check coverage --merge-replications`: the chunks of a
+// cell), one per (estimator, case, parameter, n) in their first appearance's order, each counted
+// over its draws in ascending replication order: the rows measure_coverage gives for the same
+// replications, to the last bit. Each draw's row gives the identity and the truth.
+//   requires: no (estimator, case, parameter, n, replication) twice, one truth per row (InputError).
+std::vector<CoverageRow> coverage_rows(std::vector<CoverageReplication> draws, double nominal = 0.95);
 
 
 }  // namespace apibrm::theory

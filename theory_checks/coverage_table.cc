@@ -1,5 +1,12 @@
 #include "theory_checks/coverage_table.h"
 
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+
+#include "core/error.h"
+#include "core/text.h"
+
 #include "theory_checks/check_columns.h"
 
 namespace apibrm::theory {
@@ -51,8 +58,53 @@ const Table<CoverageReplication>& replications_table() {
        {"widened_by", "", "what was added to each end beyond t·se (capacity: alpha_truncation when conservative)",
         [](const R& r) { return Cell{r.draw.widened_by}; }},
        {"interval_type", "", "the interval's kind as its check labels it (capacity: jackknife, conservative or spread; empty where unstated)",
-        [](const R& r) { return Cell{r.draw.kind}; }}}};
+        [](const R& r) { return Cell{r.draw.kind}; }}},
+      NumberText::exact};
   return t;
+}
+
+namespace {
+
+double number_cell(const std::string& text, const std::string& where) {
+  if (text.empty()) return std::nan("");
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0') throw InputError(where + ": '" + text + "' is not a number");
+  return v;
+}
+
+}  // namespace
+
+std::vector<CoverageReplication> read_replications(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot be read");
+  std::string line;
+  std::string header = replications_table().header();
+  header.pop_back();
+  if (!std::getline(in, line) || line != header)
+    throw InputError(path + ":1: not a replications.csv of this version (its header must be " + header + ")");
+  std::vector<CoverageReplication> out;
+  for (long number = 2; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    const std::string where = path + ":" + std::to_string(number);
+    const std::vector<std::string> c = split_csv_line(line);
+    if (c.size() != replications_table().columns().size()) throw InputError(where + ": " + std::to_string(c.size()) + " cells, the header has " +
+                                                                          std::to_string(replications_table().columns().size()));
+    CoverageReplication r;
+    r.row.estimator = c[0];
+    r.row.case_name = c[1];
+    r.row.parameter = c[2];
+    r.row.n = static_cast<long>(number_cell(c[3], where));
+    r.replication = static_cast<long>(number_cell(c[4], where));
+    r.row.truth = number_cell(c[5], where);
+    r.draw = IntervalDraw(number_cell(c[6], where), number_cell(c[7], where), number_cell(c[8], where), number_cell(c[10], where),
+                          number_cell(c[11], where), c[12]);
+    r.covered = c[9] == "1";
+    if (std::isnan(r.row.truth) || r.replication < 0 || r.row.n < 1) throw InputError(where + ": a row without its truth, replication or n");
+    out.push_back(std::move(r));
+  }
+  if (out.empty()) throw InputError(path + ": no replication rows");
+  return out;
 }
 
 }  // namespace apibrm::theory

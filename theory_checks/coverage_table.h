@@ -6,6 +6,9 @@
 //           "not measured" an empty cell (core/table.h).
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "core/table.h"
 #include "theory_checks/coverage.h"
 
@@ -17,7 +20,12 @@ struct CoverageColumns {
 };
 const CoverageColumns& coverage_columns();
 const Table<CoverageRow>& coverage_table();
-// replications.csv (`check coverage --replications`): one row per replication and parameter.
+// replications.csv (`check coverage --replications`): one row per replication and parameter, its
+// numbers written exactly, so that the rows merged from chunks (read_replications, coverage_rows)
+// are the rows of one run.
 const Table<CoverageReplication>& replications_table();
+// A replications.csv read back (InputError naming the file and line: another header, a row with
+// the wrong number of cells, a number that is not one, an empty file).
+std::vector<CoverageReplication> read_replications(const std::string& path);
 
 }  // namespace apibrm::theory

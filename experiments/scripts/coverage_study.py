@@ -9,7 +9,11 @@ RESULTS/<estimator>/<case>_n<N>.csv with its seconds and the repository's commit
 run again, so the study continues from what was committed. The cheap cells run first (n ascending,
 the list's order within an n, the cases named by --last after all others). The cells of REDUCED
 run fewer replications, a cost stated where the table is shown; the cells of SKIPPED are not run,
-for the reason given with each, which --status prints.
+for the reason given with each, which --status prints. The cells of CHUNKED run as chunks of a few
+replications (`check coverage --first-replication R0 --reps K --replications`), each chunk's
+replications.csv kept in RESULTS/chunks/ with its seconds in RESULTS/chunks.csv, so that a cell
+longer than a sitting continues from its last chunk; when every chunk is there, `check coverage
+--merge-replications` gives the cell's rows, those of one run over all its replications.
 
   --hours H      start no cell after H hours (a running one finishes); 0: no limit
   --status       print each cell (done with its seconds, or missing) and exit
@@ -47,6 +51,11 @@ SKIPPED = [("capacity", "circle (x; a) periodic b = 2", 100000,
             "the factor's 2000 pivots leave the j^-2 tail of the periodic b = 2 kernel out, and the interval is widened by the "
             "truncation bound: at n = 10^4 its mean width is 0.080 against 0.00056 for b = 3 (2 replications, seed 4), so it "
             "holds alpha by construction, at 10^5 more so; 50 replications would take about 2.5 hours")]
+# Cells run in chunks of this many replications (the cores, so that a chunk keeps both busy): a
+# replication of the circle's b = 3 case at n = 10^5 takes several minutes, the cell hours (one
+# run of it stopped unfinished after 85 minutes on 2 cores, 2026-12-25).
+CHUNKED = {("capacity", "circle (x; a) periodic b = 3", 100000): 2}
+CHUNKS = "chunks.csv"
 
 
 def parse():
@@ -165,6 +174,79 @@ def head_commit():
     return sha.stdout.strip() + ("" if clean else "-dirty")
 
 
+def chunk_path(results, cell, first):
+    return os.path.join(results, "chunks", os.path.basename(cell_path(results, cell))[:-4], f"first-{first:04d}.replications.csv")
+
+
+def chunks_table(results):
+    """{(estimator, case, n, first): (reps, seconds, commit)} of the chunks done."""
+    path = os.path.join(results, CHUNKS)
+    if not os.path.exists(path):
+        return {}
+    with open(path, newline="") as f:
+        return {(r["estimator"], r["case"], int(r["n"]), int(r["first"])): (int(r["reps"]), float(r["seconds"]), r["commit"])
+                for r in csv.DictReader(f)}
+
+
+def record_chunk(results, cell, first, reps, seconds, commit):
+    table = chunks_table(results)
+    table[cell + (first,)] = (reps, seconds, commit)
+    out = io.StringIO()
+    w = csv.writer(out, lineterminator="\n")
+    w.writerow(["estimator", "case", "n", "first", "reps", "seconds", "commit"])
+    for key, (k, secs, sha) in sorted(table.items()):
+        w.writerow(list(key) + [k, f"{secs:.1f}", sha])
+    write_atomic(os.path.join(results, CHUNKS), out.getvalue())
+
+
+def chunk_starts(a, cell):
+    size = CHUNKED[cell]
+    return [(r0, min(size, reps_of(a, cell) - r0)) for r0 in range(0, reps_of(a, cell), size)]
+
+
+def run_chunked(a, cell, deadline):
+    """The chunks of a CHUNKED cell not yet done, until the deadline; then, with all of them, the
+    cell's rows merged from them. False when the deadline stopped it."""
+    estimator, case, n = cell
+    for r0, k in chunk_starts(a, cell):
+        if os.path.exists(chunk_path(a.results, cell, r0)):
+            continue
+        if deadline and time.monotonic() > deadline:
+            return False
+        work = tempfile.mkdtemp(prefix="coverage_chunk_")
+        try:
+            cmd = [a.bin, "check", "coverage", "--estimator", estimator, "--case", case, "--n", str(n), "--reps", str(k),
+                   "--first-replication", str(r0), "--replications", "--seed", str(a.seed), "--out", os.path.join(work, "out")]
+            start = time.monotonic()
+            done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+            if done.returncode != 0:
+                fail(f"{estimator} '{case}' n = {n}, replications {r0}-{r0 + k - 1}: {done.stderr.strip()}")
+            with open(os.path.join(work, "out", "replications.csv")) as f:
+                write_atomic(chunk_path(a.results, cell, r0), f.read())
+            record_chunk(a.results, cell, r0, k, time.monotonic() - start, a.commit)
+            print(f"coverage_study.py: {estimator} '{case}' n = {n}: replications {r0}-{r0 + k - 1} done", flush=True)
+        finally:
+            shutil.rmtree(work, ignore_errors=True)
+    merge_chunks(a, cell)
+    return True
+
+
+def merge_chunks(a, cell):
+    files = [chunk_path(a.results, cell, r0) for r0, _ in chunk_starts(a, cell)]
+    work = tempfile.mkdtemp(prefix="coverage_merge_")
+    try:
+        done = subprocess.run([a.bin, "check", "coverage", "--merge-replications", ",".join(files), "--out", os.path.join(work, "out")],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        if done.returncode != 0:
+            fail(f"merging the chunks of {cell}: {done.stderr.strip()}")
+        with open(os.path.join(work, "out", "coverage.csv")) as f:
+            write_atomic(cell_path(a.results, cell), f.read())
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    seconds = sum(v[1] for key, v in chunks_table(a.results).items() if key[:3] == cell)
+    record_cell(a.results, cell, seconds, a.commit)
+
+
 def run_cell(a, cell):
     estimator, case, n = cell
     work = tempfile.mkdtemp(prefix="coverage_cell_")
@@ -210,6 +292,9 @@ def main():
     if a.status:
         for cell in cells:
             state = f"done in {seconds[cell]:.0f} s" if cell in seconds and os.path.exists(cell_path(a.results, cell)) else "missing"
+            if state == "missing" and cell in CHUNKED:
+                have = [k for r0, k in chunk_starts(a, cell) if os.path.exists(chunk_path(a.results, cell, r0))]
+                state += f" ({sum(have)} of {reps_of(a, cell)} replications done in chunks of {CHUNKED[cell]})"
             print(f"{cell[0]}\t{cell[1]}\t{cell[2]}\t{state}")
         for (e, c, n), why in skipped_of(a, cases(a)):
             print(f"{e}\t{c}\t{n}\tskipped: {why}")
@@ -224,6 +309,11 @@ def main():
             print(f"coverage_study.py: --hours {a.hours} reached; the rest is left for the next run")
             return 0
         print(f"coverage_study.py: {cell[0]} '{cell[1]}' n = {cell[2]} ...", flush=True)
+        if cell in CHUNKED:
+            if not run_chunked(a, cell, start + 3600 * a.hours if a.hours > 0 else 0):
+                print(f"coverage_study.py: --hours {a.hours} reached between chunks; the rest is left for the next run")
+                return 0
+            continue
         run_cell(a, cell)
     print("coverage_study.py: every cell is done")
     return 0

@@ -3,7 +3,8 @@
 3 replications) run and are recorded; run again it makes nothing; a cell's rows are those of the
 same case in one `check coverage` run over both n; --merge writes them as one coverage.csv and
 names a missing cell; a folder of another --reps is refused with exit 2; a SKIPPED cell is not among
-the cells and is named with its reason.
+the cells and is named with its reason; a CHUNKED cell run in chunks of 2 replications gives the
+rows of one run, and after a lost chunk only that chunk runs again.
 
 usage: coverage_study_test.py --bin build/release/apibrm --work DIR
 """
@@ -21,6 +22,27 @@ def study(a, *extra, reps=3, check=True):
     return subprocess.run([sys.executable, SCRIPT, "--bin", a.bin, "--results", os.path.join(a.work, "results"), "--seed", "5",
                            "--estimator", "residual", "--n", "100,200", "--reps", str(reps), *extra],
                           capture_output=True, text=True, check=check)
+
+
+def check_chunks(a, coverage_study, whole):
+    cell = ("residual", "chain walk Q1", 100)
+    coverage_study.CHUNKED[cell] = 2
+    results = os.path.join(a.work, "chunked")
+    run = argparse.Namespace(bin=a.bin, results=results, seed=5, reps=3, commit="test")
+    assert coverage_study.run_chunked(run, cell, 0)
+    with open(coverage_study.cell_path(results, cell)) as f, open(os.path.join(whole, "coverage.csv")) as g:
+        rows = g.read().splitlines()
+        assert f.read().splitlines() == [rows[0]] + [r for r in rows[1:] if ",100," in r], "the chunks differ from one run"
+    chunks = coverage_study.chunks_table(results)
+    assert sorted(k[3] for k in chunks) == [0, 2] and [chunks[cell + (2,)][0]] == [1], chunks
+    os.remove(coverage_study.chunk_path(results, cell, 2))
+    os.remove(coverage_study.cell_path(results, cell))
+    before = os.path.getmtime(coverage_study.chunk_path(results, cell, 0))
+    assert coverage_study.run_chunked(run, cell, 0)
+    assert os.path.getmtime(coverage_study.chunk_path(results, cell, 0)) == before, "a kept chunk ran again"
+    assert os.path.exists(coverage_study.cell_path(results, cell))
+    os.remove(coverage_study.chunk_path(results, cell, 2))
+    assert not coverage_study.run_chunked(run, cell, 1.0), "a passed deadline started a chunk"
 
 
 def main():
@@ -51,6 +73,7 @@ def main():
     assert cell == ("capacity", "circle (x; a) periodic b = 2", 100000) and "truncation bound" in why, (cell, why)
     cells = coverage_study.cells_of(skip)
     assert cell not in cells and ("capacity", "circle (x; a) periodic b = 2", 10000) in cells, cells
+    check_chunks(a, coverage_study, whole)
     r = study(a, reps=4, check=False)
     assert r.returncode == 2 and "'reps': 4" in r.stderr and "a study of {'seed': 5, 'reps': 3" in r.stderr, r.stderr
     print("coverage_study_test.py: ok")

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 
 #include "core/error.h"
 #include "core/parallel.h"
@@ -12,6 +14,7 @@
 #include "theory_checks/concentrability_histogram.h"
 #include "theory_checks/coverage.h"
 #include "theory_checks/coverage_cases.h"
+#include "theory_checks/coverage_table.h"
 #include "theory_checks/mixing.h"
 #include "theory_checks/mixing_calibration.h"
 #include "theory_checks/slopes.h"
@@ -76,6 +79,38 @@ TEST(Coverage, ReplicationsDoNotDependOnThreads) {
     EXPECT_EQ(one[p].mean_bias, two[p].mean_bias);
   }
   EXPECT_THROW(measure_coverage(c, 0, 10, 12, 5), InputError);  // below the case's smallest n
+}
+
+// A cell run as chunks of replications (--first-replication), its replications.csv files written
+// and read back, merges into the rows of one run over them all, to the last bit; a replication
+// given twice is refused.
+TEST(Coverage, ChunksMergeIntoTheRowsOfOneRun) {
+  const CoverageCase c = coverage_cases("residual")[0];
+  std::vector<CoverageReplication> all, first, second;
+  const std::vector<CoverageRow> whole = measure_coverage(c, 0, 400, 9, 5, 0.95, {}, &all);
+  measure_coverage(c, 0, 400, 4, 5, 0.95, {}, &first);
+  measure_coverage(c, 0, 400, 5, 5, 0.95, {}, &second, 4);
+  const std::string path = ::testing::TempDir() + "coverage_chunks_replications.csv";
+  std::string csv = replications_table().header();
+  for (const CoverageReplication& d : second) csv += replications_table().row(d);  // the later chunk first
+  for (const CoverageReplication& d : first) csv += replications_table().row(d);
+  std::ofstream(path) << csv;
+  const std::vector<CoverageRow> merged = coverage_rows(read_replications(path));
+  ASSERT_EQ(merged.size(), whole.size());
+  for (size_t p = 0; p < whole.size(); ++p) {
+    EXPECT_EQ(merged[p].parameter, whole[p].parameter);
+    EXPECT_EQ(merged[p].reps, 9);
+    EXPECT_EQ(merged[p].covered, whole[p].covered);
+    EXPECT_EQ(merged[p].mean_width, whole[p].mean_width);  // bitwise: exact numbers, the same summation order
+    EXPECT_EQ(merged[p].mean_bias, whole[p].mean_bias);
+    EXPECT_EQ(merged[p].wilson_low, whole[p].wilson_low);
+  }
+  std::vector<CoverageReplication> twice = first;
+  twice.insert(twice.end(), first.begin(), first.end());
+  EXPECT_THROW(coverage_rows(twice), InputError);
+  std::ofstream(path) << "estimator,case\n";
+  EXPECT_THROW(read_replications(path), InputError);  // another header
+  std::remove(path.c_str());
 }
 
 // replications.csv's draws are the rows' replications: reps × parameters of them, in replication
