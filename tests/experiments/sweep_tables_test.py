@@ -33,14 +33,16 @@ def main():
         assert "confirmation included" in text and "so far" not in text, text
         assert "timed out or failed" not in text, text
         sweep = os.path.join(results, "sweeps", "pendulum", "sweep.csv")
+        with open(sweep, newline="") as f:  # the chosen cell's confirmation seeds (10, or 40 after the sequential looks)
+            chosen = {r["seed"] for r in csv.DictReader(f) if r["phase"] == "confirm" and "sigma=1+svr.C=10+svr.epsilon=0.1/" in r["folder"]}
 
         def lose_seed_13(r):
             if r["phase"] == "confirm" and r["seed"] == "13":
                 r["status"], r["error"], r["survived_fraction"] = "timeout", "timeout: killed after 900 s", ""
         rewrite(sweep, lose_seed_13)
         text, _ = sweep_tables.section("pendulum", results)
-        assert "(1 of 10 seeds timed out or failed: seed 13)" in text, text
-        assert "(n = 9)" in text, text
+        assert f"(1 of {len(chosen)} seeds timed out or failed: seed 13)" in text, text
+        assert f"(n = {len(chosen) - 1})" in text, text
 
         def pend(r):
             if r["phase"] == "screen" and r["seed"] == "1":
