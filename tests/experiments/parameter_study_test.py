@@ -3,7 +3,7 @@
 set-up's confirmation continued in the stated batches against its claim's threshold as the ledger
 gives it (`apibrm check claims --thresholds`); a set-up whose metric has no threshold claim is said
 to be skipped; the later seeds (101-130) are used by no recorded study under docs/results but the
-sweeps' own confirmations. experiments/scripts/readings_sequential.py --print: the readings' undecided
+sweeps' own confirmations (and the baselines run on those seeds to pair with them). experiments/scripts/readings_sequential.py --print: the readings' undecided
 threshold cells it continues are those whose runs cost under --max-run-s, and its seeds (201-230)
 appear only in the readings it continued (those with a CONFIG.sequential.json).
 
@@ -70,7 +70,8 @@ def main():
         assert "--confirm-seeds 11-20,101-130 --confirm-looks 10,20,40" in c and "--correction betting --metric-range 0:1" in c, c
     later = set(range(101, 131))  # SEQUENTIAL's seeds after the first look
     for where, seed, phase in recorded_seeds():
-        assert seed not in later or (where.startswith(os.path.join("docs", "results", "sweeps")) and phase == "confirm"), \
+        in_sweeps = where.startswith(os.path.join("docs", "results", "sweeps"))
+        assert seed not in later or (in_sweeps and (phase == "confirm" or where.endswith("baselines.comparison.csv"))), \
             f"{where}: seed {seed} ({phase}) is one of the sequential confirmation's seeds 101-130"
     assert "--retry-failed --timeout 3600" in commands[-1] and "--retry-failed" not in " ".join(commands[:-1]), commands
     check_readings_sequential(a)
