@@ -36,6 +36,8 @@ import sys
 import tempfile
 import time
 
+from study_common import write_atomic
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 CELLS = "cells.csv"
 STUDY = "study.json"
@@ -133,15 +135,6 @@ def check_study(a):
             fail(f"{a.results}: a study of {theirs}, not {mine} (choose another --results)")
         return
     write_atomic(path, json.dumps(mine) + "\n")
-
-
-def write_atomic(path, text):
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    with tempfile.NamedTemporaryFile("w", dir=os.path.dirname(path), delete=False) as f:
-        f.write(text)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(f.name, path)
 
 
 def cells_table(results):

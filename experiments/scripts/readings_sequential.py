@@ -36,6 +36,7 @@ import sys
 import tempfile
 
 from continuous_seeds import summary_text, write_seeds
+from study_common import write_atomic
 from readings_study import HERE, REFERENCE, ROOT, configs_of, reading_sets, stem
 
 SEEDS = list(range(1, 11)) + list(range(201, 231))
@@ -117,10 +118,7 @@ def continue_cell(args, claim, reading, key, claims):
     have = [int(r["seed"]) for r in rows]
     if have != SEEDS[:len(have)]:
         sys.exit(f"readings_sequential.py: {seeds_csv}: seeds {have} are not a prefix of the plan's {SEEDS[0]}-10, 201-230")
-    with open(plan_json + ".tmp", "w") as f:
-        json.dump(dict(PLAN, seeds="1-10,201-230", claim=claim), f, indent=2)
-        f.write("\n")
-    os.replace(plan_json + ".tmp", plan_json)
+    write_atomic(plan_json, json.dumps(dict(PLAN, seeds="1-10,201-230", claim=claim), indent=2) + "\n")
     for look in PLAN["looks"]:
         if len(rows) < look:
             batch = SEEDS[len(rows):look]
@@ -130,9 +128,7 @@ def continue_cell(args, claim, reading, key, claims):
             rows += run_look(args, reading, key, batch)
             write_seeds(seeds_csv, rows)
             text = summary_text(stem(key), seeds_text(rows), reading_sets(reading) + configs_of(reading)[key], rows)
-            with open(os.path.join(folder, f"{stem(key)}.summary.md.tmp"), "w") as f:
-                f.write(text)
-            os.replace(os.path.join(folder, f"{stem(key)}.summary.md.tmp"), os.path.join(folder, f"{stem(key)}.summary.md"))
+            write_atomic(os.path.join(folder, f"{stem(key)}.summary.md"), text)
         verdict, numbers = ledger(args.bin, args.results)[1][(claim, reading)]
         if "pending" not in numbers:
             break
@@ -169,9 +165,7 @@ def add_baseline(args, key, baseline, seeds):
                      f"{recorded[0]['score']}: the table's conditions are not reproduced (COMPARE_SETS)")
     args.probed.add((key, baseline))
     lines = [line for line, r in zip(made[1:], rows) if int(r["seed"]) in missing]
-    with open(table + ".tmp", "w") as f:
-        f.write(text.rstrip("\n") + "\n" + "\n".join(lines) + "\n")
-    os.replace(table + ".tmp", table)
+    write_atomic(table, text.rstrip("\n") + "\n" + "\n".join(lines) + "\n")
 
 
 def seeds_text(rows):

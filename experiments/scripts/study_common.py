@@ -4,6 +4,7 @@ copies back, and reading a table of a command with a clear error."""
 import argparse
 import csv
 import os
+import tempfile
 import shutil
 import sys
 
@@ -93,3 +94,13 @@ def read_command_table(script, path, column, what):
         print(f"{script}: {path}: not a {what}", file=sys.stderr)
         sys.exit(2)
     return rows
+
+
+def write_atomic(path, text):
+    """text written to path whole: a temporary file in its folder, fsync'd, renamed over it."""
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with tempfile.NamedTemporaryFile("w", dir=os.path.dirname(path), delete=False) as f:
+        f.write(text)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(f.name, path)
